@@ -91,15 +91,24 @@ class ColumnStore {
     return true;
   }
 
-  // The array, rows long, moved out; its spare capacity given back.
-  Array<double> take(uint32_t array) {
+  // The array, rows long, moved out; its spare capacity given back unless more rows follow.
+  Array<double> take(uint32_t array, bool shrink) {
     Array<double> out;
     out.swap(arrays_[array]);
     out.set_size(rows_ * strides_[array]);
-    out.shrink_to_fit();
+    if (shrink) out.shrink_to_fit();
     return out;
   }
   uint32_t array_of(uint32_t slot) const { return slot_array_[slot]; }
+
+  // After every array was taken: empty again; with more_rows, with capacity for as many rows as
+  // before (or, when memory runs out, none: begin_row then reports it).
+  void restart(bool more_rows) {
+    const size_t rows = capacity_;
+    rows_ = 0;
+    capacity_ = 0;
+    if (more_rows) reserve(rows);
+  }
 
  private:
   std::vector<Array<double>> arrays_;
@@ -223,7 +232,6 @@ struct Reader::Impl {
   ReaderOptions options;
   Error error;
   bool finished = false;
-  bool taken = false;
 
   // Line splitting.
   enum class Endings : uint8_t { kUnknown, kLf, kCr };
@@ -412,7 +420,7 @@ struct Reader::Impl {
       }
       return no_data();
     }
-    if (store.rows() == 0) return no_data();
+    if (total_rows() == 0) return no_data();
     build_capture();
     return true;
   }
@@ -1032,8 +1040,8 @@ struct Reader::Impl {
         return true;
       }
     }
-    if (store.rows() == 0) first_row_offset = at_offset;
-    if (store.rows() == kRowsForEstimate && options.size_hint > at_offset) {
+    if (total_rows() == 0) first_row_offset = at_offset;
+    if (total_rows() == kRowsForEstimate && options.size_hint > at_offset) {
       // Rows to come, from the bytes per row so far, with 3% to spare; if it falls short, the
       // columns grow by doubling from there.
       const double per_row = static_cast<double>(at_offset - first_row_offset) / kRowsForEstimate;
@@ -1251,11 +1259,13 @@ struct Reader::Impl {
 
   // ---- the capture ----
 
-  Array<double> take(uint32_t slot) { return store.take(store.array_of(slot)); }
+  // Rows already moved out by take_rows(), and the ones in the store: every row read.
+  uint64_t rows_taken = 0;
+  uint64_t total_rows() const { return rows_taken + store.rows(); }
 
   void build_capture() {
     Capture& c = capture;
-    const size_t rows = store.rows();
+    const uint64_t rows = total_rows();
     const Metadata& m = c.metadata;
     if (blank_lines) {
       warn(WarningCode::kBlankLine, blank_line_at,
@@ -1278,30 +1288,52 @@ struct Reader::Impl {
                std::to_string(m.frames) + ", the file has " + std::to_string(rows) +
                " data rows; the rows are what was read.");
     }
+    if (time_field < 0 && !(m.frequency > 0)) {
+      warn(WarningCode::kNoTimeBase, 0,
+           "The file has no Time column and no FREQUENCY: time is the frame number minus one.");
+    }
+    build_arrays(c, true);
+    if (warnings_dropped) {
+      c.warnings.push_back(Warning{c.warnings.back().code, 0,
+                                   std::to_string(warnings_dropped) + " more warnings were not kept."});
+    }
+  }
+
+  Capture take_rows() {
+    Capture block;
+    block.kind = capture.kind;
+    if (layout_ready && !error && !finished) build_arrays(block, false);
+    return block;
+  }
+
+  Array<double> take(uint32_t slot, bool last) { return store.take(store.array_of(slot), last); }
+
+  // Moves the rows in the store into c's arrays (frame, time, bodies or markers, channels) and
+  // empties the store. last: no rows follow, so spare capacity is given back.
+  void build_arrays(Capture& c, bool last) {
+    const size_t rows = store.rows();
+    const uint64_t first = rows_taken;  // the index of the store's first row in the whole file
+    const Metadata& m = capture.metadata;
     // Frame numbers.
     if (frame_field >= 0) {
-      const Array<double> f = take(frame_slot);
+      const Array<double> f = take(frame_slot, last);
       c.frame.resize(rows);
       for (size_t i = 0; i < rows; ++i) {
         const double v = f[i];
         c.frame[i] = std::isfinite(v) && v >= INT32_MIN && v <= INT32_MAX
                          ? static_cast<int32_t>(v)
-                         : static_cast<int32_t>(i + 1);
+                         : static_cast<int32_t>(first + i + 1);
       }
     } else {
       c.frame.resize(rows);
-      for (size_t i = 0; i < rows; ++i) c.frame[i] = static_cast<int32_t>(i + 1);
+      for (size_t i = 0; i < rows; ++i) c.frame[i] = static_cast<int32_t>(first + i + 1);
     }
     // Time: from the file, or frame / frequency.
     if (time_field >= 0) {
-      c.time = take(time_slot);
+      c.time = take(time_slot, last);
     } else {
       c.time.resize(rows);
       const double hz = m.frequency;
-      if (!(hz > 0)) {
-        warn(WarningCode::kNoTimeBase, 0,
-             "The file has no Time column and no FREQUENCY: time is the frame number minus one.");
-      }
       for (size_t i = 0; i < rows; ++i) {
         const double frames = static_cast<double>(c.frame[i]) - 1.0;
         c.time[i] = hz > 0 ? frames / hz : frames;
@@ -1313,12 +1345,12 @@ struct Reader::Impl {
         body.name = g.name;
         body.angle_names = g.angle_names;
         const uint32_t s = g.first_slot;
-        body.x = take(s);
-        body.y = take(s + 1);
-        body.z = take(s + 2);
-        for (uint32_t k = 0; k < 3; ++k) body.angles[k] = take(s + 3 + k);
-        body.residual = take(s + 6);
-        body.rotation = take(s + 7);
+        body.x = take(s, last);
+        body.y = take(s + 1, last);
+        body.z = take(s + 2, last);
+        for (uint32_t k = 0; k < 3; ++k) body.angles[k] = take(s + 3 + k, last);
+        body.residual = take(s + 6, last);
+        body.rotation = take(s + 7, last);
         body.tracked.resize(rows);
         for (size_t i = 0; i < rows; ++i) body.tracked[i] = !std::isnan(body.x[i]);
         c.bodies.push_back(std::move(body));
@@ -1328,14 +1360,14 @@ struct Reader::Impl {
         Marker marker;
         marker.name = g.name;
         const uint32_t s = g.first_slot;
-        marker.x = take(s);
-        marker.y = take(s + 1);
-        marker.z = take(s + 2);
+        marker.x = take(s, last);
+        marker.y = take(s + 1, last);
+        marker.z = take(s + 2, last);
         marker.tracked.resize(rows);
         for (size_t i = 0; i < rows; ++i) marker.tracked[i] = !std::isnan(marker.x[i]);
         if (g.has_type) {
           marker.has_type = true;
-          const Array<double> t = take(g.type_slot);
+          const Array<double> t = take(g.type_slot, last);
           marker.type.resize(rows);
           for (size_t i = 0; i < rows; ++i) {
             marker.type[i] = std::isnan(t[i]) ? static_cast<uint8_t>(type_code("")) : static_cast<uint8_t>(t[i]);
@@ -1346,12 +1378,10 @@ struct Reader::Impl {
     }
     for (size_t i = 0; i < channel_slots.size(); ++i) {
       if (dropped_channel(i)) continue;
-      c.channels.push_back(Channel{channel_names[i], take(channel_slots[i])});
+      c.channels.push_back(Channel{channel_names[i], take(channel_slots[i], last)});
     }
-    if (warnings_dropped) {
-      c.warnings.push_back(Warning{c.warnings.back().code, 0,
-                                   std::to_string(warnings_dropped) + " more warnings were not kept."});
-    }
+    rows_taken += rows;
+    store.restart(!last);
   }
 
   // Other kinds can have text columns (a segment name in skeleton exports): a channel whose
@@ -1382,7 +1412,9 @@ bool Reader::feed(const char* data, size_t size) { return impl_->feed(data, size
 bool Reader::finish() { return impl_->finish(); }
 const Error& Reader::error() const { return impl_->error; }
 uint64_t Reader::bytes_read() const { return impl_->offset; }
-uint64_t Reader::rows_read() const { return impl_->store.rows(); }
+uint64_t Reader::rows_read() const { return impl_->total_rows(); }
+uint64_t Reader::data_offset() const { return impl_->total_rows() ? impl_->first_row_offset : impl_->offset; }
+Capture Reader::take_rows() { return impl_->take_rows(); }
 
 Capture Reader::take() {
   Capture out = std::move(impl_->capture);

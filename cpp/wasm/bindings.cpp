@@ -1,10 +1,21 @@
 // The one Embind file: sixdof::Reader bound for the JS API in web/lib/ (the only public surface).
 //
 // Bound: one class, _Reader. It owns a staging buffer in the wasm heap, allocated once; JS copies
-// each chunk of the file into it (HEAPU8.set) and calls _feed(n). _take() hands the finished
-// capture to JS as one plain object. Every array in it is copied out of the heap exactly once,
-// typed_memory_view(...) then slice(), in one step with no allocation in between, so nothing in the
-// object points into the heap and a later memory growth cannot turn it into zeros.
+// each chunk of the file into it (HEAPU8.set) and calls _feed(n).
+//
+// The arrays leave the heap block by block, so the heap stays a few MB however large the file:
+// after a feed, _drain() moves the rows read so far out of the reader into this object's block
+// (freeing the previous one) and _blockArrays() returns views of the block's arrays, which JS
+// copies at once into its own growing arrays (web/lib/assemble.js). After _finish(), _take()
+// returns the capture's skeleton: everything but the arrays, which are `undefined` (a marker's
+// type is null where it has none), and the last rows become the block. So every value is copied
+// out of the heap exactly once.
+//
+// The views: _blockArrays() allocates nothing in the wasm heap (typed_memory_view and setting an
+// array element do not), and JS uses them before its next call into the module, so no view
+// outlives a memory growth. Array order (the same in web/lib/assemble.js): frame, time; per
+// body x, y, z, residual, angles 0-2, rotation, tracked; per marker x, y, z, tracked, type (where
+// it has one); per channel values.
 //
 // No exception crosses into JavaScript: the reader reports failures as values (_error()). The one
 // thing that can still escape is running out of memory (operator new with exceptions disabled);
@@ -30,11 +41,10 @@ namespace {
 
 using emscripten::val;
 
-// Array<T> (capture.h) or std::vector<T>: anything contiguous with data() and size().
-template <typename Contiguous>
-val copy_out(const Contiguous& v) {
-  // The view is valid only until slice() returns; nothing allocates in between.
-  return val(emscripten::typed_memory_view(v.size(), v.data())).call<val>("slice");
+// A view of an Array<T> in the heap: valid until the next call into the module.
+template <typename T>
+val view(const sixdof::Array<T>& a) {
+  return val(emscripten::typed_memory_view(a.size(), a.data()));
 }
 
 val strings(const std::vector<std::string>& items) {
@@ -87,7 +97,7 @@ val to_js(const sixdof::Body& b) {
   val values = val::array();
   for (size_t i = 0; i < 3; ++i) {
     names.set(i, b.angle_names[i]);
-    values.set(i, copy_out(b.angles[i]));
+    values.set(i, val::undefined());
   }
   val angles = val::object();
   angles.set("names", names);
@@ -95,28 +105,29 @@ val to_js(const sixdof::Body& b) {
 
   val out = val::object();
   out.set("name", b.name);
-  out.set("x", copy_out(b.x));
-  out.set("y", copy_out(b.y));
-  out.set("z", copy_out(b.z));
-  out.set("residual", copy_out(b.residual));
+  out.set("x", val::undefined());
+  out.set("y", val::undefined());
+  out.set("z", val::undefined());
+  out.set("residual", val::undefined());
   out.set("angles", angles);
-  out.set("rotation", copy_out(b.rotation));
-  out.set("tracked", copy_out(b.tracked));
+  out.set("rotation", val::undefined());
+  out.set("tracked", val::undefined());
   return out;
 }
 
 val to_js(const sixdof::Marker& mk) {
   val out = val::object();
   out.set("name", mk.name);
-  out.set("x", copy_out(mk.x));
-  out.set("y", copy_out(mk.y));
-  out.set("z", copy_out(mk.z));
-  out.set("type", mk.has_type ? copy_out(mk.type) : val::null());
-  out.set("tracked", copy_out(mk.tracked));
+  out.set("x", val::undefined());
+  out.set("y", val::undefined());
+  out.set("z", val::undefined());
+  out.set("type", mk.has_type ? val::undefined() : val::null());
+  out.set("tracked", val::undefined());
   return out;
 }
 
-val to_js(const sixdof::Capture& c) {
+// The capture without its arrays (see the top of this file).
+val skeleton(const sixdof::Capture& c) {
   val events = val::array();
   for (size_t i = 0; i < c.events.size(); ++i) {
     val e = val::object();
@@ -141,7 +152,7 @@ val to_js(const sixdof::Capture& c) {
   for (size_t i = 0; i < c.channels.size(); ++i) {
     val ch = val::object();
     ch.set("name", c.channels[i].name);
-    ch.set("values", copy_out(c.channels[i].values));
+    ch.set("values", val::undefined());
     channels.set(i, ch);
   }
 
@@ -150,8 +161,8 @@ val to_js(const sixdof::Capture& c) {
   out.set("metadata", to_js(c.metadata));
   out.set("events", events);
   out.set("warnings", warnings);
-  out.set("frame", copy_out(c.frame));
-  out.set("time", copy_out(c.time));
+  out.set("frame", val::undefined());
+  out.set("time", val::undefined());
   out.set("bodies", bodies);
   out.set("markers", markers);
   out.set("channels", channels);
@@ -159,13 +170,43 @@ val to_js(const sixdof::Capture& c) {
   return out;
 }
 
+// Views of every array of a capture (or block), in the order at the top of this file.
+val array_views(const sixdof::Capture& c) {
+  val out = val::array();
+  unsigned n = 0;
+  out.set(n++, view(c.frame));
+  out.set(n++, view(c.time));
+  for (const sixdof::Body& b : c.bodies) {
+    out.set(n++, view(b.x));
+    out.set(n++, view(b.y));
+    out.set(n++, view(b.z));
+    out.set(n++, view(b.residual));
+    for (const auto& a : b.angles) out.set(n++, view(a));
+    out.set(n++, view(b.rotation));
+    out.set(n++, view(b.tracked));
+  }
+  for (const sixdof::Marker& m : c.markers) {
+    out.set(n++, view(m.x));
+    out.set(n++, view(m.y));
+    out.set(n++, view(m.z));
+    out.set(n++, view(m.tracked));
+    if (m.has_type) out.set(n++, view(m.type));
+  }
+  for (const sixdof::Channel& ch : c.channels) out.set(n++, view(ch.values));
+  return out;
+}
+
 // The reader plus its staging buffer. JS: ptr = r._buffer(); HEAPU8.set(chunk, ptr); r._feed(n).
-// HEAPU8 must be re-read after every call: _feed and _take allocate and may grow the heap.
+// HEAPU8 must be re-read after every call: _feed, _drain and _take allocate and may grow the heap.
 class JsReader {
  public:
   // size_hint: the input's size in bytes where it is known for certain (a Blob, a buffer), else 0.
+  // It is not passed on: the reader would reserve the whole capture in the heap, and here the
+  // rows leave it block by block. JS sizes its arrays from estimatedRows() instead.
   JsReader(size_t buffer_bytes, double size_hint)
-      : reader_(std::make_unique<sixdof::Reader>(options(size_hint))), buffer_(buffer_bytes) {}
+      : reader_(std::make_unique<sixdof::Reader>()),
+        buffer_(buffer_bytes),
+        size_hint_(size_hint > 0 && size_hint < 9e15 ? size_hint : 0) {}
 
   uintptr_t buffer() const { return reinterpret_cast<uintptr_t>(buffer_.data()); }
   size_t buffer_size() const { return buffer_.size(); }
@@ -180,6 +221,25 @@ class JsReader {
   double bytes_read() const { return number(reader_->bytes_read()); }
   double rows_read() const { return number(reader_->rows_read()); }
 
+  // The rows the whole input holds, from the bytes per row so far (0 when the size is unknown
+  // or no row was read yet). An estimate: rows vary in length.
+  double estimated_rows() const {
+    const double rows = number(reader_->rows_read());
+    const double start = number(reader_->data_offset());
+    const double done = number(reader_->bytes_read()) - start;
+    if (!(size_hint_ > 0) || rows < 1 || done <= 0) return 0;
+    return rows * (size_hint_ - start) / done;
+  }
+
+  // Moves the rows read so far into the block (the previous block is freed); returns how many.
+  double drain() {
+    block_ = sixdof::Capture();
+    block_ = reader_->take_rows();
+    return number(static_cast<uint64_t>(block_.frame_count()));
+  }
+
+  val block_arrays() const { return array_views(block_); }
+
   val error() const {
     const sixdof::Error& e = reader_->error();
     if (!e) return val::null();
@@ -192,21 +252,19 @@ class JsReader {
     return out;
   }
 
-  // After a successful finish(): the capture as plain JS data. The C++ capture is freed on return.
+  // After a successful finish(): the capture's skeleton; its arrays (the rows after the last
+  // drain) become the block.
   val take() {
-    sixdof::Capture capture = reader_->take();
-    return to_js(capture);
+    block_ = sixdof::Capture();
+    block_ = reader_->take();
+    return skeleton(block_);
   }
 
  private:
-  static sixdof::ReaderOptions options(double size_hint) {
-    sixdof::ReaderOptions o;
-    if (size_hint > 0 && size_hint < 9e15) o.size_hint = static_cast<uint64_t>(size_hint);
-    return o;
-  }
-
   std::unique_ptr<sixdof::Reader> reader_;
   std::vector<char> buffer_;
+  double size_hint_;
+  sixdof::Capture block_;
 };
 
 // The size of the wasm memory in bytes, for diagnostics (the benchmark reports it).
@@ -224,6 +282,9 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .function("_bytesRead", &JsReader::bytes_read)
       .function("_rowsRead", &JsReader::rows_read)
       .function("_error", &JsReader::error)
+      .function("_estimatedRows", &JsReader::estimated_rows)
+      .function("_drain", &JsReader::drain)
+      .function("_blockArrays", &JsReader::block_arrays)
       .function("_take", &JsReader::take);
   emscripten::function("_heapBytes", &heap_bytes);
 }

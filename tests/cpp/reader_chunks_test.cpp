@@ -56,6 +56,91 @@ TEST(Chunks, EveryFixtureAndSampleInEveryChunkSize) {
   }
 }
 
+// Appends every array of block to acc's (same layout: same kind, bodies, markers, channels).
+template <typename T>
+void append(Array<T>& acc, const Array<T>& block) {
+  for (const T& v : block) acc.push_back(v);
+}
+
+void append(Capture& acc, const Capture& block) {
+  append(acc.frame, block.frame);
+  append(acc.time, block.time);
+  for (size_t i = 0; i < block.bodies.size(); ++i) {
+    Body& a = acc.bodies[i];
+    const Body& b = block.bodies[i];
+    for (auto [x, y] : {std::pair{&a.x, &b.x}, {&a.y, &b.y}, {&a.z, &b.z}, {&a.residual, &b.residual},
+                        {&a.angles[0], &b.angles[0]}, {&a.angles[1], &b.angles[1]},
+                        {&a.angles[2], &b.angles[2]}, {&a.rotation, &b.rotation}}) {
+      append(*x, *y);
+    }
+    append(a.tracked, b.tracked);
+  }
+  for (size_t i = 0; i < block.markers.size(); ++i) {
+    Marker& a = acc.markers[i];
+    const Marker& b = block.markers[i];
+    append(a.x, b.x);
+    append(a.y, b.y);
+    append(a.z, b.z);
+    append(a.tracked, b.tracked);
+    append(a.type, b.type);
+  }
+  for (size_t i = 0; i < block.channels.size(); ++i) append(acc.channels[i].values, block.channels[i].values);
+}
+
+// Takes the rows out in blocks at random points while feeding random chunks; the blocks, then
+// the final capture's own rows, must join to exactly the one-call capture, and errors must not
+// change.
+TEST(Chunks, RowsTakenInBlocksJoinToTheWholeCapture) {
+  std::vector<std::string> files = files_in("fixtures");
+  for (const std::string& f : files_in("samples")) files.push_back(f);
+  for (const std::string& f : files_in("malformed")) files.push_back(f);
+  std::mt19937 rng(7);
+  for (const std::string& f : files) {
+    SCOPED_TRACE(f);
+    const std::string text = read_file(data_path(f));
+    const ParseResult whole = parse_string(text);
+    for (int round = 0; round < 3; ++round) {
+      Reader reader;
+      std::vector<Capture> blocks;
+      bool ok = true;
+      for (size_t at = 0; at < text.size() && ok;) {
+        const size_t n = std::min<size_t>(text.size() - at, 1 + rng() % (round == 0 ? 40 : 3000));
+        ok = reader.feed(text.data() + at, n);
+        at += n;
+        if (rng() % 2) blocks.push_back(reader.take_rows());
+      }
+      ok = ok && reader.finish();
+      ASSERT_EQ(ok, !whole.error);
+      if (!ok) {
+        EXPECT_EQ(reader.error().code, whole.error.code);
+        EXPECT_EQ(reader.error().line, whole.error.line);
+        EXPECT_EQ(reader.error().column, whole.error.column);
+        EXPECT_EQ(reader.error().message, whole.error.message);
+        continue;
+      }
+      EXPECT_EQ(reader.rows_read(), whole.capture.frame_count());
+      EXPECT_EQ(reader.take_rows().frame_count(), 0u);  // after finish() the rows are take()'s
+      Capture last = reader.take();
+      Capture joined = last;
+      for (Body& b : joined.bodies) b = Body{b.name, b.angle_names, {}, {}, {}, {}, {}, {}, {}};
+      for (Marker& m : joined.markers) m = Marker{m.name, {}, {}, {}, {}, m.has_type, {}};
+      for (Channel& c : joined.channels) c.values = {};
+      joined.frame = {};
+      joined.time = {};
+      for (const Capture& b : blocks) {
+        if (b.frame_count() == 0) continue;
+        ASSERT_EQ(b.kind, whole.capture.kind);
+        ASSERT_EQ(b.bodies.size(), joined.bodies.size());
+        ASSERT_EQ(b.markers.size(), joined.markers.size());
+        ASSERT_EQ(b.channels.size(), joined.channels.size());
+        append(joined, b);
+      }
+      append(joined, last);
+      EXPECT_TRUE(same_capture(joined, whole.capture)) << "round " << round << ", " << blocks.size() << " blocks";
+    }
+  }
+}
+
 TEST(Chunks, CrLfSplitBetweenCrAndLf) {
   const std::string text = "NO_OF_MARKERS\t1\r\nDATA_INCLUDED\t3D\r\nMARKER_NAMES\tA\r\nFrame\tTime\tA X\tA Y\tA Z\r\n"
                            "1\t0\t1.5\t2.5\t3.5\r\n2\t0.01\t1.5\t2.5\t3.5\r\n";

@@ -74,6 +74,23 @@ describe('chunked parsing equals one-shot parsing', () => {
     });
   }
 
+  // The rows leave the heap in blocks (web/lib/assemble.js): after every few bytes here, with the
+  // arrays sized from a right, a far too large and a far too small size, or none.
+  for (const name of files) {
+    it(`${name} with the rows leaving the heap in small blocks`, async () => {
+      const module = await loadModule();
+      const bytes = readBytes(join(dataDir, name));
+      const whole = await outcome(parseIn([bytes]));
+      const r = random(11);
+      for (const total of [bytes.length, bytes.length * 5, Math.ceil(bytes.length / 5), null]) {
+        const drainBytes = 1 + Math.floor(r() * (bytes.length > 100_000 ? 20_000 : 300));
+        const options = { bytesTotal: total, exactSize: total !== null, drainBytes };
+        const got = await outcome(parseChunks(module, randomChunks(bytes, 5, 600), options));
+        expect(got, `size ${total}, drain every ${drainBytes} bytes`).toEqual(whole);
+      }
+    });
+  }
+
   it('across the staging buffer: chunks larger than it, and every split of a CRLF', async () => {
     // Over 2 staging buffers, so one chunk is fed in several pieces.
     const text = synth6d({ bodies: 2, frames: 12_000 });

@@ -1,5 +1,6 @@
-// The wasm heap grows during a parse (it starts at 16 MB). Nothing the JS API returns may be a
-// view into the heap: a view would read zeros (or garbage) after the next growth.
+// The rows leave the wasm heap block by block, so the heap stays small however large the capture.
+// It still grows for other reasons (a long line is held whole), and nothing the JS API returns
+// may be a view into the heap: a view would read zeros (or garbage) after the next growth.
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { CaptureError, parseCapture } from '../../web/lib/index.js';
@@ -7,20 +8,15 @@ import { loadModule } from '../../web/lib/loader.js';
 import { dataDir, digest, readBytes, synth6d, synthValue } from './helpers.js';
 
 describe('memory growth', () => {
-  it('leaves earlier captures intact and copies the new one after growing', async () => {
+  it('keeps the heap small while a large capture leaves it block by block', async () => {
     const module = await loadModule();
-    const first = await parseCapture(readBytes(join(dataDir, 'samples/synthetic-6d-two-bodies.tsv')));
-    const before = digest(first);
+    await parseCapture(readBytes(join(dataDir, 'samples/synthetic-6d-two-bodies.tsv')));
     const heapBefore = module._heapBytes();
 
     const frames = 120_000; // 3 bodies: about 57 MB of text, 46 MB of arrays
     const capture = await parseCapture(new TextEncoder().encode(synth6d({ bodies: 3, frames })));
-    expect(module._heapBytes()).toBeGreaterThan(heapBefore + 40e6); // it did grow, a lot
+    expect(module._heapBytes()).toBeLessThan(heapBefore + 16e6); // not the 46 MB of arrays
 
-    expect(digest(first)).toEqual(before);
-    for (const a of [first.frame, first.bodies[0].x, first.bodies[1].rotation]) {
-      expect(a.buffer).not.toBe(module.HEAPU8.buffer);
-    }
     expect(capture.frame.length).toBe(frames);
     for (const f of [1, 2, 777, 65_536, frames - 1, frames]) {
       const i = f - 1;
@@ -33,6 +29,31 @@ describe('memory growth', () => {
         expect(body.rotation[9 * i + 8]).toBe(Number(synthValue(f, b, 15).toFixed(3)));
       }
       expect(capture.bodies[1].tracked[i]).toBe(f % 10 === 0 ? 0 : 1);
+    }
+    for (const a of [capture.frame, capture.time, capture.bodies[2].rotation, capture.bodies[1].tracked]) {
+      expect(a.buffer).not.toBe(module.HEAPU8.buffer);
+      expect(a.byteOffset).toBe(0);
+    }
+  });
+
+  it('leaves earlier captures intact when the heap grows', async () => {
+    const module = await loadModule();
+    const sample = readBytes(join(dataDir, 'samples/synthetic-6d-two-bodies.tsv'));
+    const first = await parseCapture(sample);
+    const before = digest(first);
+    const heapBefore = module._heapBytes();
+
+    // A 12 MB DESCRIPTION: the reader holds a line whole, so the heap must grow for it.
+    const text = new TextDecoder().decode(sample).replace('DESCRIPTION\t--', `DESCRIPTION\t${'x'.repeat(12e6)}`);
+    const second = await parseCapture(new TextEncoder().encode(text));
+    expect(module._heapBytes()).toBeGreaterThan(heapBefore + 10e6); // it did grow
+    expect(second.metadata.description.length).toBe(12e6);
+
+    expect(digest(first)).toEqual(before);
+    const arrays = (c) => digest({ frame: c.frame, time: c.time, bodies: c.bodies });
+    expect(arrays(second)).toEqual(arrays(first));
+    for (const a of [first.frame, first.bodies[0].x, first.bodies[1].rotation, second.time]) {
+      expect(a.buffer).not.toBe(module.HEAPU8.buffer);
     }
   });
 });

@@ -2,12 +2,16 @@
 //
 // The bytes go through one staging buffer in the wasm heap that the reader allocates once
 // (FEED_BYTES): HEAPU8.set(piece, ptr), then _feed(n). The file is never copied whole into the
-// heap and never turned into a string. Used by the Worker and by the calling-thread paths alike.
+// heap and never turned into a string. Every DRAIN_BYTES of input the rows read so far leave the
+// heap into the capture's growing JS arrays (assemble.js), so the heap stays a few MB. Used by
+// the Worker and by the calling-thread paths alike.
 
+import { Assembler } from './assemble.js';
 import { CaptureError, cancelledError, fatalError } from './errors.js';
 import { dropModule } from './loader.js';
 
 export const FEED_BYTES = 1 << 20; // the staging buffer: 1 MiB
+const DRAIN_BYTES = 4 << 20; // the rows leave the heap after about this much input
 const PROGRESS_MS = 50; // onProgress at most this often (and so at least every 100 ms)
 
 // Runs fn against the module; anything it throws (out of memory, a trap) leaves the instance in an
@@ -25,12 +29,16 @@ function guarded(fn) {
 export class Feeder {
   // sizeHint: the input's exact size where it is certain (a Blob, a buffer), else 0. The reader
   // reserves its columns once from it; a claimed size (Content-Length) must not be passed.
-  constructor(module, sizeHint = 0) {
+  // drainBytes: how much input between the rows' leaving the heap (tests make it small).
+  constructor(module, sizeHint = 0, drainBytes = DRAIN_BYTES) {
     this.module = module;
     this.reader = guarded(() => new module._Reader(FEED_BYTES, sizeHint || 0));
     this.ptr = this.reader._buffer();
     this.size = this.reader._bufferSize();
     this.broken = false;
+    this.assembler = new Assembler();
+    this.undrained = 0; // bytes fed since the rows last left the heap
+    this.drainBytes = drainBytes;
   }
 
   // Feeds bytes of any length. Returns false once the reader has an error.
@@ -43,9 +51,21 @@ export class Feeder {
         // the buffer behind the previous HEAPU8.
         module.HEAPU8.set(piece, ptr);
         if (!reader._feed(piece.length)) return false;
+        this.undrained += piece.length;
+        if (this.undrained >= this.drainBytes) this.drain();
       }
       return true;
     });
+  }
+
+  // Moves the rows read so far out of the heap into the assembler.
+  drain() {
+    this.undrained = 0;
+    const { reader } = this;
+    if (reader._drain() === 0) return;
+    const estimate = reader._estimatedRows();
+    // The views are used before the next call into the module (a growth would empty them).
+    this.assembler.add(reader._blockArrays(), estimate);
   }
 
   // Ends the input; throws the reader's error as a CaptureError.
@@ -56,7 +76,10 @@ export class Feeder {
 
   // The capture: every typed array in it is a copy, none is a view into the heap.
   take() {
-    return this.call(() => this.reader._take());
+    return this.call(() => {
+      const skeleton = this.reader._take();
+      return this.assembler.finish(skeleton, this.reader._blockArrays());
+    });
   }
 
   call(fn) {
@@ -95,10 +118,11 @@ export function progressReporter(onProgress, bytesTotal) {
 }
 
 // Parses an (async) iterable of Uint8Array chunks. bytesTotal: the expected size, or null.
-export async function parseChunks(module, chunks, { bytesTotal = null, exactSize = false, onProgress, signal } = {}) {
+// drainBytes: see Feeder.
+export async function parseChunks(module, chunks, { bytesTotal = null, exactSize = false, onProgress, signal, drainBytes } = {}) {
   if (signal && signal.aborted) throw cancelledError(signal);
   const report = progressReporter(onProgress, bytesTotal);
-  const feeder = new Feeder(module, exactSize ? bytesTotal : 0);
+  const feeder = new Feeder(module, exactSize ? bytesTotal : 0, drainBytes);
   try {
     report(0, true);
     let bytesDone = 0;

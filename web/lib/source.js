@@ -54,10 +54,26 @@ export function checkBlobSize(blob, maxBytes) {
 // stream is cancelled when the consumer stops early or the limit is passed. One read is always in
 // flight: the next chunk arrives (Blob reads and the network run outside this thread) while the
 // consumer parses the current one.
+//
+// Byte streams (Blob.stream(), fetch bodies) are read into two READ_BYTES buffers in turn (a
+// "BYOB" reader), so reading allocates nothing: a fresh buffer per chunk costs a page fault per
+// 4 KiB, and a 270 MB file then read about six times slower in Chromium. Each chunk is therefore
+// valid only until the next is asked for. Other streams are read as they come.
+const READ_BYTES = 1 << 20;
+
 async function* streamChunks(stream, { maxBytes, what, readError, signal }) {
-  const reader = stream.getReader();
-  const read = () => reader.read().then((result) => ({ result }), (error) => ({ error })); // never rejects
-  let pending = read();
+  let reader;
+  let byob = true;
+  try {
+    reader = stream.getReader({ mode: 'byob' });
+  } catch {
+    byob = false; // not a byte stream
+    reader = stream.getReader();
+  }
+  let spare = byob ? new ArrayBuffer(READ_BYTES) : null;
+  const read = (buffer) =>
+    (byob ? reader.read(new Uint8Array(buffer)) : reader.read()).then((result) => ({ result }), (error) => ({ error })); // never rejects
+  let pending = read(byob ? new ArrayBuffer(READ_BYTES) : null);
   let done = 0;
   let finished = false;
   try {
@@ -71,11 +87,12 @@ async function* streamChunks(stream, { maxBytes, what, readError, signal }) {
         finished = true;
         return;
       }
-      pending = read();
       const chunk = result.value;
+      pending = read(spare);
       done += chunk.byteLength;
       if (done > maxBytes) throw tooLargeStream(what, done, maxBytes);
       yield chunk;
+      if (byob) spare = chunk.buffer; // the consumer is done with it
     }
   } finally {
     if (!finished) reader.cancel().catch(() => {});

@@ -57,6 +57,18 @@ class Reader {
   // After a successful finish(): the capture, moved out. The reader is then empty.
   Capture take();
 
+  // Before finish(): the rows read so far, moved out as a Capture that holds only their arrays
+  // (kind, frame, time, bodies or markers, channels; no metadata, warnings or events), so a
+  // caller can move them elsewhere block by block and keep this reader's memory small. The
+  // next rows start a new block; take() after finish() then holds only the rows after the last
+  // block, with everything else (metadata, warnings, events, type_names) for the whole input.
+  // Marker type codes index the final capture's type_names. Empty before the data rows.
+  Capture take_rows();
+
+  // The byte offset of the first data row (bytes_read() before one is read), for estimating
+  // the rows of an input of known size.
+  uint64_t data_offset() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
