@@ -77,11 +77,12 @@ function bodiesIn(headerRow) {
 }
 
 async function ours() {
+  let stats = null;
   const t0 = performance.now();
-  const c = await openCapture(blob);
+  const c = await openCapture(blob, { onStats: (s) => (stats = s) });
   const ms = performance.now() - t0;
   kept = { frame: c.frame, time: c.time, bodies: c.bodies };
-  return { ms, frames: c.frame.length };
+  return { ms, frames: c.frame.length, stats };
 }
 
 function papa() {

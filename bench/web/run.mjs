@@ -210,8 +210,9 @@ async function main() {
       await gc();
       const after = rss(pids());
       const heap = await jsHeap();
-      // peakRss: the rise during this run; afterRss: above idle, with this run's arrays held.
-      return { ...r, peakRss: peak - before, afterRss: after - idle, jsHeapAfter: heap, rssBefore: before - idle };
+      // peakRss: the rise during this run; afterRss: the rise over the start of this run (the
+      // previous result dropped and collected), with this run's arrays held.
+      return { ...r, peakRss: peak - before, afterRss: after - before, jsHeapAfter: heap, rssBefore: before - idle };
     }
 
     for (const file of files) {
@@ -231,8 +232,11 @@ async function main() {
           }
           got[c].push(m);
           if (r === 0 && !m.error) prints[c] = await call('fingerprint');
+          const st = m.stats;
+          const parts = st ? `  [read wait ${fmt(st.readMs, 0)}, reader ${fmt(st.feedMs - st.copyMs, 0)}, copies out ${fmt(st.copyMs, 0)},` +
+            ` end wait ${fmt(st.waitMs, 0)} ms; ${st.blocks} blocks, ${fmt(100 * st.prefaultedRows / m.frames, 0)}% of rows prefaulted]` : '';
           console.log(`  run ${r + 1} ${c.padEnd(4)} ${m.error ? `failed: ${m.error}` :
-            `${fmt(m.ms, 0)} ms  ${fmt(mb(bytes) / (m.ms / 1000))} MB/s  peak +${fmt(mb(m.peakRss), 0)} MB RSS`}`);
+            `${fmt(m.ms, 0)} ms  ${fmt(mb(bytes) / (m.ms / 1000))} MB/s  peak +${fmt(mb(m.peakRss), 0)} MB RSS${parts}`}`);
         }
       }
       await call('drop');
@@ -262,6 +266,11 @@ async function main() {
         };
         summary[c].mbps = mb(bytes) / (summary[c].ms / 1000);
       }
+      // The reader alone (the wasm parse, without reading the input or the copies out), in the
+      // Worker, from openCapture's stats; warm: the runs after the first.
+      const warm = (got.ours || []).filter((m) => !m.error && m.stats).slice(1);
+      const readerMs = median(warm.map((m) => m.stats.feedMs - m.stats.copyMs));
+      if (warm.length) summary.reader = { ms: readerMs, mbps: mb(bytes) / (readerMs / 1000), copyMs: median(warm.map((m) => m.stats.copyMs)) };
       const coreMs = median(core.map((m) => m.ms));
       summary.core = { ms: coreMs, mbps: mb(bytes) / (coreMs / 1000), wasmHeap: core.at(-1)?.heapBytes,
         peakRss: median(core.map((m) => m.peakRss)) };
@@ -279,12 +288,16 @@ async function main() {
       }
       if (summary.papa) line('PapaParse (worker, dynamicTyping)', summary.papa, ratio(summary.papa));
       if (summary.d3) line('d3-dsv tsvParseRows + parseFloat', summary.d3, ratio(summary.d3));
-      console.log(`  parse core, warm (parseCapture on bytes in memory, page thread): ${fmt(coreMs, 0)} ms, ` +
+      if (summary.reader) {
+        console.log(`  parse core, warm (the wasm reader alone in the Worker: openCapture runs after the first): ` +
+          `${fmt(summary.reader.ms, 0)} ms, ${fmt(summary.reader.mbps)} MB/s; the copies out into fresh memory ${fmt(summary.reader.copyMs, 0)} ms`);
+      }
+      console.log(`  parseCapture on bytes in memory, page thread, warm (reader + copies out): ${fmt(coreMs, 0)} ms, ` +
         `${fmt(summary.core.mbps)} MB/s; page wasm memory ${fmt(mb(summary.core.wasmHeap), 0)} MB`);
       if (summary.ours) console.log(`  drop-to-arrays (File -> typed arrays in the page, openCapture): ${fmt(summary.ours.ms / 1000, 2)} s`);
       console.log(`  arrays held at the end: ${fmt(mb(arraysBytes(file.frames)))} MB (frame, time, 10 x 16 Float64 channels)`);
       console.log('  (x ours: median time relative to ours; higher is slower. peak RSS: rise of the Chromium renderer' +
-        ' processes (page + Workers) during the run; after: renderer RSS above idle after GC with the arrays held;' +
+        ' processes (page + Workers) during the run; after: renderer RSS rise over the start of the run, after GC, with the arrays held;' +
         ' JS heap: JSHeapUsedSize of the page thread after GC, which does not count ArrayBuffer contents.)');
       results.files.push({ file: file.path.slice(root.length), bytes, frames: file.frames, runs: n, summary, raw: { ...got, core }, sameArrays: same, fingerprints: prints });
     }

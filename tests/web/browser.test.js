@@ -65,7 +65,8 @@ describe('in Chromium', () => {
         frames: c.frame.length,
         names: c.bodies.map((x) => x.name),
         types: [c.frame, c.time, b.x, b.rotation, b.tracked].map((a) => a.constructor.name),
-        ownBuffers: [c.frame, b.x, b.rotation].every((a) => a.byteOffset === 0 && a.buffer.byteLength === a.byteLength),
+        ownBuffers: [c.frame, b.x, b.rotation].every((a) => a.byteOffset === 0 && a.buffer.byteLength >= a.byteLength &&
+          a.buffer.byteLength <= Math.ceil(a.byteLength * 1.04) + 16 * 9 * 8),
         x5: b.x[5],
         rot: Array.from(b.rotation.subarray(9, 18)),
         sameAsMainThread: same(b.x, here.bodies[0].x) && same(c.bodies[1].rotation, here.bodies[1].rotation) && same(c.time, here.time),
@@ -86,6 +87,47 @@ describe('in Chromium', () => {
     expect(result.lastProgress).toEqual({ bytesDone: result.size, bytesTotal: result.size });
     // And the same summary as the native CLI.
     expect(cliInspect(samplePath).summary.frames).toBe(result.frames);
+  });
+
+  it('a large File (many blocks, the faulter Worker busy) gives the same arrays as the page thread', async () => {
+    const r = await page.evaluate(async () => {
+      const { openCapture, parseCapture } = window.sixdof;
+      // About 40 MB, made in the page: 3 bodies, every value different, body 2 untracked in
+      // every 7th frame.
+      const names = ['A', 'B', 'C'];
+      const fields = ['X', 'Y', 'Z', 'Roll', 'Pitch', 'Yaw', 'Residual', ...Array.from({ length: 9 }, (_, k) => `Rot[${k}]`)];
+      const header = ['Frame', 'Time', ...names.flatMap((n) => fields.map((f, k) => (k ? f : `${n} X`)).concat(''))];
+      const lines = [`NO_OF_FRAMES\t0\nFREQUENCY\t100\nBODY_NAMES\t${names.join('\t')}\n${header.join('\t')}\n`];
+      const frames = 90_000;
+      for (let f = 1; f <= frames; f++) {
+        const row = [f, ((f - 1) / 100).toFixed(3)];
+        for (let b = 0; b < 3; b++) {
+          for (let k = 0; k < 16; k++) row.push(b === 2 && f % 7 === 0 ? '' : ((f * 7 + k * 131 + b * 17) % 100003 / 97).toFixed(3));
+          row.push('');
+        }
+        lines.push(row.join('\t') + '\n');
+      }
+      const file = new File(lines, 'big.tsv');
+      const before = window.faulters.length;
+      const c = await openCapture(file);
+      const here = await parseCapture(await file.arrayBuffer());
+      const same = (x, y) => x.length === y.length && x.every((v, i) => Object.is(v, y[i]));
+      const pairs = [[c.frame, here.frame], [c.time, here.time]];
+      c.bodies.forEach((b, i) => {
+        const h = here.bodies[i];
+        pairs.push([b.x, h.x], [b.y, h.y], [b.z, h.z], [b.residual, h.residual], [b.rotation, h.rotation], [b.tracked, h.tracked]);
+        b.angles.values.forEach((a, k) => pairs.push([a, h.angles.values[k]]));
+      });
+      return { size: file.size, frames: c.frame.length, same: pairs.every(([x, y]) => same(x, y)),
+        faulterStarted: window.faulters.length - before, untracked: c.bodies[2].tracked.filter((t) => !t).length,
+        x: c.bodies[1].x[frames - 1], expectedX: Number(((frames * 7 + 17) % 100003 / 97).toFixed(3)) };
+    });
+    expect(r.size).toBeGreaterThan(30e6);
+    expect(r.frames).toBe(90_000);
+    expect(r.same).toBe(true);
+    expect(r.untracked).toBe(Math.floor(90_000 / 7));
+    expect(r.x).toBe(r.expectedX);
+    expect(r.faulterStarted).toBeLessThanOrEqual(1); // with its parsing Worker (0 when one was idle)
   });
 
   it('reuses the idle Worker for the next file', async () => {
@@ -144,10 +186,11 @@ describe('in Chromium', () => {
         return { resolved: true };
       } catch (err) {
         return { code: err.code, name: err.name, terminated: window.workers.at(-1).terminated,
+          faulterTerminated: window.faulters.at(-1).terminated,
           ms: performance.now() - started, bytesDone: progress.at(-1).bytesDone, size: blob.size };
       }
     });
-    expect(r).toMatchObject({ code: 'CANCELLED', name: 'AbortError', terminated: true });
+    expect(r).toMatchObject({ code: 'CANCELLED', name: 'AbortError', terminated: true, faulterTerminated: true });
     expect(r.bytesDone).toBeLessThan(r.size);
   });
 
@@ -196,7 +239,7 @@ describe('in Chromium', () => {
       const bytes = await (await fetch('/tests/data/samples/qtm-3d-2024-file-version-2.tsv')).arrayBuffer();
       const c = await parseCapture(new Uint8Array(bytes));
       return { kind: c.kind, frames: c.frame.length, typeNames: c.typeNames, x0: c.markers[0].x[0],
-        own: c.markers.every((m) => m.x.buffer.byteLength === m.x.byteLength) };
+        own: c.markers.every((m) => m.x.byteOffset === 0 && m.x.buffer.byteLength <= Math.ceil(m.x.byteLength * 1.04) + 128) };
     });
     expect(r).toEqual({ kind: '3D', frames: 6129, typeNames: ['Measured'], x0: -938.154, own: true });
   });

@@ -5,6 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { openCapture, parseCapture } from '../../web/lib/index.js';
 import { loadModule } from '../../web/lib/loader.js';
 import { FEED_BYTES, parseChunks } from '../../web/lib/parse.js';
+import { touch } from '../../web/lib/prefault.js';
 import { dataDir, digest, readBytes, synth6d } from './helpers.js';
 
 function* fixedChunks(bytes, size) {
@@ -82,12 +83,25 @@ describe('chunked parsing equals one-shot parsing', () => {
       const bytes = readBytes(join(dataDir, name));
       const whole = await outcome(parseIn([bytes]));
       const r = random(11);
+      // A prefaulter on this thread that keeps the arrays away for a task or two and writes its
+      // zeros into the rows it was given, as the faulter Worker does (web/lib/prefault.js).
+      let sent = 0;
+      const prefault = (arrays, strides, from, to) => {
+        sent++;
+        return new Promise((resolve) => setTimeout(() => {
+          touch(arrays, strides, from, to);
+          resolve(arrays);
+        }, r() < 0.5 ? 0 : 2));
+      };
       for (const total of [bytes.length, bytes.length * 5, Math.ceil(bytes.length / 5), null]) {
-        const drainBytes = 1 + Math.floor(r() * (bytes.length > 100_000 ? 20_000 : 300));
-        const options = { bytesTotal: total, exactSize: total !== null, drainBytes };
-        const got = await outcome(parseChunks(module, randomChunks(bytes, 5, 600), options));
-        expect(got, `size ${total}, drain every ${drainBytes} bytes`).toEqual(whole);
+        for (const withPrefault of [false, true]) {
+          const drainBytes = 1 + Math.floor(r() * (bytes.length > 100_000 ? 20_000 : 300));
+          const options = { bytesTotal: total, exactSize: total !== null, drainBytes, prefault: withPrefault ? prefault : null };
+          const got = await outcome(parseChunks(module, randomChunks(bytes, 5, 600), options));
+          expect(got, `size ${total}, drain every ${drainBytes} bytes, prefault ${withPrefault}`).toEqual(whole);
+        }
       }
+      if (!whole.error && bytes.length > 2000) expect(sent).toBeGreaterThan(0);
     });
   }
 

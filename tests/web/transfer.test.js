@@ -25,11 +25,13 @@ describe('transfer', () => {
       const arrays = typedArrays(c);
       const list = transferList(c);
       expect(arrays.length).toBeGreaterThan(0);
-      expect(list.length).toBe(arrays.length); // one buffer per array: each was sliced out alone
+      expect(list.length).toBe(arrays.length); // one buffer per array: each was made alone
       for (const a of arrays) {
         expect(list).toContain(a.buffer);
         expect(a.byteOffset).toBe(0);
-        expect(a.byteLength).toBe(a.buffer.byteLength); // no heap behind it, only its own bytes
+        // No heap behind it: its own bytes, and the few spare rows sized from the estimate.
+        expect(a.buffer.byteLength).toBeGreaterThanOrEqual(a.byteLength);
+        expect(a.buffer.byteLength).toBeLessThanOrEqual(Math.ceil(a.byteLength * 1.04) + 16 * 9 * 8);
       }
     }
   });

@@ -109,11 +109,28 @@ export interface ParseOptions {
   signal?: AbortSignal;
 }
 
+/** Where a parse spent its time, in ms (a diagnostic for benchmarks; fields may change). */
+export interface ParseStats {
+  /** Waiting for the next chunk of the input. */
+  readMs: number;
+  /** In the reader, with the copies of the rows out of the wasm heap. */
+  feedMs: number;
+  /** The copies out alone (the first write to fresh memory is most of it). */
+  copyMs: number;
+  /** Waiting at the end for the arrays to come back from the faulter Worker. */
+  waitMs: number;
+  blocks: number;
+  /** Rows whose memory the faulter Worker touched ahead of the copy. */
+  prefaultedRows: number;
+}
+
 export interface OpenOptions extends ParseOptions {
   /** Refuse files or responses larger than this (default 1.5e9 bytes): code 'TOO_LARGE'. */
   maxBytes?: number;
   /** false: parse in the calling thread even where Worker exists (default true). */
   worker?: boolean;
+  /** Called once, before the promise resolves, with where the parse spent its time. */
+  onStats?: (stats: ParseStats) => void;
 }
 
 export type CaptureErrorCode =

@@ -30,14 +30,18 @@ export class Feeder {
   // sizeHint: the input's exact size where it is certain (a Blob, a buffer), else 0. The reader
   // reserves its columns once from it; a claimed size (Content-Length) must not be passed.
   // drainBytes: how much input between the rows' leaving the heap (tests make it small).
-  constructor(module, sizeHint = 0, drainBytes = DRAIN_BYTES) {
+  // prefault: see Assembler (assemble.js), or null.
+  constructor(module, sizeHint = 0, drainBytes = DRAIN_BYTES, prefault = null) {
     this.module = module;
     this.reader = guarded(() => new module._Reader(FEED_BYTES, sizeHint || 0));
     this.ptr = this.reader._buffer();
     this.size = this.reader._bufferSize();
     this.broken = false;
-    this.assembler = new Assembler();
+    this.assembler = new Assembler(prefault);
     this.undrained = 0; // bytes fed since the rows last left the heap
+    // Where the time went (ms), for the benchmark: reading the input, the reader's feeds (with
+    // the copies out), the copies out alone, waiting for the prefaulter at the end.
+    this.stats = { readMs: 0, feedMs: 0, copyMs: 0, waitMs: 0, blocks: 0, prefaultedRows: 0 };
     this.drainBytes = drainBytes;
   }
 
@@ -52,20 +56,27 @@ export class Feeder {
         module.HEAPU8.set(piece, ptr);
         if (!reader._feed(piece.length)) return false;
         this.undrained += piece.length;
-        if (this.undrained >= this.drainBytes) this.drain();
+        // The first rows leave at once: the arrays are then made (and sent to be prefaulted)
+        // early, from the estimate.
+        if (this.undrained >= this.drainBytes || !this.assembler.arrays) this.drain();
       }
       return true;
     });
   }
 
-  // Moves the rows read so far out of the heap into the assembler.
+  // Moves the rows read so far out of the heap into the assembler, unless its arrays are away
+  // (then the rows stay in the reader until a later feed).
   drain() {
+    if (this.assembler.busy) return;
     this.undrained = 0;
     const { reader } = this;
+    const t0 = performance.now();
     if (reader._drain() === 0) return;
     const estimate = reader._estimatedRows();
     // The views are used before the next call into the module (a growth would empty them).
     this.assembler.add(reader._blockArrays(), estimate);
+    this.stats.copyMs += performance.now() - t0;
+    this.stats.blocks++;
   }
 
   // Ends the input; throws the reader's error as a CaptureError.
@@ -75,7 +86,11 @@ export class Feeder {
   }
 
   // The capture: every typed array in it is a copy, none is a view into the heap.
-  take() {
+  async take() {
+    const t0 = performance.now();
+    await this.assembler.settle();
+    this.stats.waitMs = performance.now() - t0;
+    this.stats.prefaultedRows = this.assembler.prefaultedRows;
     return this.call(() => {
       const skeleton = this.reader._take();
       return this.assembler.finish(skeleton, this.reader._blockArrays());
@@ -118,25 +133,40 @@ export function progressReporter(onProgress, bytesTotal) {
 }
 
 // Parses an (async) iterable of Uint8Array chunks. bytesTotal: the expected size, or null.
-// drainBytes: see Feeder.
-export async function parseChunks(module, chunks, { bytesTotal = null, exactSize = false, onProgress, signal, drainBytes } = {}) {
+// drainBytes, prefault: see Feeder. onStats(Feeder.stats) after a parse that succeeded.
+export async function parseChunks(module, chunks, options = {}) {
+  const { bytesTotal = null, exactSize = false, onProgress, signal, drainBytes, prefault, onStats } = options;
   if (signal && signal.aborted) throw cancelledError(signal);
   const report = progressReporter(onProgress, bytesTotal);
-  const feeder = new Feeder(module, exactSize ? bytesTotal : 0, drainBytes);
+  const feeder = new Feeder(module, exactSize ? bytesTotal : 0, drainBytes, prefault);
   try {
     report(0, true);
     let bytesDone = 0;
+    const { stats } = feeder;
+    let t = performance.now();
+    let lastTask = t;
     for await (const chunk of chunks) {
+      const read = performance.now();
+      stats.readMs += read - t;
       if (signal && signal.aborted) throw cancelledError(signal);
       bytesDone += chunk.byteLength;
       const ok = feeder.feed(chunk);
       report(bytesDone);
+      t = performance.now();
+      stats.feedMs += t - read;
       if (!ok) break; // the source is cancelled by the loop's return()
+      // The prefaulter's messages are tasks: when the input arrives as fast as it is parsed, the
+      // loop would otherwise run on microtasks alone and never let them in.
+      if (feeder.assembler.busy || t - lastTask >= PROGRESS_MS) {
+        await nextTask();
+        t = lastTask = performance.now();
+      }
     }
     if (signal && signal.aborted) throw cancelledError(signal);
     feeder.finish();
-    const capture = feeder.take();
+    const capture = await feeder.take();
     report(bytesDone, true);
+    if (onStats) onStats(stats);
     return capture;
   } finally {
     feeder.close();
