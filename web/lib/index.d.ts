@@ -129,6 +129,11 @@ export interface OpenOptions extends ParseOptions {
   maxBytes?: number;
   /** false: parse in the calling thread even where Worker exists (default true). */
   worker?: boolean;
+  /**
+   * true (default): a second Worker takes the page faults of the capture's arrays while the
+   * Worker parses, which helps where there are two cores or more.
+   */
+  prefault?: boolean;
   /** Called once, before the promise resolves, with where the parse spent its time. */
   onStats?: (stats: ParseStats) => void;
 }

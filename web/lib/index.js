@@ -48,12 +48,12 @@ function pageBase() {
 
 // Opens a File, a Blob or an http(s) URL, streaming it in chunks.
 export async function openCapture(source, options = {}) {
-  const { onProgress, signal, maxBytes = DEFAULT_MAX_BYTES, worker = true, onStats } = options;
+  const { onProgress, signal, maxBytes = DEFAULT_MAX_BYTES, worker = true, prefault = true, onStats } = options;
   if (signal && signal.aborted) throw cancelledError(signal);
   const input = normalizeSource(source, pageBase());
   if (typeof input !== 'string') checkBlobSize(input, maxBytes);
   if (worker && typeof Worker === 'function') {
-    return openInWorker(input, { onProgress, signal, maxBytes, onStats });
+    return openInWorker(input, { onProgress, signal, maxBytes, prefault, onStats });
   }
   const module = await loadHere();
   const { chunks, bytesTotal, exactSize } = await openSource(input, { maxBytes, signal });
@@ -113,7 +113,7 @@ function releaseWorker(worker, heapBytes) {
   idle = { worker, timer };
 }
 
-async function openInWorker(input, { onProgress, signal, maxBytes, onStats }) {
+async function openInWorker(input, { onProgress, signal, maxBytes, prefault, onStats }) {
   let wasmModule;
   try {
     wasmModule = await compileWasm(); // once per page; each Worker only instantiates it
@@ -169,7 +169,7 @@ async function openInWorker(input, { onProgress, signal, maxBytes, onStats }) {
     worker.onmessageerror = () => {
       settle(reject, new CaptureError('WORKER', 'A message from the parsing Worker could not be read.'));
     };
-    const port = faultPort(worker);
+    const port = prefault ? faultPort(worker) : null;
     worker.postMessage({ type: 'open', source: input, maxBytes, wasmModule, faultPort: port }, port ? [port] : []);
   });
 }
