@@ -105,6 +105,18 @@ describe('chunked parsing equals one-shot parsing', () => {
     });
   }
 
+  it('a prefaulter that never gives the arrays back ends in a clear error, not a hang', async () => {
+    const module = await loadModule();
+    const bytes = readBytes(join(dataDir, 'samples/synthetic-6d-two-bodies.tsv'));
+    const never = () => new Promise(() => {});
+    const options = { bytesTotal: bytes.length, exactSize: true, drainBytes: 1000, prefault: never, prefaultWaitMs: 200 };
+    const got = await outcome(parseChunks(module, fixedChunks(bytes, 4096), options));
+    expect(got.error).toMatchObject({ code: 'INTERNAL' });
+    expect(got.error.message).toContain('faulter');
+    // The module is still good for the next parse.
+    expect(await outcome(parseIn([bytes]))).toEqual(await outcome(parseIn(fixedChunks(bytes, 999))));
+  });
+
   it('across the staging buffer: chunks larger than it, and every split of a CRLF', async () => {
     // Over 2 staging buffers, so one chunk is fed in several pieces.
     const text = synth6d({ bodies: 2, frames: 12_000 });

@@ -13,6 +13,7 @@ import { dropModule } from './loader.js';
 export const FEED_BYTES = 1 << 20; // the staging buffer: 1 MiB
 const DRAIN_BYTES = 4 << 20; // the rows leave the heap after about this much input
 const PROGRESS_MS = 50; // onProgress at most this often (and so at least every 100 ms)
+const PREFAULT_WAIT_MS = 20_000; // the faulter answers in ms; past this it is taken for lost
 
 // Runs fn against the module; anything it throws (out of memory, a trap) leaves the instance in an
 // unknown state, so the instance is dropped and the error becomes a CaptureError.
@@ -43,6 +44,7 @@ export class Feeder {
     // the copies out), the copies out alone, waiting for the prefaulter at the end.
     this.stats = { readMs: 0, feedMs: 0, copyMs: 0, waitMs: 0, blocks: 0, prefaultedRows: 0 };
     this.drainBytes = drainBytes;
+    this.prefaultWaitMs = PREFAULT_WAIT_MS;
   }
 
   // Feeds bytes of any length. Returns false once the reader has an error.
@@ -88,7 +90,10 @@ export class Feeder {
   // The capture: every typed array in it is a copy, none is a view into the heap.
   async take() {
     const t0 = performance.now();
-    await this.assembler.settle();
+    if (!(await within(this.assembler.settle(), this.prefaultWaitMs))) {
+      // The arrays went to the faulter Worker and did not come back: a clear error, not a hang.
+      throw new CaptureError('INTERNAL', 'The faulter Worker did not give the arrays back; try again.');
+    }
     this.stats.waitMs = performance.now() - t0;
     this.stats.prefaultedRows = this.assembler.prefaultedRows;
     return this.call(() => {
@@ -110,6 +115,15 @@ export class Feeder {
     // A module that threw is dropped whole; deleting into it could fail again.
     if (!this.broken) this.reader.delete();
   }
+}
+
+// True when the promise settles within ms, false after.
+function within(promise, ms) {
+  let timer;
+  const late = new Promise((resolve) => {
+    timer = setTimeout(() => resolve(false), ms);
+  });
+  return Promise.race([promise.then(() => true), late]).finally(() => clearTimeout(timer));
 }
 
 function readerError(e) {
@@ -139,6 +153,7 @@ export async function parseChunks(module, chunks, options = {}) {
   if (signal && signal.aborted) throw cancelledError(signal);
   const report = progressReporter(onProgress, bytesTotal);
   const feeder = new Feeder(module, exactSize ? bytesTotal : 0, drainBytes, prefault);
+  if (options.prefaultWaitMs) feeder.prefaultWaitMs = options.prefaultWaitMs; // tests
   try {
     report(0, true);
     let bytesDone = 0;
