@@ -55,7 +55,9 @@ class ColumnStore {
   uint32_t add_slot(uint32_t array, uint32_t offset) {
     slot_array_.push_back(array);
     slot_offset_.push_back(offset);
+    slot_stride_.push_back(strides_[array]);
     row_.push_back(nullptr);
+    row_stale_ = true;
     return static_cast<uint32_t>(row_.size() - 1);
   }
   size_t slots() const { return row_.size(); }
@@ -72,11 +74,21 @@ class ColumnStore {
         if (!arrays_[a].try_reserve(next * strides_[a])) return nullptr;
       }
       capacity_ = next;
+      row_stale_ = true;
     }
-    for (size_t s = 0; s < row_.size(); ++s) {
-      const uint32_t a = slot_array_[s];
-      row_[s] = arrays_[a].data() + rows_ * strides_[a] + slot_offset_[s];
+    if (row_stale_ || rows_ != row_at_ + 1) {
+      for (size_t s = 0; s < row_.size(); ++s) {
+        const uint32_t a = slot_array_[s];
+        row_[s] = arrays_[a].data() + rows_ * strides_[a] + slot_offset_[s];
+      }
+      row_stale_ = false;
+    } else {
+      // The arrays have not moved since the last row: each pointer steps by its stride.
+      double** row = row_.data();
+      const size_t* stride = slot_stride_.data();
+      for (size_t s = 0, n = row_.size(); s < n; ++s) row[s] += stride[s];
     }
+    row_at_ = rows_;
     return row_.data();
   }
   void end_row() { ++rows_; }
@@ -88,6 +100,7 @@ class ColumnStore {
       if (!arrays_[a].try_reserve(rows * strides_[a])) return false;
     }
     capacity_ = rows;
+    row_stale_ = true;
     return true;
   }
 
@@ -105,7 +118,12 @@ class ColumnStore {
   std::vector<Array<double>> arrays_;
   std::vector<uint32_t> strides_;
   std::vector<uint32_t> slot_array_, slot_offset_;
+  std::vector<size_t> slot_stride_;
   std::vector<double*> row_;
+  // row_ holds the pointers of row row_at_, unless arrays were added or moved since (a row
+  // count that restarts at 0 rebuilds them too).
+  bool row_stale_ = true;
+  size_t row_at_ = 0;
   size_t rows_ = 0;
   size_t capacity_ = 0;
 };
