@@ -10,6 +10,16 @@ namespace sixdof::detail {
 const double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                            1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
+#ifdef SIXDOF_SSE2_FIELDS
+const FieldTables kFieldTables = {
+    {0, 0xFF00000000000000, 0xFFFF000000000000, 0xFFFFFF0000000000, 0xFFFFFFFF00000000,
+     0xFFFFFFFFFF000000, 0xFFFFFFFFFFFF0000, 0xFFFFFFFFFFFFFF00, 0xFFFFFFFFFFFFFFFF},
+    {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000},
+    {{1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8},
+     {-1e0, -1e1, -1e2, -1e3, -1e4, -1e5, -1e6, -1e7, -1e8}},
+};
+#endif
+
 bool parse_double_slow(const char* first, const char* last, double* out) {
   // strtod accepts a leading '+'; fast_float 3.9 does not.
   if (first != last && *first == '+' && last - first > 1 && first[1] != '-' && first[1] != '+') {

@@ -1066,14 +1066,25 @@ struct Reader::Impl {
     }
     const ColumnSpec* spec = columns.data();
     const size_t ncols = columns.size();
+    if (number_run.size() != ncols) find_number_runs();
     const char* p = b;
     size_t field = 0;
     for (;; ++field) {
+      if (field < ncols && number_run[field]) {
+        // A run of number fields, in consecutive slots: the fast path while it applies. It stops
+        // at a field it does not take, which the code below then reads.
+#ifdef SIXDOF_SSE2_FIELDS
+        // While its reads, p[-8] .. p[15], stay inside the line and *e.
+        if (p - b >= 8 && e - p >= 15) {
+          field += detail::parse_fields_sse2(&p, e - 15, out + spec[field].slot, number_run[field]);
+        }
+#endif
+      }
       const char* fs = p;
       if (field < ncols) {
         const ColumnSpec& c = spec[field];
         if (c.role >= Role::kBody && c.role != Role::kType) {
-          // Numbers: the fast path for the short decimals QTM writes.
+          // Numbers: the fast paths for the short decimals QTM writes.
           const char* q = p;
           const bool negative = *q == '-';
           q += negative;
@@ -1151,7 +1162,22 @@ struct Reader::Impl {
     return true;
   }
 
+  // number_run[f]: how many fields from f on are numbers (a Frame, Time, body, marker or
+  // channel value) whose slots follow each other. Rebuilt when the columns change.
+  std::vector<uint32_t> number_run;
+  void find_number_runs() {
+    const size_t n = columns.size();
+    number_run.assign(n, 0);
+    for (size_t f = n; f-- > 0;) {
+      const ColumnSpec& c = columns[f];
+      if (c.role == Role::kIgnore || c.role == Role::kType) continue;
+      const bool next = f + 1 < n && number_run[f + 1] && columns[f + 1].slot == c.slot + 1;
+      number_run[f] = next ? number_run[f + 1] + 1 : 1;
+    }
+  }
+
   static const char* field_end(const char* p, const char* e) {
+    if (p != e && *p == '\t') return p;  // an empty field: the separator between bodies
     const void* hit = std::memchr(p, '\t', static_cast<size_t>(e - p));
     return hit ? static_cast<const char*>(hit) : e;
   }
@@ -1384,6 +1410,7 @@ struct Reader::Impl {
       if (c.role == Role::kChannel && a.state == kToken) {
         dropped[c.group] = 1;
         columns[a.field].role = Role::kIgnore;
+        number_run.clear();
       } else {
         kept.push_back(a);
       }

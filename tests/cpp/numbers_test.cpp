@@ -88,5 +88,71 @@ TEST(Numbers, Int64) {
   EXPECT_FALSE(parse_int64(frac.data(), frac.data() + frac.size(), &v));
 }
 
+#ifdef SIXDOF_SSE2_FIELDS
+// The fields parse_field_sse2 must take: '-'?, 0..8 digits, then '.' and 0..8 digits or
+// nothing, one digit at least, at most 15 bytes.
+bool fast_shape(const std::string& s) {
+  size_t k = s.size() && s[0] == '-';
+  const size_t lead = k;
+  size_t whole = 0, fraction = 0;
+  while (k < s.size() && s[k] >= '0' && s[k] <= '9') ++k, ++whole;
+  if (k < s.size() && s[k] == '.') {
+    ++k;
+    while (k < s.size() && s[k] >= '0' && s[k] <= '9') ++k, ++fraction;
+  }
+  return k == s.size() && s.size() <= 15 && whole <= 8 && fraction <= 8 && whole + fraction >= 1 &&
+         s.size() > lead;
+}
+
+// The field between bytes that must not change the result: digits before it (the previous
+// field), a tab after it, then more digits.
+void expect_field(const std::string& s, std::mt19937_64& rng) {
+  std::string buf;
+  for (int k = 0; k < 8; ++k) buf += static_cast<char>(rng() % 3 ? '0' + rng() % 10 : '\t');
+  const size_t at = buf.size();
+  buf += s;
+  buf += '\t';
+  for (int k = 0; k < 24; ++k) buf += static_cast<char>('0' + rng() % 10);
+  double v = 12345;
+  const char* p = buf.data() + at;
+  const char* end = parse_field_sse2(p, &v);
+  if (!fast_shape(s)) {
+    EXPECT_EQ(end, nullptr) << "'" << s << "'";
+    EXPECT_EQ(v, 12345) << "'" << s << "'";
+    return;
+  }
+  ASSERT_EQ(end, p + s.size()) << "'" << s << "'";
+  const double want = strtod_of(s);
+  EXPECT_EQ(std::memcmp(&v, &want, sizeof v), 0) << s << ": " << v << " vs strtod " << want;
+}
+
+TEST(Numbers, Sse2FieldsEqualStrtod) {
+  std::mt19937_64 rng(3);
+  for (const char* s : {"0", "-0", "-0.00000", "0.000", "1440.857", "-0.99619", ".5", "5.", "-.5", "-5.",
+                        "12345678", "12345678.1234567", "-1234567.1234567", "99999999.9999999",
+                        "0.00000001", "00000000.00000000", "-00000001.0000000"}) {
+    expect_field(s, rng);
+  }
+  for (const char* s : {"", "-", ".", "-.", "+1", "1.2.3", "1e5", "1,5", "nan", "--1", "1-", "123456789",
+                        "0.123456789", "123456789.5", "-12345678.1234567", "1234567.12345678", " 1", "1 ",
+                        "0x10", "\xff"}) {
+    expect_field(s, rng);
+  }
+  double v;
+  std::string negative_zero = "\t\t\t\t\t\t\t\t-0.000\t0000000000000000";
+  ASSERT_NE(parse_field_sse2(negative_zero.data() + 8, &v), nullptr);
+  EXPECT_TRUE(std::signbit(v));
+  // Random shapes: any mix of digits, '.', '-' and other bytes, up to 18 bytes.
+  const char alphabet[] = "0123456789012345678901234567890123456789..-e+ a";
+  for (int n = 0; n < 300000; ++n) {
+    std::string s;
+    const size_t len = rng() % 19;
+    for (size_t k = 0; k < len; ++k) s += alphabet[rng() % (sizeof alphabet - 1)];
+    expect_field(s, rng);
+    if (HasFailure()) return;
+  }
+}
+#endif
+
 }  // namespace
 }  // namespace sixdof::detail
