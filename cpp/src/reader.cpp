@@ -1436,6 +1436,9 @@ Capture Reader::take() {
 }
 
 ParseResult parse(const char* data, size_t size, ReaderOptions options) {
+  // The whole input is here: its size is known for certain, so the columns are reserved once
+  // from it instead of grown by doubling (each doubling copies every array).
+  if (options.size_hint == 0) options.size_hint = size;
   ParseResult result;
   Reader reader(options);
   if (reader.feed(data, size) && reader.finish()) {
