@@ -57,51 +57,60 @@ inline bool parse_double(const char* first, const char* last, double* out) {
 #ifdef SIXDOF_SSE2_FIELDS
 // The tables of parse_field_sse2, in one block so that one register addresses them all.
 struct FieldTables {
-  uint64_t tail[9];        // tail[n] keeps the last n of 8 bytes (little-endian: the high ones)
-  uint64_t pow10[9];       // 10^n
-  double divisor[2][9];    // 10^n, then -10^n: w / -10^n is -(w / 10^n), and 0 / -10^n is -0.0
+  uint64_t tail[9];    // tail[n] keeps the last n of 8 bytes (little-endian: the high ones)
+  uint64_t head[9];    // head[n] keeps the first n of 8 bytes
+  double divisor[2];   // 1e8 and -1e8: v / -1e8 is -(v / 1e8), and 0 / -1e8 is -0.0
 };
 extern const FieldTables kFieldTables;
 
-// One number field of a data row, the fast way: an optional '-', at most 8 digits, optionally
-// a '.' and at most 8 more digits (at least one digit in all), then a tab, 15 bytes at most
+// The index of the lowest set bit of x, which is not 0. (tzcnt runs as bsf where BMI1 is
+// missing, with the same result for x != 0; written out because compilers add a sign
+// extension and a dependency-breaking xor to the builtin.)
+inline size_t lowest_bit(uint64_t x) {
+  uint64_t r;
+  __asm__("tzcnt %1, %0" : "=r"(r) : "r"(x) : "cc");
+  return static_cast<size_t>(r);
+}
+
+// One number field of a data row, the fast way: an optional '-', at most 7 digits, optionally
+// a '.' and at most 8 more digits (at least one digit in all), then a tab, at most 15 bytes
 // before the tab. Returns the tab and sets *out, or returns nullptr for any other field
 // (nothing is written then).
 //
 // The tab is found on its own (compare, mask, count), so that the next field's start does not
-// wait for this field's digits. The integer and fraction digits, each right-aligned in 8
-// bytes, are summed in SSE2 lanes; the value is w / 10^k with w < 10^15 and k <= 8, both
-// exact, as in parse_double.
+// wait for this field's digits. The integer digits, right-aligned in 8 bytes, and the 8 bytes
+// after the '.', cut to the fraction digits, make one 16-digit number v = integer * 10^8 +
+// fraction * 10^(8 - k), summed in SSE2 lanes. v < 10^15 and 10^8 are exact doubles, so
+// v / 10^8 is the correctly rounded value, as parse_double's w / 10^k.
 //
-// Reads p[-8] .. p[15]: the caller checks that these bytes are readable.
+// Reads p[-8] .. p[16]: the caller checks that these bytes are readable.
 inline const char* parse_field_sse2(const char* p, double* out) {
   const FieldTables& t = kFieldTables;
   const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
-  const unsigned tabs = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('\t'))));
-  const size_t length = static_cast<size_t>(__builtin_ctz(tabs | 0x10000));  // 16: no tab here
+  // The tab's index, or 17 where none of the 16 bytes is a tab (no j below is 17).
+  const size_t length = lowest_bit(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('\t')))) | 0x20000u);
   const size_t negative = *p == '-';
-  const char* q = p + negative;
-  // Bit n of `stops` is set where q[n] is not a digit: less '0', the digits are 0..9, which plus
-  // 118 (saturating) stay below 128; other bytes do not.
+  // Bit n of `stops` is set where p[n] is not a digit (and at 16), but not for the sign: less
+  // '0', the digits are 0..9, which plus 118 (saturating) stay below 128; other bytes do not.
   const __m128i high = _mm_adds_epu8(_mm_sub_epi8(bytes, _mm_set1_epi8('0')), _mm_set1_epi8(118));
-  const uint64_t stops = (static_cast<uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(high))) | 0x10000) >> negative;
-  const size_t i = static_cast<size_t>(__builtin_ctzll(stops));  // integer digits
-  if (i > 8) return nullptr;
-  const size_t dot = q[i] == '.';
-  const size_t j = dot ? static_cast<size_t>(__builtin_ctzll(stops & (stops - 1))) : i;
-  const size_t fraction = j - i - dot;
-  // The digits (and the '.') run up to the tab; 1..8 and 0..8 digits.
-  if (j + negative != length || length > 15 || fraction > 8 || (i | fraction) == 0) return nullptr;
-  uint64_t whole, part;
-  std::memcpy(&whole, q + i - 8, 8);
-  std::memcpy(&part, q + j - 8, 8);
-  whole &= t.tail[i];
-  part &= t.tail[fraction];
-  // Digits -> pairs (0..99) -> fours (0..9999) -> eights: the integer in lane 0, the fraction
-  // digits in lane 1. Bytes outside the number are 0 and stay 0.
-  const __m128i d = _mm_subs_epu8(_mm_unpacklo_epi64(_mm_cvtsi64_si128(static_cast<int64_t>(whole)),
-                                                     _mm_cvtsi64_si128(static_cast<int64_t>(part))),
-                                  _mm_set1_epi8('0'));
+  uint64_t stops = static_cast<unsigned>(_mm_movemask_epi8(high)) | 0x10000u;
+  stops &= stops - negative;
+  const size_t i = lowest_bit(stops);  // the end of the integer digits
+  if (i - negative > 7) return nullptr;
+  size_t j = i, fraction = 0;
+  if (p[i] == '.') {
+    j = lowest_bit(stops & (stops - 1));
+    fraction = j - i - 1;
+  }
+  if (j != length || fraction > 8 || i + fraction == negative) return nullptr;
+  // The 8 bytes before p[i] (the sign, if any, becomes 0 with the bytes before it) and the 8
+  // after it; the '-', tab and '.' are below '0', so the saturating subtraction zeroes them.
+  __m128i d = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p + i - 8));
+  d = _mm_castps_si128(_mm_loadh_pi(_mm_castsi128_ps(d), reinterpret_cast<const __m64*>(p + i + 1)));
+  __m128i keep = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&t.tail[i]));
+  keep = _mm_castps_si128(_mm_loadh_pi(_mm_castsi128_ps(keep), reinterpret_cast<const __m64*>(&t.head[fraction])));
+  d = _mm_subs_epu8(_mm_and_si128(d, keep), _mm_set1_epi8('0'));
+  // Digits -> pairs (0..99) -> fours (0..9999) -> eights, in 32-bit lanes 0 and 1.
   // Per 16-bit lane (a, b): (a + 256 b) * (1 + 2560) = a + 256 (10 a + b) mod 2^16. The empty
   // asm keeps the one multiply, which compilers would otherwise split into shifts and adds.
   __m128i ten_and_one = _mm_set1_epi16(0x0A01);
@@ -110,14 +119,14 @@ inline const char* parse_field_sse2(const char* p, double* out) {
   const __m128i fours = _mm_madd_epi16(pairs, _mm_set1_epi32((1 << 16) | 100));
   const __m128i eights = _mm_madd_epi16(_mm_packs_epi32(fours, fours), _mm_set1_epi32((1 << 16) | 10000));
   const uint64_t both = static_cast<uint64_t>(_mm_cvtsi128_si64(eights));
-  const uint64_t w = (both & 0xFFFFFFFF) * t.pow10[fraction] + (both >> 32);
-  *out = static_cast<double>(static_cast<int64_t>(w)) / t.divisor[negative][fraction];
+  const uint64_t v = (both & 0xFFFFFFFF) * 100000000 + (both >> 32);
+  *out = static_cast<double>(static_cast<int64_t>(v)) / t.divisor[negative];
   return p + length;
 }
 
 // Consecutive number fields from *p on, one value to each of out[0] .. out[n - 1], while
 // parse_field_sse2 takes them and they start at or before `last`. Returns how many were read;
-// *p is then the start of the next field. The caller checks that (*p)[-8] .. last[15] are
+// *p is then the start of the next field. The caller checks that (*p)[-8] .. last[16] are
 // readable.
 __attribute__((noinline)) inline size_t parse_fields_sse2(const char** p, const char* last, double* const* out, size_t n) {
   const char* at = *p;

@@ -1074,9 +1074,9 @@ struct Reader::Impl {
         // A run of number fields, in consecutive slots: the fast path while it applies. It stops
         // at a field it does not take, which the code below then reads.
 #ifdef SIXDOF_SSE2_FIELDS
-        // While its reads, p[-8] .. p[15], stay inside the line and *e.
-        if (p - b >= 8 && e - p >= 15) {
-          field += detail::parse_fields_sse2(&p, e - 15, out + spec[field].slot, number_run[field]);
+        // While its reads, p[-8] .. p[16], stay inside the line and *e.
+        if (p - b >= 8 && e - p >= 16) {
+          field += detail::parse_fields_sse2(&p, e - 16, out + spec[field].slot, number_run[field]);
         }
 #endif
       }

@@ -89,7 +89,7 @@ TEST(Numbers, Int64) {
 }
 
 #ifdef SIXDOF_SSE2_FIELDS
-// The fields parse_field_sse2 must take: '-'?, 0..8 digits, then '.' and 0..8 digits or
+// The fields parse_field_sse2 must take: '-'?, 0..7 digits, then '.' and 0..8 digits or
 // nothing, one digit at least, at most 15 bytes.
 bool fast_shape(const std::string& s) {
   size_t k = s.size() && s[0] == '-';
@@ -100,7 +100,7 @@ bool fast_shape(const std::string& s) {
     ++k;
     while (k < s.size() && s[k] >= '0' && s[k] <= '9') ++k, ++fraction;
   }
-  return k == s.size() && s.size() <= 15 && whole <= 8 && fraction <= 8 && whole + fraction >= 1 &&
+  return k == s.size() && s.size() <= 15 && whole <= 7 && fraction <= 8 && whole + fraction >= 1 &&
          s.size() > lead;
 }
 
@@ -129,12 +129,12 @@ void expect_field(const std::string& s, std::mt19937_64& rng) {
 TEST(Numbers, Sse2FieldsEqualStrtod) {
   std::mt19937_64 rng(3);
   for (const char* s : {"0", "-0", "-0.00000", "0.000", "1440.857", "-0.99619", ".5", "5.", "-.5", "-5.",
-                        "12345678", "12345678.1234567", "-1234567.1234567", "99999999.9999999",
-                        "0.00000001", "00000000.00000000", "-00000001.0000000"}) {
+                        "1234567", "1234567.1234567", "-123456.12345678", "9999999.9999999",
+                        "0.00000001", "0000000.0000000", "-000001.00000000", "-999999.99999999"}) {
     expect_field(s, rng);
   }
   for (const char* s : {"", "-", ".", "-.", "+1", "1.2.3", "1e5", "1,5", "nan", "--1", "1-", "123456789",
-                        "0.123456789", "123456789.5", "-12345678.1234567", "1234567.12345678", " 1", "1 ",
+                        "0.123456789", "123456789.5", "12345678", "-12345678.1", "12345678.12345678", "1234567.12345678", "-1234567.1234567", " 1", "1 ",
                         "0x10", "\xff"}) {
     expect_field(s, rng);
   }
