@@ -1276,8 +1276,16 @@ struct Reader::Impl {
       for (const GroupSpec& g : groups) {
         const uint32_t s = g.first_slot;
         if (std::isnan(*out[s])) continue;
-        bool zero = true;
-        for (int k = 7; k < kBodyFields; ++k) zero &= *out[s + k] == 0;
+        // Rot[0..8] are next to each other in the body's interleaved array (add_body). All
+        // are 0 or -0.0 when no bit but the sign is set in any of them.
+        const double* rot = out[s + 7];
+        uint64_t bits = 0;
+        for (int k = 0; k < 9; ++k) {
+          uint64_t b;
+          std::memcpy(&b, rot + k, sizeof b);
+          bits |= b;
+        }
+        const bool zero = (bits << 1) == 0;
         if (zero || *out[s + 6] < 0) {
           for (uint32_t k = 0; k < n; ++k) *out[s + k] = kNaN;
         }
