@@ -60,6 +60,7 @@ struct FieldTables {
   uint64_t tail[9];    // tail[n] keeps the last n of 8 bytes (little-endian: the high ones)
   uint64_t head[9];    // head[n] keeps the first n of 8 bytes
   double divisor[2];   // 1e8 and -1e8: v / -1e8 is -(v / 1e8), and 0 / -1e8 is -0.0
+  uint32_t fits[17];   // bit k of fits[n]: n integer and k fraction digits are taken
 };
 extern const FieldTables kFieldTables;
 
@@ -87,22 +88,24 @@ inline size_t lowest_bit(uint64_t x) {
 inline const char* parse_field_sse2(const char* p, double* out) {
   const FieldTables& t = kFieldTables;
   const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
-  // The tab's index, or 17 where none of the 16 bytes is a tab (no j below is 17).
-  const size_t length = lowest_bit(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('\t')))) | 0x20000u);
+  // The tab's index, or 18 where none of the 16 bytes is a tab (no j below is 18).
+  const size_t length = lowest_bit(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('\t')))) | 0x40000u);
   const size_t negative = *p == '-';
-  // Bit n of `stops` is set where p[n] is not a digit (and at 16), but not for the sign: less
-  // '0', the digits are 0..9, which plus 118 (saturating) stay below 128; other bytes do not.
+  // Bit n of `stops` is set where p[n] is not a digit (and at 16 and 17, so that the two
+  // lowest bits exist), but not for the sign: less '0', the digits are 0..9, which plus 118
+  // (saturating) stay below 128; other bytes do not.
   const __m128i high = _mm_adds_epu8(_mm_sub_epi8(bytes, _mm_set1_epi8('0')), _mm_set1_epi8(118));
-  uint64_t stops = static_cast<unsigned>(_mm_movemask_epi8(high)) | 0x10000u;
+  uint64_t stops = static_cast<unsigned>(_mm_movemask_epi8(high)) | 0x30000u;
   stops &= stops - negative;
-  const size_t i = lowest_bit(stops);  // the end of the integer digits
-  if (i - negative > 7) return nullptr;
+  const size_t i = lowest_bit(stops);  // the end of the integer digits, at most 16
   size_t j = i, fraction = 0;
   if (p[i] == '.') {
     j = lowest_bit(stops & (stops - 1));
     fraction = j - i - 1;
   }
-  if (j != length || fraction > 8 || i + fraction == negative) return nullptr;
+  // Digits up to the tab, with 0..7 integer and 0..8 fraction digits, not none of both
+  // (i - negative <= 16, fraction <= 16).
+  if (j != length || !((t.fits[i - negative] >> fraction) & 1)) return nullptr;
   // The 8 bytes before p[i] (the sign, if any, becomes 0 with the bytes before it) and the 8
   // after it; the '-', tab and '.' are below '0', so the saturating subtraction zeroes them.
   __m128i d = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p + i - 8));
@@ -118,9 +121,10 @@ inline const char* parse_field_sse2(const char* p, double* out) {
   const __m128i pairs = _mm_srli_epi16(_mm_mullo_epi16(d, ten_and_one), 8);
   const __m128i fours = _mm_madd_epi16(pairs, _mm_set1_epi32((1 << 16) | 100));
   const __m128i eights = _mm_madd_epi16(_mm_packs_epi32(fours, fours), _mm_set1_epi32((1 << 16) | 10000));
-  const uint64_t both = static_cast<uint64_t>(_mm_cvtsi128_si64(eights));
-  const uint64_t v = (both & 0xFFFFFFFF) * 100000000 + (both >> 32);
-  *out = static_cast<double>(static_cast<int64_t>(v)) / t.divisor[negative];
+  // v = integer * 1e8 + fraction, exact in doubles (every term and sum is below 2^53).
+  const __m128d halves = _mm_cvtepi32_pd(eights);
+  const __m128d v = _mm_add_sd(_mm_mul_sd(halves, _mm_set_sd(1e8)), _mm_unpackhi_pd(halves, halves));
+  _mm_store_sd(out, _mm_div_sd(v, _mm_load_sd(&t.divisor[negative])));
   return p + length;
 }
 
