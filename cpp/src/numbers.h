@@ -123,8 +123,9 @@ inline const char* parse_field_sse2(const char* p, double* out) {
   const __m128i eights = _mm_madd_epi16(_mm_packs_epi32(fours, fours), _mm_set1_epi32((1 << 16) | 10000));
   // v = integer * 1e8 + fraction, exact in doubles (every term and sum is below 2^53).
   const __m128d halves = _mm_cvtepi32_pd(eights);
-  const __m128d v = _mm_add_sd(_mm_mul_sd(halves, _mm_set_sd(1e8)), _mm_unpackhi_pd(halves, halves));
-  _mm_store_sd(out, _mm_div_sd(v, _mm_load_sd(&t.divisor[negative])));
+  const __m128d fraction_lane = _mm_castsi128_pd(_mm_shuffle_epi32(_mm_castpd_si128(halves), 0xEE));
+  const double v = _mm_cvtsd_f64(_mm_add_sd(_mm_mul_sd(halves, _mm_set_sd(1e8)), fraction_lane));
+  *out = v / t.divisor[negative];
   return p + length;
 }
 
