@@ -4,6 +4,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+
+#if defined(__SSE2__) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <emmintrin.h>
+#define SIXDOF_SSE2_FIELDS 1
+#endif
 
 namespace sixdof::detail {
 
@@ -47,6 +53,98 @@ inline bool parse_double(const char* first, const char* last, double* out) {
   }
   return parse_double_slow(first, last, out);
 }
+
+#ifdef SIXDOF_SSE2_FIELDS
+// The tables of parse_field_sse2, in one block so that one register addresses them all.
+struct FieldTables {
+  uint64_t tail[9];    // tail[n] keeps the last n of 8 bytes (little-endian: the high ones)
+  uint64_t head[9];    // head[n] keeps the first n of 8 bytes
+  double divisor[2];   // 1e8 and -1e8: v / -1e8 is -(v / 1e8), and 0 / -1e8 is -0.0
+  uint32_t fits[17];   // bit k of fits[n]: n integer and k fraction digits are taken
+};
+extern const FieldTables kFieldTables;
+
+// The index of the lowest set bit of x, which is not 0. (tzcnt runs as bsf where BMI1 is
+// missing, with the same result for x != 0; written out because compilers add a sign
+// extension and a dependency-breaking xor to the builtin.)
+inline size_t lowest_bit(uint64_t x) {
+  uint64_t r;
+  __asm__("tzcnt %1, %0" : "=r"(r) : "r"(x) : "cc");
+  return static_cast<size_t>(r);
+}
+
+// One number field of a data row, the fast way: an optional '-', at most 7 digits, optionally
+// a '.' and at most 8 more digits (at least one digit in all), then a tab, at most 15 bytes
+// before the tab. Returns the tab and sets *out, or returns nullptr for any other field
+// (nothing is written then).
+//
+// The tab is found on its own (compare, mask, count), so that the next field's start does not
+// wait for this field's digits. The integer digits, right-aligned in 8 bytes, and the 8 bytes
+// after the '.', cut to the fraction digits, make one 16-digit number v = integer * 10^8 +
+// fraction * 10^(8 - k), summed in SSE2 lanes. v < 10^15 and 10^8 are exact doubles, so
+// v / 10^8 is the correctly rounded value, as parse_double's w / 10^k.
+//
+// Reads p[-8] .. p[16]: the caller checks that these bytes are readable.
+inline const char* parse_field_sse2(const char* p, double* out) {
+  const FieldTables& t = kFieldTables;
+  const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+  // The tab's index, or 18 where none of the 16 bytes is a tab (no j below is 18).
+  const size_t length = lowest_bit(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('\t')))) | 0x40000u);
+  const size_t negative = *p == '-';
+  // Bit n of `stops` is set where p[n] is not a digit (and at 16 and 17, so that the two
+  // lowest bits exist), but not for the sign: less '0', the digits are 0..9, which plus 118
+  // (saturating) stay below 128; other bytes do not.
+  const __m128i high = _mm_adds_epu8(_mm_sub_epi8(bytes, _mm_set1_epi8('0')), _mm_set1_epi8(118));
+  uint64_t stops = static_cast<unsigned>(_mm_movemask_epi8(high)) | 0x30000u;
+  stops &= stops - negative;
+  const size_t i = lowest_bit(stops);  // the end of the integer digits, at most 16
+  size_t j = i, fraction = 0;
+  if (p[i] == '.') {
+    j = lowest_bit(stops & (stops - 1));
+    fraction = j - i - 1;
+  }
+  // Digits up to the tab, with 0..7 integer and 0..8 fraction digits, not none of both
+  // (i - negative <= 16, fraction <= 16).
+  if (j != length || !((t.fits[i - negative] >> fraction) & 1)) return nullptr;
+  // The 8 bytes before p[i] (the sign, if any, becomes 0 with the bytes before it) and the 8
+  // after it; the '-', tab and '.' are below '0', so the saturating subtraction zeroes them.
+  __m128i d = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p + i - 8));
+  d = _mm_castps_si128(_mm_loadh_pi(_mm_castsi128_ps(d), reinterpret_cast<const __m64*>(p + i + 1)));
+  __m128i keep = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&t.tail[i]));
+  keep = _mm_castps_si128(_mm_loadh_pi(_mm_castsi128_ps(keep), reinterpret_cast<const __m64*>(&t.head[fraction])));
+  d = _mm_subs_epu8(_mm_and_si128(d, keep), _mm_set1_epi8('0'));
+  // Digits -> pairs (0..99) -> fours (0..9999) -> eights, in 32-bit lanes 0 and 1.
+  // Per 16-bit lane (a, b): (a + 256 b) * (1 + 2560) = a + 256 (10 a + b) mod 2^16. The empty
+  // asm keeps the one multiply, which compilers would otherwise split into shifts and adds.
+  __m128i ten_and_one = _mm_set1_epi16(0x0A01);
+  __asm__("" : "+x"(ten_and_one));
+  const __m128i pairs = _mm_srli_epi16(_mm_mullo_epi16(d, ten_and_one), 8);
+  const __m128i fours = _mm_madd_epi16(pairs, _mm_set1_epi32((1 << 16) | 100));
+  const __m128i eights = _mm_madd_epi16(_mm_packs_epi32(fours, fours), _mm_set1_epi32((1 << 16) | 10000));
+  // v = integer * 1e8 + fraction, exact in doubles (every term and sum is below 2^53).
+  const __m128d halves = _mm_cvtepi32_pd(eights);
+  const __m128d fraction_lane = _mm_castsi128_pd(_mm_shuffle_epi32(_mm_castpd_si128(halves), 0xEE));
+  const double v = _mm_cvtsd_f64(_mm_add_sd(_mm_mul_sd(halves, _mm_set_sd(1e8)), fraction_lane));
+  *out = v / t.divisor[negative];
+  return p + length;
+}
+
+// Consecutive number fields from *p on, one value to each of out[0] .. out[n - 1], while
+// parse_field_sse2 takes them and they start at or before `last`. Returns how many were read;
+// *p is then the start of the next field. The caller checks that (*p)[-8] .. last[16] are
+// readable.
+__attribute__((noinline)) inline size_t parse_fields_sse2(const char** p, const char* last, double* const* out, size_t n) {
+  const char* at = *p;
+  size_t k = 0;
+  for (; k < n && at <= last; ++k) {
+    const char* tab = parse_field_sse2(at, out[k]);
+    if (!tab) break;
+    at = tab + 1;
+  }
+  *p = at;
+  return k;
+}
+#endif
 
 // A whole decimal integer, optionally negative, that fits in int64.
 bool parse_int64(const char* first, const char* last, int64_t* out);

@@ -55,7 +55,9 @@ class ColumnStore {
   uint32_t add_slot(uint32_t array, uint32_t offset) {
     slot_array_.push_back(array);
     slot_offset_.push_back(offset);
+    slot_stride_.push_back(strides_[array]);
     row_.push_back(nullptr);
+    row_stale_ = true;
     return static_cast<uint32_t>(row_.size() - 1);
   }
   size_t slots() const { return row_.size(); }
@@ -72,11 +74,21 @@ class ColumnStore {
         if (!arrays_[a].try_reserve(next * strides_[a])) return nullptr;
       }
       capacity_ = next;
+      row_stale_ = true;
     }
-    for (size_t s = 0; s < row_.size(); ++s) {
-      const uint32_t a = slot_array_[s];
-      row_[s] = arrays_[a].data() + rows_ * strides_[a] + slot_offset_[s];
+    if (row_stale_ || rows_ != row_at_ + 1) {
+      for (size_t s = 0; s < row_.size(); ++s) {
+        const uint32_t a = slot_array_[s];
+        row_[s] = arrays_[a].data() + rows_ * strides_[a] + slot_offset_[s];
+      }
+      row_stale_ = false;
+    } else {
+      // The arrays have not moved since the last row: each pointer steps by its stride.
+      double** row = row_.data();
+      const size_t* stride = slot_stride_.data();
+      for (size_t s = 0, n = row_.size(); s < n; ++s) row[s] += stride[s];
     }
+    row_at_ = rows_;
     return row_.data();
   }
   void end_row() { ++rows_; }
@@ -88,6 +100,7 @@ class ColumnStore {
       if (!arrays_[a].try_reserve(rows * strides_[a])) return false;
     }
     capacity_ = rows;
+    row_stale_ = true;
     return true;
   }
 
@@ -114,7 +127,12 @@ class ColumnStore {
   std::vector<Array<double>> arrays_;
   std::vector<uint32_t> strides_;
   std::vector<uint32_t> slot_array_, slot_offset_;
+  std::vector<size_t> slot_stride_;
   std::vector<double*> row_;
+  // row_ holds the pointers of row row_at_, unless arrays were added or moved since (a row
+  // count that restarts at 0 rebuilds them too).
+  bool row_stale_ = true;
+  size_t row_at_ = 0;
   size_t rows_ = 0;
   size_t capacity_ = 0;
 };
@@ -1056,14 +1074,25 @@ struct Reader::Impl {
     }
     const ColumnSpec* spec = columns.data();
     const size_t ncols = columns.size();
+    if (number_run.size() != ncols) find_number_runs();
     const char* p = b;
     size_t field = 0;
     for (;; ++field) {
+      if (field < ncols && number_run[field]) {
+        // A run of number fields, in consecutive slots: the fast path while it applies. It stops
+        // at a field it does not take, which the code below then reads.
+#ifdef SIXDOF_SSE2_FIELDS
+        // While its reads, p[-8] .. p[16], stay inside the line and *e.
+        if (p - b >= 8 && e - p >= 16) {
+          field += detail::parse_fields_sse2(&p, e - 16, out + spec[field].slot, number_run[field]);
+        }
+#endif
+      }
       const char* fs = p;
       if (field < ncols) {
         const ColumnSpec& c = spec[field];
         if (c.role >= Role::kBody && c.role != Role::kType) {
-          // Numbers: the fast path for the short decimals QTM writes.
+          // Numbers: the fast paths for the short decimals QTM writes.
           const char* q = p;
           const bool negative = *q == '-';
           q += negative;
@@ -1141,7 +1170,22 @@ struct Reader::Impl {
     return true;
   }
 
+  // number_run[f]: how many fields from f on are numbers (a Frame, Time, body, marker or
+  // channel value) whose slots follow each other. Rebuilt when the columns change.
+  std::vector<uint32_t> number_run;
+  void find_number_runs() {
+    const size_t n = columns.size();
+    number_run.assign(n, 0);
+    for (size_t f = n; f-- > 0;) {
+      const ColumnSpec& c = columns[f];
+      if (c.role == Role::kIgnore || c.role == Role::kType) continue;
+      const bool next = f + 1 < n && number_run[f + 1] && columns[f + 1].slot == c.slot + 1;
+      number_run[f] = next ? number_run[f + 1] + 1 : 1;
+    }
+  }
+
   static const char* field_end(const char* p, const char* e) {
+    if (p != e && *p == '\t') return p;  // an empty field: the separator between bodies
     const void* hit = std::memchr(p, '\t', static_cast<size_t>(e - p));
     return hit ? static_cast<const char*>(hit) : e;
   }
@@ -1240,8 +1284,16 @@ struct Reader::Impl {
       for (const GroupSpec& g : groups) {
         const uint32_t s = g.first_slot;
         if (std::isnan(*out[s])) continue;
-        bool zero = true;
-        for (int k = 7; k < kBodyFields; ++k) zero &= *out[s + k] == 0;
+        // Rot[0..8] are next to each other in the body's interleaved array (add_body). All
+        // are 0 or -0.0 when no bit but the sign is set in any of them.
+        const double* rot = out[s + 7];
+        uint64_t bits = 0;
+        for (int k = 0; k < 9; ++k) {
+          uint64_t b;
+          std::memcpy(&b, rot + k, sizeof b);
+          bits |= b;
+        }
+        const bool zero = (bits << 1) == 0;
         if (zero || *out[s + 6] < 0) {
           for (uint32_t k = 0; k < n; ++k) *out[s + k] = kNaN;
         }
@@ -1396,6 +1448,7 @@ struct Reader::Impl {
       if (c.role == Role::kChannel && a.state == kToken) {
         dropped[c.group] = 1;
         columns[a.field].role = Role::kIgnore;
+        number_run.clear();
       } else {
         kept.push_back(a);
       }
@@ -1423,6 +1476,9 @@ Capture Reader::take() {
 }
 
 ParseResult parse(const char* data, size_t size, ReaderOptions options) {
+  // The whole input is here: its size is known for certain, so the columns are reserved once
+  // from it instead of grown by doubling (each doubling copies every array).
+  if (options.size_hint == 0) options.size_hint = size;
   ParseResult result;
   Reader reader(options);
   if (reader.feed(data, size) && reader.finish()) {
