@@ -52,8 +52,11 @@ if(EMSCRIPTEN)
     -sENVIRONMENT=web,worker
     -sINCOMING_MODULE_JS_API=instantiateWasm,wasmBinary,locateFile
     -sFILESYSTEM=0 -sDYNAMIC_EXECUTION=0)
-  target_compile_options(sixdof_core PRIVATE -O3)
-  target_compile_options(sixdof_wasm PRIVATE -O3)
+  # SIMD128, with Emscripten's SSE2 headers: the reader's SSE2 field parse (cpp/src/numbers.h)
+  # compiles to wasm SIMD, about 1.25x the scalar reader. Every browser since 2023 runs it; the
+  # loader (web/lib/loader.js) says so where one does not.
+  target_compile_options(sixdof_core PRIVATE -O3 -msimd128 -msse2)
+  target_compile_options(sixdof_wasm PRIVATE -O3 -msimd128 -msse2)
   return()
 endif()
 

@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <cstring>
 
-#if defined(__SSE2__) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// x86-64, and WebAssembly built with -msimd128 -msse2, where Emscripten's <emmintrin.h> maps
+// these SSE2 intrinsics onto wasm SIMD128 instructions one for one or nearly.
+#if defined(__SSE2__) && (defined(__x86_64__) || defined(__wasm_simd128__)) && (defined(__GNUC__) || defined(__clang__))
 #include <emmintrin.h>
 #define SIXDOF_SSE2_FIELDS 1
 #endif
@@ -68,9 +70,13 @@ extern const FieldTables kFieldTables;
 // missing, with the same result for x != 0; written out because compilers add a sign
 // extension and a dependency-breaking xor to the builtin.)
 inline size_t lowest_bit(uint64_t x) {
+#if defined(__x86_64__)
   uint64_t r;
   __asm__("tzcnt %1, %0" : "=r"(r) : "r"(x) : "cc");
   return static_cast<size_t>(r);
+#else
+  return static_cast<size_t>(__builtin_ctzll(x));
+#endif
 }
 
 // One number field of a data row, the fast way: an optional '-', at most 7 digits, optionally
@@ -117,7 +123,9 @@ inline const char* parse_field_sse2(const char* p, double* out) {
   // Per 16-bit lane (a, b): (a + 256 b) * (1 + 2560) = a + 256 (10 a + b) mod 2^16. The empty
   // asm keeps the one multiply, which compilers would otherwise split into shifts and adds.
   __m128i ten_and_one = _mm_set1_epi16(0x0A01);
+#if defined(__x86_64__)
   __asm__("" : "+x"(ten_and_one));
+#endif
   const __m128i pairs = _mm_srli_epi16(_mm_mullo_epi16(d, ten_and_one), 8);
   const __m128i fours = _mm_madd_epi16(pairs, _mm_set1_epi32((1 << 16) | 100));
   const __m128i eights = _mm_madd_epi16(_mm_packs_epi32(fours, fours), _mm_set1_epi32((1 << 16) | 10000));

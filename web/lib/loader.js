@@ -20,7 +20,26 @@ async function readWasmFromDisk(url) {
   return readFile(url);
 }
 
+// The smallest module with a SIMD128 instruction (i8x16.splat, i8x16.popcnt), as
+// wasm-feature-detect has it. The reader is built with -msimd128 (its number fields are parsed
+// 16 bytes at a time): Chrome 91, Firefox 89, Safari 16.4 and later run it.
+const SIMD_PROBE = new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0, 10, 10, 1, 8, 0, 65, 0, 253, 15, 253, 98, 11]);
+
+export function hasWasmSimd() {
+  try {
+    return WebAssembly.validate(SIMD_PROBE);
+  } catch {
+    return false;
+  }
+}
+
 async function compile() {
+  if (typeof WebAssembly !== 'object') {
+    throw new Error('this browser has no WebAssembly');
+  }
+  if (!hasWasmSimd()) {
+    throw new Error('this browser lacks WebAssembly SIMD, which the parser needs (Chrome or Edge 91, Firefox 89, Safari 16.4 or later)');
+  }
   if (wasmUrl.protocol === 'file:') {
     return WebAssembly.compile(await readWasmFromDisk(wasmUrl));
   }
