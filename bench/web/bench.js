@@ -76,10 +76,10 @@ function bodiesIn(headerRow) {
   return Math.floor((headerRow.length - 2 + 1) / (FIELDS + 1));
 }
 
-async function ours(prefault = true) {
+async function ours() {
   let stats = null;
   const t0 = performance.now();
-  const c = await openCapture(blob, { prefault, onStats: (s) => (stats = s) });
+  const c = await openCapture(blob, { onStats: (s) => (stats = s) });
   const ms = performance.now() - t0;
   kept = { frame: c.frame, time: c.time, bodies: c.bodies };
   return { ms, frames: c.frame.length, stats };
@@ -173,5 +173,5 @@ async function compile() {
   return performance.now() - t0;
 }
 
-window.bench = { load, loadBytes, dropBytes, ours, ours1: () => ours(false), papa, d3, core, fingerprint, drop, compile };
+window.bench = { load, loadBytes, dropBytes, ours, papa, d3, core, fingerprint, drop, compile };
 document.body.dataset.state = 'ready';

@@ -4,7 +4,7 @@
 // parse-core speed (parseCapture on bytes in memory), the drop-to-arrays time, and memory.
 // It measures; it never passes or fails on timing.
 //
-//   node bench/web/run.mjs [--sizes 10,270] [--runs 5] [--big-runs 3] [--only ours,ours1,papa,d3]
+//   node bench/web/run.mjs [--sizes 10,270] [--runs 5] [--big-runs 3] [--only ours,papa,d3]
 //                          [--skip-build]
 //
 // Steps: build the wasm (scripts/build-wasm.sh), `vite build` bench/web (the same Vite path an
@@ -30,7 +30,7 @@ const sizesMB = option('sizes', '10,270').split(',').map(Number);
 const runs = Number(option('runs', 5));
 const bigRuns = Number(option('big-runs', 3));
 const skipBuild = process.argv.includes('--skip-build');
-const only = option('only', 'ours,ours1,papa,d3').split(',');
+const only = option('only', 'ours,papa,d3').split(',');
 
 const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -219,8 +219,7 @@ async function main() {
       const n = file.size >= 100 ? bigRuns : runs;
       const bytes = await call('load', `data/${file.path.slice(outDir.length + 1)}`);
       console.log(`\n=== ${fmt(mb(bytes))} MB, 10 bodies, ${file.frames} frames: ${n} runs each, interleaved ===`);
-      // ours1: ours without the faulter Worker (one thread), to show what it does.
-      const contestants = ['ours', 'ours1', 'papa', 'd3'].filter((c) => only.includes(c));
+      const contestants = ['ours', 'papa', 'd3'].filter((c) => only.includes(c));
       const got = Object.fromEntries(contestants.map((c) => [c, []]));
       const prints = {};
       for (let r = 0; r < n; r++) {
@@ -234,8 +233,8 @@ async function main() {
           got[c].push(m);
           if (r === 0 && !m.error) prints[c] = await call('fingerprint');
           const st = m.stats;
-          const parts = st ? `  [read wait ${fmt(st.readMs, 0)}, reader ${fmt(st.feedMs - st.copyMs, 0)}, copies out ${fmt(st.copyMs, 0)},` +
-            ` end wait ${fmt(st.waitMs, 0)} ms; ${st.blocks} blocks, ${fmt(100 * st.prefaultedRows / m.frames, 0)}% of rows prefaulted]` : '';
+          const parts = st ? `  [read wait ${fmt(st.readMs, 0)}, reader ${fmt(st.feedMs - st.copyMs, 0)}, copies out ${fmt(st.copyMs, 0)} ms;` +
+            ` ${st.blocks} blocks]` : '';
           console.log(`  run ${r + 1} ${c.padEnd(4)} ${m.error ? `failed: ${m.error}` :
             `${fmt(m.ms, 0)} ms  ${fmt(mb(bytes) / (m.ms / 1000))} MB/s  peak +${fmt(mb(m.peakRss), 0)} MB RSS${parts}`}`);
         }
@@ -287,7 +286,6 @@ async function main() {
         line('  ours, first call (cold Worker)', { ...summary.ours, ms: summary.ours.first, mbps: mb(bytes) / (summary.ours.first / 1000) },
           ratio({ ms: summary.ours.first }));
       }
-      if (summary.ours1) line('  ours without the faulter Worker', summary.ours1, ratio(summary.ours1));
       if (summary.papa) line('PapaParse (worker, dynamicTyping)', summary.papa, ratio(summary.papa));
       if (summary.d3) line('d3-dsv tsvParseRows + parseFloat', summary.d3, ratio(summary.d3));
       if (summary.reader) {

@@ -89,7 +89,7 @@ describe('in Chromium', () => {
     expect(cliInspect(samplePath).summary.frames).toBe(result.frames);
   });
 
-  it('a large File (many blocks, the faulter Worker busy) gives the same arrays as the page thread', async () => {
+  it('a large File (many blocks of rows) gives the same arrays in the Worker as in the page thread', async () => {
     const r = await page.evaluate(async () => {
       const { openCapture, parseCapture } = window.sixdof;
       // About 40 MB, made in the page: 3 bodies, every value different, body 2 untracked in
@@ -108,7 +108,6 @@ describe('in Chromium', () => {
         lines.push(row.join('\t') + '\n');
       }
       const file = new File(lines, 'big.tsv');
-      const before = window.faulters.length;
       const c = await openCapture(file);
       const here = await parseCapture(await file.arrayBuffer());
       const same = (x, y) => x.length === y.length && x.every((v, i) => Object.is(v, y[i]));
@@ -119,7 +118,7 @@ describe('in Chromium', () => {
         b.angles.values.forEach((a, k) => pairs.push([a, h.angles.values[k]]));
       });
       return { size: file.size, frames: c.frame.length, same: pairs.every(([x, y]) => same(x, y)),
-        faulterStarted: window.faulters.length - before, untracked: c.bodies[2].tracked.filter((t) => !t).length,
+        untracked: c.bodies[2].tracked.filter((t) => !t).length,
         x: c.bodies[1].x[frames - 1], expectedX: Number(((frames * 7 + 17) % 100003 / 97).toFixed(3)) };
     });
     expect(r.size).toBeGreaterThan(30e6);
@@ -127,7 +126,6 @@ describe('in Chromium', () => {
     expect(r.same).toBe(true);
     expect(r.untracked).toBe(Math.floor(90_000 / 7));
     expect(r.x).toBe(r.expectedX);
-    expect(r.faulterStarted).toBeLessThanOrEqual(1); // with its parsing Worker (0 when one was idle)
   });
 
   it('reuses the idle Worker for the next file', async () => {
@@ -186,11 +184,10 @@ describe('in Chromium', () => {
         return { resolved: true };
       } catch (err) {
         return { code: err.code, name: err.name, terminated: window.workers.at(-1).terminated,
-          faulterTerminated: window.faulters.at(-1).terminated,
           ms: performance.now() - started, bytesDone: progress.at(-1).bytesDone, size: blob.size };
       }
     });
-    expect(r).toMatchObject({ code: 'CANCELLED', name: 'AbortError', terminated: true, faulterTerminated: true });
+    expect(r).toMatchObject({ code: 'CANCELLED', name: 'AbortError', terminated: true });
     expect(r.bytesDone).toBeLessThan(r.size);
   });
 

@@ -5,7 +5,6 @@ import { describe, expect, it } from 'vitest';
 import { openCapture, parseCapture } from '../../web/lib/index.js';
 import { loadModule } from '../../web/lib/loader.js';
 import { FEED_BYTES, parseChunks } from '../../web/lib/parse.js';
-import { touch } from '../../web/lib/prefault.js';
 import { dataDir, digest, readBytes, synth6d } from './helpers.js';
 
 function* fixedChunks(bytes, size) {
@@ -83,39 +82,16 @@ describe('chunked parsing equals one-shot parsing', () => {
       const bytes = readBytes(join(dataDir, name));
       const whole = await outcome(parseIn([bytes]));
       const r = random(11);
-      // A prefaulter on this thread that keeps the arrays away for a task or two and writes its
-      // zeros into the rows it was given, as the faulter Worker does (web/lib/prefault.js).
-      let sent = 0;
-      const prefault = (arrays, strides, from, to) => {
-        sent++;
-        return new Promise((resolve) => setTimeout(() => {
-          touch(arrays, strides, from, to);
-          resolve(arrays);
-        }, r() < 0.5 ? 0 : 2));
-      };
       for (const total of [bytes.length, bytes.length * 5, Math.ceil(bytes.length / 5), null]) {
-        for (const withPrefault of [false, true]) {
+        for (let k = 0; k < 2; k++) {
           const drainBytes = 1 + Math.floor(r() * (bytes.length > 100_000 ? 20_000 : 300));
-          const options = { bytesTotal: total, exactSize: total !== null, drainBytes, prefault: withPrefault ? prefault : null };
-          const got = await outcome(parseChunks(module, randomChunks(bytes, 5, 600), options));
-          expect(got, `size ${total}, drain every ${drainBytes} bytes, prefault ${withPrefault}`).toEqual(whole);
+          const options = { bytesTotal: total, exactSize: total !== null, drainBytes };
+          const got = await outcome(parseChunks(module, randomChunks(bytes, 5 + k, 600), options));
+          expect(got, `size ${total}, drain every ${drainBytes} bytes`).toEqual(whole);
         }
       }
-      if (!whole.error && bytes.length > 2000) expect(sent).toBeGreaterThan(0);
     });
   }
-
-  it('a prefaulter that never gives the arrays back ends in a clear error, not a hang', async () => {
-    const module = await loadModule();
-    const bytes = readBytes(join(dataDir, 'samples/synthetic-6d-two-bodies.tsv'));
-    const never = () => new Promise(() => {});
-    const options = { bytesTotal: bytes.length, exactSize: true, drainBytes: 1000, prefault: never, prefaultWaitMs: 200 };
-    const got = await outcome(parseChunks(module, fixedChunks(bytes, 4096), options));
-    expect(got.error).toMatchObject({ code: 'INTERNAL' });
-    expect(got.error.message).toContain('faulter');
-    // The module is still good for the next parse.
-    expect(await outcome(parseIn([bytes]))).toEqual(await outcome(parseIn(fixedChunks(bytes, 999))));
-  });
 
   it('across the staging buffer: chunks larger than it, and every split of a CRLF', async () => {
     // Over 2 staging buffers, so one chunk is fed in several pieces.

@@ -13,7 +13,6 @@
 // buffer's.
 
 const SPARE = 1.03;
-const AHEAD_BYTES = 8 << 20; // the rows a prefaulter is sent at a time, in bytes of arrays
 
 // [holder, key] for every array of a capture skeleton, in the order of cpp/wasm/bindings.cpp:
 // frame, time; per body x, y, z, residual, angles 0-2, rotation, tracked; per marker x, y, z,
@@ -34,58 +33,19 @@ export function arraySlots(c) {
 }
 
 export class Assembler {
-  // prefault: null, or (arrays, strides, from, to) => a Promise of the arrays back after their
-  // rows [from, to) were written once, or null when it cannot take them now (prefault.js).
-  constructor(prefault = null) {
+  constructor() {
     this.rows = 0; // rows copied so far
     this.capacity = 0; // rows the arrays can hold
     this.arrays = null; // one typed array per slot, capacity * stride long
     this.strides = null; // values per row of each (rotation: 9)
-    this.prefault = prefault;
-    this.faulted = 0; // rows [0, faulted) have had their pages faulted in
-    this.prefaultedRows = 0; // rows copied into memory the prefaulter had faulted in
-    this.estimate = 0; // the latest estimate of the rows in all
-    this.away = null; // a Promise while the arrays are with the prefaulter
-  }
-
-  // True while the arrays are away: add() must wait (the rows stay in the reader meanwhile).
-  get busy() {
-    return this.away !== null;
-  }
-
-  // Resolves when the arrays are back.
-  async settle() {
-    while (this.away) await this.away;
-  }
-
-  // Sends the arrays to have the pages of the next rows faulted in, if there are rows ahead.
-  sendAhead() {
-    if (!this.prefault || this.away || !this.arrays) return;
-    // Not into the spare rows: the rows expected, no further (a page faulted in is memory used).
-    const end = Math.min(this.capacity, Math.ceil(this.estimate));
-    const from = Math.max(this.faulted, this.rows);
-    if (from >= end) return;
-    const bytesPerRow = this.arrays.reduce((sum, a, i) => sum + this.strides[i] * a.BYTES_PER_ELEMENT, 0);
-    const to = Math.min(end, from + Math.ceil(AHEAD_BYTES / bytesPerRow));
-    const arrays = this.arrays;
-    const back = this.prefault(arrays, this.strides, from, to);
-    if (!back) return;
-    this.arrays = null;
-    this.away = back.then((returned) => {
-      this.arrays = returned;
-      this.faulted = to;
-      this.away = null;
-    });
   }
 
   // Copies one block: views (typed arrays into the heap, used before the next call into the
   // module), each rows * stride long. estimate: the rows the whole input holds, or 0. last: no
   // block follows, so the arrays need hold no more than these rows.
   add(views, estimate = 0, last = false) {
-    if (this.away) throw new Error('a block arrived while the arrays were away');
     const rows = views[0].length; // frame: one per row
     if (rows === 0) return;
-    if (estimate > 0) this.estimate = estimate;
     if (!this.arrays) {
       this.strides = views.map((v) => v.length / rows);
     } else if (views.length !== this.arrays.length) {
@@ -98,12 +58,10 @@ export class Assembler {
       if (!last) grown = Math.max(needed, byGrowth, estimate > 0 ? estimate * SPARE + 16 : needed * 2);
       this.grow(Math.ceil(grown), views);
     }
-    this.prefaultedRows += Math.max(0, Math.min(needed, this.faulted) - this.rows);
     for (let i = 0; i < views.length; i++) {
       this.arrays[i].set(views[i], this.rows * this.strides[i]);
     }
     this.rows = needed;
-    if (!last) this.sendAhead();
   }
 
   grow(capacity, views) {
@@ -114,11 +72,10 @@ export class Assembler {
     });
     this.arrays = arrays;
     this.capacity = capacity;
-    this.faulted = this.rows; // new memory: only the rows copied into it are faulted in
   }
 
   // The capture: the skeleton (from the reader's _take()) with its arrays put in, after the
-  // last block (views) is copied. Call settle() first.
+  // last block (views) is copied.
   finish(skeleton, views) {
     this.add(views, 0, true);
     const slots = arraySlots(skeleton);

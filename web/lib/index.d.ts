@@ -117,11 +117,8 @@ export interface ParseStats {
   feedMs: number;
   /** The copies out alone (the first write to fresh memory is most of it). */
   copyMs: number;
-  /** Waiting at the end for the arrays to come back from the faulter Worker. */
-  waitMs: number;
+  /** How many blocks of rows left the wasm heap. */
   blocks: number;
-  /** Rows whose memory the faulter Worker touched ahead of the copy. */
-  prefaultedRows: number;
 }
 
 export interface OpenOptions extends ParseOptions {
@@ -129,11 +126,6 @@ export interface OpenOptions extends ParseOptions {
   maxBytes?: number;
   /** false: parse in the calling thread even where Worker exists (default true). */
   worker?: boolean;
-  /**
-   * true (default): a second Worker takes the page faults of the capture's arrays while the
-   * Worker parses, which helps where there are two cores or more.
-   */
-  prefault?: boolean;
   /** Called once, before the promise resolves, with where the parse spent its time. */
   onStats?: (stats: ParseStats) => void;
 }

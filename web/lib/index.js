@@ -48,12 +48,12 @@ function pageBase() {
 
 // Opens a File, a Blob or an http(s) URL, streaming it in chunks.
 export async function openCapture(source, options = {}) {
-  const { onProgress, signal, maxBytes = DEFAULT_MAX_BYTES, worker = true, prefault = true, onStats } = options;
+  const { onProgress, signal, maxBytes = DEFAULT_MAX_BYTES, worker = true, onStats } = options;
   if (signal && signal.aborted) throw cancelledError(signal);
   const input = normalizeSource(source, pageBase());
   if (typeof input !== 'string') checkBlobSize(input, maxBytes);
   if (worker && typeof Worker === 'function') {
-    return openInWorker(input, { onProgress, signal, maxBytes, prefault, onStats });
+    return openInWorker(input, { onProgress, signal, maxBytes, onStats });
   }
   const module = await loadHere();
   const { chunks, bytesTotal, exactSize } = await openSource(input, { maxBytes, signal });
@@ -67,8 +67,6 @@ const KEEP_HEAP_BYTES = 256 * 1024 * 1024;
 const IDLE_MS = 30_000;
 let idle = null; // { worker, timer }
 
-// A parsing Worker comes with a faulter Worker (prefault.js), which takes the page faults of the
-// capture's arrays on the other core while the parse goes on; they live and end together.
 function takeWorker() {
   if (idle) {
     const { worker, timer } = idle;
@@ -76,26 +74,7 @@ function takeWorker() {
     idle = null;
     return worker;
   }
-  const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
-  try {
-    worker.faulter = new Worker(new URL('./faulter.js', import.meta.url), { type: 'module' });
-  } catch {
-    worker.faulter = null; // the parse goes on without it
-  }
-  return worker;
-}
-
-function endWorker(worker) {
-  worker.terminate();
-  if (worker.faulter) worker.faulter.terminate();
-}
-
-// A MessagePort to the worker's faulter for one parse, or null.
-function faultPort(worker) {
-  if (!worker.faulter || typeof MessageChannel !== 'function') return null;
-  const { port1, port2 } = new MessageChannel();
-  worker.faulter.postMessage({ port: port1 }, [port1]);
-  return port2;
+  return new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
 }
 
 function releaseWorker(worker, heapBytes) {
@@ -103,17 +82,17 @@ function releaseWorker(worker, heapBytes) {
   worker.onerror = null;
   worker.onmessageerror = null;
   if (idle || !(heapBytes <= KEEP_HEAP_BYTES)) {
-    endWorker(worker);
+    worker.terminate();
     return;
   }
   const timer = setTimeout(() => {
     if (idle && idle.worker === worker) idle = null;
-    endWorker(worker);
+    worker.terminate();
   }, IDLE_MS);
   idle = { worker, timer };
 }
 
-async function openInWorker(input, { onProgress, signal, maxBytes, prefault, onStats }) {
+async function openInWorker(input, { onProgress, signal, maxBytes, onStats }) {
   let wasmModule;
   try {
     wasmModule = await compileWasm(); // once per page; each Worker only instantiates it
@@ -140,7 +119,7 @@ async function openInWorker(input, { onProgress, signal, maxBytes, prefault, onS
       if (settled) return;
       settled = true;
       if (signal) signal.removeEventListener('abort', onAbort);
-      if (keepHeap === undefined) endWorker(worker);
+      if (keepHeap === undefined) worker.terminate();
       else releaseWorker(worker, keepHeap);
       fn(value);
     }
@@ -169,7 +148,6 @@ async function openInWorker(input, { onProgress, signal, maxBytes, prefault, onS
     worker.onmessageerror = () => {
       settle(reject, new CaptureError('WORKER', 'A message from the parsing Worker could not be read.'));
     };
-    const port = prefault ? faultPort(worker) : null;
-    worker.postMessage({ type: 'open', source: input, maxBytes, wasmModule, faultPort: port }, port ? [port] : []);
+    worker.postMessage({ type: 'open', source: input, maxBytes, wasmModule });
   });
 }

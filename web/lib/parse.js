@@ -13,7 +13,6 @@ import { dropModule } from './loader.js';
 export const FEED_BYTES = 1 << 20; // the staging buffer: 1 MiB
 const DRAIN_BYTES = 4 << 20; // the rows leave the heap after about this much input
 const PROGRESS_MS = 50; // onProgress at most this often (and so at least every 100 ms)
-const PREFAULT_WAIT_MS = 20_000; // the faulter answers in ms; past this it is taken for lost
 
 // Runs fn against the module; anything it throws (out of memory, a trap) leaves the instance in an
 // unknown state, so the instance is dropped and the error becomes a CaptureError.
@@ -31,20 +30,18 @@ export class Feeder {
   // sizeHint: the input's exact size where it is certain (a Blob, a buffer), else 0. The reader
   // reserves its columns once from it; a claimed size (Content-Length) must not be passed.
   // drainBytes: how much input between the rows' leaving the heap (tests make it small).
-  // prefault: see Assembler (assemble.js), or null.
-  constructor(module, sizeHint = 0, drainBytes = DRAIN_BYTES, prefault = null) {
+  constructor(module, sizeHint = 0, drainBytes = DRAIN_BYTES) {
     this.module = module;
     this.reader = guarded(() => new module._Reader(FEED_BYTES, sizeHint || 0));
     this.ptr = this.reader._buffer();
     this.size = this.reader._bufferSize();
     this.broken = false;
-    this.assembler = new Assembler(prefault);
+    this.assembler = new Assembler();
     this.undrained = 0; // bytes fed since the rows last left the heap
     // Where the time went (ms), for the benchmark: reading the input, the reader's feeds (with
-    // the copies out), the copies out alone, waiting for the prefaulter at the end.
-    this.stats = { readMs: 0, feedMs: 0, copyMs: 0, waitMs: 0, blocks: 0, prefaultedRows: 0 };
+    // the copies out), the copies out alone (the first write to fresh memory is most of it).
+    this.stats = { readMs: 0, feedMs: 0, copyMs: 0, blocks: 0 };
     this.drainBytes = drainBytes;
-    this.prefaultWaitMs = PREFAULT_WAIT_MS;
   }
 
   // Feeds bytes of any length. Returns false once the reader has an error.
@@ -58,18 +55,14 @@ export class Feeder {
         module.HEAPU8.set(piece, ptr);
         if (!reader._feed(piece.length)) return false;
         this.undrained += piece.length;
-        // The first rows leave at once: the arrays are then made (and sent to be prefaulted)
-        // early, from the estimate.
-        if (this.undrained >= this.drainBytes || !this.assembler.arrays) this.drain();
+        if (this.undrained >= this.drainBytes) this.drain();
       }
       return true;
     });
   }
 
-  // Moves the rows read so far out of the heap into the assembler, unless its arrays are away
-  // (then the rows stay in the reader until a later feed).
+  // Moves the rows read so far out of the heap into the assembler.
   drain() {
-    if (this.assembler.busy) return;
     this.undrained = 0;
     const { reader } = this;
     const t0 = performance.now();
@@ -88,14 +81,7 @@ export class Feeder {
   }
 
   // The capture: every typed array in it is a copy, none is a view into the heap.
-  async take() {
-    const t0 = performance.now();
-    if (!(await within(this.assembler.settle(), this.prefaultWaitMs))) {
-      // The arrays went to the faulter Worker and did not come back: a clear error, not a hang.
-      throw new CaptureError('INTERNAL', 'The faulter Worker did not give the arrays back; try again.');
-    }
-    this.stats.waitMs = performance.now() - t0;
-    this.stats.prefaultedRows = this.assembler.prefaultedRows;
+  take() {
     return this.call(() => {
       const skeleton = this.reader._take();
       return this.assembler.finish(skeleton, this.reader._blockArrays());
@@ -115,15 +101,6 @@ export class Feeder {
     // A module that threw is dropped whole; deleting into it could fail again.
     if (!this.broken) this.reader.delete();
   }
-}
-
-// True when the promise settles within ms, false after.
-function within(promise, ms) {
-  let timer;
-  const late = new Promise((resolve) => {
-    timer = setTimeout(() => resolve(false), ms);
-  });
-  return Promise.race([promise.then(() => true), late]).finally(() => clearTimeout(timer));
 }
 
 function readerError(e) {
@@ -147,19 +124,17 @@ export function progressReporter(onProgress, bytesTotal) {
 }
 
 // Parses an (async) iterable of Uint8Array chunks. bytesTotal: the expected size, or null.
-// drainBytes, prefault: see Feeder. onStats(Feeder.stats) after a parse that succeeded.
+// drainBytes: see Feeder. onStats(Feeder.stats) after a parse that succeeded.
 export async function parseChunks(module, chunks, options = {}) {
-  const { bytesTotal = null, exactSize = false, onProgress, signal, drainBytes, prefault, onStats } = options;
+  const { bytesTotal = null, exactSize = false, onProgress, signal, drainBytes, onStats } = options;
   if (signal && signal.aborted) throw cancelledError(signal);
   const report = progressReporter(onProgress, bytesTotal);
-  const feeder = new Feeder(module, exactSize ? bytesTotal : 0, drainBytes, prefault);
-  if (options.prefaultWaitMs) feeder.prefaultWaitMs = options.prefaultWaitMs; // tests
+  const feeder = new Feeder(module, exactSize ? bytesTotal : 0, drainBytes);
   try {
     report(0, true);
     let bytesDone = 0;
     const { stats } = feeder;
     let t = performance.now();
-    let lastTask = t;
     for await (const chunk of chunks) {
       const read = performance.now();
       stats.readMs += read - t;
@@ -170,16 +145,10 @@ export async function parseChunks(module, chunks, options = {}) {
       t = performance.now();
       stats.feedMs += t - read;
       if (!ok) break; // the source is cancelled by the loop's return()
-      // The prefaulter's messages are tasks: when the input arrives as fast as it is parsed, the
-      // loop would otherwise run on microtasks alone and never let them in.
-      if (feeder.assembler.busy || t - lastTask >= PROGRESS_MS) {
-        await nextTask();
-        t = lastTask = performance.now();
-      }
     }
     if (signal && signal.aborted) throw cancelledError(signal);
     feeder.finish();
-    const capture = await feeder.take();
+    const capture = feeder.take();
     report(bytesDone, true);
     if (onStats) onStats(stats);
     return capture;

@@ -1,8 +1,7 @@
 // The module Worker behind openCapture(): reads the File, Blob or URL as a stream, parses it in
 // the wasm reader, and posts the capture back with every typed array transferred, not copied.
 //
-// Protocol. In: { type: 'open', source: Blob | 'https://...', maxBytes, wasmModule, faultPort },
-// faultPort a MessagePort to the faulter Worker (prefault.js) or absent.
+// Protocol. In: { type: 'open', source: Blob | 'https://...', maxBytes, wasmModule }.
 // Out: { type: 'progress', bytesDone, bytesTotal } (at most every 50 ms), then either
 // { type: 'done', capture, heapBytes, stats } (stats: Feeder.stats, for the benchmark) or { type: 'error', error: CaptureError.toJSON() }.
 // One parse at a time. The page terminates the Worker to cancel, or afterwards when heapBytes (the
@@ -11,7 +10,6 @@
 import { CaptureError } from './errors.js';
 import { loadModule } from './loader.js';
 import { parseChunks } from './parse.js';
-import { portPrefaulter } from './prefault.js';
 import { openSource } from './source.js';
 import { transferList } from './transfer.js';
 
@@ -31,11 +29,9 @@ export async function handleOpen(data, post) {
     }
     const { chunks, bytesTotal, exactSize } = await openSource(data.source, { maxBytes: data.maxBytes });
     const onProgress = (p) => post({ type: 'progress', bytesDone: p.bytesDone, bytesTotal: p.bytesTotal });
-    const prefault = data.faultPort ? portPrefaulter(data.faultPort) : null;
     let stats = null;
     const onStats = (s) => (stats = s);
-    const capture = await parseChunks(module, chunks, { bytesTotal, exactSize, onProgress, prefault, onStats });
-    if (data.faultPort) data.faultPort.close();
+    const capture = await parseChunks(module, chunks, { bytesTotal, exactSize, onProgress, onStats });
     post({ type: 'done', capture, heapBytes: module._heapBytes(), stats }, transferList(capture));
   } catch (e) {
     post({ type: 'error', error: errorData(e) });
