@@ -27,8 +27,9 @@ function guarded(fn) {
 }
 
 export class Feeder {
-  // sizeHint: the input's exact size where it is certain (a Blob, a buffer), else 0. The reader
-  // reserves its columns once from it; a claimed size (Content-Length) must not be passed.
+  // sizeHint: the input's exact size where it is certain (a Blob, a buffer), else 0. The
+  // capture's arrays are sized once from it (the reader's row estimate); a claimed size
+  // (Content-Length) must not be passed.
   // drainBytes: how much input between the rows' leaving the heap (tests make it small).
   constructor(module, sizeHint = 0, drainBytes = DRAIN_BYTES) {
     this.module = module;
