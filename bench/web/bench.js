@@ -166,6 +166,19 @@ function drop() {
   kept = null;
 }
 
+// The floor under every contestant: the same arrays, allocated fresh and written once, with no
+// parsing at all. On machines where a page fault is expensive this is a large part of a parse.
+function floor(frames) {
+  const t0 = performance.now();
+  const out = emptyArrays(frames, 10);
+  out.frame.fill(1);
+  out.time.fill(1);
+  for (const b of out.bodies) for (const a of [b.x, b.y, b.z, ...b.angles, b.residual, b.rotation]) a.fill(1);
+  const ms = performance.now() - t0;
+  kept = out;
+  return { ms, frames };
+}
+
 // How long compiling the .wasm takes in this page (once per page; the first openCapture does it).
 async function compile() {
   const t0 = performance.now();
@@ -173,5 +186,5 @@ async function compile() {
   return performance.now() - t0;
 }
 
-window.bench = { load, loadBytes, dropBytes, ours, papa, d3, core, fingerprint, drop, compile };
+window.bench = { load, loadBytes, dropBytes, ours, papa, d3, core, floor, fingerprint, drop, compile };
 document.body.dataset.state = 'ready';

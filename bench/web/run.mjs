@@ -192,7 +192,7 @@ async function main() {
 
     // One measured run: time from the page, peak renderer RSS while it runs (sampled every 20 ms),
     // and, after a GC with the arrays still held, renderer RSS and the page's JS heap.
-    async function measure(name) {
+    async function measure(name, ...args) {
       await call('drop');
       await gc();
       const before = rss(pids());
@@ -202,7 +202,7 @@ async function main() {
       }, 20);
       let r;
       try {
-        r = await call(name);
+        r = await call(name, ...args);
       } finally {
         clearInterval(sampler);
       }
@@ -242,6 +242,10 @@ async function main() {
       await call('drop');
       const same = new Set(Object.values(prints).map((p) => JSON.stringify(p))).size === 1;
       console.log(`  same arrays from all three: ${same ? 'yes' : 'NO'} ${JSON.stringify(prints)}`);
+
+      // The floor: the arrays alone, allocated and written once in the page, no parsing.
+      const floorRuns = [];
+      for (let r = 0; r < n; r++) floorRuns.push(await measure('floor', file.frames));
 
       // Parse core, warm: parseCapture on bytes already in the page, in the page's thread.
       await call('loadBytes');
@@ -295,6 +299,11 @@ async function main() {
       console.log(`  parseCapture on bytes in memory, page thread, warm (reader + copies out): ${fmt(coreMs, 0)} ms, ` +
         `${fmt(summary.core.mbps)} MB/s; page wasm memory ${fmt(mb(summary.core.wasmHeap), 0)} MB`);
       if (summary.ours) console.log(`  drop-to-arrays (File -> typed arrays in the page, openCapture): ${fmt(summary.ours.ms / 1000, 2)} s`);
+      const floorMs = median(floorRuns.map((m) => m.ms));
+      summary.floor = { ms: floorMs };
+      const most = ['papa', 'd3'].filter((c) => summary[c]).map((c) => `${c} ${fmt(summary[c].ms / floorMs, 1)}x`).join(', ');
+      console.log(`  floor: the same arrays allocated fresh and written once, no parsing (page thread): ${fmt(floorMs, 0)} ms` +
+        `${summary.ours ? ` = ${fmt(100 * floorMs / summary.ours.ms, 0)}% of ours` : ''}${most ? `; no parser could beat the others by more than ${most}` : ''}`);
       console.log(`  arrays held at the end: ${fmt(mb(arraysBytes(file.frames)))} MB (frame, time, 10 x 16 Float64 channels)`);
       console.log('  (x ours: median time relative to ours; higher is slower. peak RSS: rise of the Chromium renderer' +
         ' processes (page + Workers) during the run; after: renderer RSS rise over the start of the run, after GC, with the arrays held;' +
