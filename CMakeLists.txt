@@ -22,41 +22,50 @@ if(SIXDOF_SANITIZE)
 endif()
 
 # The reader: portable C++, no Emscripten, no I/O beyond bytes.
-add_library(sixdof_core STATIC
+set(SIXDOF_CORE_SOURCES
   cpp/src/errors.cpp
   cpp/src/numbers.cpp
   cpp/src/reader.cpp
   cpp/src/text.cpp
 )
-target_include_directories(sixdof_core PUBLIC cpp/include PRIVATE cpp/src ${FAST_FLOAT_INCLUDE_DIR})
-if(NOT MSVC)
-  target_compile_options(sixdof_core PRIVATE -Wall -Wextra -Wpedantic)
-endif()
+function(sixdof_core_library name)
+  add_library(${name} STATIC ${SIXDOF_CORE_SOURCES})
+  target_include_directories(${name} PUBLIC cpp/include PRIVATE cpp/src ${FAST_FLOAT_INCLUDE_DIR})
+  if(NOT MSVC)
+    target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
+  endif()
+endfunction()
+sixdof_core_library(sixdof_core)
 
 if(EMSCRIPTEN)
-  # The one Embind bindings file. Output goes next to the JS API that loads it.
-  add_executable(sixdof_wasm cpp/wasm/bindings.cpp)
-  target_link_libraries(sixdof_wasm PRIVATE sixdof_core)
-  set_target_properties(sixdof_wasm PROPERTIES
-    OUTPUT_NAME sixdof
-    SUFFIX ".mjs"
-    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_SOURCE_DIR}/web/lib/wasm)
-  target_link_options(sixdof_wasm PRIVATE
-    --bind -O3
-    -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createSixdofModule
-    -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB
-    # No "node": Emscripten 3.1.6's Node path uses __dirname and require() (absent in an ES
-    # module) and installs process-wide uncaughtException/unhandledRejection handlers.
-    # web/lib/loader.js compiles the .wasm itself (fetch, or the file in Node) and hands the
-    # WebAssembly.Module to instantiateWasm, in the page and in each Worker.
-    -sENVIRONMENT=web,worker
-    -sINCOMING_MODULE_JS_API=instantiateWasm,wasmBinary,locateFile
-    -sFILESYSTEM=0 -sDYNAMIC_EXECUTION=0)
-  # SIMD128, with Emscripten's SSE2 headers: the reader's SSE2 field parse (cpp/src/numbers.h)
-  # compiles to wasm SIMD, about 1.25x the scalar reader. Every browser since 2023 runs it; the
-  # loader (web/lib/loader.js) says so where one does not.
-  target_compile_options(sixdof_core PRIVATE -O3 -msimd128 -msse2)
-  target_compile_options(sixdof_wasm PRIVATE -O3 -msimd128 -msse2)
+  # The wasm module, twice: with SIMD128 (Emscripten's SSE2 headers turn the reader's SSE2 field
+  # parse, cpp/src/numbers.h, into wasm SIMD: about 1.25x the scalar reader), and without, for
+  # browsers before wasm SIMD (Safari before 16.4). web/lib/loader.js picks one. The one Embind
+  # bindings file; the output goes next to the JS API that loads it.
+  sixdof_core_library(sixdof_core_scalar)
+  function(sixdof_wasm_module target output core)
+    add_executable(${target} cpp/wasm/bindings.cpp)
+    target_link_libraries(${target} PRIVATE ${core})
+    set_target_properties(${target} PROPERTIES
+      OUTPUT_NAME ${output}
+      SUFFIX ".mjs"
+      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_SOURCE_DIR}/web/lib/wasm)
+    target_link_options(${target} PRIVATE
+      --bind -O3
+      -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createSixdofModule
+      -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB
+      # No "node": Emscripten 3.1.6's Node path uses __dirname and require() (absent in an ES
+      # module) and installs process-wide uncaughtException/unhandledRejection handlers.
+      # web/lib/loader.js compiles the .wasm itself (fetch, or the file in Node) and hands the
+      # WebAssembly.Module to instantiateWasm, in the page and in each Worker.
+      -sENVIRONMENT=web,worker
+      -sINCOMING_MODULE_JS_API=instantiateWasm,wasmBinary,locateFile
+      -sFILESYSTEM=0 -sDYNAMIC_EXECUTION=0)
+    target_compile_options(${target} PRIVATE -O3 ${ARGN})
+    target_compile_options(${core} PRIVATE -O3 ${ARGN})
+  endfunction()
+  sixdof_wasm_module(sixdof_wasm sixdof sixdof_core -msimd128 -msse2)
+  sixdof_wasm_module(sixdof_wasm_scalar sixdof-scalar sixdof_core_scalar)
   return()
 endif()
 

@@ -8,13 +8,21 @@ cd "$(dirname "$0")/.."
 # (otherwise: "Cannot find module 'acorn'").
 export NODE_PATH=/usr/share/nodejs
 
-wasm=web/lib/wasm/sixdof.wasm
-mjs=web/lib/wasm/sixdof.mjs
+# With SIMD128 and without (for browsers before wasm SIMD); web/lib/loader.js picks one.
+outputs=(web/lib/wasm/sixdof.wasm web/lib/wasm/sixdof.mjs web/lib/wasm/sixdof-scalar.wasm web/lib/wasm/sixdof-scalar.mjs)
 
-if [[ "${1:-}" != "--force" && -f $wasm && -f $mjs ]]; then
-  stale=$(find cpp CMakeLists.txt \( -newer "$wasm" -o -newer "$mjs" \) -type f -print -quit)
+if [[ "${1:-}" != "--force" ]]; then
+  stale=""
+  for out in "${outputs[@]}"; do
+    if [[ ! -f $out ]]; then
+      stale="$out (missing)"
+      break
+    fi
+    stale=$(find cpp CMakeLists.txt -newer "$out" -type f -print -quit)
+    [[ -n $stale ]] && break
+  done
   if [[ -z $stale ]]; then
-    echo "build-wasm: $wasm is up to date"
+    echo "build-wasm: web/lib/wasm/ is up to date"
     exit 0
   fi
   echo "build-wasm: $stale changed, rebuilding"
@@ -30,5 +38,5 @@ ln -sfn /usr/include/fast_float "$deps/fast_float"
 emcmake cmake -S . -B build/wasm -DCMAKE_BUILD_TYPE=Release \
   -DFAST_FLOAT_INCLUDE_DIR="$PWD/$deps" -DSIXDOF_TESTS=OFF
 cmake --build build/wasm --parallel
-touch "$wasm" "$mjs" # cmake may find nothing to relink; the outputs are now as new as the sources
-ls -l "$wasm" "$mjs"
+touch "${outputs[@]}" # cmake may find nothing to relink; the outputs are now as new as the sources
+ls -l "${outputs[@]}"

@@ -128,6 +128,37 @@ describe('in Chromium', () => {
     expect(r.x).toBe(r.expectedX);
   });
 
+  it('a browser without wasm SIMD gets the scalar build, in the page and in the Worker, with the same arrays', async () => {
+    const old = await browser.newPage();
+    try {
+      // A browser before wasm SIMD (Safari before 16.4), as far as our feature test can tell.
+      await old.addInitScript(() => {
+        WebAssembly.validate = () => false;
+      });
+      const wasmRequests = [];
+      old.on('request', (r) => r.url().endsWith('.wasm') && wasmRequests.push(new URL(r.url()).pathname));
+      await old.goto(`${base}tests/web/browser/index.html`);
+      await old.waitForSelector('body[data-state="ready"]', { state: 'attached' });
+      const text = readFileSync(samplePath, 'latin1');
+      const fingerprint = async (p) => p.evaluate(async (text) => {
+        const c = await window.sixdof.openCapture(new File([text], 'two-bodies.tsv'));
+        const here = await window.sixdof.parseCapture(new TextEncoder().encode(text));
+        const sum = (cap) => [cap.frame, cap.time, ...cap.bodies.flatMap((b) => [b.x, b.rotation, b.tracked, ...b.angles.values])]
+          .map((a) => Array.from(a).join(',')).join(';');
+        return { worker: sum(c), page: sum(here), frames: c.frame.length };
+      }, text);
+      const scalar = await fingerprint(old);
+      const simd = await fingerprint(page);
+      expect(wasmRequests.some((u) => u.endsWith('/sixdof-scalar.wasm'))).toBe(true);
+      expect(wasmRequests.some((u) => u.endsWith('/sixdof.wasm'))).toBe(false);
+      expect(scalar.frames).toBe(3000);
+      expect(scalar.worker).toBe(simd.worker);
+      expect(scalar.page).toBe(simd.page);
+    } finally {
+      await old.close();
+    }
+  });
+
   it('reuses the idle Worker for the next file', async () => {
     const r = await page.evaluate(async () => {
       const { openCapture } = window.sixdof;

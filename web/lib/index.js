@@ -11,7 +11,7 @@
 // Every failure rejects with a CaptureError. The types are in index.d.ts.
 
 import { CaptureError, cancelledError } from './errors.js';
-import { compileWasm, loadModule } from './loader.js';
+import { compileWasm, isSimdModule, loadModule } from './loader.js';
 import { bufferChunks, parseChunks } from './parse.js';
 import { DEFAULT_MAX_BYTES, checkBlobSize, normalizeSource, openSource } from './source.js';
 
@@ -148,6 +148,6 @@ async function openInWorker(input, { onProgress, signal, maxBytes, onStats }) {
     worker.onmessageerror = () => {
       settle(reject, new CaptureError('WORKER', 'A message from the parsing Worker could not be read.'));
     };
-    worker.postMessage({ type: 'open', source: input, maxBytes, wasmModule });
+    worker.postMessage({ type: 'open', source: input, maxBytes, wasmModule, wasmSimd: isSimdModule(wasmModule) });
   });
 }

@@ -1,5 +1,5 @@
-// Loads the Emscripten module (web/lib/wasm/sixdof.mjs + sixdof.wasm, built by
-// scripts/build-wasm.sh).
+// Loads the Emscripten module (web/lib/wasm/sixdof.mjs + sixdof.wasm, or without wasm SIMD
+// sixdof-scalar.mjs + sixdof-scalar.wasm; built by scripts/build-wasm.sh).
 //
 // The .wasm is compiled once per thread into a WebAssembly.Module, which can be posted to a
 // Worker so each Worker only instantiates it (compiled code is shared, tier-ups included).
@@ -7,9 +7,7 @@
 // to the emitted asset; in Node the URL is a file: URL and the bytes are read from disk, because
 // Emscripten 3.1.6's own loading does not work in Node 20 ("Failed to parse URL" in fetch).
 
-import createSixdofModule from './wasm/sixdof.mjs';
-
-const wasmUrl = new URL('./wasm/sixdof.wasm', import.meta.url);
+import createSimdModule from './wasm/sixdof.mjs';
 
 let compiled = null; // Promise<WebAssembly.Module>
 let instance = null; // Promise<Emscripten module> for this thread
@@ -21,8 +19,7 @@ async function readWasmFromDisk(url) {
 }
 
 // The smallest module with a SIMD128 instruction (i8x16.splat, i8x16.popcnt), as
-// wasm-feature-detect has it. The reader is built with -msimd128 (its number fields are parsed
-// 16 bytes at a time): Chrome 91, Firefox 89, Safari 16.4 and later run it.
+// wasm-feature-detect has it. Chrome 91, Firefox 89 and Safari 16.4 and later run SIMD128.
 const SIMD_PROBE = new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0, 10, 10, 1, 8, 0, 65, 0, 253, 15, 253, 98, 11]);
 
 export function hasWasmSimd() {
@@ -33,13 +30,44 @@ export function hasWasmSimd() {
   }
 }
 
+// The reader is built twice (CMakeLists.txt): with SIMD128, its number fields parsed 16 bytes at
+// a time (about 1.25x faster), and without, for browsers before wasm SIMD. Each .wasm goes with
+// its own Emscripten glue. The page and its Workers run in the same browser, so they pick the same.
+function build() {
+  if (hasWasmSimd()) {
+    return { simd: true, url: new URL('./wasm/sixdof.wasm', import.meta.url) };
+  }
+  return { simd: false, url: new URL('./wasm/sixdof-scalar.wasm', import.meta.url) };
+}
+
+// Which build this thread loads: { simd, url }.
+export function wasmBuild() {
+  const { simd, url } = build();
+  return { simd, url: url.href };
+}
+
+const simdOf = new WeakMap(); // compiled WebAssembly.Module -> built with SIMD128
+
+// Whether a module from compileWasm() is the SIMD build (a Worker is told, with the module).
+export function isSimdModule(wasmModule) {
+  return simdOf.get(wasmModule) === true;
+}
+
+function glue(simd) {
+  return simd ? createSimdModule : import('./wasm/sixdof-scalar.mjs').then((m) => m.default);
+}
+
 async function compile() {
   if (typeof WebAssembly !== 'object') {
     throw new Error('this browser has no WebAssembly');
   }
-  if (!hasWasmSimd()) {
-    throw new Error('this browser lacks WebAssembly SIMD, which the parser needs (Chrome or Edge 91, Firefox 89, Safari 16.4 or later)');
-  }
+  const { simd, url: wasmUrl } = build();
+  const wasmModule = await compileFrom(wasmUrl);
+  simdOf.set(wasmModule, simd);
+  return wasmModule;
+}
+
+async function compileFrom(wasmUrl) {
   if (wasmUrl.protocol === 'file:') {
     return WebAssembly.compile(await readWasmFromDisk(wasmUrl));
   }
@@ -67,11 +95,12 @@ export function compileWasm() {
   return compiled;
 }
 
-async function instantiate(wasmModule) {
+async function instantiate(wasmModule, simd) {
   let fail;
   const failed = new Promise((_, reject) => {
     fail = reject;
   });
+  const createSixdofModule = await glue(simd);
   const ready = createSixdofModule({
     instantiateWasm(imports, receive) {
       WebAssembly.instantiate(wasmModule, imports).then(
@@ -85,10 +114,14 @@ async function instantiate(wasmModule) {
 }
 
 // The Emscripten module of this thread, from a given compiled module (a Worker gets it from the
-// page) or compiled here.
-export function loadModule(wasmModule) {
+// page, with simd: which build it is) or compiled here.
+export function loadModule(wasmModule, simd) {
   if (!instance) {
-    instance = (async () => instantiate(wasmModule || (await compileWasm())))().catch((e) => {
+    instance = (async () => {
+      if (wasmModule) return instantiate(wasmModule, simd === undefined ? isSimdModule(wasmModule) : simd);
+      const compiledHere = await compileWasm();
+      return instantiate(compiledHere, isSimdModule(compiledHere));
+    })().catch((e) => {
       instance = null;
       throw e;
     });

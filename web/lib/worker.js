@@ -1,7 +1,8 @@
 // The module Worker behind openCapture(): reads the File, Blob or URL as a stream, parses it in
 // the wasm reader, and posts the capture back with every typed array transferred, not copied.
 //
-// Protocol. In: { type: 'open', source: Blob | 'https://...', maxBytes, wasmModule }.
+// Protocol. In: { type: 'open', source: Blob | 'https://...', maxBytes, wasmModule, wasmSimd }
+// (wasmSimd: whether wasmModule is the SIMD128 build, web/lib/loader.js).
 // Out: { type: 'progress', bytesDone, bytesTotal } (at most every 50 ms), then either
 // { type: 'done', capture, heapBytes, stats } (stats: Feeder.stats, for the benchmark) or { type: 'error', error: CaptureError.toJSON() }.
 // One parse at a time. The page terminates the Worker to cancel, or afterwards when heapBytes (the
@@ -23,7 +24,7 @@ export async function handleOpen(data, post) {
   try {
     let module;
     try {
-      module = await loadModule(data.wasmModule);
+      module = await loadModule(data.wasmModule, data.wasmSimd);
     } catch (e) {
       throw new CaptureError('LOAD', `The WebAssembly parser could not be loaded (${e.message}).`);
     }
