@@ -398,14 +398,8 @@ struct Reader::Impl {
   }
 
   const char* find_eol(const char* p, const char* end) const {
-    if (endings == Endings::kLf) {
-      const void* hit = std::memchr(p, '\n', static_cast<size_t>(end - p));
-      return hit ? static_cast<const char*>(hit) : end;
-    }
-    if (endings == Endings::kCr) {
-      const void* hit = std::memchr(p, '\r', static_cast<size_t>(end - p));
-      return hit ? static_cast<const char*>(hit) : end;
-    }
+    if (endings == Endings::kLf) return text::find_byte(p, end, '\n');
+    if (endings == Endings::kCr) return text::find_byte(p, end, '\r');
     for (; p != end; ++p) {
       if (*p == '\n' || *p == '\r') return p;
     }
@@ -460,8 +454,7 @@ struct Reader::Impl {
         at_offset += 3;
       }
     }
-    if (const void* nul = std::memchr(b, 0, static_cast<size_t>(e - b))) {
-      const char* at = static_cast<const char*>(nul);
+    if (const char* at = text::find_byte(b, e, '\0'); at != e) {
       return fail(ErrorCode::kBinary, line, field_of(b, at), at_offset + static_cast<uint64_t>(at - b),
                   where(line, field_of(b, at)) +
                       "found a NUL byte: this is a binary file, not a QTM TSV text export.");
