@@ -1055,8 +1055,7 @@ struct Reader::Impl {
     if (total_rows() == kRowsForEstimate && options.size_hint > at_offset) {
       // Rows to come, from the bytes per row so far, with 3% to spare; if it falls short, the
       // columns grow by doubling from there.
-      const double per_row = static_cast<double>(at_offset - first_row_offset) / kRowsForEstimate;
-      const double rows = static_cast<double>(options.size_hint - first_row_offset) / std::max(per_row, 1.0);
+      const double rows = estimate_rows(options.size_hint, kRowsForEstimate, at_offset);
       store.reserve(static_cast<size_t>(rows * 1.03) + 16);  // a failure here is not an error yet
     }
     double* const* out = store.begin_row();
@@ -1216,6 +1215,14 @@ struct Reader::Impl {
 
   uint64_t blank_line_at = 0;
   uint64_t first_row_offset = 0;
+
+  // The rows an input of `size` bytes holds, from the bytes per row of the first `rows` rows,
+  // which end at byte `at`; 0 without a row to go by. An estimate: rows vary in length.
+  double estimate_rows(uint64_t size, uint64_t rows, uint64_t at) const {
+    if (rows == 0 || at <= first_row_offset || size <= first_row_offset) return 0;
+    const double per_row = std::max(static_cast<double>(at - first_row_offset) / static_cast<double>(rows), 1.0);
+    return static_cast<double>(size - first_row_offset) / per_row;
+  }
   static constexpr size_t kRowsForEstimate = 256;
 
   double type_code(std::string_view word) {
@@ -1459,7 +1466,9 @@ bool Reader::finish() { return impl_->finish(); }
 const Error& Reader::error() const { return impl_->error; }
 uint64_t Reader::bytes_read() const { return impl_->offset; }
 uint64_t Reader::rows_read() const { return impl_->total_rows(); }
-uint64_t Reader::data_offset() const { return impl_->total_rows() ? impl_->first_row_offset : impl_->offset; }
+double Reader::estimated_rows(uint64_t size) const {
+  return impl_->estimate_rows(size, impl_->total_rows(), impl_->offset);
+}
 Capture Reader::take_rows() { return impl_->take_rows(); }
 
 Capture Reader::take() {

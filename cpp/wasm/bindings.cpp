@@ -221,14 +221,9 @@ class JsReader {
   double bytes_read() const { return number(reader_->bytes_read()); }
   double rows_read() const { return number(reader_->rows_read()); }
 
-  // The rows the whole input holds, from the bytes per row so far (0 when the size is unknown
-  // or no row was read yet). An estimate: rows vary in length.
+  // The rows the whole input holds (0 when its size is unknown or no row was read yet).
   double estimated_rows() const {
-    const double rows = number(reader_->rows_read());
-    const double start = number(reader_->data_offset());
-    const double done = number(reader_->bytes_read()) - start;
-    if (!(size_hint_ > 0) || rows < 1 || done <= 0) return 0;
-    return rows * (size_hint_ - start) / done;
+    return size_hint_ > 0 ? reader_->estimated_rows(static_cast<uint64_t>(size_hint_)) : 0;
   }
 
   // Moves the rows read so far into the block (the previous block is freed); returns how many.

@@ -118,9 +118,8 @@ async function instantiate(wasmModule, simd) {
 export function loadModule(wasmModule, simd) {
   if (!instance) {
     instance = (async () => {
-      if (wasmModule) return instantiate(wasmModule, simd === undefined ? isSimdModule(wasmModule) : simd);
-      const compiledHere = await compileWasm();
-      return instantiate(compiledHere, isSimdModule(compiledHere));
+      const m = wasmModule || (await compileWasm());
+      return instantiate(m, simd ?? isSimdModule(m));
     })().catch((e) => {
       instance = null;
       throw e;

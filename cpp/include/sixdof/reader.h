@@ -65,9 +65,10 @@ class Reader {
   // Marker type codes index the final capture's type_names. Empty before the data rows.
   Capture take_rows();
 
-  // The byte offset of the first data row (bytes_read() before one is read), for estimating
-  // the rows of an input of known size.
-  uint64_t data_offset() const;
+  // The rows an input of `size` bytes holds, from the bytes per row read so far (the key block
+  // and header not counted); 0 before the first row. The same estimate sizes the columns from
+  // ReaderOptions::size_hint.
+  double estimated_rows(uint64_t size) const;
 
  private:
   struct Impl;
