@@ -178,6 +178,36 @@ for (const file of SAMPLES) {
   });
 }
 
+test('Names says what is shown: many markers open without names, ticking shows them all', async (ctx) => {
+  const page = await openPage(ctx);
+  const shownMarkerNames = () =>
+    page.evaluate(() => [...document.querySelectorAll('.scene-label.marker')].filter((e) => e.style.display !== 'none').length);
+  await afterOpen(page, () => chooseFile(page, join(ctx.root, SAMPLES[0])));
+  assert.equal(await page.locator('.scene-label.marker').count(), 53);
+  assert.equal(await page.isChecked('#labels'), false, 'Names is ticked but 53 marker names are hidden');
+  await page.evaluate(() => window.viewer.seek(1.2));
+  await sceneSample(page);
+  assert.equal(await shownMarkerNames(), 0);
+  await page.click('#labels');
+  await sceneSample(page);
+  const shown = await shownMarkerNames();
+  assert.ok(shown >= 45, `ticking Names showed ${shown} of 53 marker names`);
+  assert.ok(await page.locator('.scene-label.marker', { hasText: 'L_HEAD' }).isVisible());
+  await shoot(page, ctx, 'markers-names-1280x720.png');
+  // The choice carries to the next capture; a capture with few items opens with names on anyway.
+  await page.click('#labels');
+  await sceneSample(page);
+  assert.equal(await shownMarkerNames(), 0);
+  await afterOpen(page, () => chooseFile(page, join(ctx.root, DEMO)));
+  assert.equal(await page.isChecked('#labels'), false);
+  assert.equal(await page.locator('.scene-label.body').first().isVisible(), false);
+  await page.click('#labels');
+  await afterOpen(page, () => chooseFile(page, join(ctx.root, DEMO)));
+  assert.equal(await page.isChecked('#labels'), true);
+  assert.ok(await page.locator('.scene-label.body').first().isVisible());
+  noProblems(page);
+});
+
 test('a file dropped on the page opens', async (ctx) => {
   const page = await openPage(ctx);
   const text = readFileSync(join(ctx.root, SAMPLES[0]), 'latin1');

@@ -170,8 +170,7 @@ trail.addEventListener('input', () => {
 });
 const labelsBox = $('#labels');
 labelsBox.addEventListener('change', () => {
-  store.set('labels', labelsBox.checked);
-  store.set('markerLabels', labelsBox.checked && (store.model?.capture.markers?.length ?? 0) <= 60);
+  store.setLabels(labelsBox.checked);
 });
 store.on('capture', () => {
   labelsBox.checked = store.settings.labels;

@@ -584,7 +584,7 @@ export function createScene(container, { store, playhead, onNotice }) {
           colors[c + 3] = 0; // untracked: invisible where it last was, never drawn at the origin
         }
         const l = markers.labels[j];
-        l.visible = ok && store.settings.markerLabels;
+        l.visible = ok && store.settings.labels;
         if (ok) l.position.set(mk.x[i], mk.y[i], mk.z[i]);
       }
       markers.posAttr.needsUpdate = true;
@@ -685,7 +685,7 @@ export function createScene(container, { store, playhead, onNotice }) {
 
   const offCapture = store.on('capture', build);
   const offSettings = store.on('settings', (s, key) => {
-    if (key === 'labels' || key === 'markerLabels') applyLabelSettings();
+    if (key === 'labels') applyLabelSettings();
     if (key === 'follow') followPrev = null;
     update(currentIndex);
   });

@@ -18,6 +18,8 @@ export const COLORS = {
 export const BODY_COLORS = ['#4dabf7', '#ffa94d', '#69db7c', '#f783ac', '#b197fc', '#ffd43b', '#3bc9db', '#ff8787'];
 
 const DEFAULT_PLOTTED_ITEMS = 4; // items whose plots show on open; the rest wait in the list
+// Captures with more markers than this open with names off: dozens of names hide the points.
+const MAX_NAMED_MARKERS = 12;
 
 function countTracked(tracked) {
   let n = 0;
@@ -172,7 +174,10 @@ export function createStore() {
   let model = null;
   let visible = new Map();
   let camera = null;
-  const settings = { trailSeconds: 3, labels: true, markerLabels: false, follow: '' };
+  // `labels` is what the Names box shows and the scene draws; `namesWanted` is the user's last
+  // choice, which a capture with many markers overrides (off) until the user asks again.
+  const settings = { trailSeconds: 3, labels: true, follow: '' };
+  let namesWanted = true;
 
   return {
     on: hub.on,
@@ -189,7 +194,7 @@ export function createStore() {
       const limit = model.items.some((i) => i.type === 'channel') ? 8 : DEFAULT_PLOTTED_ITEMS;
       model.items.forEach((item, k) => item.groups.forEach((g) => visible.set(g.id, k < limit)));
       settings.follow = '';
-      settings.markerLabels = (capture.markers?.length ?? 0) > 0 && capture.markers.length <= 12;
+      settings.labels = namesWanted && (capture.markers?.length ?? 0) <= MAX_NAMED_MARKERS;
       hub.emit('capture', model);
       hub.emit('visible', visible);
       return model;
@@ -213,6 +218,11 @@ export function createStore() {
     },
     get camera() {
       return camera;
+    },
+    // The user ticked or cleared Names: shown now, and the default for the next capture.
+    setLabels(on) {
+      namesWanted = !!on;
+      this.set('labels', !!on);
     },
     set(key, value) {
       if (settings[key] === value) return;
