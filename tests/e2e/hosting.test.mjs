@@ -1,7 +1,8 @@
 // Offline (the service worker) and hosting: the built dist/ under a sub-path of a plain static
 // server (no vite), the demo and a ?url= capture from the same server.
 import assert from 'node:assert/strict';
-import { createReadStream, existsSync, statSync } from 'node:fs';
+import { cpSync, createReadStream, existsSync, mkdtempSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { createServer } from 'node:http';
 import { extname, join, normalize } from 'node:path';
 
@@ -93,4 +94,55 @@ test('hosting: dist/ under /sixdof-viewer/ of a plain static server opens the de
   await waitState(page, 'error');
   assert.match(await page.textContent('#notice'), /HTTP 404/);
   assert.deepEqual(problems.filter((p) => !/404|Failed to load resource/.test(p)), []);
+});
+
+test('offline: a new deploy replaces the cached viewer on the next visits and its old cache goes', async (ctx) => {
+  if (!ctx.distDir) return console.log('      skipped: needs the built site (not --dev)');
+  // A copy of dist/ that this test redeploys: a changed page and, as every real deploy, a
+  // service worker with a new VERSION (vite.config.js hashes the built files into it).
+  const site = mkdtempSync(join(tmpdir(), 'sixdof-deploy-'));
+  cpSync(ctx.distDir, site, { recursive: true });
+  const { server, url } = await staticServer(site, join(ctx.root, 'tests/data/samples'), '/v/');
+  const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 } });
+  ctx.cleanup = async () => {
+    await context.close();
+    await new Promise((ok) => server.close(ok));
+    rmSync(site, { recursive: true, force: true });
+  };
+  const page = await context.newPage();
+  const cacheKeys = () => page.evaluate(async () => (await caches.keys()).filter((k) => k.startsWith('sixdof-')));
+  await page.goto(`${url}/v/`);
+  await waitState(page, 'ready');
+  await page.evaluate(() => navigator.serviceWorker.ready);
+  await page.waitForFunction(async () => !!navigator.serviceWorker.controller || (await caches.keys()).length > 0);
+  const [oldKey] = await cacheKeys();
+  assert.ok(oldKey, 'no cache after the first visit');
+
+  const swFile = join(site, 'sw.js');
+  const sw = readFileSync(swFile, 'utf8');
+  const version = /const VERSION = '([^']+)'/.exec(sw)?.[1];
+  assert.ok(version, 'dist/sw.js has no VERSION');
+  writeFileSync(swFile, sw.replace(`'${version}'`, `'${version}-next'`));
+  const indexFile = join(site, 'index.html');
+  writeFileSync(indexFile, readFileSync(indexFile, 'utf8').replace('</head>', '<meta name="deploy" content="next" /></head>'));
+
+  // The visit that finds the new worker may still be served the old page; within two visits
+  // the page is the new one, served from the new cache, and only that cache is left.
+  let deployed = false;
+  for (let visit = 0; visit < 4 && !deployed; visit++) {
+    await page.goto(`${url}/v/`);
+    await waitState(page, 'ready');
+    deployed = await page.evaluate(() => document.querySelector('meta[name=deploy]')?.content === 'next');
+    if (!deployed) await page.evaluate(() => navigator.serviceWorker.getRegistration().then((r) => r.update()).then(() => new Promise((ok) => setTimeout(ok, 500))));
+  }
+  assert.ok(deployed, 'four visits after a deploy still show the old page');
+  await page.waitForFunction((k) => caches.keys().then((keys) => !keys.includes(k)), oldKey, { timeout: 10_000 });
+  assert.deepEqual(await cacheKeys(), [`sixdof-${version}-next`]);
+  // And the new page is what opens offline.
+  await context.setOffline(true);
+  await page.reload();
+  await waitState(page, 'ready');
+  assert.equal(await page.evaluate(() => document.querySelector('meta[name=deploy]')?.content), 'next');
+  assert.equal((await page.evaluate(() => window.viewer.summary())).kind, '6D');
+  await context.setOffline(false);
 });
