@@ -159,6 +159,21 @@ describe('in Chromium', () => {
     }
   });
 
+  it('does not keep a Worker whose heap grew past 64 MB (a 16.7 MB line: about 89 MB): its memory goes back', async () => {
+    const r = await page.evaluate(async () => {
+      const { openCapture } = window.sixdof;
+      const text = await (await fetch('/tests/data/samples/synthetic-6d-two-bodies.tsv')).text();
+      const big = text.replace('DESCRIPTION\t--', `DESCRIPTION\t${'x'.repeat(16.7e6)}`);
+      const c = await openCapture(new File([big], 'long-line.tsv'));
+      const worker = window.workers.at(-1);
+      const afterBig = worker.terminated;
+      await openCapture(new File([text], 'small.tsv'));
+      return { description: c.metadata.description.length, afterBig, afterSmall: window.workers.at(-1).terminated,
+        fresh: window.workers.at(-1) !== worker };
+    });
+    expect(r).toEqual({ description: 16.7e6, afterBig: true, afterSmall: false, fresh: true });
+  });
+
   it('reuses the idle Worker for the next file', async () => {
     const r = await page.evaluate(async () => {
       const { openCapture } = window.sixdof;

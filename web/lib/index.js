@@ -60,11 +60,13 @@ export async function openCapture(source, options = {}) {
   return parseChunks(module, chunks, { bytesTotal, exactSize, onProgress, signal, onStats });
 }
 
-// One idle Worker is kept for the next openCapture (its wasm instance warm, its heap grown), but
-// only while its wasm memory is at most KEEP_HEAP_BYTES (wasm memory never shrinks: after a big
-// file the Worker is terminated to give the memory back) and for IDLE_MS at most.
-const KEEP_HEAP_BYTES = 256 * 1024 * 1024;
-const IDLE_MS = 30_000;
+// One idle Worker is kept for the next openCapture (its wasm instance and JS warm: a fresh Worker
+// adds 100-250 ms to a 10 MB open), but only while its wasm memory is at most KEEP_HEAP_BYTES
+// (wasm memory never shrinks; rows leave the heap block by block, so it is about 17 MB for any
+// file with lines of usual length: after a larger heap the Worker is terminated to give the memory
+// back) and for IDLE_MS at most (people look at a capture for minutes before opening the next).
+const KEEP_HEAP_BYTES = 64 * 1024 * 1024;
+const IDLE_MS = 5 * 60_000;
 let idle = null; // { worker, timer }
 
 function takeWorker() {
