@@ -2,7 +2,7 @@
 // contestant starts from the same File-like Blob and ends with the same typed arrays in this page:
 // frame (Int32Array), time, and per body x, y, z, three angles, residual (Float64Array) and the
 // rotation (Float64Array, 9 per frame).
-//   ours   openCapture(blob): Blob.stream() -> wasm reader in a module Worker -> arrays transferred
+//   ours   openCapture(blob) (and openCapture(file), the same bytes as a File read from disk): Blob.stream() -> wasm reader in a module Worker -> arrays transferred
 //   papa   Papa.parse(blob, { worker: true, dynamicTyping: true }) -> rows -> typed arrays
 //   d3     blob.text() -> d3.tsvParseRows(text, row => parseFloat...) -> typed arrays
 import { tsvParseRows } from 'd3-dsv';
@@ -76,10 +76,14 @@ function bodiesIn(headerRow) {
   return Math.floor((headerRow.length - 2 + 1) / (FIELDS + 1));
 }
 
-async function ours() {
+// fromDisk: the File that run.mjs put in the page's file input (what a drop or the file chooser
+// gives: read from disk by the browser), instead of the Blob fetched into memory.
+async function ours(fromDisk = false) {
   let stats = null;
+  const source = fromDisk ? document.querySelector('#file').files[0] : blob;
+  if (!source) throw new Error('no file in the input');
   const t0 = performance.now();
-  const c = await openCapture(blob, { onStats: (s) => (stats = s) });
+  const c = await openCapture(source, { onStats: (s) => (stats = s) });
   const ms = performance.now() - t0;
   kept = { frame: c.frame, time: c.time, bodies: c.bodies };
   return { ms, frames: c.frame.length, stats };

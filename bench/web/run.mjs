@@ -1,7 +1,8 @@
 #!/usr/bin/env node
 // The browser benchmark: our openCapture against PapaParse and d3-dsv, in one run, in headless
 // Chromium (Debian's, through playwright-core). Reports MB/s (medians), ratios, the warm
-// parse-core speed (parseCapture on bytes in memory), the drop-to-arrays time, and memory.
+// parse-core speed (parseCapture on bytes in memory), the drop-to-arrays time (a File read from
+// disk, as a drop gives), and memory.
 // It measures; it never passes or fails on timing.
 //
 //   node bench/web/run.mjs [--sizes 10,270] [--runs 5] [--big-runs 3] [--only ours,papa,d3]
@@ -219,14 +220,15 @@ async function main() {
       const n = file.size >= 100 ? bigRuns : runs;
       const bytes = await call('load', `data/${file.path.slice(outDir.length + 1)}`);
       console.log(`\n=== ${fmt(mb(bytes))} MB, 10 bodies, ${file.frames} frames: ${n} runs each, interleaved ===`);
-      const contestants = ['ours', 'papa', 'd3'].filter((c) => only.includes(c));
+      await page.setInputFiles('#file', file.path); // the same bytes as a File from disk, as a drop gives
+      const contestants = ['ours', 'papa', 'd3', 'disk'].filter((c) => only.includes(c === 'disk' ? 'ours' : c));
       const got = Object.fromEntries(contestants.map((c) => [c, []]));
       const prints = {};
       for (let r = 0; r < n; r++) {
         for (const c of contestants) {
           let m;
           try {
-            m = await measure(c);
+            m = c === 'disk' ? await measure('ours', true) : await measure(c);
           } catch (e) {
             m = { error: e.message.split('\n')[0] };
           }
@@ -241,7 +243,7 @@ async function main() {
       }
       await call('drop');
       const same = new Set(Object.values(prints).map((p) => JSON.stringify(p))).size === 1;
-      console.log(`  same arrays from all three: ${same ? 'yes' : 'NO'} ${JSON.stringify(prints)}`);
+      console.log(`  same arrays from every contestant: ${same ? 'yes' : 'NO'} ${JSON.stringify(prints)}`);
 
       // The floor: the arrays alone, allocated and written once in the page, no parsing.
       const floorRuns = [];
@@ -298,7 +300,10 @@ async function main() {
       }
       console.log(`  parseCapture on bytes in memory, page thread, warm (reader + copies out): ${fmt(coreMs, 0)} ms, ` +
         `${fmt(summary.core.mbps)} MB/s; page wasm memory ${fmt(mb(summary.core.wasmHeap), 0)} MB`);
-      if (summary.ours) console.log(`  drop-to-arrays (File -> typed arrays in the page, openCapture): ${fmt(summary.ours.ms / 1000, 2)} s`);
+      if (summary.disk) {
+        console.log(`  drop-to-arrays (a File read from disk, as a drop gives -> typed arrays in the page, openCapture): ` +
+          `${fmt(summary.disk.ms / 1000, 2)} s median, first ${fmt(summary.disk.first / 1000, 2)} s (from a Blob in memory: ${fmt(summary.ours.ms / 1000, 2)} s)`);
+      }
       const floorMs = median(floorRuns.map((m) => m.ms));
       summary.floor = { ms: floorMs };
       const most = ['papa', 'd3'].filter((c) => summary[c]).map((c) => `${c} ${fmt(summary[c].ms / floorMs, 1)}x`).join(', ');
