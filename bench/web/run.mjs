@@ -193,24 +193,10 @@ async function main() {
 
     // One measured run: time from the page, peak renderer RSS while it runs (sampled every 20 ms),
     // and, after a GC with the arrays still held, renderer RSS and the page's JS heap.
-    // After the previous run's arrays are dropped and collected, its memory (a terminated
-    // Worker's, say) can take a while to leave the renderer; wait until RSS is steady (within
-    // 4 MB over 300 ms, 6 s at most), or a later run's "after" would count it as freed by itself.
-    async function settle() {
-      let last = rss(pids());
-      for (let i = 0; i < 20; i++) {
-        await gc();
-        await new Promise((ok) => setTimeout(ok, 300));
-        const now = rss(pids());
-        if (Math.abs(now - last) < 4e6) return now;
-        last = now;
-      }
-      return last;
-    }
-
     async function measure(name, ...args) {
       await call('drop');
-      const before = await settle();
+      await gc();
+      const before = rss(pids());
       let peak = before;
       const sampler = setInterval(() => {
         peak = Math.max(peak, rss(pids()));
