@@ -287,6 +287,10 @@ async function main() {
         ` ${ratio.padStart(7)} ${`+${fmt(mb(s.peakRss), 0)}`.padStart(6)} MB ${`+${fmt(mb(s.afterRss), 0)}`.padStart(4)} MB` +
         ` ${fmt(mb(s.jsHeapAfter), 0).padStart(5)} MB`);
       const ratio = (s) => (summary.ours ? `${fmt(s.ms / summary.ours.ms, 2)}x` : '-');
+      // Freed memory can stay in the renderer (V8 and PartitionAlloc keep it; after PapaParse's
+      // 2.8 GB peak 1.5 GB stayed through GCs and a memory-pressure signal) and leave during a
+      // later contestant's run, whose "after" then reads low or negative. Say where that happened.
+      const leaked = contestants.filter((c) => got[c].some((m) => !m.error && m.afterRss < 0));
       if (summary.ours) {
         line('ours: openCapture (Worker, wasm)', summary.ours, '1.00');
         line('  ours, first call (cold Worker)', { ...summary.ours, ms: summary.ours.first, mbps: mb(bytes) / (summary.ours.first / 1000) },
@@ -310,6 +314,10 @@ async function main() {
       console.log(`  floor: the same arrays allocated fresh and written once, no parsing (page thread): ${fmt(floorMs, 0)} ms` +
         `${summary.ours ? ` = ${fmt(100 * floorMs / summary.ours.ms, 0)}% of ours` : ''}${most ? `; no parser could beat the others by more than ${most}` : ''}`);
       console.log(`  arrays held at the end: ${fmt(mb(arraysBytes(file.frames)))} MB (frame, time, 10 x 16 Float64 channels)`);
+      if (leaked.length) {
+        console.log(`  note: "after" of ${leaked.join(', ')} is understated: memory an earlier contestant had freed left the` +
+          ' renderer during its run (some runs read negative).');
+      }
       console.log('  (x ours: median time relative to ours; higher is slower. peak RSS: rise of the Chromium renderer' +
         ' processes (page + Workers) during the run; after: renderer RSS rise over the start of the run, after GC, with the arrays held;' +
         ' JS heap: JSHeapUsedSize of the page thread after GC, which does not count ArrayBuffer contents.)');
