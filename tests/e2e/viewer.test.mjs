@@ -208,6 +208,56 @@ test('Names says what is shown: many markers open without names, ticking shows t
   noProblems(page);
 });
 
+test('pointing at a marker names it; a click plots it and shows the Plots tab', async (ctx) => {
+  const page = await openPage(ctx);
+  await afterOpen(page, () => chooseFile(page, join(ctx.root, SAMPLES[0])));
+  await page.evaluate(() => window.viewer.seek(1.2));
+  await sceneSample(page);
+  // A marker that is not plotted yet (the first four items are) with no other marker within 6 px
+  // on screen: the pointer on it is nearer to it than to any other.
+  const target = await page.evaluate(() => {
+    const n = window.viewer.summary().items.length;
+    const pts = Array.from({ length: n }, (_, i) => window.viewer.screenPoint(`m${i}`));
+    for (let i = 4; i < n; i++) {
+      const p = pts[i];
+      if (p && pts.every((q, j) => j === i || !q || Math.hypot(q.x - p.x, q.y - p.y) > 6)) {
+        return { i, ...p, name: window.viewer.summary().items[i].name };
+      }
+    }
+    return null;
+  });
+  assert.ok(target, 'no marker stands apart on screen');
+  const tip = page.locator('.scene-tip');
+  assert.equal(await tip.isVisible(), false);
+  await page.mouse.move(target.x + 1, target.y);
+  await tip.waitFor({ state: 'visible', timeout: 5000 });
+  const text = await tip.textContent();
+  assert.ok(text.startsWith(target.name), `the tip says "${text}", not ${target.name}`);
+  assert.match(text, /-?\d+\.\d, -?\d+\.\d, -?\d+\.\d mm/);
+  assert.match(text, /click to plot/);
+  const card = page.locator(`.plot-card[data-group="m${target.i}:position"]`);
+  assert.equal(await card.count(), 0);
+  await page.click('#tab-channels');
+  await page.mouse.click(target.x + 1, target.y);
+  await card.waitFor({ state: 'visible', timeout: 5000 });
+  assert.equal(await page.getAttribute('#tab-plots', 'aria-selected'), 'true');
+  await page.waitForFunction((sel) => {
+    const c = document.querySelector(sel).getBoundingClientRect();
+    const list = document.querySelector('#panel-plots').getBoundingClientRect();
+    return c.top >= list.top - 1 && c.bottom <= list.bottom + 1;
+  }, `.plot-card[data-group="m${target.i}:position"]`, { timeout: 5000 });
+  assert.doesNotMatch(await tip.textContent(), /click to plot/);
+  // The new plot's playhead line is at the same time as the others' (it was at the left edge
+  // when a plot was mounted after its tab showed).
+  const lines = await page.evaluate(() => [...document.querySelectorAll('.plot-card .plot-playhead')].map((l) => Math.round(l.getBoundingClientRect().left)));
+  assert.ok(lines.length >= 2 && lines.every((x) => Math.abs(x - lines[0]) <= 1), `playhead lines at ${lines.join(', ')}`);
+  await shoot(page, ctx, 'marker-tip-1280x720.png');
+  // Away from every point: no tip.
+  await page.mouse.move(5, 300);
+  await tip.waitFor({ state: 'hidden', timeout: 5000 });
+  noProblems(page);
+});
+
 test('a file dropped on the page opens', async (ctx) => {
   const page = await openPage(ctx);
   const text = readFileSync(join(ctx.root, SAMPLES[0]), 'latin1');
@@ -482,6 +532,13 @@ test('names are text: <img onerror> in a body name and a file name runs nothing'
   assert.equal(await page.locator('svg[onload]').count(), 0);
   assert.equal(await page.locator('.scene-label.body', { hasText: evil }).count(), 1);
   assert.equal(await page.locator('.plot-item', { hasText: evil }).count(), 3);
+  // The 3D view's tip for that body, too.
+  const at = await page.evaluate(() => window.viewer.screenPoint('b0'));
+  assert.ok(at, 'the body is not drawn');
+  await page.mouse.move(at.x, at.y);
+  await page.locator('.scene-tip').waitFor({ state: 'visible', timeout: 5000 });
+  assert.equal(await page.textContent('.scene-tip strong'), evil);
+  assert.equal(await page.locator('img[src="x"]').count(), 0);
   assert.equal(await page.textContent('#file-name'), '<svg onload=alert(2)>.tsv');
   await page.click('#tab-info');
   assert.ok((await page.locator('#panel-info').textContent()).includes(evil));

@@ -13,6 +13,7 @@ export const SHORTCUTS = [
 
 export const GESTURES = [
   ['3D view', 'Drag to orbit, right-drag or two fingers to pan, wheel or pinch to zoom, double-click to frame'],
+  ['3D view', 'Point at a body or marker for its name and position; click or tap it to plot it'],
   ['Plot', 'Click to seek, drag to zoom a time range (playback loops over it), double-click to reset'],
   ['Plot', 'Shift-drag, or drag with a finger, to scrub'],
   ['Timeline', 'Click or drag to scrub'],

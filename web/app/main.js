@@ -190,6 +190,7 @@ function selectTab(tab) {
 }
 tabs.forEach((t) => t.addEventListener('click', () => selectTab(t)));
 selectTab(tabs[0]);
+store.on('reveal', () => selectTab($('#tab-plots'))); // a body or marker clicked in 3D: show its plot
 
 // --- Keyboard --------------------------------------------------------------------------------
 
@@ -240,6 +241,8 @@ window.viewer = {
   // Opens a File, Blob or URL through the same funnel as the page; resolves to summary(),
   // rejects with the error the page shows.
   load: (src) => opener.open(src).then(summary),
+  // Where an item ('b0' body, 'm3' marker) is drawn in the 3D view now, in client pixels, or null.
+  screenPoint: (id) => scene.screenPoint(id),
   summary,
   seek: (seconds) => playhead.seek(seconds),
   play: () => playhead.play(),

@@ -224,7 +224,9 @@ export function createPlots(container, { store, playhead }) {
         })),
       ],
       hooks: {
-        draw: [drawEvents],
+        // A new uPlot sets its scales and size a moment after it is made: place the playhead
+        // line after every draw, or a plot mounted late shows it at the wrong time.
+        draw: [drawEvents, () => placePlayhead(plot)],
         setSelect: [
           (u) => {
             const sel = { left: u.select.left, width: u.select.width }; // setSelect mutates u.select
@@ -409,6 +411,21 @@ export function createPlots(container, { store, playhead }) {
     lastRange = null;
   });
   store.on('visible', sync);
+  // After the Plots tab is shown (main.js switches to it on the same event), the card mounted
+  // and uPlot has sized it (one frame more), bring it into sight and highlight it.
+  store.on('reveal', (id) => {
+    requestAnimationFrame(() => {
+      const plot = plots.get(id);
+      if (!plot) return;
+      mount(plot); // the tab was hidden when the card was made
+      requestAnimationFrame(() => {
+        plot.card.scrollIntoView({ block: 'nearest' });
+        plot.card.classList.remove('revealed');
+        void plot.card.offsetWidth; // restart the highlight
+        plot.card.classList.add('revealed');
+      });
+    });
+  });
   playhead.on('time', (index) => {
     for (const plot of plots.values()) {
       placePlayhead(plot);

@@ -23,6 +23,8 @@ const MARKER_COLORS = {
   'Gap-filled': '#ffd43b',
 };
 const MARKER_DEFAULT = '#a5d8ff';
+const PICK_PX = 12; // how near the pointer a body origin or marker must be drawn to be pointed at
+const PICK_PX_TOUCH = 24;
 
 // 1, 2, 5 x 10^k at or above v.
 function niceStep(v) {
@@ -152,7 +154,7 @@ export function createScene(container, { store, playhead, onNotice }) {
     renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true, powerPreference: 'high-performance' });
   } catch {
     onNotice?.('The 3D view needs WebGL2, which this browser does not provide; the plots still work.');
-    return { dispose() {}, fit() {}, setView() {}, requestRender() {}, camera: () => null, available: false };
+    return { dispose() {}, fit() {}, setView() {}, requestRender() {}, camera: () => null, screenPoint: () => null, available: false };
   }
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   renderer.setSize(width(), height(), false);
@@ -203,6 +205,7 @@ export function createScene(container, { store, playhead, onNotice }) {
   function render() {
     renderer.render(scene, camera);
     labels.update(camera, width(), height());
+    if (pointer) showTip(); // the item under a still pointer moves with the playhead
   }
   controls.addEventListener('change', requestRender);
   // The camera pose is view state other modules share (the URL): published through the store.
@@ -245,6 +248,8 @@ export function createScene(container, { store, playhead, onNotice }) {
   }).observe(container);
 
   function clear() {
+    hovered = null;
+    tip.hidden = true;
     if (root) scene.remove(root);
     root = null;
     for (const d of disposables) d.dispose();
@@ -683,6 +688,116 @@ export function createScene(container, { store, playhead, onNotice }) {
 
   renderer.domElement.addEventListener('dblclick', fit);
 
+  // --- Hover and click: which body or marker is this? ------------------------------------------
+  // The nearest drawn body origin or tracked marker within PICK_PX of the pointer (on screen, so
+  // a far marker is as easy to point at as a near one) shows its name and position; a click on it
+  // plots its position (store.reveal). Touch: a tap does both.
+  const tip = document.createElement('div');
+  tip.className = 'scene-tip';
+  tip.hidden = true;
+  const tipName = document.createElement('strong');
+  const tipPos = document.createElement('span');
+  const tipHint = document.createElement('span');
+  tipHint.className = 'scene-tip-hint';
+  tip.append(tipName, tipPos, tipHint);
+  container.appendChild(tip);
+  let pointer = null; // { x, y, radius } in canvas pixels while the pointer is over the view
+  let hovered = null; // { item, x, y, z, sx, sy }
+
+  // Screen position of a world point in canvas pixels, or null behind the camera.
+  function toScreen(x, y, z) {
+    tmpVec.set(x, y, z).project(camera);
+    if (tmpVec.z < -1 || tmpVec.z > 1) return null;
+    return { sx: ((tmpVec.x + 1) / 2) * width(), sy: ((1 - tmpVec.y) / 2) * height() };
+  }
+
+  // Everything that can be pointed at now: { item, x, y, z } (mm).
+  function pickables() {
+    const out = [];
+    for (const b of bodies) {
+      if (!b.group.visible) continue;
+      const e = b.group.matrix.elements;
+      out.push({ item: b.item, x: e[12], y: e[13], z: e[14], ghost: !b.data.tracked[currentIndex] });
+    }
+    if (markers) {
+      for (let j = 0; j < markers.items.length; j++) {
+        if (markers.colors[4 * j + 3] === 0) continue; // untracked now: not drawn
+        const mk = markers.data[j];
+        out.push({ item: markers.items[j], x: mk.x[currentIndex], y: mk.y[currentIndex], z: mk.z[currentIndex] });
+      }
+    }
+    return out;
+  }
+
+  function pick(px, py, radius) {
+    let best = null;
+    let bestD = radius * radius;
+    for (const p of pickables()) {
+      const s = toScreen(p.x, p.y, p.z);
+      if (!s) continue;
+      const d = (s.sx - px) ** 2 + (s.sy - py) ** 2;
+      if (d <= bestD) {
+        bestD = d;
+        best = { ...p, ...s };
+      }
+    }
+    return best;
+  }
+
+  const fmt1 = (v) => (Number.isFinite(v) ? v.toFixed(1) : '–');
+  function showTip() {
+    hovered = pointer ? pick(pointer.x, pointer.y, pointer.radius) : null;
+    renderer.domElement.style.cursor = hovered ? 'pointer' : '';
+    if (!hovered) {
+      tip.hidden = true;
+      return;
+    }
+    tipName.textContent = hovered.item.label; // user text: never HTML
+    tipPos.textContent = `${fmt1(hovered.x)}, ${fmt1(hovered.y)}, ${fmt1(hovered.z)} mm${hovered.ghost ? ', last seen' : ''}`;
+    const plotted = store.isVisible(`${hovered.item.id}:position`);
+    tipHint.textContent = plotted ? '' : 'click to plot';
+    tipHint.hidden = plotted;
+    tip.hidden = false;
+    // Beside the point, kept inside the view.
+    const x = Math.min(hovered.sx + 14, width() - tip.offsetWidth - 4);
+    const y = Math.max(4, hovered.sy - tip.offsetHeight - 10);
+    tip.style.transform = `translate(${Math.max(4, x).toFixed(0)}px, ${y.toFixed(0)}px)`;
+  }
+
+  const canvasXY = (e) => {
+    const r = renderer.domElement.getBoundingClientRect();
+    return { x: e.clientX - r.left, y: e.clientY - r.top };
+  };
+  let down = null;
+  renderer.domElement.addEventListener('pointermove', (e) => {
+    if (e.buttons) {
+      // Orbiting or panning: no tip while the view moves under the pointer.
+      if (!tip.hidden) tip.hidden = true;
+      return;
+    }
+    pointer = { ...canvasXY(e), radius: e.pointerType === 'touch' ? PICK_PX_TOUCH : PICK_PX };
+    showTip();
+  });
+  renderer.domElement.addEventListener('pointerleave', () => {
+    pointer = null;
+    showTip();
+  });
+  renderer.domElement.addEventListener('pointerdown', (e) => {
+    down = { ...canvasXY(e), t: performance.now() };
+  });
+  renderer.domElement.addEventListener('pointerup', (e) => {
+    const at = canvasXY(e);
+    const click = down && Math.hypot(at.x - down.x, at.y - down.y) < 5 && performance.now() - down.t < 600;
+    down = null;
+    if (!click) return;
+    pointer = { ...at, radius: e.pointerType === 'touch' ? PICK_PX_TOUCH : PICK_PX };
+    showTip();
+    if (hovered) {
+      store.reveal(`${hovered.item.id}:position`);
+      showTip(); // the hint goes: it is plotted now
+    }
+  });
+
   const offCapture = store.on('capture', build);
   const offSettings = store.on('settings', (s, key) => {
     if (key === 'labels') applyLabelSettings();
@@ -701,6 +816,15 @@ export function createScene(container, { store, playhead, onNotice }) {
     setView,
     requestRender,
     camera: pose,
+    // Where a body's origin or a marker is drawn now, in client pixels ({ x, y }), or null when
+    // it is not drawn (untracked, behind the camera, or no such item).
+    screenPoint(itemId) {
+      const p = pickables().find((q) => q.item.id === itemId);
+      const s = p && toScreen(p.x, p.y, p.z);
+      if (!s) return null;
+      const r = renderer.domElement.getBoundingClientRect();
+      return { x: r.left + s.sx, y: r.top + s.sy };
+    },
     // The three.js pieces, for exporting pictures and video of the view (export.js).
     renderer,
     render,

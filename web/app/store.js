@@ -219,6 +219,12 @@ export function createStore() {
     get camera() {
       return camera;
     },
+    // Shows a plot group and asks the views to bring it into sight (a click on a body or marker
+    // in the 3D view).
+    reveal(id) {
+      this.setVisible(id, true);
+      hub.emit('reveal', id);
+    },
     // The user ticked or cleared Names: shown now, and the default for the next capture.
     setLabels(on) {
       namesWanted = !!on;
