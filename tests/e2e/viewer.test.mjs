@@ -138,6 +138,22 @@ async function shoot(page, ctx, name) {
   await page.screenshot({ path: join(ctx.artifacts, name) });
 }
 
+// A marker that is not plotted yet (the first four items are) with no other marker within 6 px
+// on screen: a pointer on it is nearer to it than to any other. { i, x, y, name } or null.
+function apartMarker(page) {
+  return page.evaluate(() => {
+    const n = window.viewer.summary().items.length;
+    const pts = Array.from({ length: n }, (_, i) => window.viewer.screenPoint(`m${i}`));
+    for (let i = 4; i < n; i++) {
+      const p = pts[i];
+      if (p && pts.every((q, j) => j === i || !q || Math.hypot(q.x - p.x, q.y - p.y) > 6)) {
+        return { i, ...p, name: window.viewer.summary().items[i].name };
+      }
+    }
+    return null;
+  });
+}
+
 function noProblems(page) {
   assert.deepEqual(page.problems, [], 'the page reported errors');
 }
@@ -213,19 +229,7 @@ test('pointing at a marker names it; a click plots it and shows the Plots tab', 
   await afterOpen(page, () => chooseFile(page, join(ctx.root, SAMPLES[0])));
   await page.evaluate(() => window.viewer.seek(1.2));
   await sceneSample(page);
-  // A marker that is not plotted yet (the first four items are) with no other marker within 6 px
-  // on screen: the pointer on it is nearer to it than to any other.
-  const target = await page.evaluate(() => {
-    const n = window.viewer.summary().items.length;
-    const pts = Array.from({ length: n }, (_, i) => window.viewer.screenPoint(`m${i}`));
-    for (let i = 4; i < n; i++) {
-      const p = pts[i];
-      if (p && pts.every((q, j) => j === i || !q || Math.hypot(q.x - p.x, q.y - p.y) > 6)) {
-        return { i, ...p, name: window.viewer.summary().items[i].name };
-      }
-    }
-    return null;
-  });
+  const target = await apartMarker(page);
   assert.ok(target, 'no marker stands apart on screen');
   const tip = page.locator('.scene-tip');
   assert.equal(await tip.isVisible(), false);
@@ -622,5 +626,13 @@ test('screenshots at phone size (390x844, touch): demo and 3D markers', async (c
   await afterOpen(page, () => page.setInputFiles('#file-input', join(ctx.root, SAMPLES[0])));
   await page.evaluate(() => window.viewer.seek(1.2));
   await shoot(page, ctx, 'markers-3d-390x844.png');
+  // A tap on a marker plots it.
+  await sceneSample(page);
+  const target = await apartMarker(page);
+  assert.ok(target, 'no marker stands apart on screen');
+  await page.touchscreen.tap(target.x, target.y);
+  const card = page.locator(`.plot-card[data-group="m${target.i}:position"]`);
+  await card.waitFor({ state: 'visible', timeout: 5000 });
+  assert.match(await card.textContent(), new RegExp(target.name));
   noProblems(page);
 });
