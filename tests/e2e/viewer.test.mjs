@@ -194,7 +194,7 @@ for (const file of SAMPLES) {
   });
 }
 
-test('Names says what is shown: many markers open without names, ticking shows them all', async (ctx) => {
+test('Names says what is shown: many markers open without names; ticked, as many as fit without overlap', async (ctx) => {
   const page = await openPage(ctx);
   const shownMarkerNames = () =>
     page.evaluate(() => [...document.querySelectorAll('.scene-label.marker')].filter((e) => e.style.display !== 'none').length);
@@ -206,9 +206,26 @@ test('Names says what is shown: many markers open without names, ticking shows t
   assert.equal(await shownMarkerNames(), 0);
   await page.click('#labels');
   await sceneSample(page);
+  // As many names as fit without overlapping, the first in file order first.
   const shown = await shownMarkerNames();
-  assert.ok(shown >= 45, `ticking Names showed ${shown} of 53 marker names`);
+  assert.ok(shown >= 6 && shown < 53, `ticking Names showed ${shown} of 53 marker names`);
   assert.ok(await page.locator('.scene-label.marker', { hasText: 'L_HEAD' }).isVisible());
+  const overlaps = await page.evaluate(() => {
+    const r = [...document.querySelectorAll('.scene-label.marker')].filter((e) => e.style.display !== 'none').map((e) => e.getBoundingClientRect());
+    let n = 0;
+    for (let i = 0; i < r.length; i++) for (let j = i + 1; j < r.length; j++) {
+      if (r[i].left < r[j].right && r[j].left < r[i].right && r[i].top < r[j].bottom && r[j].top < r[i].bottom) n++;
+    }
+    return n;
+  });
+  assert.equal(overlaps, 0, 'shown marker names overlap');
+  // Closer in, more of them fit.
+  const figure = await page.evaluate(() => window.viewer.screenPoint('m20'));
+  await page.mouse.move(figure.x, figure.y);
+  for (let k = 0; k < 6; k++) await page.mouse.wheel(0, -300);
+  await sceneSample(page);
+  const closer = await shownMarkerNames();
+  assert.ok(closer > shown, `zoomed in: ${closer} names, ${shown} before`);
   await shoot(page, ctx, 'markers-names-1280x720.png');
   // The choice carries to the next capture; a capture with few items opens with names on anyway.
   await page.click('#labels');

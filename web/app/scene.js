@@ -38,7 +38,9 @@ function formatMM(mm) {
 }
 
 // DOM labels projected from world positions: crisp text at any size, set with textContent only
-// (names are user text from the file).
+// (names are user text). Labels added with { declutter: true } (marker names) show only where they
+// do not overlap one shown before them, in the order they were added: dozens of names on a small
+// figure stay readable instead of piling up.
 function createLabelLayer(parent) {
   const layer = document.createElement('div');
   layer.className = 'scene-labels';
@@ -46,12 +48,12 @@ function createLabelLayer(parent) {
   const labels = new Set();
   const v = new THREE.Vector3();
   return {
-    add(text, className = '') {
+    add(text, className = '', { declutter = false } = {}) {
       const el = document.createElement('span');
       el.className = `scene-label ${className}`;
       el.textContent = text;
       layer.appendChild(el);
-      const label = { el, position: new THREE.Vector3(), visible: true, dx: 0, dy: 0 };
+      const label = { el, position: new THREE.Vector3(), visible: true, dx: 0, dy: 0, declutter, w: 0, h: 0 };
       labels.add(label);
       return label;
     },
@@ -64,19 +66,37 @@ function createLabelLayer(parent) {
       labels.clear();
     },
     update(camera, width, height) {
+      const placed = []; // [x0, y0, x1, y1] of the decluttered labels shown so far
+      const hide = (l) => {
+        if (l.el.style.display !== 'none') l.el.style.display = 'none';
+      };
       for (const l of labels) {
         if (!l.visible) {
-          if (l.el.style.display !== 'none') l.el.style.display = 'none';
+          hide(l);
           continue;
         }
         v.copy(l.position).project(camera);
         if (v.z > 1 || v.z < -1 || Math.abs(v.x) > 1.2 || Math.abs(v.y) > 1.2) {
-          l.el.style.display = 'none';
+          hide(l);
           continue;
         }
-        l.el.style.display = '';
         const x = ((v.x + 1) / 2) * width + l.dx;
         const y = ((1 - v.y) / 2) * height + l.dy;
+        if (l.declutter) {
+          if (!l.w) {
+            // Measured once, the first time it is shown (the text never changes).
+            l.el.style.display = '';
+            l.w = l.el.offsetWidth;
+            l.h = l.el.offsetHeight;
+          }
+          const box = [x - 2, y - 1, x + l.w + 2, y + l.h + 1];
+          if (placed.some((b) => box[0] < b[2] && b[0] < box[2] && box[1] < b[3] && b[1] < box[3])) {
+            hide(l);
+            continue;
+          }
+          placed.push(box);
+        }
+        if (l.el.style.display !== '') l.el.style.display = '';
         l.el.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
       }
     },
@@ -463,7 +483,7 @@ export function createScene(container, { store, playhead, onNotice }) {
       root.add(points);
       const typeColors = (capture.typeNames ?? []).map((name) => new THREE.Color(MARKER_COLORS[name] ?? MARKER_DEFAULT));
       const markerLabels = markerItems.map((item) => {
-        const l = labels.add(item.label, 'marker');
+        const l = labels.add(item.label, 'marker', { declutter: true });
         l.dx = 8;
         l.dy = -8;
         return l;
