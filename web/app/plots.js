@@ -364,7 +364,6 @@ export function createPlots(container, { store, playhead }) {
     plot.u = new uPlot(makeOptions(plot, width), plotData(plot, width), plot.body);
     attachPointer(plot);
     legendAt(plot, playhead.index, false);
-    placePlayhead(plot);
   }
 
   function destroy(plot) {
@@ -399,7 +398,6 @@ export function createPlots(container, { store, playhead }) {
     for (const plot of plots.values()) {
       if (!plot.u) continue;
       plot.u.setData(plotData(plot, plot.width));
-      placePlayhead(plot);
     }
   }
 
@@ -455,7 +453,6 @@ export function createPlots(container, { store, playhead }) {
         plot.width = width;
         plot.u.setSize({ width, height: PLOT_HEIGHT });
         plot.u.setData(plotData(plot, width));
-        placePlayhead(plot);
       }
     }, 60);
   }).observe(list);
