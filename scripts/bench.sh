@@ -8,6 +8,8 @@ file=bench/out/synthetic-6d-10-bodies-100MB.tsv
 [[ -f $file ]] || build/native/sixdof synth -o "$file" --bodies 10 --mb 100
 printf '\n=== Native: sixdof bench (%s)\n' "$file"
 build/native/sixdof bench "$file" --runs "${SIXDOF_BENCH_RUNS:-7}"
+printf '\n=== Fresh memory on this machine (bench/native/first-touch.c)\n'
+cc -O2 -o bench/out/first-touch bench/native/first-touch.c && bench/out/first-touch
 if [[ -f bench/web/run.mjs ]]; then
   printf '\n=== Browser: headless Chromium\n'
   node bench/web/run.mjs "$@"
