@@ -73,6 +73,7 @@ export default {
       'three/examples/jsm/lines/LineSegmentsGeometry.js',
       'three/examples/jsm/lines/LineMaterial.js',
       'uplot',
+      'mediabunny',
     ],
   },
 };

@@ -7,6 +7,7 @@ import { createLabelLayer } from './labels.js';
 import { createPicker } from './picking.js';
 import { circleTexture } from './shapes.js';
 import { unavailableScene } from './unavailable.js';
+import { createVideoFrames } from './video-frames.js';
 import { createView } from './view.js';
 
 const DEFAULT_SCALE = { step: 100, major: 500 };
@@ -89,6 +90,14 @@ export function createScene(container, { store, playhead, onNotice }) {
     },
     snapshot: view.snapshot,
     captureStream: view.captureStream,
+    // Frames drawn now at width x height for the video export (scene/video-frames.js).
+    videoFrames: (width, height) =>
+      createVideoFrames(view, labels, {
+        width,
+        height,
+        pose: (i) => content && (content.update(i, store.settings), framing.follow()),
+        restore: () => update(playhead.index),
+      }),
     dispose() {
       offCapture();
       offSettings();

@@ -22,6 +22,8 @@ export function createLabelLayer(parent) {
       label.el.remove();
       labels.delete(label);
     },
+    // Every label ({ el, position, visible, dx, dy, declutter }), for scene/video-frames.js.
+    entries: () => labels,
     clear() {
       for (const l of labels) l.el.remove();
       labels.clear();

@@ -113,6 +113,7 @@ export function createView(container, { afterRender }) {
   }
 
   return {
+    renderer, // for scene/video-frames.js
     scene,
     camera,
     controls,

@@ -1,6 +1,8 @@
 // The Export menu: CSV of the range and the visible channels (ui/csv.js), PNG of the 3D view and
-// of the plots (asked of the scene and the plots), WebM video of the 3D view over the range.
+// of the plots (asked of the scene and the plots), video of the 3D view over the range: frame by
+// frame at capture time (ui/video-dialog.js), or recorded in real time where WebCodecs is absent.
 import { captureCsv } from './csv.js';
+import { canEncodeFrames, createVideoDialog } from './video-dialog.js';
 
 export function download(blob, name) {
   const url = URL.createObjectURL(blob);
@@ -17,8 +19,9 @@ export function download(blob, name) {
 // VP8 first: much cheaper to encode than VP9 in software, and every player reads it.
 export const VIDEO_TYPES = ['video/webm;codecs=vp8', 'video/webm;codecs=vp9', 'video/webm'];
 
-// Records the 3D view (scene.captureStream) while the playhead plays the range once, at the
-// current speed, for at least a second; a recording with no data is an error, not an empty file.
+// The fallback without WebCodecs: records the 3D view (scene.captureStream) while the playhead
+// plays the range once, at the current speed (wall-clock time, so a slow machine drops frames),
+// for at least a second; a recording with no data is an error, not an empty file.
 export function recordWebm(scene, playhead, { fps = 30 } = {}) {
   const cannot = () => Promise.reject(new Error('This browser cannot record video of the page.'));
   if (typeof MediaRecorder === 'undefined') return cannot();
@@ -71,6 +74,14 @@ export function createExport({ button, menu, store, playhead, scene, plots, toas
     const r = playhead.range;
     return r ? `_${r[0].toFixed(2)}-${r[1].toFixed(2)}s` : '';
   };
+  const video = createVideoDialog({
+    dialog: document.getElementById('video-dialog'),
+    store,
+    playhead,
+    scene,
+    title: () => store.model?.source.name ?? '',
+    save: (blob, ext) => download(blob, `${base()}${rangeTag()}.${ext}`),
+  });
   const actions = {
     csv: async () => {
       const m = store.model;
@@ -82,6 +93,7 @@ export function createExport({ button, menu, store, playhead, scene, plots, toas
     'plots-png': async () => download(await plots.image(1), `${base()}_plots.png`),
     'plots-png-2x': async () => download(await plots.image(2), `${base()}_plots@2x.png`),
     webm: async () => {
+      if (canEncodeFrames() || !scene.available) return video.open();
       toast.show('Recording the range…', 60_000);
       const blob = await recordWebm(scene, playhead);
       toast.show('Video ready');

@@ -1,0 +1,88 @@
+// Frames for the video export (ui/video.js): the 3D view drawn now, at a chosen size, for one frame
+// index, with where each shown name lands in that picture. Contract: begin() sizes the drawing
+// buffer to width x height at pixel ratio 1; draw(i) poses frame i and draws it synchronously (read
+// the canvas before yielding); end() gives the view its own size, pose and picture back.
+import * as THREE from 'three';
+
+// "-50% -100%" (a label's CSS translate) as fractions of its box, [-0.5, -1].
+function anchorOf(translate) {
+  const parts = String(translate || '').split(/\s+/).map((p) => (p.endsWith('%') ? Number.parseFloat(p) / 100 : 0));
+  return [parts[0] || 0, parts[1] || 0];
+}
+
+// The look of a label element, read once from the page's CSS (names are text, never HTML).
+function styleOf(el) {
+  const cs = getComputedStyle(el);
+  const ghost = el.classList.contains('ghost');
+  return {
+    kind: ['body', 'marker', 'axis', 'tick'].find((k) => el.classList.contains(k)) ?? 'tick',
+    text: el.textContent + (ghost && el.classList.contains('body') ? ' · not tracked' : ''),
+    color: cs.color,
+    border: cs.borderTopColor,
+    fontSize: Number.parseFloat(cs.fontSize) || 13,
+    fontWeight: cs.fontWeight || '400',
+    anchor: anchorOf(cs.translate),
+    ghost,
+  };
+}
+
+// view: scene/view.js; labels: scene/labels.js; pose(i): sets the content (and a follow) to frame
+// i without drawing; restore(): the view back at the playhead's frame.
+export function createVideoFrames(view, labels, { width, height, pose, restore }) {
+  const { renderer } = view;
+  const camera = new THREE.PerspectiveCamera();
+  const v = new THREE.Vector3();
+  const looks = new Map(); // label -> styleOf(label.el), read at first sight
+  let saved = null;
+
+  function names() {
+    const out = [];
+    for (const l of labels.entries()) {
+      if (!l.visible) continue;
+      v.copy(l.position).project(camera);
+      if (v.z > 1 || v.z < -1 || Math.abs(v.x) > 1.2 || Math.abs(v.y) > 1.2) continue;
+      let look = looks.get(l);
+      if (!look) looks.set(l, (look = styleOf(l.el)));
+      // The ghost state changes over time: read it each frame.
+      const ghost = l.el.classList.contains('ghost');
+      if (ghost !== look.ghost) looks.set(l, (look = styleOf(l.el)));
+      out.push({ ...look, x: ((v.x + 1) / 2) * width, y: ((1 - v.y) / 2) * height, dx: l.dx, dy: l.dy, declutter: l.declutter });
+    }
+    return out;
+  }
+
+  return {
+    width,
+    height,
+    canvas: renderer.domElement,
+    begin() {
+      saved = { ratio: renderer.getPixelRatio(), size: renderer.getSize(new THREE.Vector2()) };
+      renderer.setPixelRatio(1);
+      renderer.setSize(width, height, false);
+    },
+    // Frame i drawn into `canvas` now; returns the names shown, in output pixels:
+    // [{ text, kind, color, border, fontSize, fontWeight, anchor, x, y, dx, dy, declutter }].
+    draw(i) {
+      if (renderer.domElement.width !== width || renderer.domElement.height !== height) {
+        renderer.setPixelRatio(1); // the view was resized meanwhile
+        renderer.setSize(width, height, false);
+      }
+      pose(i);
+      camera.copy(view.camera);
+      camera.clearViewOffset(); // the toolbar is not in the video
+      camera.aspect = width / height;
+      camera.updateProjectionMatrix();
+      renderer.render(view.scene, camera);
+      return names();
+    },
+    end() {
+      if (!saved) return;
+      renderer.setPixelRatio(saved.ratio);
+      renderer.setSize(saved.size.x, saved.size.y, false);
+      saved = null;
+      view.resize();
+      restore();
+      view.render();
+    },
+  };
+}
