@@ -1,12 +1,16 @@
-// Export: CSV against the native CLI, PNG pictures, WebM video.
+// Export: CSV against the native CLI, PNG pictures with legends, video at capture time (read back
+// with mediabunny in Node: duration, frame count, size; one frame decoded in the page), Stop.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { ALL_FORMATS, BufferSource, EncodedPacketSink, Input } from 'mediabunny';
 
 export const tests = [];
-const test = (name, fn) => tests.push({ name, fn });
+// timeout: ms, for a test that needs more than the runner's default (software video encoding).
+const test = (name, fn, timeout) => tests.push({ name, fn, timeout });
+const VIDEO_TEST_MS = 300_000;
 
 const SAMPLE = 'tests/data/samples/qtm-3d-2016-dynamic.tsv';
 const waitState = (page, s, timeout = 30_000) => page.waitForFunction((x) => document.body.dataset.state === x, s, { timeout });
@@ -73,6 +77,81 @@ const colours = (page, bytes) =>
     return set.size;
   }, bytes.toString('base64'));
 
+// How many pixels of each '#rrggbb' colour the PNG's top `rows` rows hold, decoded by the browser.
+const colourCounts = (page, bytes, hexes, rows) =>
+  page.evaluate(
+    async ([b64, hexes, rows]) => {
+      const blob = new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' });
+      const bmp = await createImageBitmap(blob);
+      const c = new OffscreenCanvas(bmp.width, bmp.height);
+      const g = c.getContext('2d');
+      g.drawImage(bmp, 0, 0);
+      const d = g.getImageData(0, 0, c.width, Math.min(rows, c.height)).data;
+      const want = hexes.map((h) => Number.parseInt(h.trim().slice(1), 16));
+      const counts = want.map(() => 0);
+      for (let i = 0; i < d.length; i += 4) {
+        const n = want.indexOf((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+        if (n >= 0) counts[n]++;
+      }
+      return counts;
+    },
+    [bytes.toString('base64'), hexes, rows],
+  );
+
+// The video dialog from the Export menu, with these choices.
+async function videoDialog(page, { size, fps, format }) {
+  await page.click('#export-button');
+  await page.click('[data-export="webm"]');
+  await page.waitForSelector('#video-dialog[open] select[name=format] option', { state: 'attached' });
+  await page.selectOption('#video-dialog select[name=size]', size);
+  await page.selectOption('#video-dialog select[name=fps]', String(fps));
+  await page.waitForFunction((f) => [...document.querySelectorAll('#video-dialog select[name=format] option')].some((o) => o.value === f), format);
+  await page.selectOption('#video-dialog select[name=format]', format);
+}
+
+// Duration, size, frame count and codec of a video file, read with mediabunny; and its packets.
+async function readVideo(bytes) {
+  const input = new Input({ source: new BufferSource(bytes), formats: ALL_FORMATS });
+  const track = await input.getPrimaryVideoTrack();
+  const packets = [];
+  for await (const p of new EncodedPacketSink(track).packets()) packets.push(p);
+  return {
+    duration: await input.computeDuration(),
+    width: track.displayWidth,
+    height: track.displayHeight,
+    codec: track.codec,
+    config: await track.getDecoderConfig(),
+    packets,
+  };
+}
+
+// Frame `n` of the video decoded in the page by WebCodecs, as PNG bytes.
+async function decodeFrame(page, video, n) {
+  const { config, packets } = video;
+  const desc = config.description ? Buffer.from(config.description instanceof ArrayBuffer ? new Uint8Array(config.description) : new Uint8Array(config.description.buffer, config.description.byteOffset, config.description.byteLength)).toString('base64') : null;
+  const sent = packets.slice(0, n + 1).map((p) => ({ data: Buffer.from(p.data).toString('base64'), key: p.type === 'key', t: Math.round(p.timestamp * 1e6) }));
+  const url = await page.evaluate(
+    async ({ codec, codedWidth, codedHeight, desc, sent }) => {
+      const bytes = (b64) => Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+      const frames = [];
+      const dec = new VideoDecoder({ output: (f) => frames.push(f), error: (e) => frames.push(e) });
+      dec.configure({ codec, codedWidth, codedHeight, ...(desc ? { description: bytes(desc) } : {}) });
+      for (const p of sent) dec.decode(new EncodedVideoChunk({ type: p.key ? 'key' : 'delta', timestamp: p.t, data: bytes(p.data) }));
+      await dec.flush();
+      const last = frames[frames.length - 1];
+      if (!(last instanceof VideoFrame)) throw new Error(String(last));
+      const c = document.createElement('canvas');
+      c.width = last.displayWidth;
+      c.height = last.displayHeight;
+      c.getContext('2d').drawImage(last, 0, 0);
+      frames.forEach((f) => f.close?.());
+      return c.toDataURL('image/png');
+    },
+    { codec: config.codec, codedWidth: config.codedWidth, codedHeight: config.codedHeight, desc, sent },
+  );
+  return Buffer.from(url.split(',')[1], 'base64');
+}
+
 test('export: CSV of a whole 3D file equals `sixdof convert` value for value', async (ctx) => {
   const { page, dir } = await open(ctx);
   const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.click('#open-button')]);
@@ -118,7 +197,7 @@ test('export: CSV of a whole 3D file equals `sixdof convert` value for value', a
   assert.deepEqual(page.problems, []);
 });
 
-test('export: PNG of the plots and of the 3D view (2x) are real pictures; WebM of the range', async (ctx) => {
+test('export: PNG of the plots (with legends) and of the 3D view (2x) are real pictures', async (ctx) => {
   const { page, dir } = await open(ctx);
   const plots = await exportFile(page, dir, 'plots-png');
   const ps = pngSize(plots.bytes);
@@ -126,6 +205,15 @@ test('export: PNG of the plots and of the 3D view (2x) are real pictures; WebM o
   assert.ok(Math.abs(ps.width - cardWidth) <= 1, `plots PNG is ${ps.width} wide, the plots ${cardWidth}`);
   assert.ok(ps.height > 300);
   assert.ok((await colours(page, plots.bytes)) > 20, 'the plots PNG is (nearly) one colour');
+  // The legend: each series colour of the first plot, exactly, in the band above its plot.
+  const want = await page.evaluate(() => [...document.querySelectorAll('.plot-card')[0].querySelectorAll('.legend-item')].map((b) => b.style.getPropertyValue('--c')));
+  assert.ok(want.length >= 2, `the first plot has ${want.length} series`);
+  const found = await colourCounts(page, plots.bytes, want, 60);
+  want.forEach((c, n) => assert.ok(found[n] >= 50, `legend colour ${c}: ${found[n]} pixels in the heading band`));
+  const two = await exportFile(page, dir, 'plots-png-2x');
+  const found2 = await colourCounts(page, two.bytes, want, 120);
+  want.forEach((c, n) => assert.ok(found2[n] >= 200, `2x legend colour ${c}: ${found2[n]} pixels`));
+  writeFileSync(join(ctx.artifacts, 'export-plots.png'), plots.bytes);
 
   const scene = await exportFile(page, dir, 'scene-png-2x');
   const ss = pngSize(scene.bytes);
@@ -140,36 +228,74 @@ test('export: PNG of the plots and of the 3D view (2x) are real pictures; WebM o
   const one = pngSize((await exportFile(page, dir, 'scene-png')).bytes);
   assert.equal(one.width, css.w);
 
-  // Video: half a second of range at 1x.
-  await page.evaluate(() => window.viewer.setRange(2, 2.5));
-  const canRecord = await page.evaluate(() => typeof MediaRecorder !== 'undefined' && ['video/webm;codecs=vp8', 'video/webm;codecs=vp9', 'video/webm'].some((t) => MediaRecorder.isTypeSupported(t)));
-  if (!canRecord) {
-    console.log('      WebM skipped: this Chromium has no WebM MediaRecorder');
-  } else {
-    // Either a download, or the page says it could not record (headless Chromium on software
-    // WebGL sometimes delivers no frames to MediaRecorder): then skip with the reason.
-    await page.click('#export-button');
-    const got = await Promise.race([
-      page.waitForEvent('download', { timeout: 60_000 }).then((dl) => ({ dl })),
-      page.waitForFunction(() => /Export failed/.test(document.querySelector('#notice').textContent) && !document.querySelector('#notice').hidden, null, { timeout: 60_000 }).then(() => ({ failed: true })),
-      page.click('[data-export="webm"]').then(() => new Promise(() => {})),
-    ]);
-    if (got.failed) {
-      const why = await page.textContent('#notice');
-      assert.match(why, /recorded no video|cannot encode/, why);
-      console.log(`      WebM assertion skipped: ${why.replace(/\s+/g, ' ').trim()}`);
-    } else {
-      const path = join(dir, got.dl.suggestedFilename());
-      await got.dl.saveAs(path);
-      const bytes = readFileSync(path);
-      assert.match(got.dl.suggestedFilename(), /\.webm$/);
-      assert.ok(bytes.length > 1000, `the video is ${bytes.length} bytes`);
-      assert.deepEqual([...bytes.subarray(0, 4)], [0x1a, 0x45, 0xdf, 0xa3], 'not a WebM (EBML) file');
-      console.log(`      WebM: ${bytes.length} bytes`);
-    }
-    assert.equal((await page.evaluate(() => window.viewer.state())).loop, false);
-  }
   await page.click('#export-button');
   await page.screenshot({ path: join(ctx.artifacts, 'export-menu-1280x720.png') });
+  assert.deepEqual(page.problems, []);
+});
+
+// One 2 s range at 25 fps exported as `format` at `size`: the file read back in Node.
+async function videoOfRange(ctx, { format, size, expect }) {
+  const { page, dir } = await open(ctx);
+  await page.evaluate(() => window.viewer.setRange(1, 3));
+  await videoDialog(page, { size, fps: 25, format: 'webm' });
+  const offered = await page.evaluate(() => [...document.querySelectorAll('#video-dialog select[name=format] option')].map((o) => o.value));
+  if (!offered.includes(format)) {
+    assert.notEqual(format, 'webm', 'WebM/VP9 is not offered');
+    console.log(`      ${format}: this Chromium does not encode it (${offered.join(', ')} offered); skipped`);
+    return;
+  }
+  await page.selectOption('#video-dialog select[name=format]', format);
+  const [w, h] = expect ?? (await page.evaluate(() => [2 * Math.floor(document.querySelector('.scene-canvas').clientWidth / 2), 2 * Math.floor(document.querySelector('.scene-canvas').clientHeight / 2)]));
+  const t = performance.now();
+  const [dl] = await Promise.all([page.waitForEvent('download', { timeout: VIDEO_TEST_MS - 30_000 }), page.click('#video-dialog .video-start')]);
+  const path = join(dir, dl.suggestedFilename());
+  await dl.saveAs(path);
+  const seconds = (performance.now() - t) / 1000;
+  assert.equal(dl.suggestedFilename(), `gimbal-aircraft_6D_1.00-3.00s.${format}`);
+  const v = await readVideo(readFileSync(path));
+  assert.ok(Math.abs(v.duration - 2) <= 1 / 25 + 1e-6, `${format}: the video is ${v.duration} s long`);
+  assert.equal(v.packets.length, 50, `${format}: ${v.packets.length} frames`);
+  assert.deepEqual([v.width, v.height], [w, h]);
+  assert.equal(v.codec, format === 'webm' ? 'vp9' : 'avc');
+  assert.equal(v.packets[0].type, 'key');
+  // Frame 25 shows t = 2.000 s; decoded, it is a picture with the scene and the captions.
+  const frame = await decodeFrame(page, v, 25);
+  writeFileSync(join(ctx.artifacts, `export-video-frame25.${format}.png`), frame);
+  assert.deepEqual(pngSize(frame), { width: w, height: h });
+  assert.ok((await colours(page, frame)) > 20, `${format}: the decoded frame is (nearly) one colour`);
+  console.log(`      ${format}: ${v.duration.toFixed(3)} s, ${v.packets.length} frames of ${w}x${h}, ${(readFileSync(path).length / 1e6).toFixed(2)} MB, encoded in ${seconds.toFixed(1)} s`);
+  assert.match(await page.textContent('#video-dialog .video-status'), /Done/);
+  await page.click('#video-dialog .video-cancel');
+  assert.equal(await page.evaluate(() => document.querySelector('#video-dialog').open), false);
+  assert.deepEqual((await page.evaluate(() => window.viewer.state())).range, [1, 3]);
+  const sizes = await page.evaluate(() => {
+    const c = document.querySelector('.scene-canvas');
+    return [c.width, Math.round(c.clientWidth * Math.min(devicePixelRatio, 2))];
+  });
+  assert.equal(sizes[0], sizes[1], 'the 3D view did not get its size back');
+  assert.deepEqual(page.problems, []);
+}
+
+test('export: video WebM/VP9 of a 2 s range at 25 fps is 2 s long, 50 frames of 1280x720', (ctx) => videoOfRange(ctx, { format: 'webm', size: '1280x720', expect: [1280, 720] }), VIDEO_TEST_MS);
+test('export: video MP4/H.264 of a 2 s range at 25 fps, at the view size', (ctx) => videoOfRange(ctx, { format: 'mp4', size: 'view' }), VIDEO_TEST_MS);
+
+test('export: Stop ends a video export with no download and the view as it was', async (ctx) => {
+  const { page } = await open(ctx);
+  await page.evaluate(() => window.viewer.seek(5));
+  const before = await page.evaluate(() => window.viewer.state().time);
+  await videoDialog(page, { size: '1920x1080', fps: 60, format: 'webm' });
+  const downloads = [];
+  page.on('download', (d) => downloads.push(d));
+  await page.click('#video-dialog .video-start');
+  await page.waitForFunction(() => /Frame [3-9]\d* of 960/.test(document.querySelector('#video-dialog .video-status').textContent), null, { timeout: 60_000 });
+  await page.screenshot({ path: join(ctx.artifacts, 'export-video-dialog-1280x720.png') });
+  await page.click('#video-dialog .video-cancel');
+  await page.waitForFunction(() => /Stopped/.test(document.querySelector('#video-dialog .video-status').textContent), null, { timeout: 30_000 });
+  await page.waitForTimeout(2000);
+  assert.equal(downloads.length, 0, 'a stopped export downloaded a file');
+  assert.equal(await page.evaluate(() => document.querySelector('#video-dialog').open), true);
+  assert.equal(await page.evaluate(() => document.querySelector('#video-dialog progress').hidden), true);
+  assert.equal(await page.evaluate(() => window.viewer.state().time), before, 'the playhead did not go back');
+  assert.equal(await page.evaluate(() => document.querySelector('#video-dialog .video-start').disabled), false);
   assert.deepEqual(page.problems, []);
 });

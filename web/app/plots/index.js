@@ -127,7 +127,8 @@ export function createPlots(container, { store, playhead }) {
     // The drawn plots as one PNG (plots/image.js), at `scale` times the screen's pixels.
     image(scale) {
       const drawn = order.filter((p) => p.u);
-      return plotsImage(drawn.map((p) => ({ card: p.card.el, canvas: p.u.ctx.canvas, heading: p.card.heading })), scale);
+      const series = (p) => p.group.series.map((s, k) => ({ label: s.label, color: s.color, shown: p.u.series[k + 1].show }));
+      return plotsImage(drawn.map((p) => ({ card: p.card.el, canvas: p.u.ctx.canvas, heading: p.card.heading, series: series(p) })), scale);
     },
   };
 }

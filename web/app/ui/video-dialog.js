@@ -33,8 +33,8 @@ export function createVideoDialog({ dialog, store, playhead, scene, title, save 
     const [t0, t1] = playhead.bounds();
     const n = video.frameCount(t1 - t0, Number(fps.value));
     const [w, h] = chosenSize();
-    const range = playhead.range ? 'the range' : 'the whole capture';
-    what.textContent = `${range}, ${t0.toFixed(2)}–${t1.toFixed(2)} s: ${(t1 - t0).toFixed(2)} s of video, ${n} frames of ${w} × ${h}`;
+    const range = playhead.range ? 'The range' : 'The whole capture';
+    what.textContent = `${range} ${t0.toFixed(2)}–${t1.toFixed(2)} s: ${(t1 - t0).toFixed(2)} s of video, ${n} frames of ${w} × ${h}.`;
   }
 
   async function fillFormats() {
