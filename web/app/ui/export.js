@@ -93,6 +93,7 @@ export function createExport({ button, menu, store, playhead, scene, plots, toas
     'plots-png': async () => download(await plots.image(1), `${base()}_plots.png`),
     'plots-png-2x': async () => download(await plots.image(2), `${base()}_plots@2x.png`),
     webm: async () => {
+      if (scene.available && !hasScene()) throw new Error('This capture has nothing to draw in 3D, so there is no video of it.');
       if (canEncodeFrames() || !scene.available) return video.open();
       toast.show('Recording the range…', 60_000);
       const blob = await recordWebm(scene, playhead);
