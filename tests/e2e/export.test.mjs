@@ -11,6 +11,7 @@ export const tests = [];
 // timeout: ms, for a test that needs more than the runner's default (software video encoding).
 const test = (name, fn, timeout) => tests.push({ name, fn, timeout });
 const VIDEO_TEST_MS = 300_000;
+const PICTURES_TEST_MS = 180_000; // five pictures decoded and scanned
 
 const SAMPLE = 'tests/data/samples/qtm-3d-2016-dynamic.tsv';
 const waitState = (page, s, timeout = 30_000) => page.waitForFunction((x) => document.body.dataset.state === x, s, { timeout });
@@ -231,7 +232,7 @@ test('export: PNG of the plots (with legends) and of the 3D view (2x) are real p
   await page.click('#export-button');
   await page.screenshot({ path: join(ctx.artifacts, 'export-menu-1280x720.png') });
   assert.deepEqual(page.problems, []);
-});
+}, PICTURES_TEST_MS);
 
 // One 2 s range at 25 fps exported as `format` at `size`: the file read back in Node.
 async function videoOfRange(ctx, { format, size, expect }) {

@@ -59,6 +59,8 @@ export function createVideoFrames(view, labels, { width, height, pose, restore }
       saved = { ratio: renderer.getPixelRatio(), size: renderer.getSize(new THREE.Vector2()) };
       renderer.setPixelRatio(1);
       renderer.setSize(width, height, false);
+      // The canvas shows the video's frames stretched meanwhile: hide it and the names (video.css).
+      renderer.domElement.parentElement?.classList.add('video-exporting');
     },
     // Frame i drawn into `canvas` now; returns the names shown, in output pixels:
     // [{ text, kind, color, border, fontSize, fontWeight, anchor, x, y, dx, dy, declutter }].
@@ -80,6 +82,7 @@ export function createVideoFrames(view, labels, { width, height, pose, restore }
       renderer.setPixelRatio(saved.ratio);
       renderer.setSize(saved.size.x, saved.size.y, false);
       saved = null;
+      renderer.domElement.parentElement?.classList.remove('video-exporting');
       view.resize();
       restore();
       view.render();
