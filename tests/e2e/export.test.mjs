@@ -299,4 +299,4 @@ test('export: Stop ends a video export with no download and the view as it was',
   assert.equal(await page.evaluate(() => window.viewer.state().time), before, 'the playhead did not go back');
   assert.equal(await page.evaluate(() => document.querySelector('#video-dialog .video-start').disabled), false);
   assert.deepEqual(page.problems, []);
-});
+}, VIDEO_TEST_MS);
