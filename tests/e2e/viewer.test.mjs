@@ -71,7 +71,12 @@ async function afterOpen(page, action, expected = 'ready') {
 }
 
 const noticeText = (page) => page.evaluate(() => (document.querySelector('#notice').hidden ? '' : document.querySelector('#notice').textContent.trim()));
-const summary = (page) => page.evaluate(() => window.viewer.summary());
+// The first file's summary (its `files` list is checked by measurement.test.mjs).
+const summary = (page) => page.evaluate(() => {
+  const s = window.viewer.summary();
+  if (s) delete s.files;
+  return s;
+});
 const state = (page) => page.evaluate(() => window.viewer.state());
 
 // The 3D canvas, sampled every 4th pixel: [r+g+b, ...], plus how many differ from the clear colour.

@@ -3,23 +3,31 @@
 import { round } from './format.js';
 
 export function createViewerApi({ store, playhead, scene, plots, opener, urlState, exporter, notice, deriver }) {
-  function summary() {
-    const m = store.model;
-    if (!m) return null;
-    const c = m.capture;
+  // One file's kind, frames, rate and items ({ name, tracked }).
+  function fileSummary(m, f) {
     return {
-      kind: c.kind,
-      frames: m.frames,
-      frequency: Number.isFinite(m.frequency) ? m.frequency : null,
-      items: m.items.map((it) => ({ name: it.name, tracked: it.tracked })),
+      name: f.name,
+      kind: f.kind,
+      frames: f.frames,
+      frequency: Number.isFinite(f.frequency) ? f.frequency : null,
+      items: m.items.filter((it) => it.file === f.index).map((it) => ({ name: it.name, tracked: it.tracked })),
     };
   }
 
+  // The first open file's summary, and `files`: every open file's, in the order given.
+  function summary() {
+    const m = store.model;
+    if (!m) return null;
+    const files = m.files.map((f) => fileSummary(m, f));
+    const { name, ...first } = files[0];
+    return { ...first, files };
+  }
+
   return {
-    // Opens a File, Blob or URL through the same funnel as the page; resolves to summary(),
-    // rejects with the error the page shows.
+    // Opens a File, Blob or URL (an array of them: one measurement) through the same funnel as
+    // the page; resolves to summary(), rejects with the error the page shows.
     load: (src) => opener.open(src).then(summary),
-    // Where an item ('b0' body, 'm3' marker) is drawn in the 3D view now, in client pixels, or null.
+    // Where an item ('b0' body, 'm3' marker; 'f2.b0' in a measurement's file 2) is drawn in the 3D view now, in client pixels, or null.
     screenPoint: (id) => scene.screenPoint(id),
     summary,
     seek: (seconds) => playhead.seek(seconds),

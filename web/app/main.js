@@ -14,6 +14,7 @@ import { createExport } from './ui/export.js';
 import { createFileInfo } from './ui/file-info.js';
 import { createHelp } from './ui/help.js';
 import { createInfo } from './ui/info.js';
+import { createInfoFiles } from './ui/info-files.js';
 import { installKeyboard } from './ui/keyboard.js';
 import { createNotice } from './ui/notice.js';
 import { createOpener, isCancel } from './ui/open.js';
@@ -45,6 +46,7 @@ const deriver = createDeriver({ store, notice });
 const plots = createPlots($('#panel-plots'), { store, playhead });
 createChannelList($('#panel-channels'), { store, deriver });
 createInfo($('#panel-info'), { store });
+createInfoFiles($('#panel-info'), { store });
 createTransport($('#transport'), { store, playhead });
 createViewTools({ store, scene });
 createFileInfo({ store });
@@ -62,14 +64,16 @@ const opener = createOpener({
   hasCapture: () => store.model !== null,
   notice,
   progress,
-  onCapture(capture, source) {
+  // capture: the one capture, or a measurement's time base (set: the openCaptures result).
+  onCapture(capture, source, set) {
     // Nothing to draw in 3D (analog, force, analysis exports): the plots take the whole page.
     // Set before the views build, so the 3D view frames the data at its real size.
-    const has3d = (capture.bodies?.length ?? 0) + (capture.markers?.length ?? 0) > 0;
+    const captures = set ? set.files.filter((f) => f.capture).map((f) => f.capture) : [capture];
+    const has3d = captures.some((c) => (c.bodies?.length ?? 0) + (c.markers?.length ?? 0) > 0);
     document.body.classList.toggle('no-3d', !has3d);
     // A new time base first, so no view sees an index past the new capture's end.
     playhead.setTimebase(capture.time);
-    store.setCapture(capture, source);
+    store.setCapture(capture, source, set);
   },
 });
 // Every opener funnels into open(); a failure is shown by the funnel, so callers may ignore it.
@@ -91,7 +95,7 @@ const first = urlState.initialSource();
 opener.open(first).catch((err) => {
   // A ?url= link that cannot be opened still leaves a working viewer: the demo opens behind the
   // message, and the address keeps the link, so a reload tries it again.
-  const fromQuery = new URLSearchParams(location.search).get('url') === first;
+  const fromQuery = [].concat(first).includes(new URLSearchParams(location.search).get('url'));
   if (fromQuery && !store.model && !isCancel(err)) opener.open(DEMO_URL, { quiet: true }).catch(() => null);
 });
 

@@ -1,5 +1,6 @@
 // The plots: one uPlot per visible plot group, stacked in file order, then one per derived series
-// (state/derived.js, removable from its card), all showing the playhead's
+// (state/derived.js, removable from its card), each on its own file's time (a measurement's files
+// have their own rates) and all on one time axis, showing the playhead's
 // range and time. Click seeks, drag zooms (every plot and the loop follow), double-click resets,
 // Shift-drag or a touch drag scrubs; the legends show the values at the playhead or the pointer.
 import 'uplot/dist/uPlot.min.css';
@@ -39,10 +40,20 @@ export function createPlots(container, { store, playhead }) {
   const plots = new Map(); // group id -> plot (plots/plot.js)
   let order = []; // the plots in page order
   let model = null;
+  // The file a plot's values are samples of (a derived series: the time base's).
+  const fileOf = (group) => group.item?.file ?? model.base;
   const hover = {
     plot: null, // the plot under the pointer, or null
+    // index: a sample of the hovered plot's file when hovered, else the playhead's frame; every
+    // plot shows its own file's sample at that time.
     show(index, hovered) {
-      for (const p of plots.values()) p.card.showValues(index, hovered);
+      const from = hovered && hover.plot ? fileOf(hover.plot.group) : null;
+      const t = from === null ? null : model.files[from].time[index];
+      for (const p of plots.values()) {
+        const file = fileOf(p.group);
+        const k = from === null ? model.indexIn(file, index) : file === from ? index : model.sampleAt(file, t);
+        p.card.showValues(k, hovered);
+      }
     },
   };
 
@@ -67,7 +78,8 @@ export function createPlots(container, { store, playhead }) {
       let plot = plots.get(g.id);
       if (!plot) {
         const onRemove = g.spec ? () => store.removeDerived(g.spec) : null;
-        plot = createPlot(g, { capture: model.capture, playhead, range, hover, onRemove });
+        const capture = model.files[fileOf(g)]?.capture ?? model.capture; // x: its own file's time
+        plot = createPlot(g, { capture, playhead, range, hover, onRemove });
         plots.set(g.id, plot);
       }
       list.appendChild(plot.card.el);
@@ -100,7 +112,7 @@ export function createPlots(container, { store, playhead }) {
   playhead.on('time', (index) => {
     for (const plot of plots.values()) {
       plot.placePlayhead();
-      if (hover.plot === null) plot.card.showValues(index, false);
+      if (hover.plot === null) plot.card.showValues(model.indexIn(fileOf(plot.group), index), false);
     }
   });
   playhead.on('state', (s) => {

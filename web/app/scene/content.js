@@ -1,5 +1,5 @@
-// Everything the 3D view draws for one capture: the floor and axes sized to the data, the bodies
-// and the markers. Built once when a capture opens; update(i) only writes into its buffers;
+// Everything the 3D view draws for one capture or measurement: the floor and axes sized to the
+// data, and each file's bodies and markers. Built once when a capture opens; update(i) only writes into its buffers;
 // dispose() releases it all (geometries, materials, labels).
 import * as THREE from 'three';
 import { createBodies } from './bodies.js';
@@ -30,14 +30,42 @@ function dataBounds(capture) {
   return box;
 }
 
-// model: the store's model; scene: the THREE.Scene to add to; viewWidth: the view's CSS width.
+// The parts one file draws (its bodies and markers), each with update(i, settings),
+// pickables(i, out) and position(id, i, out) at that file's own sample i; `ctx` holds what every
+// file shares (root, labels, disposables, sizes).
+function fileParts(model, file, ctx) {
+  const { capture } = file;
+  const frames = capture.time.length;
+  const span = frames > 1 ? capture.time[frames - 1] - capture.time[0] : 0;
+  const freq = file.frequency > 0 ? file.frequency : frames > 1 ? (frames - 1) / Math.max(1e-9, span) : 100;
+  const trailCapacity = Math.min(TRAIL_MAX_SEGMENTS, Math.ceil(TRAIL_MAX_SECONDS * freq) + 1);
+  const own = (type) => model.items.filter((it) => it.type === type && it.file === file.index);
+  const common = { capture, root: ctx.root, labels: ctx.labels, disposables: ctx.disposables };
+  const parts = [];
+  const bodies = createBodies({ ...common, items: own('body'), size: ctx.bodySize, trailCapacity });
+  parts.push({
+    update: (i, settings) => bodies.update(i, settings, capture.time),
+    pickables: bodies.pickables,
+    position: (id, i, out) => bodies.position(id, out),
+  });
+  const markerItems = own('marker');
+  if (markerItems.length) {
+    parts.push(createMarkers({ ...common, items: markerItems, pointSize: ctx.viewWidth < 600 ? 8 : 11, dotTexture: ctx.dotTexture }));
+  }
+  return parts;
+}
+
+// model: the store's model (one or several files); scene: the THREE.Scene to add to; viewWidth:
+// the view's CSS width. update(i)/pickables(i)/position(id, i) take the time base's frame i and
+// give each file its own nearest sample (model.indexIn).
 export function buildContent(model, { scene, labels, dotTexture, viewWidth }) {
-  const capture = model.capture;
+  const files = model.files;
   const disposables = [];
   const root = new THREE.Group();
   scene.add(root);
 
-  const box = dataBounds(capture);
+  const box = new THREE.Box3();
+  for (const f of files) box.union(dataBounds(f.capture));
   const bounds = box.isEmpty() ? DEFAULT_BOUNDS.clone() : box.clone();
   const grid = buildGrid(bounds, labels, disposables);
   root.add(grid.grid);
@@ -53,36 +81,30 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth }) {
   const size = new THREE.Vector3();
   bounds.getSize(size);
   const bodySize = Math.min(1500, Math.max(120, size.length() * 0.36));
-  const frames = capture.time.length;
-  const freq = model.frequency > 0 ? model.frequency : frames > 1 ? (frames - 1) / Math.max(1e-9, model.duration) : 100;
-  const trailCapacity = Math.min(TRAIL_MAX_SEGMENTS, Math.ceil(TRAIL_MAX_SECONDS * freq) + 1);
-  const common = { capture, root, labels, disposables };
-  const bodies = createBodies({ ...common, items: model.items.filter((it) => it.type === 'body'), size: bodySize, trailCapacity });
-  const markerItems = model.items.filter((it) => it.type === 'marker');
-  const markers = markerItems.length
-    ? createMarkers({ ...common, items: markerItems, pointSize: viewWidth < 600 ? 8 : 11, dotTexture })
-    : null;
+  const ctx = { root, labels, disposables, bodySize, viewWidth, dotTexture };
+  const parts = files.flatMap((f) => fileParts(model, f, ctx).map((part) => ({ part, file: f.index })));
+  const at = (file, i) => model.indexIn(file, i);
 
   return {
     bounds,
     frameBox,
     scale: { step: grid.step, major: grid.major },
     update(i, settings) {
-      bodies.update(i, settings, capture.time);
-      markers?.update(i, settings);
+      for (const { part, file } of parts) part.update(at(file, i), settings);
     },
     // Everything that can be pointed at at frame i: { item, x, y, z[, ghost] } (mm).
     pickables(i) {
       const out = [];
-      bodies.pickables(i, out);
-      markers?.pickables(i, out);
+      for (const { part, file } of parts) part.pickables(at(file, i), out);
       return out;
     },
     // Writes where item `id` is at frame i into `out`; false when it is not drawn now.
     position(id, i, out) {
-      const found = bodies.position(id, out);
-      if (found !== null) return found;
-      return markers?.position(id, i, out) ?? false;
+      for (const { part, file } of parts) {
+        const found = part.position(id, at(file, i), out);
+        if (found !== null) return found;
+      }
+      return false;
     },
     dispose() {
       scene.remove(root);

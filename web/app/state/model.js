@@ -1,5 +1,7 @@
-// The model of an open capture, derived once when it opens: one item per body, marker and channel
-// (id, display label, colour, tracking statistics) and its plot groups (series of values to plot).
+// The model of an open capture or measurement (several files), derived once when it opens: its
+// files, one item per body, marker and channel (id, file, display label, colour, tracking
+// statistics) and its plot groups (series of values to plot).
+import { indexAtTime } from './playhead.js';
 import { ANGLE_COLORS, AXIS, MARKER_ITEM_COLOR, RESIDUAL_COLOR, paletteColor } from '../theme.js';
 
 function countTracked(tracked) {
@@ -113,23 +115,93 @@ function channelItem(c, i, label, frames) {
   });
 }
 
-export function buildModel(capture, source) {
+// The kinds whose rows are camera frames: the first file of one of these is a set's time base.
+const CAMERA_KINDS = new Set(['3D', '6D', 'skeleton']);
+
+// The index, in `captures`, of the time base of a measurement: the first camera-rate file
+// (3D, 6D, skeleton), else the first file.
+export function baseFile(captures) {
+  const k = captures.findIndex((c) => CAMERA_KINDS.has(c.kind));
+  return k < 0 ? 0 : k;
+}
+
+// The items of one file; ids as a single open file has them ('b0', 'm3', 'c1').
+function fileItems(capture, label) {
   const frames = capture.time.length;
-  const label = labeller();
-  const items = [
+  return [
     ...(capture.bodies ?? []).map((b, i) => bodyItem(b, i, label, frames)),
     ...(capture.markers ?? []).map((m, i) => markerItem(m, i, label, frames)),
     ...(capture.channels ?? []).map((c, i) => channelItem(c, i, label, frames)),
   ];
+}
+
+// Marks items as file `file`'s; a file other than the time base prefixes its ids ('f2.b0',
+// group 'f2.b0:position') so that every id in the model is unique.
+function ownItems(items, file, prefix) {
+  for (const it of items) {
+    it.file = file;
+    if (!prefix) continue;
+    it.id = `${prefix}${it.id}`;
+    for (const g of it.groups) g.id = `${prefix}${g.id}`;
+  }
+  return items;
+}
+
+const rateOf = (capture) => (Number.isFinite(capture.metadata?.frequency) ? capture.metadata.frequency : NaN);
+
+// capture: the time base's capture; source: { name, source[, sources] }; set: the openCaptures
+// result when a measurement of several files was opened (its opened files become model.files, in
+// the order given), else null (model.files is the one file). indexIn(file, i): the sample of file
+// `file` nearest the time base's frame i; sampleAt(file, t): its sample nearest time t (s).
+export function buildModel(capture, source, set = null) {
+  const frames = capture.time.length;
+  const label = labeller();
+  const entries = set
+    ? set.files.map((f, entry) => ({ ...f, entry })).filter((f) => f.capture)
+    : [{ name: source?.name ?? 'capture', capture, entry: -1 }];
+  const base = Math.max(0, entries.findIndex((f) => f.capture === capture));
+  const sources = source?.sources ?? [];
+  const baseTime = capture.time;
+  const files = entries.map((f, k) => {
+    const c = f.capture;
+    const sampleAt = k === base || !set ? (t) => indexAtTime(baseTime, t) : (t) => set.sampleIndex(f.entry, t);
+    let map = null;
+    if (k !== base && set) {
+      map = new Int32Array(frames);
+      for (let i = 0; i < frames; i++) map[i] = sampleAt(baseTime[i]);
+    }
+    return {
+      index: k,
+      name: f.name,
+      kind: c.kind,
+      frequency: rateOf(c),
+      frames: c.time.length,
+      capture: c,
+      time: c.time,
+      source: set ? (sources[f.entry] ?? null) : source,
+      map,
+      sampleAt,
+    };
+  });
+  const items = files.flatMap((f) => ownItems(fileItems(f.capture, label), f.index, f.index === base ? '' : `f${f.index}.`));
   const times = capture.time;
-  const frequency = Number.isFinite(capture.metadata?.frequency) ? capture.metadata.frequency : NaN;
   return {
     capture,
     source,
     frames,
-    frequency,
+    frequency: rateOf(capture),
     duration: frames > 1 ? times[frames - 1] - times[0] : 0,
     items,
     groups: items.flatMap((it) => it.groups.map((g) => ({ ...g, item: it }))),
+    files,
+    base,
+    notices: set?.notices ?? [],
+    indexIn(file, i) {
+      const map = files[file]?.map;
+      return map ? map[Math.min(Math.max(i, 0), map.length - 1)] : i;
+    },
+    sampleAt(file, t) {
+      return files[file] ? files[file].sampleAt(t) : -1;
+    },
   };
 }

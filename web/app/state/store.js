@@ -1,4 +1,4 @@
-// The store: the open capture's model (state/model.js), which plot groups show, the derived
+// The store: the open capture's (or measurement's) model (state/model.js), which plot groups show, the derived
 // series shown (state/derived.js), the view settings (trails, labels, follow) and the camera
 // pose; views listen to its events.
 import { createHub } from './hub.js';
@@ -34,14 +34,17 @@ export function createStore() {
     get settings() {
       return settings;
     },
-    setCapture(capture, source) {
-      model = buildModel(capture, source);
+    // set: the openCaptures result when several files opened as one measurement (capture is its
+    // time base: state/model.js baseFile), else absent.
+    setCapture(capture, source, set = null) {
+      model = buildModel(capture, source, set);
       visible = new Map();
       // Open with the first few items plotted; channel-only files plot more of theirs.
       const limit = model.items.some((i) => i.type === 'channel') ? 8 : DEFAULT_PLOTTED_ITEMS;
       model.items.forEach((item, k) => item.groups.forEach((g) => visible.set(g.id, k < limit)));
       settings.follow = '';
-      settings.labels = namesWanted && (capture.markers?.length ?? 0) <= MAX_NAMED_MARKERS;
+      const markerCount = model.files.reduce((n, f) => n + (f.capture.markers?.length ?? 0), 0);
+      settings.labels = namesWanted && markerCount <= MAX_NAMED_MARKERS;
       derived = [];
       hub.emit('capture', model);
       hub.emit('visible', visible);

@@ -9,7 +9,8 @@ const WRITE_EVERY_MS = 250;
 const QUANTITY_CODE = { position: 'p', angles: 'a', residual: 'r', values: 'v' };
 
 // The hash, as encodeView writes it and decodeView reads it:
-//   #src=https://host/walk.tsv   the capture came from a URL (absent for the demo)
+//   #src=https://host/walk.tsv   the capture came from a URL (absent for the demo); a
+//                                measurement from URLs: one src= per file, in order
 //   #file=walk.tsv&size=1234&hash=s256:…   or a local file: name, size and a content hash
 //   &t=3.21                      current time, s (4 decimals)
 //   &range=1.2,4.5               the looped/zoomed range, s (4 decimals; absent: everything)
@@ -20,7 +21,7 @@ const QUANTITY_CODE = { position: 'p', angles: 'a', residual: 'r', values: 'v' }
 export function encodeView(v) {
   const p = [];
   const enc = (s) => encodeURIComponent(s).replace(/%2C/gi, ',').replace(/%3A/gi, ':').replace(/%2F/gi, '/');
-  if (v.src) p.push(`src=${enc(v.src)}`);
+  for (const src of [].concat(v.src ?? [])) p.push(`src=${enc(src)}`);
   if (v.file) p.push(`file=${enc(v.file.name)}`, `size=${v.file.size}`, ...(v.file.hash ? [`hash=${enc(v.file.hash)}`] : []));
   if (v.t != null) p.push(`t=${round(v.t, 4)}`);
   if (v.range) p.push(`range=${round(v.range[0], 4)},${round(v.range[1], 4)}`);
@@ -49,7 +50,8 @@ const allFinite = (a, n) => a.length === n && a.every(Number.isFinite);
 export function decodeView(hash) {
   const q = new URLSearchParams(String(hash).replace(/^#/, ''));
   const v = {};
-  if (q.get('src')) v.src = q.get('src');
+  const srcs = q.getAll('src').filter(Boolean);
+  if (srcs.length) v.src = srcs.length === 1 ? srcs[0] : srcs;
   if (q.get('file')) v.file = { name: q.get('file'), size: Number(q.get('size')), hash: q.get('hash') || '' };
   const t = Number(q.get('t'));
   if (q.has('t') && Number.isFinite(t)) v.t = t;
@@ -78,7 +80,12 @@ function currentView(store, playhead, { demoHref, fileId, derived }) {
   if (!m) return null;
   const v = {};
   const src = m.source.source;
-  if (isUrl(src)) {
+  const set = m.source.sources;
+  if (set && set.every((s) => isUrl(s.source))) v.src = set.map((s) => new URL(String(s.source), location.href).href);
+  else if (set && fileId) v.file = fileId;
+  else if (set) {
+    if (isLocalFile(src)) v.file = { name: set[0].name, size: src.size, hash: '' };
+  } else if (isUrl(src)) {
     const href = new URL(String(src), location.href).href;
     if (href !== demoHref) v.src = href;
   } else if (fileId) v.file = fileId;
@@ -170,7 +177,7 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl }) {
     }
     // A local file: identify it (asynchronously), then answer a waiting link.
     const want = pending?.file ? pending : null;
-    const id = { name: model.source.name, size: src.size, hash: '' };
+    const id = { name: model.source.sources?.[0].name ?? model.source.name, size: src.size, hash: '' };
     fileHash(src)
       .then((h) => {
         if (store.model !== model) return;
@@ -202,11 +209,12 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl }) {
   playhead.on('state', schedule);
 
   return {
-    // What to open first: the link's URL, then ?url=, then the demo.
+    // What to open first: the link's URL, then ?url=, then the demo; several: an array (one
+    // measurement).
     initialSource() {
       if (initial.src) return initial.src;
-      const url = new URLSearchParams(location.search).get('url');
-      return url || demoUrl;
+      const urls = new URLSearchParams(location.search).getAll('url').filter(Boolean);
+      return urls.length > 1 ? urls : urls[0] || demoUrl;
     },
     get link() {
       write();

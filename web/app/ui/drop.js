@@ -1,5 +1,41 @@
-// Drag and drop anywhere on the page: the overlay shows while files are dragged over it, and the
-// first dropped file is handed to onFile.
+// Drag and drop anywhere on the page: the overlay shows while files are dragged over it. One
+// dropped file is handed to onFile as it is; several files, or a folder (read through
+// webkitGetAsEntry where the browser has it; its .tsv files, in name order), as an array.
+const TSV = /\.tsv$/i;
+
+// Every file under a FileSystemEntry (a folder read in batches, as readEntries gives them).
+async function entryFiles(entry) {
+  if (entry.isFile) return [await new Promise((ok, fail) => entry.file(ok, fail))];
+  if (!entry.isDirectory) return [];
+  const reader = entry.createReader();
+  const out = [];
+  for (;;) {
+    const batch = await new Promise((ok, fail) => reader.readEntries(ok, fail));
+    if (!batch.length) break;
+    for (const e of batch) out.push(...(await entryFiles(e)));
+  }
+  return out;
+}
+
+// The dropped files: a single File, an array of Files, or null for none.
+async function droppedFiles(dataTransfer) {
+  const files = [...(dataTransfer?.files ?? [])];
+  const entries = [...(dataTransfer?.items ?? [])]
+    .filter((it) => it.kind === 'file' && typeof it.webkitGetAsEntry === 'function')
+    .map((it) => it.webkitGetAsEntry())
+    .filter(Boolean);
+  if (entries.some((e) => e.isDirectory)) {
+    const all = [];
+    for (const e of entries) {
+      const found = await entryFiles(e);
+      all.push(...(e.isDirectory ? found.filter((f) => TSV.test(f.name)).sort((a, b) => a.name.localeCompare(b.name)) : found));
+    }
+    return all.length ? all : null;
+  }
+  if (files.length > 1) return files;
+  return files[0] ?? null;
+}
+
 export function installDrop(overlay, onFile) {
   let dragDepth = 0;
   const hasFiles = (e) => [...(e.dataTransfer?.types ?? [])].includes('Files');
@@ -23,17 +59,18 @@ export function installDrop(overlay, onFile) {
     e.preventDefault();
     dragDepth = 0;
     overlay.hidden = true;
-    const file = e.dataTransfer?.files?.[0];
-    if (file) onFile(file);
+    droppedFiles(e.dataTransfer)
+      .then((f) => f && onFile(f))
+      .catch((err) => console.warn('[viewer] could not read the dropped folder:', err));
   });
 }
 
-// The Open file button and its hidden file input.
+// The Open file button and its hidden file input (several files chosen: one array).
 export function installFilePicker(button, input, onFile) {
   button.addEventListener('click', () => input.click());
   input.addEventListener('change', () => {
-    const file = input.files?.[0];
-    if (file) onFile(file);
+    const files = [...(input.files ?? [])];
+    if (files.length) onFile(files.length > 1 ? files : files[0]);
     input.value = '';
   });
 }

@@ -1,13 +1,15 @@
-// The top bar's file name and one-line description, and the page title, for the open capture.
+// The top bar's file name and one-line description, and the page title, for the open capture
+// (a measurement: its base name, its number of files and its time base's description).
 import { $ } from '../dom.js';
 import { plural } from '../format.js';
 
 export function describe(model) {
   const c = model.capture;
-  const parts = [c.kind];
-  if (c.bodies?.length) parts.push(plural(c.bodies.length, 'body', 'bodies'));
-  if (c.markers?.length) parts.push(plural(c.markers.length, 'marker'));
-  if (c.channels?.length) parts.push(plural(c.channels.length, 'channel'));
+  const parts = model.files.length > 1 ? [plural(model.files.length, 'file'), c.kind] : [c.kind];
+  const count = (key) => model.files.reduce((n, f) => n + (f.capture[key]?.length ?? 0), 0);
+  if (count('bodies')) parts.push(plural(count('bodies'), 'body', 'bodies'));
+  if (count('markers')) parts.push(plural(count('markers'), 'marker'));
+  if (count('channels')) parts.push(plural(count('channels'), 'channel'));
   if (Number.isFinite(model.frequency)) parts.push(`${model.frequency} Hz`);
   parts.push(plural(model.frames, 'frame'));
   parts.push(`${model.duration.toFixed(1)} s`);

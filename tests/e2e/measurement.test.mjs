@@ -1,0 +1,234 @@
+// A whole measurement in the viewer (issue 13): the walk_01 set (tests/data/measurement) dropped,
+// chosen or linked opens on one timeline; one seek moves every file; a failing member is named.
+//
+// Expected values come from the fixtures themselves (their rows, read here) and from their
+// expected.json and README (written by make_measurement.py), never from the viewer's own code.
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+
+export const tests = [];
+const test = (name, fn) => tests.push({ name, fn });
+
+const DIR = 'tests/data/measurement';
+const SET = ['walk_01.tsv', 'walk_01_6D.tsv', 'walk_01_s_Walker.tsv', 'walk_01_a.tsv', 'walk_01_f_1.tsv', 'walk_01_f_2.tsv'];
+// Frames with data per item where not all of them (README: LWristOut hidden at frames 20-23,
+// Headband untracked at frames 33-34).
+const PARTLY_TRACKED = { LWristOut: 46, Headband: 48 };
+
+const expected = (ctx) => JSON.parse(readFileSync(join(ctx.root, DIR, 'expected.json'), 'utf8'));
+const fixture = (ctx, path) => readFileSync(join(ctx.root, DIR, path));
+
+// A fixture's header row (the one starting Frame or SAMPLE) and its data rows as numbers.
+function table(ctx, path) {
+  const lines = fixture(ctx, path).toString('latin1').split('\r\n');
+  const at = lines.findIndex((l) => /^(Frame|SAMPLE)\t/.test(l));
+  const header = lines[at].split('\t');
+  const rows = lines.slice(at + 1).filter(Boolean).map((l) => l.split('\t').map(Number));
+  return { header, rows };
+}
+
+async function openPage(ctx, query = '') {
+  const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 }, serviceWorkers: 'block' });
+  ctx.cleanup = () => context.close();
+  const page = await context.newPage();
+  page.problems = [];
+  page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+  await page.route('**/hosted/**', (r) => {
+    const name = decodeURIComponent(new URL(r.request().url()).pathname.split('/hosted/')[1]);
+    try {
+      r.fulfill({ status: 200, body: fixture(ctx, name), contentType: 'text/tab-separated-values' });
+    } catch {
+      r.fulfill({ status: 404, body: 'not found' });
+    }
+  });
+  await page.goto(ctx.baseUrl + query);
+  await waitOpened(page);
+  return page;
+}
+
+// Until the open in progress has ended (ready or error), however it started.
+const waitOpened = (page) => page.waitForFunction(() => ['ready', 'error'].includes(document.body.dataset.state), null, { timeout: 30_000 });
+
+// Drops files (paths under tests/data/measurement) on the page as a user does, and waits until
+// the open they start has ended.
+async function drop(page, ctx, paths) {
+  const files = paths.map((p) => ({ name: p.split('/').pop(), b64: fixture(ctx, p).toString('base64') }));
+  await page.evaluate(() => (document.body.dataset.state = 'waiting-for-drop'));
+  const dt = await page.evaluateHandle((list) => {
+    const d = new DataTransfer();
+    for (const f of list) {
+      const bytes = Uint8Array.from(atob(f.b64), (c) => c.charCodeAt(0));
+      d.items.add(new File([bytes], f.name, { type: 'text/tab-separated-values' }));
+    }
+    return d;
+  }, files);
+  await page.dispatchEvent('body', 'dragenter', { dataTransfer: dt });
+  await page.dispatchEvent('body', 'drop', { dataTransfer: dt });
+  await page.waitForFunction(() => document.body.dataset.state !== 'waiting-for-drop', null, { timeout: 10_000 });
+  await waitOpened(page);
+}
+
+const summary = (page) => page.evaluate(() => window.viewer.summary());
+const noticeText = (page) => page.evaluate(() => (document.querySelector('#notice').hidden ? '' : document.querySelector('#notice').textContent.trim()));
+
+// What summary().files[k] must be for fixture `name`: kind, frames and rate from expected.json;
+// items and their tracked counts from the file's own columns and the README.
+function expectedFile(ctx, name) {
+  const e = expected(ctx).files[name];
+  return {
+    name,
+    kind: e.kind,
+    frames: e.frames,
+    frequency: e.frequency,
+    items: e.items.map((n) => ({ name: n, tracked: PARTLY_TRACKED[n] ?? e.frames })),
+  };
+}
+
+// Where the 3D view must draw world point p (mm): a pinhole camera at the page's camera pose
+// (state().camera), Z up, 40° vertical field of view, drawing the top of a frame taller than the
+// canvas by the view toolbar's reach (at most a quarter: scene/view.js), on the canvas's box.
+async function projected(page, p) {
+  const { cam, box } = await page.evaluate(() => {
+    const r = document.querySelector('.scene-canvas').getBoundingClientRect();
+    const bar = document.querySelector('#viewport .view-tools');
+    const pad = bar ? Math.min(r.height * 0.25, bar.offsetTop + bar.offsetHeight) : 0;
+    return { cam: window.viewer.state().camera, box: { left: r.left, top: r.top, width: r.width, height: r.height + pad } };
+  });
+  const sub = (a, b) => a.map((v, i) => v - b[i]);
+  const dot = (a, b) => a.reduce((s, v, i) => s + v * b[i], 0);
+  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+  const unit = (a) => a.map((v) => v / Math.hypot(...a));
+  const f = unit(sub(cam.target, cam.position));
+  const r = unit(cross(f, [0, 0, 1]));
+  const u = cross(r, f);
+  const d = sub(p, cam.position);
+  const t = Math.tan((40 * Math.PI) / 360);
+  const nx = dot(d, r) / (dot(d, f) * t * (box.width / box.height));
+  const ny = dot(d, u) / (dot(d, f) * t);
+  return { x: box.left + ((nx + 1) / 2) * box.width, y: box.top + ((1 - ny) / 2) * box.height };
+}
+
+function near(actual, want, what, tol = 2) {
+  assert.ok(actual, `${what}: not drawn`);
+  const dist = Math.hypot(actual.x - want.x, actual.y - want.y);
+  assert.ok(dist <= tol, `${what}: drawn at (${actual.x.toFixed(1)}, ${actual.y.toFixed(1)}), expected (${want.x.toFixed(1)}, ${want.y.toFixed(1)}): ${dist.toFixed(1)} px off`);
+}
+
+test('measurement: the dropped walk_01 set opens every file, each with its kind, rate, frames and items', async (ctx) => {
+  const page = await openPage(ctx);
+  await drop(page, ctx, SET);
+  assert.equal(await page.evaluate(() => document.body.dataset.state), 'ready', await noticeText(page));
+  const s = await summary(page);
+  assert.equal(s.files.length, SET.length);
+  for (const [k, name] of SET.entries()) {
+    const want = expectedFile(ctx, name);
+    const got = s.files[k];
+    if (want.kind === 'skeleton') {
+      // Its items are the reader's channels or (with scene/skeleton.js) its segments: both start
+      // with the segment names in file order.
+      assert.deepEqual({ ...got, items: undefined }, { ...want, items: undefined }, name);
+      const names = [...new Set(got.items.map((it) => it.name.split(' ')[0]))];
+      assert.deepEqual(names, want.items.map((it) => it.name), `${name}: items`);
+    } else assert.deepEqual(got, want, name);
+  }
+  // The top-level keys describe the first file, as for a single file.
+  const { name: _first, ...first } = s.files[0];
+  assert.deepEqual({ kind: s.kind, frames: s.frames, frequency: s.frequency, items: s.items }, first);
+  assert.equal(await noticeText(page), '', 'a notice for a set that belongs together');
+  assert.equal(await page.textContent('#file-name'), expected(ctx).base);
+  assert.match(await page.textContent('#file-meta'), /^6 files · 3D · /);
+  // The Info tab lists every file with its kind, rate and frames.
+  await page.click('#tab-info');
+  const rows = await page.$$eval('.info-files tbody tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
+  assert.deepEqual(rows.map((r) => r.slice(1, 4)), SET.map((n) => expectedFile(ctx, n)).map((f) => [f.kind, `${f.frequency} Hz`, String(f.frames)]));
+  assert.deepEqual(rows.map((r) => r[0].replace(' (time base)', '')), SET);
+  await page.screenshot({ path: join(ctx.artifacts, 'measurement-info-1280x720.png') });
+  await page.click('#tab-plots');
+  assert.deepEqual(page.problems, []);
+});
+
+test('measurement: one seek moves a marker, a body and an analog reading from three files', async (ctx) => {
+  const page = await openPage(ctx);
+  await drop(page, ctx, SET);
+  // The 6D file is file 1, the analog file 3 (ids: 'f1.b0', 'f3.c0'); the 3D file is the time base.
+  const s = await summary(page);
+  assert.equal(s.files[1].items[0].name, 'Pelvis cluster');
+  assert.equal(s.files[3].items[0].name, 'FP1 Fz');
+  assert.ok(await page.evaluate(() => window.viewer.setVisible('FP1 Fz', 'values', true)), 'no FP1 Fz plot');
+  const markers = table(ctx, 'walk_01.tsv');
+  const bodies = table(ctx, 'walk_01_6D.tsv');
+  const analog = table(ctx, 'walk_01_a.tsv');
+  const mx = markers.header.indexOf('LToeTip X');
+  const bx = bodies.header.indexOf('Pelvis cluster X');
+  const fz = analog.header.indexOf('FP1 Fz');
+  const mapping = expected(ctx).mapping;
+  for (const probe of [0.2, 0.5]) {
+    const m = mapping.find((x) => x.time === probe);
+    await page.evaluate((t) => window.viewer.seek(t), probe + 0.004); // within the camera frame at `probe`
+    await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+    const st = await page.evaluate(() => window.viewer.state());
+    assert.equal(st.index, m.camera.index, `t=${probe}: camera index`);
+    const row = markers.rows[m.camera.index];
+    const ids = await page.evaluate(() => window.viewer.summary().files[0].items.findIndex((it) => it.name === 'LToeTip'));
+    near(await page.evaluate((id) => window.viewer.screenPoint(id), `m${ids}`), await projected(page, row.slice(mx, mx + 3)), `t=${probe}: LToeTip (3D file)`);
+    const brow = bodies.rows[m.camera.index];
+    near(await page.evaluate(() => window.viewer.screenPoint('f1.b0')), await projected(page, brow.slice(bx, bx + 3)), `t=${probe}: Pelvis cluster (6D file)`);
+    // The analog card's legend: the 500 Hz file's sample nearest the frame's time.
+    const shown = await page.textContent('.plot-card[data-group="f3.c0:values"] .legend-value');
+    assert.equal(Number(shown), Number(analog.rows[m.analog.index][fz].toFixed(3)), `t=${probe}: FP1 Fz reading`);
+  }
+  await page.screenshot({ path: join(ctx.artifacts, 'measurement-1280x720.png') });
+  assert.deepEqual(page.problems, []);
+});
+
+test('measurement: a failing member is named while the rest open; none opening keeps what was open', async (ctx) => {
+  const page = await openPage(ctx);
+  const broken = expected(ctx).broken;
+  await drop(page, ctx, ['walk_01.tsv', 'walk_01_6D.tsv', broken.file]);
+  assert.equal(await page.evaluate(() => document.body.dataset.state), 'ready');
+  const s = await summary(page);
+  assert.deepEqual(s.files.map((f) => f.name), ['walk_01.tsv', 'walk_01_6D.tsv']);
+  const text = await noticeText(page);
+  assert.match(text, /walk_01_f_2\.tsv/);
+  assert.match(text, new RegExp(`Line ${broken.line}, column ${broken.column}`));
+  assert.match(text, /Opened 2 of 3 files/);
+  await page.screenshot({ path: join(ctx.artifacts, 'measurement-failed-member-1280x720.png') });
+  // Neither file opens: the message names both, the set above stays open.
+  await drop(page, ctx, [broken.file, expected(ctx).broken_first_row.file]);
+  assert.equal(await page.evaluate(() => document.body.dataset.state), 'error');
+  const text2 = await noticeText(page);
+  assert.match(text2, /None of the 2 files could be opened/);
+  assert.match(text2, new RegExp(`Line ${broken.line}, column ${broken.column}`));
+  assert.match(text2, /Line 28, column 5/);
+  assert.deepEqual(await summary(page), s);
+  // A file of another trial opens beside the set, with a notice; through the file chooser.
+  const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.click('#open-button')]);
+  await page.evaluate(() => (document.body.dataset.state = 'waiting-for-drop'));
+  await chooser.setFiles([join(ctx.root, DIR, 'walk_01.tsv'), join(ctx.root, DIR, expected(ctx).stray.file)]);
+  await page.waitForFunction(() => document.body.dataset.state !== 'waiting-for-drop');
+  await waitOpened(page);
+  const s3 = await summary(page);
+  assert.deepEqual(s3.files.map((f) => [f.name, f.frequency, f.frames]), [['walk_01.tsv', 50, 50], ['run_07.tsv', 100, 40]]);
+  assert.match(await noticeText(page), /'run_07\.tsv' does not belong to the measurement 'walk_01'/);
+  assert.deepEqual(page.problems, []);
+});
+
+test('measurement: ?url=A&url=B opens a hosted set, and its Copy link reopens all of it', async (ctx) => {
+  const names = ['walk_01.tsv', 'walk_01_6D.tsv', 'walk_01_a.tsv'];
+  const page = await openPage(ctx, `?${names.map((n) => `url=hosted/${n}`).join('&')}`);
+  assert.equal(await page.evaluate(() => document.body.dataset.state), 'ready', await noticeText(page));
+  const s = await summary(page);
+  assert.deepEqual(s.files.map((f) => f.name), names);
+  await page.evaluate(() => window.viewer.seek(0.5));
+  assert.ok(await page.evaluate(() => window.viewer.setVisible('FP1 Fz', 'values', true)));
+  const link = await page.evaluate(() => window.viewer.link());
+  const srcs = new URLSearchParams(new URL(link).hash.slice(1)).getAll('src');
+  assert.deepEqual(srcs.map((u) => u.split('/').pop()), names);
+  // Reopened from the hash alone (no ?url=): the same files and view.
+  const page2 = await openPage(ctx, `#${new URL(link).hash.slice(1)}`);
+  assert.deepEqual(await summary(page2), s);
+  await page2.waitForFunction(() => window.viewer.state().time === 0.5);
+  assert.equal(await page2.evaluate(() => window.viewer.state().visible['FP1 Fz'].values), true);
+  assert.deepEqual(page.problems, []);
+});
