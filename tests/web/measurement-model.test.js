@@ -1,0 +1,74 @@
+// The viewer's model of a measurement (web/app/state/model.js buildModel) over openCaptures on the
+// walk_01 fixtures: files in the order given, the camera-rate time base, unique ids, and each
+// file's sample at a time-base frame as expected.json's mapping (the generator's) says.
+// Real wasm, in the calling thread.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { openCaptures, parseCapture } from '../../web/lib/index.js';
+import { baseFile, buildModel } from '../../web/app/state/model.js';
+import { dataDir } from './helpers.js';
+
+const dir = join(dataDir, 'measurement');
+const expected = JSON.parse(readFileSync(join(dir, 'expected.json'), 'utf8'));
+// The analog file first: the time base is still the first camera-rate file (3D, 6D, skeleton).
+const ORDER = ['walk_01_a.tsv', 'walk_01.tsv', 'walk_01_6D.tsv', 'walk_01_f_1.tsv'];
+const file = (name) => new File([readFileSync(join(dir, name))], name);
+
+describe('buildModel on a measurement', () => {
+  let set;
+  let model;
+  beforeAll(async () => {
+    set = await openCaptures(ORDER.map(file));
+    const captures = set.files.map((f) => f.capture);
+    model = buildModel(captures[baseFile(captures)], { name: set.name, source: null, sources: [] }, set);
+  });
+
+  it('keeps the files in the order given, with the 3D file as the time base', () => {
+    expect(model.files.map((f) => [f.name, f.kind, f.frequency, f.frames])).toEqual(
+      ORDER.map((n) => [n, expected.files[n].kind, expected.files[n].frequency, expected.files[n].frames]),
+    );
+    expect(model.base).toBe(1);
+    expect(model.capture).toBe(set.files[1].capture);
+    expect(model.frames).toBe(expected.files['walk_01.tsv'].frames);
+  });
+
+  it('gives every item its file and a unique id; the time base keeps the ids of a single file', () => {
+    const ids = model.items.map((it) => it.id);
+    expect(new Set(ids).size).toBe(ids.length);
+    const groupIds = model.groups.map((g) => g.id);
+    expect(new Set(groupIds).size).toBe(groupIds.length);
+    const names = (k) => model.items.filter((it) => it.file === k).map((it) => it.name);
+    ORDER.forEach((n, k) => expect(names(k)).toEqual(expected.files[n].items));
+    expect(model.items.find((it) => it.name === 'HeadFront').id).toBe('m0');
+    expect(model.items.find((it) => it.name === 'Pelvis cluster').id).toBe('f2.b0');
+    expect(model.items.find((it) => it.name === 'FP1 Fz').id).toBe('f0.c0');
+    expect(model.groups.find((g) => g.item.name === 'FP1 Fz').id).toBe('f0.c0:values');
+  });
+
+  it("maps a time-base frame to each file's nearest sample as the generator does", () => {
+    // Probe times that are camera frame times: the frame is the probe's camera index.
+    const probes = expected.mapping.filter((p) => p.camera.clamped === null && Math.abs(p.time * 50 - Math.round(p.time * 50)) < 1e-9);
+    expect(probes.length).toBeGreaterThanOrEqual(3);
+    for (const p of probes) {
+      const i = p.camera.index;
+      expect(model.indexIn(1, i)).toBe(i);
+      expect(model.indexIn(2, i)).toBe(i); // 6D: the same 50 Hz frames
+      expect(model.indexIn(0, i)).toBe(p.analog.index);
+      expect(model.indexIn(3, i)).toBe(p.analog.index); // force: 500 Hz as the analog file
+    }
+    // sampleAt: any time, nearest sample (expected.json's probes between frames too).
+    for (const p of expected.mapping) expect(model.sampleAt(0, p.time)).toBe(p.analog.index);
+  });
+});
+
+describe('buildModel on one file', () => {
+  it('is one file whose items keep their ids', async () => {
+    const capture = await parseCapture(readFileSync(join(dir, 'walk_01_6D.tsv')));
+    const model = buildModel(capture, { name: 'walk_01_6D.tsv', source: null });
+    expect(model.files.map((f) => [f.name, f.kind, f.frames])).toEqual([['walk_01_6D.tsv', '6D', 50]]);
+    expect(model.base).toBe(0);
+    expect(model.items.map((it) => [it.id, it.file])).toEqual([['b0', 0], ['b1', 0]]);
+    expect(model.indexIn(0, 17)).toBe(17);
+  });
+});
