@@ -30,7 +30,11 @@ function table(ctx, path) {
 
 async function openPage(ctx, query = '') {
   const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 }, serviceWorkers: 'block' });
-  ctx.cleanup = () => context.close();
+  const before = ctx.cleanup; // a test with two pages closes both
+  ctx.cleanup = async () => {
+    await context.close();
+    await before?.();
+  };
   const page = await context.newPage();
   page.problems = [];
   page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
@@ -137,7 +141,7 @@ test('measurement: the dropped walk_01 set opens every file, each with its kind,
   assert.deepEqual({ kind: s.kind, frames: s.frames, frequency: s.frequency, items: s.items }, first);
   assert.equal(await noticeText(page), '', 'a notice for a set that belongs together');
   assert.equal(await page.textContent('#file-name'), expected(ctx).base);
-  assert.match(await page.textContent('#file-meta'), /^6 files · 3D · /);
+  assert.match(await page.textContent('#file-meta'), /^6 files · 2 bodies · 23 markers · .* · 50 Hz · 1\.0 s$/);
   // The Info tab lists every file with its kind, rate and frames.
   await page.click('#tab-info');
   const rows = await page.$$eval('.info-files tbody tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
@@ -156,6 +160,13 @@ test('measurement: one seek moves a marker, a body and an analog reading from th
   assert.equal(s.files[1].items[0].name, 'Pelvis cluster');
   assert.equal(s.files[3].items[0].name, 'FP1 Fz');
   assert.ok(await page.evaluate(() => window.viewer.setVisible('FP1 Fz', 'values', true)), 'no FP1 Fz plot');
+  // Plotted: FP1 Fz (500 Hz) and the 6D body's position (50 Hz) only, to look at them together.
+  await page.evaluate(() => {
+    for (const [label, groups] of Object.entries(window.viewer.state().visible)) {
+      for (const q of Object.keys(groups)) window.viewer.setVisible(label, q, label === 'FP1 Fz' || (label === 'Pelvis cluster' && q === 'position'));
+    }
+  });
+  assert.equal(await page.evaluate(() => window.viewer.state().plots), 2);
   const markers = table(ctx, 'walk_01.tsv');
   const bodies = table(ctx, 'walk_01_6D.tsv');
   const analog = table(ctx, 'walk_01_a.tsv');
@@ -230,5 +241,12 @@ test('measurement: ?url=A&url=B opens a hosted set, and its Copy link reopens al
   assert.deepEqual(await summary(page2), s);
   await page2.waitForFunction(() => window.viewer.state().time === 0.5);
   assert.equal(await page2.evaluate(() => window.viewer.state().visible['FP1 Fz'].values), true);
+  // window.viewer.load(array): one measurement, resolving to summary() (two force files: no
+  // camera-rate file, the first is the time base).
+  const loaded = await page2.evaluate(() => window.viewer.load(['hosted/walk_01_f_1.tsv', 'hosted/walk_01_f_2.tsv']));
+  assert.deepEqual(loaded.files.map((f) => [f.name, f.kind, f.frames, f.frequency]), [['walk_01_f_1.tsv', 'force', 500, 500], ['walk_01_f_2.tsv', 'force', 500, 500]]);
+  assert.deepEqual(loaded, await summary(page2));
+  assert.equal(await page2.evaluate(() => window.viewer.state().frame), 1);
   assert.deepEqual(page.problems, []);
+  assert.deepEqual(page2.problems, []);
 });

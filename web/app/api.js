@@ -27,7 +27,8 @@ export function createViewerApi({ store, playhead, scene, plots, opener, urlStat
     // Opens a File, Blob or URL (an array of them: one measurement) through the same funnel as
     // the page; resolves to summary(), rejects with the error the page shows.
     load: (src) => opener.open(src).then(summary),
-    // Where an item ('b0' body, 'm3' marker; 'f2.b0' in a measurement's file 2) is drawn in the 3D view now, in client pixels, or null.
+    // Where an item ('b0' body, 'm3' marker; 'f2.b0' in a measurement's file 2) is drawn in the
+    // 3D view now, in client pixels, or null.
     screenPoint: (id) => scene.screenPoint(id),
     summary,
     seek: (seconds) => playhead.seek(seconds),

@@ -1,6 +1,6 @@
-// The store: the open capture's (or measurement's) model (state/model.js), which plot groups show, the derived
-// series shown (state/derived.js), the view settings (trails, labels, follow) and the camera
-// pose; views listen to its events.
+// The store: the open capture's (or measurement's) model (state/model.js), which plot groups
+// show, the derived series shown (state/derived.js), the view settings (trails, labels, follow)
+// and the camera pose; views listen to its events.
 import { createHub } from './hub.js';
 import { buildModel } from './model.js';
 
@@ -40,7 +40,8 @@ export function createStore() {
       model = buildModel(capture, source, set);
       visible = new Map();
       // Open with the first few items plotted; channel-only files plot more of theirs.
-      const limit = model.items.some((i) => i.type === 'channel') ? 8 : DEFAULT_PLOTTED_ITEMS;
+      const channelsOnly = model.items.length > 0 && model.items.every((i) => i.type === 'channel');
+      const limit = channelsOnly ? 8 : DEFAULT_PLOTTED_ITEMS;
       model.items.forEach((item, k) => item.groups.forEach((g) => visible.set(g.id, k < limit)));
       settings.follow = '';
       const markerCount = model.files.reduce((n, f) => n + (f.capture.markers?.length ?? 0), 0);

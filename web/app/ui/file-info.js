@@ -1,17 +1,18 @@
 // The top bar's file name and one-line description, and the page title, for the open capture
-// (a measurement: its base name, its number of files and its time base's description).
+// (a measurement: its base name, its number of files and items, its time base's rate).
 import { $ } from '../dom.js';
 import { plural } from '../format.js';
 
 export function describe(model) {
   const c = model.capture;
-  const parts = model.files.length > 1 ? [plural(model.files.length, 'file'), c.kind] : [c.kind];
+  const set = model.files.length > 1; // a measurement: its kinds are in the Info tab
+  const parts = set ? [plural(model.files.length, 'file')] : [c.kind];
   const count = (key) => model.files.reduce((n, f) => n + (f.capture[key]?.length ?? 0), 0);
   if (count('bodies')) parts.push(plural(count('bodies'), 'body', 'bodies'));
   if (count('markers')) parts.push(plural(count('markers'), 'marker'));
   if (count('channels')) parts.push(plural(count('channels'), 'channel'));
   if (Number.isFinite(model.frequency)) parts.push(`${model.frequency} Hz`);
-  parts.push(plural(model.frames, 'frame'));
+  if (!set) parts.push(plural(model.frames, 'frame'));
   parts.push(`${model.duration.toFixed(1)} s`);
   return parts.join(' · ');
 }

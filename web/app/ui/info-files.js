@@ -18,7 +18,8 @@ function filesTable(model) {
     if (f.index === model.base) name.append(el('span', 'info-note', ' (time base)'));
     const n = f.time.length;
     const span = n ? `${fixed(f.time[0], 3)} – ${fixed(f.time[n - 1], 3)} s` : '—';
-    tr.append(name, el('td', null, f.kind), el('td', null, Number.isFinite(f.frequency) ? `${f.frequency} Hz` : '—'), el('td', null, String(f.frames)), el('td', null, span));
+    const rate = Number.isFinite(f.frequency) ? `${f.frequency} Hz` : '—';
+    tr.append(name, el('td', null, f.kind), el('td', null, rate), el('td', null, String(f.frames)), el('td', null, span));
     body.append(tr);
   }
   t.append(thead, body);
