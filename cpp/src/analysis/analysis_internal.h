@@ -17,5 +17,9 @@ inline double finite_or_nan(double v) { return std::isfinite(v) ? v : kNaN; }
 void quaternion_of(const double* r9, double q[4]);
 // Rotation vector (radians) of a unit quaternion; the shorter way round.
 void rotation_vector_of(const double q[4], double v[3]);
+// The unit quaternion of project_rotation(m9, max_deviation).r, false where that is not valid:
+// the same polar factor, without the deviation and the matrix copies where M is within 1e-3 of
+// orthogonal (then ||M - R||_F < ||M^T M - I||_F < 1e-3), project_rotation itself elsewhere.
+bool projected_quaternion(const double* m9, double max_deviation, double q[4]);
 
 }  // namespace sixdof::analysis

@@ -267,9 +267,7 @@ void angular_velocity(const double* rot, const uint8_t* tracked, const double* t
   auto quat = [&](size_t k) {
     Q out{{0, 0, 0, 0}, false};
     if (tracked && !tracked[k]) return out;
-    const Projection p = project_rotation(rot + 9 * k, max_deviation);
-    if (p.valid) quaternion_of(p.r.data(), out.q);
-    out.valid = p.valid;
+    out.valid = projected_quaternion(rot + 9 * k, max_deviation, out.q);
     return out;
   };
   Q prev = quat(0), cur = quat(1);

@@ -109,8 +109,52 @@ void rotation_vector_of(const double q_in[4], double v[3]) {
     for (double& c : q) c = -c;
   }
   const double n = std::sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  const double f = n > 0 ? 2 * std::atan2(n, q[0]) / n : 2 / q[0];
+  double f;
+  if (n < 1e-2 * q[0]) {
+    // 2 atan(x) / n with x = n / w < 0.01, by its series: the next term, x^10 / 11, is below
+    // 1e-21 of the sum. The common case between neighbouring frames, and cheaper than atan2.
+    const double x2 = (n / q[0]) * (n / q[0]);
+    f = 2 / q[0] * (1 + x2 * (-1.0 / 3 + x2 * (1.0 / 5 + x2 * (-1.0 / 7 + x2 * (1.0 / 9)))));
+  } else {
+    f = n > 0 ? 2 * std::atan2(n, q[0]) / n : 2 / q[0];
+  }
   for (int i = 0; i < 3; ++i) v[i] = f * q[i + 1];
+}
+
+bool projected_quaternion(const double* m, double max_deviation, double q[4]) {
+  const double* c0 = m;
+  const double* c1 = m + 3;
+  const double* c2 = m + 6;
+  auto dot = [](const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  const double g00 = dot(c0, c0) - 1, g11 = dot(c1, c1) - 1, g22 = dot(c2, c2) - 1;
+  const double g01 = dot(c0, c1), g02 = dot(c0, c2), g12 = dot(c1, c2);
+  const double e2 = g00 * g00 + g11 * g11 + g22 * g22 + 2 * (g01 * g01 + g02 * g02 + g12 * g12);
+  // NaN or inf entries give a NaN or inf e2, and the general path.
+  if (!(e2 < 1e-6) || !(max_deviation >= 1e-3)) {
+    const Projection p = project_rotation(m, max_deviation);
+    if (p.valid) quaternion_of(p.r.data(), q);
+    return p.valid;
+  }
+  // polar_factor's Newton steps X <- (X + cof(X) / det X) / 2: one for e < 1e-7, else two.
+  double x[9], cof[9];
+  for (int i = 0; i < 9; ++i) x[i] = m[i];
+  const int steps = e2 < 1e-14 ? 1 : 2;
+  for (int it = 0; it < steps; ++it) {
+    auto cross = [](const double* a, const double* b, double* out) {
+      out[0] = a[1] * b[2] - a[2] * b[1];
+      out[1] = a[2] * b[0] - a[0] * b[2];
+      out[2] = a[0] * b[1] - a[1] * b[0];
+    };
+    cross(x + 3, x + 6, cof);
+    cross(x + 6, x, cof + 3);
+    cross(x, x + 3, cof + 6);
+    const double det = dot(x, cof);
+    if (!(det > 0)) return false;
+    const double r = 1 / det;
+    for (int i = 0; i < 9; ++i) x[i] = 0.5 * (x[i] + cof[i] * r);
+  }
+  quaternion_of(x, q);
+  return true;
 }
 
 Array<double> quaternions(const Rotations& r) {
