@@ -38,5 +38,10 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .function("_prepare", &JsAnalysis::prepare)
       .function("_run", &JsAnalysis::run)
       .function("_release", &JsAnalysis::release);
+  using sixdof::wasm::JsStatistics;
+  emscripten::class_<JsStatistics>("_Statistics")
+      .constructor<double, double, bool>()
+      .function("_views", &JsStatistics::views)
+      .function("_run", &JsStatistics::run);
   emscripten::function("_heapBytes", &heap_bytes);
 }

@@ -1,8 +1,10 @@
-// JsAnalysis (js_analysis.h): the item buffers a SPEC reads, derive(), and the result as views.
+// JsAnalysis (js_analysis.h): the item buffers a SPEC reads, derive(), and the result as views;
+// JsStatistics: buffers for JS to fill and statistics() over a range of them.
 #include "js_analysis.h"
 
 #include <emscripten/val.h>
 
+#include <algorithm>
 #include <cmath>
 #include <new>
 #include <vector>
@@ -127,6 +129,57 @@ void JsAnalysis::release() {
   }
   capture_.time = Array<double>();
   result_ = analysis::DeriveResult();
+}
+
+namespace {
+
+// A count from JS: 0 for NaN or negative, at most `limit`.
+size_t count_of(double v, size_t limit) {
+  if (!(v > 0)) return 0;
+  if (v >= static_cast<double>(limit)) return limit;
+  return static_cast<size_t>(v);
+}
+
+}  // namespace
+
+JsStatistics::JsStatistics(double frames, double columns, bool with_time) {
+  const size_t n = count_of(frames, size_t(1) << 40), c = count_of(columns, 64);
+  values_.resize(c);
+  for (auto& a : values_) allocate(&a, n);
+  if (with_time) allocate(&time_, n);
+}
+
+val JsStatistics::views() {
+  val out = val::object();
+  out.set("time", time_.size() ? view(time_) : val::null());
+  val values = val::array();
+  for (unsigned i = 0; i < values_.size(); ++i) values.set(i, view(values_[i]));
+  out.set("values", values);
+  return out;
+}
+
+val JsStatistics::run(double begin, double end) const {
+  val out = val::array();
+  for (unsigned i = 0; i < values_.size(); ++i) {
+    const Array<double>& v = values_[i];
+    const size_t e = count_of(end, v.size()), b = std::min(count_of(begin, v.size()), e);
+    const analysis::Stats s = analysis::statistics(v.data(), time_.size() ? time_.data() : nullptr, b, e);
+    val o = val::object();
+    o.set("count", static_cast<double>(s.count));
+    o.set("min", s.min);
+    o.set("max", s.max);
+    o.set("range", s.range);
+    o.set("mean", s.mean);
+    o.set("sd", s.sd);
+    o.set("rms", s.rms);
+    o.set("timeOfMin", s.time_of_min);
+    o.set("timeOfMax", s.time_of_max);
+    o.set("trackedShare", s.tracked_share);
+    o.set("longestGap", static_cast<double>(s.longest_gap));
+    o.set("longestGapSeconds", s.longest_gap_seconds);
+    out.set(i, o);
+  }
+  return out;
 }
 
 }  // namespace sixdof::wasm

@@ -1,11 +1,13 @@
 // sixdof::analysis::derive() for a capture whose arrays live in JS, as the bindings expose it
 // (bindings.cpp). Built from the names and the frame count only; each derive copies in just the
-// arrays its SPEC reads (web/lib/derive.js) and frees them after.
+// arrays its SPEC reads (web/lib/derive.js) and frees them after. JsStatistics: statistics() of
+// columns that JS copies in.
 #pragma once
 
 #include <emscripten/val.h>
 
 #include <string>
+#include <vector>
 
 #include "sixdof/analysis.h"
 #include "sixdof/capture.h"
@@ -38,6 +40,26 @@ class JsAnalysis {
   size_t frames_;
   analysis::SpecUses uses_;
   analysis::DeriveResult result_;
+};
+
+// analysis::statistics() of `columns` series of `frames` values on one time base, for JS to fill.
+class JsStatistics {
+ public:
+  // Allocates the buffers (not zeroed); with_time false: times of min and max are NaN and the
+  // longest gap in seconds 0.
+  JsStatistics(double frames, double columns, bool with_time);
+
+  // { time: Float64Array or null, values: [Float64Array per column] }: views of the buffers, for
+  // JS to fill before any other call into the module.
+  emscripten::val views();
+
+  // One object per column over frames [begin, end) of the buffers (clamped): { count, min, max,
+  // range, mean, sd, rms, timeOfMin, timeOfMax, trackedShare, longestGap, longestGapSeconds }.
+  emscripten::val run(double begin, double end) const;
+
+ private:
+  std::vector<Array<double>> values_;
+  Array<double> time_;
 };
 
 }  // namespace sixdof::wasm

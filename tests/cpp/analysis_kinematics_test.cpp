@@ -7,6 +7,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include <random>
+
+#include "analysis/analysis_internal.h"
 #include "sixdof/analysis.h"
 #include "test_util.h"
 
@@ -183,6 +186,51 @@ TEST(AnalysisKinematics, ConstantAngularVelocityIsExact) {
   }
   EXPECT_TRUE(std::isnan(g.v[0][0]));
   EXPECT_TRUE(std::isnan(g.v[0][n - 1]));
+}
+
+// The angular velocity's per-frame quaternion (projected_quaternion) is the quaternion of
+// project_rotation's polar factor, on matrices printed to 6 and to 3 decimals (its two Newton
+// paths), far from orthogonal (the general path), degenerate and not finite (not valid).
+TEST(AnalysisKinematics, ProjectedQuaternionIsTheProjectionsQuaternion) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  size_t compared = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Eigen::Vector3d axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    Eigen::Matrix3d m = Eigen::AngleAxisd(M_PI * u(rng), axis).toRotationMatrix();
+    const int kind = trial % 6;
+    const double step = kind == 0 ? 1e-6 : kind == 1 ? 1e-3 : 0;
+    if (step > 0) m = (m / step).array().round().matrix() * step;  // as a file prints it
+    if (kind == 2) m += 0.01 * Eigen::Matrix3d::NullaryExpr([&] { return u(rng); });  // e > 1e-3
+    if (kind == 3) m.col(0) = -m.col(0);                                              // det < 0
+    if (kind == 4) m(1, 2) = trial % 12 == 4 ? NAN : INFINITY;
+    double q[4];
+    const bool ok = projected_quaternion(m.data(), kMaxDeviation, q);
+    const Projection p = project_rotation(m.data(), kMaxDeviation);
+    ASSERT_EQ(ok, p.valid) << trial;
+    if (!ok) continue;
+    double want[4];
+    quaternion_of(p.r.data(), want);
+    const double sign = q[0] * want[0] + q[1] * want[1] + q[2] * want[2] + q[3] * want[3] < 0 ? -1 : 1;
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(q[i], sign * want[i], 1e-13) << trial;
+    ++compared;
+  }
+  EXPECT_GT(compared, 1500u);
+}
+
+// The rotation vector of a small rotation (atan's series) against atan2, on both sides of the
+// switch at |v| / w = 0.01.
+TEST(AnalysisKinematics, SmallRotationVectorsMatchAtan2) {
+  for (double angle : {0.0, 1e-12, 1e-6, 1e-3, 0.0199, 0.02, 0.0201, 0.5, 3.0}) {
+    const Eigen::Vector3d axis = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
+    const double q[4] = {std::cos(angle / 2), std::sin(angle / 2) * axis.x(), std::sin(angle / 2) * axis.y(),
+                         std::sin(angle / 2) * axis.z()};
+    double v[3];
+    rotation_vector_of(q, v);
+    const double n = std::sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    const double f = n > 0 ? 2 * std::atan2(n, q[0]) / n : 2;
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(v[i], f * q[i + 1], 1e-16 + 1e-15 * std::abs(f * q[i + 1])) << angle;
+  }
 }
 
 Body make_body(const std::string& name, size_t n, const std::function<Eigen::Matrix3d(size_t)>& r,
