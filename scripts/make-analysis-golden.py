@@ -4,7 +4,8 @@
 Run once with Debian's SciPy (apt-get install -y python3-scipy): /usr/bin/python3 scripts/make-analysis-golden.py
 euler.json: rotation matrices (column-major, as Rot[] holds them) and Rotation.as_euler(seq,
 degrees=True) for all 24 sequences. butter.json: butter(2, fc, fs=fs, output='sos') and
-sosfiltfilt(sos, x) with its defaults on test signals.
+sosfiltfilt(sos, x) with its defaults on test signals. stats.json: series with gaps (null = NaN)
+on a time base with dropped frames, ranges [begin, end), and NumPy's statistics of each.
 """
 import json
 import os
@@ -75,9 +76,60 @@ def butter_cases():
             "gapped": {"fc": fc, "fs": fs, "gap": 5, "stretches": stretches}}
 
 
+def stats_of(x, t, begin, end):
+    """NumPy's numbers for the contract of analysis::statistics (analysis.h)."""
+    v, tt = x[begin:end], t[begin:end]
+    ok = np.isfinite(v)
+    out = {"count": int(ok.sum()), "trackedShare": float(ok.mean()) if len(v) else 0.0}
+    # Runs of missing values: the longest, and its span from the last defined time before it
+    # to the first defined after it (the range's first or last time where there is none).
+    best, best_s, k = 0, 0.0, 0
+    while k < len(v):
+        if ok[k]:
+            k += 1
+            continue
+        j = k
+        while j < len(v) and not ok[j]:
+            j += 1
+        if j - k > best:
+            before = tt[k - 1] if k > 0 else tt[0]
+            after = tt[j] if j < len(v) else tt[-1]
+            best, best_s = j - k, float(after - before)
+        k = j
+    out["longestGap"], out["longestGapSeconds"] = best, best_s
+    if not ok.any():
+        return out
+    d = v[ok]
+    out.update({"min": float(d.min()), "max": float(d.max()), "range": float(d.max() - d.min()),
+                "mean": float(np.mean(d)), "sd": float(np.std(d, ddof=1)) if len(d) > 1 else 0.0,
+                "rms": float(np.sqrt(np.mean(d * d))),
+                "timeOfMin": float(tt[np.nanargmin(v)]), "timeOfMax": float(tt[np.nanargmax(v)])})
+    return out
+
+
+def stats_cases():
+    rng = np.random.default_rng(12)
+    n = 1000
+    t = np.cumsum(np.where(rng.random(n) < 0.02, 2, 1)) / 200.0  # 200 Hz, 2% of frames dropped
+    a = 40 * np.sin(2 * np.pi * 0.7 * t) + rng.normal(0, 1, n) + 1e4  # an offset: SD by two passes
+    a[100:137] = np.nan
+    a[500:503] = np.nan
+    b = rng.normal(-3, 5, n)
+    b[:20] = np.nan  # a gap at the start and one at the end
+    b[-7:] = np.nan
+    c = np.full(n, np.nan)
+    c[400] = 2.5  # one defined value
+    series = {"a": a, "b": b, "c": c}
+    ranges = [(0, n), (90, 140), (120, 130), (0, 1), (400, 401), (950, 1000), (333, 777)]
+    cases = [{"series": name, "begin": b0, "end": e0, "stats": stats_of(x, t, b0, e0)}
+             for name, x in series.items() for b0, e0 in ranges]
+    js = lambda x: [None if not np.isfinite(v) else float(v) for v in x]
+    return {"numpy": np.__version__, "time": t.tolist(), "series": {k: js(x) for k, x in series.items()}, "cases": cases}
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
-    for name, data in (("euler.json", euler()), ("butter.json", butter_cases())):
+    for name, data in (("euler.json", euler()), ("butter.json", butter_cases()), ("stats.json", stats_cases())):
         with open(os.path.join(OUT, name), "w") as f:
             json.dump(data, f)
             f.write("\n")

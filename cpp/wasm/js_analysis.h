@@ -49,8 +49,8 @@ class JsStatistics {
   // longest gap in seconds 0.
   JsStatistics(double frames, double columns, bool with_time);
 
-  // { time: Float64Array or null, values: [Float64Array per column] }: views of the buffers, for
-  // JS to fill before any other call into the module.
+  // { time: Float64Array (null without time or frames), values: [Float64Array per column] }:
+  // views of the buffers, for JS to fill before any other call into the module.
   emscripten::val views();
 
   // One object per column over frames [begin, end) of the buffers (clamped): { count, min, max,

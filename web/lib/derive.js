@@ -63,3 +63,47 @@ export async function deriveSeries(capture, spec) {
     throw fatalError(e);
   }
 }
+
+// Statistics (analysis::statistics in C++) of each column over frames [begin, end), in the wasm
+// module of this thread, which gets a copy of just that range.
+export function statisticsOn(module, columns, time, begin, end) {
+  const n = end - begin;
+  const stats = new module._Statistics(n, columns.length, !!time);
+  try {
+    // The views are valid until the next call into the module: fill them all first.
+    const views = stats._views();
+    if (time && views.time) views.time.set(time.subarray(begin, end));
+    columns.forEach((c, i) => views.values[i].set(c.subarray(begin, end)));
+    return stats._run(0, n);
+  } finally {
+    stats.delete();
+  }
+}
+
+// Resolves to one object per column (Float64Arrays of the length of `time`, NaN = missing):
+// { count, min, max, range, mean, sd, rms, timeOfMin, timeOfMax, trackedShare, longestGap,
+// longestGapSeconds } over frames [begin, end) (default the whole series; clamped), as
+// cpp/include/sixdof/analysis.h defines them; NaN where no value is defined. `time` (seconds)
+// may be null: times of min and max are then NaN. Rejects with a CaptureError 'LOAD' or
+// 'OUT_OF_MEMORY'; with a TypeError for columns that are not Float64Arrays of one length.
+export async function seriesStatistics(columns, time = null, { begin = 0, end } = {}) {
+  const list = Array.isArray(columns) ? columns : [columns];
+  const length = list[0]?.length ?? 0;
+  if (!list.every((c) => c instanceof Float64Array && c.length === length) || (time && !(time instanceof Float64Array && time.length === length))) {
+    throw new TypeError('seriesStatistics() takes Float64Arrays of one length (and a time base of that length, or null).');
+  }
+  const stop = Math.max(0, Math.min(length, Math.floor(end ?? length) || 0));
+  const start = Math.max(0, Math.min(stop, Math.floor(begin) || 0));
+  let module;
+  try {
+    module = await loadModule();
+  } catch (e) {
+    throw new CaptureError('LOAD', `The WebAssembly module could not be loaded (${e.message}).`, { cause: e });
+  }
+  try {
+    return statisticsOn(module, list, time, start, stop);
+  } catch (err) {
+    dropModule();
+    throw fatalError(err);
+  }
+}

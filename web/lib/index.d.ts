@@ -333,3 +333,36 @@ export interface DerivedSeries {
  * 'OUT_OF_MEMORY'; with a TypeError when spec is not a string.
  */
 export function deriveSeries(capture: Capture, spec: string): Promise<DerivedSeries>;
+
+/** Statistics of one series over a range of frames (analysis::statistics in C++). */
+export interface SeriesStatistics {
+  /** Defined (finite) values in the range. */
+  count: number;
+  /** NaN where count is 0; sd is the sample SD (n - 1), 0 for one value. */
+  min: number;
+  max: number;
+  range: number;
+  mean: number;
+  sd: number;
+  rms: number;
+  /** Seconds: the first frame where the minimum / maximum is reached; NaN without a time base. */
+  timeOfMin: number;
+  timeOfMax: number;
+  /** count / frames in the range, 0..1. */
+  trackedShare: number;
+  /** The longest run of missing values, in frames, and in seconds from the last defined time before it to the first after (or the range's edge). */
+  longestGap: number;
+  longestGapSeconds: number;
+}
+
+/**
+ * Statistics of each column over frames [begin, end) (default the whole series, clamped), in the
+ * wasm module of the calling thread, which gets a copy of just that range. time may be null.
+ * Rejects with a CaptureError 'LOAD' or 'OUT_OF_MEMORY'; with a TypeError for columns that are
+ * not Float64Arrays of one length.
+ */
+export function seriesStatistics(
+  columns: Float64Array | Float64Array[],
+  time?: Float64Array | null,
+  range?: { begin?: number; end?: number },
+): Promise<SeriesStatistics[]>;
