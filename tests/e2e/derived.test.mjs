@@ -280,3 +280,67 @@ test('derived: screenshots with two derived plots at 1280x800 and at phone size 
     await context.close();
   }
 });
+
+// The statistics of the CLI's text of one column over frames [begin, end), by plain arithmetic.
+function statsOfText(texts, times, begin, end) {
+  let n = 0, sum = 0, sum2 = 0, min = Infinity, max = -Infinity, tMin = NaN, tMax = NaN;
+  for (let i = begin; i < end; i++) {
+    if (texts[i] === '') continue;
+    const v = Number(texts[i]);
+    n++;
+    sum += v;
+    sum2 += v * v;
+    if (v < min) [min, tMin] = [v, times[i]];
+    if (v > max) [max, tMax] = [v, times[i]];
+  }
+  const mean = sum / n;
+  let ss = 0;
+  for (let i = begin; i < end; i++) if (texts[i] !== '') ss += (Number(texts[i]) - mean) ** 2;
+  return { count: n, min, max, mean, sd: Math.sqrt(ss / (n - 1)), rms: Math.sqrt(sum2 / n), timeOfMin: tMin, timeOfMax: tMax };
+}
+
+test('derived: statistics in the Info tab and viewer.stats over the selected range equal the arithmetic of `sixdof derive`', async (ctx) => {
+  const { page } = await open(ctx);
+  const spec = 'speed:aircraft';
+  const cli = cliDerive(ctx, DEMO, [spec]);
+  const times = cli.columns.time.map(Number);
+  await derive(page, spec);
+  await page.evaluate(() => window.viewer.setRange(2, 5));
+  await page.click('#tab-info');
+  const title = 'aircraft speed, unfiltered (mm/s)';
+  await page.waitForFunction((t) => [...document.querySelectorAll('.info-stats-title')].some((e) => e.textContent.startsWith(t.split(' (')[0])), title, { timeout: 20_000 });
+  const begin = times.findIndex((t) => t >= 2);
+  const end = times.findIndex((t) => t > 5);
+  const want = statsOfText(cli.columns[spec], times, begin, end);
+  const got = await page.evaluate((s) => window.viewer.stats(s), spec);
+  assert.deepEqual(got.range, [2, 5]);
+  assert.equal(got.frames, end - begin);
+  const s = got.series[0];
+  for (const key of Object.keys(want)) {
+    assert.ok(Math.abs(s[key] - want[key]) <= 1e-9 * Math.max(1, Math.abs(want[key])), `${key}: ${s[key]} vs ${want[key]}`);
+  }
+  // The section shows the same numbers as the API, as the plots write them.
+  await page.waitForFunction(() => /2\.000 – 5\.000 s/.test(document.querySelector('[data-testid="info-stats"] h3')?.textContent ?? ''));
+  const row = await page.$$eval('[data-testid="info-stats"] .info-stats-title', (titles, label) => {
+    const t = titles.find((e) => e.textContent.startsWith(label));
+    return [...t.nextElementSibling.querySelectorAll('tbody tr:first-child td')].map((td) => td.textContent);
+  }, 'aircraft speed');
+  assert.equal(row[0], 'speed');
+  assert.equal(row[1], readingOf(String(want.min)));
+  assert.equal(row[2], readingOf(String(want.max)));
+  assert.equal(row[4], readingOf(String(want.mean)));
+  assert.equal(row[7], `${want.timeOfMin.toFixed(3)} s`);
+  // A file's own group by item label and quantity; an unknown key gives null.
+  const pos = await page.evaluate(() => window.viewer.stats('gimbal', 'position'));
+  assert.deepEqual(pos.series.map((x) => x.label), ['X', 'Y', 'Z']);
+  assert.ok(pos.series.every((x) => x.count === pos.frames && x.trackedShare === 1), JSON.stringify(pos.series[0]));
+  assert.equal(await page.evaluate(() => window.viewer.stats('no such thing')), null);
+  // The whole capture once the range is cleared.
+  await page.evaluate(() => window.viewer.setRange(null));
+  await page.waitForFunction(() => /whole capture/.test(document.querySelector('[data-testid="info-stats"] h3')?.textContent ?? ''));
+  const whole = await page.evaluate((sp) => window.viewer.stats(sp), spec);
+  assert.equal(whole.frames, times.length);
+  assert.equal(whole.series[0].count, cli.columns[spec].filter((x) => x !== '').length);
+  await page.screenshot({ path: join(ctx.artifacts, 'derived-info-stats-1280x800.png') });
+  assert.deepEqual(page.problems, []);
+});

@@ -1,6 +1,7 @@
 // window.viewer: the page's scripting surface for scripts and tests. It reads and drives the same
 // store, playhead and views as the page does; nothing here is a second path.
 import { round } from './format.js';
+import { statsFor } from './ui/info-stats.js';
 
 export function createViewerApi({ store, playhead, scene, plots, opener, urlState, exporter, notice, deriver }) {
   function summary() {
@@ -38,6 +39,10 @@ export function createViewerApi({ store, playhead, scene, plots, opener, urlStat
     // analysis.h) as the Add form does: resolves to { spec, label, columns, values, warnings },
     // rejects with the error whose sentence the page shows (the capture stays open).
     derive: (spec) => deriver.add(spec),
+    // Statistics over the selected range (or the whole capture) of a derived series (by SPEC or
+    // label) or a file's plot group (by group id, or item label and quantity): resolves to
+    // { title, unit, range, frames, series: [{ label, min, max, mean, sd, ... }] } or null.
+    stats: (key, quantity) => statsFor({ store, playhead }, key, quantity),
     // Removes a derived series' plot; false when that SPEC is not shown.
     removeDerived: (spec) => deriver.remove(spec),
     // The address of the current view (what Copy link copies).

@@ -44,7 +44,7 @@ const scene = createScene($('#viewport'), {
 const deriver = createDeriver({ store, notice });
 const plots = createPlots($('#panel-plots'), { store, playhead });
 createChannelList($('#panel-channels'), { store, deriver });
-createInfo($('#panel-info'), { store });
+createInfo($('#panel-info'), { store, playhead });
 createTransport($('#transport'), { store, playhead });
 createViewTools({ store, scene });
 createFileInfo({ store });

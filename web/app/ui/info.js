@@ -2,6 +2,7 @@
 // and every metadata key of the file.
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
+import { createInfoStats } from './info-stats.js';
 
 function table(headers, rows, className = '') {
   const t = el('table', `info-table ${className}`);
@@ -40,7 +41,8 @@ function bar(pct) {
   return box;
 }
 
-export function createInfo(container, { store }) {
+export function createInfo(container, { store, playhead }) {
+  const stats = playhead ? createInfoStats({ store, playhead }) : null;
   function section(title, content, note) {
     const s = el('section', 'info-section');
     s.append(el('h3', null, title));
@@ -65,6 +67,7 @@ export function createInfo(container, { store }) {
     if (md.timeStamp?.dateTime) overview.push(['Recorded', md.timeStamp.dateTime]);
     if (md.description && md.description !== '--') overview.push(['Description', md.description]);
     section('Capture', table(null, overview, 'kv'));
+    if (stats) container.append(stats.element);
 
     const bodies = m.items.filter((i) => i.type === 'body');
     if (bodies.length) {
