@@ -344,3 +344,27 @@ test('derived: statistics in the Info tab and viewer.stats over the selected ran
   await page.screenshot({ path: join(ctx.artifacts, 'derived-info-stats-1280x800.png') });
   assert.deepEqual(page.problems, []);
 });
+
+test('derived: a body angle card switches convention (the file\'s own marked) to the derived angles of `sixdof derive`, and back', async (ctx) => {
+  const { page } = await open(ctx);
+  const file = '.plot-card[data-group="b0:angles"]';
+  await page.waitForSelector(`${file} select.angle-convention`);
+  await page.waitForFunction((f) => [...document.querySelector(`${f} select.angle-convention`).options].some((o) => o.textContent === "XYZ (the file's own)"), file);
+  assert.equal(await page.$eval(`${file} select.angle-convention`, (s) => s.value), '');
+  await page.selectOption(`${file} select.angle-convention`, 'ZYX');
+  const spec = 'angles:gimbal:ZYX';
+  await page.waitForFunction((s) => window.viewer.state().derived.includes(s) && !document.querySelector('.plot-card[data-group="b0:angles"]'), spec);
+  const derivedCard = `.plot-card[data-group="derived:${spec}"]`;
+  assert.equal(await page.$eval(`${derivedCard} select.angle-convention`, (s) => s.value), 'ZYX');
+  const r = await page.evaluate(async (s) => {
+    const x = await window.viewer.derive(s);
+    return { columns: x.columns, values: x.values.map((a) => Array.from(a, (v) => (Number.isNaN(v) ? null : v))) };
+  }, spec);
+  assertSameAsCli(r, cliDerive(ctx, DEMO, [spec]));
+  await page.$eval(derivedCard, (e) => e.scrollIntoView());
+  await page.screenshot({ path: join(ctx.artifacts, 'derived-angle-convention-1280x800.png') });
+  // Back to the file's columns: the derived card goes, the file's card returns.
+  await page.selectOption(`${derivedCard} select.angle-convention`, '');
+  await page.waitForFunction((s) => !window.viewer.state().derived.includes(s) && !!document.querySelector('.plot-card[data-group="b0:angles"]'), spec);
+  assert.deepEqual(page.problems, []);
+});

@@ -13,6 +13,7 @@ import { installDrop, installFilePicker } from './ui/drop.js';
 import { createExport } from './ui/export.js';
 import { createFileInfo } from './ui/file-info.js';
 import { createHelp } from './ui/help.js';
+import { createAngleConvention } from './ui/angle-convention.js';
 import { createInfo } from './ui/info.js';
 import { installKeyboard } from './ui/keyboard.js';
 import { createNotice } from './ui/notice.js';
@@ -42,7 +43,7 @@ const scene = createScene($('#viewport'), {
   },
 });
 const deriver = createDeriver({ store, notice });
-const plots = createPlots($('#panel-plots'), { store, playhead });
+const plots = createPlots($('#panel-plots'), { store, playhead, angleConvention: createAngleConvention({ store, deriver }) });
 createChannelList($('#panel-channels'), { store, deriver });
 createInfo($('#panel-info'), { store, playhead });
 createTransport($('#transport'), { store, playhead });

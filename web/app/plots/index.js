@@ -31,7 +31,7 @@ function onSettledResize(element, fn) {
 
 // About 100 lines: the plot list, page order and hover state are shared by sync() and the store
 // and playhead listeners below; each plot's own work is in plots/plot.js.
-export function createPlots(container, { store, playhead }) {
+export function createPlots(container, { store, playhead, angleConvention = null }) {
   const list = el('div', 'plot-list');
   const empty = el('p', 'plot-empty', 'No channels selected. Pick bodies, markers or channels in the Channels tab.');
   container.append(empty, list);
@@ -68,6 +68,7 @@ export function createPlots(container, { store, playhead }) {
       if (!plot) {
         const onRemove = g.spec ? () => store.removeDerived(g.spec) : null;
         plot = createPlot(g, { capture: model.capture, playhead, range, hover, onRemove });
+        angleConvention?.attach(g, plot.card.el); // a body's angles: the convention select (ui/angle-convention.js)
         plots.set(g.id, plot);
       }
       list.appendChild(plot.card.el);

@@ -5,7 +5,7 @@ import { el } from '../dom.js';
 
 // The 24 sequences as analysis.h names them: 12 intrinsic (moving axes), then 12 extrinsic.
 const INTRINSIC = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'];
-const SEQUENCES = [...INTRINSIC, ...INTRINSIC.map((s) => s.toLowerCase())];
+export const SEQUENCES = [...INTRINSIC, ...INTRINSIC.map((s) => s.toLowerCase())];
 
 // items: the roles of the items chosen; bodies: only 6D bodies qualify; seq: the first choice
 // of the sequence list (absent: no sequence); cutoff: a low-pass field; frame: global or local.

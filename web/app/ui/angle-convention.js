@@ -1,0 +1,93 @@
+// A body's angle plot in another Euler/Cardan convention: a select in the header of the file's
+// angles card and of each derived "angles:BODY:SEQ" card. Another sequence shows the derived
+// series angles:BODY:SEQ (the C++ analysis) in place of the file's plot; "the file's own" shows
+// the file's columns again. The file's own sequence (convention detection) is marked as such.
+import { deriveSeries } from '../../lib/index.js';
+import { el } from '../dom.js';
+import { SEQUENCES } from './derive-form.js';
+
+// The sequence deriveSeries names as the file's own in its label ("gimbal angles, XYZ (the
+// file's own), deg", cpp/src/analysis/spec.cpp), or '' where none was found.
+export function ownSequence(label) {
+  const m = /angles, ([XYZxyz]{3}) \(the file's own\), deg$/.exec(label ?? '');
+  return m ? m[1] : '';
+}
+
+// The body a card shows: { index, seq } for the file's angles group ("b3:angles", seq '') or a
+// derived "angles:NAME:SEQ"; null for any other group.
+function cardBody(group, bodies) {
+  const file = /^b(\d+):angles$/.exec(group.id);
+  if (file) return { index: Number(file[1]), seq: '' };
+  const spec = group.spec ?? '';
+  if (!spec.startsWith('angles:')) return null;
+  const k = spec.lastIndexOf(':');
+  const seq = spec.slice(k + 1);
+  if (k <= 'angles'.length || !SEQUENCES.includes(seq)) return null;
+  const index = bodies.findIndex((b) => b.name === spec.slice('angles:'.length, k));
+  return index >= 0 ? { index, seq } : null;
+}
+
+// attach(group, cardElement): adds the select to the card's header where the card is a body's
+// angles; nothing else.
+export function createAngleConvention({ store, deriver }) {
+  const own = new Map(); // body index -> Promise of its own sequence, for the open capture
+  let model = null;
+
+  function ownOf(index) {
+    if (store.model !== model) {
+      model = store.model;
+      own.clear();
+    }
+    if (!own.has(index)) {
+      const body = model.capture.bodies[index];
+      own.set(index, deriveSeries(model.capture, `angles:${body.name}`).then((r) => ownSequence(r.label), () => ''));
+    }
+    return own.get(index);
+  }
+
+  // Shows `seq` ('' = the file's columns) for body `index` instead of what the card `from` shows.
+  async function show(index, seq, from) {
+    const m = store.model;
+    const body = m.capture.bodies[index];
+    const fileId = `b${index}:angles`;
+    if (seq) await deriver.add(`angles:${body.name}:${seq}`);
+    else store.setVisible(fileId, true);
+    if (from.seq) deriver.remove(`angles:${body.name}:${from.seq}`);
+    else store.setVisible(fileId, false);
+  }
+
+  function attach(group, card) {
+    const m = store.model;
+    const at = m && cardBody(group, m.capture.bodies);
+    if (!at) return;
+    const select = el('select', 'angle-convention');
+    select.title = 'Euler/Cardan sequence of this plot';
+    select.setAttribute('aria-label', `Angle convention of ${m.capture.bodies[at.index].name}`);
+    const fileOption = el('option', null, 'as in the file');
+    fileOption.value = '';
+    select.append(fileOption, ...SEQUENCES.map((s) => {
+      const o = el('option', null, s);
+      o.value = s;
+      return o;
+    }));
+    select.value = at.seq;
+    ownOf(at.index).then((seq) => {
+      if (!seq) return;
+      fileOption.textContent = `as in the file (${seq})`;
+      const o = [...select.options].find((x) => x.value === seq);
+      if (o) o.textContent = `${seq} (the file's own)`;
+    });
+    select.addEventListener('change', () => {
+      const seq = select.value;
+      select.disabled = true;
+      show(at.index, seq, at).catch(() => {
+        select.value = at.seq; // the notice says why
+        select.disabled = false;
+      });
+    });
+    const head = card.querySelector('.plot-head');
+    head.insertBefore(select, head.querySelector('.plot-legend'));
+  }
+
+  return { attach };
+}
