@@ -13,7 +13,7 @@ export function createCard(group, onToggle, onRemove = null) {
   const swatch = el('span', 'swatch');
   swatch.style.setProperty('--c', group.item.color);
   const name = el('span', 'plot-item', group.item.label);
-  const title = el('span', 'plot-title', group.title + (group.unit ? ` (${group.unit})` : ''));
+  const title = el('span', 'plot-title', group.title ? group.title + (group.unit ? ` (${group.unit})` : '') : '');
   title.hidden = !title.textContent;
   const legend = el('span', 'plot-legend');
   const values = group.series.map((s, k) => {

@@ -22,6 +22,10 @@ function seriesColor(kind, k, n, index) {
   return n <= 3 ? AXIS_COLORS[k] : paletteColor(k);
 }
 
+// The y axis' unit of each SPEC kind (cpp/include/sixdof/analysis.h), so that a derived plot's
+// axes line up with the file's plots.
+const UNITS = { angles: 'deg', relative: 'mm, deg', velocity: 'mm/s', speed: 'mm/s', acceleration: 'mm/s²', angvel: 'deg/s', distance: 'mm', angle3: 'deg' };
+
 // The plot group of result number `index` of the store's derived list; its card is named by the
 // result's label ("aircraft velocity, unfiltered, mm/s"), one series per column.
 export function derivedGroup(result, index) {
@@ -30,8 +34,8 @@ export function derivedGroup(result, index) {
   return {
     id: derivedGroupId(result.spec),
     quantity: 'derived',
-    title: '',
-    unit: '',
+    title: '', // the label says what it is, unit included
+    unit: UNITS[kind] ?? '',
     spec: result.spec,
     item: { id: `d${index}`, label: result.label, color: paletteColor(index) },
     series: result.columns.map((c, k) => ({

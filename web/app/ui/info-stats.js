@@ -52,7 +52,7 @@ async function groupStats(model, group, range) {
   const title = group.quantity === 'derived' ? group.item.label : `${group.item.label}, ${group.title || group.quantity}`;
   return {
     title,
-    unit: group.unit,
+    unit: group.quantity === 'derived' ? '' : group.unit, // a derived label names its unit
     range: range ? [...range] : null,
     frames: end - begin,
     series: group.series.map((s, k) => ({ label: s.label, ...stats[k] })),
