@@ -9,13 +9,16 @@ import { dataDir } from './helpers.js';
 
 const golden = JSON.parse(readFileSync(join(dataDir, 'golden/analysis/stats.json'), 'utf8'));
 const time = Float64Array.from(golden.time);
-const series = Object.fromEntries(Object.entries(golden.series).map(([k, v]) => [k, Float64Array.from(v, (x) => x ?? NaN)]));
+const series = Object.fromEntries(
+  Object.entries(golden.series).map(([k, v]) => [k, Float64Array.from(v, (x) => x ?? NaN)]),
+);
 const KEYS = ['count', 'min', 'max', 'range', 'mean', 'sd', 'rms', 'timeOfMin', 'timeOfMax', 'trackedShare', 'longestGap', 'longestGapSeconds'];
 
 function close(actual, expected, key) {
   if (expected === undefined) return expect(actual, key).toBeNaN();
   expect(Number.isFinite(actual), key).toBe(true);
-  expect(Math.abs(actual - expected), `${key}: ${actual} vs ${expected}`).toBeLessThanOrEqual(1e-9 * Math.max(1, Math.abs(expected)));
+  const tolerance = 1e-9 * Math.max(1, Math.abs(expected));
+  expect(Math.abs(actual - expected), `${key}: ${actual} vs ${expected}`).toBeLessThanOrEqual(tolerance);
 }
 
 describe('seriesStatistics', () => {

@@ -89,7 +89,8 @@ export function statisticsOn(module, columns, time, begin, end) {
 export async function seriesStatistics(columns, time = null, { begin = 0, end } = {}) {
   const list = Array.isArray(columns) ? columns : [columns];
   const length = list[0]?.length ?? 0;
-  if (!list.every((c) => c instanceof Float64Array && c.length === length) || (time && !(time instanceof Float64Array && time.length === length))) {
+  const same = (a) => a instanceof Float64Array && a.length === length;
+  if (!list.every(same) || (time && !same(time))) {
     throw new TypeError('seriesStatistics() takes Float64Arrays of one length (and a time base of that length, or null).');
   }
   const stop = Math.max(0, Math.min(length, Math.floor(end ?? length) || 0));

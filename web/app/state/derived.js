@@ -24,7 +24,16 @@ function seriesColor(kind, k, n, index) {
 
 // The y axis' unit of each SPEC kind (cpp/include/sixdof/analysis.h), so that a derived plot's
 // axes line up with the file's plots.
-const UNITS = { angles: 'deg', relative: 'mm, deg', velocity: 'mm/s', speed: 'mm/s', acceleration: 'mm/s²', angvel: 'deg/s', distance: 'mm', angle3: 'deg' };
+const UNITS = {
+  angles: 'deg',
+  relative: 'mm, deg',
+  velocity: 'mm/s',
+  speed: 'mm/s',
+  acceleration: 'mm/s²',
+  angvel: 'deg/s',
+  distance: 'mm',
+  angle3: 'deg',
+};
 
 // The plot group of result number `index` of the store's derived list; its card is named by the
 // result's label ("aircraft velocity, unfiltered, mm/s"), one series per column.
