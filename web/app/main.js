@@ -13,6 +13,7 @@ import { installDrop, installFilePicker } from './ui/drop.js';
 import { createExport } from './ui/export.js';
 import { createFileInfo } from './ui/file-info.js';
 import { createHelp } from './ui/help.js';
+import { createAngleConvention } from './ui/angle-convention.js';
 import { createInfo } from './ui/info.js';
 import { createInfoFiles } from './ui/info-files.js';
 import { installKeyboard } from './ui/keyboard.js';
@@ -43,9 +44,9 @@ const scene = createScene($('#viewport'), {
   },
 });
 const deriver = createDeriver({ store, notice });
-const plots = createPlots($('#panel-plots'), { store, playhead });
+const plots = createPlots($('#panel-plots'), { store, playhead, angleConvention: createAngleConvention({ store, deriver }) });
 createChannelList($('#panel-channels'), { store, deriver });
-createInfo($('#panel-info'), { store });
+createInfo($('#panel-info'), { store, playhead });
 createInfoFiles($('#panel-info'), { store });
 createTransport($('#transport'), { store, playhead });
 createViewTools({ store, scene });
