@@ -65,7 +65,7 @@ const opener = createOpener({
   onCapture(capture, source) {
     // Nothing to draw in 3D (analog, force, analysis exports): the plots take the whole page.
     // Set before the views build, so the 3D view frames the data at its real size.
-    const has3d = (capture.bodies?.length ?? 0) + (capture.markers?.length ?? 0) > 0;
+    const has3d = ['bodies', 'markers', 'segments', 'forcePlates'].some((k) => capture[k]?.length > 0);
     document.body.classList.toggle('no-3d', !has3d);
     // A new time base first, so no view sees an index past the new capture's end.
     playhead.setTimebase(capture.time);

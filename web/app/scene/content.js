@@ -1,21 +1,23 @@
-// Everything the 3D view draws for one capture: the floor and axes sized to the data, the bodies
-// and the markers. Built once when a capture opens; update(i) only writes into its buffers;
+// Everything the 3D view draws for one capture: the floor and axes sized to the data, the bodies,
+// markers, skeleton segments and force plates (whose legend goes in `overlay`). Built once when a capture opens; update(i) only writes into its buffers;
 // dispose() releases it all (geometries, materials, labels).
 import * as THREE from 'three';
 import { createBodies } from './bodies.js';
+import { createForcePlates, plateBounds } from './forceplates.js';
 import { buildAxes, buildGrid } from './grid.js';
 import { createMarkers } from './markers.js';
+import { createSkeleton } from './skeleton.js';
 
 const TRAIL_MAX_SECONDS = 10;
 const TRAIL_MAX_SEGMENTS = 3000; // per body; longer windows are sampled with a stride
 const SAMPLES_FOR_BOUNDS = 4000; // per item
 export const DEFAULT_BOUNDS = new THREE.Box3(new THREE.Vector3(-1000, -1000, 0), new THREE.Vector3(1000, 1000, 1000));
 
-// Bounds of every tracked position, sampled.
+// Bounds of every tracked position (bodies, markers, segments) and of the force plates, sampled.
 function dataBounds(capture) {
   const box = new THREE.Box3();
   const point = new THREE.Vector3();
-  const items = [...(capture.bodies ?? []), ...(capture.markers ?? [])];
+  const items = [...(capture.bodies ?? []), ...(capture.markers ?? []), ...(capture.segments ?? [])];
   for (const it of items) {
     const n = it.x.length;
     const stride = Math.max(1, Math.floor(n / SAMPLES_FOR_BOUNDS));
@@ -27,11 +29,11 @@ function dataBounds(capture) {
       if (Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z)) box.expandByPoint(point.set(x, y, z));
     }
   }
-  return box;
+  return plateBounds(capture, box);
 }
 
 // model: the store's model; scene: the THREE.Scene to add to; viewWidth: the view's CSS width.
-export function buildContent(model, { scene, labels, dotTexture, viewWidth }) {
+export function buildContent(model, { scene, labels, dotTexture, viewWidth, overlay }) {
   const capture = model.capture;
   const disposables = [];
   const root = new THREE.Group();
@@ -62,6 +64,10 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth }) {
   const markers = markerItems.length
     ? createMarkers({ ...common, items: markerItems, pointSize: viewWidth < 600 ? 8 : 11, dotTexture })
     : null;
+  const of = (type) => model.items.filter((it) => it.type === type);
+  const skeleton = createSkeleton({ ...common, items: of('segment'), size: Math.max(40, bodySize * 0.12), trailCapacity });
+  const plates = createForcePlates({ ...common, items: of('plate'), overlay });
+  const kinds = [skeleton, plates];
 
   return {
     bounds,
@@ -70,18 +76,22 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth }) {
     update(i, settings) {
       bodies.update(i, settings, capture.time);
       markers?.update(i, settings);
+      for (const k of kinds) k.update(i, settings, capture.time);
     },
     // Everything that can be pointed at at frame i: { item, x, y, z[, ghost] } (mm).
     pickables(i) {
       const out = [];
       bodies.pickables(i, out);
       markers?.pickables(i, out);
+      for (const k of kinds) k.pickables(i, out);
       return out;
     },
     // Writes where item `id` is at frame i into `out`; false when it is not drawn now.
     position(id, i, out) {
-      const found = bodies.position(id, out);
-      if (found !== null) return found;
+      for (const part of [bodies, ...kinds]) {
+        const found = part.position(id, out);
+        if (found !== null) return found;
+      }
       return markers?.position(id, i, out) ?? false;
     },
     dispose() {

@@ -45,7 +45,7 @@ export function createScene(container, { store, playhead, onNotice }) {
   function build(model) {
     clear();
     view.resize(); // the layout may have just changed (a capture with or without 3D data)
-    content = buildContent(model, { scene: view.scene, labels, dotTexture, viewWidth: view.width() });
+    content = buildContent(model, { scene: view.scene, labels, dotTexture, viewWidth: view.width(), overlay: container });
     framing.setBounds(content.bounds, content.frameBox);
     fit();
     update(playhead.index);
@@ -81,8 +81,8 @@ export function createScene(container, { store, playhead, onNotice }) {
     requestRender: view.requestRender,
     render: view.render,
     camera: framing.pose,
-    // Where a body's origin or a marker is drawn now, in client pixels ({ x, y }), or null when
-    // it is not drawn (untracked, behind the camera, or no such item).
+    // Where a body's or segment's origin, a marker or a plate's centre of pressure is drawn now,
+    // in client pixels ({ x, y }), or null when it is not drawn (untracked, behind the camera, no such item).
     screenPoint: picker.screenPoint,
     get scale() {
       return content?.scale ?? DEFAULT_SCALE;

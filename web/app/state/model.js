@@ -1,6 +1,7 @@
 // The model of an open capture, derived once when it opens: one item per body, marker and channel
 // (id, display label, colour, tracking statistics) and its plot groups (series of values to plot).
 import { ANGLE_COLORS, AXIS, MARKER_ITEM_COLOR, RESIDUAL_COLOR, paletteColor } from '../theme.js';
+import { kindItems } from './model-kinds.js';
 
 function countTracked(tracked) {
   let n = 0;
@@ -116,10 +117,12 @@ function channelItem(c, i, label, frames) {
 export function buildModel(capture, source) {
   const frames = capture.time.length;
   const label = labeller();
+  const kinds = kindItems(capture, { fileIndex: 0, item, label }); // segments and force plates
   const items = [
     ...(capture.bodies ?? []).map((b, i) => bodyItem(b, i, label, frames)),
+    ...kinds.items,
     ...(capture.markers ?? []).map((m, i) => markerItem(m, i, label, frames)),
-    ...(capture.channels ?? []).map((c, i) => channelItem(c, i, label, frames)),
+    ...(capture.channels ?? []).flatMap((c, i) => (kinds.covered.has(i) ? [] : [channelItem(c, i, label, frames)])),
   ];
   const times = capture.time;
   const frequency = Number.isFinite(capture.metadata?.frequency) ? capture.metadata.frequency : NaN;

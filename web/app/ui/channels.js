@@ -6,7 +6,7 @@ import { fixed } from '../format.js';
 import { createDeriveForm } from './derive-form.js';
 
 const QUANTITY_LABELS = { position: 'Position', angles: 'Angles', residual: 'Residual', values: 'Values' };
-const TYPE_TITLES = { body: 'Rigid bodies', marker: 'Markers', channel: 'Channels' };
+const TYPE_TITLES = { body: 'Rigid bodies', segment: 'Skeleton segments', plate: 'Force plates', marker: 'Markers', channel: 'Channels' };
 
 // One item's row: a box for all its plot groups, swatch, name, tracked share, and a chip per group
 // where it has several. Returns { item, row, box, chips: [{ group, input }] }.
@@ -71,7 +71,7 @@ export function createChannelList(container, { store, deriver }) {
     body.replaceChildren();
     filter.value = '';
     tools.hidden = m.items.length < 2;
-    for (const type of ['body', 'marker', 'channel']) {
+    for (const type of ['body', 'segment', 'plate', 'marker', 'channel']) {
       const items = m.items.filter((it) => it.type === type);
       if (!items.length) continue;
       const section = el('section', 'channel-section');

@@ -15,7 +15,7 @@ export function createViewTools({ store, scene }) {
     none.value = '';
     none.textContent = '—';
     follow.append(none);
-    for (const it of model.items.filter((i) => i.type === 'body' || i.type === 'marker')) {
+    for (const it of model.items.filter((i) => ['body', 'segment', 'marker'].includes(i.type))) {
       const o = document.createElement('option');
       o.value = it.id;
       o.textContent = it.label;

@@ -1,0 +1,179 @@
+// Force plates in 3D: each plate's outline from its corners, and the ground reaction force as an
+// arrow from the centre of pressure, in the lab's frame, scaled by one N-per-mm for the capture
+// (a legend in the view says which). No arrow below FORCE_MIN_N or where a value is missing.
+import * as THREE from 'three';
+import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
+import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
+import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
+
+// QTM writes the centre of pressure as 0 below its threshold (20 N by default): no arrow there.
+export const FORCE_MIN_N = 20;
+const ARROW_TARGET_MM = 1000; // the largest force of the capture is drawn about this long
+const OUTLINE_COLOR = '#8aa0b6';
+const ARROW_COLOR = '#ffd43b';
+const SAMPLES_FOR_SCALE = 4000;
+
+const vec = (a) => new THREE.Vector3(a[0], a[1], a[2]);
+
+// The plate's frame from its corners (+x+y, -x+y, -x-y, +x-y in plate axes): { centre, x, y, z }
+// unit axes in the lab; null where a corner is missing or the corners are degenerate.
+export function plateFrame(plate) {
+  const c = (plate.corners ?? []).map(vec);
+  if (c.length !== 4 || c.some((p) => !Number.isFinite(p.x + p.y + p.z))) return null;
+  const centre = c[0].clone().add(c[1]).add(c[2]).add(c[3]).multiplyScalar(0.25);
+  const x = c[0].clone().add(c[3]).sub(c[1]).sub(c[2]);
+  const y = c[0].clone().add(c[1]).sub(c[2]).sub(c[3]);
+  if (x.length() < 1e-6 || y.length() < 1e-6) return null;
+  x.normalize();
+  y.normalize();
+  const z = new THREE.Vector3().crossVectors(x, y).normalize();
+  return { centre, x, y, z, corners: c };
+}
+
+// At sample i: the centre of pressure `cop` and the ground reaction on the body `force` (N) in
+// lab axes. Local (and unknown) data is the force on the plate in plate axes, COP from the plate's
+// centre; lab data is in lab axes, COP in lab mm. false where undefined or below FORCE_MIN_N.
+export function plateVectors(plate, frame, channels, i, cop, force) {
+  const v = (idx) => (idx >= 0 && channels[idx] ? channels[idx].values[i] : NaN);
+  const [fx, fy, fz] = plate.force.map(v);
+  const [cx, cy, cz] = plate.cop.map(v);
+  if (!Number.isFinite(fx + fy + fz + cx + cy + cz) || Math.hypot(fx, fy, fz) < FORCE_MIN_N) return false;
+  if (plate.coordinates === 'lab') {
+    cop.set(cx, cy, cz);
+    force.set(-fx, -fy, -fz);
+    return true;
+  }
+  if (!frame) return false;
+  const { centre, x, y, z } = frame;
+  cop.copy(centre).addScaledVector(x, cx).addScaledVector(y, cy).addScaledVector(z, cz);
+  force.set(0, 0, 0).addScaledVector(x, -fx).addScaledVector(y, -fy).addScaledVector(z, -fz);
+  return true;
+}
+
+// N per mm for the arrows: a 1-2-5 step that draws the capture's largest force about 1 m long.
+export function forceScale(capture) {
+  let max = 0;
+  for (const p of capture.forcePlates ?? []) {
+    const [a, b, c] = p.force.map((k) => capture.channels[k]?.values);
+    if (!a || !b || !c) continue;
+    const stride = Math.max(1, Math.floor(a.length / SAMPLES_FOR_SCALE));
+    for (let i = 0; i < a.length; i += stride) {
+      const f = Math.hypot(a[i], b[i], c[i]);
+      if (f > max) max = f;
+    }
+  }
+  const raw = max / ARROW_TARGET_MM;
+  if (!(raw > 0)) return 1;
+  const decade = 10 ** Math.floor(Math.log10(raw));
+  return Number([1, 2, 5, 10].map((m) => m * decade).find((s) => s >= raw * 0.999).toPrecision(3));
+}
+
+// Grows `box` by every plate's corners and the arrow tips at sampled frames (lab mm).
+export function plateBounds(capture, box, nPerMm = forceScale(capture)) {
+  const cop = new THREE.Vector3();
+  const force = new THREE.Vector3();
+  for (const plate of capture.forcePlates ?? []) {
+    const frame = plateFrame(plate);
+    if (frame) for (const c of frame.corners) box.expandByPoint(c);
+    const n = capture.time.length;
+    const stride = Math.max(1, Math.floor(n / SAMPLES_FOR_SCALE));
+    for (let i = 0; i < n; i += stride) {
+      if (!plateVectors(plate, frame, capture.channels, i, cop, force)) continue;
+      box.expandByPoint(cop);
+      box.expandByPoint(cop.addScaledVector(force, 1 / nPerMm));
+    }
+  }
+  return box;
+}
+
+function outline(frame, disposables) {
+  const c = frame.corners;
+  const geom = new LineSegmentsGeometry();
+  geom.setPositions([0, 1, 1, 2, 2, 3, 3, 0].flatMap((k) => [c[k].x, c[k].y, c[k].z]));
+  const mat = new LineMaterial({ color: OUTLINE_COLOR, linewidth: 2, worldUnits: false });
+  const fillGeom = new THREE.BufferGeometry().setFromPoints([c[0], c[1], c[2], c[0], c[2], c[3]]);
+  const fillMat = new THREE.MeshBasicMaterial({
+    color: OUTLINE_COLOR, transparent: true, opacity: 0.14, side: THREE.DoubleSide, depthWrite: false,
+    polygonOffset: true, polygonOffsetFactor: -1, polygonOffsetUnits: -1,
+  });
+  disposables.push(geom, mat, fillGeom, fillMat);
+  const group = new THREE.Group();
+  group.add(new LineSegments2(geom, mat), new THREE.Mesh(fillGeom, fillMat));
+  return group;
+}
+
+// An arrow along +Y from the origin: the shaft scales to the length, the head keeps its size.
+function arrow(disposables) {
+  const mat = new THREE.MeshLambertMaterial({ color: ARROW_COLOR, emissive: ARROW_COLOR, emissiveIntensity: 0.35 });
+  const shaftGeom = new THREE.CylinderGeometry(7, 7, 1, 12).translate(0, 0.5, 0);
+  const headGeom = new THREE.ConeGeometry(22, 60, 16).translate(0, 30, 0);
+  disposables.push(mat, shaftGeom, headGeom);
+  const shaft = new THREE.Mesh(shaftGeom, mat);
+  const head = new THREE.Mesh(headGeom, mat);
+  const group = new THREE.Group();
+  group.add(shaft, head);
+  group.visible = false;
+  return {
+    group,
+    // From `from` along `vector` (already in mm), at least the head long.
+    set(from, vector) {
+      const len = Math.max(60, vector.length());
+      group.position.copy(from);
+      group.quaternion.setFromUnitVectors(UP, vector.clone().normalize());
+      shaft.scale.y = len - 60;
+      head.position.y = len - 60;
+    },
+  };
+}
+const UP = new THREE.Vector3(0, 1, 0);
+
+// The legend in the view's corner; removed with the content.
+function legend(overlay, nPerMm, disposables) {
+  if (!overlay) return;
+  const el = document.createElement('div');
+  el.className = 'force-legend';
+  el.textContent = `Force arrows: ${nPerMm} N per mm`;
+  overlay.appendChild(el);
+  disposables.push({ dispose: () => el.remove() });
+}
+
+// items: the model's plate items of this capture; overlay: the element the legend goes in;
+// nPerMm: the arrows' scale (forceScale of the capture unless given, so files can share one).
+export function createForcePlates({ items, capture, root, labels, disposables, overlay, nPerMm = forceScale(capture) }) {
+  const plates = items.map((item) => {
+    const plate = capture.forcePlates[item.index];
+    const frame = plateFrame(plate);
+    if (frame) root.add(outline(frame, disposables));
+    const a = arrow(disposables);
+    root.add(a.group);
+    const label = labels.add(item.label, 'plate', { declutter: true });
+    if (frame) label.position.copy(frame.corners[0]);
+    return { item, plate, frame, arrow: a, label, cop: new THREE.Vector3(), force: new THREE.Vector3() };
+  });
+  if (plates.length) legend(overlay, nPerMm, disposables);
+
+  function update(i, settings) {
+    for (const p of plates) {
+      const on = plateVectors(p.plate, p.frame, capture.channels, i, p.cop, p.force);
+      p.arrow.group.visible = on;
+      if (on) p.arrow.set(p.cop, p.force.clone().multiplyScalar(1 / nPerMm));
+      p.label.visible = !!p.frame && settings.labels;
+    }
+  }
+
+  // The centre of pressure of every plate with an arrow now (mm).
+  function pickables(i, out) {
+    for (const p of plates) if (p.arrow.group.visible) out.push({ item: p.item, x: p.cop.x, y: p.cop.y, z: p.cop.z });
+  }
+
+  // Writes plate `id`'s centre of pressure into `out`; false with no arrow now, null when no such plate.
+  function position(id, out) {
+    const p = plates.find((x) => x.item.id === id);
+    if (!p) return null;
+    if (!p.arrow.group.visible) return false;
+    out.copy(p.cop);
+    return true;
+  }
+
+  return { update, pickables, position, nPerMm };
+}

@@ -1,0 +1,113 @@
+// Model items of skeleton segments ('segment': position and Roll Pitch Yaw from the quaternion)
+// and force plates ('plate': force, moment, centre of pressure), and the channel indices they
+// cover (which then get no channel item of their own). Item ids: s<i> / p<i>, f<file>s<i> after file 0.
+import { ANGLE_COLORS, AXIS, paletteColor } from '../theme.js';
+
+const RAD = 180 / Math.PI;
+export const SEGMENT_ANGLE_NAMES = ['Roll', 'Pitch', 'Yaw'];
+
+// Roll, pitch, yaw (degrees) of unit quaternions (QX QY QZ QW per frame, scalar last) as QTM's
+// 6D export gives them: R = Rx(roll) Ry(pitch) Rz(yaw). NaN where the quaternion is not finite.
+export function quaternionAngles(q, frames) {
+  const roll = new Float64Array(frames);
+  const pitch = new Float64Array(frames);
+  const yaw = new Float64Array(frames);
+  for (let i = 0; i < frames; i++) {
+    const x = q[4 * i];
+    const y = q[4 * i + 1];
+    const z = q[4 * i + 2];
+    const w = q[4 * i + 3];
+    const n = x * x + y * y + z * z + w * w;
+    if (!(n > 0) || !Number.isFinite(n)) {
+      roll[i] = pitch[i] = yaw[i] = NaN;
+      continue;
+    }
+    const s = 2 / n; // tolerates quaternions a little off unit length (6 decimals in the file)
+    const r00 = 1 - s * (y * y + z * z);
+    const r01 = s * (x * y - z * w);
+    const r02 = s * (x * z + y * w);
+    const r12 = s * (y * z - x * w);
+    const r22 = 1 - s * (x * x + y * y);
+    pitch[i] = Math.asin(Math.max(-1, Math.min(1, r02))) * RAD;
+    roll[i] = Math.atan2(-r12, r22) * RAD;
+    yaw[i] = Math.atan2(-r01, r00) * RAD;
+  }
+  return [roll, pitch, yaw];
+}
+
+const xyzGroup = (id, quantity, title, unit, values) => ({
+  id: `${id}:${quantity}`,
+  quantity,
+  title,
+  unit,
+  series: ['X', 'Y', 'Z'].map((label, k) => ({ label, values: values[k], color: [AXIS.x, AXIS.y, AXIS.z][k] })),
+});
+
+const nanArray = (n) => new Float64Array(n).fill(NaN);
+
+function segmentItem(seg, i, ctx) {
+  const id = `${ctx.prefix}s${i}`;
+  const angles = quaternionAngles(seg.quaternion, ctx.frames);
+  let tracked = 0;
+  for (let k = 0; k < seg.tracked.length; k++) tracked += seg.tracked[k] ? 1 : 0;
+  const groups = [
+    xyzGroup(id, 'position', 'Position', 'mm', [seg.x, seg.y, seg.z]),
+    {
+      id: `${id}:angles`,
+      quantity: 'angles',
+      title: 'Angles',
+      unit: 'deg',
+      series: SEGMENT_ANGLE_NAMES.map((label, k) => ({ label, values: angles[k], color: ANGLE_COLORS[k] })),
+    },
+  ];
+  return ctx.item({
+    id, type: 'segment', index: i, name: seg.name, label: ctx.label(seg.name, `Segment ${i + 1}`),
+    color: paletteColor(i), tracked, frames: ctx.frames, groups, stats: { file: ctx.file },
+  });
+}
+
+// A plate's three vectors by channel index; a missing component is NaN throughout.
+function plateItem(plate, i, ctx, channels) {
+  const id = `${ctx.prefix}p${i}`;
+  const pick = (idx) => idx.map((c) => (c >= 0 && channels[c] ? channels[c].values : nanArray(ctx.frames)));
+  const force = pick(plate.force);
+  let loaded = 0;
+  for (let k = 0; k < ctx.frames; k++) loaded += Number.isFinite(force[0][k] + force[1][k] + force[2][k]) ? 1 : 0;
+  const groups = [
+    xyzGroup(id, 'force', 'Force', 'N', force),
+    xyzGroup(id, 'moment', 'Moment', 'Nm', pick(plate.moment)),
+    xyzGroup(id, 'cop', 'Centre of pressure', 'mm', pick(plate.cop)),
+  ];
+  return ctx.item({
+    id, type: 'plate', index: i, name: plate.name, label: ctx.label(plate.name, `Force plate ${i + 1}`),
+    color: paletteColor(i + 4), tracked: loaded, frames: ctx.frames, groups,
+    stats: { file: ctx.file, coordinates: plate.coordinates },
+  });
+}
+
+// The channel indices a segment or plate item stands for: a segment's "<name> X" ... "<name> QW"
+// channels, a plate's force, moment and COP columns.
+function coveredChannels(capture) {
+  const covered = new Set();
+  const byName = new Map((capture.channels ?? []).map((c, k) => [c.name, k]));
+  for (const seg of capture.segments ?? []) {
+    for (const part of ['X', 'Y', 'Z', 'QX', 'QY', 'QZ', 'QW']) {
+      const k = byName.get(`${seg.name} ${part}`);
+      if (k !== undefined) covered.add(k);
+    }
+  }
+  for (const p of capture.forcePlates ?? []) for (const k of [...p.force, ...p.moment, ...p.cop]) if (k >= 0) covered.add(k);
+  return covered;
+}
+
+// capture: one file's capture; fileIndex: its place in the measurement (0 alone); item, label:
+// model.js's item() and labeller. Returns { items, covered } (covered: channel indices).
+export function kindItems(capture, { fileIndex = 0, item, label }) {
+  const frames = capture.time.length;
+  const ctx = { prefix: fileIndex ? `f${fileIndex}` : '', file: fileIndex, frames, item, label };
+  const items = [
+    ...(capture.segments ?? []).map((s, i) => segmentItem(s, i, ctx)),
+    ...(capture.forcePlates ?? []).map((p, i) => plateItem(p, i, ctx, capture.channels ?? [])),
+  ];
+  return { items, covered: coveredChannels(capture) };
+}
