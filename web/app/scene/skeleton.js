@@ -1,6 +1,7 @@
 // Skeleton segments in 3D: each a small triad at its pose (position + quaternion), a bone from
 // its parent's origin to its own where QTM's segment names give the hierarchy (skeletonParents),
-// its name and its trail. An untracked segment, and its bones, are not drawn.
+// and its name; roots and end segments (head, hands, toes) leave trails, so that the few that say
+// where the person went are not lost among twenty. An untracked segment and its bones are not drawn.
 import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
@@ -89,6 +90,7 @@ export function createSkeleton({ items, capture, root, labels, disposables, size
   const parents = skeletonParents(capture.segments.map((s) => s.name), capture.skeletonName);
   const triadMats = [AXIS.x, AXIS.y, AXIS.z].map((c) => new THREE.MeshBasicMaterial({ color: c }));
   disposables.push(...triadMats);
+  const hasChild = new Set(parents.filter((p) => p >= 0));
   const segs = items.map((item) => {
     const data = capture.segments[item.index];
     const group = new THREE.Group();
@@ -99,8 +101,9 @@ export function createSkeleton({ items, capture, root, labels, disposables, size
     const label = labels.add(item.label, 'segment', { declutter: true });
     label.dx = 8;
     label.dy = -8;
-    const trail = createTrail(item.color, trailCapacity, disposables);
-    root.add(trail.line);
+    const trailed = parents[item.index] < 0 || !hasChild.has(item.index);
+    const trail = trailed ? createTrail(item.color, trailCapacity, disposables) : null;
+    if (trail) root.add(trail.line);
     return { item, data, group, label, trail, parent: parents[item.index] };
   });
   const byIndex = new Map(segs.map((s) => [s.item.index, s]));
@@ -118,7 +121,7 @@ export function createSkeleton({ items, capture, root, labels, disposables, size
       group.visible = ok;
       s.label.visible = ok && settings.labels;
       if (!ok) {
-        s.trail.hide();
+        s.trail?.hide();
         continue;
       }
       p.set(data.x[i], data.y[i], data.z[i]);
@@ -126,7 +129,7 @@ export function createSkeleton({ items, capture, root, labels, disposables, size
       group.matrix.compose(p, q, one);
       group.matrixWorldNeedsUpdate = true;
       s.label.position.copy(p);
-      s.trail.update(data, times, i, settings.trailSeconds);
+      s.trail?.update(data, times, i, settings.trailSeconds);
     }
     const out = bones.buf.array;
     let n = 0;

@@ -7,6 +7,7 @@ export function describe(model) {
   const parts = [c.kind];
   if (c.bodies?.length) parts.push(plural(c.bodies.length, 'body', 'bodies'));
   if (c.markers?.length) parts.push(plural(c.markers.length, 'marker'));
+  if (c.segments?.length) parts.push(plural(c.segments.length, 'segment'));
   if (c.channels?.length) parts.push(plural(c.channels.length, 'channel'));
   if (Number.isFinite(model.frequency)) parts.push(`${model.frequency} Hz`);
   parts.push(plural(model.frames, 'frame'));
