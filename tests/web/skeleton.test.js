@@ -1,13 +1,15 @@
 // The viewer's skeleton and force-plate parts on the measurement fixtures through the real wasm:
 // the hierarchy from QTM's segment names, segment angles against the 6D file's own Roll Pitch Yaw
-// of bodies fixed to those segments, and force plates drawn in the lab (COP on the plate, force up).
+// of bodies fixed to those segments (also through the C++ analysis, segments derived as bodies),
+// and force plates drawn in the lab (COP on the plate, force up).
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
-import { parseCapture } from '../../web/lib/index.js';
+import { deriveSeries, parseCapture } from '../../web/lib/index.js';
 import { plateFrame, plateVectors } from '../../web/app/scene/forceplates.js';
 import { skeletonParents } from '../../web/app/scene/skeleton.js';
+import { withSegmentsAsBodies } from '../../web/app/state/model-kinds.js';
 import { buildModel } from '../../web/app/state/model.js';
 import { dataDir } from './helpers.js';
 
@@ -102,5 +104,28 @@ describe('segment and plate items', () => {
       const peak = Math.max(...fz);
       expect(peak).toBeGreaterThan(600);
     }
+  });
+});
+
+describe('derived series of segments (withSegmentsAsBodies + deriveSeries, the C++ analysis)', () => {
+  it("angles:Hips equals the 6D file's Roll Pitch Yaw of Pelvis cluster, fixed to Hips", async () => {
+    const skel = await parse('measurement/walk_01_s_Walker.tsv');
+    const six = await parse('measurement/walk_01_6D.tsv');
+    const r = await deriveSeries(withSegmentsAsBodies(skel), 'angles:Hips');
+    const body = six.bodies.find((b) => b.name === 'Pelvis cluster');
+    expect(r.values.length).toBe(3);
+    for (let k = 0; k < 3; k++) {
+      for (let i = 0; i < skel.time.length; i++) expect(Math.abs(r.values[k][i] - body.angles.values[k][i])).toBeLessThan(0.01);
+    }
+  });
+
+  it("distance:LeftFoot:LeftToeBase is the generator's fixed bone, |(140, 0, -75)| mm, in every frame", async () => {
+    const skel = await parse('measurement/walk_01_s_Walker.tsv');
+    const r = await deriveSeries(withSegmentsAsBodies(skel), 'distance:LeftFoot:LeftToeBase');
+    expect(r.values[0].length).toBe(50);
+    for (const d of r.values[0]) expect(Math.abs(d - Math.hypot(140, 75))).toBeLessThan(0.01);
+    expect(withSegmentsAsBodies(skel)).toBe(withSegmentsAsBodies(skel)); // built once per capture
+    const six = await parse('measurement/walk_01_6D.tsv');
+    expect(withSegmentsAsBodies(six)).toBe(six);
   });
 });

@@ -3,6 +3,7 @@
 // createDeriver().add(spec) is the one path for window.viewer.derive, the Add form and a link.
 import { deriveSeries } from '../../lib/index.js';
 import { ANGLE_COLORS, AXIS, paletteColor } from '../theme.js';
+import { withSegmentsAsBodies } from './model-kinds.js';
 
 const AXIS_COLORS = [AXIS.x, AXIS.y, AXIS.z];
 
@@ -60,7 +61,7 @@ export function createDeriver({ store, notice }) {
       .then(() => {
         const shown = store.derived.find((d) => d.spec === spec);
         fresh = !shown;
-        return shown ?? deriveSeries(model.capture, spec);
+        return shown ?? deriveSeries(withSegmentsAsBodies(model.capture), spec); // segments as bodies
       })
       .then(
         (result) => {

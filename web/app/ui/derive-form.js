@@ -51,8 +51,8 @@ function select(options) {
 function fillItems(s, items, bodiesOnly) {
   const keep = s.value;
   s.replaceChildren();
-  for (const [type, title] of [['body', 'Rigid bodies'], ['marker', 'Markers']]) {
-    const list = items.filter((it) => it.type === type && (!bodiesOnly || type === 'body'));
+  for (const [type, title] of [['body', 'Rigid bodies'], ['segment', 'Skeleton segments'], ['marker', 'Markers']]) {
+    const list = items.filter((it) => it.type === type && (!bodiesOnly || type !== 'marker'));
     if (!list.length) continue;
     const group = el('optgroup');
     group.label = title;
@@ -128,8 +128,8 @@ export function createDeriveForm({ store, deriver }) {
 
   store.on('capture', (m) => {
     // Items named in the file only: a SPEC names its items as the file does.
-    usable = m.items.filter((it) => (it.type === 'body' || it.type === 'marker') && it.name && it.name.trim());
-    const bodies = usable.some((it) => it.type === 'body');
+    usable = m.items.filter((it) => ['body', 'segment', 'marker'].includes(it.type) && it.name && it.name.trim());
+    const bodies = usable.some((it) => it.type !== 'marker'); // segments derive as bodies
     for (const o of kind.control.options) o.disabled = !bodies && KINDS.find((k) => k.kind === o.value).bodies;
     if (kind.control.selectedOptions[0]?.disabled) kind.control.value = 'velocity';
     root.hidden = usable.length === 0;
