@@ -107,6 +107,34 @@ describe('segment and plate items', () => {
   });
 });
 
+describe('one measurement: the force files against the skeleton file', () => {
+  it('starts each arrow under the loaded foot (heel to toes, at its side) and points it up, braking then pushing off', async () => {
+    const skel = await parse('measurement/walk_01_s_Walker.tsv');
+    for (const [file, side] of [['walk_01_f_1.tsv', 'Left'], ['walk_01_f_2.tsv', 'Right']]) {
+      const c = await parse(`measurement/${file}`);
+      const plate = c.forcePlates[0];
+      const frame = plateFrame(plate);
+      const ankle = skel.segments.find((s) => s.name === `${side}Foot`);
+      const toe = skel.segments.find((s) => s.name === `${side}ToeBase`);
+      const cop = new THREE.Vector3();
+      const force = new THREE.Vector3();
+      const fx = [];
+      for (let i = 0; i < skel.time.length; i++) {
+        const j = c.time.findIndex((t) => Math.abs(t - skel.time[i]) < 1e-9); // the same instant, 10 samples a frame
+        if (!plateVectors(plate, frame, c.channels, j, cop, force)) continue;
+        expect(cop.x).toBeGreaterThan(ankle.x[i] - 100); // not behind the heel
+        expect(cop.x).toBeLessThan(toe.x[i] + 60); // not past the toes
+        expect(Math.abs(cop.y - ankle.y[i])).toBeLessThan(20);
+        expect(force.z).toBeGreaterThan(Math.abs(force.x));
+        fx.push(force.x);
+      }
+      expect(fx.length).toBeGreaterThan(8);
+      expect(fx[1]).toBeLessThan(0); // braking after heel strike (walking along +X)
+      if (side === 'Left') expect(fx[fx.length - 2]).toBeGreaterThan(0); // pushing off
+    }
+  });
+});
+
 describe('derived series of segments (withSegmentsAsBodies + deriveSeries, the C++ analysis)', () => {
   it("angles:Hips equals the 6D file's Roll Pitch Yaw of Pelvis cluster, fixed to Hips", async () => {
     const skel = await parse('measurement/walk_01_s_Walker.tsv');
