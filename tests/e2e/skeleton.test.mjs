@@ -66,7 +66,8 @@ async function project(page, p) {
 function assertNear(got, want, what, px = 1.5) {
   assert.ok(got, `${what}: not drawn`);
   const d = Math.hypot(got.x - want.x, got.y - want.y);
-  assert.ok(d <= px, `${what}: drawn at ${got.x.toFixed(1)}, ${got.y.toFixed(1)}, the file's value projects to ${want.x.toFixed(1)}, ${want.y.toFixed(1)} (${d.toFixed(2)} px)`);
+  const xy = (p) => `${p.x.toFixed(1)}, ${p.y.toFixed(1)}`;
+  assert.ok(d <= px, `${what}: drawn at ${xy(got)}, the file's value projects to ${xy(want)} (${d.toFixed(2)} px)`);
 }
 
 async function shoot(page, ctx, name) {

@@ -41,7 +41,8 @@ describe('skeletonParents', () => {
   });
 
   it('places Spine2 children on Spine2, fingers on their hand, and leaves unknown names unconnected', () => {
-    const names = ['Hips', 'Spine', 'Spine1', 'Spine2', 'LeftShoulder', 'LeftArm', 'LeftForeArm', 'LeftHand', 'LeftHandIndex1', 'LeftHandIndex2', 'Tail', 'Prop'];
+    const names = ['Hips', 'Spine', 'Spine1', 'Spine2', 'LeftShoulder', 'LeftArm', 'LeftForeArm', 'LeftHand'];
+    names.push('LeftHandIndex1', 'LeftHandIndex2', 'Tail', 'Prop');
     expect(parentNames(names)).toEqual({
       Hips: null, Spine: 'Hips', Spine1: 'Spine', Spine2: 'Spine1', LeftShoulder: 'Spine2', LeftArm: 'LeftShoulder',
       LeftForeArm: 'LeftArm', LeftHand: 'LeftForeArm', LeftHandIndex1: 'LeftHand', LeftHandIndex2: 'LeftHandIndex1', Tail: null, Prop: null,
