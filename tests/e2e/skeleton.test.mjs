@@ -70,6 +70,15 @@ function assertNear(got, want, what, px = 1.5) {
   assert.ok(d <= px, `${what}: drawn at ${xy(got)}, the file's value projects to ${xy(want)} (${d.toFixed(2)} px)`);
 }
 
+// The rows of the Info tab's section titled `title`, as cell texts.
+async function infoRows(page, title) {
+  await page.click('#tab-info');
+  return page.$$eval('#panel-info .info-section', (sections, t) => {
+    const s = sections.find((x) => x.querySelector('h3')?.textContent === t);
+    return s ? [...s.querySelectorAll('tbody tr')].map((tr) => [...tr.children].map((td) => td.textContent)) : [];
+  }, title);
+}
+
 async function shoot(page, ctx, name) {
   await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
   await page.waitForTimeout(250);
@@ -95,6 +104,24 @@ test('skeleton: segments drawn at the file position of each frame, listed, follo
   // Follow lists the segments; following one keeps it where it was on screen as it moves.
   const options = await page.$$eval('#follow option', (os) => os.map((o) => o.textContent));
   assert.ok(options.includes('LeftFoot') && options.includes('Head'), `Follow lists ${options.join(', ')}`);
+  await page.selectOption('#follow', { label: 'Hips' });
+  const hips = header.indexOf('Hips') + 1;
+  const seen = [];
+  for (const t of [0.1, 0.8]) {
+    const st = await seek(page, t);
+    const want = rows[st.index].slice(hips, hips + 3).map(Number);
+    st.camera.target.forEach((v, k) => assert.ok(Math.abs(v - want[k]) < 0.1, `the camera follows Hips at ${t} s: ${st.camera.target} for ${want}`));
+    seen.push(await page.evaluate(() => window.viewer.screenPoint('s0')));
+  }
+  assertNear(seen[1], seen[0], 'followed Hips stays put on screen');
+  await page.selectOption('#follow', { label: '—' });
+  // The Info tab lists the segments with their parents.
+  const info = await infoRows(page, 'Skeleton segments');
+  assert.deepEqual(info.find((r) => r[0] === 'LeftFoot').slice(0, 2), ['LeftFoot', 'LeftLeg']);
+  assert.deepEqual(info.find((r) => r[0] === 'Hips').slice(0, 2), ['Hips', '—']);
+  assert.equal(info.length, names.length);
+  await page.click('#tab-plots');
+  await page.dblclick('.scene-canvas'); // the home view again
   await seek(page, 0.4);
   await shoot(page, ctx, 'skeleton-walker.png');
   assert.deepEqual(page.problems, []);
@@ -122,6 +149,11 @@ test('force plate: the arrow starts at the centre of pressure in the lab, none w
     const cop = centre.clone().addScaledVector(x, Number(row[cx])).addScaledVector(y, Number(row[cy]));
     assertNear(await page.evaluate(() => window.viewer.screenPoint('p0')), await project(page, cop.toArray()), `COP at ${t} s`);
   }
+  const info = await infoRows(page, 'Force plates');
+  assert.deepEqual(info.map((r) => r.slice(0, 4)), [['Force-plate 1', 'Kistler 9281E', '600 × 400 mm', 'plate (local)']]);
+  // Loaded from 0.10 s to 0.72 s of 1 s: 62 %.
+  assert.match(info[0][4], /^6[12]\.\d%$/);
+  await page.click('#tab-plots');
   await seek(page, 0.02); // before heel strike: noise only
   assert.equal(await page.evaluate(() => window.viewer.screenPoint('p0')), null, 'an arrow while the plate is unloaded');
   await seek(page, 0.4);

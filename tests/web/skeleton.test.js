@@ -11,6 +11,7 @@ import { plateFrame, plateVectors } from '../../web/app/scene/forceplates.js';
 import { skeletonParents } from '../../web/app/scene/skeleton.js';
 import { withSegmentsAsBodies } from '../../web/app/state/model-kinds.js';
 import { buildModel } from '../../web/app/state/model.js';
+import { captureCsv } from '../../web/app/ui/csv.js';
 import { dataDir } from './helpers.js';
 
 const parse = (rel) => parseCapture(new Uint8Array(readFileSync(join(dataDir, rel))));
@@ -156,5 +157,30 @@ describe('derived series of segments (withSegmentsAsBodies + deriveSeries, the C
     expect(withSegmentsAsBodies(skel)).toBe(withSegmentsAsBodies(skel)); // built once per capture
     const six = await parse('measurement/walk_01_6D.tsv');
     expect(withSegmentsAsBodies(six)).toBe(six);
+  });
+});
+
+describe('CSV of segments and plates (ui/csv.js): the file channels of the shown groups', () => {
+  it("writes a shown segment group's own columns with the file's numbers, a plate's nine columns", async () => {
+    const file = 'measurement/walk_01_s_Walker.tsv';
+    const skel = await parse(file);
+    const model = buildModel(skel, { name: file });
+    const id = (name) => model.items.find((it) => it.name === name).id;
+    const shown = new Set([`${id('Hips')}:position`, `${id('LeftFoot')}:angles`]);
+    const lines = captureCsv(model, (g) => shown.has(g)).trim().split('\n');
+    expect(lines[0]).toBe('frame,time,Hips X,Hips Y,Hips Z,LeftFoot QX,LeftFoot QY,LeftFoot QZ,LeftFoot QW');
+    expect(lines.length).toBe(51);
+    // Frame 7 of the file: Hips X Y Z at fields 3-5, LeftFoot's seven after its own (empty) field.
+    const text = readFileSync(join(dataDir, file), 'latin1').split(/\r?\n/);
+    const header = text.find((l) => l.startsWith('Frame\t')).split('\t');
+    const row = text.find((l) => l.startsWith('7\t')).split('\t');
+    const foot = header.indexOf('LeftFoot') + 1;
+    const want = [row[0], row[1], row[3], row[4], row[5], ...row.slice(foot + 3, foot + 7)].map(Number);
+    expect(lines[7].split(',').map(Number)).toEqual(want);
+
+    const force = await parse('measurement/walk_01_f_1.tsv');
+    const fm = buildModel(force, { name: 'walk_01_f_1.tsv' });
+    const csv = captureCsv(fm, () => true).split('\n');
+    expect(csv[0]).toBe('frame,time,Force_X,Force_Y,Force_Z,Moment_X,Moment_Y,Moment_Z,COP_X,COP_Y,COP_Z');
   });
 });

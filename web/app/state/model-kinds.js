@@ -1,6 +1,7 @@
 // Model items of skeleton segments ('segment': position and Roll Pitch Yaw from the quaternion)
 // and force plates ('plate': force, moment, centre of pressure), and the channel indices they
-// cover (which then get no channel item of their own). Item ids: s<i> / p<i>, f<file>s<i> after file 0.
+// cover (which then get no channel item of their own; each group lists its file channels in
+// `channels`, for export). Item ids: s<i> / p<i>, f<file>s<i> after file 0.
 import { ANGLE_COLORS, AXIS, paletteColor } from '../theme.js';
 
 const RAD = 180 / Math.PI;
@@ -45,15 +46,20 @@ const xyzGroup = (id, quantity, title, unit, values) => ({
 
 const nanArray = (n) => new Float64Array(n).fill(NaN);
 
+// The indices of a segment's "<name> X" ... channels, -1 where absent.
+const segmentChannels = (seg, byName, parts) => parts.map((p) => byName.get(`${seg.name} ${p}`) ?? -1);
+
 function segmentItem(seg, i, ctx) {
   const id = `${ctx.prefix}s${i}`;
+  const own = (parts) => segmentChannels(seg, ctx.byName, parts).filter((k) => k >= 0);
   const angles = quaternionAngles(seg.quaternion, ctx.frames);
   let tracked = 0;
   for (let k = 0; k < seg.tracked.length; k++) tracked += seg.tracked[k] ? 1 : 0;
   const groups = [
-    xyzGroup(id, 'position', 'Position', 'mm', [seg.x, seg.y, seg.z]),
+    { ...xyzGroup(id, 'position', 'Position', 'mm', [seg.x, seg.y, seg.z]), channels: own(['X', 'Y', 'Z']) },
     {
       id: `${id}:angles`,
+      channels: own(['QX', 'QY', 'QZ', 'QW']), // the file's rotation columns
       quantity: 'angles',
       title: 'Angles',
       unit: 'deg',
@@ -73,10 +79,11 @@ function plateItem(plate, i, ctx, channels) {
   const force = pick(plate.force);
   let loaded = 0;
   for (let k = 0; k < ctx.frames; k++) loaded += Number.isFinite(force[0][k] + force[1][k] + force[2][k]) ? 1 : 0;
+  const channelsOf = (idx) => idx.filter((k) => k >= 0);
   const groups = [
-    xyzGroup(id, 'force', 'Force', 'N', force),
-    xyzGroup(id, 'moment', 'Moment', 'Nm', pick(plate.moment)),
-    xyzGroup(id, 'cop', 'Centre of pressure', 'mm', pick(plate.cop)),
+    { ...xyzGroup(id, 'force', 'Force', 'N', force), channels: channelsOf(plate.force) },
+    { ...xyzGroup(id, 'moment', 'Moment', 'Nm', pick(plate.moment)), channels: channelsOf(plate.moment) },
+    { ...xyzGroup(id, 'cop', 'Centre of pressure', 'mm', pick(plate.cop)), channels: channelsOf(plate.cop) },
   ];
   return ctx.item({
     id, type: 'plate', index: i, name: plate.name, label: ctx.label(plate.name, `Force plate ${i + 1}`),
@@ -87,14 +94,10 @@ function plateItem(plate, i, ctx, channels) {
 
 // The channel indices a segment or plate item stands for: a segment's "<name> X" ... "<name> QW"
 // channels, a plate's force, moment and COP columns.
-function coveredChannels(capture) {
+function coveredChannels(capture, byName) {
   const covered = new Set();
-  const byName = new Map((capture.channels ?? []).map((c, k) => [c.name, k]));
   for (const seg of capture.segments ?? []) {
-    for (const part of ['X', 'Y', 'Z', 'QX', 'QY', 'QZ', 'QW']) {
-      const k = byName.get(`${seg.name} ${part}`);
-      if (k !== undefined) covered.add(k);
-    }
+    for (const k of segmentChannels(seg, byName, ['X', 'Y', 'Z', 'QX', 'QY', 'QZ', 'QW'])) if (k >= 0) covered.add(k);
   }
   for (const p of capture.forcePlates ?? []) for (const k of [...p.force, ...p.moment, ...p.cop]) if (k >= 0) covered.add(k);
   return covered;
@@ -104,12 +107,13 @@ function coveredChannels(capture) {
 // model.js's item() and labeller. Returns { items, covered } (covered: channel indices).
 export function kindItems(capture, { fileIndex = 0, item, label }) {
   const frames = capture.time.length;
-  const ctx = { prefix: fileIndex ? `f${fileIndex}` : '', file: fileIndex, frames, item, label };
+  const byName = new Map((capture.channels ?? []).map((c, k) => [c.name, k]));
+  const ctx = { prefix: fileIndex ? `f${fileIndex}` : '', file: fileIndex, frames, item, label, byName };
   const items = [
     ...(capture.segments ?? []).map((s, i) => segmentItem(s, i, ctx)),
     ...(capture.forcePlates ?? []).map((p, i) => plateItem(p, i, ctx, capture.channels ?? [])),
   ];
-  return { items, covered: coveredChannels(capture) };
+  return { items, covered: coveredChannels(capture, byName) };
 }
 
 const asBodiesCache = new WeakMap();

@@ -85,10 +85,13 @@ export function captureCsv(model, isVisible, range, derived = []) {
   if (model.items.some((it) => it.type === 'body')) bodyRows(c, model, isVisible, shown, span, extra, out);
   else if (model.items.some((it) => it.type === 'marker')) markerRows(c, model, shown, span, extra, out);
   else {
-    const cols = model.items.filter((it) => it.type === 'channel' && shown(it, 'values'));
-    out.push(['frame', 'time', ...cols.map((it) => field(c.channels[it.index].name)), ...extra.header].join(','));
+    // Channel items, and the file channels of shown segment and plate groups (model-kinds.js).
+    const cols = model.items.flatMap((it) =>
+      it.type === 'channel' ? (shown(it, 'values') ? [it.index] : []) : it.groups.flatMap((g) => (g.channels && isVisible(g.id) ? g.channels : [])),
+    );
+    out.push(['frame', 'time', ...cols.map((k) => field(c.channels[k].name)), ...extra.header].join(','));
     for (let i = span[0]; i < span[1]; i++) {
-      out.push([`${c.frame[i]},${num(c.time[i])}`, ...cols.map((it) => num(c.channels[it.index].values[i]))].join(',') + extra.cells(i));
+      out.push([`${c.frame[i]},${num(c.time[i])}`, ...cols.map((k) => num(c.channels[k].values[i]))].join(',') + extra.cells(i));
     }
   }
   return out.join('\n') + '\n';

@@ -2,6 +2,7 @@
 // and every metadata key of the file.
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
+import { kindSections } from './info-skel.js';
 
 function table(headers, rows, className = '') {
   const t = el('table', `info-table ${className}`);
@@ -86,6 +87,7 @@ export function createInfo(container, { store }) {
         ),
       );
     }
+    for (const k of kindSections(m, bar)) section(k.title, table(k.headers, k.rows));
     const channels = m.items.filter((i) => i.type === 'channel');
     if (channels.length) {
       section(

@@ -1,0 +1,46 @@
+// The Info tab's sections of skeleton segments (parent from the naming, tracking) and force plates
+// (model, size, coordinates, share of samples loaded), as { title, headers, rows } for info.js's table.
+import { FORCE_MIN_N } from '../scene/forceplates.js';
+import { skeletonParents } from '../scene/skeleton.js';
+import { fixed } from '../format.js';
+
+// The share of samples with a force of FORCE_MIN_N or more: those drawn with an arrow.
+function loadedPct(c, fp) {
+  const [a, b, z] = fp.force.map((k) => c.channels[k]?.values);
+  if (!a || !b || !z || !a.length) return 0;
+  let n = 0;
+  for (let i = 0; i < a.length; i++) n += Math.hypot(a[i], b[i], z[i]) >= FORCE_MIN_N ? 1 : 0;
+  return (100 * n) / a.length;
+}
+
+const COORDINATES = { local: 'plate (local)', lab: 'lab', unknown: 'not said (drawn as local)' };
+
+// m: the model; bar(pct): info.js's tracking bar.
+export function kindSections(m, bar) {
+  const out = [];
+  const c = m.capture;
+  const segments = m.items.filter((i) => i.type === 'segment');
+  if (segments.length) {
+    const parents = skeletonParents(c.segments.map((s) => s.name), c.skeletonName);
+    const name = (k) => (k >= 0 ? c.segments[k].name : '—');
+    out.push({
+      title: c.skeletonName ? `Skeleton ${c.skeletonName}` : 'Skeleton segments',
+      headers: ['Segment', 'Parent', 'Tracked'],
+      rows: segments.map((s) => [s.label, name(parents[s.index]), bar(s.trackedPct)]),
+    });
+  }
+  const plates = m.items.filter((i) => i.type === 'plate');
+  if (plates.length) {
+    out.push({
+      title: 'Force plates',
+      headers: ['Plate', 'Model', 'Size', 'Data in', `Loaded (≥ ${FORCE_MIN_N} N)`],
+      rows: plates.map((p) => {
+        const fp = c.forcePlates[p.index];
+        const model = [fp.type, fp.model].filter(Boolean).join(' ') || '—';
+        const size = Number.isFinite(fp.length) && Number.isFinite(fp.width) ? `${fixed(fp.length, 0)} × ${fixed(fp.width, 0)} mm` : '—';
+        return [p.label, model, size, COORDINATES[fp.coordinates] ?? fp.coordinates, bar(loadedPct(c, fp))];
+      }),
+    });
+  }
+  return out;
+}
