@@ -101,6 +101,14 @@ test('skeleton: segments drawn at the file position of each frame, listed, follo
     const want = await project(page, [row[col], row[col + 1], row[col + 2]].map(Number));
     assertNear(await page.evaluate((id) => window.viewer.screenPoint(id), `s${foot}`), want, `LeftFoot at ${t} s`);
   }
+  // Pointing at a segment names it; a click plots it (LeftFoot is not among the first plotted).
+  assert.equal((await page.evaluate(() => window.viewer.state().visible.LeftFoot)).position, false);
+  const at = await page.evaluate((id) => window.viewer.screenPoint(id), `s${foot}`);
+  await page.mouse.move(at.x, at.y);
+  await page.locator('.scene-tip').waitFor({ state: 'visible', timeout: 5000 });
+  assert.equal(await page.textContent('.scene-tip strong'), 'LeftFoot');
+  await page.mouse.click(at.x, at.y);
+  await page.waitForFunction(() => window.viewer.state().visible.LeftFoot.position === true, null, { timeout: 5000 });
   // Follow lists the segments; following one keeps it where it was on screen as it moves.
   const options = await page.$$eval('#follow option', (os) => os.map((o) => o.textContent));
   assert.ok(options.includes('LeftFoot') && options.includes('Head'), `Follow lists ${options.join(', ')}`);
@@ -154,6 +162,11 @@ test('force plate: the arrow starts at the centre of pressure in the lab, none w
   // Loaded from 0.10 s to 0.72 s of 1 s: 62 %.
   assert.match(info[0][4], /^6[12]\.\d%$/);
   await page.click('#tab-plots');
+  // A click on the arrow's foot plots the plate's force.
+  await page.evaluate(() => window.viewer.setVisible('Force-plate 1', 'force', false));
+  const at = await page.evaluate(() => window.viewer.screenPoint('p0'));
+  await page.mouse.click(at.x, at.y);
+  await page.waitForFunction(() => window.viewer.state().visible['Force-plate 1'].force === true, null, { timeout: 5000 });
   await seek(page, 0.02); // before heel strike: noise only
   assert.equal(await page.evaluate(() => window.viewer.screenPoint('p0')), null, 'an arrow while the plate is unloaded');
   await seek(page, 0.4);

@@ -38,6 +38,9 @@ function createTip(container) {
   };
 }
 
+// The plot group a click on an item shows: its own pickGroup (a force plate's force), else its position.
+const pickGroup = (item) => item.pickGroup ?? `${item.id}:position`;
+
 // toScreen(x, y, z): a world point's position in canvas pixels ({ sx, sy }), null behind the camera.
 function projector(camera, width, height) {
   const projected = new THREE.Vector3();
@@ -81,7 +84,7 @@ export function createPicker(container, view, { store, pickables }) {
       tip.hidden = true;
       return;
     }
-    tipBox.show(hovered, store.isVisible(`${hovered.item.id}:position`), width());
+    tipBox.show(hovered, store.isVisible(pickGroup(hovered.item)), width());
   }
 
   const canvasXY = (e) => {
@@ -114,7 +117,7 @@ export function createPicker(container, view, { store, pickables }) {
     pointer = { ...at, radius: radiusFor(e) };
     showTip();
     if (hovered) {
-      store.reveal(`${hovered.item.id}:position`);
+      store.reveal(pickGroup(hovered.item));
       showTip(); // the hint goes: it is plotted now
     }
   });

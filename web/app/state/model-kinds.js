@@ -88,7 +88,7 @@ function plateItem(plate, i, ctx, channels) {
   return ctx.item({
     id, type: 'plate', index: i, name: plate.name, label: ctx.label(plate.name, `Force plate ${i + 1}`),
     color: paletteColor(i + 4), tracked: loaded, frames: ctx.frames, groups,
-    stats: { file: ctx.file, coordinates: plate.coordinates },
+    stats: { file: ctx.file, coordinates: plate.coordinates, pickGroup: `${id}:force` }, // a click on the arrow plots the force
   });
 }
 
