@@ -70,7 +70,7 @@ const opener = createOpener({
     // Nothing to draw in 3D (analog, force, analysis exports): the plots take the whole page.
     // Set before the views build, so the 3D view frames the data at its real size.
     const captures = set ? set.files.filter((f) => f.capture).map((f) => f.capture) : [capture];
-    const has3d = captures.some((c) => (c.bodies?.length ?? 0) + (c.markers?.length ?? 0) > 0);
+    const has3d = captures.some((c) => ['bodies', 'markers', 'segments', 'forcePlates'].some((k) => c[k]?.length > 0));
     document.body.classList.toggle('no-3d', !has3d);
     // A new time base first, so no view sees an index past the new capture's end.
     playhead.setTimebase(capture.time);

@@ -1,21 +1,24 @@
 // Everything the 3D view draws for one capture or measurement: the floor and axes sized to the
-// data, and each file's bodies and markers. Built once when a capture opens; update(i) only writes into its buffers;
+// data, and each file's bodies, markers, skeleton segments and force plates (whose legend goes in
+// `overlay`). Built once when a capture opens; update(i) only writes into its buffers;
 // dispose() releases it all (geometries, materials, labels).
 import * as THREE from 'three';
 import { createBodies } from './bodies.js';
+import { createForcePlates, forceScale, plateBounds } from './forceplates.js';
 import { buildAxes, buildGrid } from './grid.js';
 import { createMarkers } from './markers.js';
+import { createSkeleton } from './skeleton.js';
 
 const TRAIL_MAX_SECONDS = 10;
 const TRAIL_MAX_SEGMENTS = 3000; // per body; longer windows are sampled with a stride
 const SAMPLES_FOR_BOUNDS = 4000; // per item
 export const DEFAULT_BOUNDS = new THREE.Box3(new THREE.Vector3(-1000, -1000, 0), new THREE.Vector3(1000, 1000, 1000));
 
-// Bounds of every tracked position, sampled.
+// Bounds of every tracked position (bodies, markers, segments) and of the force plates, sampled.
 function dataBounds(capture) {
   const box = new THREE.Box3();
   const point = new THREE.Vector3();
-  const items = [...(capture.bodies ?? []), ...(capture.markers ?? [])];
+  const items = [...(capture.bodies ?? []), ...(capture.markers ?? []), ...(capture.segments ?? [])];
   for (const it of items) {
     const n = it.x.length;
     const stride = Math.max(1, Math.floor(n / SAMPLES_FOR_BOUNDS));
@@ -27,7 +30,7 @@ function dataBounds(capture) {
       if (Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z)) box.expandByPoint(point.set(x, y, z));
     }
   }
-  return box;
+  return plateBounds(capture, box);
 }
 
 // The parts one file draws (its bodies and markers), each with update(i, settings),
@@ -51,6 +54,18 @@ function fileParts(model, file, ctx) {
   const markerItems = own('marker');
   if (markerItems.length) {
     parts.push(createMarkers({ ...common, items: markerItems, pointSize: ctx.viewWidth < 600 ? 8 : 11, dotTexture: ctx.dotTexture }));
+  }
+  // Skeleton segments and force plates: their position(id, out) is at the last update's sample.
+  const kinds = [
+    createSkeleton({ ...common, items: own('segment'), size: Math.max(40, ctx.bodySize * 0.12), trailCapacity }),
+    createForcePlates({ ...common, items: own('plate'), overlay: ctx.takeOverlay(own('plate').length > 0), nPerMm: ctx.nPerMm }),
+  ];
+  for (const k of kinds) {
+    parts.push({
+      update: (i, settings) => k.update(i, settings, capture.time),
+      pickables: k.pickables,
+      position: (id, i, out) => k.position(id, out),
+    });
   }
   return parts;
 }

@@ -3,6 +3,7 @@
 // statistics) and its plot groups (series of values to plot).
 import { indexAtTime } from './playhead.js';
 import { ANGLE_COLORS, AXIS, MARKER_ITEM_COLOR, RESIDUAL_COLOR, paletteColor } from '../theme.js';
+import { kindItems } from './model-kinds.js';
 
 function countTracked(tracked) {
   let n = 0;
@@ -128,10 +129,12 @@ export function baseFile(captures) {
 // The items of one file; ids as a single open file has them ('b0', 'm3', 'c1').
 function fileItems(capture, label) {
   const frames = capture.time.length;
+  const kinds = kindItems(capture, { fileIndex: 0, item, label }); // segments and force plates
   return [
     ...(capture.bodies ?? []).map((b, i) => bodyItem(b, i, label, frames)),
+    ...kinds.items,
     ...(capture.markers ?? []).map((m, i) => markerItem(m, i, label, frames)),
-    ...(capture.channels ?? []).map((c, i) => channelItem(c, i, label, frames)),
+    ...(capture.channels ?? []).flatMap((c, i) => (kinds.covered.has(i) ? [] : [channelItem(c, i, label, frames)])),
   ];
 }
 

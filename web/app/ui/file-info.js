@@ -10,6 +10,7 @@ export function describe(model) {
   const count = (key) => model.files.reduce((n, f) => n + (f.capture[key]?.length ?? 0), 0);
   if (count('bodies')) parts.push(plural(count('bodies'), 'body', 'bodies'));
   if (count('markers')) parts.push(plural(count('markers'), 'marker'));
+  if (count('segments')) parts.push(plural(count('segments'), 'segment'));
   if (count('channels')) parts.push(plural(count('channels'), 'channel'));
   if (Number.isFinite(model.frequency)) parts.push(`${model.frequency} Hz`);
   if (!set) parts.push(plural(model.frames, 'frame'));

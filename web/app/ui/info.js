@@ -3,6 +3,7 @@
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
 import { createInfoStats } from './info-stats.js';
+import { kindSections } from './info-skel.js';
 
 function table(headers, rows, className = '') {
   const t = el('table', `info-table ${className}`);
@@ -89,6 +90,7 @@ export function createInfo(container, { store, playhead }) {
         ),
       );
     }
+    for (const k of kindSections(m, bar)) section(k.title, table(k.headers, k.rows));
     const channels = m.items.filter((i) => i.type === 'channel');
     if (channels.length) {
       section(
