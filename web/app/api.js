@@ -60,7 +60,7 @@ export function createViewerApi({ store, playhead, scene, plots, opener, urlStat
         visible: store.visibleSummary(),
         plots: plots.count,
         derived: store.derived.map((d) => d.spec),
-        error: notice.text,
+        error: notice.error,
         camera: cam ? { position: cam.position.map((v) => round(v, 1)), target: cam.target.map((v) => round(v, 1)) } : null,
       };
     },

@@ -23,6 +23,7 @@ import { createTabs } from './ui/tabs.js';
 import { createToast } from './ui/toast.js';
 import { createTransport } from './ui/transport.js';
 import { createViewTools } from './ui/view-tools.js';
+import { createWarnings } from './ui/warnings.js';
 
 const DEMO_URL = './demo/gimbal-aircraft_6D.tsv';
 
@@ -48,6 +49,7 @@ createInfo($('#panel-info'), { store });
 createTransport($('#transport'), { store, playhead });
 createViewTools({ store, scene });
 createFileInfo({ store });
+createWarnings({ store, notice, tab: $('#tab-info') });
 createTabs({ store, hint: $('#plot-hint') });
 // Last of the capture listeners: a link's view is applied after every view has built.
 const urlState = createUrlState({ store, playhead, notice, deriver, demoUrl: DEMO_URL });
@@ -81,6 +83,7 @@ const help = createHelp({ dialog: $('#help-dialog'), table: $('#help-keys'), but
 installKeyboard({
   playhead,
   scene,
+  store,
   onEscape: () => (document.body.dataset.state === 'loading' ? opener.cancel() : notice.hide()),
   onHelp: help.toggle,
 });

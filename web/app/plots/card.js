@@ -32,6 +32,7 @@ export function createCard(group, onToggle, onRemove = null) {
     return v;
   });
   head.append(swatch, name, title, legend);
+  if (group.item.never) head.insertBefore(el('span', 'plot-note', 'never tracked'), legend);
   if (onRemove) {
     card.classList.add('removable');
     const remove = el('button', 'plot-remove', '×');

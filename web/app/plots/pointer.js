@@ -1,6 +1,30 @@
 // Pointer gestures on a plot: a click seeks; Shift-drag or a touch drag scrubs (pauses and seeks
 // as it moves); a double-click resets the zoom. A plain mouse drag is left to the range selection.
+// While the pointer is over the plot, a label at it shows the time of the frame whose values the
+// headers show (the last frame at or before the pointer's time).
+import { fixed } from '../format.js';
+import { indexAtTime } from '../state/playhead.js';
+
 const CLICK_MAX_PX = 4;
+
+// The hovered-time label in the plot area: show(clientX) places it, hide() removes it.
+function hoverTime(u, times) {
+  const label = document.createElement('div');
+  label.className = 'plot-hover-time';
+  label.hidden = true;
+  u.over.appendChild(label);
+  return {
+    show(x, t) {
+      if (!times.length || !Number.isFinite(t)) return;
+      const i = indexAtTime(times, t);
+      label.textContent = `${fixed(times[i], 3)} s`;
+      const w = u.over.clientWidth;
+      label.style.left = `${Math.min(Math.max(x, 30), Math.max(30, w - 30))}px`;
+      label.hidden = false;
+    },
+    hide: () => (label.hidden = true),
+  };
+}
 
 // gesture: { scrubbing } shared with the range selection, which ignores a scrub's drag.
 export function attachPointer(u, gesture, { playhead, onEnter, onLeave }) {
@@ -9,6 +33,7 @@ export function attachPointer(u, gesture, { playhead, onEnter, onLeave }) {
     const r = over.getBoundingClientRect();
     return u.posToVal(Math.min(Math.max(e.clientX - r.left, 0), r.width), 'x');
   };
+  const hovered = hoverTime(u, playhead.times);
   let down = null;
   over.addEventListener('pointerdown', (e) => {
     if (e.button !== 0) return;
@@ -22,6 +47,7 @@ export function attachPointer(u, gesture, { playhead, onEnter, onLeave }) {
   });
   over.addEventListener('pointermove', (e) => {
     if (down && gesture.scrubbing) playhead.seek(timeAt(e));
+    if (e.pointerType === 'mouse' || e.pointerType === 'pen') hovered.show(e.clientX - over.getBoundingClientRect().left, timeAt(e));
   });
   const end = (e) => {
     if (!down) return;
@@ -38,5 +64,8 @@ export function attachPointer(u, gesture, { playhead, onEnter, onLeave }) {
     playhead.setRange(null);
   });
   over.addEventListener('pointerenter', onEnter);
-  over.addEventListener('pointerleave', onLeave);
+  over.addEventListener('pointerleave', (e) => {
+    hovered.hide();
+    onLeave(e);
+  });
 }

@@ -121,6 +121,9 @@ export function buildModel(capture, source) {
     ...(capture.markers ?? []).map((m, i) => markerItem(m, i, label, frames)),
     ...(capture.channels ?? []).map((c, i) => channelItem(c, i, label, frames)),
   ];
+  // A body or marker never tracked goes last (its plots would be empty); `never` marks it.
+  for (const it of items) it.never = it.type !== 'channel' && frames > 0 && it.tracked === 0;
+  items.sort((a, b) => a.never - b.never);
   const times = capture.time;
   const frequency = Number.isFinite(capture.metadata?.frequency) ? capture.metadata.frequency : NaN;
   return {

@@ -33,6 +33,9 @@ export function createPlayhead() {
   let speed = 1;
   let loop = false;
   let range = null; // [t0, t1] or null for the whole capture
+  // Setting a range turns the loop on (playback loops over the range, as the help says); the
+  // loop as it was comes back when the range is cleared, unless the user chose one meanwhile.
+  let loopBeforeRange = null;
   let raf = 0;
   let last = 0;
 
@@ -117,7 +120,9 @@ export function createPlayhead() {
     setTimebase(newTimes) {
       pause();
       times = newTimes;
+      if (range && loopBeforeRange !== null) loop = loopBeforeRange;
       range = null;
+      loopBeforeRange = null;
       index = 0;
       time = first();
       hub.emit('time', index, time);
@@ -150,13 +155,23 @@ export function createPlayhead() {
     },
     setLoop(on) {
       loop = !!on;
+      loopBeforeRange = null;
       emitState();
     },
-    // The range that playback loops over and the plots show; null for the whole capture.
+    // The range that playback loops over and the plots show; null for the whole capture. A new
+    // range turns the loop on; clearing it gives the loop back as it was before the range.
     setRange(r) {
       if (r && !(r[1] > r[0])) r = null;
       const full = r && r[0] <= first() && r[1] >= lastTime();
-      range = r && !full ? [r[0], r[1]] : null;
+      const next = r && !full ? [r[0], r[1]] : null;
+      if (next && !range) {
+        loopBeforeRange = loop;
+        loop = true;
+      } else if (!next && range && loopBeforeRange !== null) {
+        loop = loopBeforeRange;
+        loopBeforeRange = null;
+      }
+      range = next;
       emitState();
     },
     get index() {

@@ -98,8 +98,8 @@ function currentView(store, playhead, { demoHref, fileId, derived }) {
 function applyView(v, store, playhead, deriver) {
   const m = store.model;
   if (v.speed) playhead.setSpeed(v.speed);
+  playhead.setRange(v.range ?? null); // a range turns the loop on: the link's loop after it
   playhead.setLoop(!!v.loop);
-  playhead.setRange(v.range ?? null);
   if (v.t != null) {
     playhead.seek(v.t);
     // Once more after the views have applied the new range (uPlot sets its scales after

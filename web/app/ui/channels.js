@@ -23,6 +23,7 @@ function itemRow(item, frames, store) {
   const pct = el('span', `pct${item.trackedPct < 99.95 ? ' partial' : ''}`, `${fixed(item.trackedPct, 1)}%`);
   pct.title = `Tracked in ${item.tracked} of ${frames} frames`;
   label.append(box, swatch, name, pct);
+  if (item.never) label.append(el('span', 'never', 'never tracked'));
   row.append(label);
   const chips = [];
   if (item.groups.length > 1) {

@@ -2,6 +2,7 @@
 // and every metadata key of the file.
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
+import { gapsSection } from './info-gaps.js';
 
 function table(headers, rows, className = '') {
   const t = el('table', `info-table ${className}`);
@@ -86,6 +87,8 @@ export function createInfo(container, { store }) {
         ),
       );
     }
+    const gaps = gapsSection(m);
+    if (gaps) section(gaps.title, gaps.content, gaps.note);
     const channels = m.items.filter((i) => i.type === 'channel');
     if (channels.length) {
       section(

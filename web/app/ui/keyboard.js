@@ -1,11 +1,13 @@
 // Keyboard shortcuts (SHORTCUTS, also the help's list) and the gestures the help describes. Keys are
 // ignored while typing in a text field or choosing in a list, and while a dialog is open.
+import { gapItems, gapStartFrom, gapStarts } from '../state/gaps.js';
 export const SHORTCUTS = [
   ['Space', 'Play / pause'],
   ['← →', 'Previous / next frame (Shift: 10 frames)'],
   ['Home End', 'First / last frame'],
   ['[ ]', 'Slower / faster'],
   ['L', 'Loop on / off'],
+  ['G', 'Next gap (Shift: previous) of the followed item, else of the plotted ones'],
   ['F', 'Frame the data in the 3D view'],
   ['Esc', 'Cancel an open in progress, dismiss a message'],
   ['?', 'This help'],
@@ -14,9 +16,10 @@ export const SHORTCUTS = [
 export const GESTURES = [
   ['3D view', 'Drag to orbit, right-drag or two fingers to pan, wheel or pinch to zoom, double-click to frame'],
   ['3D view', 'Point at a body or marker for its name and position; click or tap it to plot it'],
-  ['Plot', 'Click to seek, drag to zoom a time range (playback loops over it), double-click to reset'],
+  ['Plot', 'Click to seek, drag to zoom a time range (Loop turns on: playback loops over it), double-click to reset'],
+  ['Plot', 'Point at it for the time of the values in the headers'],
   ['Plot', 'Shift-drag, or drag with a finger, to scrub'],
-  ['Timeline', 'Click or drag to scrub'],
+  ['Timeline', 'Click or drag to scrub; the red marks are gaps (frames without tracking)'],
   ['Legend', 'Click a channel name to hide or show it'],
 ];
 
@@ -36,7 +39,18 @@ function typing(target, key) {
   return false;
 }
 
-export function installKeyboard({ playhead, scene, onEscape, onHelp }) {
+// Seeks (paused) to the next (dir > 0) or previous gap start of the items the gaps follow.
+function seekGap(store, playhead, dir) {
+  const m = store.model;
+  if (!m) return;
+  const items = gapItems(m, store.settings.follow, store.isVisible);
+  const row = gapStartFrom(gapStarts(m, items), playhead.index, dir);
+  if (row < 0) return;
+  playhead.pause();
+  playhead.seekIndex(row);
+}
+
+export function installKeyboard({ playhead, scene, store, onEscape, onHelp }) {
   window.addEventListener(
     'keydown',
     (e) => {
@@ -79,6 +93,10 @@ export function installKeyboard({ playhead, scene, onEscape, onHelp }) {
         case 'f':
         case 'F':
           scene.fit();
+          break;
+        case 'g':
+        case 'G':
+          seekGap(store, playhead, e.shiftKey ? -1 : 1);
           break;
         case '?':
           onHelp?.();

@@ -1,7 +1,8 @@
 // The transport bar: play/pause, step, speed, loop, time and frame readouts, and the timeline (a
-// scrubbable track with the loop/zoom range and the capture's events). It drives the playhead and
-// reads the open capture from the store.
+// scrubbable track with the loop/zoom range, the capture's events and the gaps the G key follows).
+// It drives the playhead and reads the open capture from the store.
 import { fixed, timeSpan } from '../format.js';
+import { gapItems, mergedGaps } from '../state/gaps.js';
 import { SPEEDS } from '../state/playhead.js';
 
 const fmtTime = (t) => fixed(t, 3);
@@ -22,6 +23,27 @@ function showEvents(box, events, frac) {
     tick.style.left = `${frac(ev.time) * 100}%`;
     tick.title = `${ev.name} — ${fmtTime(ev.time)} s, frame ${ev.frame}`;
     box.appendChild(tick);
+  }
+}
+
+// A mark on the timeline per gap (merged where gaps of several items overlap) of the items the
+// gap keys follow (state/gaps.js), at least 2 px wide so that a one-frame gap shows.
+function showGaps(box, model, items, frac) {
+  box.replaceChildren();
+  if (!model) return;
+  const t = model.capture.time;
+  const names = items.length === 1 ? items[0].label : `${items.length} items`;
+  box.title = items.length ? `Gaps of ${names}` : '';
+  for (const g of mergedGaps(model, items)) {
+    const mark = document.createElement('span');
+    mark.className = 'timeline-gap';
+    const a = frac(t[g.start]);
+    const end = g.start + g.frames;
+    const b = end < t.length ? frac(t[end]) : 1;
+    mark.style.left = `${a * 100}%`;
+    mark.style.width = `max(2px, ${(b - a) * 100}%)`;
+    mark.title = `Gap (${names}): ${fmtTime(t[g.start])} s, frame ${model.capture.frame?.[g.start] ?? g.start + 1}, ${g.frames} frame${g.frames === 1 ? '' : 's'}`;
+    box.appendChild(mark);
   }
 }
 
@@ -73,6 +95,9 @@ export function createTransport(root, { store, playhead }) {
   const knob = $('#timeline-knob');
   const band = $('#timeline-range');
   const events = $('#timeline-events');
+  const gapBox = document.createElement('div');
+  gapBox.className = 'timeline-gaps';
+  fill.after(gapBox);
 
   for (const s of SPEEDS) speedOption(speedSel, s);
   speedSel.value = '1';
@@ -124,6 +149,8 @@ export function createTransport(root, { store, playhead }) {
     loopBtn.title = s.range ? 'Loop the zoomed range' : 'Loop the whole capture';
   }
 
+  const refreshGaps = () => model && showGaps(gapBox, model, gapItems(model, store.settings.follow, store.isVisible), frac);
+
   store.on('capture', (m) => {
     model = m;
     const t = m.capture.time;
@@ -137,6 +164,8 @@ export function createTransport(root, { store, playhead }) {
     showTime(playhead.index, playhead.time);
     showState(playhead.state());
   });
+  store.on('visible', refreshGaps);
+  store.on('settings', (_, key) => key === 'follow' && refreshGaps());
   playhead.on('time', showTime);
   playhead.on('state', showState);
 }

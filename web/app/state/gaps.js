@@ -1,0 +1,69 @@
+// Gaps: the runs of frames in which a body or marker is not tracked, per item of the open model,
+// and the gaps the timeline and the gap keys follow (the followed item's, else the plotted items',
+// else every item's). Rows are indices into capture.time; a gap is { start, frames }.
+
+const cache = new WeakMap(); // model -> Map(item id -> gaps)
+
+function runsOfZero(tracked) {
+  const out = [];
+  let start = -1;
+  for (let i = 0; i < tracked.length; i++) {
+    if (!tracked[i]) {
+      if (start < 0) start = i;
+    } else if (start >= 0) {
+      out.push({ start, frames: i - start });
+      start = -1;
+    }
+  }
+  if (start >= 0) out.push({ start, frames: tracked.length - start });
+  return out;
+}
+
+// Map(item id -> [{ start, frames }]) for every body and marker of the model (computed once).
+export function itemGaps(model) {
+  let map = cache.get(model);
+  if (map) return map;
+  map = new Map();
+  const c = model.capture;
+  for (const it of model.items) {
+    const data = it.type === 'body' ? c.bodies[it.index] : it.type === 'marker' ? c.markers[it.index] : null;
+    if (data?.tracked) map.set(it.id, runsOfZero(data.tracked));
+  }
+  cache.set(model, map);
+  return map;
+}
+
+// The items whose gaps the timeline and the keys follow: the followed one, else those with a
+// plot shown, else all of them. isVisible(groupId) is the store's.
+export function gapItems(model, follow, isVisible) {
+  const withGaps = model.items.filter((it) => itemGaps(model).has(it.id));
+  const followed = withGaps.find((it) => it.id === follow);
+  if (followed) return [followed];
+  const plotted = withGaps.filter((it) => it.groups.some((g) => isVisible(g.id)));
+  return plotted.length ? plotted : withGaps;
+}
+
+// The gaps of those items merged where they overlap or touch: [{ start, frames }] by start.
+export function mergedGaps(model, items) {
+  const all = items.flatMap((it) => itemGaps(model).get(it.id) ?? []).sort((a, b) => a.start - b.start);
+  const out = [];
+  for (const g of all) {
+    const last = out[out.length - 1];
+    if (last && g.start <= last.start + last.frames) last.frames = Math.max(last.frames, g.start + g.frames - last.start);
+    else out.push({ ...g });
+  }
+  return out;
+}
+
+// The rows where a gap of those items starts, ascending, each once.
+export function gapStarts(model, items) {
+  const rows = new Set(items.flatMap((it) => (itemGaps(model).get(it.id) ?? []).map((g) => g.start)));
+  return [...rows].sort((a, b) => a - b);
+}
+
+// The next (dir > 0) or previous (dir < 0) of the ascending rows `starts` from row `index`, or -1.
+export function gapStartFrom(starts, index, dir) {
+  if (dir > 0) return starts.find((s) => s > index) ?? -1;
+  for (let k = starts.length - 1; k >= 0; k--) if (starts[k] < index) return starts[k];
+  return -1;
+}
