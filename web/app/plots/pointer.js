@@ -7,23 +7,27 @@ import { indexAtTime } from '../state/playhead.js';
 
 const CLICK_MAX_PX = 4;
 
-// The hovered-time label in the plot area: show(clientX) places it, hide() removes it.
+// The hovered-time label in the plot area, at uPlot's cursor: the same position the headers'
+// values are read at (plugins.js hoverPlugin), so the time and the values agree.
 function hoverTime(u, times) {
   const label = document.createElement('div');
   label.className = 'plot-hover-time';
   label.hidden = true;
   u.over.appendChild(label);
-  return {
-    show(x, t) {
-      if (!times.length || !Number.isFinite(t)) return;
-      const i = indexAtTime(times, t);
-      label.textContent = `${fixed(times[i], 3)} s`;
-      const w = u.over.clientWidth;
-      label.style.left = `${Math.min(Math.max(x, 30), Math.max(30, w - 30))}px`;
-      label.hidden = false;
-    },
-    hide: () => (label.hidden = true),
+  const place = () => {
+    const x = u.cursor.left;
+    if (x == null || x < 0 || !times.length) {
+      label.hidden = true;
+      return;
+    }
+    const i = indexAtTime(times, u.posToVal(x, 'x'));
+    label.textContent = `${fixed(times[i], 3)} s`;
+    const w = u.over.clientWidth;
+    label.style.left = `${Math.min(Math.max(x, 30), Math.max(30, w - 30))}px`;
+    label.hidden = false;
   };
+  (u.hooks.setCursor ??= []).push(place);
+  return { hide: () => (label.hidden = true) };
 }
 
 // gesture: { scrubbing } shared with the range selection, which ignores a scrub's drag.
@@ -47,7 +51,6 @@ export function attachPointer(u, gesture, { playhead, onEnter, onLeave }) {
   });
   over.addEventListener('pointermove', (e) => {
     if (down && gesture.scrubbing) playhead.seek(timeAt(e));
-    if (e.pointerType === 'mouse' || e.pointerType === 'pen') hovered.show(e.clientX - over.getBoundingClientRect().left, timeAt(e));
   });
   const end = (e) => {
     if (!down) return;
