@@ -167,7 +167,8 @@ test('export: PNG of the plots and of the 3D view (2x) are real pictures; WebM o
       assert.deepEqual([...bytes.subarray(0, 4)], [0x1a, 0x45, 0xdf, 0xa3], 'not a WebM (EBML) file');
       console.log(`      WebM: ${bytes.length} bytes`);
     }
-    assert.equal((await page.evaluate(() => window.viewer.state())).loop, false);
+    // setRange turned Loop on; the export gives it back as it was.
+    assert.equal((await page.evaluate(() => window.viewer.state())).loop, true);
   }
   await page.click('#export-button');
   await page.screenshot({ path: join(ctx.artifacts, 'export-menu-1280x720.png') });

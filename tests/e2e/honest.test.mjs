@@ -292,6 +292,8 @@ test('a body never tracked is plotted last and says so', async (ctx) => {
   assert.match(await page.locator('.plot-card[data-group="b0:position"] .plot-head').textContent(), /Ghost.*never tracked/);
   const s = await summary(page);
   assert.deepEqual(s.items.map((i) => [i.name, i.tracked]), [['Drone', 20], ['Ghost', 0]]);
+  assert.equal(await page.locator('.timeline-gap').count(), 0, 'a never-tracked body is not a gap to mark');
+  await page.locator('.plot-card[data-group="b0:position"]').scrollIntoViewIfNeeded();
   await shoot(page, ctx, 'honest-never-tracked-1280x720.png');
   await page.click('#tab-channels');
   assert.match(await page.locator('.channel-item', { hasText: 'Ghost' }).textContent(), /never tracked/);

@@ -34,9 +34,10 @@ export function itemGaps(model) {
 }
 
 // The items whose gaps the timeline and the keys follow: the followed one, else those with a
-// plot shown, else all of them. isVisible(groupId) is the store's.
+// plot shown, else all of them; never the items never tracked. isVisible(groupId) is the store's.
 export function gapItems(model, follow, isVisible) {
-  const withGaps = model.items.filter((it) => itemGaps(model).has(it.id));
+  // A never-tracked item is one gap from start to end: it would hide every other gap.
+  const withGaps = model.items.filter((it) => !it.never && itemGaps(model).has(it.id));
   const followed = withGaps.find((it) => it.id === follow);
   if (followed) return [followed];
   const plotted = withGaps.filter((it) => it.groups.some((g) => isVisible(g.id)));
