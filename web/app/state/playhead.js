@@ -158,16 +158,16 @@ export function createPlayhead() {
       loopBeforeRange = null;
       emitState();
     },
-    // The range that playback loops over and the plots show; null for the whole capture. A new
-    // range turns the loop on; clearing it gives the loop back as it was before the range.
+    // The range that playback loops over and the plots show; null for the whole capture. A range
+    // turns the loop on; clearing it gives the loop back as it was before (or as the user set it).
     setRange(r) {
       if (r && !(r[1] > r[0])) r = null;
       const full = r && r[0] <= first() && r[1] >= lastTime();
       const next = r && !full ? [r[0], r[1]] : null;
-      if (next && !range) {
-        loopBeforeRange = loop;
+      if (next) {
+        if (loopBeforeRange === null) loopBeforeRange = loop;
         loop = true;
-      } else if (!next && range && loopBeforeRange !== null) {
+      } else if (range && loopBeforeRange !== null) {
         loop = loopBeforeRange;
         loopBeforeRange = null;
       }

@@ -1,6 +1,7 @@
 // Keyboard shortcuts (SHORTCUTS, also the help's list) and the gestures the help describes. Keys are
 // ignored while typing in a text field or choosing in a list, and while a dialog is open.
 import { gapItems, gapStartFrom, gapStarts } from '../state/gaps.js';
+
 export const SHORTCUTS = [
   ['Space', 'Play / pause'],
   ['← →', 'Previous / next frame (Shift: 10 frames)'],
