@@ -123,6 +123,9 @@ test('a dropped PNG says it is a PNG image and what to do; the open capture stay
   assert.match(n.text, /Text \(Tab delimited\)/);
   await openFile(page, join(ctx.root, DATA, 'excel-semicolon.csv'), 'error');
   assert.match((await notice(page)).text, /semicolon-separated/);
+  // A binary file: the reader's sentence, then what to do.
+  await openFile(page, join(ctx.root, 'tests/data/malformed/binary.bin'), 'error');
+  assert.match((await notice(page)).text, /this is a binary file, not a QTM TSV text export\. Open the TSV file that QTM exports \(File > Export > To TSV\)\./);
   assert.deepEqual(await summary(page), before);
   noProblems(page);
 });

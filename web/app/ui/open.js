@@ -10,6 +10,14 @@ export function isCancel(err) {
   return err?.name === 'AbortError' || err?.code === 'CANCELLED';
 }
 
+// What to do, for the reader's errors whose sentence says what is wrong but not that.
+const ADVICE = {
+  BINARY: 'Open the TSV file that QTM exports (File > Export > To TSV).',
+  EMPTY_FILE: 'Export the measurement from QTM again (File > Export > To TSV).',
+  NO_DATA: 'Export the measurement from QTM again, with its frames (File > Export > To TSV).',
+  BAD_NUMBER: 'Correct that field in a text editor, or export the measurement from QTM again.',
+};
+
 // The sentence to show for any failure. CaptureError messages are full sentences already
 // ("Line 1204, column 37: expected a number for 'Drone Z', found '12,5'.").
 export function errorSentence(err) {
@@ -23,7 +31,7 @@ export function errorSentence(err) {
     const what = err.status === 404 ? 'There is no file at that address: check the link.' : 'The server refused the file: try again later, or download it and drop it here.';
     return `${msg} ${what}`;
   }
-  if (err.name === 'CaptureError' || 'line' in err) return msg;
+  if (err.name === 'CaptureError' || 'line' in err) return ADVICE[err.code] ? `${msg} ${ADVICE[err.code]}` : msg;
   if (err instanceof TypeError && /fetch/i.test(msg)) return `The file could not be downloaded (${msg}). Check the address, and that the server allows it to be read from this page.`;
   return /[.!?]$/.test(msg) ? msg : `${msg}.`;
 }
