@@ -130,12 +130,15 @@ export function baseFile(captures) {
 function fileItems(capture, label) {
   const frames = capture.time.length;
   const kinds = kindItems(capture, { fileIndex: 0, item, label }); // segments and force plates
-  return [
+  const items = [
     ...(capture.bodies ?? []).map((b, i) => bodyItem(b, i, label, frames)),
     ...kinds.items,
     ...(capture.markers ?? []).map((m, i) => markerItem(m, i, label, frames)),
     ...(capture.channels ?? []).flatMap((c, i) => (kinds.covered.has(i) ? [] : [channelItem(c, i, label, frames)])),
   ];
+  // A body or marker never tracked goes last (its plots would be empty); `never` marks it.
+  for (const it of items) it.never = it.type !== 'channel' && frames > 0 && it.tracked === 0;
+  return items.sort((a, b) => a.never - b.never);
 }
 
 // Marks items as file `file`'s; a file other than the time base prefixes its ids ('f2.b0',

@@ -4,6 +4,7 @@ import { el } from '../dom.js';
 import { fixed } from '../format.js';
 import { createInfoStats } from './info-stats.js';
 import { kindSections } from './info-skel.js';
+import { gapsSection } from './info-gaps.js';
 
 function table(headers, rows, className = '') {
   const t = el('table', `info-table ${className}`);
@@ -91,6 +92,8 @@ export function createInfo(container, { store, playhead }) {
       );
     }
     for (const k of kindSections(m, bar)) section(k.title, table(k.headers, k.rows));
+    const gaps = gapsSection(m);
+    if (gaps) section(gaps.title, gaps.content, gaps.note);
     const channels = m.items.filter((i) => i.type === 'channel');
     if (channels.length) {
       section(
