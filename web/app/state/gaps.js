@@ -1,4 +1,4 @@
-// Gaps: the runs of frames in which a body or marker is not tracked, per item of the open model,
+// Gaps: the runs of frames in which a body, marker or segment of the time base's file is not tracked, per item of the open model,
 // and the gaps the timeline and the gap keys follow (the followed item's, else the plotted items',
 // else every item's). Rows are indices into capture.time; a gap is { start, frames }.
 
@@ -25,8 +25,11 @@ export function itemGaps(model) {
   if (map) return map;
   map = new Map();
   const c = model.capture;
+  const list = { body: c.bodies, marker: c.markers, segment: c.segments };
   for (const it of model.items) {
-    const data = it.type === 'body' ? c.bodies[it.index] : it.type === 'marker' ? c.markers[it.index] : null;
+    // Rows are the time base's: items of a measurement's other files keep their own samples.
+    if (model.files && model.files[it.file]?.capture !== c) continue;
+    const data = list[it.type]?.[it.index];
     if (data?.tracked) map.set(it.id, runsOfZero(data.tracked));
   }
   cache.set(model, map);
