@@ -2,7 +2,7 @@
 // store, playhead and views as the page does; nothing here is a second path.
 import { round } from './format.js';
 
-export function createViewerApi({ store, playhead, scene, plots, opener, urlState, exporter, notice, deriver }) {
+export function createViewerApi({ store, playhead, scene, plots, opener, urlState, exporter, notice, deriver, presentation }) {
   function summary() {
     const m = store.model;
     if (!m) return null;
@@ -44,6 +44,10 @@ export function createViewerApi({ store, playhead, scene, plots, opener, urlStat
     link: () => urlState.link,
     // Runs an Export menu entry ('csv', 'scene-png', 'plots-png', 'webm', ...): a download.
     exportAs: (name) => exporter.run(name),
+    // Presentation mode on or off (no fullscreen: that needs a click or key); returns it.
+    setPresentation: (on) => presentation.set(on),
+    // 'dark' or 'light'; false for another name.
+    setTheme: (name) => presentation.setTheme(name),
     state() {
       const m = store.model;
       const i = playhead.index;
@@ -61,6 +65,8 @@ export function createViewerApi({ store, playhead, scene, plots, opener, urlStat
         plots: plots.count,
         derived: store.derived.map((d) => d.spec),
         error: notice.text,
+        presentation: presentation.on,
+        theme: presentation.theme,
         camera: cam ? { position: cam.position.map((v) => round(v, 1)), target: cam.target.map((v) => round(v, 1)) } : null,
       };
     },

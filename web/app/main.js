@@ -17,6 +17,7 @@ import { createInfo } from './ui/info.js';
 import { installKeyboard } from './ui/keyboard.js';
 import { createNotice } from './ui/notice.js';
 import { createOpener, isCancel } from './ui/open.js';
+import { createPresentation } from './ui/present.js';
 import { createProgress } from './ui/progress.js';
 import { installShare } from './ui/share.js';
 import { createTabs } from './ui/tabs.js';
@@ -50,7 +51,15 @@ createViewTools({ store, scene });
 createFileInfo({ store });
 createTabs({ store, hint: $('#plot-hint') });
 // Last of the capture listeners: a link's view is applied after every view has built.
-const urlState = createUrlState({ store, playhead, notice, deriver, demoUrl: DEMO_URL });
+const presentation = createPresentation({
+  button: $('#present-button'),
+  themeButton: $('#theme-button'),
+  focus: $('#present-focus'),
+  plotsPanel: $('#panel-plots'),
+  onChange: () => urlState.update(),
+});
+const urlState = createUrlState({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on });
+if (urlState.presentRequested) presentation.set(true); // a link cannot go fullscreen: no gesture
 const exporter = createExport({ button: $('#export-button'), menu: $('#export-menu'), store, playhead, scene, plots, toast, notice });
 installShare($('#share-button'), { urlState, toast });
 
@@ -81,11 +90,16 @@ const help = createHelp({ dialog: $('#help-dialog'), table: $('#help-keys'), but
 installKeyboard({
   playhead,
   scene,
-  onEscape: () => (document.body.dataset.state === 'loading' ? opener.cancel() : notice.hide()),
+  onEscape: () => {
+    if (document.body.dataset.state === 'loading') opener.cancel();
+    else if (!notice.text && presentation.on) presentation.set(false);
+    else notice.hide();
+  },
   onHelp: help.toggle,
+  onPresent: presentation.toggle,
 });
 
-window.viewer = createViewerApi({ store, playhead, scene, plots, opener, urlState, exporter, notice, deriver });
+window.viewer = createViewerApi({ store, playhead, scene, plots, opener, urlState, exporter, notice, deriver, presentation });
 
 const first = urlState.initialSource();
 opener.open(first).catch((err) => {

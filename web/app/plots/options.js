@@ -1,22 +1,70 @@
 // uPlot options for one plot group: the time axis, a y axis in the group's unit, a series per
-// quantity, the shared cursor, and drag-to-select; behaviour comes in as plugins.
+// quantity, the shared cursor, and drag-to-select; behaviour comes in as plugins. Colours are read
+// from the live theme when drawn; setPlotStyle() rescales type and heights of every live plot.
 import { round } from '../format.js';
-import { PLOT } from '../theme.js';
+import { PLOT, plotFont } from '../theme.js';
 
 export const PLOT_HEIGHT = 150;
 export const Y_AXIS_PX = 58;
 // The plot's width less the plotting area's (the y axis and a margin): the decimation's buckets.
 export const PLOT_AREA_INSET_PX = Y_AXIS_PX + 4;
+const TICK_PX = 13;
 
 const tick = (v) => String(round(v, 3));
-const gridLines = { stroke: PLOT.grid, width: 1 };
-const ticks = { stroke: PLOT.grid, width: 1, size: 4 };
+const gridLines = { stroke: () => PLOT.grid, width: 1 };
+const ticks = { stroke: () => PLOT.grid, width: 1, size: 4 };
+
+// The text scale (1: the page's own size), and the one plot shown large ({ id, height }) or null.
+const style = { scale: 1, focus: null };
+const live = new Map(); // uPlot -> its group's id, while it exists
+
+// A plot's height now: the focused plot's own, else the usual height grown with the type.
+export const plotHeight = (id) => (style.focus?.id === id ? style.focus.height : Math.round(PLOT_HEIGHT * Math.min(style.scale, 1.8)));
+const labelSize = (group) => (group.unit ? Math.round(18 * style.scale) : 0);
+
+// Sets an axis font ([font, device px, css px] once uPlot has it) to `css` pixels.
+function resizeFont(f, css) {
+  const ratio = f[1] / f[2];
+  f[2] = css;
+  f[1] = Math.round(css * ratio * 10) / 10;
+  f[0] = f[0].replace(/[0-9.]+px/, `${f[1]}px`);
+}
+
+function restyle(u) {
+  const id = live.get(u);
+  for (const axis of u.axes) {
+    resizeFont(axis.font, TICK_PX * style.scale);
+    resizeFont(axis.labelFont, TICK_PX * style.scale);
+    if (axis.label) axis.labelSize = Math.round(18 * style.scale);
+  }
+  u.setSize({ width: u.width, height: plotHeight(id) });
+}
+
+// scale: the type's size against the page's usual (1); focus: { id, height } of a plot to show
+// large, or null. Every live plot takes it at once, new plots when they are made.
+export function setPlotStyle({ scale = 1, focus = null } = {}) {
+  style.scale = scale;
+  style.focus = focus;
+  for (const u of live.keys()) restyle(u);
+}
+
+// Redraws every live plot (after a theme change: its colours are read when drawn).
+export function redrawPlots() {
+  for (const u of live.keys()) u.redraw(false, false);
+}
+
+const stylePlugin = (id) => ({
+  hooks: {
+    init: (u) => void live.set(u, id),
+    destroy: (u) => void live.delete(u),
+  },
+});
 
 // range(): the shown time range [t0, t1] in s.
 export function plotOptions({ group, width, range, plugins }) {
   return {
     width,
-    height: PLOT_HEIGHT,
+    height: plotHeight(group.id),
     legend: { show: false },
     pxAlign: 0,
     cursor: {
@@ -39,22 +87,22 @@ export function plotOptions({ group, width, range, plugins }) {
     },
     axes: [
       {
-        stroke: PLOT.axis,
-        font: PLOT.font,
-        size: 30,
+        stroke: () => PLOT.axis,
+        font: plotFont(TICK_PX * style.scale),
+        size: () => Math.round(30 * style.scale),
         gap: 4,
         grid: gridLines,
         ticks,
         values: (u, splits) => splits.map((v, i) => (i === splits.length - 1 ? `${tick(v)} s` : tick(v))),
       },
       {
-        stroke: PLOT.axis,
-        font: PLOT.font,
-        labelFont: PLOT.labelFont,
+        stroke: () => PLOT.axis,
+        font: plotFont(TICK_PX * style.scale),
+        labelFont: plotFont(TICK_PX * style.scale, 600),
         label: group.unit || undefined,
-        labelSize: group.unit ? 18 : 0,
+        labelSize: labelSize(group),
         labelGap: 0,
-        size: Y_AXIS_PX,
+        size: () => Math.round(Y_AXIS_PX * Math.max(1, style.scale * 0.9)),
         values: (u, splits) => splits.map((v) => tick(v)),
         gap: 4,
         grid: gridLines,
@@ -71,6 +119,6 @@ export function plotOptions({ group, width, range, plugins }) {
         points: { show: false },
       })),
     ],
-    plugins,
+    plugins: [...plugins, stylePlugin(group.id)],
   };
 }

@@ -4,7 +4,7 @@ import uPlot from 'uplot';
 import { indexAtTime } from '../state/playhead.js';
 import { createCard } from './card.js';
 import { buildPlotData } from './decimate.js';
-import { PLOT_AREA_INSET_PX, PLOT_HEIGHT, plotOptions } from './options.js';
+import { PLOT_AREA_INSET_PX, plotOptions } from './options.js';
 import { eventsPlugin, hoverPlugin, playheadPlugin, rangeSelectPlugin } from './plugins.js';
 import { attachPointer } from './pointer.js';
 
@@ -57,7 +57,7 @@ export function createPlot(group, { capture, playhead, range, hover, onRemove = 
     resize(w) {
       if (!u || Math.abs(w - width) < 2) return;
       width = w;
-      u.setSize({ width, height: PLOT_HEIGHT });
+      u.setSize({ width, height: u.height }); // the height is options.js's (setPlotStyle)
       u.setData(data(width));
     },
     refresh() {

@@ -2,7 +2,7 @@
 // along each axis labelled in millimetres, and the global axes at the origin.
 import * as THREE from 'three';
 import { round } from '../format.js';
-import { AXIS } from '../theme.js';
+import { AXIS, themed } from '../theme.js';
 import { triad } from './shapes.js';
 
 // 1, 2, 5 x 10^k at or above v.
@@ -28,7 +28,7 @@ export function buildGrid(box, labels, disposables) {
   const zFloor = box.min.z >= 0 ? 0 : Math.floor(box.min.z / step) * step;
   const grid = new THREE.Group();
 
-  const lines = (spacing, color, opacity) => {
+  const lines = (spacing, colorKey, opacity) => {
     const pts = [];
     for (let v = -half; v <= half + 1e-6; v += spacing) {
       pts.push(cx + v, cy - half, zFloor, cx + v, cy + half, zFloor);
@@ -36,11 +36,11 @@ export function buildGrid(box, labels, disposables) {
     }
     const geom = new THREE.BufferGeometry();
     geom.setAttribute('position', new THREE.Float32BufferAttribute(pts, 3));
-    const mat = new THREE.LineBasicMaterial({ color, transparent: true, opacity, depthWrite: false });
+    const mat = themed(new THREE.LineBasicMaterial({ transparent: true, opacity, depthWrite: false }), colorKey);
     disposables.push(geom, mat);
     return new THREE.LineSegments(geom, mat);
   };
-  grid.add(lines(step, 0x5b6b7d, 0.28), lines(major, 0x8596a8, 0.6));
+  grid.add(lines(step, 'gridMinor', 0.28), lines(major, 'gridMajor', 0.6));
 
   // Scale: a ruler along each axis line through the origin (or the nearest floor edge when
   // the origin is off the floor), every major line labelled in millimetres.

@@ -8,6 +8,7 @@ import { createPicker } from './picking.js';
 import { circleTexture } from './shapes.js';
 import { unavailableScene } from './unavailable.js';
 import { createView } from './view.js';
+import { onThemeChange } from '../theme.js';
 
 const DEFAULT_SCALE = { step: 100, major: 500 };
 
@@ -69,6 +70,7 @@ export function createScene(container, { store, playhead, onNotice }) {
     update(currentIndex);
   });
   const offTime = playhead.on('time', (i) => update(i));
+  const offTheme = onThemeChange(() => update(currentIndex)); // trails fade into the background
   const offCamera = store.on('camera', (p, from) => {
     if (from !== 'scene') framing.applyPose(p);
   });
@@ -93,6 +95,7 @@ export function createScene(container, { store, playhead, onNotice }) {
       offCapture();
       offSettings();
       offTime();
+      offTheme();
       offCamera();
       clear();
       dotTexture.dispose();

@@ -6,9 +6,9 @@ import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
 import { indexAtTime } from '../state/playhead.js';
-import { SCENE_BACKGROUND } from '../theme.js';
+import { SCENE } from '../theme.js';
 
-const background = new THREE.Color(SCENE_BACKGROUND);
+const background = new THREE.Color();
 
 export function createTrail(color, capacity, disposables) {
   const geom = new LineSegmentsGeometry();
@@ -37,7 +37,7 @@ export function createTrail(color, capacity, disposables) {
     const span = i - start;
     const stride = Math.max(1, Math.ceil(span / capacity));
     const { x, y, z, tracked } = data;
-    const bg = background;
+    const bg = background.set(SCENE.background); // the theme's, now
     let n = 0;
     for (let j = start; j + stride <= i && n < capacity; j += stride) {
       const k = j + stride;

@@ -2,7 +2,7 @@
 // the container, drawing on demand, and pictures and video of it. Null when WebGL is unavailable.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { SCENE_BACKGROUND } from '../theme.js';
+import { SCENE, onThemeChange } from '../theme.js';
 import { canvasPng } from '../dom.js';
 
 const MAX_PIXEL_RATIO = 2;
@@ -54,7 +54,7 @@ export function createView(container, { afterRender }) {
   const canvas = renderer.domElement;
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
   renderer.setSize(width(), height(), false);
-  renderer.setClearColor(SCENE_BACKGROUND, 1);
+  renderer.setClearColor(SCENE.background, 1);
   canvas.className = 'scene-canvas';
   canvas.setAttribute('aria-label', '3D view of the capture');
   container.prepend(canvas);
@@ -87,6 +87,10 @@ export function createView(container, { afterRender }) {
     });
   }
   controls.addEventListener('change', requestRender);
+  const offTheme = onThemeChange(() => {
+    renderer.setClearColor(SCENE.background, 1);
+    requestRender();
+  });
 
   // The toolbar floats over the top of the view: shift the picture's centre down by half its
   // height (a view offset into a taller virtual frame), so framed data is not hidden under it.
@@ -108,6 +112,7 @@ export function createView(container, { afterRender }) {
 
   function dispose() {
     observer.disconnect();
+    offTheme();
     controls.dispose();
     renderer.dispose();
   }

@@ -17,6 +17,7 @@ const QUANTITY_CODE = { position: 'p', angles: 'a', residual: 'r', values: 'v' }
 //   &cam=x,y,z,tx,ty,tz          camera position and orbit target, mm (1 decimal)
 //   &show=b0p,b0a,b1p            visible plot groups: item id + p(osition), a(ngles), r(esidual), v(alues)
 //   &derived=velocity%3Aaircraft,distance%3Ap%3Aq   derived series' SPECs in order, each URI-encoded
+//   &present=1                   open in presentation mode (ui/present.js)
 export function encodeView(v) {
   const p = [];
   const enc = (s) => encodeURIComponent(s).replace(/%2C/gi, ',').replace(/%3A/gi, ':').replace(/%2F/gi, '/');
@@ -29,6 +30,7 @@ export function encodeView(v) {
   if (v.cam) p.push(`cam=${[...v.cam.position, ...v.cam.target].map((x) => round(x, 1)).join(',')}`);
   if (v.show) p.push(`show=${v.show.join(',')}`);
   if (v.derived?.length) p.push(`derived=${v.derived.map(encodeURIComponent).join(',')}`);
+  if (v.present) p.push('present=1');
   return p.join('&');
 }
 
@@ -63,6 +65,7 @@ export function decodeView(hash) {
   if (q.has('show')) v.show = q.get('show').split(',').filter(Boolean);
   const derived = derivedSpecs(hash);
   if (derived.length) v.derived = derived;
+  if (q.get('present') === '1') v.present = true;
   return v;
 }
 
@@ -73,7 +76,7 @@ const groupCode = (g) => `${g.item.id}${QUANTITY_CODE[g.quantity] ?? g.quantity}
 // The view now, as encodeView takes it; null with nothing open. fileId: the open local file's
 // { name, size, hash } once hashed; demoHref: the demo's address (left out of links); derived:
 // the derived series' SPECs.
-function currentView(store, playhead, { demoHref, fileId, derived }) {
+function currentView(store, playhead, { demoHref, fileId, derived, present }) {
   const m = store.model;
   if (!m) return null;
   const v = {};
@@ -90,6 +93,7 @@ function currentView(store, playhead, { demoHref, fileId, derived }) {
   if (store.camera) v.cam = store.camera;
   v.show = m.groups.filter((g) => store.isVisible(g.id)).map(groupCode);
   v.derived = derived;
+  v.present = present;
   return v;
 }
 
@@ -119,7 +123,7 @@ function applyView(v, store, playhead, deriver) {
 
 // About 95 lines: the link waiting for its capture, the open file's id and the write timer are
 // shared by every listener here, and split apart they would be passed around.
-export function createUrlState({ store, playhead, notice, deriver, demoUrl }) {
+export function createUrlState({ store, playhead, notice, deriver, demoUrl, presenting = () => false }) {
   const demoHref = new URL(demoUrl, location.href).href;
   const initial = decodeView(location.hash);
   // The view a link asks for, waiting for its capture; for a local file, until that file is dropped.
@@ -128,7 +132,7 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl }) {
   let timer = 0;
   let suspended = !!initial.file; // keep a local-file link in the address bar until it is answered
 
-  const current = () => currentView(store, playhead, { demoHref, fileId, derived: deriver.specs });
+  const current = () => currentView(store, playhead, { demoHref, fileId, derived: deriver.specs, present: presenting() });
 
   function write() {
     timer = 0;
@@ -208,6 +212,10 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl }) {
       const url = new URLSearchParams(location.search).get('url');
       return url || demoUrl;
     },
+    // The link asked for presentation mode (#present=1).
+    presentRequested: !!initial.present,
+    // Writes the address soon (a change the listeners here do not see, as presentation mode).
+    update: () => schedule(),
     get link() {
       write();
       return location.href;

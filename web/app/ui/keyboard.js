@@ -7,7 +7,8 @@ export const SHORTCUTS = [
   ['[ ]', 'Slower / faster'],
   ['L', 'Loop on / off'],
   ['F', 'Frame the data in the 3D view'],
-  ['Esc', 'Cancel an open in progress, dismiss a message'],
+  ['P', 'Presentation mode on / off (large type, fullscreen)'],
+  ['Esc', 'Cancel an open in progress, dismiss a message, leave presentation'],
   ['?', 'This help'],
 ];
 
@@ -36,7 +37,7 @@ function typing(target, key) {
   return false;
 }
 
-export function installKeyboard({ playhead, scene, onEscape, onHelp }) {
+export function installKeyboard({ playhead, scene, onEscape, onHelp, onPresent }) {
   window.addEventListener(
     'keydown',
     (e) => {
@@ -79,6 +80,10 @@ export function installKeyboard({ playhead, scene, onEscape, onHelp }) {
         case 'f':
         case 'F':
           scene.fit();
+          break;
+        case 'p':
+        case 'P':
+          onPresent?.();
           break;
         case '?':
           onHelp?.();

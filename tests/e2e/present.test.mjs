@@ -1,0 +1,215 @@
+// Presentation mode, the light theme and small screens: larger type at a projector's size, the
+// #present=1 link, the scene's clear colour per theme, the phone toolbar, the help at 720 px; and
+// screenshots at projector, laptop, tablet and phone sizes in tests/artifacts/present-*.png.
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+
+export const tests = [];
+const test = (name, fn) => tests.push({ name, fn });
+
+const waitReady = (page) => page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 30_000 });
+const frames2 = (page) => page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+const state = (page) => page.evaluate(() => window.viewer.state());
+
+async function open(ctx, viewport, hash = '') {
+  const context = await ctx.browser.newContext({ viewport });
+  ctx.cleanup = () => context.close();
+  const page = await context.newPage();
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && problems.push(`console.error: ${m.text()}`));
+  page.problems = problems;
+  await page.goto(ctx.baseUrl + hash);
+  await waitReady(page);
+  await frames2(page);
+  return page;
+}
+
+// Computed font sizes (px) of a 3D toolbar button and the play button.
+const fontSizes = (page) =>
+  page.evaluate(() => {
+    const px = (el) => parseFloat(getComputedStyle(el).fontSize);
+    return { toolbar: px(document.querySelector('.view-tools .btn')), play: px(document.querySelector('#play')) };
+  });
+
+// A plot's tick font in CSS px: uPlot draws the axis values on the canvas, and the axes' font
+// (the y axis is drawn last) stays on its 2D context.
+const plotTickFont = (page) =>
+  page.evaluate(() => {
+    const ctx = document.querySelector('.plot-card .uplot canvas').getContext('2d');
+    return parseFloat(/([0-9.]+)px/.exec(ctx.font)[1]) / (window.devicePixelRatio || 1);
+  });
+
+// The brightest of a few pixels of the 3D canvas near its corners (the clear colour shows there).
+const sceneCorner = (page) =>
+  page.evaluate(() => {
+    const src = document.querySelector('.scene-canvas');
+    const c = document.createElement('canvas');
+    c.width = src.width;
+    c.height = src.height;
+    const g = c.getContext('2d');
+    g.drawImage(src, 0, 0);
+    const at = (x, y) => [...g.getImageData(x, y, 1, 1).data.slice(0, 3)];
+    return [at(3, 3), at(c.width - 4, 3), at(3, c.height - 4), at(c.width - 4, c.height - 4)];
+  });
+
+const shot = (ctx, page, name) => page.screenshot({ path: join(ctx.artifacts, `present-${name}.png`) });
+
+test('present: larger type at 1920x1080, restored when off; P key; screenshots', async (ctx) => {
+  const page = await open(ctx, { width: 1920, height: 1080 });
+  const off = { ...(await fontSizes(page)), tick: await plotTickFont(page) };
+  await shot(ctx, page, '1920-dark-off');
+  assert.equal((await state(page)).presentation, false);
+  await page.evaluate(() => window.viewer.setPresentation(true));
+  await frames2(page);
+  await frames2(page);
+  const on = { ...(await fontSizes(page)), tick: await plotTickFont(page) };
+  const s = await state(page);
+  assert.equal(s.presentation, true);
+  assert.ok(on.toolbar >= off.toolbar * 1.3, `toolbar font ${off.toolbar} -> ${on.toolbar}`);
+  assert.ok(on.play >= off.play * 1.3, `transport font ${off.play} -> ${on.play}`);
+  assert.ok(on.tick >= off.tick * 1.3, `plot tick font ${off.tick} -> ${on.tick}`);
+  assert.equal(await page.locator('#share-button').isVisible(), false, 'non-essential controls hide');
+  assert.equal(await page.locator('#play').isVisible(), true);
+  assert.equal(await page.locator('.view-tools [data-view="top"]').isVisible(), true);
+  await page.waitForFunction(() => location.hash.includes('present=1'));
+  assert.match(await page.evaluate(() => window.viewer.link()), /present=1/);
+  await shot(ctx, page, '1920-dark-on');
+
+  // A chosen plot large.
+  const id = await page.evaluate(() => document.querySelector('.plot-card').dataset.group);
+  await page.selectOption('#present-focus', id);
+  await frames2(page);
+  await frames2(page);
+  const big = await page.evaluate(() => document.querySelector('.plot-card.present-chosen canvas').getBoundingClientRect().height);
+  assert.ok(big > 600, `the chosen plot is large: ${big} px`);
+  assert.equal(await page.locator('#viewport').isVisible(), false);
+  await shot(ctx, page, '1920-dark-on-plot');
+  await page.selectOption('#present-focus', 'scene');
+
+  await page.evaluate(() => window.viewer.setPresentation(false));
+  await frames2(page);
+  await frames2(page);
+  const back = { ...(await fontSizes(page)), tick: await plotTickFont(page) };
+  assert.deepEqual(back, off, 'setPresentation(false) restores the sizes');
+  assert.equal((await state(page)).presentation, false);
+  await page.waitForFunction(() => !location.hash.includes('present=1'));
+  assert.equal(await page.locator('#share-button').isVisible(), true);
+
+  await page.keyboard.press('p');
+  await frames2(page);
+  assert.equal((await state(page)).presentation, true, 'P turns it on');
+  await page.keyboard.press('Escape');
+  await frames2(page);
+  assert.equal((await state(page)).presentation, false, 'Esc leaves');
+  assert.deepEqual(page.problems, []);
+});
+
+test('present: #present=1 opens in presentation mode', async (ctx) => {
+  const page = await open(ctx, { width: 1920, height: 1080 }, '#present=1');
+  const s = await state(page);
+  assert.equal(s.presentation, true);
+  assert.equal(await page.locator('.side').isVisible(), false, 'the 3D view has the room');
+  assert.deepEqual(page.problems, []);
+});
+
+test('present: the light theme changes the scene clear colour and the plots; screenshots', async (ctx) => {
+  const page = await open(ctx, { width: 1920, height: 1080 });
+  const lum = (px) => Math.max(...px.map(([r, g, b]) => r + g + b));
+  const dark = await sceneCorner(page);
+  assert.ok(lum(dark) < 200, `dark corners: ${JSON.stringify(dark)}`);
+  await page.click('#theme-button');
+  await frames2(page);
+  await frames2(page);
+  const light = await sceneCorner(page);
+  assert.ok(lum(light) > 600, `light corners: ${JSON.stringify(light)}`);
+  assert.equal((await state(page)).theme, 'light');
+  const bg = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
+  assert.notEqual(bg, 'rgb(11, 15, 20)');
+  await shot(ctx, page, '1920-light-off');
+  await page.evaluate(() => window.viewer.setPresentation(true));
+  await frames2(page);
+  await frames2(page);
+  await shot(ctx, page, '1920-light-on');
+  await page.evaluate(() => window.viewer.setTheme('dark'));
+  await frames2(page);
+  assert.ok(lum(await sceneCorner(page)) < 200, 'back to dark');
+  assert.deepEqual(page.problems, []);
+});
+
+// Every button and field of the 3D toolbar and the top bar inside the viewport.
+const outside = (page) =>
+  page.evaluate(() => {
+    const w = innerWidth;
+    const h = innerHeight;
+    return [...document.querySelectorAll('.view-tools .btn, .view-tools .tool-field, .top-actions .btn, .transport .btn, .transport select')]
+      .filter((e) => e.offsetParent !== null)
+      .map((e) => [e.textContent.trim() || e.id || e.className, e.getBoundingClientRect()])
+      .filter(([, r]) => r.left < 0 || r.top < 0 || r.right > w + 0.5 || r.bottom > h + 0.5)
+      .map(([n, r]) => `${n}: ${Math.round(r.left)},${Math.round(r.top)} ${Math.round(r.right)}x${Math.round(r.bottom)}`);
+  });
+
+test('present: phone portrait 390x844: every toolbar button within the viewport', async (ctx) => {
+  const page = await open(ctx, { width: 390, height: 844 });
+  assert.deepEqual(await outside(page), []);
+  await shot(ctx, page, 'phone-390x844');
+  assert.deepEqual(page.problems, []);
+});
+
+test('present: phone landscape 844x390: toolbar above the scene, legend clear of the grid labels', async (ctx) => {
+  const page = await open(ctx, { width: 844, height: 390 });
+  assert.deepEqual(await outside(page), []);
+  const r = await page.evaluate(() => {
+    const tools = document.querySelector('.view-tools').getBoundingClientRect();
+    const view = document.querySelector('#viewport').getBoundingClientRect();
+    return { toolsBottom: tools.bottom, viewHeight: view.height, viewTop: view.top };
+  });
+  assert.ok(r.toolsBottom - r.viewTop < r.viewHeight * 0.35, `toolbar covers ${Math.round(r.toolsBottom - r.viewTop)} of ${r.viewHeight} px`);
+  await shot(ctx, page, 'phone-844x390');
+  assert.deepEqual(page.problems, []);
+});
+
+test('present: the help dialog fits (scrolls) at 1280x720; the link notice clears the 3D toolbar', async (ctx) => {
+  const page = await open(ctx, { width: 1280, height: 720 });
+  await page.click('#help-button');
+  const fit = await page.evaluate(() => {
+    const d = document.querySelector('#help-dialog').getBoundingClientRect();
+    return { top: d.top, bottom: d.bottom, h: innerHeight };
+  });
+  assert.ok(fit.top >= 0 && fit.bottom <= fit.h, `help ${fit.top}..${fit.bottom} in ${fit.h}`);
+  const last = page.locator('#help-dialog p.dim');
+  await last.scrollIntoViewIfNeeded();
+  assert.ok(await last.isVisible());
+  await shot(ctx, page, '1280x720-help');
+  await page.keyboard.press('Escape');
+
+  // A local-file link's notice, then the toolbar's buttons can still be clicked.
+  const page2 = await page.context().newPage();
+  await page2.goto(`${ctx.baseUrl}#file=walk.tsv&size=1234&t=1`);
+  await waitReady(page2);
+  await page2.waitForSelector('#notice:not([hidden])');
+  const overlap = await page2.evaluate(() => {
+    const n = document.querySelector('#notice').getBoundingClientRect();
+    return [...document.querySelectorAll('.view-tools .btn, .view-tools .tool-field')].some((e) => {
+      const r = e.getBoundingClientRect();
+      return r.left < n.right && r.right > n.left && r.top < n.bottom && r.bottom > n.top;
+    });
+  });
+  assert.equal(overlap, false, 'the notice covers the 3D toolbar');
+  await shot(ctx, page2, '1280x720-link-notice');
+});
+
+test('present: screenshots at 1280x800 and tablet 820x1180', async (ctx) => {
+  const page = await open(ctx, { width: 1280, height: 800 });
+  await shot(ctx, page, '1280x800');
+  await page.setViewportSize({ width: 820, height: 1180 });
+  await frames2(page);
+  await page.waitForTimeout(200);
+  assert.deepEqual(await outside(page), []);
+  await shot(ctx, page, 'tablet-820x1180');
+  await page.evaluate(() => window.viewer.setPresentation(true));
+  await frames2(page);
+  await page.waitForTimeout(200);
+  await shot(ctx, page, 'tablet-820x1180-on');
+  assert.deepEqual(page.problems, []);
+});
