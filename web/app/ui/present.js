@@ -90,6 +90,8 @@ export function createPresentation({ button, themeButton, focus, plotsPanel, onC
     document.body.classList.toggle('presenting', on);
     button.setAttribute('aria-pressed', String(on));
     button.title = on ? 'Leave presentation (Esc or P)' : 'Presentation mode: large type, fullscreen (P)';
+    const label = button.querySelector('.label');
+    if (label) label.textContent = on ? 'Exit' : 'Present';
     if (on && fullscreen && document.fullscreenEnabled && !document.fullscreenElement) {
       fullscreenByUs = true;
       root.requestFullscreen().catch(() => (fullscreenByUs = false));
