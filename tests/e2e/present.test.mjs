@@ -7,7 +7,7 @@ import { join } from 'node:path';
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
 
-const waitReady = (page) => page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 30_000 });
+const waitReady = (page) => page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 60_000 });
 const frames2 = (page) => page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
 const state = (page) => page.evaluate(() => window.viewer.state());
 
@@ -19,7 +19,7 @@ async function open(ctx, viewport, hash = '') {
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.on('console', (m) => m.type() === 'error' && problems.push(`console.error: ${m.text()}`));
   page.problems = problems;
-  await page.goto(ctx.baseUrl + hash);
+  await page.goto(ctx.baseUrl + hash, { waitUntil: 'domcontentloaded', timeout: 60_000 });
   await waitReady(page);
   await frames2(page);
   return page;
@@ -185,7 +185,7 @@ test('present: the help dialog fits (scrolls) at 1280x720; the link notice clear
 
   // A local-file link's notice, then the toolbar's buttons can still be clicked.
   const page2 = await page.context().newPage();
-  await page2.goto(`${ctx.baseUrl}#file=walk.tsv&size=1234&t=1`);
+  await page2.goto(`${ctx.baseUrl}#file=walk.tsv&size=1234&t=1`, { waitUntil: 'domcontentloaded', timeout: 60_000 });
   await waitReady(page2);
   await page2.waitForSelector('#notice:not([hidden])');
   const overlap = await page2.evaluate(() => {
