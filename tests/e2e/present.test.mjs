@@ -55,7 +55,7 @@ const sceneCorner = (page) =>
 
 const shot = (ctx, page, name) => page.screenshot({ path: join(ctx.artifacts, `present-${name}.png`) });
 
-test('present: larger type at 1920x1080, restored when off; P key; screenshots', async (ctx) => {
+test('present: larger type at 1920x1080 than off, restored by setPresentation(false); the link keeps it', async (ctx) => {
   const page = await open(ctx, { width: 1920, height: 1080 });
   const off = { ...(await fontSizes(page)), tick: await plotTickFont(page) };
   await shot(ctx, page, '1920-dark-off');
@@ -75,8 +75,22 @@ test('present: larger type at 1920x1080, restored when off; P key; screenshots',
   await page.waitForFunction(() => location.hash.includes('present=1'));
   assert.match(await page.evaluate(() => window.viewer.link()), /present=1/);
   await shot(ctx, page, '1920-dark-on');
+  await page.evaluate(() => window.viewer.setPresentation(false));
+  await frames2(page);
+  await frames2(page);
+  const back = { ...(await fontSizes(page)), tick: await plotTickFont(page) };
+  assert.deepEqual(back, off, 'setPresentation(false) restores the sizes');
+  assert.equal((await state(page)).presentation, false);
+  await page.waitForFunction(() => !location.hash.includes('present=1'));
+  assert.equal(await page.locator('#share-button').isVisible(), true);
+  assert.deepEqual(page.problems, []);
+});
 
-  // A chosen plot large.
+test('present: a chosen plot large at 1920x1080; P turns it on, Esc leaves', async (ctx) => {
+  const page = await open(ctx, { width: 1920, height: 1080 });
+  await page.keyboard.press('p');
+  await frames2(page);
+  assert.equal((await state(page)).presentation, true, 'P turns it on');
   const id = await page.evaluate(() => document.querySelector('.plot-card').dataset.group);
   await page.selectOption('#present-focus', id);
   await frames2(page);
@@ -86,19 +100,8 @@ test('present: larger type at 1920x1080, restored when off; P key; screenshots',
   assert.equal(await page.locator('#viewport').isVisible(), false);
   await shot(ctx, page, '1920-dark-on-plot');
   await page.selectOption('#present-focus', 'scene');
-
-  await page.evaluate(() => window.viewer.setPresentation(false));
   await frames2(page);
-  await frames2(page);
-  const back = { ...(await fontSizes(page)), tick: await plotTickFont(page) };
-  assert.deepEqual(back, off, 'setPresentation(false) restores the sizes');
-  assert.equal((await state(page)).presentation, false);
-  await page.waitForFunction(() => !location.hash.includes('present=1'));
-  assert.equal(await page.locator('#share-button').isVisible(), true);
-
-  await page.keyboard.press('p');
-  await frames2(page);
-  assert.equal((await state(page)).presentation, true, 'P turns it on');
+  assert.equal(await page.locator('#viewport').isVisible(), true);
   await page.keyboard.press('Escape');
   await frames2(page);
   assert.equal((await state(page)).presentation, false, 'Esc leaves');
