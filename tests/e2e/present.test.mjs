@@ -5,7 +5,8 @@ import assert from 'node:assert/strict';
 import { join } from 'node:path';
 
 export const tests = [];
-const test = (name, fn) => tests.push({ name, fn });
+// A 1920x1080 page on software WebGL opens in about 10 s, but in over 60 s on a loaded machine.
+const test = (name, fn) => tests.push({ name, fn, timeout: 240_000 });
 
 const waitReady = (page) => page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 60_000 });
 const frames2 = (page) => page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
@@ -108,7 +109,7 @@ test('present: a chosen plot large at 1920x1080; P turns it on, Esc leaves', asy
   assert.deepEqual(page.problems, []);
 });
 
-test('present: #present=1 opens in presentation mode', async (ctx) => {
+test('present: #present=1 opens in presentation mode (1920x1080)', async (ctx) => {
   const page = await open(ctx, { width: 1920, height: 1080 }, '#present=1');
   const s = await state(page);
   assert.equal(s.presentation, true);
@@ -116,7 +117,7 @@ test('present: #present=1 opens in presentation mode', async (ctx) => {
   assert.deepEqual(page.problems, []);
 });
 
-test('present: the light theme changes the scene clear colour and the plots; screenshots', async (ctx) => {
+test('present: the light theme changes the scene clear colour and the plots (1920x1080); screenshots', async (ctx) => {
   const page = await open(ctx, { width: 1920, height: 1080 });
   const lum = (px) => Math.max(...px.map(([r, g, b]) => r + g + b));
   const dark = await sceneCorner(page);

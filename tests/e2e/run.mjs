@@ -101,7 +101,7 @@ async function main() {
       if (grep && !t.name.includes(grep)) continue;
       const t0 = Date.now();
       try {
-        await withTimeout(t.fn(ctx), TEST_TIMEOUT_MS, t.name);
+        await withTimeout(t.fn(ctx), t.timeout ?? TEST_TIMEOUT_MS, t.name); // a test may ask for longer
         passed++;
         console.log(`  ✓ ${t.name} (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
       } catch (err) {
