@@ -24,9 +24,10 @@ import { tests as derivedTests } from './derived.test.mjs';
 import { tests as measurementTests } from './measurement.test.mjs';
 import { tests as skeletonTests } from './skeleton.test.mjs';
 import { tests as honestTests } from './honest.test.mjs';
+import { tests as presentTests } from './present.test.mjs';
 import { SOFTWARE_WEBGL_ARGS, launchChromium } from '../../scripts/chromium.mjs';
 
-const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...measurementTests, ...skeletonTests, ...honestTests];
+const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...measurementTests, ...skeletonTests, ...honestTests, ...presentTests];
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const configFile = join(root, 'vite.config.js');

@@ -3,7 +3,7 @@
 import { round } from './format.js';
 import { statsFor } from './ui/info-stats.js';
 
-export function createViewerApi({ store, playhead, scene, plots, opener, urlState, exporter, notice, deriver }) {
+export function createViewerApi({ store, playhead, scene, plots, opener, urlState, exporter, notice, deriver, presentation }) {
   // One file's kind, frames, rate and items ({ name, tracked }).
   function fileSummary(m, f) {
     return {
@@ -58,6 +58,10 @@ export function createViewerApi({ store, playhead, scene, plots, opener, urlStat
     link: () => urlState.link,
     // Runs an Export menu entry ('csv', 'scene-png', 'plots-png', 'webm', ...): a download.
     exportAs: (name) => exporter.run(name),
+    // Presentation mode on or off (no fullscreen: that needs a click or key); returns it.
+    setPresentation: (on) => presentation.set(on),
+    // 'dark' or 'light'; false for another name.
+    setTheme: (name) => presentation.setTheme(name),
     state() {
       const m = store.model;
       const i = playhead.index;
@@ -75,6 +79,8 @@ export function createViewerApi({ store, playhead, scene, plots, opener, urlStat
         plots: plots.count,
         derived: store.derived.map((d) => d.spec),
         error: notice.error,
+        presentation: presentation.on,
+        theme: presentation.theme,
         camera: cam ? { position: cam.position.map((v) => round(v, 1)), target: cam.target.map((v) => round(v, 1)) } : null,
       };
     },

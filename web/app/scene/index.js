@@ -9,6 +9,7 @@ import { circleTexture } from './shapes.js';
 import { unavailableScene } from './unavailable.js';
 import { createVideoFrames } from './video-frames.js';
 import { createView } from './view.js';
+import { onThemeChange } from '../theme.js';
 
 const DEFAULT_SCALE = { step: 100, major: 500 };
 
@@ -70,6 +71,7 @@ export function createScene(container, { store, playhead, onNotice }) {
     update(currentIndex);
   });
   const offTime = playhead.on('time', (i) => update(i));
+  const offTheme = onThemeChange(() => update(currentIndex)); // trails fade into the background
   const offCamera = store.on('camera', (p, from) => {
     if (from !== 'scene') framing.applyPose(p);
   });
@@ -102,6 +104,7 @@ export function createScene(container, { store, playhead, onNotice }) {
       offCapture();
       offSettings();
       offTime();
+      offTheme();
       offCamera();
       clear();
       dotTexture.dispose();

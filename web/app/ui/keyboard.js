@@ -10,7 +10,8 @@ export const SHORTCUTS = [
   ['L', 'Loop on / off'],
   ['G', 'Next gap (Shift: previous) of the followed item, else of the plotted ones'],
   ['F', 'Frame the data in the 3D view'],
-  ['Esc', 'Cancel an open in progress, dismiss a message'],
+  ['P', 'Presentation mode on / off (large type, fullscreen)'],
+  ['Esc', 'Cancel an open in progress, dismiss a message, leave presentation'],
   ['?', 'This help'],
 ];
 
@@ -51,7 +52,7 @@ function seekGap(store, playhead, dir) {
   playhead.seekIndex(row);
 }
 
-export function installKeyboard({ playhead, scene, store, onEscape, onHelp }) {
+export function installKeyboard({ playhead, scene, store, onEscape, onHelp, onPresent }) {
   window.addEventListener(
     'keydown',
     (e) => {
@@ -98,6 +99,10 @@ export function installKeyboard({ playhead, scene, store, onEscape, onHelp }) {
         case 'g':
         case 'G':
           seekGap(store, playhead, e.shiftKey ? -1 : 1);
+          break;
+        case 'p':
+        case 'P':
+          onPresent?.();
           break;
         case '?':
           onHelp?.();
