@@ -21,6 +21,12 @@ export function createViewerApi({ store, playhead, scene, plots, opener, urlStat
     load: (src) => opener.open(src).then(summary),
     // Where an item ('b0' body, 'm3' marker) is drawn in the 3D view now, in client pixels, or null.
     screenPoint: (id) => scene.screenPoint(id),
+    // The 3D view (scene/index.js): what it draws (programs, draw calls, glyphs, marker colours,
+    // trail segments), the screen's up in world coordinates, a body's glyph, a mesh on a body.
+    sceneStats: () => scene.stats?.() ?? null,
+    cameraUp: () => scene.cameraUp?.() ?? null,
+    setGlyph: (body, kind) => scene.setGlyph?.(body, kind) ?? false,
+    attachMesh: (body, url) => scene.attachMesh(body, url),
     summary,
     seek: (seconds) => playhead.seek(seconds),
     play: () => playhead.play(),

@@ -46,7 +46,7 @@ const plots = createPlots($('#panel-plots'), { store, playhead });
 createChannelList($('#panel-channels'), { store, deriver });
 createInfo($('#panel-info'), { store });
 createTransport($('#transport'), { store, playhead });
-createViewTools({ store, scene });
+createViewTools({ store, scene, notice });
 createFileInfo({ store });
 createTabs({ store, hint: $('#plot-hint') });
 // Last of the capture listeners: a link's view is applied after every view has built.

@@ -1,14 +1,15 @@
-// Rigid bodies in 3D: each an aircraft shape and a triad at its pose, its name, and its trail.
-// Between tracked frames a body stays where it was last seen, drawn as a ghost.
+// Rigid bodies in 3D: each a glyph (a neutral cube and axis triad by default; aircraft,
+// quadcopter, box or none per body) or an attached mesh at its pose, its name, and its trail
+// (all bodies' trails in one draw call). Between tracked frames a body stays where it was last
+// seen, drawn as a ghost.
 import * as THREE from 'three';
-import { AXIS } from '../theme.js';
-import { aircraftGeometries, triad } from './shapes.js';
-import { createTrail } from './trails.js';
+import { glyphGeometry, triadGeometry } from './shapes.js';
+import { createTrails } from './trails.js';
 
 const GHOST_OPACITY = 0.22;
 
 // For each frame, the last frame at or before it that was tracked (-1: none yet).
-function lastTrackedIndex(tracked) {
+export function lastTrackedIndex(tracked) {
   const out = new Int32Array(tracked.length);
   let last = -1;
   for (let i = 0; i < tracked.length; i++) {
@@ -28,34 +29,51 @@ function setGhost(body, ghost) {
   body.label.el.classList.toggle('ghost', ghost);
 }
 
-// items: the model's body items; size: the aircraft's length in mm; trailCapacity: segments.
+// items: the model's body items; size: a glyph's size in mm; trailCapacity: segments per body.
 export function createBodies({ items, capture, root, labels, disposables, size, trailCapacity }) {
+  const triadGeom = triadGeometry(size * 0.5, size * 0.01);
+  const shapes = new Map(); // glyph kind -> geometry, shared by the bodies
+  disposables.push(triadGeom, { dispose: () => shapes.forEach((g) => g?.dispose()) });
+  const shape = (kind) => {
+    if (!shapes.has(kind)) shapes.set(kind, glyphGeometry(kind, size));
+    return shapes.get(kind);
+  };
+  const trails = createTrails({ capacity: trailCapacity * items.length, perItem: trailCapacity, linewidth: 2.5, disposables });
+  root.add(trails.line);
+
   const bodies = items.map((item) => {
     const data = capture.bodies[item.index];
     const group = new THREE.Group();
     group.matrixAutoUpdate = false;
     const bodyMat = new THREE.MeshLambertMaterial({ color: item.color, transparent: true });
-    const triadMats = [AXIS.x, AXIS.y, AXIS.z].map((c) => new THREE.MeshBasicMaterial({ color: c, transparent: true }));
-    disposables.push(bodyMat, ...triadMats);
-    for (const geom of aircraftGeometries(size)) {
-      disposables.push(geom);
-      group.add(new THREE.Mesh(geom, bodyMat));
-    }
-    group.add(triad(size * 0.62, size * 0.012, triadMats, disposables));
+    const triadMat = new THREE.MeshBasicMaterial({ vertexColors: true, transparent: true });
+    disposables.push(bodyMat, triadMat);
+    const glyph = new THREE.Mesh(shape('glyph'), bodyMat);
+    const axes = new THREE.Mesh(triadGeom, triadMat);
+    group.add(glyph, axes);
     group.visible = false;
     root.add(group);
 
     const label = labels.add(item.label, 'body');
     label.el.style.setProperty('--c', item.color);
     label.dy = -28;
-
-    const trail = createTrail(item.color, trailCapacity, disposables);
-    root.add(trail.line);
-    return { item, data, group, materials: [bodyMat, ...triadMats], ghost: null, lastTracked: lastTrackedIndex(data.tracked), label, trail };
+    return {
+      item, data, group, glyph, axes, kind: 'glyph', mesh: null, rgb: new THREE.Color(item.color),
+      materials: [bodyMat, triadMat], ghost: null, lastTracked: lastTrackedIndex(data.tracked), label,
+    };
   });
+
+  // The glyph shown: a mesh when one is attached (with the triad), else the chosen kind.
+  function show(body) {
+    const g = body.mesh ? null : shape(body.kind);
+    body.glyph.visible = !!g;
+    if (g) body.glyph.geometry = g;
+    body.axes.visible = body.kind !== 'none' || !!body.mesh;
+  }
 
   // Poses at frame i; names shown when settings.labels; trails over settings.trailSeconds.
   function update(i, settings, times) {
+    trails.begin();
     for (const body of bodies) {
       const { data, group, lastTracked } = body;
       const k = data.tracked[i] ? i : lastTracked[i] ?? -1;
@@ -65,7 +83,6 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
         // Never tracked yet: nothing to show (and never at the origin).
         group.visible = false;
         body.label.visible = false;
-        body.trail.hide();
         continue;
       }
       // Rot[] is column-major: R = [[r0 r3 r6],[r1 r4 r7],[r2 r5 r8]]; Matrix4.set is row-major.
@@ -80,8 +97,9 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
       setGhost(body, k !== i);
       body.label.visible = settings.labels;
       body.label.position.set(data.x[k], data.y[k], data.z[k]);
-      body.trail.update(data, times, i, settings.trailSeconds);
+      trails.add(data, times, i, settings.trailSeconds, body.rgb);
     }
+    trails.end();
   }
 
   // What can be pointed at now: { item, x, y, z, ghost } of every drawn body (mm).
@@ -93,14 +111,44 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
     }
   }
 
-  // Writes where body `id` is drawn into `out`; false when it is not drawn or not a body.
+  const byId = (id) => bodies.find((b) => b.item.id === id);
+
+  // Writes where body `id` is drawn into `out`; false when it is not drawn, null: not a body.
   function position(id, out) {
-    const body = bodies.find((b) => b.item.id === id);
+    const body = byId(id);
     if (!body) return null;
     if (!body.group.visible) return false;
     out.setFromMatrixPosition(body.group.matrix);
     return true;
   }
 
-  return { update, pickables, position };
+  return {
+    update,
+    pickables,
+    position,
+    // Body `id` drawn as `kind` (shapes.js GLYPHS); false when there is no such body.
+    setGlyph(id, kind) {
+      const b = byId(id);
+      if (!b) return false;
+      b.kind = kind;
+      show(b);
+      return true;
+    },
+    // Attaches `object` (a THREE.Object3D in the body's frame, mm) to body `id`, replacing any
+    // mesh before; null detaches. The caller owns the object's geometries and materials.
+    setMesh(id, object) {
+      const b = byId(id);
+      if (!b) return false;
+      if (b.mesh) b.group.remove(b.mesh);
+      b.mesh = object;
+      if (object) b.group.add(object);
+      show(b);
+      return true;
+    },
+    // For tests and the benchmark: { id: { kind, mesh } } and the trail segments drawn.
+    describe: () => ({
+      glyphs: Object.fromEntries(bodies.map((b) => [b.item.id, { kind: b.kind, mesh: !!b.mesh }])),
+      trailSegments: trails.count,
+    }),
+  };
 }

@@ -1,6 +1,6 @@
 // Everything the 3D view draws for one capture: the floor and axes sized to the data, the bodies
 // and the markers. Built once when a capture opens; update(i) only writes into its buffers;
-// dispose() releases it all (geometries, materials, labels).
+// detach() takes it out of the scene, dispose() releases it all (geometries, materials, labels).
 import * as THREE from 'three';
 import { createBodies } from './bodies.js';
 import { buildAxes, buildGrid } from './grid.js';
@@ -52,7 +52,7 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth }) {
   // Body models: sized from the data, not from the file (it says nothing about the object).
   const size = new THREE.Vector3();
   bounds.getSize(size);
-  const bodySize = Math.min(1500, Math.max(120, size.length() * 0.36));
+  const bodySize = Math.min(1500, Math.max(120, size.length() * 0.36)); // a glyph's size (scene/shapes.js)
   const frames = capture.time.length;
   const freq = model.frequency > 0 ? model.frequency : frames > 1 ? (frames - 1) / Math.max(1e-9, model.duration) : 100;
   const trailCapacity = Math.min(TRAIL_MAX_SEGMENTS, Math.ceil(TRAIL_MAX_SECONDS * freq) + 1);
@@ -60,7 +60,7 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth }) {
   const bodies = createBodies({ ...common, items: model.items.filter((it) => it.type === 'body'), size: bodySize, trailCapacity });
   const markerItems = model.items.filter((it) => it.type === 'marker');
   const markers = markerItems.length
-    ? createMarkers({ ...common, items: markerItems, pointSize: viewWidth < 600 ? 8 : 11, dotTexture })
+    ? createMarkers({ ...common, items: markerItems, pointSize: viewWidth < 600 ? 8 : 11, dotTexture, trailCapacity })
     : null;
 
   return {
@@ -69,7 +69,7 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth }) {
     scale: { step: grid.step, major: grid.major },
     update(i, settings) {
       bodies.update(i, settings, capture.time);
-      markers?.update(i, settings);
+      markers?.update(i, settings, capture.time);
     },
     // Everything that can be pointed at at frame i: { item, x, y, z[, ghost] } (mm).
     pickables(i) {
@@ -84,6 +84,9 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth }) {
       if (found !== null) return found;
       return markers?.position(id, i, out) ?? false;
     },
+    bodies,
+    describe: () => ({ ...bodies.describe(), markers: markers?.describe() ?? null }),
+    detach: () => scene.remove(root),
     dispose() {
       scene.remove(root);
       for (const d of disposables) d.dispose();

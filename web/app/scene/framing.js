@@ -1,11 +1,15 @@
 // Where the camera is: framing the data from a named direction, following a body or marker, and
 // the camera pose shared through the store (published when the user orbits, applied from a link).
+// The camera never looks straight along Z (polar angle kept off 0 and 180 degrees): there the
+// azimuth is ill-defined and a wheel zoom or a follow step could swing the view about Z.
 import * as THREE from 'three';
 import { DEFAULT_BOUNDS } from './content.js';
 
+const MIN_POLAR = 0.02; // rad from straight down or up (about 1.1 degrees)
+
 const VIEWS = {
   home: new THREE.Vector3(-0.6, -1.5, 1.0), // from behind and to the right, above
-  top: new THREE.Vector3(-0.0001, 0, 1), // looking down, X forward points up the screen
+  top: new THREE.Vector3(-Math.tan(MIN_POLAR * 1.5), 0, 1), // looking down, X forward up the screen
   side: new THREE.Vector3(0, -1, 0.0001), // from the right (-Y): X to the right, Z up
   front: new THREE.Vector3(1, 0, 0.0001), // facing the nose (+X)
 };
@@ -38,6 +42,8 @@ function frameCamera(camera, controls, bounds, frameBox, direction) {
 // view: scene/view.js; followed(out): writes the followed item's position into out, false if none.
 export function createFraming(view, { store, followed }) {
   const { camera, controls } = view;
+  controls.minPolarAngle = MIN_POLAR;
+  controls.maxPolarAngle = Math.PI - MIN_POLAR;
   let bounds = DEFAULT_BOUNDS.clone();
   let frameBox = bounds.clone(); // what the camera frames: the data and the floor under it
   let followPrev = null; // where the followed item was at the last follow(), or null: centre on it
@@ -66,7 +72,10 @@ export function createFraming(view, { store, followed }) {
   }
 
   // Keeps the followed item at the orbit target: the camera moves with it, its direction kept.
+  // While following, the wheel zooms towards the target, not the pointer: a zoom to the pointer
+  // moves the camera sideways, and re-aiming at the item would then turn the view.
   function follow() {
+    controls.zoomToCursor = !store.settings.follow;
     if (!followed(target)) return;
     if (!followPrev) {
       followPrev = target.clone();
@@ -96,12 +105,21 @@ export function createFraming(view, { store, followed }) {
     applyPose,
     follow,
     // A new item to follow, or none: the next follow() centres on it.
-    refollow: () => (followPrev = null),
+    refollow() {
+      followPrev = null;
+      controls.zoomToCursor = !store.settings.follow;
+    },
     setBounds(data, framed) {
       bounds = data;
       frameBox = framed;
       followPrev = null;
     },
     setView: (name) => place(VIEWS[name] ?? VIEWS.home),
+    // The screen's up direction in world coordinates ([x, y, z], unit length).
+    up() {
+      camera.updateMatrixWorld();
+      const e = camera.matrixWorld.elements;
+      return new THREE.Vector3(e[4], e[5], e[6]).normalize().toArray();
+    },
   };
 }

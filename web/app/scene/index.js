@@ -1,18 +1,21 @@
 // The 3D view: QTM's own frame as it is (right-handed, X forward, Y left, Z up, millimetres).
 // Composes the drawing surface, the capture's content, names, pointing and framing; it draws on
-// demand (playhead, camera or setting changes), and releases a capture's objects when replaced.
+// demand (playhead, camera or setting changes), and releases a capture's objects when replaced:
+// after the new capture's first drawing, so the shader programs they share are never compiled
+// again (a second open compiles none).
 import { buildContent } from './content.js';
 import { createFraming } from './framing.js';
 import { createLabelLayer } from './labels.js';
+import { disposeMesh, loadMesh, parseMeshLinks } from './mesh.js';
 import { createPicker } from './picking.js';
-import { circleTexture } from './shapes.js';
+import { circleTexture, GLYPHS } from './shapes.js';
 import { unavailableScene } from './unavailable.js';
 import { createView } from './view.js';
 
 const DEFAULT_SCALE = { step: 100, major: 500 };
 
-// About 90 lines: the composition of the parts and the store and playhead listeners that drive
-// them, which share the current capture's content; each part's own work is in its module.
+// About 130 lines: the composition of the parts and the store and playhead listeners that drive
+// them, which share the current capture's content and meshes; each part's work is in its module.
 export function createScene(container, { store, playhead, onNotice }) {
   let labels = null;
   let picker = null;
@@ -29,6 +32,7 @@ export function createScene(container, { store, playhead, onNotice }) {
   labels = createLabelLayer(container);
   const dotTexture = circleTexture();
   let content = null; // the open capture's objects (scene/content.js)
+  let meshes = new Map(); // body id -> the attached mesh of the open capture
   let currentIndex = 0;
   picker = createPicker(container, view, { store, pickables: () => content?.pickables(currentIndex) ?? [] });
   const framing = createFraming(view, {
@@ -36,19 +40,35 @@ export function createScene(container, { store, playhead, onNotice }) {
     followed: (out) => !!store.settings.follow && !!content && content.position(store.settings.follow, currentIndex, out),
   });
 
+  function releaseMeshes() {
+    for (const m of meshes.values()) disposeMesh(m);
+    meshes = new Map();
+  }
+
   function clear() {
     picker.clear();
     content?.dispose();
     content = null;
+    releaseMeshes();
   }
 
   function build(model) {
-    clear();
+    picker.clear();
+    store.set('selected', '');
+    const old = content;
+    old?.detach();
+    releaseMeshes();
     view.resize(); // the layout may have just changed (a capture with or without 3D data)
-    content = buildContent(model, { scene: view.scene, labels, dotTexture, viewWidth: view.width() });
+    content = buildContent(model, { scene: view.scene, labels: labels.scope(), dotTexture, viewWidth: view.width() });
     framing.setBounds(content.bounds, content.frameBox);
     fit();
+    currentIndex = playhead.index;
+    content.update(currentIndex, store.settings);
+    view.render(); // the new materials take over the old ones' programs before those are released
+    old?.dispose();
     update(playhead.index);
+    const links = store.settings.meshLinks;
+    if (links?.length) attachLinks(links);
   }
 
   // Poses for frame index i.
@@ -60,12 +80,41 @@ export function createScene(container, { store, playhead, onNotice }) {
     view.requestRender();
   }
 
+  const bodyId = (nameOrId) => store.model?.items.find((it) => it.type === 'body' && (it.id === nameOrId || it.name === nameOrId || it.label === nameOrId))?.id ?? null;
+
+  // Attaches the mesh in `source` (URL or File) to body `nameOrId`; resolves to the body's id,
+  // rejects with an Error that names the mesh or the body.
+  async function attachMesh(nameOrId, source) {
+    const id = bodyId(nameOrId);
+    if (!id) throw new Error(`There is no body named ${nameOrId} in this capture.`);
+    const mine = content;
+    const item = store.model.items.find((it) => it.id === id);
+    const object = await loadMesh(source, undefined, item.color);
+    if (content !== mine) {
+      disposeMesh(object); // another capture opened meanwhile
+      throw new Error('Another capture was opened while the mesh loaded.');
+    }
+    disposeMesh(meshes.get(id));
+    meshes.set(id, object);
+    content.bodies.setMesh(id, object);
+    view.requestRender();
+    return id;
+  }
+
+  function attachLinks(links) {
+    // A link's mesh for a body this capture does not have is left out without a word.
+    for (const { body, url } of parseMeshLinks(links)) {
+      if (bodyId(body)) attachMesh(body, url).catch((e) => onNotice?.(e.message));
+    }
+  }
+
   const fit = () => framing.setView('home');
   view.canvas.addEventListener('dblclick', fit);
 
   const offCapture = store.on('capture', build);
   const offSettings = store.on('settings', (s, key) => {
     if (key === 'follow') framing.refollow();
+    if (key === 'meshLinks' && content) attachLinks(s.meshLinks ?? []);
     update(currentIndex);
   });
   const offTime = playhead.on('time', (i) => update(i));
@@ -81,12 +130,25 @@ export function createScene(container, { store, playhead, onNotice }) {
     requestRender: view.requestRender,
     render: view.render,
     camera: framing.pose,
+    // The screen's up direction in world coordinates, [x, y, z].
+    cameraUp: framing.up,
     // Where a body's origin or a marker is drawn now, in client pixels ({ x, y }), or null when
     // it is not drawn (untracked, behind the camera, or no such item).
     screenPoint: picker.screenPoint,
     get scale() {
       return content?.scale ?? DEFAULT_SCALE;
     },
+    glyphs: GLYPHS,
+    // Draws body `nameOrId` as `kind` (one of GLYPHS); false when there is no such body or kind.
+    setGlyph(nameOrId, kind) {
+      const id = bodyId(nameOrId);
+      if (!id || !GLYPHS.includes(kind) || !content?.bodies.setGlyph(id, kind)) return false;
+      view.requestRender();
+      return true;
+    },
+    attachMesh,
+    // What is drawn: programs and draw calls (view.stats), glyphs, marker colours, trail segments.
+    stats: () => ({ ...view.stats(), ...(content?.describe() ?? {}) }),
     snapshot: view.snapshot,
     captureStream: view.captureStream,
     dispose() {

@@ -1,5 +1,7 @@
 // Names in the 3D view: DOM labels placed at projected world positions, text by textContent only.
 // A label added with { declutter: true } shows only where it overlaps no such label shown before it.
+// Labels are plain (uncomposited) elements, and a style is written only when it changes: each
+// composited layer costs the compositor a texture every frame.
 import * as THREE from 'three';
 
 export function createLabelLayer(parent) {
@@ -13,8 +15,9 @@ export function createLabelLayer(parent) {
       const el = document.createElement('span');
       el.className = `scene-label ${className}`;
       el.textContent = text;
+      el.style.willChange = 'auto';
       layer.appendChild(el);
-      const label = { el, position: new THREE.Vector3(), visible: true, dx: 0, dy: 0, declutter, w: 0, h: 0 };
+      const label = { el, position: new THREE.Vector3(), visible: true, dx: 0, dy: 0, declutter, w: 0, h: 0, at: '' };
       labels.add(label);
       return label;
     },
@@ -25,6 +28,26 @@ export function createLabelLayer(parent) {
     clear() {
       for (const l of labels) l.el.remove();
       labels.clear();
+    },
+    // The same layer with add() and clear() of its own labels only (one capture's).
+    scope() {
+      const own = new Set();
+      const layerApi = this;
+      return {
+        add(...a) {
+          const l = layerApi.add(...a);
+          own.add(l);
+          return l;
+        },
+        remove(l) {
+          own.delete(l);
+          layerApi.remove(l);
+        },
+        clear() {
+          for (const l of own) layerApi.remove(l);
+          own.clear();
+        },
+      };
     },
     update(camera, width, height) {
       const placed = []; // [x0, y0, x1, y1] of the decluttered labels shown so far
@@ -58,7 +81,8 @@ export function createLabelLayer(parent) {
           placed.push(box);
         }
         if (l.el.style.display !== '') l.el.style.display = '';
-        l.el.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
+        const at = `translate(${x.toFixed(0)}px, ${y.toFixed(0)}px)`;
+        if (at !== l.at) l.el.style.transform = l.at = at;
       }
     },
   };

@@ -1,10 +1,43 @@
-// Markers in 3D: one THREE.Points with a position and an RGBA colour per marker (by its Type
-// where the file has one), and its name. An untracked marker is transparent, never at the origin.
+// Markers in 3D: one THREE.Points with a position and an RGBA colour per marker, its name, its
+// trail (all markers' trails in one draw call), and a white halo behind the selected and the
+// followed marker. Colour by group (markerGroups); a Type other than Measured draws it faded.
+// An untracked marker is transparent, never at the origin.
 import * as THREE from 'three';
-import { MARKER_DEFAULT_COLOR, MARKER_TYPE_COLORS } from '../theme.js';
+import { PALETTE } from '../theme.js';
+import { createTrails } from './trails.js';
 
-// items: the model's marker items; pointSize: pixels; dotTexture: the round sprite.
-export function createMarkers({ items, capture, root, labels, disposables, pointSize, dotTexture }) {
+const TRAIL_SEGMENTS_ALL_MARKERS = 40000;
+const FADED_ALPHA = 0.55;
+
+// A marker name's group: the text before its first separator (L_KNEE -> L), else its leading
+// word (HeadFront -> Head), else the whole name.
+export function groupKey(name) {
+  const s = String(name ?? '');
+  const sep = s.match(/^(.+?)[_\-. :]/);
+  if (sep) return sep[1];
+  const word = s.match(/^([A-Z]*[a-z]+)(?=[A-Z0-9])/);
+  return word ? word[1] : s;
+}
+
+// Groups of marker names: names sharing a group key share a colour, each group (or lone name) a
+// different one: the palette in turn, then further hues. Returns [{ key, color }] per name.
+export function markerGroups(names) {
+  const keys = new Map();
+  return names.map((n) => {
+    const key = groupKey(n);
+    if (!keys.has(key)) {
+      const g = keys.size;
+      const c = new THREE.Color(PALETTE[g % PALETTE.length]);
+      if (g >= PALETTE.length) c.offsetHSL((Math.floor(g / PALETTE.length) * 0.382) % 1, 0, -0.08);
+      keys.set(key, `#${c.getHexString()}`);
+    }
+    return { key, color: keys.get(key) };
+  });
+}
+
+// items: the model's marker items; pointSize: pixels; dotTexture: the round sprite;
+// trailCapacity: segments per marker at most.
+export function createMarkers({ items, capture, root, labels, disposables, pointSize, dotTexture, trailCapacity }) {
   const n = items.length;
   const data = items.map((it) => capture.markers[it.index]);
   const positions = new Float32Array(n * 3);
@@ -14,29 +47,38 @@ export function createMarkers({ items, capture, root, labels, disposables, point
   const colAttr = new THREE.BufferAttribute(colors, 4).setUsage(THREE.DynamicDrawUsage);
   geom.setAttribute('position', posAttr);
   geom.setAttribute('color', colAttr);
-  const mat = new THREE.PointsMaterial({
-    size: pointSize,
-    sizeAttenuation: false,
-    vertexColors: true,
-    map: dotTexture,
-    transparent: true,
-    alphaTest: 0.2,
-  });
-  disposables.push(geom, mat);
+  const mat = new THREE.PointsMaterial({ size: pointSize, sizeAttenuation: false, vertexColors: true, map: dotTexture, transparent: true, alphaTest: 0.2 });
+  const halo = new Float32Array(6);
+  const haloGeom = new THREE.BufferGeometry();
+  const haloAttr = new THREE.BufferAttribute(halo, 3).setUsage(THREE.DynamicDrawUsage);
+  haloGeom.setAttribute('position', haloAttr);
+  const haloMat = new THREE.PointsMaterial({ size: pointSize * 2, sizeAttenuation: false, color: 0xffffff, map: dotTexture, transparent: true, alphaTest: 0.2 });
+  disposables.push(geom, mat, haloGeom, haloMat);
   const points = new THREE.Points(geom, mat);
-  points.frustumCulled = false;
-  root.add(points);
-  const typeColors = (capture.typeNames ?? []).map((name) => new THREE.Color(MARKER_TYPE_COLORS[name] ?? MARKER_DEFAULT_COLOR));
-  const base = new THREE.Color(MARKER_DEFAULT_COLOR);
+  const haloPoints = new THREE.Points(haloGeom, haloMat);
+  points.frustumCulled = haloPoints.frustumCulled = false;
+  haloPoints.renderOrder = -1;
+  root.add(haloPoints, points);
+  const groups = markerGroups(items.map((it) => it.name));
+  const rgb = groups.map((g) => new THREE.Color(g.color));
+  const measured = (capture.typeNames ?? []).indexOf('Measured');
+  const trails = createTrails({
+    capacity: Math.min(TRAIL_SEGMENTS_ALL_MARKERS, trailCapacity * n),
+    perItem: Math.max(2, Math.min(trailCapacity, Math.floor(TRAIL_SEGMENTS_ALL_MARKERS / Math.max(1, n)))),
+    linewidth: 1.5,
+    disposables,
+  });
+  root.add(trails.line);
   const names = items.map((item) => {
     const l = labels.add(item.label, 'marker', { declutter: true });
     l.dx = 8;
     l.dy = -8;
     return l;
   });
+  const indexOf = (id) => items.findIndex((it) => it.id === id);
 
-  // Positions and colours at frame i; names shown when settings.labels.
-  function update(i, settings) {
+  // Positions, colours, halos and trails at frame i; names shown when settings.labels.
+  function update(i, settings, times) {
     for (let j = 0; j < n; j++) {
       const mk = data[j];
       const ok = mk.tracked[i] && Number.isFinite(mk.x[i]);
@@ -46,11 +88,11 @@ export function createMarkers({ items, capture, root, labels, disposables, point
         positions[p] = mk.x[i];
         positions[p + 1] = mk.y[i];
         positions[p + 2] = mk.z[i];
-        const col = mk.type && typeColors.length ? typeColors[mk.type[i]] ?? base : base;
+        const col = rgb[j];
         colors[c] = col.r;
         colors[c + 1] = col.g;
         colors[c + 2] = col.b;
-        colors[c + 3] = 1;
+        colors[c + 3] = mk.type && measured >= 0 && mk.type[i] !== measured ? FADED_ALPHA : 1;
       } else {
         colors[c + 3] = 0; // untracked: invisible where it last was, never drawn at the origin
       }
@@ -60,6 +102,17 @@ export function createMarkers({ items, capture, root, labels, disposables, point
     }
     posAttr.needsUpdate = true;
     colAttr.needsUpdate = true;
+    let h = 0;
+    for (const id of new Set([settings.selected, settings.follow])) {
+      const j = id ? indexOf(id) : -1;
+      if (j < 0 || colors[4 * j + 3] === 0) continue;
+      halo.set(positions.subarray(3 * j, 3 * j + 3), 3 * h++);
+    }
+    haloGeom.setDrawRange(0, h);
+    haloAttr.needsUpdate = true;
+    trails.begin();
+    if (settings.trailSeconds > 0) for (let j = 0; j < n; j++) trails.add(data[j], times, i, settings.trailSeconds, rgb[j]);
+    trails.end();
   }
 
   // What can be pointed at now: { item, x, y, z } of every drawn marker (mm).
@@ -73,7 +126,7 @@ export function createMarkers({ items, capture, root, labels, disposables, point
 
   // Writes where marker `id` is at frame i into `out`; false when untracked, null when no such marker.
   function position(id, i, out) {
-    const j = items.findIndex((it) => it.id === id);
+    const j = indexOf(id);
     if (j < 0) return null;
     const mk = data[j];
     if (!mk.tracked[i]) return false;
@@ -81,5 +134,13 @@ export function createMarkers({ items, capture, root, labels, disposables, point
     return true;
   }
 
-  return { update, pickables, position };
+  // For tests and the benchmark: each marker's colour and group, the halos and trail segments.
+  const describe = () => ({
+    colors: Object.fromEntries(items.map((it, j) => [it.id, groups[j].color])),
+    groups: Object.fromEntries(items.map((it, j) => [it.id, groups[j].key])),
+    halos: haloGeom.drawRange.count,
+    trailSegments: trails.count,
+  });
+
+  return { update, pickables, position, describe };
 }

@@ -114,6 +114,7 @@ export function createPicker(container, view, { store, pickables }) {
     pointer = { ...at, radius: radiusFor(e) };
     showTip();
     if (hovered) {
+      store.set('selected', hovered.item.id); // highlighted in the view (markers.js)
       store.reveal(`${hovered.item.id}:position`);
       showTip(); // the hint goes: it is plotted now
     }

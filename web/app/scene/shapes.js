@@ -1,6 +1,11 @@
-// The meshes and textures the 3D view is made of: arrows, axis triads, the small aircraft that
-// stands for a rigid body, and the round marker sprite. Geometries go to `disposables`.
+// The geometries and textures the 3D view is made of: arrows, axis triads, the glyphs that stand
+// for a rigid body (neutral box, aircraft, quadcopter), the round marker sprite. A glyph is one
+// merged geometry (one draw call); the triad carries its axis colours as vertex colours.
 import * as THREE from 'three';
+import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
+import { AXIS } from '../theme.js';
+
+export const GLYPHS = ['glyph', 'aircraft', 'quadcopter', 'box', 'none'];
 
 export function circleTexture() {
   const c = document.createElement('canvas');
@@ -18,8 +23,20 @@ export function circleTexture() {
   return t;
 }
 
-// An arrow along +X of the given length as one merged set of meshes (shaft + head).
-function arrowMeshes(length, radius, material, disposables) {
+// Geometries with only position and normal (what mergeGeometries needs to match), merged.
+function merged(parts) {
+  const clean = parts.map((g) => {
+    const n = g.index ? g.toNonIndexed() : g;
+    for (const k of Object.keys(n.attributes)) if (k !== 'position' && k !== 'normal') n.deleteAttribute(k);
+    return n;
+  });
+  const out = mergeGeometries(clean, false);
+  for (const g of [...parts, ...clean]) g.dispose();
+  return out;
+}
+
+// An arrow along +X of the given length (shaft + head), as geometries.
+function arrowParts(length, radius) {
   const shaftLen = length * 0.8;
   const shaft = new THREE.CylinderGeometry(radius, radius, shaftLen, 10);
   shaft.rotateZ(-Math.PI / 2);
@@ -27,28 +44,43 @@ function arrowMeshes(length, radius, material, disposables) {
   const head = new THREE.ConeGeometry(radius * 2.6, length * 0.2, 14);
   head.rotateZ(-Math.PI / 2);
   head.translate(shaftLen + length * 0.1, 0, 0);
-  disposables.push(shaft, head);
-  return [new THREE.Mesh(shaft, material), new THREE.Mesh(head, material)];
+  return [shaft, head];
 }
 
-// Three arrows X (red), Y (green), Z (blue) in a group.
+// The X (red), Y (green), Z (blue) arrows as one geometry with a colour attribute.
+export function triadGeometry(length, radius) {
+  const rot = [new THREE.Matrix4(), new THREE.Matrix4().makeRotationZ(Math.PI / 2), new THREE.Matrix4().makeRotationY(-Math.PI / 2)];
+  const axes = [AXIS.x, AXIS.y, AXIS.z].map((hex, k) => {
+    const g = merged(arrowParts(length, radius));
+    g.applyMatrix4(rot[k]);
+    const c = new THREE.Color(hex);
+    const n = g.attributes.position.count;
+    const col = new Float32Array(n * 3);
+    for (let i = 0; i < n; i++) col.set([c.r, c.g, c.b], 3 * i);
+    g.setAttribute('color', new THREE.BufferAttribute(col, 3));
+    return g;
+  });
+  const out = mergeGeometries(axes, false);
+  for (const g of axes) g.dispose();
+  return out;
+}
+
+// Three arrows X, Y, Z in a group, one mesh per axis with its material (the global axes).
 export function triad(length, radius, materials, disposables) {
   const g = new THREE.Group();
-  const [mx, my, mz] = materials;
-  const x = new THREE.Group();
-  x.add(...arrowMeshes(length, radius, mx, disposables));
-  const y = new THREE.Group();
-  y.add(...arrowMeshes(length, radius, my, disposables));
-  y.rotation.z = Math.PI / 2;
-  const z = new THREE.Group();
-  z.add(...arrowMeshes(length, radius, mz, disposables));
-  z.rotation.y = -Math.PI / 2;
-  g.add(x, y, z);
+  const rot = [0, Math.PI / 2, 0];
+  materials.forEach((mat, k) => {
+    const geom = merged(arrowParts(length, radius));
+    if (k === 1) geom.rotateZ(rot[1]);
+    if (k === 2) geom.rotateY(-Math.PI / 2);
+    disposables.push(geom);
+    g.add(new THREE.Mesh(geom, mat));
+  });
   return g;
 }
 
 // A small aircraft in the body's frame (X forward, Y left, Z up), L long.
-export function aircraftGeometries(L) {
+function aircraft(L) {
   const fuselage = new THREE.CylinderGeometry(0.05 * L, 0.035 * L, 0.78 * L, 14);
   fuselage.rotateZ(-Math.PI / 2);
   fuselage.translate(-0.06 * L, 0, 0);
@@ -62,4 +94,32 @@ export function aircraftGeometries(L) {
   const fin = new THREE.BoxGeometry(0.14 * L, 0.014 * L, 0.17 * L);
   fin.translate(-0.41 * L, 0, 0.095 * L);
   return [fuselage, nose, wing, tail, fin];
+}
+
+// A quadcopter L across (motor to motor, X forward): a hub, two crossed arms, four rotor discs.
+function quadcopter(L) {
+  const hub = new THREE.BoxGeometry(0.22 * L, 0.16 * L, 0.07 * L);
+  const parts = [hub];
+  for (const a of [Math.PI / 4, -Math.PI / 4]) {
+    const arm = new THREE.BoxGeometry(L * 1.0, 0.035 * L, 0.025 * L);
+    arm.rotateZ(a);
+    parts.push(arm);
+  }
+  for (const [sx, sy] of [[1, 1], [1, -1], [-1, 1], [-1, -1]]) {
+    const rotor = new THREE.CylinderGeometry(0.2 * L, 0.2 * L, 0.012 * L, 20);
+    rotor.rotateX(Math.PI / 2);
+    rotor.translate((sx * L) / (2 * Math.SQRT2), (sy * L) / (2 * Math.SQRT2), 0.04 * L);
+    parts.push(rotor);
+  }
+  return parts;
+}
+
+// The body-coloured part of a glyph, L its size in mm, as one merged geometry ('glyph': a cube
+// of L/5 at the triad's origin); null for 'none'.
+export function glyphGeometry(kind, L) {
+  if (kind === 'aircraft') return merged(aircraft(L));
+  if (kind === 'quadcopter') return merged(quadcopter(L));
+  if (kind === 'box') return merged([new THREE.BoxGeometry(0.5 * L, 0.35 * L, 0.25 * L)]);
+  if (kind === 'glyph') return merged([new THREE.BoxGeometry(0.2 * L, 0.2 * L, 0.2 * L)]);
+  return null;
 }

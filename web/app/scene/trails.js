@@ -1,5 +1,6 @@
-// A body's trail: wide screen-space line segments over the last few seconds, allocated once at
-// `capacity` segments (longer windows are sampled with a stride); the older end fades into the
+// Trails: wide screen-space line segments over the last few seconds, for many items in one
+// geometry and one draw call. Allocated once at `capacity` segments in all; each item's trail
+// is sampled with a stride to at most `perItem` segments. The older end fades into the
 // background colour, and a gap in tracking stays a gap.
 import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
@@ -10,38 +11,36 @@ import { SCENE_BACKGROUND } from '../theme.js';
 
 const background = new THREE.Color(SCENE_BACKGROUND);
 
-export function createTrail(color, capacity, disposables) {
+// linewidth: pixels. Use: begin(); add(...) per item; end().
+export function createTrails({ capacity, perItem, linewidth, disposables }) {
   const geom = new LineSegmentsGeometry();
-  geom.setPositions(new Float32Array(capacity * 6));
-  geom.setColors(new Float32Array(capacity * 6));
+  geom.setPositions(new Float32Array(Math.max(1, capacity) * 6));
+  geom.setColors(new Float32Array(Math.max(1, capacity) * 6));
   geom.instanceCount = 0;
   const posBuf = geom.attributes.instanceStart.data;
   const colBuf = geom.attributes.instanceColorStart.data;
   posBuf.setUsage(THREE.DynamicDrawUsage);
   colBuf.setUsage(THREE.DynamicDrawUsage);
-  const mat = new LineMaterial({ vertexColors: true, linewidth: 2.5, worldUnits: false, transparent: true, depthWrite: false });
+  const mat = new LineMaterial({ vertexColors: true, linewidth, worldUnits: false, transparent: true, depthWrite: false });
   disposables.push(geom, mat);
   const line = new LineSegments2(geom, mat);
   line.frustumCulled = false;
   const positions = posBuf.array;
   const colors = colBuf.array;
-  const rgb = new THREE.Color(color);
+  let n = 0;
 
-  // Fills the trail ending at frame i over `seconds` of `times` from the body's data.
-  function update(data, times, i, seconds) {
-    if (!(seconds > 0) || !data.tracked.length) {
-      geom.instanceCount = 0;
-      return;
-    }
+  // The trail of `data` ({ x, y, z, tracked }) ending at frame i over `seconds` of `times`, in
+  // colour `rgb` (a THREE.Color).
+  function add(data, times, i, seconds, rgb) {
+    if (!(seconds > 0) || !data.tracked.length) return;
     const start = indexAtTime(times, times[i] - seconds);
     const span = i - start;
-    const stride = Math.max(1, Math.ceil(span / capacity));
+    const stride = Math.max(1, Math.ceil(span / perItem));
     const { x, y, z, tracked } = data;
     const bg = background;
-    let n = 0;
     for (let j = start; j + stride <= i && n < capacity; j += stride) {
       const k = j + stride;
-      if (!tracked[j] || !tracked[k]) continue; // a gap stays a gap
+      if (!tracked[j] || !tracked[k] || !Number.isFinite(x[j]) || !Number.isFinite(x[k])) continue;
       const p = n * 6;
       positions[p] = x[j];
       positions[p + 1] = y[j];
@@ -59,10 +58,24 @@ export function createTrail(color, capacity, disposables) {
       colors[p + 5] = bg.b + (rgb.b - bg.b) * a1;
       n++;
     }
-    geom.instanceCount = n;
-    posBuf.needsUpdate = true;
-    colBuf.needsUpdate = true;
   }
 
-  return { line, update, hide: () => (geom.instanceCount = 0) };
+  return {
+    line,
+    begin: () => (n = 0),
+    add,
+    end() {
+      geom.instanceCount = n;
+      if (n) {
+        posBuf.addUpdateRange(0, n * 6);
+        colBuf.addUpdateRange(0, n * 6);
+        posBuf.needsUpdate = true;
+        colBuf.needsUpdate = true;
+      }
+    },
+    // Segments drawn now (for tests and the benchmark).
+    get count() {
+      return n;
+    },
+  };
 }

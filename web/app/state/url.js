@@ -17,6 +17,7 @@ const QUANTITY_CODE = { position: 'p', angles: 'a', residual: 'r', values: 'v' }
 //   &cam=x,y,z,tx,ty,tz          camera position and orbit target, mm (1 decimal)
 //   &show=b0p,b0a,b1p            visible plot groups: item id + p(osition), a(ngles), r(esidual), v(alues)
 //   &derived=velocity%3Aaircraft,distance%3Ap%3Aq   derived series' SPECs in order, each URI-encoded
+//   &mesh=BODY:URL               a mesh drawn for body BODY (scene/mesh.js); may repeat
 export function encodeView(v) {
   const p = [];
   const enc = (s) => encodeURIComponent(s).replace(/%2C/gi, ',').replace(/%3A/gi, ':').replace(/%2F/gi, '/');
@@ -29,6 +30,7 @@ export function encodeView(v) {
   if (v.cam) p.push(`cam=${[...v.cam.position, ...v.cam.target].map((x) => round(x, 1)).join(',')}`);
   if (v.show) p.push(`show=${v.show.join(',')}`);
   if (v.derived?.length) p.push(`derived=${v.derived.map(encodeURIComponent).join(',')}`);
+  for (const m of v.mesh ?? []) p.push(`mesh=${enc(m)}`);
   return p.join('&');
 }
 
@@ -63,10 +65,11 @@ export function decodeView(hash) {
   if (q.has('show')) v.show = q.get('show').split(',').filter(Boolean);
   const derived = derivedSpecs(hash);
   if (derived.length) v.derived = derived;
+  if (q.has('mesh')) v.mesh = q.getAll('mesh');
   return v;
 }
 
-const hasView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived'].some((k) => k in v);
+const hasView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'mesh'].some((k) => k in v);
 
 const groupCode = (g) => `${g.item.id}${QUANTITY_CODE[g.quantity] ?? g.quantity}`;
 
@@ -90,6 +93,7 @@ function currentView(store, playhead, { demoHref, fileId, derived }) {
   if (store.camera) v.cam = store.camera;
   v.show = m.groups.filter((g) => store.isVisible(g.id)).map(groupCode);
   v.derived = derived;
+  v.mesh = store.settings.meshLinks;
   return v;
 }
 
@@ -114,6 +118,7 @@ function applyView(v, store, playhead, deriver) {
     store.setVisible(on, true);
   }
   if (v.cam) store.setCamera(v.cam, 'url');
+  if (v.mesh) store.set('meshLinks', v.mesh);
   for (const spec of v.derived ?? []) deriver.add(spec, { reveal: false }).catch(() => null);
 }
 

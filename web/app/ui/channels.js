@@ -12,6 +12,7 @@ const TYPE_TITLES = { body: 'Rigid bodies', marker: 'Markers', channel: 'Channel
 // where it has several. Returns { item, row, box, chips: [{ group, input }] }.
 function itemRow(item, frames, store) {
   const row = el('li', 'channel-item');
+  row.dataset.itemId = item.id; // a mesh dropped on a body's row is attached to it (ui/view-tools.js)
   const label = el('label', 'channel-name');
   const box = el('input');
   box.type = 'checkbox';

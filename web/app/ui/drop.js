@@ -20,9 +20,11 @@ export function installDrop(overlay, onFile) {
     if (dragDepth === 0) overlay.hidden = true;
   });
   window.addEventListener('drop', (e) => {
+    const taken = e.defaultPrevented; // by a drop target of its own (a mesh on a body's row)
     e.preventDefault();
     dragDepth = 0;
     overlay.hidden = true;
+    if (taken) return;
     const file = e.dataTransfer?.files?.[0];
     if (file) onFile(file);
   });

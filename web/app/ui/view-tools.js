@@ -1,14 +1,61 @@
-// The 3D view's toolbar: camera views, Follow (a list of the capture's bodies and markers), Trail
-// length, Names; and the grid scale badge. They set store settings or ask the scene.
-import { $ } from '../dom.js';
+// The 3D view's toolbar: camera views, Follow (a list of the capture's bodies and markers), Shape
+// (the glyph of the followed body, or of every body when none is followed), Trail length, Names;
+// the grid scale badge; and a mesh file dropped onto a body's row in the Channels panel, which is
+// attached to that body. They set store settings or ask the scene.
+import { $, el } from '../dom.js';
 import { length } from '../format.js';
+import { MESH_EXTENSIONS } from '../scene/mesh.js';
 
-export function createViewTools({ store, scene }) {
+const GLYPH_LABELS = { glyph: 'Axes', aircraft: 'Aircraft', quadcopter: 'Quad', box: 'Box', none: 'None' };
+
+// The Shape select, put into the toolbar after Follow.
+function shapeSelect(scene) {
+  const field = el('label', 'tool-field');
+  field.title = 'How bodies are drawn: the followed body, or every body when none is followed';
+  const select = el('select');
+  select.id = 'glyph';
+  for (const kind of scene.glyphs ?? []) {
+    const o = el('option', null, GLYPH_LABELS[kind] ?? kind);
+    o.value = kind;
+    select.append(o);
+  }
+  field.append(el('span', null, 'Shape'), select);
+  $('#follow').closest('.tool-field').after(field);
+  return { field, select };
+}
+
+// Drops of a mesh file (glTF/GLB, OBJ, STL) on a body's row ([data-item-id] in #panel-channels).
+function installMeshDrop(panel, { scene, notice }) {
+  if (!panel) return;
+  const bodyRow = (e) => e.target.closest?.('[data-item-id^="b"]');
+  panel.addEventListener('dragover', (e) => {
+    const row = bodyRow(e);
+    if (row) row.classList.add('mesh-drop');
+  });
+  panel.addEventListener('dragleave', (e) => bodyRow(e)?.classList.remove('mesh-drop'));
+  panel.addEventListener('drop', (e) => {
+    const row = bodyRow(e);
+    const file = e.dataTransfer?.files?.[0];
+    row?.classList.remove('mesh-drop');
+    if (!row || !file || !MESH_EXTENSIONS.includes(file.name.split('.').pop().toLowerCase())) return;
+    e.preventDefault(); // taken: not opened as a capture (ui/drop.js)
+    scene.attachMesh(row.dataset.itemId, file).catch((err) => notice?.show?.('No mesh attached', err.message, 'error'));
+  });
+}
+
+export function createViewTools({ store, scene, notice }) {
   document.querySelectorAll('[data-view]').forEach((b) => b.addEventListener('click', () => scene.setView(b.dataset.view)));
 
   const follow = $('#follow');
   follow.addEventListener('change', () => store.set('follow', follow.value));
   const badge = $('#scale-badge');
+  const shape = scene.available ? shapeSelect(scene) : null;
+  const bodies = () => store.model?.items.filter((i) => i.type === 'body') ?? [];
+  shape?.select.addEventListener('change', () => {
+    const followed = bodies().find((b) => b.id === store.settings.follow);
+    for (const b of followed ? [followed] : bodies()) scene.setGlyph(b.id, shape.select.value);
+  });
+  installMeshDrop($('#panel-channels'), { scene, notice });
   store.on('capture', (model) => {
     follow.replaceChildren();
     const none = document.createElement('option');
@@ -23,6 +70,10 @@ export function createViewTools({ store, scene }) {
     }
     follow.value = '';
     follow.disabled = follow.options.length < 2;
+    if (shape) {
+      shape.select.value = 'glyph';
+      shape.field.hidden = !bodies().length;
+    }
     const s = scene.scale;
     badge.textContent = s ? `Grid ${length(s.step)} · bold every ${length(s.major)}` : '';
   });

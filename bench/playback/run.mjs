@@ -1,0 +1,143 @@
+#!/usr/bin/env node
+// Playback benchmark (`npm run bench`, scripts/bench.sh): the viewer in headless Chromium with
+// software WebGL at 1280x800 playing the demo, a 10-body 200 MB capture with 10 s trails, 50
+// bodies and 200 markers with trails; beside a plain three.js scene of the same canvas size
+// (floor.html) measured in the same run. Prints medians of RUNS runs and ratios to the floor:
+// frames per second, the longest frame, a plot zoom's time, time to open and shader programs.
+//   node bench/playback/run.mjs [--dev] [--runs N] [--mb 200] [--only demo,big,many,markers]
+import { readFileSync } from 'node:fs';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { benchCaptures } from './data.mjs';
+import { SOFTWARE_WEBGL_ARGS, launchChromium } from '../../scripts/chromium.mjs';
+import { startViewer } from './server.mjs';
+
+const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
+const args = process.argv.slice(2);
+const opt = (name, d) => (args.includes(name) ? args[args.indexOf(name) + 1] : d);
+const RUNS = Number(opt('--runs', 3));
+const SECONDS = Number(opt('--seconds', 3));
+const only = opt('--only', 'demo,big,many,markers').split(',');
+const VIEWPORT = { width: 1280, height: 800 };
+
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+
+// In the page: animation frames over `ms`: { fps, longest } (ms).
+function frames(page, ms) {
+  return page.evaluate(
+    (ms) =>
+      new Promise((ok) => {
+        const d = [];
+        let t0 = 0;
+        let last = 0;
+        requestAnimationFrame(function f(t) {
+          if (!t0) t0 = last = t;
+          else d.push(t - last), (last = t);
+          if (t - t0 < ms) requestAnimationFrame(f);
+          else ok({ fps: (d.length / (last - t0)) * 1000, longest: Math.max(...d) });
+        });
+      }),
+    ms,
+  );
+}
+
+async function floor(browser, base, size) {
+  const page = await browser.newPage({ viewport: VIEWPORT });
+  const three = join(root, 'node_modules/three/build');
+  await page.route('**/__floor.html*', (r) => r.fulfill({ contentType: 'text/html', body: readFileSync(join(root, 'bench/playback/floor.html')) }));
+  await page.route('**/__three/*', (r) => r.fulfill({ contentType: 'text/javascript', body: readFileSync(join(three, r.request().url().split('/').pop())) }));
+  await page.goto(`${base}__floor.html?w=${size.w}&h=${size.h}`);
+  await page.waitForFunction(() => window.ready);
+  await frames(page, 500);
+  const runs = [];
+  for (let r = 0; r < RUNS; r++) runs.push(await frames(page, SECONDS * 1000));
+  await page.close();
+  return { fps: median(runs.map((x) => x.fps)), longest: median(runs.map((x) => x.longest)) };
+}
+
+// Opens `file` through the file input (or the demo when null), plays it with trails, zooms.
+async function viewer(browser, base, file, trail) {
+  const page = await browser.newPage({ viewport: VIEWPORT });
+  await page.goto(base);
+  await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 60_000 });
+  const programsFirst = (await page.evaluate(() => window.viewer.sceneStats?.()))?.programs ?? null;
+  let open = null;
+  if (file) {
+    const t0 = Date.now();
+    await page.setInputFiles('#file-input', file);
+    await page.waitForFunction(() => document.body.dataset.state === 'loading', null, { timeout: 10_000 }).catch(() => {});
+    await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 120_000, polling: 20 });
+    open = (Date.now() - t0) / 1000;
+  }
+  const after = await frames(page, 1000); // the first second after ready: any freeze shows here
+  const stats = await page.evaluate(() => window.viewer.sceneStats?.() ?? null);
+  await page.evaluate((s) => {
+    const t = document.querySelector('#trail');
+    t.value = String(s);
+    t.dispatchEvent(new Event('input'));
+    window.viewer.setLoop(true);
+    window.viewer.play();
+  }, trail);
+  await frames(page, 500);
+  const runs = [];
+  for (let r = 0; r < RUNS; r++) runs.push(await frames(page, SECONDS * 1000));
+  await page.evaluate(() => window.viewer.pause());
+  const zooms = [];
+  for (let r = 0; r < RUNS; r++) {
+    zooms.push(
+      await page.evaluate(
+        (r) =>
+          new Promise((ok) => {
+            const t0 = performance.now();
+            window.viewer.setRange(0.1 * (r + 1), 0.1 * (r + 1) + 1);
+            requestAnimationFrame(() => requestAnimationFrame(() => ok(performance.now() - t0)));
+          }),
+        r,
+      ),
+    );
+    await page.evaluate(() => window.viewer.setRange(null));
+  }
+  const size = await page.evaluate(() => {
+    const c = document.querySelector('.scene-canvas');
+    return { w: c.clientWidth, h: c.clientHeight };
+  });
+  await page.close();
+  return { fps: median(runs.map((x) => x.fps)), longest: median(runs.map((x) => x.longest)), zoom: median(zooms), open, afterLongest: after.longest, programsFirst, stats, size };
+}
+
+async function main() {
+  const caps = await benchCaptures(root, { cli: process.env.SIXDOF_CLI || join(root, 'build/native/sixdof'), bigMb: Number(opt('--mb', 200)) });
+  const server = await startViewer(root, { dev: args.includes('--dev') });
+  const browser = await launchChromium({ args: SOFTWARE_WEBGL_ARGS });
+  const f2 = (v) => (v == null ? '-' : v.toFixed(2));
+  const f0 = (v) => (v == null ? '-' : v.toFixed(0));
+  try {
+    const cases = [
+      ['demo', null, 0],
+      ['big', caps.big, 10],
+      ['many', caps.many, 10],
+      ['markers', caps.markers, 10],
+    ].filter(([n]) => only.includes(n));
+    const labels = { demo: 'demo (6D, 1 body)', big: '10 bodies, big, 10 s trails', many: '50 bodies, 10 s trails', markers: '200 markers, 10 s trails' };
+    console.log(`software WebGL, ${VIEWPORT.width}x${VIEWPORT.height}, medians of ${RUNS} runs of ${SECONDS} s`);
+    for (const [name, file, trail] of cases) {
+      const v = await viewer(browser, server.url, file, trail);
+      const fl = await floor(browser, server.url, v.size);
+      console.log(
+        `${labels[name].padEnd(30)} ${f2(v.fps).padStart(6)} fps (floor ${f2(fl.fps)}, ratio ${f2(v.fps / fl.fps)})` +
+          `  longest ${f0(v.longest)} ms (floor ${f0(fl.longest)})  zoom ${f0(v.zoom)} ms` +
+          (v.open != null ? `  open ${f2(v.open)} s, longest frame after ${f0(v.afterLongest)} ms` : '') +
+          (v.stats ? `  programs ${v.programsFirst}->${v.stats.programs}, draw calls ${v.stats.calls}` : '') +
+          `  canvas ${v.size.w}x${v.size.h}`,
+      );
+    }
+  } finally {
+    await browser.close().catch(() => {});
+    await server.close();
+  }
+}
+
+main().catch((e) => {
+  console.error(e);
+  process.exit(1);
+});
