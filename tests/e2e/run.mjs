@@ -21,9 +21,10 @@ import { tests as hostingTests } from './hosting.test.mjs';
 import { tests as safetyTests } from './safety.test.mjs';
 import { tests as fallbackTests } from './fallback.test.mjs';
 import { tests as derivedTests } from './derived.test.mjs';
+import { tests as sceneTests } from './scene.test.mjs';
 import { SOFTWARE_WEBGL_ARGS, launchChromium } from '../../scripts/chromium.mjs';
 
-const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests];
+const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...sceneTests];
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const configFile = join(root, 'vite.config.js');

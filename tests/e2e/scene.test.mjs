@@ -1,0 +1,212 @@
+// The 3D view in a real browser: marker trails and colours by name group, a mesh attached to a
+// body by a mesh= link (tests/data/meshes/), follow + Top + wheel + step keeping the camera's up,
+// and a second open compiling no shader. Screenshots in tests/artifacts/ for a human to look at.
+import assert from 'node:assert/strict';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+
+export const tests = [];
+const test = (name, fn) => tests.push({ name, fn });
+
+const MESH = 'tests/data/meshes/cube-600mm.stl';
+
+async function openPage(ctx, { width = 1280, height = 720, hash = '' } = {}) {
+  // Service workers blocked: the page's worker would fetch the fixtures past page.route.
+  const context = await ctx.browser.newContext({ viewport: { width, height }, serviceWorkers: 'block' });
+  const page = await context.newPage();
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.problems = problems;
+  ctx.cleanup = () => context.close();
+  // Fixtures outside the built site, served at /__fixtures/ (the page fetches them like any URL).
+  await page.route('**/__fixtures/**', (r) => r.fulfill({ body: readFileSync(join(ctx.root, 'tests/data', r.request().url().split('/__fixtures/')[1])) }));
+  await page.goto(ctx.baseUrl + hash);
+  await ready(page);
+  return page;
+}
+
+const ready = (page) => page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 60_000 });
+
+// A 3D export: markers in groups by name (L_, R_, Head, and one alone) moving on circles.
+function markerFile(dir) {
+  const names = ['L_KNEE', 'L_ANKLE', 'R_KNEE', 'R_ANKLE', 'HeadFront', 'HeadBack', 'Wand'];
+  const frames = 300;
+  const rows = [
+    `NO_OF_FRAMES\t${frames}`, 'NO_OF_CAMERAS\t7', `NO_OF_MARKERS\t${names.length}`, 'FREQUENCY\t100', 'NO_OF_ANALOG\t0',
+    'ANALOG_FREQUENCY\t0', 'DESCRIPTION\t--', 'TIME_STAMP\t2016-09-06, 20:16:48\t13033.15494344', 'DATA_INCLUDED\t3D',
+    `MARKER_NAMES\t${names.join('\t')}`, ['Frame', 'Time', ...names.flatMap((n) => [`${n} X`, `${n} Y`, `${n} Z`])].join('\t'),
+  ];
+  for (let f = 0; f < frames; f++) {
+    const t = f / 100;
+    const row = [f + 1, t.toFixed(5)];
+    names.forEach((_, m) => {
+      const a = t * 2 + m;
+      row.push((Math.cos(a) * (400 + 60 * m)).toFixed(3), (Math.sin(a) * (400 + 60 * m)).toFixed(3), (300 + 120 * m).toFixed(3));
+    });
+    rows.push(row.join('\t'));
+  }
+  const file = join(dir, 'groups_3D.tsv');
+  writeFileSync(file, rows.join('\r\n') + '\r\n');
+  return file;
+}
+
+// Opens `file` through the file input; resolves once it is the open capture and ready.
+async function openFile(page, file, frames) {
+  await page.setInputFiles('#file-input', file);
+  await page.waitForFunction((n) => document.body.dataset.state === 'ready' && window.viewer.summary()?.frames === n, frames, { timeout: 60_000 });
+}
+
+const setTrail = (page, s) =>
+  page.evaluate((s) => {
+    const t = document.querySelector('#trail');
+    t.value = String(s);
+    t.dispatchEvent(new Event('input'));
+  }, s);
+
+// The 3D canvas as a PNG screenshot (base64).
+async function canvasPixels(page) {
+  return (await page.locator('.scene-canvas').screenshot()).toString('base64');
+}
+
+// The share of pixels that differ (any channel by more than 24) between two screenshots in a
+// square of half-side r around (cx, cy) (decoded by the browser); r null: the whole picture.
+function changed(page, a, b, cx, cy, r) {
+  return page.evaluate(
+    async ({ a, b, cx, cy, r }) => {
+      const load = async (b64) => {
+        const bmp = new Image(); // an img, not fetch(): the page's CSP allows data: images only
+        bmp.src = `data:image/png;base64,${b64}`;
+        await bmp.decode();
+        const c = new OffscreenCanvas(bmp.width, bmp.height);
+        const g = c.getContext('2d');
+        g.drawImage(bmp, 0, 0);
+        return g.getImageData(0, 0, bmp.width, bmp.height);
+      };
+      const [A, B] = [await load(a), await load(b)];
+      if (r == null) [cx, cy, r] = [A.width >> 1, A.height >> 1, Math.max(A.width, A.height)];
+      let n = 0;
+      let diff = 0;
+      for (let y = Math.max(0, cy - r); y < Math.min(A.height, cy + r); y++) {
+        for (let x = Math.max(0, cx - r); x < Math.min(A.width, cx + r); x++) {
+          const k = 4 * (y * A.width + x);
+          n++;
+          if ([0, 1, 2].some((q) => Math.abs(A.data[k + q] - B.data[k + q]) > 24)) diff++;
+        }
+      }
+      return diff / n;
+    },
+    { a, b, cx, cy, r },
+  );
+}
+
+test('scene: marker trails are drawn, and markers are coloured by name group', async (ctx) => {
+  const log = (m) => process.env.SCENE_DEBUG && console.log('   ', m, new Date().toISOString());
+  const dir = mkdtempSync(join(tmpdir(), 'sixdof-scene-'));
+  try {
+    const page = await openPage(ctx);
+    await openFile(page, markerFile(dir), 300);
+    log('await openFile(page,');
+    await page.evaluate(() => window.viewer.seek(2.5));
+    await setTrail(page, 0);
+    await page.waitForTimeout(200);
+    const off = await page.evaluate(() => window.viewer.sceneStats());
+    const before = await canvasPixels(page);
+    log('const before = await');
+    await setTrail(page, 2);
+    await page.waitForTimeout(200);
+    const on = await page.evaluate(() => window.viewer.sceneStats());
+    const after = await canvasPixels(page);
+    log('const after = await ');
+    await page.screenshot({ path: join(ctx.artifacts, 'scene-marker-trails.png') });
+    assert.equal(off.markers.trailSegments, 0, 'no trail with Trail off');
+    // 7 markers, 2 s at 100 Hz each: every segment is within the per-marker budget.
+    assert.ok(on.markers.trailSegments >= 7 * 100, `marker trail segments: ${on.markers.trailSegments}`);
+    const share = await changed(page, before, after, 0, 0, null);
+    log('const share = await ');
+    assert.ok(share > 0.005, `the trails change the picture: ${(share * 100).toFixed(2)}%`);
+    const c = on.markers.colors;
+    const ids = await page.evaluate(() => Object.fromEntries(window.viewer.summary().items.map((it, j) => [it.name, `m${j}`])));
+    assert.equal(c[ids.L_KNEE], c[ids.L_ANKLE], 'L_ markers share a colour');
+    assert.equal(c[ids.HeadFront], c[ids.HeadBack], 'Head markers share a colour');
+    assert.equal(new Set([c[ids.L_KNEE], c[ids.R_KNEE], c[ids.HeadFront], c[ids.Wand]]).size, 4, 'groups differ');
+    // The followed marker is highlighted.
+    await page.selectOption('#follow', ids.Wand);
+    log('await page.selectOpt');
+    await page.waitForTimeout(100);
+    assert.equal((await page.evaluate(() => window.viewer.sceneStats())).markers.halos, 1, 'the followed marker has a halo');
+    assert.deepEqual(page.problems, []);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test('scene: a mesh=BODY:URL link draws the mesh at the body', async (ctx) => {
+  let page = await openPage(ctx);
+  const plain = await canvasPixels(page);
+  const at = await page.evaluate(() => {
+    const p = window.viewer.screenPoint('b0');
+    const r = document.querySelector('.scene-canvas').getBoundingClientRect();
+    return { x: Math.round(p.x - r.left), y: Math.round(p.y - r.top), name: window.viewer.summary().items[0].name };
+  });
+  await ctx.cleanup();
+  page = await openPage(ctx, { hash: `#mesh=${encodeURIComponent(at.name)}:${ctx.baseUrl}__fixtures/meshes/cube-600mm.stl` });
+  await page.waitForFunction(() => window.viewer.sceneStats()?.glyphs?.b0?.mesh === true, null, { timeout: 20_000 });
+  await page.waitForTimeout(200);
+  const meshed = await canvasPixels(page);
+  await page.screenshot({ path: join(ctx.artifacts, 'scene-mesh.png') });
+  const near = await changed(page, plain, meshed, at.x, at.y, 30);
+  assert.ok(near > 0.3, `pixels changed near the body: ${(near * 100).toFixed(0)}%`);
+  assert.ok(readFileSync(join(ctx.root, MESH)).length > 0);
+  // An OBJ through the script surface, and a clear error for a file that is not a mesh.
+  await page.evaluate((u) => window.viewer.attachMesh('b1', u), `${ctx.baseUrl}__fixtures/meshes/tetra-500mm.obj`);
+  assert.equal((await page.evaluate(() => window.viewer.sceneStats())).glyphs.b1.mesh, true);
+  const err = await page.evaluate((u) => window.viewer.attachMesh('b1', u).then(() => '', (e) => e.message), `${ctx.baseUrl}__fixtures/meshes/none.png`);
+  assert.match(err, /none\.png.*not a mesh format/);
+  assert.deepEqual(page.problems, []);
+});
+
+test('scene: follow + Top + wheel zoom + step keeps the camera up vector', async (ctx) => {
+  const page = await openPage(ctx);
+  await page.selectOption('#follow', 'b0');
+  await page.click('[data-view="top"]');
+  await page.waitForTimeout(100);
+  const up0 = await page.evaluate(() => window.viewer.cameraUp());
+  assert.ok(up0[0] > 0.99, `Top: X points up the screen (${up0})`);
+  const box = await page.locator('.scene-canvas').boundingBox();
+  // The wheel away from the followed body, then frames stepped: the view must not turn.
+  await page.mouse.move(box.x + box.width * 0.15, box.y + box.height * 0.8);
+  for (let k = 0; k < 6; k++) await page.mouse.wheel(0, -240);
+  const ups = [];
+  for (let k = 0; k < 20; k++) {
+    await page.keyboard.press('ArrowRight');
+    ups.push(await page.evaluate(() => window.viewer.cameraUp()));
+  }
+  await page.evaluate(() => window.viewer.seek(7.3));
+  ups.push(await page.evaluate(() => window.viewer.cameraUp()));
+  await page.screenshot({ path: join(ctx.artifacts, 'scene-follow-top.png') });
+  for (const u of ups) {
+    const dot = u[0] * up0[0] + u[1] * up0[1] + u[2] * up0[2];
+    assert.ok(dot > 0.995, `up turned by ${((Math.acos(Math.min(1, dot)) * 180) / Math.PI).toFixed(1)} deg: ${u}`);
+  }
+  assert.deepEqual(page.problems, []);
+});
+
+test('scene: a second open compiles no shader', async (ctx) => {
+  const page = await openPage(ctx);
+  const first = await page.evaluate(() => window.viewer.sceneStats().programs);
+  await page.evaluate(() => {
+    window.__compiled = 0;
+    const real = WebGL2RenderingContext.prototype.compileShader;
+    WebGL2RenderingContext.prototype.compileShader = function (s) {
+      window.__compiled++;
+      return real.call(this, s);
+    };
+  });
+  await page.evaluate(() => window.viewer.load('./demo/gimbal-aircraft_6D.tsv'));
+  await page.waitForTimeout(300);
+  const after = await page.evaluate(() => ({ compiled: window.__compiled, programs: window.viewer.sceneStats().programs }));
+  assert.equal(after.compiled, 0, `shaders compiled by the second open: ${after.compiled}`);
+  assert.equal(after.programs, first);
+  assert.deepEqual(page.problems, []);
+});
