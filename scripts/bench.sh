@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `npm run bench`: the reader natively against strtod, then in headless Chromium against
-# PapaParse and d3-dsv; derived series against plain JS (Node and Chromium). Prints medians and
+# PapaParse and d3-dsv; derived series against plain JS (Node and Chromium); playback of the viewer
+# against a plain three.js scene (bench/playback/). Prints medians and
 # ratios measured in the same run; never pass/fail.
 # SIXDOF_BASELINE=REV also measures revision REV's reader against this tree's (bench/ab.mjs).
 set -euo pipefail
@@ -19,6 +20,8 @@ fi
 printf '\n=== Derived series: deriveSeries (C++ in wasm) against plain JS (bench/derive/)\n'
 node bench/derive/node.mjs
 node bench/derive/chromium.mjs
+printf '\n=== Playback: the viewer against a plain three.js scene (bench/playback/)\n'
+node bench/playback/run.mjs
 if [[ -f bench/web/run.mjs ]]; then
   printf '\n=== Browser: headless Chromium\n'
   node bench/web/run.mjs "$@"

@@ -7,6 +7,9 @@ import { glyphGeometry, triadGeometry } from './shapes.js';
 import { createTrails } from './trails.js';
 
 const GHOST_OPACITY = 0.22;
+// Trail segments of all bodies together: each segment is six vertices of a wide-line shader,
+// which on a software rasteriser costs more than the rest of the scene.
+const TRAIL_SEGMENTS_ALL_BODIES = 16000;
 
 // For each frame, the last frame at or before it that was tracked (-1: none yet).
 export function lastTrackedIndex(tracked) {
@@ -38,7 +41,8 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
     if (!shapes.has(kind)) shapes.set(kind, glyphGeometry(kind, size));
     return shapes.get(kind);
   };
-  const trails = createTrails({ capacity: trailCapacity * items.length, perItem: trailCapacity, linewidth: 2.5, disposables });
+  const perItem = Math.max(2, Math.min(trailCapacity, Math.floor(TRAIL_SEGMENTS_ALL_BODIES / Math.max(1, items.length))));
+  const trails = createTrails({ capacity: perItem * items.length, perItem, linewidth: 2.5, disposables });
   root.add(trails.line);
 
   const bodies = items.map((item) => {

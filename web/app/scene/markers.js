@@ -6,7 +6,7 @@ import * as THREE from 'three';
 import { PALETTE } from '../theme.js';
 import { createTrails } from './trails.js';
 
-const TRAIL_SEGMENTS_ALL_MARKERS = 40000;
+const TRAIL_SEGMENTS_ALL_MARKERS = 16000; // all markers together (see bodies.js)
 const FADED_ALPHA = 0.55;
 
 // A marker name's group: the text before its first separator (L_KNEE -> L), else its leading
