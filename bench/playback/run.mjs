@@ -4,7 +4,8 @@
 // bodies and 200 markers with trails; beside a plain three.js scene of the same canvas size
 // (floor.html) measured in the same run. Prints medians of RUNS runs and ratios to the floor:
 // frames per second, the longest frame, a plot zoom's time, time to open and shader programs.
-//   node bench/playback/run.mjs [--dev] [--runs N] [--mb 200] [--only demo,big,many,markers]
+//   node bench/playback/run.mjs [--dev] [--runs N] [--mb 200] [--only demo,big,many,markers] [--tree DIR]
+// --tree serves the viewer of another checkout (an older revision, for A/B) with this one's data.
 import { readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -107,7 +108,7 @@ async function viewer(browser, base, file, trail) {
 
 async function main() {
   const caps = await benchCaptures(root, { cli: process.env.SIXDOF_CLI || join(root, 'build/native/sixdof'), bigMb: Number(opt('--mb', 200)) });
-  const server = await startViewer(root, { dev: args.includes('--dev') });
+  const server = await startViewer(resolve(opt('--tree', root)), { dev: args.includes('--dev') });
   const browser = await launchChromium({ args: SOFTWARE_WEBGL_ARGS });
   const f2 = (v) => (v == null ? '-' : v.toFixed(2));
   const f0 = (v) => (v == null ? '-' : v.toFixed(0));
