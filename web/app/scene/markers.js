@@ -36,7 +36,8 @@ export function markerGroups(names) {
 }
 
 // items: the model's marker items; pointSize: pixels; dotTexture: the round sprite;
-// trailCapacity: segments per marker at most.
+// trailCapacity: segments per marker at most. About 100 lines: the buffers of points, halos and
+// trails are shared by update, pickables and position.
 export function createMarkers({ items, capture, root, labels, disposables, pointSize, dotTexture, trailCapacity }) {
   const n = items.length;
   const data = items.map((it) => capture.markers[it.index]);
