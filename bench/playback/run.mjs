@@ -47,7 +47,7 @@ async function floor(browser, base, size) {
   const three = join(root, 'node_modules/three/build');
   await page.route('**/__floor.html*', (r) => r.fulfill({ contentType: 'text/html', body: readFileSync(join(root, 'bench/playback/floor.html')) }));
   await page.route('**/__three/*', (r) => r.fulfill({ contentType: 'text/javascript', body: readFileSync(join(three, r.request().url().split('/').pop())) }));
-  await page.goto(`${base}__floor.html?w=${size.w}&h=${size.h}`);
+  await page.goto(`${base}__floor.html?w=${size.w}&h=${size.h}`, { timeout: 120_000 });
   await page.waitForFunction(() => window.ready);
   await frames(page, 500);
   const runs = [];
@@ -59,15 +59,15 @@ async function floor(browser, base, size) {
 // Opens `file` through the file input (or the demo when null), plays it with trails, zooms.
 async function viewer(browser, base, file, trail) {
   const page = await browser.newPage({ viewport: VIEWPORT });
-  await page.goto(base);
-  await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 60_000 });
+  await page.goto(base, { timeout: 120_000 });
+  await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 120_000 });
   const programsFirst = (await page.evaluate(() => window.viewer.sceneStats?.()))?.programs ?? null;
   let open = null;
   if (file) {
     const t0 = Date.now();
     await page.setInputFiles('#file-input', file);
     await page.waitForFunction(() => document.body.dataset.state === 'loading', null, { timeout: 10_000 }).catch(() => {});
-    await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 120_000, polling: 20 });
+    await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 300_000, polling: 20 });
     open = (Date.now() - t0) / 1000;
   }
   const after = await frames(page, 1000); // the first second after ready: any freeze shows here
