@@ -54,7 +54,7 @@ export function createScene(container, { store, playhead, onNotice }) {
 
   function build(model) {
     picker.clear();
-    store.set('selected', '');
+    if (store.settings.selected) store.set('selected', ''); // a new capture: nothing picked yet
     const old = content;
     old?.detach();
     releaseMeshes();
