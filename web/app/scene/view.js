@@ -61,8 +61,8 @@ function captureStream(canvas, render, fps) {
 export function createView(container, { afterRender }) {
   let renderer;
   try {
-    // Pictures and video are taken right after a render, so the drawing buffer need not be kept.
-    renderer = new THREE.WebGLRenderer({ antialias: !softwareWebGl(), powerPreference: 'high-performance' });
+    // The drawing buffer is kept: the picture is read back from the canvas outside a render.
+    renderer = new THREE.WebGLRenderer({ antialias: !softwareWebGl(), preserveDrawingBuffer: true, powerPreference: 'high-performance' });
   } catch {
     return null;
   }
