@@ -1,28 +1,11 @@
 // The 3D view's drawing surface: WebGL renderer, lights, the camera with orbit controls, sizing to
 // the container, drawing on demand, and pictures and video of it. Null when WebGL is unavailable.
-// Antialiasing only on a GPU (on a software rasteriser it costs more than the whole scene).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { SCENE_BACKGROUND } from '../theme.js';
 import { canvasPng } from '../dom.js';
 
 const MAX_PIXEL_RATIO = 2;
-
-// True when WebGL is drawn by a software rasteriser (SwiftShader, llvmpipe): asked of a
-// throwaway context, which is then released.
-function softwareWebGl() {
-  try {
-    const gl = document.createElement('canvas').getContext('webgl2');
-    if (!gl) return false;
-    const info = gl.getExtension('WEBGL_debug_renderer_info');
-    const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
-    gl.getExtension('WEBGL_lose_context')?.loseContext();
-    return /swiftshader|llvmpipe|softpipe|software/i.test(name);
-  } catch {
-    return false;
-  }
-}
-
 
 // The view as PNG at `scale` times the screen's pixels (names are HTML and not included).
 async function snapshot(renderer, render, scale) {
@@ -61,8 +44,7 @@ function captureStream(canvas, render, fps) {
 export function createView(container, { afterRender }) {
   let renderer;
   try {
-    // The drawing buffer is kept: the picture is read back from the canvas outside a render.
-    renderer = new THREE.WebGLRenderer({ antialias: !softwareWebGl(), preserveDrawingBuffer: true, powerPreference: 'high-performance' });
+    renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true, powerPreference: 'high-performance' });
   } catch {
     return null;
   }
