@@ -66,7 +66,7 @@ export function createMarkers({ items, capture, root, labels, disposables, point
   const trails = createTrails({
     capacity: Math.min(TRAIL_SEGMENTS_ALL_MARKERS, trailCapacity * n),
     perItem: Math.max(2, Math.min(trailCapacity, Math.floor(TRAIL_SEGMENTS_ALL_MARKERS / Math.max(1, n)))),
-    linewidth: 1.5,
+    linewidth: 1, // plain lines: 200 markers' trails in wide lines cost 4x the frame rate
     disposables,
   });
   root.add(trails.line);

@@ -1,7 +1,8 @@
 // Trails: wide screen-space line segments over the last few seconds, for many items in one
 // geometry and one draw call. Allocated once at `capacity` segments in all; each item's trail
 // is sampled with a stride to at most `perItem` segments. The older end fades into the
-// background colour, and a gap in tracking stays a gap.
+// background colour, and a gap in tracking stays a gap. linewidth 1 draws plain GL lines (two
+// vertices a segment, far cheaper on a software rasteriser than the wide lines' six).
 import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
@@ -12,18 +13,34 @@ import { SCENE_BACKGROUND } from '../theme.js';
 const background = new THREE.Color(SCENE_BACKGROUND);
 
 // linewidth: pixels. Use: begin(); add(...) per item; end().
-export function createTrails({ capacity, perItem, linewidth, disposables }) {
+// Geometry, material and object for `capacity` segments; setCount(n) draws the first n.
+function wideLines(capacity, linewidth) {
   const geom = new LineSegmentsGeometry();
-  geom.setPositions(new Float32Array(Math.max(1, capacity) * 6));
-  geom.setColors(new Float32Array(Math.max(1, capacity) * 6));
+  geom.setPositions(new Float32Array(capacity * 6));
+  geom.setColors(new Float32Array(capacity * 6));
   geom.instanceCount = 0;
   const posBuf = geom.attributes.instanceStart.data;
   const colBuf = geom.attributes.instanceColorStart.data;
+  const mat = new LineMaterial({ vertexColors: true, linewidth, worldUnits: false, transparent: true, depthWrite: false });
+  return { geom, mat, line: new LineSegments2(geom, mat), posBuf, colBuf, setCount: (n) => (geom.instanceCount = n) };
+}
+
+function plainLines(capacity) {
+  const geom = new THREE.BufferGeometry();
+  const posBuf = new THREE.BufferAttribute(new Float32Array(capacity * 6), 3);
+  const colBuf = new THREE.BufferAttribute(new Float32Array(capacity * 6), 3);
+  geom.setAttribute('position', posBuf);
+  geom.setAttribute('color', colBuf);
+  geom.setDrawRange(0, 0);
+  const mat = new THREE.LineBasicMaterial({ vertexColors: true, transparent: true, depthWrite: false });
+  return { geom, mat, line: new THREE.LineSegments(geom, mat), posBuf, colBuf, setCount: (n) => geom.setDrawRange(0, 2 * n) };
+}
+
+export function createTrails({ capacity, perItem, linewidth, disposables }) {
+  const { geom, mat, line, posBuf, colBuf, setCount } = linewidth > 1 ? wideLines(Math.max(1, capacity), linewidth) : plainLines(Math.max(1, capacity));
   posBuf.setUsage(THREE.DynamicDrawUsage);
   colBuf.setUsage(THREE.DynamicDrawUsage);
-  const mat = new LineMaterial({ vertexColors: true, linewidth, worldUnits: false, transparent: true, depthWrite: false });
   disposables.push(geom, mat);
-  const line = new LineSegments2(geom, mat);
   line.frustumCulled = false;
   const positions = posBuf.array;
   const colors = colBuf.array;
@@ -65,7 +82,7 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
     begin: () => (n = 0),
     add,
     end() {
-      geom.instanceCount = n;
+      setCount(n);
       if (n) {
         posBuf.addUpdateRange(0, n * 6);
         colBuf.addUpdateRange(0, n * 6);
