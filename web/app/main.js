@@ -51,7 +51,7 @@ createChannelList($('#panel-channels'), { store, deriver });
 createInfo($('#panel-info'), { store, playhead });
 createInfoFiles($('#panel-info'), { store });
 createTransport($('#transport'), { store, playhead });
-createViewTools({ store, scene });
+createViewTools({ store, scene, notice });
 createFileInfo({ store });
 createWarnings({ store, notice, tab: $('#tab-info') });
 createTabs({ store, hint: $('#plot-hint') });

@@ -1,7 +1,7 @@
 // Everything the 3D view draws for one capture or measurement: the floor and axes sized to the
 // data, and each file's bodies, markers, skeleton segments and force plates (whose legend goes in
 // `overlay`). Built once when a capture opens; update(i) only writes into its buffers;
-// dispose() releases it all (geometries, materials, labels).
+// detach() takes it out of the scene, dispose() releases it all (geometries, materials, labels).
 import * as THREE from 'three';
 import { createBodies } from './bodies.js';
 import { createForcePlates, forceScale, plateBounds } from './forceplates.js';
@@ -50,10 +50,17 @@ function fileParts(model, file, ctx) {
     update: (i, settings) => bodies.update(i, settings, capture.time),
     pickables: bodies.pickables,
     position: (id, i, out) => bodies.position(id, out),
+    bodies,
   });
   const markerItems = own('marker');
   if (markerItems.length) {
-    parts.push(createMarkers({ ...common, items: markerItems, pointSize: ctx.viewWidth < 600 ? 8 : 11, dotTexture: ctx.dotTexture }));
+    const markers = createMarkers({ ...common, items: markerItems, pointSize: ctx.viewWidth < 600 ? 8 : 11, dotTexture: ctx.dotTexture, trailCapacity });
+    parts.push({
+      update: (i, settings) => markers.update(i, settings, capture.time),
+      pickables: markers.pickables,
+      position: markers.position,
+      markers,
+    });
   }
   // Skeleton segments and force plates: their position(id, out) is at the last update's sample.
   const kinds = [
@@ -73,7 +80,7 @@ function fileParts(model, file, ctx) {
 // model: the store's model (one or several files); scene: the THREE.Scene to add to; viewWidth:
 // the view's CSS width. update(i)/pickables(i)/position(id, i) take the time base's frame i and
 // give each file its own nearest sample (model.indexIn).
-export function buildContent(model, { scene, labels, dotTexture, viewWidth }) {
+export function buildContent(model, { scene, labels, dotTexture, viewWidth, overlay }) {
   const files = model.files;
   const disposables = [];
   const root = new THREE.Group();
@@ -95,10 +102,24 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth }) {
   // Body models: sized from the data, not from the file (it says nothing about the object).
   const size = new THREE.Vector3();
   bounds.getSize(size);
-  const bodySize = Math.min(1500, Math.max(120, size.length() * 0.36));
-  const ctx = { root, labels, disposables, bodySize, viewWidth, dotTexture };
+  const bodySize = Math.min(1500, Math.max(120, size.length() * 0.36)); // a glyph's size (scene/shapes.js)
+  // One force scale for every plate of the set (the largest file's), and one legend.
+  const scales = files.filter((f) => f.capture.forcePlates?.length).map((f) => forceScale(f.capture));
+  const nPerMm = scales.length ? Math.max(...scales) : undefined;
+  let legendOverlay = overlay;
+  const takeOverlay = (wanted) => {
+    if (!wanted) return null;
+    const o = legendOverlay;
+    legendOverlay = null;
+    return o;
+  };
+  const ctx = { root, labels, disposables, bodySize, viewWidth, dotTexture, nPerMm, takeOverlay };
   const parts = files.flatMap((f) => fileParts(model, f, ctx).map((part) => ({ part, file: f.index })));
   const at = (file, i) => model.indexIn(file, i);
+  const base = (p) => (p.file === model.files.findIndex((f) => f.capture === model.capture) ? 0 : 1);
+  const ordered = [...parts].sort((a, b) => base(a) - base(b));
+  const allBodies = ordered.filter((p) => p.part.bodies).map((p) => p.part.bodies);
+  const allMarkers = ordered.filter((p) => p.part.markers).map((p) => p.part.markers);
 
   return {
     bounds,
@@ -121,6 +142,14 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth }) {
       }
       return false;
     },
+    // Glyphs and meshes of the bodies of every file (scene/bodies.js); false when no file has `id`.
+    bodies: {
+      setGlyph: (id, kind) => allBodies.some((b) => b.setGlyph(id, kind)),
+      setMesh: (id, object) => allBodies.some((b) => b.setMesh(id, object)),
+    },
+    // For tests and the benchmark: the time base file's bodies and markers (bodies.js, markers.js).
+    describe: () => ({ ...allBodies[0].describe(), markers: allMarkers[0]?.describe() ?? null }),
+    detach: () => scene.remove(root),
     dispose() {
       scene.remove(root);
       for (const d of disposables) d.dispose();

@@ -7,7 +7,6 @@ import { canvasPng } from '../dom.js';
 
 const MAX_PIXEL_RATIO = 2;
 
-
 // The view as PNG at `scale` times the screen's pixels (names are HTML and not included).
 async function snapshot(renderer, render, scale) {
   const base = renderer.getPixelRatio();
@@ -130,6 +129,13 @@ export function createView(container, { afterRender }) {
     resize,
     dispose,
     snapshot: (scale = 1) => snapshot(renderer, render, scale),
+    // Shader programs alive, draw calls and triangles of the last render, antialiasing.
+    stats: () => ({
+      programs: renderer.info.programs?.length ?? 0,
+      calls: renderer.info.render.calls,
+      triangles: renderer.info.render.triangles,
+      antialias: renderer.getContextAttributes()?.antialias ?? null,
+    }),
     captureStream: (fps) => captureStream(canvas, render, fps),
   };
 }

@@ -19,6 +19,7 @@ const QUANTITY_CODE = { position: 'p', angles: 'a', residual: 'r', values: 'v' }
 //   &show=b0p,b0a,b1p            visible plot groups: item id + p(osition), a(ngles), r(esidual), v(alues)
 //   &derived=velocity%3Aaircraft,distance%3Ap%3Aq   derived series' SPECs in order, each URI-encoded
 //   &present=1                   open in presentation mode (ui/present.js)
+//   &mesh=BODY:URL               a mesh drawn for body BODY (scene/mesh.js); may repeat
 export function encodeView(v) {
   const p = [];
   const enc = (s) => encodeURIComponent(s).replace(/%2C/gi, ',').replace(/%3A/gi, ':').replace(/%2F/gi, '/');
@@ -32,6 +33,7 @@ export function encodeView(v) {
   if (v.show) p.push(`show=${v.show.join(',')}`);
   if (v.derived?.length) p.push(`derived=${v.derived.map(encodeURIComponent).join(',')}`);
   if (v.present) p.push('present=1');
+  for (const m of v.mesh ?? []) p.push(`mesh=${enc(m)}`);
   return p.join('&');
 }
 
@@ -68,10 +70,11 @@ export function decodeView(hash) {
   const derived = derivedSpecs(hash);
   if (derived.length) v.derived = derived;
   if (q.get('present') === '1') v.present = true;
+  if (q.has('mesh')) v.mesh = q.getAll('mesh');
   return v;
 }
 
-const hasView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived'].some((k) => k in v);
+const hasView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'mesh'].some((k) => k in v);
 
 const groupCode = (g) => `${g.item.id}${QUANTITY_CODE[g.quantity] ?? g.quantity}`;
 
@@ -101,6 +104,7 @@ function currentView(store, playhead, { demoHref, fileId, derived, present }) {
   v.show = m.groups.filter((g) => store.isVisible(g.id)).map(groupCode);
   v.derived = derived;
   v.present = present;
+  v.mesh = store.settings.meshLinks;
   return v;
 }
 
@@ -125,6 +129,7 @@ function applyView(v, store, playhead, deriver) {
     store.setVisible(on, true);
   }
   if (v.cam) store.setCamera(v.cam, 'url');
+  if (v.mesh) store.set('meshLinks', v.mesh);
   for (const spec of v.derived ?? []) deriver.add(spec, { reveal: false }).catch(() => null);
 }
 
