@@ -39,10 +39,13 @@ describe('buildModel on a measurement', () => {
     const groupIds = model.groups.map((g) => g.id);
     expect(new Set(groupIds).size).toBe(groupIds.length);
     const names = (k) => model.items.filter((it) => it.file === k).map((it) => it.name);
-    ORDER.forEach((n, k) => expect(names(k)).toEqual(expected.files[n].items));
+    // A force file's one item is its plate (FORCE_PLATE_NAME); a skeleton's are its segments.
+    const plateName = (n) => readFileSync(join(dir, n), 'utf8').match(/^FORCE_PLATE_NAME\t(.*)$/m)[1];
+    ORDER.forEach((n, k) => expect(names(k)).toEqual(expected.files[n].kind === 'force' ? [plateName(n)] : expected.files[n].items));
     expect(model.items.find((it) => it.name === 'HeadFront').id).toBe('m0');
     expect(model.items.find((it) => it.name === 'Pelvis cluster').id).toBe('f2.b0');
     expect(model.items.find((it) => it.name === 'FP1 Fz').id).toBe('f0.c0');
+    expect(model.items.find((it) => it.name === plateName(ORDER[3])).id).toBe('f3.p0');
     expect(model.groups.find((g) => g.item.name === 'FP1 Fz').id).toBe('f0.c0:values');
   });
 

@@ -8,7 +8,7 @@ import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
 import { AXIS } from '../theme.js';
 import { triad } from './shapes.js';
-import { createTrail } from './trails.js';
+import { createTrails } from './trails.js';
 
 const BONE_COLOR = '#dfe6ee';
 
@@ -102,10 +102,12 @@ export function createSkeleton({ items, capture, root, labels, disposables, size
     label.dx = 8;
     label.dy = -8;
     const trailed = parents[item.index] < 0 || !hasChild.has(item.index);
-    const trail = trailed ? createTrail(item.color, trailCapacity, disposables) : null;
-    if (trail) root.add(trail.line);
-    return { item, data, group, label, trail, parent: parents[item.index] };
+    return { item, data, group, label, trailed, rgb: new THREE.Color(item.color), parent: parents[item.index] };
   });
+  // The trailed segments' trails in one draw call (scene/trails.js).
+  const trailedCount = segs.filter((s) => s.trailed).length;
+  const trails = createTrails({ capacity: Math.max(1, trailCapacity * trailedCount), perItem: Math.max(2, trailCapacity), linewidth: 2.5, disposables });
+  root.add(trails.line);
   const byIndex = new Map(segs.map((s) => [s.item.index, s]));
   const bones = boneLines(segs.length, disposables);
   root.add(bones.line);
@@ -115,22 +117,21 @@ export function createSkeleton({ items, capture, root, labels, disposables, size
 
   // Poses at frame i, then the bones between drawn segments; names when settings.labels.
   function update(i, settings, times) {
+    trails.begin();
     for (const s of segs) {
       const { data, group } = s;
       const ok = !!data.tracked[i] && Number.isFinite(data.x[i]) && Number.isFinite(data.quaternion[4 * i]);
       group.visible = ok;
       s.label.visible = ok && settings.labels;
-      if (!ok) {
-        s.trail?.hide();
-        continue;
-      }
+      if (!ok) continue;
       p.set(data.x[i], data.y[i], data.z[i]);
       q.fromArray(data.quaternion, 4 * i).normalize();
       group.matrix.compose(p, q, one);
       group.matrixWorldNeedsUpdate = true;
       s.label.position.copy(p);
-      s.trail?.update(data, times, i, settings.trailSeconds);
+      if (s.trailed) trails.add(data, times, i, settings.trailSeconds, s.rgb);
     }
+    trails.end();
     const out = bones.buf.array;
     let n = 0;
     for (const s of segs) {
