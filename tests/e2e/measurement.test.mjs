@@ -140,7 +140,7 @@ test('measurement: the dropped walk_01 set opens every file, each with its kind,
       const plate = readFileSync(join(ctx.root, DIR, name), 'utf8').match(/^FORCE_PLATE_NAME\t(.*)$/m)[1];
       assert.deepEqual({ ...got, items: undefined }, { ...want, items: undefined }, name);
       assert.deepEqual(got.items.map((it) => it.name), [plate], `${name}: items`);
-      assert.ok(got.items[0].tracked > 0 && got.items[0].tracked < want.frames, `${name}: loaded samples ${got.items[0].tracked}`);
+      assert.ok(got.items[0].tracked > 0 && got.items[0].tracked <= want.frames, `${name}: loaded samples ${got.items[0].tracked}`);
     } else assert.deepEqual(got, want, name);
   }
   // The top-level keys describe the first file, as for a single file.

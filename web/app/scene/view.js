@@ -108,6 +108,7 @@ export function createView(container, { afterRender }) {
     render(); // at once: a resize clears the drawing buffer
   });
   observer.observe(container);
+  if (toolbar) observer.observe(toolbar); // it wraps, or changes in presentation: the offset follows
 
   function dispose() {
     observer.disconnect();

@@ -2,6 +2,8 @@
 // real-time clock. The scene, every plot, the timeline and the URL listen to it; nothing else moves time.
 import { createHub } from './hub.js';
 
+const STALL_MS = 4000;
+
 export const SPEEDS = [0.1, 0.25, 0.5, 0.75, 1, 1.5, 2, 3, 4];
 
 // The last index whose time is <= t (0 when t is before the first frame).
@@ -57,9 +59,16 @@ export function createPlayhead() {
   }
 
   // Real time from the wall clock, not from summed frame intervals: a slow frame (a busy
-  // machine, software WebGL) skips ahead instead of slowing the capture down. A stall longer
-  // than a second (a hidden tab) re-anchors instead of jumping.
+  // machine, software WebGL, the first frame that draws trails) skips ahead instead of slowing
+  // the capture down. A tab coming back into view, or a stall longer than STALL_MS (a frozen
+  // page), re-anchors instead of jumping.
   let anchorWall = 0;
+  let hiddenSince = false; // the tab was hidden since the last frame (no frames were drawn)
+  if (typeof document !== 'undefined') {
+    document.addEventListener('visibilitychange', () => {
+      if (document.hidden) hiddenSince = true;
+    });
+  }
   let anchorTime = 0;
   function anchor(now = performance.now()) {
     anchorWall = now;
@@ -69,7 +78,8 @@ export function createPlayhead() {
   function tick(now) {
     raf = 0;
     if (!playing) return;
-    if (now - last > 1000) anchor(now - 16);
+    if (now - last > STALL_MS || hiddenSince) anchor(now - 16);
+    hiddenSince = false;
     last = now;
     const [t0, t1] = bounds();
     let t = anchorTime + ((now - anchorWall) / 1000) * speed;
