@@ -49,6 +49,13 @@ export function deriveOn(module, capture, spec) {
 // (the C++ sentence: what is wrong in the SPEC and what would be valid), 'LOAD', 'OUT_OF_MEMORY'.
 export async function deriveSeries(capture, spec) {
   if (typeof spec !== 'string') throw new TypeError('deriveSeries() takes a SPEC string, such as "velocity:Drone".');
+  return withModule((module) => deriveOn(module, capture, spec));
+}
+
+// run(module) on this thread's wasm module: a module that cannot load is a 'LOAD' error; a
+// failure inside it other than a CaptureError drops the module (it may be broken) and becomes
+// 'OUT_OF_MEMORY' or the like (fatalError).
+async function withModule(run) {
   let module;
   try {
     module = await loadModule();
@@ -56,7 +63,7 @@ export async function deriveSeries(capture, spec) {
     throw new CaptureError('LOAD', `The WebAssembly module could not be loaded (${e.message}).`, { cause: e });
   }
   try {
-    return deriveOn(module, capture, spec);
+    return run(module);
   } catch (e) {
     if (e instanceof CaptureError) throw e;
     dropModule();
@@ -95,16 +102,5 @@ export async function seriesStatistics(columns, time = null, { begin = 0, end } 
   }
   const stop = Math.max(0, Math.min(length, Math.floor(end ?? length) || 0));
   const start = Math.max(0, Math.min(stop, Math.floor(begin) || 0));
-  let module;
-  try {
-    module = await loadModule();
-  } catch (e) {
-    throw new CaptureError('LOAD', `The WebAssembly module could not be loaded (${e.message}).`, { cause: e });
-  }
-  try {
-    return statisticsOn(module, list, time, start, stop);
-  } catch (err) {
-    dropModule();
-    throw fatalError(err);
-  }
+  return withModule((module) => statisticsOn(module, list, time, start, stop));
 }
