@@ -177,7 +177,8 @@ test('a range dragged on a plot turns Loop on and playback loops over it', async
     window.viewer.seek(t);
     window.viewer.play();
   }, b - 0.2);
-  await page.waitForFunction((t) => window.viewer.state().time < t, b - 0.2, { timeout: 15_000 });
+  // (The seek lands on the frame at or before b - 0.2, so wait for a time near the start.)
+  await page.waitForFunction((t) => window.viewer.state().time < t, a + 1.5, { timeout: 15_000 });
   const wrapped = await state(page);
   await page.evaluate(() => window.viewer.pause());
   assert.equal(wrapped.playing, true, 'playback stopped at the range end');
