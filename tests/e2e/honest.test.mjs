@@ -5,6 +5,7 @@
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { afterOpen } from './open.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name: `honest: ${name}`, fn });
@@ -34,24 +35,7 @@ const notice = (page) =>
   });
 
 // Opens a file through the file input and waits until that open has ended (in `expected`).
-async function openFile(page, file, expected = 'ready') {
-  await page.evaluate(() => {
-    window.__openEnd = null;
-    let loading = false;
-    const obs = new MutationObserver(() => {
-      const s = document.body.dataset.state;
-      if (s === 'loading') loading = true;
-      else if (loading) {
-        window.__openEnd = s;
-        obs.disconnect();
-      }
-    });
-    obs.observe(document.body, { attributes: true, attributeFilter: ['data-state'] });
-  });
-  await page.setInputFiles('#file-input', file);
-  await page.waitForFunction(() => window.__openEnd !== null, null, { timeout: 30_000 });
-  assert.equal(await page.evaluate(() => window.__openEnd), expected);
-}
+const openFile = (page, file, expected = 'ready') => afterOpen(page, () => page.setInputFiles('#file-input', file), expected);
 
 // Drops a file on the page as a user's drag and drop does (a drop event carrying a File).
 async function dropFile(page, path, name) {

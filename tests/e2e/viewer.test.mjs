@@ -9,6 +9,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
+import { afterOpen } from './open.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -48,27 +49,6 @@ async function chooseFile(page, file) {
   await chooser.setFiles(file);
 }
 
-// Runs action (which starts an open) and waits until that open has finished: data-state went to
-// 'loading' and then left it. Waits on state, not on a timeout.
-async function afterOpen(page, action, expected = 'ready') {
-  await page.evaluate(() => {
-    window.__openEnd = null;
-    let loading = false;
-    const obs = new MutationObserver(() => {
-      const s = document.body.dataset.state;
-      if (s === 'loading') loading = true;
-      else if (loading) {
-        window.__openEnd = s;
-        obs.disconnect();
-      }
-    });
-    obs.observe(document.body, { attributes: true, attributeFilter: ['data-state'] });
-  });
-  await action();
-  await page.waitForFunction(() => window.__openEnd !== null, null, { timeout: 30_000 });
-  const state = await page.evaluate(() => window.__openEnd);
-  assert.equal(state, expected, `the open ended in '${state}', expected '${expected}' (${await noticeText(page)})`);
-}
 
 const noticeText = (page) => page.evaluate(() => (document.querySelector('#notice').hidden ? '' : document.querySelector('#notice').textContent.trim()));
 // The first file's summary (its `files` list is checked by measurement.test.mjs).

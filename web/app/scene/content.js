@@ -15,7 +15,7 @@ const SAMPLES_FOR_BOUNDS = 4000; // per item
 export const DEFAULT_BOUNDS = new THREE.Box3(new THREE.Vector3(-1000, -1000, 0), new THREE.Vector3(1000, 1000, 1000));
 
 // Bounds of every tracked position (bodies, markers, segments) and of the force plates, sampled.
-function dataBounds(capture) {
+function dataBounds(capture, nPerMm) {
   const box = new THREE.Box3();
   const point = new THREE.Vector3();
   const items = [...(capture.bodies ?? []), ...(capture.markers ?? []), ...(capture.segments ?? [])];
@@ -30,7 +30,7 @@ function dataBounds(capture) {
       if (Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z)) box.expandByPoint(point.set(x, y, z));
     }
   }
-  return plateBounds(capture, box);
+  return plateBounds(capture, box, nPerMm);
 }
 
 // The parts one file draws (its bodies and markers), each with update(i, settings),
@@ -65,7 +65,7 @@ function fileParts(model, file, ctx) {
   // Skeleton segments and force plates: their position(id, out) is at the last update's sample.
   const kinds = [
     createSkeleton({ ...common, items: own('segment'), size: Math.max(40, ctx.bodySize * 0.12), trailCapacity }),
-    createForcePlates({ ...common, items: own('plate'), overlay: ctx.takeOverlay(own('plate').length > 0), nPerMm: ctx.nPerMm }),
+    createForcePlates({ ...common, items: own('plate'), overlay: file.index === ctx.legendFile ? ctx.overlay : null, nPerMm: ctx.nPerMm }),
   ];
   for (const k of kinds) {
     parts.push({
@@ -87,7 +87,11 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth, over
   scene.add(root);
 
   const box = new THREE.Box3();
-  for (const f of files) box.union(dataBounds(f.capture));
+  // One force scale for every plate of the set (the largest file's), and one legend (the first
+  // force file's): the bounds hold the arrows as drawn.
+  const plateFiles = files.filter((f) => f.capture.forcePlates?.length);
+  const nPerMm = plateFiles.length ? Math.max(...plateFiles.map((f) => forceScale(f.capture))) : undefined;
+  for (const f of files) box.union(dataBounds(f.capture, nPerMm));
   const bounds = box.isEmpty() ? DEFAULT_BOUNDS.clone() : box.clone();
   const grid = buildGrid(bounds, labels, disposables);
   root.add(grid.grid);
@@ -103,21 +107,10 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth, over
   const size = new THREE.Vector3();
   bounds.getSize(size);
   const bodySize = Math.min(1500, Math.max(120, size.length() * 0.36)); // a glyph's size (scene/shapes.js)
-  // One force scale for every plate of the set (the largest file's), and one legend.
-  const scales = files.filter((f) => f.capture.forcePlates?.length).map((f) => forceScale(f.capture));
-  const nPerMm = scales.length ? Math.max(...scales) : undefined;
-  let legendOverlay = overlay;
-  const takeOverlay = (wanted) => {
-    if (!wanted) return null;
-    const o = legendOverlay;
-    legendOverlay = null;
-    return o;
-  };
-  const ctx = { root, labels, disposables, bodySize, viewWidth, dotTexture, nPerMm, takeOverlay };
+  const ctx = { root, labels, disposables, bodySize, viewWidth, dotTexture, nPerMm, overlay, legendFile: plateFiles[0]?.index };
   const parts = files.flatMap((f) => fileParts(model, f, ctx).map((part) => ({ part, file: f.index })));
   const at = (file, i) => model.indexIn(file, i);
-  const base = (p) => (p.file === model.files.findIndex((f) => f.capture === model.capture) ? 0 : 1);
-  const ordered = [...parts].sort((a, b) => base(a) - base(b));
+  const ordered = [...parts].sort((a, b) => (b.file === model.base) - (a.file === model.base)); // the time base's first
   const allBodies = ordered.filter((p) => p.part.bodies).map((p) => p.part.bodies);
   const allMarkers = ordered.filter((p) => p.part.markers).map((p) => p.part.markers);
 

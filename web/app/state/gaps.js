@@ -28,7 +28,7 @@ export function itemGaps(model) {
   const list = { body: c.bodies, marker: c.markers, segment: c.segments };
   for (const it of model.items) {
     // Rows are the time base's: items of a measurement's other files keep their own samples.
-    if (model.files && model.files[it.file]?.capture !== c) continue;
+    if (it.file !== model.base) continue;
     const data = list[it.type]?.[it.index];
     if (data?.tracked) map.set(it.id, runsOfZero(data.tracked));
   }
