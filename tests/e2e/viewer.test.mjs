@@ -402,7 +402,9 @@ test('keyboard: space, arrows, shift+arrows, Home/End, [ ]', async (ctx) => {
   assert.equal((await state(page)).playing, false);
   await page.keyboard.press('Space');
   assert.equal((await state(page)).playing, true);
-  await page.waitForTimeout(300);
+  // On the playhead, not on a fixed wait: the first frames after an open can take a second on
+  // software WebGL (the GPU process warming up).
+  await page.waitForFunction(() => window.viewer.state().frame > 1, null, { timeout: 15_000 });
   await page.keyboard.press('Space');
   const s0 = await state(page);
   assert.equal(s0.playing, false);
@@ -440,30 +442,47 @@ test('keyboard: space, arrows, shift+arrows, Home/End, [ ]', async (ctx) => {
 
 test('playback runs in real time at the chosen speed and loops', async (ctx) => {
   const page = await openPage(ctx);
-  // Time comes from the wall clock: slow frames (software WebGL on a busy machine) skip ahead,
-  // they do not slow the capture down. The tolerance is one slow frame.
+  // Time comes from the wall clock: slow frames (software WebGL on a busy machine, the GPU
+  // process warming up after an open) skip ahead, they do not slow the capture down. Each frame
+  // is checked: the time it shows is the wall time since play() times the speed, to within one
+  // 60 Hz frame, however long the frames themselves took.
   for (const speed of [1, 2]) {
     const t = await page.evaluate(async (speed) => {
       window.viewer.pause();
       window.viewer.seek(1);
-      window.viewer.play();
       document.querySelector('#speed').value = String(speed);
       document.querySelector('#speed').dispatchEvent(new Event('change'));
       const t0 = performance.now();
-      await new Promise((ok) => setTimeout(ok, 1500));
+      window.viewer.play();
+      // Registered after play(): in each frame this runs after the playhead's own callback.
+      const seen = [];
+      await new Promise((ok) => {
+        const f = (now) => {
+          seen.push({ wall: (now - t0) / 1000, time: window.viewer.state().time - 1 });
+          if (now - t0 < 1500 || seen.length < 4) requestAnimationFrame(f);
+          else ok();
+        };
+        requestAnimationFrame(f);
+      });
       const s = window.viewer.state();
       window.viewer.pause();
-      return { advanced: s.time - 1, wall: (performance.now() - t0) / 1000, speed: s.speed };
+      return { seen, speed: s.speed };
     }, speed);
     assert.equal(t.speed, speed);
-    assert.ok(Math.abs(t.advanced - t.wall * speed) < 0.5 * speed, `played ${t.advanced} s in ${t.wall} s at ${speed}x`);
+    const worst = t.seen.reduce((w, x) => (Math.abs(x.time - x.wall * speed) > Math.abs(w.time - w.wall * speed) ? x : w));
+    const end = t.seen[t.seen.length - 1];
+    assert.ok(end.time > 1.4 * speed, `played only ${end.time} s in ${end.wall} s at ${speed}x`);
+    assert.ok(Math.abs(worst.time - worst.wall * speed) < 0.02 * speed + 0.02, `showed ${worst.time} s at ${worst.wall} s of wall time at ${speed}x`);
   }
   // Loop: the end wraps to the start.
   await page.click('#loop');
   const wrapped = await page.evaluate(async () => {
     window.viewer.seek(15.9);
     window.viewer.play();
-    await new Promise((ok) => setTimeout(ok, 500));
+    const t0 = performance.now();
+    // Until the wrap, or 10 s: a slow first frame must not fail the test.
+    while (window.viewer.state().time >= 15.9 && performance.now() - t0 < 10_000) await new Promise((ok) => setTimeout(ok, 50));
+    await new Promise((ok) => requestAnimationFrame(ok));
     const s = window.viewer.state();
     window.viewer.pause();
     return s;

@@ -82,7 +82,8 @@ export function createPlayhead() {
     hiddenSince = false;
     last = now;
     const [t0, t1] = bounds();
-    let t = anchorTime + ((now - anchorWall) / 1000) * speed;
+    // max: the first frame's timestamp can be a few ms before play() (the frame began earlier).
+    let t = anchorTime + (Math.max(0, now - anchorWall) / 1000) * speed;
     if (t > t1) {
       if (loop && t1 > t0) {
         t = t0 + ((t - t0) % (t1 - t0));
