@@ -39,6 +39,7 @@ ln -sfn /usr/include/eigen3/Eigen "$deps/Eigen"
 
 emcmake cmake -S . -B build/wasm -DCMAKE_BUILD_TYPE=Release \
   -DFAST_FLOAT_INCLUDE_DIR="$PWD/$deps" -DSIXDOF_EIGEN_INCLUDE_DIR="$PWD/$deps" -DSIXDOF_TESTS=OFF
-cmake --build build/wasm --parallel
+# As many compilers as cores: a bare --parallel starts one per source file (15 on 2 cores).
+cmake --build build/wasm --parallel "$(nproc)"
 touch "${outputs[@]}" # cmake may find nothing to relink; the outputs are now as new as the sources
 ls -l "${outputs[@]}"
