@@ -160,6 +160,7 @@ int cmd_derive(const std::vector<std::string>& args) {
   if (path.empty() || specs.empty()) return derive_usage();
   Capture c;
   if (int rc = read_capture(path, &c)) return rc;
+  an::append_segment_bodies(&c);  // a skeleton export's segments derive as bodies
   std::vector<an::Derived> derived;
   for (const std::string& spec : specs) {
     an::DeriveResult r = an::derive(c, spec);

@@ -132,5 +132,37 @@ TEST(AnalysisRotation, RotationVectorsMatchAngleAxis) {
   }
 }
 
+
+// A segment's quaternion (QX QY QZ QW, scalar last) as the column-major matrix: 90 degrees about
+// each axis by hand (the first column is where the segment's x axis points in the lab).
+TEST(AnalysisSegments, QuaternionAsColumnMajorRotation) {
+  const double h = std::sqrt(0.5);
+  Segment s;
+  s.name = "LeftFoot";
+  const double q[4][4] = {{0, 0, h, h}, {h, 0, 0, h}, {0, h, 0, h}, {0, 0, 0, 0}};
+  s.quaternion.resize(16);
+  for (int i = 0; i < 16; ++i) s.quaternion[i] = q[i / 4][i % 4];
+  for (Array<double>* a : {&s.x, &s.y, &s.z}) {
+    a->resize(4);
+    for (int i = 0; i < 4; ++i) (*a)[i] = 10.0 * i;
+  }
+  s.tracked.resize(4);
+  for (int i = 0; i < 4; ++i) s.tracked[i] = 1;
+  const Body b = segment_as_body(s);
+  EXPECT_EQ(b.name, "LeftFoot");
+  const double want[3][9] = {
+      {0, 1, 0, -1, 0, 0, 0, 0, 1},  // about z: x -> y, y -> -x
+      {1, 0, 0, 0, 0, 1, 0, -1, 0},  // about x: y -> z, z -> -y
+      {0, 0, -1, 0, 1, 0, 1, 0, 0},  // about y: z -> x, x -> -z
+  };
+  for (int f = 0; f < 3; ++f) {
+    EXPECT_EQ(b.tracked[f], 1);
+    for (int k = 0; k < 9; ++k) EXPECT_NEAR(b.rotation[9 * f + k], want[f][k], 1e-15) << "frame " << f << " entry " << k;
+    EXPECT_EQ(b.x[f], 10.0 * f);
+  }
+  // A zero quaternion is no rotation: untracked, NaN.
+  EXPECT_EQ(b.tracked[3], 0);
+  EXPECT_TRUE(std::isnan(b.rotation[27]));
+}
 }  // namespace
 }  // namespace sixdof::analysis

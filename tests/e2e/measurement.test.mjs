@@ -4,6 +4,7 @@
 // Expected values come from the fixtures themselves (their rows, read here) and from their
 // expected.json and README (written by make_measurement.py), never from the viewer's own code.
 import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 
@@ -256,4 +257,47 @@ test('measurement: ?url=A&url=B opens a hosted set, and its Copy link reopens al
   assert.equal(await page2.evaluate(() => window.viewer.state().frame), 1);
   assert.deepEqual(page.problems, []);
   assert.deepEqual(page2.problems, []);
+});
+
+// `sixdof derive FILE SPEC` (the native CLI): the SPEC's columns as numbers (NaN where empty).
+function cliColumns(ctx, path, spec) {
+  const lines = execFileSync(join(ctx.root, 'build/native/sixdof'), ['derive', join(ctx.root, DIR, path), spec], { encoding: 'utf8' }).trim().split('\n');
+  const header = lines[0].split(',');
+  const rows = lines.slice(1).map((l) => l.split(','));
+  return Object.fromEntries(header.map((h, k) => [h, rows.map((r) => (r[k] === '' ? NaN : Number(r[k])))]));
+}
+
+test('measurement: a derived series of a segment runs on the skeleton file; statistics of the 500 Hz analog file use its own time', async (ctx) => {
+  const page = await openPage(ctx);
+  await drop(page, ctx, SET);
+  assert.equal((await summary(page)).files.length, SET.length);
+  // LeftFoot is a segment of walk_01_s_Walker.tsv, not of the time base (walk_01.tsv).
+  const r = await page.evaluate(async () => {
+    const d = await window.viewer.derive('velocity:LeftFoot');
+    return { columns: d.columns, values: d.values.map((a) => Array.from(a, (v) => (Number.isNaN(v) ? null : v))) };
+  });
+  const cli = cliColumns(ctx, 'walk_01_s_Walker.tsv', 'velocity:LeftFoot');
+  r.columns.forEach((c, k) => {
+    assert.equal(r.values[k].length, cli[c].length, `${c}: ${r.values[k].length} values, the CLI wrote ${cli[c].length}`);
+    cli[c].forEach((want, i) => {
+      if (Number.isNaN(want)) assert.equal(r.values[k][i], null, `${c}[${i}]`);
+      else assert.ok(Math.abs(r.values[k][i] - want) <= 1e-9 * Math.max(1, Math.abs(want)), `${c}[${i}]: ${r.values[k][i]} vs ${want}`);
+    });
+  });
+  assert.ok(await page.locator('.plot-card[data-group="derived:velocity:LeftFoot"]').count(), 'no plot card for the segment velocity');
+  // Items of two files in one SPEC: refused with a sentence naming both files; the set stays open.
+  const err = await page.evaluate(() => window.viewer.derive('distance:HeadFront:LeftFoot').then(() => '', (e) => e.message));
+  assert.match(err, /HeadFront \(walk_01\.tsv\), LeftFoot \(walk_01_s_Walker\.tsv\)/);
+  assert.equal((await summary(page)).files.length, SET.length);
+  // The analog channel's statistics over 0.2-0.4 s: its own 500 Hz samples, from its rows.
+  const { header, rows } = table(ctx, 'walk_01_a.tsv');
+  const col = header.indexOf('FP1 Fz');
+  const inRange = rows.filter((row) => row[1] >= 0.2 - 1e-9 && row[1] <= 0.4 + 1e-9).map((row) => row[col]);
+  await page.evaluate(() => window.viewer.setRange(0.2, 0.4));
+  const st = await page.evaluate(() => window.viewer.stats('FP1 Fz'));
+  assert.equal(st.frames, inRange.length);
+  const mean = inRange.reduce((a, b) => a + b, 0) / inRange.length;
+  assert.ok(Math.abs(st.series[0].mean - mean) < 1e-9, `mean ${st.series[0].mean} vs ${mean}`);
+  assert.equal(st.series[0].max, Math.max(...inRange));
+  assert.deepEqual(page.problems, []);
 });

@@ -7,6 +7,7 @@ import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { openCaptures, parseCapture } from '../../web/lib/index.js';
 import { baseFile, buildModel } from '../../web/app/state/model.js';
+import { specFile } from '../../web/app/state/derived.js';
 import { dataDir } from './helpers.js';
 
 const dir = join(dataDir, 'measurement');
@@ -62,6 +63,30 @@ describe('buildModel on a measurement', () => {
     }
     // sampleAt: any time, nearest sample (expected.json's probes between frames too).
     for (const p of expected.mapping) expect(model.sampleAt(0, p.time)).toBe(p.analog.index);
+  });
+});
+
+describe('specFile: the file of a measurement a derived SPEC runs on', () => {
+  let model;
+  beforeAll(async () => {
+    const names = ['walk_01.tsv', 'walk_01_6D.tsv', 'walk_01_s_Walker.tsv'];
+    const set = await openCaptures(names.map(file));
+    const captures = set.files.map((f) => f.capture);
+    model = buildModel(captures[baseFile(captures)], { name: set.name, source: null, sources: [] }, set);
+  });
+
+  it('is the file holding every item the SPEC names; other parts are options', () => {
+    expect(specFile(model, 'velocity:HeadFront:6')).toBe(0);
+    expect(specFile(model, 'distance:HeadFront:Chest')).toBe(0);
+    expect(specFile(model, 'angvel:Headband:local')).toBe(1);
+    expect(specFile(model, 'relative:Pelvis cluster:Headband:ZYX')).toBe(1);
+    expect(specFile(model, 'velocity:LeftFoot')).toBe(2);
+    // No name at all: the time base (deriveSeries then names what is unknown).
+    expect(specFile(model, 'velocity:Nobody')).toBe(0);
+  });
+
+  it('refuses items of two files with a sentence naming them', () => {
+    expect(() => specFile(model, 'distance:HeadFront:LeftFoot')).toThrow(/HeadFront \(walk_01\.tsv\), LeftFoot \(walk_01_s_Walker\.tsv\)/);
   });
 });
 

@@ -52,6 +52,13 @@ Array<double> quaternions(const Rotations& rotations);
 // Rotation vectors (axis * angle, radians, angle in [0, pi]) per frame; NaN where !valid.
 Array<double> rotation_vectors(const Rotations& rotations);
 
+// A skeleton segment as a body (its name, position, tracked, and the rotation of its quaternion,
+// column-major as Rot[]; angles all NaN, so no convention of its own; no residual): every SPEC that takes a body takes it then. A
+// frame whose quaternion is zero or not finite is untracked.
+Body segment_as_body(const Segment& segment);
+// Appends every segment of `capture` to its bodies, as segment_as_body makes them.
+void append_segment_bodies(Capture* capture);
+
 // ---- Euler / Cardan angles --------------------------------------------------------------------
 
 // A sequence as SciPy's Rotation.as_euler names it: "XYZ" intrinsic (R = Rx(a) Ry(b) Rz(c)),

@@ -1,5 +1,6 @@
 // Derived series: deriveSeries (web/lib: the C++ analysis, in the wasm) on the open capture for a
-// SPEC ("velocity:aircraft:10"), kept in the store and plotted after the file's own groups.
+// SPEC ("velocity:aircraft:10"), kept in the store and plotted after the file's own groups. Of a
+// measurement, on the file that holds the items the SPEC names (specFile), on that file's time.
 // createDeriver().add(spec) is the one path for window.viewer.derive, the Add form and a link.
 import { deriveSeries } from '../../lib/index.js';
 import { ANGLE_COLORS, AXIS, paletteColor } from '../theme.js';
@@ -8,6 +9,21 @@ import { withSegmentsAsBodies } from './model-kinds.js';
 const AXIS_COLORS = [AXIS.x, AXIS.y, AXIS.z];
 
 export const derivedGroupId = (spec) => `derived:${spec}`;
+
+const NAMED_TYPES = new Set(['body', 'segment', 'marker']);
+
+// The index of the file of `model` whose items a SPEC names: the first, time base first, holding
+// every part of the SPEC that names a body, segment or marker of any file (the other parts are
+// options: a cutoff, a sequence). Throws a sentence when the names are in different files.
+export function specFile(model, spec) {
+  const names = model.files.map((f) => new Set(model.items.filter((it) => it.file === f.index && NAMED_TYPES.has(it.type) && it.name).map((it) => it.name)));
+  const named = String(spec).split(':').slice(1).filter((p) => names.some((s) => s.has(p)));
+  const order = [model.base, ...model.files.map((f) => f.index).filter((k) => k !== model.base)];
+  const k = order.find((f) => named.every((p) => names[f].has(p)));
+  if (k !== undefined) return k;
+  const where = named.map((p) => `${p} (${model.files[names.findIndex((s) => s.has(p))].name})`).join(', ');
+  throw new Error(`The items of “${spec}” are in different files of the measurement: ${where}. A derived series takes its items from one file.`);
+}
 
 // The part of a column name after its SPEC ("velocity:aircraft x" -> "x"); a one-column SPEC's
 // column (named as the SPEC) by its kind ("distance:P:Q" -> "distance"); the whole name else.
@@ -47,7 +63,7 @@ export function derivedGroup(result, index) {
     title: '', // the label says what it is, unit included
     unit: UNITS[kind] ?? '',
     spec: result.spec,
-    item: { id: `d${index}`, label: result.label, color: paletteColor(index) },
+    item: { id: `d${index}`, label: result.label, color: paletteColor(index), file: result.file }, // file: undefined = the time base
     series: result.columns.map((c, k) => ({
       label: columnLabel(result.spec, c),
       values: result.values[k],
@@ -74,7 +90,10 @@ export function createDeriver({ store, notice }) {
       .then(() => {
         const shown = store.derived.find((d) => d.spec === spec);
         fresh = !shown;
-        return shown ?? deriveSeries(withSegmentsAsBodies(model.capture), spec); // segments as bodies
+        if (shown) return shown;
+        const file = specFile(model, spec);
+        // Segments derive as bodies.
+        return deriveSeries(withSegmentsAsBodies(model.files[file].capture), spec).then((r) => Object.assign(r, { file }));
       })
       .then(
         (result) => {

@@ -17,13 +17,14 @@ function frameSpan(times, range) {
   return [a, b];
 }
 
-// The derived columns: header names, and the cells of frame i (each led by a comma).
-function derivedColumns(derived) {
-  const cols = derived.flatMap((d) => d.columns.map((name, k) => ({ name, values: d.values[k] })));
+// The derived columns: header names, and the cells of the time base's frame i (each led by a
+// comma); a series of another file of a measurement gives its sample nearest that frame's time.
+function derivedColumns(derived, model) {
+  const cols = derived.flatMap((d) => d.columns.map((name, k) => ({ name, values: d.values[k], file: d.file ?? model.base })));
   return {
     any: cols.length > 0,
     header: cols.map((c) => field(c.name)),
-    cells: (i) => cols.map((c) => `,${num(c.values[i])}`).join(''),
+    cells: (i) => cols.map((c) => `,${num(c.values[c.file === model.base ? i : model.indexIn(c.file, i)])}`).join(''),
   };
 }
 
@@ -81,7 +82,7 @@ export function captureCsv(model, isVisible, range, derived = []) {
   const span = frameSpan(c.time, range);
   const out = [];
   const shown = (item, q) => item.groups.some((g) => g.quantity === q && isVisible(g.id));
-  const extra = derivedColumns(derived);
+  const extra = derivedColumns(derived, model);
   if (model.items.some((it) => it.type === 'body')) bodyRows(c, model, isVisible, shown, span, extra, out);
   else if (model.items.some((it) => it.type === 'marker')) markerRows(c, model, shown, span, extra, out);
   else {

@@ -128,8 +128,8 @@ export function createDeriveForm({ store, deriver }) {
 
   store.on('capture', (m) => {
     // Items named in the file only: a SPEC names its items as the file does. Of a measurement,
-    // the time base file's (state/derived.js derives on that capture).
-    usable = m.items.filter((it) => ['body', 'segment', 'marker'].includes(it.type) && it.name && it.name.trim() && it.file === m.base);
+    // every file's (state/derived.js derives on the file holding them; items of two files refused).
+    usable = m.items.filter((it) => ['body', 'segment', 'marker'].includes(it.type) && it.name && it.name.trim());
     const bodies = usable.some((it) => it.type !== 'marker'); // segments derive as bodies
     for (const o of kind.control.options) o.disabled = !bodies && KINDS.find((k) => k.kind === o.value).bodies;
     if (kind.control.selectedOptions[0]?.disabled) kind.control.value = 'velocity';

@@ -46,7 +46,7 @@ function findGroup(store, key, quantity) {
 
 // { title, unit, range, series: [{ label, ...SeriesStatistics }] } of one group over the range.
 async function groupStats(model, group, range) {
-  const time = model.capture.time;
+  const time = model.files[group.item?.file ?? model.base]?.time ?? model.capture.time; // the series' own file's
   const [begin, end] = rangeFrames(time, range);
   const stats = await seriesStatistics(group.series.map((s) => s.values), time, { begin, end });
   const title = group.quantity === 'derived' ? group.item.label : `${group.item.label}, ${group.title || group.quantity}`;
