@@ -12,6 +12,7 @@ import { fileURLToPath } from 'node:url';
 import { benchCaptures } from './data.mjs';
 import { SOFTWARE_WEBGL_ARGS, launchChromium } from '../../scripts/chromium.mjs';
 import { startViewer } from './server.mjs';
+import { markFlag, perFrame, sampleProcs } from './procs.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const args = process.argv.slice(2);
@@ -23,8 +24,17 @@ const VIEWPORT = { width: 1280, height: 800 };
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
-// In the page: animation frames over `ms`: { fps, longest } (ms).
-function frames(page, ms) {
+const MARK = markFlag();
+
+// Animation frames over `ms` and what each cost the GPU process and the renderer:
+// { fps, longest (ms), cost: { gpu, renderer (CPU ms per frame), gpuFaults } or null }.
+async function frames(page, ms) {
+  const before = sampleProcs(MARK);
+  const r = await framesIn(page, ms);
+  return { ...r, cost: perFrame(before, sampleProcs(MARK), r.count) };
+}
+
+function framesIn(page, ms) {
   return page.evaluate(
     (ms) =>
       new Promise((ok) => {
@@ -35,7 +45,7 @@ function frames(page, ms) {
           if (!t0) t0 = last = t;
           else d.push(t - last), (last = t);
           if (t - t0 < ms) requestAnimationFrame(f);
-          else ok({ fps: (d.length / (last - t0)) * 1000, longest: Math.max(...d) });
+          else ok({ fps: (d.length / (last - t0)) * 1000, longest: Math.max(...d), count: d.length });
         });
       }),
     ms,
@@ -53,7 +63,13 @@ async function floor(browser, base, size) {
   const runs = [];
   for (let r = 0; r < RUNS; r++) runs.push(await frames(page, SECONDS * 1000));
   await page.close();
-  return { fps: median(runs.map((x) => x.fps)), longest: median(runs.map((x) => x.longest)) };
+  return { fps: median(runs.map((x) => x.fps)), longest: median(runs.map((x) => x.longest)), cost: medianCost(runs) };
+}
+
+// The median of each cost over runs, or null without /proc.
+function medianCost(runs) {
+  if (runs.some((r) => !r.cost)) return null;
+  return Object.fromEntries(Object.keys(runs[0].cost).map((k) => [k, median(runs.map((r) => r.cost[k]))]));
 }
 
 // Opens `file` through the file input (or the demo when null), plays it with trails, zooms.
@@ -103,13 +119,13 @@ async function viewer(browser, base, file, trail) {
     return { w: c.clientWidth, h: c.clientHeight };
   });
   await page.close();
-  return { fps: median(runs.map((x) => x.fps)), longest: median(runs.map((x) => x.longest)), zoom: median(zooms), open, afterLongest: after.longest, programsFirst, stats, size };
+  return { fps: median(runs.map((x) => x.fps)), longest: median(runs.map((x) => x.longest)), cost: medianCost(runs), zoom: median(zooms), open, afterLongest: after.longest, programsFirst, stats, size };
 }
 
 async function main() {
   const caps = await benchCaptures(root, { cli: process.env.SIXDOF_CLI || join(root, 'build/native/sixdof'), bigMb: Number(opt('--mb', 200)) });
   const server = await startViewer(resolve(opt('--tree', root)), { dev: args.includes('--dev') });
-  const browser = await launchChromium({ args: SOFTWARE_WEBGL_ARGS });
+  const browser = await launchChromium({ args: [...SOFTWARE_WEBGL_ARGS, MARK] });
   const f2 = (v) => (v == null ? '-' : v.toFixed(2));
   const f0 = (v) => (v == null ? '-' : v.toFixed(0));
   try {
@@ -131,6 +147,11 @@ async function main() {
           (v.stats ? `  programs ${v.programsFirst}->${v.stats.programs}, draw calls ${v.stats.calls}` : '') +
           `  canvas ${v.size.w}x${v.size.h}`,
       );
+      if (v.cost && fl.cost)
+        console.log(
+          `${''.padEnd(30)} CPU per frame: GPU process ${f0(v.cost.gpu)} ms (floor ${f0(fl.cost.gpu)}, ratio ${f2(v.cost.gpu / fl.cost.gpu)}),` +
+            ` renderer ${f0(v.cost.renderer)} ms (floor ${f0(fl.cost.renderer)}); GPU process page faults ${f0(v.cost.gpuFaults)} (floor ${f0(fl.cost.gpuFaults)})`,
+        );
     }
   } finally {
     await browser.close().catch(() => {});
