@@ -301,3 +301,26 @@ test('measurement: a derived series of a segment runs on the skeleton file; stat
   assert.equal(st.series[0].max, Math.max(...inRange));
   assert.deepEqual(page.problems, []);
 });
+
+test("measurement: a mesh dropped onto the row of another file's body is attached to it", async (ctx) => {
+  const page = await openPage(ctx);
+  await drop(page, ctx, SET);
+  const id = await page.evaluate(() => window.viewer.summary().files[1].items[0].name);
+  assert.equal(id, 'Pelvis cluster');
+  await page.click('#tab-channels');
+  // The 6D file's first body: f1.b0 (the time base, walk_01.tsv, has no bodies).
+  const row = page.locator('#panel-channels [data-item-id="f1.b0"]').first();
+  await row.waitFor({ timeout: 10_000 });
+  const stl = readFileSync(join(ctx.root, 'tests/data/meshes/cube-600mm.stl')).toString('base64');
+  const dt = await page.evaluateHandle((b64) => {
+    const d = new DataTransfer();
+    d.items.add(new File([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], 'cube-600mm.stl'));
+    return d;
+  }, stl);
+  await row.dispatchEvent('dragover', { dataTransfer: dt });
+  await row.dispatchEvent('drop', { dataTransfer: dt });
+  await page.waitForFunction(() => window.viewer.sceneStats()?.glyphs?.['f1.b0']?.mesh === true, null, { timeout: 20_000 });
+  // Not opened as a capture: the set is still open.
+  assert.equal((await summary(page)).files.length, SET.length);
+  assert.deepEqual(page.problems, []);
+});

@@ -140,8 +140,13 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth, over
       setGlyph: (id, kind) => allBodies.some((b) => b.setGlyph(id, kind)),
       setMesh: (id, object) => allBodies.some((b) => b.setMesh(id, object)),
     },
-    // For tests and the benchmark: the time base file's bodies and markers (bodies.js, markers.js).
-    describe: () => ({ ...allBodies[0].describe(), markers: allMarkers[0]?.describe() ?? null }),
+    // For tests and the benchmark: the time base file's bodies and markers (bodies.js, markers.js),
+    // with the glyphs of every file's bodies.
+    describe: () => ({
+      ...allBodies[0].describe(),
+      glyphs: Object.assign({}, ...allBodies.map((b) => b.describe().glyphs)),
+      markers: allMarkers[0]?.describe() ?? null,
+    }),
     detach: () => scene.remove(root),
     dispose() {
       scene.remove(root);

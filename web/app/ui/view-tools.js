@@ -25,9 +25,13 @@ function shapeSelect(scene) {
 }
 
 // Drops of a mesh file (glTF/GLB, OBJ, STL) on a body's row ([data-item-id] in #panel-channels).
-function installMeshDrop(panel, { scene, notice }) {
+// A body of any file of a measurement ('b0', 'f1.b0').
+function installMeshDrop(panel, { store, scene, notice }) {
   if (!panel) return;
-  const bodyRow = (e) => e.target.closest?.('[data-item-id^="b"]');
+  const bodyRow = (e) => {
+    const row = e.target.closest?.('[data-item-id]');
+    return row && store.model?.items.some((it) => it.id === row.dataset.itemId && it.type === 'body') ? row : null;
+  };
   panel.addEventListener('dragover', (e) => {
     const row = bodyRow(e);
     if (row) row.classList.add('mesh-drop');
@@ -55,7 +59,7 @@ export function createViewTools({ store, scene, notice }) {
     const followed = bodies().find((b) => b.id === store.settings.follow);
     for (const b of followed ? [followed] : bodies()) scene.setGlyph(b.id, shape.select.value);
   });
-  installMeshDrop($('#panel-channels'), { scene, notice });
+  installMeshDrop($('#panel-channels'), { store, scene, notice });
   store.on('capture', (model) => {
     follow.replaceChildren();
     const none = document.createElement('option');
