@@ -5,7 +5,8 @@
 // expected.json and README (written by make_measurement.py), never from the viewer's own code.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
 export const tests = [];
@@ -322,5 +323,43 @@ test("measurement: a mesh dropped onto the row of another file's body is attache
   await page.waitForFunction(() => window.viewer.sceneStats()?.glyphs?.['f1.b0']?.mesh === true, null, { timeout: 20_000 });
   // Not opened as a capture: the set is still open.
   assert.equal((await summary(page)).files.length, SET.length);
+  assert.deepEqual(page.problems, []);
+});
+
+test('measurement: CSV export writes one CSV per file, each equal to `sixdof convert` of that file', async (ctx) => {
+  const page = await openPage(ctx);
+  await drop(page, ctx, SET);
+  await page.click('#tab-channels');
+  await page.click('#panel-channels .channel-tools button:text-is("All")');
+  const downloads = [];
+  page.on('download', (d) => downloads.push(d));
+  await page.click('#export-button');
+  await page.click('[data-export="csv"]');
+  await page.waitForFunction(() => /CSV files/.test(document.querySelector('#toast')?.textContent ?? ''), null, { timeout: 30_000 });
+  const deadline = Date.now() + 20_000;
+  while (downloads.length < SET.length && Date.now() < deadline) await page.waitForTimeout(100);
+  const names = downloads.map((d) => d.suggestedFilename()).sort();
+  assert.deepEqual(names, SET.map((n) => n.replace(/\.tsv$/, '.csv')).sort());
+  const dir = mkdtempSync(join(tmpdir(), 'sixdof-set-csv-'));
+  try {
+    for (const d of downloads) {
+      const path = join(dir, d.suggestedFilename());
+      await d.saveAs(path);
+      const ref = join(dir, `cli-${d.suggestedFilename()}`);
+      execFileSync(join(ctx.root, 'build/native/sixdof'), ['convert', join(ctx.root, DIR, d.suggestedFilename().replace(/\.csv$/, '.tsv')), '-o', ref]);
+      const a = readFileSync(path, 'utf8').trim().split('\n');
+      const b = readFileSync(ref, 'utf8').trim().split('\n');
+      assert.equal(a[0], b[0], `${d.suggestedFilename()}: headers differ`);
+      assert.equal(a.length, b.length, `${d.suggestedFilename()}: ${a.length} lines, the CLI wrote ${b.length}`);
+      for (let i = 1; i < a.length; i++) {
+        if (a[i] === b[i]) continue;
+        const fa = a[i].split(',');
+        const fb = b[i].split(',');
+        fa.forEach((x, k) => assert.ok(x === fb[k] || Object.is(Number(x), Number(fb[k])), `${d.suggestedFilename()} line ${i + 1}, field ${k + 1}: ${x} vs ${fb[k]}`));
+      }
+    }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
   assert.deepEqual(page.problems, []);
 });

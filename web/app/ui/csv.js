@@ -17,14 +17,13 @@ function frameSpan(times, range) {
   return [a, b];
 }
 
-// The derived columns: header names, and the cells of the time base's frame i (each led by a
-// comma); a series of another file of a measurement gives its sample nearest that frame's time.
-function derivedColumns(derived, model) {
-  const cols = derived.flatMap((d) => d.columns.map((name, k) => ({ name, values: d.values[k], file: d.file ?? model.base })));
+// The derived columns: header names, and the cells of frame i (each led by a comma).
+function derivedColumns(derived) {
+  const cols = derived.flatMap((d) => d.columns.map((name, k) => ({ name, values: d.values[k] })));
   return {
     any: cols.length > 0,
     header: cols.map((c) => field(c.name)),
-    cells: (i) => cols.map((c) => `,${num(c.values[c.file === model.base ? i : model.indexIn(c.file, i)])}`).join(''),
+    cells: (i) => cols.map((c) => `,${num(c.values[i])}`).join(''),
   };
 }
 
@@ -76,13 +75,14 @@ function markerRows(c, model, shown, span, extra, out) {
   }
 }
 
-// derived: the store's derived series (deriveSeries results), in order.
+// One file's CSV. model: { capture, items } (a single file's model, or one file of a measurement:
+// measurementCsvs); derived: the store's derived series (deriveSeries results) on that file.
 export function captureCsv(model, isVisible, range, derived = []) {
   const c = model.capture;
   const span = frameSpan(c.time, range);
   const out = [];
   const shown = (item, q) => item.groups.some((g) => g.quantity === q && isVisible(g.id));
-  const extra = derivedColumns(derived, model);
+  const extra = derivedColumns(derived);
   if (model.items.some((it) => it.type === 'body')) bodyRows(c, model, isVisible, shown, span, extra, out);
   else if (model.items.some((it) => it.type === 'marker')) markerRows(c, model, shown, span, extra, out);
   else {
@@ -96,4 +96,16 @@ export function captureCsv(model, isVisible, range, derived = []) {
     }
   }
   return out.join('\n') + '\n';
+}
+
+// A measurement's CSVs: one per file with a shown item or a derived series, each as that file
+// exported alone (its own rows, rate and frame numbers; the range on the shared time), its
+// derived series beside it. [{ file (model.files entry), text }]
+export function measurementCsvs(model, isVisible, range, derived = []) {
+  return model.files.flatMap((f) => {
+    const items = model.items.filter((it) => it.file === f.index);
+    const own = derived.filter((d) => (d.file ?? model.base) === f.index);
+    if (!own.length && !items.some((it) => it.groups.some((g) => isVisible(g.id)))) return [];
+    return [{ file: f, text: captureCsv({ capture: f.capture, items }, isVisible, range, own) }];
+  });
 }

@@ -1,7 +1,7 @@
 // The Export menu: CSV of the range and the visible channels (ui/csv.js), PNG of the 3D view and
 // of the plots (asked of the scene and the plots), video of the 3D view over the range: frame by
 // frame at capture time (ui/video-dialog.js), or recorded in real time where WebCodecs is absent.
-import { captureCsv } from './csv.js';
+import { captureCsv, measurementCsvs } from './csv.js';
 import { canEncodeFrames, createVideoDialog } from './video-dialog.js';
 
 export function download(blob, name) {
@@ -85,6 +85,14 @@ export function createExport({ button, menu, store, playhead, scene, plots, toas
   const actions = {
     csv: async () => {
       const m = store.model;
+      if (m.files.length > 1) {
+        // A measurement: a CSV per file with anything shown, named after the file.
+        const csvs = measurementCsvs(m, store.isVisible, playhead.range, store.derived);
+        if (!csvs.length) throw new Error('Nothing is shown: show a channel or add a derived series, then export.');
+        for (const { file, text } of csvs) download(new Blob([text], { type: 'text/csv' }), `${file.name.replace(/\.[^.]+$/, '')}${rangeTag()}.csv`);
+        toast.show(csvs.length === 1 ? '1 CSV file' : `${csvs.length} CSV files, one per file of the measurement`);
+        return;
+      }
       const text = captureCsv(m, store.isVisible, playhead.range, store.derived);
       download(new Blob([text], { type: 'text/csv' }), `${base()}${rangeTag()}.csv`);
     },
