@@ -34,7 +34,7 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .function("_take", &JsReader::take);
   using sixdof::wasm::JsAnalysis;
   emscripten::class_<JsAnalysis>("_Analysis")
-      .constructor<emscripten::val, emscripten::val, double, double>()
+      .constructor<emscripten::val, emscripten::val, emscripten::val, double, double>()
       .function("_prepare", &JsAnalysis::prepare)
       .function("_run", &JsAnalysis::run)
       .function("_release", &JsAnalysis::release);

@@ -39,11 +39,13 @@ val entry(val p, val v) {
 
 }  // namespace
 
-JsAnalysis::JsAnalysis(val body_names, val marker_names, double frames, double frequency)
-    : frames_(frames > 0 && frames < 9e15 ? static_cast<size_t>(frames) : 0) {
-  const unsigned nb = body_names["length"].as<unsigned>();
-  capture_.bodies.resize(nb);
-  for (unsigned i = 0; i < nb; ++i) capture_.bodies[i].name = body_names[i].as<std::string>();
+JsAnalysis::JsAnalysis(val body_names, val marker_names, val segment_names, double frames, double frequency)
+    : bodies_(body_names["length"].as<unsigned>()), frames_(frames > 0 && frames < 9e15 ? static_cast<size_t>(frames) : 0) {
+  const unsigned ns = segment_names["length"].as<unsigned>();
+  capture_.bodies.resize(bodies_ + ns);
+  capture_.segments.resize(ns);
+  for (unsigned i = 0; i < bodies_; ++i) capture_.bodies[i].name = body_names[i].as<std::string>();
+  for (unsigned i = 0; i < ns; ++i) capture_.bodies[bodies_ + i].name = capture_.segments[i].name = segment_names[i].as<std::string>();
   const unsigned nm = marker_names["length"].as<unsigned>();
   capture_.markers.resize(nm);
   for (unsigned i = 0; i < nm; ++i) capture_.markers[i].name = marker_names[i].as<std::string>();
@@ -62,6 +64,15 @@ val JsAnalysis::prepare(const std::string& spec) {
   const size_t n = frames_;
   // Every buffer first, then the views: an allocation may grow the heap and detach a view.
   for (const ItemUse& u : uses_.bodies) {
+    if (u.index >= bodies_) {  // a segment: its pose, from which run() makes the body
+      Segment& s = capture_.segments[u.index - bodies_];
+      allocate(&s.x, n);
+      allocate(&s.y, n);
+      allocate(&s.z, n);
+      allocate(&s.quaternion, 4 * n);
+      allocate(&s.tracked, n);
+      continue;
+    }
     Body& b = capture_.bodies[u.index];
     if (u.what & kUseX) allocate(&b.x, n);
     if (u.what & kUseY) allocate(&b.y, n);
@@ -94,6 +105,9 @@ val JsAnalysis::prepare(const std::string& spec) {
 }
 
 val JsAnalysis::run(const std::string& spec) {
+  for (const analysis::ItemUse& u : uses_.bodies) {
+    if (u.index >= bodies_) capture_.bodies[u.index] = analysis::segment_as_body(capture_.segments[u.index - bodies_]);
+  }
   result_ = analysis::derive(capture_, spec, frames_);
   const analysis::Derived& d = result_.derived;
   val out = val::object();
@@ -126,6 +140,13 @@ void JsAnalysis::release() {
     m.y = Array<double>();
     m.z = Array<double>();
     m.tracked = Array<uint8_t>();
+  }
+  for (Segment& s : capture_.segments) {
+    s.x = Array<double>();
+    s.y = Array<double>();
+    s.z = Array<double>();
+    s.quaternion = Array<double>();
+    s.tracked = Array<uint8_t>();
   }
   capture_.time = Array<double>();
   result_ = analysis::DeriveResult();

@@ -16,9 +16,11 @@ namespace sixdof::wasm {
 
 class JsAnalysis {
  public:
-  // body_names, marker_names: arrays of strings in capture order; frequency: the file's
-  // FREQUENCY (NaN where it has none), which the low-pass filter uses.
-  JsAnalysis(emscripten::val body_names, emscripten::val marker_names, double frames, double frequency);
+  // body_names, marker_names, segment_names: arrays of strings in capture order; frequency: the
+  // file's FREQUENCY (NaN where it has none), which the low-pass filter uses. Segments are bodies
+  // to a SPEC (analysis::segment_as_body): a SPEC naming one reads the segment's arrays.
+  JsAnalysis(emscripten::val body_names, emscripten::val marker_names, emscripten::val segment_names, double frames,
+             double frequency);
 
   // For a SPEC: { error: sentence } where it names no valid item, sequence or option; else
   // { error: null, arrays: [{ path, view }] }: for each array the SPEC reads, its path in the JS
@@ -36,7 +38,8 @@ class JsAnalysis {
   void release();
 
  private:
-  Capture capture_;  // names and metadata; arrays only while prepared
+  Capture capture_;  // names and metadata; arrays only while prepared; bodies, then one per segment
+  size_t bodies_;    // the capture's own bodies (the first bodies_ of capture_.bodies)
   size_t frames_;
   analysis::SpecUses uses_;
   analysis::DeriveResult result_;

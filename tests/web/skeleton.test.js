@@ -9,7 +9,6 @@ import { describe, expect, it } from 'vitest';
 import { deriveSeries, parseCapture } from '../../web/lib/index.js';
 import { plateFrame, plateVectors } from '../../web/app/scene/forceplates.js';
 import { skeletonParents } from '../../web/app/scene/skeleton.js';
-import { withSegmentsAsBodies } from '../../web/app/state/model-kinds.js';
 import { buildModel } from '../../web/app/state/model.js';
 import { captureCsv } from '../../web/app/ui/csv.js';
 import { dataDir } from './helpers.js';
@@ -137,11 +136,11 @@ describe('one measurement: the force files against the skeleton file', () => {
   });
 });
 
-describe('derived series of segments (withSegmentsAsBodies + deriveSeries, the C++ analysis)', () => {
+describe('derived series of segments (deriveSeries: the C++ analysis takes segments as bodies)', () => {
   it("angles:Hips equals the 6D file's Roll Pitch Yaw of Pelvis cluster, fixed to Hips", async () => {
     const skel = await parse('measurement/walk_01_s_Walker.tsv');
     const six = await parse('measurement/walk_01_6D.tsv');
-    const r = await deriveSeries(withSegmentsAsBodies(skel), 'angles:Hips');
+    const r = await deriveSeries(skel, 'angles:Hips');
     const body = six.bodies.find((b) => b.name === 'Pelvis cluster');
     expect(r.values.length).toBe(3);
     for (let k = 0; k < 3; k++) {
@@ -151,12 +150,13 @@ describe('derived series of segments (withSegmentsAsBodies + deriveSeries, the C
 
   it("distance:LeftFoot:LeftToeBase is the generator's fixed bone, |(140, 0, -75)| mm, in every frame", async () => {
     const skel = await parse('measurement/walk_01_s_Walker.tsv');
-    const r = await deriveSeries(withSegmentsAsBodies(skel), 'distance:LeftFoot:LeftToeBase');
+    const r = await deriveSeries(skel, 'distance:LeftFoot:LeftToeBase');
     expect(r.values[0].length).toBe(50);
     for (const d of r.values[0]) expect(Math.abs(d - Math.hypot(140, 75))).toBeLessThan(0.01);
-    expect(withSegmentsAsBodies(skel)).toBe(withSegmentsAsBodies(skel)); // built once per capture
-    const six = await parse('measurement/walk_01_6D.tsv');
-    expect(withSegmentsAsBodies(six)).toBe(six);
+    // A segment's velocity and angular velocity too (its position and quaternion copied in).
+    const v = await deriveSeries(skel, 'angvel:LeftFoot:local');
+    expect(v.columns).toEqual(['angvel:LeftFoot:local wx', 'angvel:LeftFoot:local wy', 'angvel:LeftFoot:local wz']);
+    expect(v.values[0].filter(Number.isFinite).length).toBe(48); // all but the two ends
   });
 });
 

@@ -19,6 +19,7 @@ export function deriveOn(module, capture, spec) {
   const analysis = new module._Analysis(
     capture.bodies.map((b) => b.name),
     capture.markers.map((m) => m.name),
+    (capture.segments ?? []).map((s) => s.name), // bodies to a SPEC: the C++ makes their rotations
     frames,
     frequency,
   );

@@ -4,7 +4,6 @@
 // createDeriver().add(spec) is the one path for window.viewer.derive, the Add form and a link.
 import { deriveSeries } from '../../lib/index.js';
 import { ANGLE_COLORS, AXIS, paletteColor } from '../theme.js';
-import { withSegmentsAsBodies } from './model-kinds.js';
 
 const AXIS_COLORS = [AXIS.x, AXIS.y, AXIS.z];
 
@@ -92,8 +91,8 @@ export function createDeriver({ store, notice }) {
         fresh = !shown;
         if (shown) return shown;
         const file = specFile(model, spec);
-        // Segments derive as bodies.
-        return deriveSeries(withSegmentsAsBodies(model.files[file].capture), spec).then((r) => Object.assign(r, { file }));
+        // A skeleton's segments are bodies to a SPEC (the C++ makes their rotations).
+        return deriveSeries(model.files[file].capture, spec).then((r) => Object.assign(r, { file }));
       })
       .then(
         (result) => {

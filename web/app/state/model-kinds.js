@@ -115,33 +115,3 @@ export function kindItems(capture, { fileIndex = 0, item, label }) {
   ];
   return { items, covered: coveredChannels(capture, byName) };
 }
-
-const asBodiesCache = new WeakMap();
-
-// The capture with its segments appended to bodies as rigid bodies (Rot[] column-major from the
-// quaternion, Roll Pitch Yaw, no residual), so the analysis's SPECs name segments as bodies; the
-// capture itself where it has no segments. Built once per capture.
-export function withSegmentsAsBodies(capture) {
-  if (!capture.segments?.length) return capture;
-  if (asBodiesCache.has(capture)) return asBodiesCache.get(capture);
-  const frames = capture.time.length;
-  const bodies = capture.segments.map((s) => {
-    const rotation = new Float64Array(9 * frames);
-    const q = s.quaternion;
-    for (let i = 0; i < frames; i++) {
-      const [x, y, z, w] = [q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]];
-      const k = 2 / (x * x + y * y + z * z + w * w);
-      // Column-major: r0 r1 r2 the first column (the segment's x axis in the lab).
-      rotation.set([
-        1 - k * (y * y + z * z), k * (x * y + z * w), k * (x * z - y * w),
-        k * (x * y - z * w), 1 - k * (x * x + z * z), k * (y * z + x * w),
-        k * (x * z + y * w), k * (y * z - x * w), 1 - k * (x * x + y * y),
-      ], 9 * i);
-    }
-    const angles = { names: [...SEGMENT_ANGLE_NAMES], values: quaternionAngles(q, frames) };
-    return { name: s.name, x: s.x, y: s.y, z: s.z, residual: nanArray(frames), angles, rotation, tracked: s.tracked };
-  });
-  const out = { ...capture, bodies: [...(capture.bodies ?? []), ...bodies] };
-  asBodiesCache.set(capture, out);
-  return out;
-}
