@@ -52,6 +52,7 @@ set(SIXDOF_ANALYSIS_SOURCES
   cpp/src/analysis/kinematics.cpp
   cpp/src/analysis/series.cpp
   cpp/src/analysis/spec.cpp
+  cpp/src/analysis/spec_filled.cpp
 )
 if(SIXDOF_EIGEN_INCLUDE_DIR)
   add_library(sixdof_eigen INTERFACE)

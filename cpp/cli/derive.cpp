@@ -26,7 +26,9 @@ int derive_usage() {
   std::cerr << "usage: sixdof derive FILE SPEC... [-o OUT.csv]\n"
                "       sixdof derive --bench [--frames N] [--bodies B] [--runs R]\n"
                "SPEC: angles:BODY[:SEQ] relative:A:B[:SEQ] velocity:ITEM[:HZ] speed:ITEM[:HZ]\n"
-               "      acceleration:ITEM[:HZ] angvel:BODY[:global|local] distance:P:Q angle3:P:Q:R\n";
+               "      acceleration:ITEM[:HZ] angvel:BODY[:global|local] distance:P:Q angle3:P:Q:R\n"
+               "      filled:ITEM[:linear|cubic][:MAXGAP_S]  gaps of at most MAXGAP_S seconds (0.5) filled;\n"
+               "        a body's rotation by SLERP (as angles); a 0/1 column '<SPEC> filled' flags the filled frames\n";
   return 1;
 }
 

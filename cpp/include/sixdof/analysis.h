@@ -225,6 +225,12 @@ FilledRotations fill_rotations(const Rotations& r, const double* time, size_t fr
 //   angvel:BODY[:global|local] wx, wy, wz (deg/s)
 //   distance:P:Q               1 column (mm)
 //   angle3:P:Q:R               1 column, the angle at Q (degrees)
+//   filled:ITEM[:linear|cubic][:MAXGAP_S]
+//                              x, y, z (mm) with the gaps of at most MAXGAP_S seconds (default 0.5;
+//                              k missing frames last k frame periods) filled by fill_point (default
+//                              linear); a body also gets its rotation filled by SLERP, as 3 angles
+//                              in the file's convention (else XYZ); then "<spec> filled", 1 where
+//                              the frame was filled (position or rotation), else 0
 // ITEM, P, Q, R: a body (its origin) or a marker, by its name as in the file (bodies first).
 // Names may hold ':' when unambiguous: the parser tries every split of the fields.
 

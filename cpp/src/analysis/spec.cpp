@@ -8,12 +8,15 @@
 
 #include "analysis_internal.h"
 #include "sixdof/analysis.h"
+#include "spec_internal.h"
 
 namespace sixdof::analysis {
 
 namespace {
+const char* const kKinds = "angles, relative, velocity, speed, acceleration, angvel, distance, angle3, filled";
+}  // namespace
 
-const char* const kKinds = "angles, relative, velocity, speed, acceleration, angvel, distance, angle3";
+namespace spec_detail {
 
 std::vector<std::string> split(std::string_view s) {
   std::vector<std::string> out;
@@ -41,12 +44,6 @@ std::string quoted_list(const std::vector<const std::string*>& names) {
   return s;
 }
 
-// A point's item: a body's origin or a marker, by index.
-struct Item {
-  bool body = false;
-  size_t index = 0;
-};
-
 void add_use(std::vector<ItemUse>* list, size_t index, uint8_t what) {
   for (ItemUse& u : *list) {
     if (u.index == index) {
@@ -56,70 +53,6 @@ void add_use(std::vector<ItemUse>* list, size_t index, uint8_t what) {
   }
   list->push_back({index, what});
 }
-
-constexpr uint8_t kUsePoint = kUseX | kUseY | kUseZ | kUseTracked;
-constexpr uint8_t kUsePose = kUsePoint | kUseRotation;
-
-// Resolves names; with `uses` set, a dry run: each *_spec records what it would read in *uses
-// and returns success before computing anything.
-struct Resolver {
-  const Capture& c;
-  std::string_view spec;
-  size_t frames;
-  SpecUses* uses;
-
-  const Body* body(const std::string& name) const {
-    for (const Body& b : c.bodies) {
-      if (b.name == name) return &b;
-    }
-    return nullptr;
-  }
-  bool point(const std::string& name, PointRef* out, Item* item = nullptr) const {
-    if (const Body* b = body(name)) {
-      *out = point_of(*b);
-      if (item) *item = {true, static_cast<size_t>(b - c.bodies.data())};
-      return true;
-    }
-    for (size_t i = 0; i < c.markers.size(); ++i) {
-      if (c.markers[i].name == name) {
-        *out = point_of(c.markers[i]);
-        if (item) *item = {false, i};
-        return true;
-      }
-    }
-    return false;
-  }
-  void use(const Body* b, uint8_t what) const {
-    if (uses) add_use(&uses->bodies, static_cast<size_t>(b - c.bodies.data()), what);
-  }
-  void use(const Item& item) const {
-    if (uses) add_use(item.body ? &uses->bodies : &uses->markers, item.index, kUsePoint);
-  }
-  void use_time() const {
-    if (uses) uses->time = true;
-  }
-  std::string bodies_list() const {
-    std::vector<const std::string*> n;
-    for (const Body& b : c.bodies) n.push_back(&b.name);
-    return quoted_list(n);
-  }
-  std::string no_body(const std::string& name) const {
-    return "The SPEC '" + std::string(spec) + "' names the body '" + name + "', which this file does not have; its 6D bodies are " +
-           bodies_list() + ".";
-  }
-  std::string no_point(const std::string& name) const {
-    std::vector<const std::string*> m;
-    for (const Marker& x : c.markers) m.push_back(&x.name);
-    return "The SPEC '" + std::string(spec) + "' names '" + name + "', which is neither a body nor a marker of this file; its bodies are " +
-           bodies_list() + " and its markers " + quoted_list(m) + ".";
-  }
-  std::string bad_sequence(const std::string& seq) const {
-    std::string all;
-    for (const std::string& s : sequence_names()) all += (all.empty() ? "" : ", ") + s;
-    return "The SPEC '" + std::string(spec) + "' asks for the rotation sequence '" + seq +
-           "', which is not one of the 24: " + all + " (upper case: intrinsic, on moving axes; lower case: extrinsic).";
-  }
-};
 
 void add3(Derived* d, Vector3Series&& v, const char* names[3]) {
   for (int i = 0; i < 3; ++i) d->columns.push_back({d->spec + " " + names[i], std::move(v.v[i])});
@@ -158,6 +91,12 @@ DeriveResult fail(std::string message) {
   r.error = std::move(message);
   return r;
 }
+
+}  // namespace spec_detail
+
+namespace {
+
+using namespace spec_detail;
 
 DeriveResult angles_spec(const Resolver& rs, const std::vector<std::string>& f, Derived d) {
   const std::string whole = join(f, 1, f.size());
@@ -370,7 +309,8 @@ DeriveResult evaluate(const Capture& capture, std::string_view spec, size_t fram
   d.spec = std::string(spec);
   const Resolver rs{capture, spec, frames, uses};
   const bool known = kind == "angles" || kind == "relative" || kind == "velocity" || kind == "speed" ||
-                     kind == "acceleration" || kind == "angvel" || kind == "distance" || kind == "angle3";
+                     kind == "acceleration" || kind == "angvel" || kind == "distance" || kind == "angle3" ||
+                     kind == "filled";
   if (!known) {
     return fail("The SPEC '" + std::string(spec) + "' starts with '" + kind + "', which is not one of " + kKinds + ".");
   }
@@ -381,6 +321,7 @@ DeriveResult evaluate(const Capture& capture, std::string_view spec, size_t fram
   if (kind == "relative") return relative_spec(rs, f, std::move(d));
   if (kind == "angvel") return angvel_spec(rs, f, std::move(d));
   if (kind == "distance" || kind == "angle3") return geometry_spec(rs, kind, f, std::move(d));
+  if (kind == "filled") return filled_spec(rs, f, std::move(d), capture.time.data());
   return point_spec(rs, kind, f, std::move(d), capture.time.data());
 }
 
