@@ -133,6 +133,7 @@ if(SIXDOF_TESTS)
     tests/cpp/analysis_kinematics_test.cpp
     tests/cpp/analysis_spec_test.cpp
     tests/cpp/analysis_uses_test.cpp
+    tests/cpp/analysis_filled_test.cpp
   )
   target_link_libraries(sixdof_tests PRIVATE sixdof_core sixdof_analysis GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json Eigen3::Eigen)

@@ -6,14 +6,20 @@ euler.json: rotation matrices (column-major, as Rot[] holds them) and Rotation.a
 degrees=True) for all 24 sequences. butter.json: butter(2, fc, fs=fs, output='sos') and
 sosfiltfilt(sos, x) with its defaults on test signals. stats.json: series with gaps (null = NaN)
 on a time base with dropped frames, ranges [begin, end), and NumPy's statistics of each.
+fill.json: a point and a rotation through time with gaps, on a time base with dropped frames,
+and their gaps filled as analysis::fill_point/fill_rotations promise: cubic = CubicSpline (its
+default not-a-knot end conditions, which on four points give the one cubic through them) on two
+samples each side, linear (np.interp) where a side has only one, SLERP = scipy's Slerp between
+the edge rotations; gaps of more than 10 frames are left.
 """
 import json
 import os
 
 import numpy as np
 import scipy
+from scipy.interpolate import CubicSpline
 from scipy.signal import butter, sosfiltfilt
-from scipy.spatial.transform import Rotation
+from scipy.spatial.transform import Rotation, Slerp
 
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "data", "golden", "analysis")
 SEQS = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"]
@@ -127,9 +133,57 @@ def stats_cases():
     return {"numpy": np.__version__, "time": t.tolist(), "series": {k: js(x) for k, x in series.items()}, "cases": cases}
 
 
+def fill_cases():
+    rng = np.random.default_rng(31)
+    n = 130
+    t = 2.0 + np.cumsum(np.where(rng.random(n) < 0.05, 2, 1)) / 100.0  # 100 Hz, 5% of frames dropped
+    p = np.stack([300 * np.sin(2 * np.pi * 0.9 * t) + 40 * t,
+                  -150 * np.cos(2 * np.pi * 0.6 * t) + 20 * t * t,
+                  800 + 60 * np.sin(2 * np.pi * 1.3 * t + 0.4)], axis=1)
+    rot = Rotation.from_euler("XYZ", np.stack([40 * np.sin(1.1 * t), 25 * np.cos(0.7 * t), 90 * t], axis=1), degrees=True)
+    # Gaps: at the start, of 2, 5, 9 and 15 frames, two with one sample between them, at the end.
+    gaps = [(0, 3), (20, 22), (40, 45), (70, 79), (95, 110), (114, 117), (118, 121), (127, 130)]
+    max_gap = 10
+    missing = np.zeros(n, bool)
+    for a, b in gaps:
+        missing[a:b] = True
+    cubic = np.full((n, 3), np.nan)
+    linear = np.full((n, 3), np.nan)
+    cubic[~missing] = linear[~missing] = p[~missing]
+    slerp = [None if m else r.as_matrix().flatten(order="F").tolist() for m, r in zip(missing, rot)]
+    filled = []
+    for a, b in gaps:
+        k0, k1 = a - 1, b  # the defined edges
+        if k0 < 0 or k1 >= n or b - a > max_gap:
+            continue
+        filled.append([a, b])
+        tt = t[a:b]
+        four = k0 >= 1 and k1 + 1 < n and not missing[k0 - 1] and not missing[k1 + 1]
+        idx = [k0 - 1, k0, k1, k1 + 1]
+        for c in range(3):
+            linear[a:b, c] = np.interp(tt, t[[k0, k1]], p[[k0, k1], c])
+            if four:
+                cs = CubicSpline(t[idx], p[idx, c])
+                assert np.allclose(cs(tt), np.polyval(np.polyfit(t[idx], p[idx, c], 3), tt), rtol=0, atol=1e-6)
+                cubic[a:b, c] = cs(tt)
+            else:
+                cubic[a:b, c] = linear[a:b, c]
+        between = Slerp(t[[k0, k1]], rot[[k0, k1]])(tt)
+        for k, r in zip(range(a, b), between):
+            slerp[k] = r.as_matrix().flatten(order="F").tolist()
+    js = lambda x: [None if not np.isfinite(v) else float(v) for v in x]
+    return {"scipy": scipy.__version__, "frequency": 100.0, "max_gap_seconds": 0.1, "time": t.tolist(),
+            "p": [js(np.where(missing, np.nan, p[:, c])) for c in range(3)],
+            "rotation": [None if m else r.as_matrix().flatten(order="F").tolist() for m, r in zip(missing, rot)],
+            "filled_gaps": filled,
+            "cubic": [js(cubic[:, c]) for c in range(3)], "linear": [js(linear[:, c]) for c in range(3)],
+            "slerp": slerp}
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
-    for name, data in (("euler.json", euler()), ("butter.json", butter_cases()), ("stats.json", stats_cases())):
+    for name, data in (("euler.json", euler()), ("butter.json", butter_cases()), ("stats.json", stats_cases()),
+                       ("fill.json", fill_cases())):
         with open(os.path.join(OUT, name), "w") as f:
             json.dump(data, f)
             f.write("\n")

@@ -79,6 +79,31 @@ for (const [spec, says] of [['angles:plane', "'plane'"], ['angles:gimbal:XYQ', "
 }
 check(run('derive', demo).status === 1, 'no SPEC is a usage error');
 
+// 5. filled:ITEM: x, y, z, three angles, then a 0/1 "filled" column, 1 exactly on the demo
+// aircraft's untracked frames (3391..3480, 0.3 s); measured cells are the file's own (convert).
+{
+  const d = run('derive', demo, 'filled:aircraft:cubic', 'filled:gimbal');
+  check(d.status === 0, `filled: exit ${d.status}: ${d.stderr}`);
+  const out = rows(d.stdout);
+  const head = out[0];
+  check(head.length === 2 + 7 + 7 && head[8] === 'filled:aircraft:cubic filled' && head[15] === 'filled:gimbal filled',
+    `filled header: ${head}`);
+  const conv = rows(readFileSync((run('convert', demo, '-o', join(tmp, 'f.csv')), join(tmp, 'f.csv')), 'utf8'));
+  const fileX = new Map(conv.slice(1).filter((r) => r[2] === 'aircraft').map((r) => [r[0], r[3]]));
+  let ones = 0;
+  let bad = 0;
+  for (const r of out.slice(1)) {
+    const frame = Number(r[0]);
+    const inGap = frame >= 3391 && frame <= 3480;
+    if (r[8] !== (inGap ? '1' : '0') || r[15] !== '0') bad++;
+    ones += r[8] === '1';
+    if (inGap ? r[2] === '' || fileX.get(r[0]) !== '' : r[2] !== fileX.get(r[0])) bad++;
+  }
+  check(ones === 90 && bad === 0, `filled column: ${ones} ones, ${bad} rows wrong`);
+  const short = rows(run('derive', demo, 'filled:aircraft:0.2').stdout);
+  check(short.slice(1).every((r) => r[8] === '0') && short.slice(1).some((r) => r[2] === ''), 'a 0.3 s gap is not filled with 0.2 s');
+}
+
 for (const p of problems) console.log(`FAIL ${p}`);
 console.log(problems.length ? `${problems.length} failed` : 'derive: all passed');
 process.exit(problems.length ? 1 : 0);

@@ -65,7 +65,8 @@ TEST(AnalysisUses, EachKindNamesWhatItReads) {
                         Want{"acceleration:aircraft", {{1, point}}, true},
                         Want{"angvel:gimbal:local", {{0, kUseRotation | kUseTracked}}, true},
                         Want{"distance:gimbal:aircraft", {{0, point}, {1, point}}, false},
-                        Want{"angle3:aircraft:gimbal:aircraft", {{1, point}, {0, point}}, false}}) {
+                        Want{"angle3:aircraft:gimbal:aircraft", {{1, point}, {0, point}}, false},
+                        Want{"filled:aircraft:cubic:0.4", {{1, pose | kUseAngles}}, true}}) {
     SpecUses u;
     ASSERT_EQ(spec_uses(c, w.spec, &u), "") << w.spec;
     ASSERT_EQ(u.bodies.size(), w.bodies.size()) << w.spec;
@@ -92,7 +93,8 @@ TEST(AnalysisUses, EachKindNamesWhatItReads) {
 TEST(AnalysisUses, NameErrorsAreDerivesSentences) {
   const Capture c = demo();
   for (const char* spec : {"angles:nobody", "angles:aircraft:ABC", "jerk:aircraft", "angvel:aircraft:sideways",
-                           "velocity:aircraft:fast", "velocity:aircraft:200", "distance:gimbal"}) {
+                           "velocity:aircraft:fast", "velocity:aircraft:200", "distance:gimbal",
+                           "filled:aircraft:slerp", "filled:aircraft:cubic:soon", "filled:wing"}) {
     SpecUses u;
     const std::string e = spec_uses(c, spec, &u);
     EXPECT_FALSE(e.empty()) << spec;

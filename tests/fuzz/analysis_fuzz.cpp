@@ -187,7 +187,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (point_defined(m, k) && point_defined(o, k)) require(std::isfinite(d[k]));
   }
   for (const char* spec : {"angles:b0", "angles:b1:zxz", "relative:b0:b1", "velocity:m:5", "speed:b0", "acceleration:m",
-                           "angvel:b0:local", "distance:m:b0", "angle3:m:b0:b1", "angles:nope", "velocity:m:x"}) {
+                           "angvel:b0:local", "distance:m:b0", "angle3:m:b0:b1", "angles:nope", "velocity:m:x",
+                           "filled:m:cubic:0.05", "filled:b1", "filled:b0:linear:1e300"}) {
     const an::DeriveResult r = an::derive(c, spec);
     if (!r) continue;
     for (const an::Column& col : r.derived.columns) {

@@ -88,9 +88,10 @@ DeriveResult filled_spec(const Resolver& rs, const std::vector<std::string>& f, 
     return fail("The SPEC '" + d.spec + "' needs the sampling rate to measure gaps in seconds, and this file has neither a FREQUENCY nor a usable Time column.");
   }
   if (rs.uses) return {};
-  // A gap of k missing frames lasts k frame periods.
-  const size_t max_gap = static_cast<size_t>(std::floor(a.max_gap_s * fs + 1e-6));
+  // A gap of k missing frames lasts k frame periods (no gap is longer than the capture).
   const size_t frames = rs.frames;
+  const double periods = std::floor(a.max_gap_s * fs + 1e-6);
+  const size_t max_gap = periods >= static_cast<double>(frames) ? frames : static_cast<size_t>(periods);
   FilledPoint fp = fill_point(a.p, time, frames, max_gap, a.method);
   Array<uint8_t> flags = std::move(fp.filled);
   const char* xyz[3] = {"x", "y", "z"};
