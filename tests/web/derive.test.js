@@ -40,6 +40,8 @@ function specs6d(c) {
     `angvel:${b}:local`,
     `distance:${a}:${b}`,
     `angle3:${a}:${b}:${a}`,
+    `filled:${b}`,
+    `filled:${b}:cubic:0.3`,
   ];
 }
 
@@ -54,6 +56,7 @@ function specs3d(c) {
     `acceleration:${r}:10`,
     `distance:${p}:${q}`,
     `angle3:${p}:${q}:${r}`,
+    `filled:${p}:cubic:1`,
   ];
 }
 

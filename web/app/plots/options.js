@@ -115,6 +115,7 @@ export function plotOptions({ group, width, range, plugins }) {
         label: s.label,
         stroke: s.color,
         width: 1.6,
+        dash: s.dash, // filled samples (state/filled.js)
         spanGaps: false,
         points: { show: false },
       })),

@@ -3,6 +3,7 @@
 // createDeriver().add(spec) is the one path for window.viewer.derive, the Add form and a link.
 import { deriveSeries } from '../../lib/index.js';
 import { ANGLE_COLORS, AXIS, paletteColor } from '../theme.js';
+import { filledGroup, isFilledSpec } from './filled.js';
 import { withSegmentsAsBodies } from './model-kinds.js';
 
 const AXIS_COLORS = [AXIS.x, AXIS.y, AXIS.z];
@@ -39,6 +40,7 @@ const UNITS = {
 // The plot group of result number `index` of the store's derived list; its card is named by the
 // result's label ("aircraft velocity, unfiltered, mm/s"), one series per column.
 export function derivedGroup(result, index) {
+  if (isFilledSpec(result.spec)) return filledGroup(result, index, columnLabel); // measured solid, filled dashed
   const kind = result.spec.split(':')[0];
   const n = result.columns.length;
   return {

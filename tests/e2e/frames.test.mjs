@@ -1,0 +1,121 @@
+// Issue 12's viewer parts: gap-filled series (filled:ITEM) plotted with their filled samples in
+// another style (dashed: read from the canvas pixels at the demo aircraft's gap), their numbers
+// equal to `sixdof derive`; and the 3D view seen from a body's frame.
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { join } from 'node:path';
+
+export const tests = [];
+const test = (name, fn, timeout) => tests.push({ name, fn, timeout });
+
+const DEMO = 'public/demo/gimbal-aircraft_6D.tsv'; // 'gimbal', 'aircraft'; aircraft untracked 11.30 .. 11.597 s
+const END = 15.99667; // the demo's last time
+
+const waitState = (page, s, timeout = 30_000) => page.waitForFunction((x) => document.body.dataset.state === x, s, { timeout });
+const state = (page) => page.evaluate(() => window.viewer.state());
+
+async function openPage(ctx, { width = 1280, height = 800, url = ctx.baseUrl } = {}) {
+  const context = await ctx.browser.newContext({ viewport: { width, height } });
+  ctx.cleanup = () => context.close();
+  const page = await context.newPage();
+  page.problems = [];
+  page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && page.problems.push(`console.error: ${m.text()}`));
+  await page.goto(url);
+  await waitState(page, 'ready');
+  return page;
+}
+const noProblems = (page) => assert.deepEqual(page.problems, []);
+
+// `sixdof derive FILE SPEC...` as { column name: [text per frame] }.
+function cliDerive(ctx, file, specs) {
+  const bin = join(ctx.root, 'build/native/sixdof');
+  assert.ok(existsSync(bin), `${bin} is missing: build the CLI first (cmake --build build/native)`);
+  const lines = execFileSync(bin, ['derive', join(ctx.root, file), ...specs], { encoding: 'utf8', maxBuffer: 1 << 28 }).trim().split('\n');
+  const header = lines[0].split(',');
+  const rows = lines.slice(1).map((l) => l.split(','));
+  return Object.fromEntries(header.map((h, k) => [h, rows.map((r) => r[k])]));
+}
+
+// In the card of `spec`, with only the series labelled `keep` shown: per time in `times`, whether
+// the plot's column at that time holds reddish pixels (the x series' colour, solid or filled).
+const inkAt = (page, spec, keep, times) =>
+  page.evaluate(
+    async ({ spec, keep, times, end }) => {
+      const card = document.querySelector(`.plot-card[data-group="derived:${CSS.escape(spec)}"]`);
+      for (const b of card.querySelectorAll('.legend-item')) {
+        const want = keep.includes(b.querySelector('.legend-label').textContent);
+        if ((b.getAttribute('aria-pressed') === 'true') !== want) b.click();
+      }
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      const c = card.querySelector('canvas');
+      const over = card.querySelector('.u-over').getBoundingClientRect();
+      const cr = c.getBoundingClientRect();
+      const k = c.width / cr.width;
+      const g = c.getContext('2d');
+      return times.map((t) => {
+        const x = Math.round((over.left - cr.left + (t / end) * over.width) * k);
+        const d = g.getImageData(x, Math.round((over.top - cr.top) * k), 1, Math.round(over.height * k)).data;
+        let n = 0;
+        for (let i = 0; i < d.length; i += 4) if (d[i] > 120 && d[i] > d[i + 1] + 45 && d[i] > d[i + 2] + 45) n++;
+        return n > 0;
+      });
+    },
+    { spec, keep, times, end: END },
+  );
+
+test('frames: a gap-filled series is the CLI\'s, and its filled samples are drawn dashed, labelled "filled"', async (ctx) => {
+  const page = await openPage(ctx);
+  const spec = 'filled:aircraft';
+  const r = await page.evaluate(async (s) => {
+    const d = await window.viewer.derive(s);
+    return { label: d.label, columns: d.columns, values: d.values.map((a) => Array.from(a, (v) => (Number.isNaN(v) ? null : v))) };
+  }, spec);
+  assert.deepEqual(r.columns, ['x', 'y', 'z', 'X', 'Y', 'Z', 'filled'].map((c) => `${spec} ${c}`));
+  const cli = cliDerive(ctx, DEMO, [spec]);
+  // Empty where NaN, else within 1e-9 relative (angles go through libm: wasm and native may
+  // differ in the last bits); the 0/1 flags exactly.
+  r.columns.forEach((name, k) => {
+    const bad = r.values[k].filter((v, i) => {
+      const c = cli[name][i];
+      if (v === null || c === '') return (v === null) !== (c === '');
+      return Math.abs(v - Number(c)) > 1e-9 * Math.max(1, Math.abs(v));
+    }).length;
+    assert.equal(bad, 0, `${name}: ${bad} frames differ from sixdof derive`);
+  });
+  assert.ok(r.values[6].every((f, i) => String(f) === cli[`${spec} filled`][i]), 'the filled flags differ from sixdof derive');
+  const flags = r.values[6];
+  assert.equal(flags.filter((f) => f === 1).length, 90, 'the 0.3 s gap (90 frames) is flagged');
+  // The card: each value column as measured and as filled, the flag column not plotted.
+  await page.waitForSelector(`.plot-card[data-group="derived:${spec}"] canvas`);
+  const legend = await page.$$eval(`.plot-card[data-group="derived:${spec}"] .legend-label`, (e) => e.map((x) => x.textContent));
+  assert.deepEqual(legend, ['x', 'x filled', 'y', 'y filled', 'z', 'z filled', 'X', 'X filled', 'Y', 'Y filled', 'Z', 'Z filled']);
+  await page.evaluate(() => window.viewer.seek(0)); // the playhead away from the columns read
+
+  // 60 columns over a measured stretch and over the gap (11.30 .. 11.597 s) less its edges: the
+  // plot keeps a min and a max per pixel's bucket of frames, placed at the bucket's ends.
+  const cols = (t0, t1) => Array.from({ length: 60 }, (_, i) => t0 + ((t1 - t0) * i) / 59);
+  const share = (a) => a.filter(Boolean).length / a.length;
+  // Only the measured x: nothing in the gap, a line before it.
+  const measured = await inkAt(page, spec, ['x'], [...cols(10.0, 10.28), ...cols(11.37, 11.53)]);
+  assert.ok(share(measured.slice(0, 60)) > 0.95, 'the measured x line is not solid before the gap');
+  assert.equal(share(measured.slice(60)), 0, `the measured x line crosses the gap ${measured.slice(60).map(Number).join('')}`);
+  // Only the filled x: nothing where the file has measured samples.
+  const alone = await inkAt(page, spec, ['x filled'], cols(10.0, 10.28));
+  assert.equal(share(alone), 0, 'filled samples drawn where the file has measured ones');
+  // Both x series (the y scale of the whole x, so the line is nearly level in the gap): in the
+  // gap a dashed line, columns with ink and without.
+  const both = await inkAt(page, spec, ['x', 'x filled'], cols(11.37, 11.53));
+  const dashed = share(both);
+  assert.ok(dashed > 0.2 && dashed < 0.9, `the filled x line is not dashed in the gap (ink in ${(dashed * 100).toFixed(0)} % of the columns)`);
+  await inkAt(page, spec, legend, []); // every series back
+  const card = page.locator(`.plot-card[data-group="derived:${spec}"]`);
+  await card.screenshot({ path: join(ctx.artifacts, 'frames-filled-card.png') });
+  await page.evaluate(() => window.viewer.setRange(10.8, 12.2));
+  await page.waitForFunction(() => Math.abs((window.viewer.state().range?.[0] ?? 0) - 10.8) < 0.01);
+  await card.screenshot({ path: join(ctx.artifacts, 'frames-filled-card-zoomed.png') });
+  // The link keeps it.
+  assert.ok(decodeURIComponent(await page.evaluate(() => window.viewer.link())).includes(`derived=${spec}`));
+  noProblems(page);
+});

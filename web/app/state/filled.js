@@ -1,0 +1,42 @@
+// The plot group of a filled:ITEM SPEC (cpp/include/sixdof/analysis.h): each value column drawn
+// twice, its measured samples as a solid line and its filled samples as a dashed, lighter line
+// labelled "… filled", so that a filled sample is never drawn as if measured. The 0/1 "filled"
+// column itself is not plotted (the CSV export and the API keep it).
+import { ANGLE_COLORS, AXIS, paletteColor } from '../theme.js';
+
+const COLORS = [AXIS.x, AXIS.y, AXIS.z, ...ANGLE_COLORS];
+export const FILLED_DASH = [5, 4];
+const FILLED_ALPHA = 'b3'; // ~70 % opaque
+
+export const isFilledSpec = (spec) => String(spec).startsWith('filled:');
+
+// result: a deriveSeries result of a filled SPEC (its last column the 0/1 flags); index: its
+// place in the store's derived list; columnLabel(spec, column): the series' short name.
+export function filledGroup(result, index, columnLabel) {
+  const n = result.columns.length - 1; // the last column: the flags
+  const flags = result.values[n];
+  const series = [];
+  for (let k = 0; k < n; k++) {
+    const v = result.values[k];
+    const measured = new Float64Array(v.length);
+    const filled = new Float64Array(v.length);
+    for (let i = 0; i < v.length; i++) {
+      const isFilled = flags[i] === 1;
+      measured[i] = isFilled ? NaN : v[i];
+      filled[i] = isFilled ? v[i] : NaN;
+    }
+    const label = columnLabel(result.spec, result.columns[k]);
+    const color = COLORS[k % COLORS.length];
+    series.push({ label, values: measured, color });
+    series.push({ label: `${label} filled`, values: filled, color: `${color}${FILLED_ALPHA}`, dash: FILLED_DASH, filled: true });
+  }
+  return {
+    id: `derived:${result.spec}`,
+    quantity: 'derived',
+    title: '',
+    unit: n > 3 ? 'mm, deg' : 'mm',
+    spec: result.spec,
+    item: { id: `d${index}`, label: result.label, color: paletteColor(index) },
+    series,
+  };
+}
