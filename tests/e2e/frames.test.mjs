@@ -119,3 +119,103 @@ test('frames: a gap-filled series is the CLI\'s, and its filled samples are draw
   assert.ok(decodeURIComponent(await page.evaluate(() => window.viewer.link())).includes(`derived=${spec}`));
   noProblems(page);
 });
+
+// Seeks and waits until the view has drawn that frame (two animation frames after the playhead).
+async function seekDrawn(page, t) {
+  await page.evaluate(async (t) => {
+    window.viewer.seek(t);
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+  }, t);
+  return state(page);
+}
+
+// The 3D canvas' colour at client point p (the WebGL buffer is preserved: read through a 2D copy).
+const pixelAt = (page, p) =>
+  page.evaluate(({ x, y }) => {
+    const c = document.querySelector('.scene-canvas');
+    const r = c.getBoundingClientRect();
+    const k = c.width / r.width;
+    const g = Object.assign(document.createElement('canvas'), { width: c.width, height: c.height }).getContext('2d');
+    g.drawImage(c, 0, 0);
+    return Array.from(g.getImageData(Math.round((x - r.left) * k), Math.round((y - r.top) * k), 1, 1).data.slice(0, 3));
+  }, p);
+
+const near = (a, b, px) => a && b && Math.hypot(a.x - b.x, a.y - b.y) <= px;
+
+test('frames: the 3D view from the gimbal: the gimbal stays put, the aircraft is drawn at its pose relative to the gimbal (sixdof derive)', async (ctx) => {
+  const page = await openPage(ctx);
+  const times = [2, 6, 9.5, 14];
+  // The lab: the gimbal rides its motion base across the screen.
+  const lab = [];
+  for (const t of times) {
+    await seekDrawn(page, t);
+    lab.push(await page.evaluate(() => window.viewer.screenPoint('b0')));
+  }
+  const moved = Math.max(...lab.map((p) => Math.hypot(p.x - lab[0].x, p.y - lab[0].y)));
+  assert.ok(moved > 20, `the gimbal moves only ${moved.toFixed(1)} px in the lab: the test would prove nothing`);
+  assert.ok((await page.evaluate(() => window.viewer.sceneStats().trailSegments)) > 0, 'no trails in the lab');
+
+  assert.equal(await page.evaluate(() => window.viewer.setReferenceFrame('nobody')), false);
+  assert.equal(await page.evaluate(() => window.viewer.setReferenceFrame('gimbal')), true);
+  assert.equal((await state(page)).referenceFrame, 'gimbal');
+  assert.equal(await page.$eval('#reference-frame', (s) => s.selectedOptions[0].textContent), 'gimbal');
+
+  // The aircraft in the gimbal's frame, from the CLI: x, y, z of B in A's frame.
+  const rel = cliDerive(ctx, DEMO, ['relative:gimbal:aircraft']);
+  const spec = 'relative:gimbal:aircraft';
+  let first = null;
+  let colour = null;
+  for (const t of times) {
+    const s = await seekDrawn(page, t);
+    const p = await page.evaluate(() => ({ gimbal: window.viewer.screenPoint('b0'), aircraft: window.viewer.screenPoint('b1'), origin: window.viewer.projectPoint([0, 0, 0]) }));
+    const want = ['x', 'y', 'z'].map((c) => Number(rel[`${spec} ${c}`][s.index]));
+    const projected = await page.evaluate((w) => window.viewer.projectPoint(w), want);
+    first ??= p.gimbal;
+    assert.ok(near(p.gimbal, first, 0.5), `t = ${t}: the gimbal moved on screen, ${JSON.stringify(p.gimbal)} vs ${JSON.stringify(first)}`);
+    assert.ok(near(p.gimbal, p.origin, 0.5), `t = ${t}: the gimbal is not at the view's origin`);
+    assert.ok(near(p.aircraft, projected, 1), `t = ${t}: aircraft drawn at ${JSON.stringify(p.aircraft)}, its relative pose projects to ${JSON.stringify(projected)}`);
+    // What is drawn, not only where the API says: the gimbal's glyph stays under its point.
+    const c = await pixelAt(page, p.gimbal);
+    colour ??= c;
+    assert.ok(c.every((v, k) => Math.abs(v - colour[k]) <= 24), `t = ${t}: the pixel at the gimbal is ${c}, was ${colour}`);
+  }
+  const bg = await pixelAt(page, { x: first.x, y: first.y - 300 });
+  assert.ok(colour.some((v, k) => Math.abs(v - bg[k]) > 30), `the gimbal's pixel ${colour} is the background's ${bg}`);
+  assert.equal(await page.evaluate(() => window.viewer.sceneStats().trailSegments), 0, 'trails (lab paths) drawn in a body frame');
+  assert.equal(await page.isHidden('.reference-note'), true, 'a notice while the gimbal is tracked');
+  await page.screenshot({ path: join(ctx.artifacts, 'frames-from-gimbal-1280x800.png') });
+
+  // From the aircraft, in its gap (11.30 .. 11.597 s): its last pose is kept, and the view says so.
+  assert.equal(await page.evaluate(() => window.viewer.setReferenceFrame('aircraft')), true);
+  await seekDrawn(page, 11.45);
+  const note = await page.textContent('.reference-note');
+  assert.equal(await page.isVisible('.reference-note'), true, 'no notice with the reference untracked');
+  assert.match(note, /aircraft, not tracked now: its last pose \(at 11\.297 s\) is kept/);
+  const inGap = await page.evaluate(() => ({ aircraft: window.viewer.screenPoint('b1'), origin: window.viewer.projectPoint([0, 0, 0]) }));
+  assert.ok(near(inGap.aircraft, inGap.origin, 0.5), 'the untracked reference is not at the origin of its last pose');
+  await page.screenshot({ path: join(ctx.artifacts, 'frames-from-aircraft-in-gap-1280x800.png') });
+  await seekDrawn(page, 12);
+  assert.equal(await page.isHidden('.reference-note'), true, 'the notice stays once the aircraft is tracked');
+
+  // The link keeps the frame; opening it shows the same view.
+  const link = await page.evaluate(() => window.viewer.link());
+  assert.match(link, /[#&]ref=aircraft(&|$)/);
+  const here = await page.evaluate(() => window.viewer.screenPoint('b0'));
+  const again = await ctx.browser.newContext({ viewport: { width: 1280, height: 800 } });
+  try {
+    const p2 = await again.newPage();
+    await p2.goto(link);
+    await waitState(p2, 'ready');
+    await p2.waitForFunction(() => window.viewer.state().referenceFrame === 'aircraft' && Math.abs(window.viewer.state().time - 12) < 0.01);
+    await p2.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const there = await p2.evaluate(() => window.viewer.screenPoint('b0'));
+    assert.ok(near(here, there, 1.5), `the link shows the gimbal at ${JSON.stringify(there)}, the page at ${JSON.stringify(here)}`);
+  } finally {
+    await again.close();
+  }
+
+  // Back to the lab from the select.
+  await page.selectOption('#reference-frame', '');
+  assert.equal((await state(page)).referenceFrame, null);
+  noProblems(page);
+});

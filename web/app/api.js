@@ -37,6 +37,11 @@ export function createViewerApi({ store, playhead, scene, plots, opener, urlStat
     cameraUp: () => scene.cameraUp?.() ?? null,
     setGlyph: (body, kind) => scene.setGlyph?.(body, kind) ?? false,
     attachMesh: (body, url) => scene.attachMesh(body, url),
+    // The 3D view seen from a body's frame (its name or id; null: the lab); false for no such body.
+    setReferenceFrame: (body) => scene.setReferenceFrame?.(body) ?? false,
+    // Where a point [x, y, z] in mm, in the view's frame (the lab's or the reference body's), is
+    // drawn now, in client pixels, or null.
+    projectPoint: (p) => scene.projectPoint?.(p) ?? null,
     summary,
     seek: (seconds) => playhead.seek(seconds),
     play: () => playhead.play(),
@@ -84,6 +89,7 @@ export function createViewerApi({ store, playhead, scene, plots, opener, urlStat
         visible: store.visibleSummary(),
         plots: plots.count,
         derived: store.derived.map((d) => d.spec),
+        referenceFrame: scene.referenceFrame ?? null,
         error: notice.error,
         presentation: presentation.on,
         theme: presentation.theme,

@@ -115,6 +115,7 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth, over
   const allMarkers = ordered.filter((p) => p.part.markers).map((p) => p.part.markers);
 
   return {
+    root, // the group of everything drawn (scene/reference.js sets its matrix)
     bounds,
     frameBox,
     scale: { step: grid.step, major: grid.major },

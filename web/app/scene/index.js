@@ -8,6 +8,7 @@ import { createFraming } from './framing.js';
 import { createLabelLayer } from './labels.js';
 import { disposeMesh, loadMesh, parseMeshLinks } from './mesh.js';
 import { createPicker } from './picking.js';
+import { createReference } from './reference.js';
 import { circleTexture, GLYPHS } from './shapes.js';
 import { unavailableScene } from './unavailable.js';
 import { createVideoFrames } from './video-frames.js';
@@ -21,9 +22,10 @@ const DEFAULT_SCALE = { step: 100, major: 500 };
 export function createScene(container, { store, playhead, onNotice }) {
   let labels = null;
   let picker = null;
+  let namesCamera = null; // the camera as the names' lab positions need it (scene/reference.js)
   const view = createView(container, {
     afterRender() {
-      labels.update(view.camera, view.width(), view.height());
+      labels.update(namesCamera, view.width(), view.height());
       picker.refresh();
     },
   });
@@ -32,14 +34,16 @@ export function createScene(container, { store, playhead, onNotice }) {
     return unavailableScene();
   }
   labels = createLabelLayer(container);
+  const reference = createReference({ store, container }); // before build's capture listener
+  namesCamera = reference.projecting(view.camera);
   const dotTexture = circleTexture();
   let content = null; // the open capture's objects (scene/content.js)
   let meshes = new Map(); // body id -> the attached mesh of the open capture
   let currentIndex = 0;
-  picker = createPicker(container, view, { store, pickables: () => content?.pickables(currentIndex) ?? [] });
+  picker = createPicker(container, view, { store, pickables: () => reference.pickables(content?.pickables(currentIndex) ?? []) });
   const framing = createFraming(view, {
     store,
-    followed: (out) => !!store.settings.follow && !!content && content.position(store.settings.follow, currentIndex, out),
+    followed: (out) => !!store.settings.follow && !!content && content.position(store.settings.follow, currentIndex, out) && reference.toView(out),
   });
 
   function releaseMeshes() {
@@ -65,7 +69,8 @@ export function createScene(container, { store, playhead, onNotice }) {
     framing.setBounds(content.bounds, content.frameBox);
     fit();
     currentIndex = playhead.index;
-    content.update(currentIndex, store.settings);
+    reference.update(content.root, currentIndex);
+    content.update(currentIndex, reference.settings(store.settings));
     view.render(); // the new materials take over the old ones' programs before those are released
     old?.dispose();
     update(playhead.index);
@@ -77,7 +82,8 @@ export function createScene(container, { store, playhead, onNotice }) {
   function update(i) {
     if (!content) return;
     currentIndex = i;
-    content.update(i, store.settings);
+    reference.update(content.root, i);
+    content.update(i, reference.settings(store.settings));
     framing.follow();
     view.requestRender();
   }
@@ -150,16 +156,32 @@ export function createScene(container, { store, playhead, onNotice }) {
       return true;
     },
     attachMesh,
+    // The view seen from body `nameOrId`'s frame, or the lab's (null), framed anew; false when
+    // there is no such body (scene/reference.js).
+    setReferenceFrame(nameOrId) {
+      const ok = reference.choose(nameOrId);
+      if (ok && content) {
+        reference.update(content.root, currentIndex);
+        framing.setBounds(...reference.boxes(content.bounds, content.frameBox));
+        fit();
+      }
+      return ok;
+    },
+    // Where a point [x, y, z] (mm, in the view's frame: the lab's or the reference body's) is drawn.
+    projectPoint: (p) => reference.project(view, p),
+    get referenceFrame() {
+      return reference.item?.name ?? null; // null: the lab
+    },
     // What is drawn: programs and draw calls (view.stats), glyphs, marker colours, trail segments.
     stats: () => ({ ...view.stats(), ...(content?.describe() ?? {}) }),
     snapshot: view.snapshot,
     captureStream: view.captureStream,
     // Frames drawn now at width x height for the video export (scene/video-frames.js).
     videoFrames: (width, height) =>
-      createVideoFrames(view, labels, {
+      createVideoFrames(view, reference.labelsInView(labels), {
         width,
         height,
-        pose: (i) => content && (content.update(i, store.settings), framing.follow()),
+        pose: (i) => content && (reference.update(content.root, i), content.update(i, reference.settings(store.settings)), framing.follow()),
         restore: () => update(playhead.index),
       }),
     dispose() {

@@ -20,6 +20,7 @@ const QUANTITY_CODE = { position: 'p', angles: 'a', residual: 'r', values: 'v' }
 //   &derived=velocity%3Aaircraft,distance%3Ap%3Aq   derived series' SPECs in order, each URI-encoded
 //   &present=1                   open in presentation mode (ui/present.js)
 //   &mesh=BODY:URL               a mesh drawn for body BODY (scene/mesh.js); may repeat
+//   &ref=BODY                    the 3D view seen from body BODY's frame (scene/reference.js)
 export function encodeView(v) {
   const p = [];
   const enc = (s) => encodeURIComponent(s).replace(/%2C/gi, ',').replace(/%3A/gi, ':').replace(/%2F/gi, '/');
@@ -34,6 +35,7 @@ export function encodeView(v) {
   if (v.derived?.length) p.push(`derived=${v.derived.map(encodeURIComponent).join(',')}`);
   if (v.present) p.push('present=1');
   for (const m of v.mesh ?? []) p.push(`mesh=${enc(m)}`);
+  if (v.ref) p.push(`ref=${enc(v.ref)}`);
   return p.join('&');
 }
 
@@ -71,10 +73,11 @@ export function decodeView(hash) {
   if (derived.length) v.derived = derived;
   if (q.get('present') === '1') v.present = true;
   if (q.has('mesh')) v.mesh = q.getAll('mesh');
+  if (q.get('ref')) v.ref = q.get('ref');
   return v;
 }
 
-const hasView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'mesh'].some((k) => k in v);
+const hasView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'mesh', 'ref'].some((k) => k in v);
 
 const groupCode = (g) => `${g.item.id}${QUANTITY_CODE[g.quantity] ?? g.quantity}`;
 
@@ -105,6 +108,7 @@ function currentView(store, playhead, { demoHref, fileId, derived, present }) {
   v.derived = derived;
   v.present = present;
   v.mesh = store.settings.meshLinks;
+  v.ref = m.items.find((it) => it.type === 'body' && it.id === store.settings.referenceFrame)?.name;
   return v;
 }
 
@@ -130,6 +134,7 @@ function applyView(v, store, playhead, deriver) {
   }
   if (v.cam) store.setCamera(v.cam, 'url');
   if (v.mesh) store.set('meshLinks', v.mesh);
+  if (v.ref) store.set('referenceFrame', m.items.find((it) => it.type === 'body' && it.name === v.ref)?.id ?? '');
   for (const spec of v.derived ?? []) deriver.add(spec, { reveal: false }).catch(() => null);
 }
 
@@ -214,6 +219,7 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
   store.on('visible', schedule);
   store.on('camera', schedule);
   store.on('derived', schedule);
+  store.on('settings', (s, key) => key === 'referenceFrame' && schedule());
   playhead.on('time', schedule);
   playhead.on('state', schedule);
 

@@ -5,6 +5,7 @@
 import { $, el } from '../dom.js';
 import { length } from '../format.js';
 import { MESH_EXTENSIONS } from '../scene/mesh.js';
+import { createReferenceFrameSelect } from './reference-frame.js';
 
 const GLYPH_LABELS = { glyph: 'Axes', aircraft: 'Aircraft', quadcopter: 'Quad', box: 'Box', none: 'None' };
 
@@ -56,6 +57,7 @@ export function createViewTools({ store, scene, notice }) {
     for (const b of followed ? [followed] : bodies()) scene.setGlyph(b.id, shape.select.value);
   });
   installMeshDrop($('#panel-channels'), { scene, notice });
+  createReferenceFrameSelect({ store, scene }); // Frame: lab or a body (ui/reference-frame.js)
   store.on('capture', (model) => {
     follow.replaceChildren();
     const none = document.createElement('option');
