@@ -219,3 +219,39 @@ test('frames: the 3D view from the gimbal: the gimbal stays put, the aircraft is
   assert.equal((await state(page)).referenceFrame, null);
   noProblems(page);
 });
+
+test('frames: from the 3D view, a click on two bodies adds their distance, and a body becomes the reference frame', async (ctx) => {
+  const page = await openPage(ctx);
+  await seekDrawn(page, 2);
+  const clickItem = async (id) => {
+    const p = await page.evaluate((i) => window.viewer.screenPoint(i), id);
+    await page.mouse.move(p.x, p.y);
+    await page.mouse.click(p.x, p.y);
+    await page.waitForSelector('.pick-actions:not([hidden])');
+    return page.evaluate(() => ({
+      title: document.querySelector('.pick-title').textContent,
+      actions: [...document.querySelectorAll('.pick-buttons button')].map((b) => [b.dataset.action, b.textContent]),
+    }));
+  };
+  const first = await clickItem('b0');
+  assert.deepEqual(first, { title: 'gimbal', actions: [['reference', 'Use as reference frame']] });
+  const second = await clickItem('b1');
+  assert.deepEqual(second, { title: 'aircraft', actions: [['distance', 'Distance gimbal – aircraft'], ['reference', 'Use as reference frame']] });
+  await page.screenshot({ path: join(ctx.artifacts, 'frames-pick-popup-1280x800.png') });
+  await page.click('.pick-buttons [data-action="distance"]');
+  await page.waitForFunction(() => window.viewer.state().derived.includes('distance:gimbal:aircraft'));
+  assert.equal(await page.isHidden('.pick-actions'), true);
+  // The same numbers as the Add form's path: the CLI's distance.
+  const d = await page.evaluate(async () => Array.from((await window.viewer.derive('distance:gimbal:aircraft')).values[0].slice(0, 600)));
+  const cli = cliDerive(ctx, DEMO, ['distance:gimbal:aircraft'])['distance:gimbal:aircraft'].slice(0, 600).map(Number);
+  assert.ok(d.every((v, i) => v === cli[i]), 'the distance added from the 3D view is not sixdof derive\'s');
+
+  await clickItem('b0');
+  await page.click('.pick-buttons [data-action="reference"]');
+  assert.equal((await state(page)).referenceFrame, 'gimbal');
+  const again = await clickItem('b1');
+  assert.deepEqual(again.actions.map((a) => a[0]), ['distance', 'reference']);
+  await page.click('.pick-close');
+  assert.equal(await page.isHidden('.pick-actions'), true);
+  noProblems(page);
+});

@@ -19,6 +19,7 @@ import { createInfoFiles } from './ui/info-files.js';
 import { installKeyboard } from './ui/keyboard.js';
 import { createNotice } from './ui/notice.js';
 import { createOpener, isCancel } from './ui/open.js';
+import { createPickActions } from './ui/pick-actions.js';
 import { createPresentation } from './ui/present.js';
 import { createProgress } from './ui/progress.js';
 import { installShare } from './ui/share.js';
@@ -52,6 +53,7 @@ createInfo($('#panel-info'), { store, playhead });
 createInfoFiles($('#panel-info'), { store });
 createTransport($('#transport'), { store, playhead });
 createViewTools({ store, scene, notice });
+createPickActions($('#viewport'), { store, scene, deriver }); // distance and reference frame from a click in 3D
 createFileInfo({ store });
 createWarnings({ store, notice, tab: $('#tab-info') });
 createTabs({ store, hint: $('#plot-hint') });
