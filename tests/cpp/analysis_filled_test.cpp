@@ -16,7 +16,8 @@ namespace {
 const double kNaN = std::nan("");
 
 Capture demo() {
-  ParseResult r = test::parse_string(test::read_file(std::string(SIXDOF_DATA_DIR) + "/../../public/demo/gimbal-aircraft_6D.tsv"));
+  ParseResult r = test::parse_string(
+      test::read_file(std::string(SIXDOF_DATA_DIR) + "/../../public/demo/gimbal-aircraft_6D.tsv"));
   EXPECT_FALSE(r.error);
   return std::move(r.capture);
 }
@@ -36,7 +37,9 @@ Capture golden_capture(const nlohmann::json& g) {
   b.name = "rig";
   Marker m;
   m.name = "tip";
-  for (Array<double>* a : {&b.x, &b.y, &b.z, &m.x, &m.y, &m.z, &b.angles[0], &b.angles[1], &b.angles[2]}) a->resize(n);
+  for (Array<double>* a :
+       {&b.x, &b.y, &b.z, &m.x, &m.y, &m.z, &b.angles[0], &b.angles[1], &b.angles[2]})
+    a->resize(n);
   b.rotation.resize(9 * n);
   b.tracked.resize(n);
   m.tracked.resize(n);
@@ -49,7 +52,8 @@ Capture golden_capture(const nlohmann::json& g) {
     b.y[k] = m.y[k] = num(g["p"][1][k]);
     b.z[k] = m.z[k] = num(g["p"][2][k]);
     for (int i = 0; i < 3; ++i) b.angles[i][k] = kNaN;
-    for (int i = 0; i < 9; ++i) b.rotation[9 * k + i] = tracked ? g["rotation"][k][i].get<double>() : kNaN;
+    for (int i = 0; i < 9; ++i)
+      b.rotation[9 * k + i] = tracked ? g["rotation"][k][i].get<double>() : kNaN;
   }
   c.bodies.push_back(std::move(b));
   c.markers.push_back(std::move(m));
@@ -57,7 +61,8 @@ Capture golden_capture(const nlohmann::json& g) {
 }
 
 const nlohmann::json& golden() {
-  static const nlohmann::json g = nlohmann::json::parse(test::read_file(test::data_path("golden/analysis/fill.json")));
+  static const nlohmann::json g =
+      nlohmann::json::parse(test::read_file(test::data_path("golden/analysis/fill.json")));
   return g;
 }
 
@@ -85,7 +90,8 @@ void expect_positions(const DeriveResult& r, const nlohmann::json& g, const char
       } else if (!flags[k]) {
         EXPECT_EQ(got, want) << "a measured sample is kept as it is, frame " << k;
       } else {
-        EXPECT_NEAR(got, want, 1e-9 * std::max(1.0, std::abs(want))) << method << " frame " << k << " axis " << c;
+        EXPECT_NEAR(got, want, 1e-9 * std::max(1.0, std::abs(want)))
+            << method << " frame " << k << " axis " << c;
         ++compared;
       }
     }
@@ -110,9 +116,11 @@ TEST(AnalysisFilledSpec, BodyRotationIsScipysSlerp) {
   const Capture c = golden_capture(g);
   const DeriveResult r = derive(c, "filled:rig:cubic:0.1");
   expect_positions(r, g, "cubic");
-  ASSERT_EQ(r.derived.columns.size(), 7u);  // x y z, three angles, filled
+  ASSERT_EQ(r.derived.columns.size(), 7u);                         // x y z, three angles, filled
   EXPECT_EQ(r.derived.columns[3].name, "filled:rig:cubic:0.1 X");  // no convention in the file: XYZ
-  EXPECT_EQ(r.derived.label, "rig gap-filled (cubic, rotation by SLERP, gaps up to 0.1 s): position mm, angles XYZ deg");
+  EXPECT_EQ(
+      r.derived.label,
+      "rig gap-filled (cubic, rotation by SLERP, gaps up to 0.1 s): position mm, angles XYZ deg");
   Sequence xyz;
   ASSERT_TRUE(parse_sequence("XYZ", &xyz));
   size_t filled = 0;
@@ -125,7 +133,8 @@ TEST(AnalysisFilledSpec, BodyRotationIsScipysSlerp) {
     double r9[9];
     for (int i = 0; i < 9; ++i) r9[i] = m[i].get<double>();
     const std::array<double, 3> want = euler_angles(r9, xyz);
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.derived.columns[3 + i].values[k], want[i], 1e-8) << "frame " << k;
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(r.derived.columns[3 + i].values[k], want[i], 1e-8) << "frame " << k;
     filled += r.derived.columns.back().values[k] == 1.0;
   }
   EXPECT_EQ(filled, 22u);
@@ -147,23 +156,28 @@ TEST(AnalysisFilledSpec, TheLongestGapIsInSecondsOnTheDemo) {
   ASSERT_EQ(f.size(), 90u);
   EXPECT_EQ(f.front(), 3391);
   EXPECT_EQ(f.back(), 3480);
-  EXPECT_EQ(filled_frames("filled:aircraft"), f);  // 0.5 s when absent
+  EXPECT_EQ(filled_frames("filled:aircraft"), f);       // 0.5 s when absent
   EXPECT_TRUE(filled_frames("filled:gimbal").empty());  // never lost
 
   // Measured frames: the file's positions and the angles of angles:aircraft, bit for bit.
   const DeriveResult r = derive(c, "filled:aircraft:cubic");
   const DeriveResult a = derive(c, "angles:aircraft");
   ASSERT_TRUE(r && a);
-  EXPECT_EQ(r.derived.label, "aircraft gap-filled (cubic, rotation by SLERP, gaps up to 0.5 s): position mm, angles XYZ (the file's own) deg");
+  EXPECT_EQ(r.derived.label,
+            "aircraft gap-filled (cubic, rotation by SLERP, gaps up to 0.5 s): position mm, angles "
+            "XYZ (the file's own) deg");
   const Body& b = c.bodies[1];
   for (size_t k = 0; k < c.frame_count(); ++k) {
     if (!b.tracked[k]) {
-      EXPECT_TRUE(std::isfinite(r.derived.columns[0].values[k]) && std::isfinite(r.derived.columns[5].values[k])) << k;
+      EXPECT_TRUE(std::isfinite(r.derived.columns[0].values[k]) &&
+                  std::isfinite(r.derived.columns[5].values[k]))
+          << k;
       continue;
     }
     EXPECT_EQ(r.derived.columns[0].values[k], b.x[k]);
     EXPECT_EQ(r.derived.columns[2].values[k], b.z[k]);
-    for (int i = 0; i < 3; ++i) EXPECT_EQ(r.derived.columns[3 + i].values[k], a.derived.columns[i].values[k]) << k;
+    for (int i = 0; i < 3; ++i)
+      EXPECT_EQ(r.derived.columns[3 + i].values[k], a.derived.columns[i].values[k]) << k;
   }
 }
 
@@ -186,7 +200,8 @@ TEST(AnalysisFilledSpec, BadSpecsGetASentence) {
     ASSERT_FALSE(r) << b.spec;
     EXPECT_EQ(r.error.back(), '.') << r.error;
     EXPECT_NE(r.error.find(std::string("'") + b.spec + "'"), std::string::npos) << r.error;
-    for (const char* s : b.says) EXPECT_NE(r.error.find(s), std::string::npos) << b.spec << ": " << r.error;
+    for (const char* s : b.says)
+      EXPECT_NE(r.error.find(s), std::string::npos) << b.spec << ": " << r.error;
   }
   // A huge maximum gap is every gap, not an overflow.
   const DeriveResult huge = derive(c, "filled:aircraft:linear:1e300");

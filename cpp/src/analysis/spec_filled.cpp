@@ -17,15 +17,21 @@ namespace {
 constexpr double kDefaultMaxGapSeconds = 0.5;
 
 bool parse_method(const std::string& s, FillMethod* out) {
-  if (s == "linear") *out = FillMethod::kLinear;
-  else if (s == "cubic") *out = FillMethod::kCubic;
-  else return false;
+  if (s == "linear")
+    *out = FillMethod::kLinear;
+  else if (s == "cubic")
+    *out = FillMethod::kCubic;
+  else
+    return false;
   return true;
 }
 
 std::string bad_method(const Derived& d, const std::string& m) {
-  const std::string why = m == "slerp" ? " (a body's rotation is always filled by SLERP; the method is for positions)" : "";
-  return "The SPEC '" + d.spec + "' gives '" + m + "' as the fill method: it must be 'linear' or 'cubic'" + why + ".";
+  const std::string why =
+      m == "slerp" ? " (a body's rotation is always filled by SLERP; the method is for positions)"
+                   : "";
+  return "The SPEC '" + d.spec + "' gives '" + m +
+         "' as the fill method: it must be 'linear' or 'cubic'" + why + ".";
 }
 
 // The item's name and options split off f[1..]: the whole as the item, else the last field as the
@@ -41,7 +47,8 @@ struct FillArgs {
   std::string max_gap_text = "0.5";
 };
 
-std::string parse_args(const Resolver& rs, const std::vector<std::string>& f, const Derived& d, FillArgs* a) {
+std::string parse_args(const Resolver& rs, const std::vector<std::string>& f, const Derived& d,
+                       FillArgs* a) {
   const size_t n = f.size();
   a->name = join(f, 1, n);
   if (rs.point(a->name, &a->p, &a->item)) return "";
@@ -71,13 +78,15 @@ std::string parse_args(const Resolver& rs, const std::vector<std::string>& f, co
 
 }  // namespace
 
-DeriveResult filled_spec(const Resolver& rs, const std::vector<std::string>& f, Derived d, const double* time) {
+DeriveResult filled_spec(const Resolver& rs, const std::vector<std::string>& f, Derived d,
+                         const double* time) {
   FillArgs a;
   std::string error = parse_args(rs, f, d, &a);
   if (!error.empty()) return fail(std::move(error));
   const Body* body = a.item.body ? &rs.c.bodies[a.item.index] : nullptr;
   rs.use(a.item);
-  if (body) rs.use(body, kUseRotation | kUseTracked | kUseAngles);  // angles in the file's convention
+  if (body)
+    rs.use(body, kUseRotation | kUseTracked | kUseAngles);  // angles in the file's convention
   rs.use_time();
   // The file's FREQUENCY where it has one (Time is printed to 5 decimals); else from Time.
   const double nominal = rs.c.metadata.frequency;
@@ -85,13 +94,16 @@ DeriveResult filled_spec(const Resolver& rs, const std::vector<std::string>& f, 
   if (rs.uses && rate_from_time) return {};
   const double fs = rate_from_time ? sampling_rate(time, rs.frames) : nominal;
   if (!(fs > 0) || !std::isfinite(fs)) {
-    return fail("The SPEC '" + d.spec + "' needs the sampling rate to measure gaps in seconds, and this file has neither a FREQUENCY nor a usable Time column.");
+    return fail("The SPEC '" + d.spec +
+                "' needs the sampling rate to measure gaps in seconds, and this file has neither a "
+                "FREQUENCY nor a usable Time column.");
   }
   if (rs.uses) return {};
   // A gap of k missing frames lasts k frame periods (no gap is longer than the capture).
   const size_t frames = rs.frames;
   const double periods = std::floor(a.max_gap_s * fs + 1e-6);
-  const size_t max_gap = periods >= static_cast<double>(frames) ? frames : static_cast<size_t>(periods);
+  const size_t max_gap =
+      periods >= static_cast<double>(frames) ? frames : static_cast<size_t>(periods);
   FilledPoint fp = fill_point(a.p, time, frames, max_gap, a.method);
   Array<uint8_t> flags = std::move(fp.filled);
   const char* xyz[3] = {"x", "y", "z"};
@@ -107,7 +119,8 @@ DeriveResult filled_spec(const Resolver& rs, const std::vector<std::string>& f, 
     for (size_t k = 0; k < frames; ++k) flags[k] = static_cast<uint8_t>(flags[k] | fr.filled[k]);
     add_angles(&d, fr.rotation, seq, body->name);
     how += ", rotation by SLERP";
-    d.label = a.name + " gap-filled (" + how + ", gaps up to " + a.max_gap_text + " s): position mm, angles " + seq_name +
+    d.label = a.name + " gap-filled (" + how + ", gaps up to " + a.max_gap_text +
+              " s): position mm, angles " + seq_name +
               (conv.sequence.empty() ? "" : " (the file's own)") + " deg";
   } else {
     d.label = a.name + " gap-filled (" + how + ", gaps up to " + a.max_gap_text + " s), mm";

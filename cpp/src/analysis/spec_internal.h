@@ -78,24 +78,27 @@ struct Resolver {
     return quoted_list(n);
   }
   std::string no_body(const std::string& name) const {
-    return "The SPEC '" + std::string(spec) + "' names the body '" + name + "', which this file does not have; its 6D bodies are " +
-           bodies_list() + ".";
+    return "The SPEC '" + std::string(spec) + "' names the body '" + name +
+           "', which this file does not have; its 6D bodies are " + bodies_list() + ".";
   }
   std::string no_point(const std::string& name) const {
     std::vector<const std::string*> m;
     for (const Marker& x : c.markers) m.push_back(&x.name);
-    return "The SPEC '" + std::string(spec) + "' names '" + name + "', which is neither a body nor a marker of this file; its bodies are " +
-           bodies_list() + " and its markers " + quoted_list(m) + ".";
+    return "The SPEC '" + std::string(spec) + "' names '" + name +
+           "', which is neither a body nor a marker of this file; its bodies are " + bodies_list() +
+           " and its markers " + quoted_list(m) + ".";
   }
   std::string bad_sequence(const std::string& seq) const {
     std::string all;
     for (const std::string& s : sequence_names()) all += (all.empty() ? "" : ", ") + s;
     return "The SPEC '" + std::string(spec) + "' asks for the rotation sequence '" + seq +
-           "', which is not one of the 24: " + all + " (upper case: intrinsic, on moving axes; lower case: extrinsic).";
+           "', which is not one of the 24: " + all +
+           " (upper case: intrinsic, on moving axes; lower case: extrinsic).";
   }
 };
 
 // filled:ITEM[:linear|cubic][:MAXGAP_S] (spec_filled.cpp); `time` the capture's time base.
-DeriveResult filled_spec(const Resolver& rs, const std::vector<std::string>& f, Derived d, const double* time);
+DeriveResult filled_spec(const Resolver& rs, const std::vector<std::string>& f, Derived d,
+                         const double* time);
 
 }  // namespace sixdof::analysis::spec_detail
