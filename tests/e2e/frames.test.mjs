@@ -1,4 +1,4 @@
-// Issue 12's viewer parts: gap-filled series (filled:ITEM) plotted with their filled samples in
+// Issue 12's viewer parts: gap-filled series (filled:ITEM, from the API or the Add form) plotted with their filled samples in
 // another style (dashed: read from the canvas pixels at the demo aircraft's gap), their numbers
 // equal to `sixdof derive`; and the 3D view seen from a body's frame.
 import assert from 'node:assert/strict';
@@ -253,5 +253,23 @@ test('frames: from the 3D view, a click on two bodies adds their distance, and a
   assert.deepEqual(again.actions.map((a) => a[0]), ['distance', 'reference']);
   await page.click('.pick-close');
   assert.equal(await page.isHidden('.pick-actions'), true);
+  noProblems(page);
+});
+
+test('frames: the Add form builds a gap-filled SPEC (method, longest gap) and plots it', async (ctx) => {
+  const page = await openPage(ctx);
+  await page.click('#tab-channels');
+  await page.click('.derive-summary');
+  await page.selectOption('.derive-form select >> nth=0', 'filled');
+  const shown = page.locator('.derive-field:not([hidden])');
+  assert.deepEqual(await shown.locator('.derive-label').allTextContents(), ['Kind', 'Of', 'Fill', 'Longest gap (s)']);
+  await shown.nth(1).locator('select').selectOption({ label: 'aircraft' });
+  await shown.nth(2).locator('select').selectOption('cubic');
+  await shown.nth(3).locator('input').fill('0.3');
+  assert.equal(await page.textContent('.derive-spec'), 'filled:aircraft:cubic:0.3');
+  await page.click('.derive-actions button[type=submit]');
+  await page.waitForFunction(() => window.viewer.state().derived.includes('filled:aircraft:cubic:0.3'), null, { timeout: 20_000 });
+  const legend = await page.$$eval('.plot-card[data-group="derived:filled:aircraft:cubic:0.3"] .legend-label', (e) => e.map((x) => x.textContent));
+  assert.equal(legend.filter((l) => l.endsWith(' filled')).length, 6);
   noProblems(page);
 });

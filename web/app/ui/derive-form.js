@@ -18,11 +18,15 @@ const KINDS = [
   { kind: 'angvel', text: 'Angular velocity', items: ['Body'], bodies: true, frame: true },
   { kind: 'distance', text: 'Distance P–Q', items: ['P', 'Q'] },
   { kind: 'angle3', text: 'Angle at Q of P–Q–R', items: ['P', 'Q', 'R'] },
+  { kind: 'filled', text: 'Gap-filled position', items: ['Of'], fill: true },
 ];
 
-// The SPEC of a kind, item names and options { seq, cutoff, frame } (analysis.h's grammar).
-export function buildSpec(kind, names, { seq = '', cutoff = '', frame = 'global' } = {}) {
+// The SPEC of a kind, item names and options { seq, cutoff, frame, method, maxGap }
+// (analysis.h's grammar; method and maxGap: filled's).
+export function buildSpec(kind, names, { seq = '', cutoff = '', frame = 'global', method = '', maxGap = '' } = {}) {
   const parts = [kind, ...names];
+  if (method) parts.push(method);
+  if (String(maxGap).trim() !== '') parts.push(String(maxGap).trim());
   if (seq) parts.push(seq);
   if (String(cutoff).trim() !== '' && Number(cutoff) !== 0) parts.push(String(cutoff).trim());
   if (frame === 'local') parts.push('local');
@@ -78,12 +82,15 @@ export function createDeriveForm({ store, deriver }) {
   const cutoff = field('Low-pass (Hz)', el('input'));
   Object.assign(cutoff.control, { type: 'number', min: '0', step: 'any', placeholder: 'none' });
   const frame = field('Frame', select([['global', 'global'], ['local', "the body's own"]]));
+  const method = field('Fill', select([['linear', 'linear'], ['cubic', 'cubic']]));
+  const maxGap = field('Longest gap (s)', el('input'));
+  Object.assign(maxGap.control, { type: 'number', min: '0', step: 'any', placeholder: '0.5' });
   const spec = el('output', 'derive-spec');
   const add = el('button', 'btn small primary', 'Add');
   add.type = 'submit';
   const row = el('div', 'derive-actions');
   row.append(spec, add);
-  form.append(kind.label, ...items.map((f) => f.label), seq.label, cutoff.label, frame.label, row);
+  form.append(kind.label, ...items.map((f) => f.label), seq.label, cutoff.label, frame.label, method.label, maxGap.label, row);
   root.append(summary, form);
 
   let usable = [];
@@ -96,6 +103,8 @@ export function createDeriveForm({ store, deriver }) {
       seq: k.seq ? seq.control.value : '',
       cutoff: k.cutoff ? cutoff.control.value : '',
       frame: k.frame ? frame.control.value : 'global',
+      method: k.fill ? method.control.value : '',
+      maxGap: k.fill ? maxGap.control.value : '',
     });
   };
 
@@ -115,6 +124,7 @@ export function createDeriveForm({ store, deriver }) {
     }
     cutoff.label.hidden = !k.cutoff;
     frame.label.hidden = !k.frame;
+    method.label.hidden = maxGap.label.hidden = !k.fill;
     add.disabled = chosen().some((n) => !n);
     spec.textContent = add.disabled ? '' : specNow();
   }
