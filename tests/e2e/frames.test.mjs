@@ -1,6 +1,6 @@
-// Issue 12's viewer parts: gap-filled series (filled:ITEM, from the API or the Add form) plotted with their filled samples in
-// another style (dashed: read from the canvas pixels at the demo aircraft's gap), their numbers
-// equal to `sixdof derive`; and the 3D view seen from a body's frame.
+// Issue 12's viewer parts: gap-filled series (filled:ITEM; the API, the Add form) equal to `sixdof
+// derive`, their filled samples dashed (canvas pixels at the demo aircraft's gap); the 3D view from
+// a body's frame against `sixdof derive relative:...`; adding from the 3D view (distance, frame).
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
