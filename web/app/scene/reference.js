@@ -19,7 +19,50 @@ function poseAt(b, j, m) {
   return true;
 }
 
-// container: the view's element, where the notice goes.
+// Where a point [x, y, z] (mm, the view's frame) is drawn by `view` (scene/view.js), in client
+// pixels, or null behind the camera.
+function projectPoint(view, p) {
+  const v = new THREE.Vector3(p[0], p[1], p[2]).project(view.camera);
+  if (!(v.z >= -1 && v.z <= 1)) return null;
+  const r = view.canvas.getBoundingClientRect();
+  return { x: r.left + ((v.x + 1) / 2) * view.width(), y: r.top + ((1 - v.y) / 2) * view.height() };
+}
+
+// A stand-in for `camera` in Vector3.project(): the camera's view of the frame `matrix` maps
+// into (the root's), so lab points land where the root draws them.
+function projectingCamera(camera, matrix) {
+  const m = new THREE.Matrix4();
+  return {
+    get matrixWorldInverse() {
+      return m.multiplyMatrices(camera.matrixWorldInverse, matrix);
+    },
+    get projectionMatrix() {
+      return camera.projectionMatrix;
+    },
+  };
+}
+
+// The label list (scene/labels.js entries()) with each position moved by `matrix`, hidden when
+// !drawn(); the same object per label from call to call (the video export keys its looks on it).
+function labelsInView(labels, matrix, drawn) {
+  const views = new WeakMap();
+  return {
+    entries() {
+      const out = [];
+      for (const l of labels.entries()) {
+        let w = views.get(l);
+        if (!w) views.set(l, (w = { position: new THREE.Vector3() }));
+        Object.assign(w, { el: l.el, visible: l.visible && drawn(), dx: l.dx, dy: l.dy, declutter: l.declutter });
+        w.position.copy(l.position).applyMatrix4(matrix);
+        out.push(w);
+      }
+      return out;
+    },
+  };
+}
+
+// container: the view's element, where the notice goes. About 100 lines: the reference body, the
+// matrix and whether anything is drawn are shared by every method; the pure parts are above.
 export function createReference({ store, container }) {
   const note = document.createElement('div');
   note.className = 'reference-note';
@@ -59,18 +102,6 @@ export function createReference({ store, container }) {
   store.on('settings', (s, key) => {
     if (key === 'referenceFrame') select(s.referenceFrame);
   });
-
-  const projecting = (camera) => {
-    const m = new THREE.Matrix4();
-    return {
-      get matrixWorldInverse() {
-        return m.multiplyMatrices(camera.matrixWorldInverse, matrix);
-      },
-      get projectionMatrix() {
-        return camera.projectionMatrix;
-      },
-    };
-  };
 
   return {
     get active() {
@@ -128,32 +159,11 @@ export function createReference({ store, container }) {
         return { ...q, x: v.x, y: v.y, z: v.z };
       });
     },
-    // Where a point in the view's frame (mm) is drawn by `view` (scene/view.js), in client pixels, or null.
-    project(view, p) {
-      v.set(p[0], p[1], p[2]).project(view.camera);
-      if (!(v.z >= -1 && v.z <= 1)) return null;
-      const r = view.canvas.getBoundingClientRect();
-      return { x: r.left + ((v.x + 1) / 2) * view.width(), y: r.top + ((1 - v.y) / 2) * view.height() };
-    },
-    // A stand-in for `camera` in Vector3.project() that takes lab points (the names' positions):
-    // the camera's view of the root's frame.
-    projecting,
+    // Where a point [x, y, z] in the view's frame (mm) is drawn by `view`, or null.
+    project: (view, p) => projectPoint(view, p),
+    // A stand-in for `camera` in Vector3.project() that takes lab points (the names' positions).
+    projecting: (camera) => projectingCamera(camera, matrix),
     // The names (scene/labels.js) as the video export reads them: positions in the view's frame.
-    labelsInView(labels) {
-      const views = new WeakMap();
-      return {
-        entries() {
-          const out = [];
-          for (const l of labels.entries()) {
-            let w = views.get(l);
-            if (!w) views.set(l, (w = { label: l, position: new THREE.Vector3() }));
-            Object.assign(w, { el: l.el, visible: l.visible && drawn, dx: l.dx, dy: l.dy, declutter: l.declutter });
-            w.position.copy(l.position).applyMatrix4(matrix);
-            out.push(w);
-          }
-          return out;
-        },
-      };
-    },
+    labelsInView: (labels) => labelsInView(labels, matrix, () => drawn),
   };
 }
