@@ -1,0 +1,36 @@
+// The plot group of a filled:ITEM series (web/app/state/filled.js) on the real wasm's result for
+// the demo: each value column split into a measured and a filled series that together are the
+// column, the filled one only on the flagged frames (the aircraft's 0.3 s gap), dashed and labelled.
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { deriveSeries, parseCapture } from '../../web/lib/index.js';
+import { columnLabel, derivedGroup } from '../../web/app/state/derived.js';
+import { readBytes, root } from './helpers.js';
+
+describe('the filled plot group', () => {
+  it('splits each column into measured and filled samples, never both, never neither', async () => {
+    const c = await parseCapture(readBytes(join(root, 'public/demo/gimbal-aircraft_6D.tsv')));
+    const r = await deriveSeries(c, 'filled:aircraft:cubic');
+    const g = derivedGroup(r, 0);
+    expect(g.id).toBe('derived:filled:aircraft:cubic');
+    expect(g.series.map((s) => s.label)).toEqual(['x', 'y', 'z', 'X', 'Y', 'Z'].flatMap((l) => [l, `${l} filled`]));
+    const flags = r.values[6];
+    const gap = [];
+    flags.forEach((f, i) => f === 1 && gap.push(c.frame[i]));
+    expect([gap.length, gap[0], gap.at(-1)]).toEqual([90, 3391, 3480]);
+    for (let k = 0; k < 6; k++) {
+      const [measured, filled] = [g.series[2 * k], g.series[2 * k + 1]];
+      expect(filled.dash?.length).toBe(2);
+      expect(measured.dash).toBeUndefined();
+      expect(columnLabel(r.spec, r.columns[k])).toBe(measured.label);
+      let bad = 0;
+      for (let i = 0; i < flags.length; i++) {
+        const v = r.values[k][i];
+        const [m, f] = [measured.values[i], filled.values[i]];
+        if (flags[i] === 1 ? !(Number.isNaN(m) && f === v) : !(Object.is(m, v) && Number.isNaN(f))) bad++;
+      }
+      expect(bad).toBe(0);
+      expect(filled.values.some((x) => !Number.isNaN(x))).toBe(true);
+    }
+  });
+});
