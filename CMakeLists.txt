@@ -53,6 +53,7 @@ set(SIXDOF_ANALYSIS_SOURCES
   cpp/src/analysis/series.cpp
   cpp/src/analysis/spec.cpp
   cpp/src/analysis/segments.cpp
+  cpp/src/analysis/spec_filled.cpp
 )
 if(SIXDOF_EIGEN_INCLUDE_DIR)
   add_library(sixdof_eigen INTERFACE)
@@ -133,6 +134,7 @@ if(SIXDOF_TESTS)
     tests/cpp/analysis_kinematics_test.cpp
     tests/cpp/analysis_spec_test.cpp
     tests/cpp/analysis_uses_test.cpp
+    tests/cpp/analysis_filled_test.cpp
   )
   target_link_libraries(sixdof_tests PRIVATE sixdof_core sixdof_analysis GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json Eigen3::Eigen)

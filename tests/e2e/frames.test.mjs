@@ -1,0 +1,275 @@
+// Issue 12's viewer parts: gap-filled series (filled:ITEM; the API, the Add form) equal to `sixdof
+// derive`, their filled samples dashed (canvas pixels at the demo aircraft's gap); the 3D view from
+// a body's frame against `sixdof derive relative:...`; adding from the 3D view (distance, frame).
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { join } from 'node:path';
+
+export const tests = [];
+const test = (name, fn, timeout) => tests.push({ name, fn, timeout });
+
+const DEMO = 'public/demo/gimbal-aircraft_6D.tsv'; // 'gimbal', 'aircraft'; aircraft untracked 11.30 .. 11.597 s
+const END = 15.99667; // the demo's last time
+
+const waitState = (page, s, timeout = 30_000) => page.waitForFunction((x) => document.body.dataset.state === x, s, { timeout });
+const state = (page) => page.evaluate(() => window.viewer.state());
+
+async function openPage(ctx, { width = 1280, height = 800, url = ctx.baseUrl } = {}) {
+  const context = await ctx.browser.newContext({ viewport: { width, height } });
+  ctx.cleanup = () => context.close();
+  const page = await context.newPage();
+  page.problems = [];
+  page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && page.problems.push(`console.error: ${m.text()}`));
+  await page.goto(url);
+  await waitState(page, 'ready');
+  return page;
+}
+const noProblems = (page) => assert.deepEqual(page.problems, []);
+
+// `sixdof derive FILE SPEC...` as { column name: [text per frame] }.
+function cliDerive(ctx, file, specs) {
+  const bin = join(ctx.root, 'build/native/sixdof');
+  assert.ok(existsSync(bin), `${bin} is missing: build the CLI first (cmake --build build/native)`);
+  const lines = execFileSync(bin, ['derive', join(ctx.root, file), ...specs], { encoding: 'utf8', maxBuffer: 1 << 28 }).trim().split('\n');
+  const header = lines[0].split(',');
+  const rows = lines.slice(1).map((l) => l.split(','));
+  return Object.fromEntries(header.map((h, k) => [h, rows.map((r) => r[k])]));
+}
+
+// In the card of `spec`, with only the series labelled `keep` shown: per time in `times`, whether
+// the plot's column at that time holds reddish pixels (the x series' colour, solid or filled).
+const inkAt = (page, spec, keep, times) =>
+  page.evaluate(
+    async ({ spec, keep, times, end }) => {
+      const card = document.querySelector(`.plot-card[data-group="derived:${CSS.escape(spec)}"]`);
+      for (const b of card.querySelectorAll('.legend-item')) {
+        const want = keep.includes(b.querySelector('.legend-label').textContent);
+        if ((b.getAttribute('aria-pressed') === 'true') !== want) b.click();
+      }
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      const c = card.querySelector('canvas');
+      const over = card.querySelector('.u-over').getBoundingClientRect();
+      const cr = c.getBoundingClientRect();
+      const k = c.width / cr.width;
+      const g = c.getContext('2d');
+      return times.map((t) => {
+        const x = Math.round((over.left - cr.left + (t / end) * over.width) * k);
+        const d = g.getImageData(x, Math.round((over.top - cr.top) * k), 1, Math.round(over.height * k)).data;
+        let n = 0;
+        for (let i = 0; i < d.length; i += 4) if (d[i] > 120 && d[i] > d[i + 1] + 45 && d[i] > d[i + 2] + 45) n++;
+        return n > 0;
+      });
+    },
+    { spec, keep, times, end: END },
+  );
+
+test('frames: a gap-filled series is the CLI\'s, and its filled samples are drawn dashed, labelled "filled"', async (ctx) => {
+  const page = await openPage(ctx);
+  const spec = 'filled:aircraft';
+  const r = await page.evaluate(async (s) => {
+    const d = await window.viewer.derive(s);
+    return { label: d.label, columns: d.columns, values: d.values.map((a) => Array.from(a, (v) => (Number.isNaN(v) ? null : v))) };
+  }, spec);
+  assert.deepEqual(r.columns, ['x', 'y', 'z', 'X', 'Y', 'Z', 'filled'].map((c) => `${spec} ${c}`));
+  const cli = cliDerive(ctx, DEMO, [spec]);
+  // Empty where NaN, else within 1e-9 relative (angles go through libm: wasm and native may
+  // differ in the last bits); the 0/1 flags exactly.
+  r.columns.forEach((name, k) => {
+    const bad = r.values[k].filter((v, i) => {
+      const c = cli[name][i];
+      if (v === null || c === '') return (v === null) !== (c === '');
+      return Math.abs(v - Number(c)) > 1e-9 * Math.max(1, Math.abs(v));
+    }).length;
+    assert.equal(bad, 0, `${name}: ${bad} frames differ from sixdof derive`);
+  });
+  assert.ok(r.values[6].every((f, i) => String(f) === cli[`${spec} filled`][i]), 'the filled flags differ from sixdof derive');
+  const flags = r.values[6];
+  assert.equal(flags.filter((f) => f === 1).length, 90, 'the 0.3 s gap (90 frames) is flagged');
+  // The card: each value column as measured and as filled, the flag column not plotted.
+  await page.waitForSelector(`.plot-card[data-group="derived:${spec}"] canvas`);
+  const legend = await page.$$eval(`.plot-card[data-group="derived:${spec}"] .legend-label`, (e) => e.map((x) => x.textContent));
+  assert.deepEqual(legend, ['x', 'x filled', 'y', 'y filled', 'z', 'z filled', 'X', 'X filled', 'Y', 'Y filled', 'Z', 'Z filled']);
+  await page.evaluate(() => window.viewer.seek(0)); // the playhead away from the columns read
+
+  // 60 columns over a measured stretch and over the gap (11.30 .. 11.597 s) less its edges: the
+  // plot keeps a min and a max per pixel's bucket of frames, placed at the bucket's ends.
+  const cols = (t0, t1) => Array.from({ length: 60 }, (_, i) => t0 + ((t1 - t0) * i) / 59);
+  const share = (a) => a.filter(Boolean).length / a.length;
+  // Only the measured x: nothing in the gap, a line before it.
+  const measured = await inkAt(page, spec, ['x'], [...cols(10.0, 10.28), ...cols(11.37, 11.53)]);
+  assert.ok(share(measured.slice(0, 60)) > 0.95, 'the measured x line is not solid before the gap');
+  assert.equal(share(measured.slice(60)), 0, `the measured x line crosses the gap ${measured.slice(60).map(Number).join('')}`);
+  // Only the filled x: nothing where the file has measured samples.
+  const alone = await inkAt(page, spec, ['x filled'], cols(10.0, 10.28));
+  assert.equal(share(alone), 0, 'filled samples drawn where the file has measured ones');
+  // Both x series (the y scale of the whole x, so the line is nearly level in the gap): in the
+  // gap a dashed line, columns with ink and without.
+  const both = await inkAt(page, spec, ['x', 'x filled'], cols(11.37, 11.53));
+  const dashed = share(both);
+  assert.ok(dashed > 0.2 && dashed < 0.9, `the filled x line is not dashed in the gap (ink in ${(dashed * 100).toFixed(0)} % of the columns)`);
+  await inkAt(page, spec, legend, []); // every series back
+  const card = page.locator(`.plot-card[data-group="derived:${spec}"]`);
+  await card.screenshot({ path: join(ctx.artifacts, 'frames-filled-card.png') });
+  await page.evaluate(() => window.viewer.setRange(10.8, 12.2));
+  await page.waitForFunction(() => Math.abs((window.viewer.state().range?.[0] ?? 0) - 10.8) < 0.01);
+  await card.screenshot({ path: join(ctx.artifacts, 'frames-filled-card-zoomed.png') });
+  // The link keeps it.
+  assert.ok(decodeURIComponent(await page.evaluate(() => window.viewer.link())).includes(`derived=${spec}`));
+  noProblems(page);
+});
+
+// Seeks and waits until the view has drawn that frame (two animation frames after the playhead).
+async function seekDrawn(page, t) {
+  await page.evaluate(async (t) => {
+    window.viewer.seek(t);
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+  }, t);
+  return state(page);
+}
+
+// The 3D canvas' colour at client point p (the WebGL buffer is preserved: read through a 2D copy).
+const pixelAt = (page, p) =>
+  page.evaluate(({ x, y }) => {
+    const c = document.querySelector('.scene-canvas');
+    const r = c.getBoundingClientRect();
+    const k = c.width / r.width;
+    const g = Object.assign(document.createElement('canvas'), { width: c.width, height: c.height }).getContext('2d');
+    g.drawImage(c, 0, 0);
+    return Array.from(g.getImageData(Math.round((x - r.left) * k), Math.round((y - r.top) * k), 1, 1).data.slice(0, 3));
+  }, p);
+
+const near = (a, b, px) => a && b && Math.hypot(a.x - b.x, a.y - b.y) <= px;
+
+test('frames: the 3D view from the gimbal: the gimbal stays put, the aircraft is drawn at its pose relative to the gimbal (sixdof derive)', async (ctx) => {
+  const page = await openPage(ctx);
+  const times = [2, 6, 9.5, 14];
+  // The lab: the gimbal rides its motion base across the screen.
+  const lab = [];
+  for (const t of times) {
+    await seekDrawn(page, t);
+    lab.push(await page.evaluate(() => window.viewer.screenPoint('b0')));
+  }
+  const moved = Math.max(...lab.map((p) => Math.hypot(p.x - lab[0].x, p.y - lab[0].y)));
+  assert.ok(moved > 20, `the gimbal moves only ${moved.toFixed(1)} px in the lab: the test would prove nothing`);
+  assert.ok((await page.evaluate(() => window.viewer.sceneStats().trailSegments)) > 0, 'no trails in the lab');
+
+  assert.equal(await page.evaluate(() => window.viewer.setReferenceFrame('nobody')), false);
+  assert.equal(await page.evaluate(() => window.viewer.setReferenceFrame('gimbal')), true);
+  assert.equal((await state(page)).referenceFrame, 'gimbal');
+  assert.equal(await page.$eval('#reference-frame', (s) => s.selectedOptions[0].textContent), 'gimbal');
+
+  // The aircraft in the gimbal's frame, from the CLI: x, y, z of B in A's frame.
+  const rel = cliDerive(ctx, DEMO, ['relative:gimbal:aircraft']);
+  const spec = 'relative:gimbal:aircraft';
+  let first = null;
+  let colour = null;
+  for (const t of times) {
+    const s = await seekDrawn(page, t);
+    const p = await page.evaluate(() => ({ gimbal: window.viewer.screenPoint('b0'), aircraft: window.viewer.screenPoint('b1'), origin: window.viewer.projectPoint([0, 0, 0]) }));
+    const want = ['x', 'y', 'z'].map((c) => Number(rel[`${spec} ${c}`][s.index]));
+    const projected = await page.evaluate((w) => window.viewer.projectPoint(w), want);
+    first ??= p.gimbal;
+    assert.ok(near(p.gimbal, first, 0.5), `t = ${t}: the gimbal moved on screen, ${JSON.stringify(p.gimbal)} vs ${JSON.stringify(first)}`);
+    assert.ok(near(p.gimbal, p.origin, 0.5), `t = ${t}: the gimbal is not at the view's origin`);
+    assert.ok(near(p.aircraft, projected, 1), `t = ${t}: aircraft drawn at ${JSON.stringify(p.aircraft)}, its relative pose projects to ${JSON.stringify(projected)}`);
+    // What is drawn, not only where the API says: the gimbal's glyph stays under its point.
+    const c = await pixelAt(page, p.gimbal);
+    colour ??= c;
+    assert.ok(c.every((v, k) => Math.abs(v - colour[k]) <= 24), `t = ${t}: the pixel at the gimbal is ${c}, was ${colour}`);
+  }
+  const bg = await pixelAt(page, { x: first.x, y: first.y - 300 });
+  assert.ok(colour.some((v, k) => Math.abs(v - bg[k]) > 30), `the gimbal's pixel ${colour} is the background's ${bg}`);
+  assert.equal(await page.evaluate(() => window.viewer.sceneStats().trailSegments), 0, 'trails (lab paths) drawn in a body frame');
+  assert.equal(await page.isHidden('.reference-note'), true, 'a notice while the gimbal is tracked');
+  await page.screenshot({ path: join(ctx.artifacts, 'frames-from-gimbal-1280x800.png') });
+
+  // From the aircraft, in its gap (11.30 .. 11.597 s): its last pose is kept, and the view says so.
+  assert.equal(await page.evaluate(() => window.viewer.setReferenceFrame('aircraft')), true);
+  await seekDrawn(page, 11.45);
+  const note = await page.textContent('.reference-note');
+  assert.equal(await page.isVisible('.reference-note'), true, 'no notice with the reference untracked');
+  assert.match(note, /aircraft, not tracked now: its last pose \(at 11\.297 s\) is kept/);
+  const inGap = await page.evaluate(() => ({ aircraft: window.viewer.screenPoint('b1'), origin: window.viewer.projectPoint([0, 0, 0]) }));
+  assert.ok(near(inGap.aircraft, inGap.origin, 0.5), 'the untracked reference is not at the origin of its last pose');
+  await page.screenshot({ path: join(ctx.artifacts, 'frames-from-aircraft-in-gap-1280x800.png') });
+  await seekDrawn(page, 12);
+  assert.equal(await page.isHidden('.reference-note'), true, 'the notice stays once the aircraft is tracked');
+
+  // The link keeps the frame; opening it shows the same view.
+  const link = await page.evaluate(() => window.viewer.link());
+  assert.match(link, /[#&]ref=aircraft(&|$)/);
+  const here = await page.evaluate(() => window.viewer.screenPoint('b0'));
+  const again = await ctx.browser.newContext({ viewport: { width: 1280, height: 800 } });
+  try {
+    const p2 = await again.newPage();
+    await p2.goto(link);
+    await waitState(p2, 'ready');
+    await p2.waitForFunction(() => window.viewer.state().referenceFrame === 'aircraft' && Math.abs(window.viewer.state().time - 12) < 0.01);
+    await p2.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const there = await p2.evaluate(() => window.viewer.screenPoint('b0'));
+    assert.ok(near(here, there, 1.5), `the link shows the gimbal at ${JSON.stringify(there)}, the page at ${JSON.stringify(here)}`);
+  } finally {
+    await again.close();
+  }
+
+  // Back to the lab from the select.
+  await page.selectOption('#reference-frame', '');
+  assert.equal((await state(page)).referenceFrame, null);
+  noProblems(page);
+});
+
+test('frames: from the 3D view, a click on two bodies adds their distance, and a body becomes the reference frame', async (ctx) => {
+  const page = await openPage(ctx);
+  await seekDrawn(page, 2);
+  const clickItem = async (id) => {
+    const p = await page.evaluate((i) => window.viewer.screenPoint(i), id);
+    await page.mouse.move(p.x, p.y);
+    await page.mouse.click(p.x, p.y);
+    await page.waitForSelector('.pick-actions:not([hidden])');
+    return page.evaluate(() => ({
+      title: document.querySelector('.pick-title').textContent,
+      actions: [...document.querySelectorAll('.pick-buttons button')].map((b) => [b.dataset.action, b.textContent]),
+    }));
+  };
+  const first = await clickItem('b0');
+  assert.deepEqual(first, { title: 'gimbal', actions: [['reference', 'Use as reference frame']] });
+  const second = await clickItem('b1');
+  assert.deepEqual(second, { title: 'aircraft', actions: [['distance', 'Distance gimbal – aircraft'], ['reference', 'Use as reference frame']] });
+  await page.screenshot({ path: join(ctx.artifacts, 'frames-pick-popup-1280x800.png') });
+  await page.click('.pick-buttons [data-action="distance"]');
+  await page.waitForFunction(() => window.viewer.state().derived.includes('distance:gimbal:aircraft'));
+  assert.equal(await page.isHidden('.pick-actions'), true);
+  // The same numbers as the Add form's path: the CLI's distance.
+  const d = await page.evaluate(async () => Array.from((await window.viewer.derive('distance:gimbal:aircraft')).values[0].slice(0, 600)));
+  const cli = cliDerive(ctx, DEMO, ['distance:gimbal:aircraft'])['distance:gimbal:aircraft'].slice(0, 600).map(Number);
+  assert.ok(d.every((v, i) => v === cli[i]), 'the distance added from the 3D view is not sixdof derive\'s');
+
+  await clickItem('b0');
+  await page.click('.pick-buttons [data-action="reference"]');
+  assert.equal((await state(page)).referenceFrame, 'gimbal');
+  const again = await clickItem('b1');
+  assert.deepEqual(again.actions.map((a) => a[0]), ['distance', 'reference']);
+  await page.click('.pick-close');
+  assert.equal(await page.isHidden('.pick-actions'), true);
+  noProblems(page);
+});
+
+test('frames: the Add form builds a gap-filled SPEC (method, longest gap) and plots it', async (ctx) => {
+  const page = await openPage(ctx);
+  await page.click('#tab-channels');
+  await page.click('.derive-summary');
+  await page.selectOption('.derive-form select >> nth=0', 'filled');
+  const shown = page.locator('.derive-field:not([hidden])');
+  assert.deepEqual(await shown.locator('.derive-label').allTextContents(), ['Kind', 'Of', 'Fill', 'Longest gap (s)']);
+  await shown.nth(1).locator('select').selectOption({ label: 'aircraft' });
+  await shown.nth(2).locator('select').selectOption('cubic');
+  await shown.nth(3).locator('input').fill('0.3');
+  assert.equal(await page.textContent('.derive-spec'), 'filled:aircraft:cubic:0.3');
+  await page.click('.derive-actions button[type=submit]');
+  await page.waitForFunction(() => window.viewer.state().derived.includes('filled:aircraft:cubic:0.3'), null, { timeout: 20_000 });
+  const legend = await page.$$eval('.plot-card[data-group="derived:filled:aircraft:cubic:0.3"] .legend-label', (e) => e.map((x) => x.textContent));
+  assert.equal(legend.filter((l) => l.endsWith(' filled')).length, 6);
+  noProblems(page);
+});
