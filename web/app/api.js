@@ -3,7 +3,7 @@
 import { round } from './format.js';
 import { statsFor } from './ui/info-stats.js';
 
-export function createViewerApi({ store, playhead, scene, plots, opener, urlState, exporter, notice, deriver, presentation }) {
+export function createViewerApi({ store, playhead, scene, plots, opener, urlState, exporter, notice, deriver, presentation, custom }) {
   // One file's kind, frames, rate and items ({ name, tracked }).
   function fileSummary(m, f) {
     return {
@@ -58,6 +58,10 @@ export function createViewerApi({ store, playhead, scene, plots, opener, urlStat
     // label) or a file's plot group (by group id, or item label and quantity): resolves to
     // { title, unit, range, frames, series: [{ label, min, max, mean, sd, ... }] } or null.
     stats: (key, quantity) => statsFor({ store, playhead }, key, quantity),
+    // A custom plot of several series ([{ item, component } | { derived, component }], as
+    // plots/custom-series.js reads them): resolves to its card's id; removePlot(id) removes it.
+    addPlot: (series) => custom.add(series),
+    removePlot: (id) => custom.remove(id),
     // Removes a derived series' plot; false when that SPEC is not shown.
     removeDerived: (spec) => deriver.remove(spec),
     // The address of the current view (what Copy link copies).
@@ -84,6 +88,7 @@ export function createViewerApi({ store, playhead, scene, plots, opener, urlStat
         visible: store.visibleSummary(),
         plots: plots.count,
         derived: store.derived.map((d) => d.spec),
+        customPlots: custom.list,
         error: notice.error,
         presentation: presentation.on,
         theme: presentation.theme,

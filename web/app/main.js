@@ -2,6 +2,7 @@
 // the first capture (a link's, ?url= or the demo). The views talk only through store and playhead.
 import { createViewerApi } from './api.js';
 import { $ } from './dom.js';
+import { createCustomPlots } from './plots/custom.js';
 import { createPlots } from './plots/index.js';
 import { createScene } from './scene/index.js';
 import { createDeriver } from './state/derived.js';
@@ -46,8 +47,9 @@ const scene = createScene($('#viewport'), {
   },
 });
 const deriver = createDeriver({ store, notice });
-const plots = createPlots($('#panel-plots'), { store, playhead, angleConvention: createAngleConvention({ store, deriver }) });
-createChannelList($('#panel-channels'), { store, deriver });
+const custom = createCustomPlots({ store, notice }); // plots the user builds (Channels: New plot…)
+const plots = createPlots($('#panel-plots'), { store, playhead, angleConvention: createAngleConvention({ store, deriver }), custom });
+createChannelList($('#panel-channels'), { store, deriver, custom });
 createInfo($('#panel-info'), { store, playhead });
 createInfoFiles($('#panel-info'), { store });
 createTransport($('#transport'), { store, playhead });
@@ -63,7 +65,7 @@ const presentation = createPresentation({
   plotsPanel: $('#panel-plots'),
   onChange: () => urlState.update(),
 });
-const urlState = createUrlState({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on });
+const urlState = createUrlState({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on, custom });
 if (urlState.presentRequested) presentation.set(true); // a link cannot go fullscreen: no gesture
 const exporter = createExport({ button: $('#export-button'), menu: $('#export-menu'), store, playhead, scene, plots, toast, notice });
 installShare($('#share-button'), { urlState, toast });
@@ -107,7 +109,7 @@ installKeyboard({
   onPresent: presentation.toggle,
 });
 
-window.viewer = createViewerApi({ store, playhead, scene, plots, opener, urlState, exporter, notice, deriver, presentation });
+window.viewer = createViewerApi({ store, playhead, scene, plots, opener, urlState, exporter, notice, deriver, presentation, custom });
 
 const first = urlState.initialSource();
 opener.open(first).catch((err) => {

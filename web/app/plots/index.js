@@ -9,6 +9,7 @@ import { timeSpan } from '../format.js';
 import { derivedGroup } from '../state/derived.js';
 import { plotsImage } from './image.js';
 import { createPlot } from './plot.js';
+import { createCustomPlot } from './custom-plot.js';
 
 const RESIZE_SETTLE_MS = 60;
 const MIN_LIST_PX = 50; // narrower: the tab is hidden, plots mount when it shows
@@ -32,7 +33,7 @@ function onSettledResize(element, fn) {
 
 // About 100 lines: the plot list, page order and hover state are shared by sync() and the store
 // and playhead listeners below; each plot's own work is in plots/plot.js.
-export function createPlots(container, { store, playhead, angleConvention = null }) {
+export function createPlots(container, { store, playhead, angleConvention = null, custom = null }) {
   const list = el('div', 'plot-list');
   const empty = el('p', 'plot-empty', 'No channels selected. Pick bodies, markers or channels in the Channels tab.');
   container.append(empty, list);
@@ -50,6 +51,7 @@ export function createPlots(container, { store, playhead, angleConvention = null
       const from = hovered && hover.plot ? fileOf(hover.plot.group) : null;
       const t = from === null ? null : model.files[from].time[index];
       for (const p of plots.values()) {
+        if (p.showAt) { p.showAt(from === null ? model.capture.time[index] : t, hovered); continue; } // custom: per series' file
         const file = fileOf(p.group);
         const k = from === null ? model.indexIn(file, index) : file === from ? index : model.sampleAt(file, t);
         p.card.showValues(k, hovered);
@@ -65,7 +67,7 @@ export function createPlots(container, { store, playhead, angleConvention = null
 
   function sync() {
     if (!model) return;
-    const wanted = [...model.groups.filter((g) => store.isVisible(g.id)), ...store.derived.map(derivedGroup)];
+    const wanted = [...(custom?.groups() ?? []), ...model.groups.filter((g) => store.isVisible(g.id)), ...store.derived.map(derivedGroup)];
     const ids = new Set(wanted.map((g) => g.id));
     for (const [id, plot] of plots) {
       if (!ids.has(id)) {
@@ -79,7 +81,9 @@ export function createPlots(container, { store, playhead, angleConvention = null
       if (!plot) {
         const onRemove = g.spec ? () => store.removeDerived(g.spec) : null;
         const capture = model.files[fileOf(g)]?.capture ?? model.capture; // x: its own file's time
-        plot = createPlot(g, { capture, playhead, range, hover, onRemove });
+        plot = g.custom
+          ? createCustomPlot(g, { model, playhead, range, hover, onRemove: () => custom.remove(g.id) }) // plots/custom.js
+          : createPlot(g, { capture, playhead, range, hover, onRemove });
         angleConvention?.attach(g, plot.card.el); // a body's angles: the convention select (ui/angle-convention.js)
         plots.set(g.id, plot);
       }
@@ -100,6 +104,7 @@ export function createPlots(container, { store, playhead, angleConvention = null
   });
   store.on('visible', sync);
   store.on('derived', sync);
+  custom?.on(sync);
   // After the Plots tab is shown (ui/tabs.js switches to it on the same event), the card mounted
   // and uPlot has sized it (one frame more), bring it into sight and highlight it.
   store.on('reveal', (id) => {
@@ -113,7 +118,9 @@ export function createPlots(container, { store, playhead, angleConvention = null
   playhead.on('time', (index) => {
     for (const plot of plots.values()) {
       plot.placePlayhead();
-      if (hover.plot === null) plot.card.showValues(model.indexIn(fileOf(plot.group), index), false);
+      if (hover.plot !== null) continue;
+      if (plot.showAt) plot.showAt(model.capture.time[index], false);
+      else plot.card.showValues(model.indexIn(fileOf(plot.group), index), false);
     }
   });
   playhead.on('state', (s) => {

@@ -4,6 +4,7 @@
 import { bytes, round } from '../format.js';
 import { fileHash } from './file-hash.js';
 import { isLocalFile, isUrl } from './source.js';
+import { plotParams } from '../plots/custom-series.js';
 
 const WRITE_EVERY_MS = 250;
 const QUANTITY_CODE = { position: 'p', angles: 'a', residual: 'r', values: 'v' };
@@ -20,6 +21,7 @@ const QUANTITY_CODE = { position: 'p', angles: 'a', residual: 'r', values: 'v' }
 //   &derived=velocity%3Aaircraft,distance%3Ap%3Aq   derived series' SPECs in order, each URI-encoded
 //   &present=1                   open in presentation mode (ui/present.js)
 //   &mesh=BODY:URL               a mesh drawn for body BODY (scene/mesh.js); may repeat
+//   &plot=m0:x,m1:x              a custom plot's series (plots/custom-series.js); one per plot
 export function encodeView(v) {
   const p = [];
   const enc = (s) => encodeURIComponent(s).replace(/%2C/gi, ',').replace(/%3A/gi, ':').replace(/%2F/gi, '/');
@@ -34,6 +36,7 @@ export function encodeView(v) {
   if (v.derived?.length) p.push(`derived=${v.derived.map(encodeURIComponent).join(',')}`);
   if (v.present) p.push('present=1');
   for (const m of v.mesh ?? []) p.push(`mesh=${enc(m)}`);
+  for (const plot of v.plots ?? []) p.push(`plot=${plot}`); // already link-safe
   return p.join('&');
 }
 
@@ -71,17 +74,19 @@ export function decodeView(hash) {
   if (derived.length) v.derived = derived;
   if (q.get('present') === '1') v.present = true;
   if (q.has('mesh')) v.mesh = q.getAll('mesh');
+  const plots = plotParams(hash);
+  if (plots.length) v.plots = plots;
   return v;
 }
 
-const hasView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'mesh'].some((k) => k in v);
+const hasView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'mesh', 'plots'].some((k) => k in v);
 
 const groupCode = (g) => `${g.item.id}${QUANTITY_CODE[g.quantity] ?? g.quantity}`;
 
 // The view now, as encodeView takes it; null with nothing open. fileId: the open local file's
 // { name, size, hash } once hashed; demoHref: the demo's address (left out of links); derived:
 // the derived series' SPECs.
-function currentView(store, playhead, { demoHref, fileId, derived, present }) {
+function currentView(store, playhead, { demoHref, fileId, derived, present, plots }) {
   const m = store.model;
   if (!m) return null;
   const v = {};
@@ -105,12 +110,13 @@ function currentView(store, playhead, { demoHref, fileId, derived, present }) {
   v.derived = derived;
   v.present = present;
   v.mesh = store.settings.meshLinks;
+  v.plots = plots;
   return v;
 }
 
 // Restores a link's view through the playhead, the store and the deriver (whose errors the
 // notice shows).
-function applyView(v, store, playhead, deriver) {
+function applyView(v, store, playhead, deriver, custom) {
   const m = store.model;
   if (v.speed) playhead.setSpeed(v.speed);
   playhead.setRange(v.range ?? null); // a range turns the loop on: the link's loop after it
@@ -131,11 +137,12 @@ function applyView(v, store, playhead, deriver) {
   if (v.cam) store.setCamera(v.cam, 'url');
   if (v.mesh) store.set('meshLinks', v.mesh);
   for (const spec of v.derived ?? []) deriver.add(spec, { reveal: false }).catch(() => null);
+  if (v.plots) custom?.restore(v.plots);
 }
 
 // About 95 lines: the link waiting for its capture, the open file's id and the write timer are
 // shared by every listener here, and split apart they would be passed around.
-export function createUrlState({ store, playhead, notice, deriver, demoUrl, presenting = () => false }) {
+export function createUrlState({ store, playhead, notice, deriver, demoUrl, presenting = () => false, custom = null }) {
   const demoHref = new URL(demoUrl, location.href).href;
   const initial = decodeView(location.hash);
   // The view a link asks for, waiting for its capture; for a local file, until that file is dropped.
@@ -144,7 +151,7 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
   let timer = 0;
   let suspended = !!initial.file; // keep a local-file link in the address bar until it is answered
 
-  const current = () => currentView(store, playhead, { demoHref, fileId, derived: deriver.specs, present: presenting() });
+  const current = () => currentView(store, playhead, { demoHref, fileId, derived: deriver.specs, present: presenting(), plots: custom?.params });
 
   function write() {
     timer = 0;
@@ -158,7 +165,7 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
     if (!timer && !suspended) timer = setTimeout(write, WRITE_EVERY_MS);
   }
 
-  const apply = (v) => applyView(v, store, playhead, deriver);
+  const apply = (v) => applyView(v, store, playhead, deriver, custom);
 
   const describeFile = (f) => `${f.name} (${bytes(f.size)})`;
 
@@ -214,6 +221,7 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
   store.on('visible', schedule);
   store.on('camera', schedule);
   store.on('derived', schedule);
+  custom?.on(schedule);
   playhead.on('time', schedule);
   playhead.on('state', schedule);
 

@@ -4,6 +4,7 @@
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
 import { createDeriveForm } from './derive-form.js';
+import { createPlotBuilder } from './plot-builder.js';
 
 const QUANTITY_LABELS = { position: 'Position', angles: 'Angles', residual: 'Residual', values: 'Values' };
 const TYPE_TITLES = { body: 'Rigid bodies', segment: 'Skeleton segments', plate: 'Force plates', marker: 'Markers', channel: 'Channels' };
@@ -43,7 +44,7 @@ function itemRow(item, frames, store) {
   return { item, row, box, chips };
 }
 
-export function createChannelList(container, { store, deriver }) {
+export function createChannelList(container, { store, deriver, custom = null }) {
   const tools = el('div', 'channel-tools');
   const filter = el('input', 'channel-filter');
   filter.type = 'search';
@@ -54,7 +55,7 @@ export function createChannelList(container, { store, deriver }) {
   all.type = none.type = 'button';
   tools.append(filter, all, none);
   const body = el('div', 'channel-groups');
-  container.append(tools, createDeriveForm({ store, deriver }).el, body);
+  container.append(tools, createDeriveForm({ store, deriver }).el, ...(custom ? [createPlotBuilder({ store, custom }).el] : []), body);
 
   let model = null;
   let rows = []; // { item, row, box, chips: [{group, input}] }

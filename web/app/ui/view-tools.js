@@ -1,14 +1,15 @@
 // The 3D view's toolbar: camera views, Follow (a list of the capture's bodies and markers), Shape
 // (the glyph of the followed body, or of every body when none is followed), Trail length, Names;
 // the grid scale badge; and a mesh file dropped onto a body's row in the Channels panel, which is
-// attached to that body. They set store settings or ask the scene.
+// attached to that body. They set store settings or ask the scene. Shape, Trail and Names sit in
+// #tool-more-menu: in the row on a wide screen, behind the ⋯ button on a narrow one (CSS decides).
 import { $, el } from '../dom.js';
 import { length } from '../format.js';
 import { MESH_EXTENSIONS } from '../scene/mesh.js';
 
 const GLYPH_LABELS = { glyph: 'Axes', aircraft: 'Aircraft', quadcopter: 'Quad', box: 'Box', none: 'None' };
 
-// The Shape select, put into the toolbar after Follow.
+// The Shape select, first of the less used settings (#tool-more-menu).
 function shapeSelect(scene) {
   const field = el('label', 'tool-field');
   field.title = 'How bodies are drawn: the followed body, or every body when none is followed';
@@ -20,7 +21,7 @@ function shapeSelect(scene) {
     select.append(o);
   }
   field.append(el('span', null, 'Shape'), select);
-  $('#follow').closest('.tool-field').after(field);
+  $('#tool-more-menu').prepend(field);
   return { field, select };
 }
 
@@ -43,7 +44,22 @@ function installMeshDrop(panel, { scene, notice }) {
   });
 }
 
+// The ⋯ button opens and closes #tool-more-menu (only shown on a narrow screen); a click
+// elsewhere or Esc closes it.
+function installMoreMenu(button, menu) {
+  const set = (open) => {
+    menu.classList.toggle('open', open);
+    button.setAttribute('aria-expanded', String(open));
+  };
+  button.addEventListener('click', () => set(!menu.classList.contains('open')));
+  document.addEventListener('pointerdown', (e) => {
+    if (!menu.contains(e.target) && !button.contains(e.target)) set(false);
+  });
+  document.addEventListener('keydown', (e) => e.key === 'Escape' && set(false));
+}
+
 export function createViewTools({ store, scene, notice }) {
+  installMoreMenu($('#tool-more'), $('#tool-more-menu'));
   document.querySelectorAll('[data-view]').forEach((b) => b.addEventListener('click', () => scene.setView(b.dataset.view)));
 
   const follow = $('#follow');

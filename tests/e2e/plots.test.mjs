@@ -1,0 +1,285 @@
+// Custom plots (issue 14): a plot of several series built in the Channels tab or by
+// window.viewer.addPlot, its values against the file's own rows, its share link (and a link's
+// unknown series dropped with a notice), a measurement's series on their own files' time, the
+// exported PNG; and the 3D toolbar in one row on a phone. Screenshots: tests/artifacts/plots-*.png.
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { afterOpen } from './open.mjs';
+
+export const tests = [];
+const test = (name, fn) => tests.push({ name, fn, timeout: 180_000 });
+
+const SAMPLE = 'tests/data/samples/qtm-3d-2016-dynamic.tsv'; // 53 markers, 100 Hz
+const MARKERS = ['L_HEAD', 'R_HEAD', 'SGL', 'SJN'];
+const MEASUREMENT = ['walk_01.tsv', 'walk_01_a.tsv'].map((f) => `tests/data/measurement/${f}`);
+
+const state = (page) => page.evaluate(() => window.viewer.state());
+const frames2 = (page) => page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+const shot = (ctx, page, name) => page.screenshot({ path: join(ctx.artifacts, `plots-${name}.png`) });
+const noticeText = (page) => page.evaluate(() => (document.querySelector('#notice').hidden ? '' : document.querySelector('#notice').textContent));
+
+async function newPage(context, url) {
+  const page = await context.newPage();
+  page.problems = [];
+  page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && page.problems.push(`console.error: ${m.text()}`));
+  await page.goto(url, { waitUntil: 'domcontentloaded', timeout: 60_000 });
+  await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 60_000 });
+  return page;
+}
+
+async function open(ctx, { width = 1280, height = 800, url = ctx.baseUrl, downloads = false } = {}) {
+  const context = await ctx.browser.newContext({ viewport: { width, height }, acceptDownloads: downloads, serviceWorkers: 'block' });
+  ctx.cleanup = () => context.close();
+  return { context, page: await newPage(context, url) };
+}
+
+const choose = (page, files) => afterOpen(page, () => page.setInputFiles('#file-input', files));
+
+// A QTM file's data rows by column name: { time: [...], col(name) -> [numbers] }.
+function table(ctx, path) {
+  const lines = readFileSync(join(ctx.root, path), 'latin1').split(/\r?\n/);
+  const at = lines.findIndex((l) => /^(Frame|SAMPLE)\t/.test(l));
+  const header = lines[at].split('\t');
+  const rows = lines.slice(at + 1).filter(Boolean).map((l) => l.split('\t'));
+  const col = (name) => {
+    const k = header.indexOf(name);
+    assert.ok(k >= 0, `${path} has no column ${name}`);
+    return rows.map((r) => Number(r[k]));
+  };
+  return { time: col(header[1]), col };
+}
+
+// The legend text the plots show (web/app/format.js reading()).
+function readingOf(v) {
+  const a = Math.abs(v);
+  return v.toFixed(a >= 1000 ? 1 : a >= 100 ? 2 : 3);
+}
+
+// The custom card of id: its heading, legend labels and values.
+const card = (page, id) =>
+  page.evaluate((g) => {
+    const c = document.querySelector(`.plot-card[data-group="${CSS.escape(g)}"]`);
+    if (!c) return null;
+    const texts = (sel) => [...c.querySelectorAll(sel)].map((e) => e.textContent);
+    return { name: c.querySelector('.plot-item').textContent, title: c.querySelector('.plot-title').textContent, labels: texts('.legend-label'), values: texts('.legend-value'), canvas: !!c.querySelector('canvas') };
+  }, id);
+
+// Seeks and waits until the playhead is at frame index `index` and the legends have been written.
+async function seekIndex(page, t, index) {
+  await page.evaluate((x) => window.viewer.seek(x), t);
+  await page.waitForFunction((i) => window.viewer.state().index === i, index);
+  await frames2(page);
+}
+
+test('plots: a plot of four markers\' X built in the Channels tab: 4 series with the file\'s values; hover; the link reopens it; PNG', async (ctx) => {
+  const { context, page } = await open(ctx, { downloads: true });
+  await choose(page, join(ctx.root, SAMPLE));
+  await page.click('#tab-channels');
+  await page.click('.plot-builder-summary');
+  await page.selectOption('.plot-builder-items', MARKERS.map((label) => ({ label })));
+  await page.selectOption('.plot-builder-component', 'X');
+  await page.click('.plot-builder-add');
+  assert.deepEqual(await page.$$eval('.plot-builder-chip span', (e) => e.map((x) => x.textContent)), MARKERS.map((m) => `${m} X`));
+  await shot(ctx, page, 'builder-1280x800');
+  await page.click('.plot-builder-make');
+  await page.waitForFunction(() => window.viewer.state().customPlots.length === 1);
+  const s = await state(page);
+  const [plot] = s.customPlots;
+  assert.deepEqual(plot.series.map((x) => [x.item, x.component, x.label]), MARKERS.map((m, k) => [`m${k}`, 'x', m]));
+  assert.equal(await page.locator('#tab-plots').getAttribute('aria-selected'), 'true', 'the Plots tab shows the new plot');
+
+  // At frame 101 (index 100, 1.00 s) the legend shows the file's own X of each marker.
+  const file = table(ctx, SAMPLE);
+  await seekIndex(page, file.time[100], 100);
+  const c = await card(page, plot.id);
+  assert.ok(c.canvas, 'the card has its plot');
+  assert.equal(c.title, 'X (mm)');
+  assert.deepEqual(c.labels, MARKERS);
+  assert.deepEqual(c.values, MARKERS.map((m) => readingOf(file.col(`${m} X`)[100])));
+
+  // Pointing at the plot: the hovered time, and every series' value at that time.
+  const box = await page.locator(`.plot-card[data-group="${plot.id}"] .u-over`).boundingBox();
+  await page.mouse.move(box.x + box.width * 0.3, box.y + box.height / 2);
+  await page.waitForFunction((g) => !document.querySelector(`.plot-card[data-group="${g}"] .plot-hover-time`).hidden, plot.id);
+  const hovered = await page.evaluate((g) => document.querySelector(`.plot-card[data-group="${g}"] .plot-hover-time`).textContent, plot.id);
+  const th = Number(hovered.replace(' s', ''));
+  const ih = file.time.findIndex((t) => Math.abs(t - th) < 5e-4);
+  assert.ok(ih > 0 && ih !== 100, `hovered ${hovered}`);
+  const ch = await card(page, plot.id);
+  assert.deepEqual(ch.values, MARKERS.map((m) => readingOf(file.col(`${m} X`)[ih])), `values at the hovered ${hovered}`);
+  await shot(ctx, page, 'four-markers-1280x800');
+  await page.mouse.move(5, 5);
+
+  // The exported plots picture holds the custom plot (its legend drawn in).
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.evaluate(() => window.viewer.exportAs('plots-png'))]);
+  await dl.saveAs(join(ctx.artifacts, 'plots-export.png'));
+
+  // The link keeps it; a new page with the link asks for the file, which restores the plot.
+  await page.waitForFunction(() => location.hash.includes('plot=m0:x,m1:x,m2:x,m3:x'));
+  const link = await page.evaluate(() => window.viewer.link());
+  const page2 = await newPage(context, link);
+  await page2.waitForSelector('#notice:not([hidden])');
+  await choose(page2, join(ctx.root, SAMPLE));
+  await page2.waitForFunction(() => window.viewer.state().customPlots.length === 1);
+  assert.deepEqual((await state(page2)).customPlots.map((p) => p.series), s.customPlots.map((p) => p.series));
+
+  // Removing it from its card empties the list and the link.
+  await page.click(`.plot-card[data-group="${plot.id}"] .plot-remove`);
+  assert.deepEqual((await state(page)).customPlots, []);
+  await page.waitForFunction(() => !location.hash.includes('plot='));
+  assert.deepEqual(page.problems, []);
+  assert.deepEqual(page2.problems, []);
+});
+
+test('plots: window.viewer.addPlot: the speed of two bodies, mixed series; a link reopens them; unknown series dropped with a notice', async (ctx) => {
+  const { context, page } = await open(ctx);
+  const id = await page.evaluate(() => window.viewer.addPlot([{ derived: 'speed:aircraft' }, { derived: 'speed:gimbal', component: 'speed' }]));
+  assert.equal(typeof id, 'string');
+  const id2 = await page.evaluate(() => window.viewer.addPlot([{ item: 'aircraft', component: 'Z' }, { item: 'b0', component: 'residual' }]));
+  const s = await state(page);
+  assert.deepEqual(s.customPlots.map((p) => p.id), [id, id2]);
+  assert.deepEqual(s.customPlots[0].series.map((x) => [x.derived, x.component]), [['speed:aircraft', 0], ['speed:gimbal', 0]]);
+  assert.deepEqual(s.derived, [], 'a custom plot of a derived series adds no derived card');
+  // Its values are the derived series' own (window.viewer.derive: the analysis in the wasm).
+  await page.evaluate(() => window.viewer.seek(7.5));
+  await page.waitForFunction(() => Math.abs(window.viewer.state().time - 7.5) < 0.01);
+  await frames2(page);
+  const index = (await state(page)).index;
+  const expected = await page.evaluate(async (i) => {
+    const out = [];
+    for (const spec of ['speed:aircraft', 'speed:gimbal']) out.push((await window.viewer.derive(spec)).values[0][i]);
+    return out;
+  }, index);
+  await frames2(page);
+  const c = await card(page, id);
+  assert.deepEqual(c.values, expected.map(readingOf));
+  assert.equal(c.title, 'speed (mm/s)');
+  assert.deepEqual(c.labels, ['aircraft', 'gimbal']);
+  const c2 = await card(page, id2);
+  assert.equal(c2.labels.length, 2);
+  assert.equal(c2.title, '(mm)');
+  assert.deepEqual(c2.labels, ['aircraft Z', 'gimbal Residual']);
+  await shot(ctx, page, 'api-1280x800');
+
+  // An unknown series alone rejects with its name.
+  const err = await page.evaluate(() => window.viewer.addPlot([{ item: 'nobody', component: 'x' }]).then(() => '', (e) => e.message));
+  assert.match(err, /nobody/);
+
+  // The link reopens both plots (the demo: no src).
+  await page.waitForFunction(() => (location.hash.match(/plot=/g) ?? []).length === 2);
+  const link = await page.evaluate(() => window.viewer.link());
+  const page2 = await newPage(context, link);
+  await page2.waitForFunction(() => window.viewer.state().customPlots.length === 2);
+  assert.deepEqual((await state(page2)).customPlots.map((p) => p.series), s.customPlots.map((p) => p.series));
+
+  // Unknown series in a link: dropped with a notice; the known one plotted; nothing breaks.
+  const bad = `${ctx.baseUrl}#t=1&plot=b1:x,m99:x,zz,b7:q&plot=m99:y&plot=%E0%A4%A@0`;
+  const page3 = await newPage(context, bad);
+  await page3.waitForFunction(() => window.viewer.state().customPlots.length === 1);
+  await page3.waitForSelector('#notice:not([hidden])');
+  const note = await noticeText(page3);
+  for (const t of ['m99', 'zz', 'b7']) assert.ok(note.includes(t), `the notice names ${t}: ${note}`);
+  assert.deepEqual((await state(page3)).customPlots[0].series.map((x) => [x.item, x.component]), [['b1', 'x']]);
+  assert.equal((await state(page3)).error, '', 'a dropped series is a note, not an error');
+  await shot(ctx, page3, 'link-dropped-1280x800');
+  for (const p of [page, page2, page3]) assert.deepEqual(p.problems, []);
+});
+
+test('plots: a measurement: a marker and an analog channel in one plot, each at its own file\'s samples', async (ctx) => {
+  const { page } = await open(ctx);
+  await choose(page, MEASUREMENT.map((f) => join(ctx.root, f)));
+  const ids = await page.evaluate(() => window.viewer.summary().files.map((f) => f.name));
+  assert.deepEqual(ids, ['walk_01.tsv', 'walk_01_a.tsv']);
+  // The analog channel first: the pointer reads its samples (500 Hz).
+  const id = await page.evaluate(() => window.viewer.addPlot([{ item: 'FP1 Fz', component: 'v' }, { item: 'HeadFront', component: 'x' }]));
+  const s = await state(page);
+  assert.deepEqual(s.customPlots[0].series.map((x) => [x.item, x.component]), [['f1.c0', 'v'], ['m0', 'x']]);
+  const cam = table(ctx, MEASUREMENT[0]);
+  const analog = table(ctx, MEASUREMENT[1]);
+  for (const i of [10, 37]) {
+    await seekIndex(page, cam.time[i], i);
+    const j = analog.time.findIndex((t) => Math.abs(t - cam.time[i]) < 1e-9);
+    const c = await card(page, id);
+    assert.deepEqual(c.values, [readingOf(analog.col('FP1 Fz')[j]), readingOf(cam.col('HeadFront X')[i])], `at ${cam.time[i]} s`);
+  }
+  // Under the pointer: the analog value of a sample between two camera frames.
+  const box = await page.locator(`.plot-card[data-group="${id}"] .u-over`).boundingBox();
+  const [t0, t1] = [cam.time[0], cam.time[cam.time.length - 1]];
+  let between = null;
+  for (let f = 0.40; f < 0.6 && !between; f += 0.003) {
+    await page.mouse.move(box.x + box.width * f, box.y + box.height / 2);
+    await frames2(page);
+    const v = (await card(page, id)).values[0];
+    const t = t0 + f * (t1 - t0);
+    const near = analog.time.map((x, k) => [x, k]).filter(([x]) => Math.abs(x - t) < 0.01);
+    const hit = near.find(([x, k]) => readingOf(analog.col('FP1 Fz')[k]) === v && Math.abs(x * 50 - Math.round(x * 50)) > 1e-6);
+    if (hit) between = hit[0];
+  }
+  assert.ok(between !== null, 'no analog sample between camera frames was shown under the pointer');
+  await shot(ctx, page, 'measurement-1280x800');
+  assert.deepEqual(page.problems, []);
+});
+
+// The visible controls of the 3D toolbar, the top bar and the transport, with their boxes.
+const controls = (page) =>
+  page.evaluate(() => {
+    const box = (e) => {
+      const r = e.getBoundingClientRect();
+      return { name: e.textContent.trim() || e.id || e.className, left: r.left, top: r.top, right: r.right, bottom: r.bottom };
+    };
+    const shown = (sel) => [...document.querySelectorAll(sel)].filter((e) => e.offsetParent !== null && e.getBoundingClientRect().width > 0).map(box);
+    return {
+      tools: shown('.view-tools > .seg, .view-tools > .tool-field, .view-tools > .btn, .view-tools > .tool-more-menu > *'),
+      other: shown('.top-actions .btn, .top-actions select, .transport .btn, .transport select, .timeline'),
+      viewport: box(document.querySelector('#viewport')),
+      w: innerWidth,
+      h: innerHeight,
+    };
+  });
+
+const overlaps = (a, b) => a.left < b.right - 0.5 && a.right > b.left + 0.5 && a.top < b.bottom - 0.5 && a.bottom > b.top + 0.5;
+
+for (const [w, h] of [[390, 844], [844, 390], [820, 1180]]) {
+  test(`plots: the 3D toolbar in one row at ${w}x${h}, nothing overlapping or off the screen; ⋯ holds the rest`, async (ctx) => {
+    const { page } = await open(ctx, { width: w, height: h });
+    await frames2(page);
+    const c = await controls(page);
+    const all = [...c.tools, ...c.other];
+    const off = all.filter((r) => r.left < 0 || r.top < 0 || r.right > c.w + 0.5 || r.bottom > c.h + 0.5);
+    assert.deepEqual(off, [], 'off the screen');
+    const tops = c.tools.map((r) => r.top);
+    const bottoms = c.tools.map((r) => r.bottom);
+    const rowHeight = Math.max(...c.tools.map((r) => r.bottom - r.top));
+    assert.ok(Math.max(...bottoms) - Math.min(...tops) <= rowHeight + 1, `toolbar rows: ${JSON.stringify(c.tools)}`);
+    assert.ok(Math.max(...bottoms) - c.viewport.top < Math.min(60, c.viewport.bottom - c.viewport.top), 'the toolbar takes one row at the top of the scene');
+    const pairs = [];
+    for (let i = 0; i < all.length; i++) for (let j = i + 1; j < all.length; j++) if (overlaps(all[i], all[j])) pairs.push(`${all[i].name} / ${all[j].name}`);
+    assert.deepEqual(pairs, [], 'overlapping controls');
+    await shot(ctx, page, `toolbar-${w}x${h}`);
+
+    // Shape, Trail and Names: in the row, or in the ⋯ menu, which opens inside the screen.
+    const more = page.locator('#tool-more');
+    if (await more.isVisible()) {
+      assert.equal(await page.locator('#trail').isVisible(), false, 'Trail waits behind ⋯');
+      await more.click();
+      await page.waitForSelector('#trail', { state: 'visible' });
+      const menu = await page.evaluate(() => {
+        const r = document.querySelector('#tool-more-menu').getBoundingClientRect();
+        return { left: r.left, right: r.right, bottom: r.bottom };
+      });
+      assert.ok(menu.left >= 0 && menu.right <= w && menu.bottom <= h, `menu ${JSON.stringify(menu)}`);
+      const before = (await state(page)).visible;
+      await page.click('#labels');
+      assert.equal(await page.isChecked('#labels'), false, 'Names can be cleared from the menu');
+      assert.deepEqual((await state(page)).visible, before);
+      await shot(ctx, page, `toolbar-${w}x${h}-more`);
+      await page.mouse.click(Math.round(w / 2), Math.round(c.viewport.bottom - 20));
+      await page.waitForSelector('#trail', { state: 'hidden' });
+    } else {
+      assert.equal(await page.locator('#trail').isVisible(), true);
+    }
+    assert.deepEqual(page.problems, []);
+  });
+}
