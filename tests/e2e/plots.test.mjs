@@ -254,6 +254,15 @@ for (const [w, h] of [[390, 844], [844, 390], [820, 1180]]) {
     const rowHeight = Math.max(...c.tools.map((r) => r.bottom - r.top));
     assert.ok(Math.max(...bottoms) - Math.min(...tops) <= rowHeight + 1, `toolbar rows: ${JSON.stringify(c.tools)}`);
     assert.ok(Math.max(...bottoms) - c.viewport.top < Math.min(60, c.viewport.bottom - c.viewport.top), 'the toolbar takes one row at the top of the scene');
+    // No camera button clipped by its group (the group's overflow is hidden).
+    const clipped = await page.evaluate(() => {
+      const seg = document.querySelector('.view-tools .seg').getBoundingClientRect();
+      return [...document.querySelectorAll('.view-tools .seg .btn')].filter((b) => {
+        const r = b.getBoundingClientRect();
+        return r.left < seg.left - 0.5 || r.right > seg.right + 0.5;
+      }).map((b) => b.textContent);
+    });
+    assert.deepEqual(clipped, [], 'camera buttons cut off');
     const pairs = [];
     for (let i = 0; i < all.length; i++) for (let j = i + 1; j < all.length; j++) if (overlaps(all[i], all[j])) pairs.push(`${all[i].name} / ${all[j].name}`);
     assert.deepEqual(pairs, [], 'overlapping controls');
