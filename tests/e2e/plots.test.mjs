@@ -142,6 +142,8 @@ test('plots: window.viewer.addPlot: the speed of two bodies, mixed series; a lin
   assert.deepEqual(s.customPlots.map((p) => p.id), [id, id2]);
   assert.deepEqual(s.customPlots[0].series.map((x) => [x.derived, x.component]), [['speed:aircraft', 0], ['speed:gimbal', 0]]);
   assert.deepEqual(s.derived, [], 'a custom plot of a derived series adds no derived card');
+  await page.evaluate(() => document.querySelector('#panel-plots').scrollTo(0, 0));
+  await shot(ctx, page, 'api-1280x800');
   // Its values are the derived series' own (window.viewer.derive: the analysis in the wasm).
   await page.evaluate(() => window.viewer.seek(7.5));
   await page.waitForFunction(() => Math.abs(window.viewer.state().time - 7.5) < 0.01);
@@ -161,7 +163,6 @@ test('plots: window.viewer.addPlot: the speed of two bodies, mixed series; a lin
   assert.equal(c2.labels.length, 2);
   assert.equal(c2.title, '(mm)');
   assert.deepEqual(c2.labels, ['aircraft Z', 'gimbal Residual']);
-  await shot(ctx, page, 'api-1280x800');
 
   // An unknown series alone rejects with its name.
   const err = await page.evaluate(() => window.viewer.addPlot([{ item: 'nobody', component: 'x' }]).then(() => '', (e) => e.message));
@@ -203,6 +204,8 @@ test('plots: a measurement: a marker and an analog channel in one plot, each at 
     const j = analog.time.findIndex((t) => Math.abs(t - cam.time[i]) < 1e-9);
     const c = await card(page, id);
     assert.deepEqual(c.values, [readingOf(analog.col('FP1 Fz')[j]), readingOf(cam.col('HeadFront X')[i])], `at ${cam.time[i]} s`);
+    assert.deepEqual(c.labels, ['FP1 Fz', 'HeadFront X']);
+    assert.equal(c.title, '', 'no unit: the analog file does not say its channel\'s');
   }
   // Under the pointer: the analog value of a sample between two camera frames.
   const box = await page.locator(`.plot-card[data-group="${id}"] .u-over`).boundingBox();

@@ -29,7 +29,8 @@ function customGroup(id, series) {
     custom: true,
     quantity: 'custom',
     title: oneKind ? parts[0] : '',
-    unit: uniq(series.map((s) => s.unit).filter(Boolean)).join(', '),
+    // One unit, or each where every series has one (a channel's is unknown: then none is said).
+    unit: series.every((s) => s.unit) ? uniq(series.map((s) => s.unit)).join(', ') : '',
     item: {
       id,
       label: names.length <= MAX_NAMED ? names.join(', ') : `${series.length} series`,
@@ -84,7 +85,8 @@ export function createCustomPlots({ store, notice }) {
     const c = item && findComponent(item, ref.component);
     if (!c) return null;
     const values = c.group.series[c.k].values;
-    return { ref: { item: item.id, component: c.code }, item: item.label, part: c.label, unit: c.group.unit, file: item.file, values };
+    const part = c.label === item.label ? '' : c.label; // a channel's one series is named as the channel
+    return { ref: { item: item.id, component: c.code }, item: item.label, part, unit: c.group.unit, file: item.file, values };
   }
 
   const describe = (ref) => (ref && typeof ref === 'object' ? (ref.derived != null ? `${ref.derived} ${ref.component ?? ''}` : `${ref.item} ${ref.component ?? ''}`).trim() : String(ref));

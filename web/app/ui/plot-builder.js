@@ -11,8 +11,8 @@ const DERIVED_PREFIX = 'derived:';
 const LIST_ROWS = 7;
 
 function field(text, control, cls = '') {
-  const label = el('label', `derive-field ${cls}`.trim());
-  label.append(el('span', 'derive-label', text), control);
+  const label = el('label', `plot-builder-row ${cls}`.trim());
+  label.append(el('span', 'plot-builder-label', text), control);
   return label;
 }
 
