@@ -207,20 +207,22 @@ test('plots: a measurement: a marker and an analog channel in one plot, each at 
     assert.deepEqual(c.labels, ['FP1 Fz', 'HeadFront X']);
     assert.equal(c.title, '', 'no unit: the analog file does not say its channel\'s');
   }
-  // Under the pointer: the analog value of a sample between two camera frames.
+  // Under the pointer: the hovered time is an analog sample's (between two camera frames), and
+  // the header shows that sample's value and the camera frame at or before it.
   const box = await page.locator(`.plot-card[data-group="${id}"] .u-over`).boundingBox();
-  const [t0, t1] = [cam.time[0], cam.time[cam.time.length - 1]];
   let between = null;
-  for (let f = 0.40; f < 0.6 && !between; f += 0.003) {
+  for (let f = 0.4; f < 0.6 && !between; f += 0.0037) {
     await page.mouse.move(box.x + box.width * f, box.y + box.height / 2);
     await frames2(page);
-    const v = (await card(page, id)).values[0];
-    const t = t0 + f * (t1 - t0);
-    const near = analog.time.map((x, k) => [x, k]).filter(([x]) => Math.abs(x - t) < 0.01);
-    const hit = near.find(([x, k]) => readingOf(analog.col('FP1 Fz')[k]) === v && Math.abs(x * 50 - Math.round(x * 50)) > 1e-6);
-    if (hit) between = hit[0];
+    const label = await page.evaluate((g) => document.querySelector(`.plot-card[data-group="${g}"] .plot-hover-time`).textContent, id);
+    const t = Number(label.replace(' s', ''));
+    const j = analog.time.findIndex((x) => Math.abs(x - t) < 5e-4);
+    if (j < 0 || Math.abs(t * 50 - Math.round(t * 50)) < 1e-6) continue; // on a camera frame
+    const i = cam.time.findLastIndex((x) => x <= t + 1e-9);
+    between = { t, values: (await card(page, id)).values, want: [readingOf(analog.col('FP1 Fz')[j]), readingOf(cam.col('HeadFront X')[i])] };
   }
-  assert.ok(between !== null, 'no analog sample between camera frames was shown under the pointer');
+  assert.ok(between, 'the pointer never showed an analog sample between camera frames');
+  assert.deepEqual(between.values, between.want, `at the hovered ${between.t} s`);
   await shot(ctx, page, 'measurement-1280x800');
   assert.deepEqual(page.problems, []);
 });

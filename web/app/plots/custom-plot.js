@@ -138,7 +138,7 @@ export function createCustomPlot(group, { model, playhead, range, hover, onRemov
       ];
       u = new uPlot(plotOptions({ group, width, range, plugins }), data(width), card.body);
       attachPointer(u, gesture, {
-        playhead,
+        playhead: Object.create(playhead, { times: { value: own } }), // the hovered time: of the samples read
         onEnter: () => (hover.plot = plot),
         onLeave: () => {
           if (hover.plot === plot) hover.plot = null;
