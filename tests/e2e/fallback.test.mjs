@@ -36,6 +36,7 @@ test('no WebGL: the plots, transport, tools, keys and export work; 3D pictures s
       t.value = '5';
       t.dispatchEvent(new Event('input', { bubbles: true }));
     });
+    if (await page.locator('#tool-more').isVisible()) await page.click('#tool-more'); // a phone: Names is behind ⋯
     await page.click('#labels');
     await page.keyboard.press('f');
     await page.evaluate(() => window.viewer.seek(2));
