@@ -294,6 +294,18 @@ for (const [w, h] of [[390, 844], [844, 390], [820, 1180]]) {
     } else {
       assert.equal(await page.locator('#trail').isVisible(), true);
     }
+    // The New plot form fits the panel's width.
+    await page.click('#tab-channels');
+    await page.click('.plot-builder-summary');
+    const form = await page.evaluate(() => {
+      const panel = document.querySelector('#panel-channels').getBoundingClientRect();
+      const r = (e) => e.getBoundingClientRect();
+      const out = [...document.querySelectorAll('.plot-builder-form > *')].filter((e) => r(e).width > 0 && (r(e).left < panel.left - 0.5 || r(e).right > panel.right + 0.5));
+      return out.map((e) => `${e.className}: ${Math.round(r(e).left)}..${Math.round(r(e).right)} in ${Math.round(panel.left)}..${Math.round(panel.right)}`);
+    });
+    assert.deepEqual(form, [], 'the New plot form is wider than its panel');
+    await page.locator('.plot-builder').scrollIntoViewIfNeeded();
+    await shot(ctx, page, `builder-${w}x${h}`);
     assert.deepEqual(page.problems, []);
   });
 }
