@@ -1,8 +1,9 @@
 // The plots: the custom plots first (plots/custom.js), then one uPlot per visible plot group, stacked
 // in file order, then one per derived series (state/derived.js, removable from its card), each on
 // its own file's time (a measurement's files have their own rates) and all on one time axis,
-// showing the playhead's range and time. Click seeks, drag zooms (every plot and the loop follow), double-click resets,
-// Shift-drag or a touch drag scrubs; the legends show the values at the playhead or the pointer.
+// showing the playhead's range and time. Click seeks, drag zooms (every plot and the loop follow),
+// double-click resets, Shift-drag or a touch drag scrubs; the legends show the values at the
+// playhead or the pointer.
 import 'uplot/dist/uPlot.min.css';
 import { el } from '../dom.js';
 import { timeSpan } from '../format.js';
