@@ -4,7 +4,9 @@
 // Expected values come from the fixtures themselves (their rows, read here) and from their
 // expected.json and README (written by make_measurement.py), never from the viewer's own code.
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
 export const tests = [];
@@ -256,4 +258,108 @@ test('measurement: ?url=A&url=B opens a hosted set, and its Copy link reopens al
   assert.equal(await page2.evaluate(() => window.viewer.state().frame), 1);
   assert.deepEqual(page.problems, []);
   assert.deepEqual(page2.problems, []);
+});
+
+// `sixdof derive FILE SPEC` (the native CLI): the SPEC's columns as numbers (NaN where empty).
+function cliColumns(ctx, path, spec) {
+  const lines = execFileSync(join(ctx.root, 'build/native/sixdof'), ['derive', join(ctx.root, DIR, path), spec], { encoding: 'utf8' }).trim().split('\n');
+  const header = lines[0].split(',');
+  const rows = lines.slice(1).map((l) => l.split(','));
+  return Object.fromEntries(header.map((h, k) => [h, rows.map((r) => (r[k] === '' ? NaN : Number(r[k])))]));
+}
+
+test('measurement: a derived series of a segment runs on the skeleton file; statistics of the 500 Hz analog file use its own time', async (ctx) => {
+  const page = await openPage(ctx);
+  await drop(page, ctx, SET);
+  assert.equal((await summary(page)).files.length, SET.length);
+  // LeftFoot is a segment of walk_01_s_Walker.tsv, not of the time base (walk_01.tsv).
+  const r = await page.evaluate(async () => {
+    const d = await window.viewer.derive('velocity:LeftFoot');
+    return { columns: d.columns, values: d.values.map((a) => Array.from(a, (v) => (Number.isNaN(v) ? null : v))) };
+  });
+  const cli = cliColumns(ctx, 'walk_01_s_Walker.tsv', 'velocity:LeftFoot');
+  r.columns.forEach((c, k) => {
+    assert.equal(r.values[k].length, cli[c].length, `${c}: ${r.values[k].length} values, the CLI wrote ${cli[c].length}`);
+    cli[c].forEach((want, i) => {
+      if (Number.isNaN(want)) assert.equal(r.values[k][i], null, `${c}[${i}]`);
+      else assert.ok(Math.abs(r.values[k][i] - want) <= 1e-9 * Math.max(1, Math.abs(want)), `${c}[${i}]: ${r.values[k][i]} vs ${want}`);
+    });
+  });
+  assert.ok(await page.locator('.plot-card[data-group="derived:velocity:LeftFoot"]').count(), 'no plot card for the segment velocity');
+  // Items of two files in one SPEC: refused with a sentence naming both files; the set stays open.
+  const err = await page.evaluate(() => window.viewer.derive('distance:HeadFront:LeftFoot').then(() => '', (e) => e.message));
+  assert.match(err, /HeadFront \(walk_01\.tsv\), LeftFoot \(walk_01_s_Walker\.tsv\)/);
+  assert.equal((await summary(page)).files.length, SET.length);
+  // The analog channel's statistics over 0.2-0.4 s: its own 500 Hz samples, from its rows.
+  const { header, rows } = table(ctx, 'walk_01_a.tsv');
+  const col = header.indexOf('FP1 Fz');
+  const inRange = rows.filter((row) => row[1] >= 0.2 - 1e-9 && row[1] <= 0.4 + 1e-9).map((row) => row[col]);
+  await page.evaluate(() => window.viewer.setRange(0.2, 0.4));
+  const st = await page.evaluate(() => window.viewer.stats('FP1 Fz'));
+  assert.equal(st.frames, inRange.length);
+  const mean = inRange.reduce((a, b) => a + b, 0) / inRange.length;
+  assert.ok(Math.abs(st.series[0].mean - mean) < 1e-9, `mean ${st.series[0].mean} vs ${mean}`);
+  assert.equal(st.series[0].max, Math.max(...inRange));
+  assert.deepEqual(page.problems, []);
+});
+
+test("measurement: a mesh dropped onto the row of another file's body is attached to it", async (ctx) => {
+  const page = await openPage(ctx);
+  await drop(page, ctx, SET);
+  const id = await page.evaluate(() => window.viewer.summary().files[1].items[0].name);
+  assert.equal(id, 'Pelvis cluster');
+  await page.click('#tab-channels');
+  // The 6D file's first body: f1.b0 (the time base, walk_01.tsv, has no bodies).
+  const row = page.locator('#panel-channels [data-item-id="f1.b0"]').first();
+  await row.waitFor({ timeout: 10_000 });
+  const stl = readFileSync(join(ctx.root, 'tests/data/meshes/cube-600mm.stl')).toString('base64');
+  const dt = await page.evaluateHandle((b64) => {
+    const d = new DataTransfer();
+    d.items.add(new File([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], 'cube-600mm.stl'));
+    return d;
+  }, stl);
+  await row.dispatchEvent('dragover', { dataTransfer: dt });
+  await row.dispatchEvent('drop', { dataTransfer: dt });
+  await page.waitForFunction(() => window.viewer.sceneStats()?.glyphs?.['f1.b0']?.mesh === true, null, { timeout: 20_000 });
+  // Not opened as a capture: the set is still open.
+  assert.equal((await summary(page)).files.length, SET.length);
+  assert.deepEqual(page.problems, []);
+});
+
+test('measurement: CSV export writes one CSV per file, each equal to `sixdof convert` of that file', async (ctx) => {
+  const page = await openPage(ctx);
+  await drop(page, ctx, SET);
+  await page.click('#tab-channels');
+  await page.click('#panel-channels .channel-tools button:text-is("All")');
+  const downloads = [];
+  page.on('download', (d) => downloads.push(d));
+  await page.click('#export-button');
+  await page.click('[data-export="csv"]');
+  await page.waitForFunction(() => /CSV files/.test(document.querySelector('#toast')?.textContent ?? ''), null, { timeout: 30_000 });
+  const deadline = Date.now() + 20_000;
+  while (downloads.length < SET.length && Date.now() < deadline) await page.waitForTimeout(100);
+  const names = downloads.map((d) => d.suggestedFilename()).sort();
+  assert.deepEqual(names, SET.map((n) => n.replace(/\.tsv$/, '.csv')).sort());
+  const dir = mkdtempSync(join(tmpdir(), 'sixdof-set-csv-'));
+  try {
+    for (const d of downloads) {
+      const path = join(dir, d.suggestedFilename());
+      await d.saveAs(path);
+      const ref = join(dir, `cli-${d.suggestedFilename()}`);
+      execFileSync(join(ctx.root, 'build/native/sixdof'), ['convert', join(ctx.root, DIR, d.suggestedFilename().replace(/\.csv$/, '.tsv')), '-o', ref]);
+      const a = readFileSync(path, 'utf8').trim().split('\n');
+      const b = readFileSync(ref, 'utf8').trim().split('\n');
+      assert.equal(a[0], b[0], `${d.suggestedFilename()}: headers differ`);
+      assert.equal(a.length, b.length, `${d.suggestedFilename()}: ${a.length} lines, the CLI wrote ${b.length}`);
+      for (let i = 1; i < a.length; i++) {
+        if (a[i] === b[i]) continue;
+        const fa = a[i].split(',');
+        const fb = b[i].split(',');
+        fa.forEach((x, k) => assert.ok(x === fb[k] || Object.is(Number(x), Number(fb[k])), `${d.suggestedFilename()} line ${i + 1}, field ${k + 1}: ${x} vs ${fb[k]}`));
+      }
+    }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+  assert.deepEqual(page.problems, []);
 });

@@ -75,7 +75,8 @@ function markerRows(c, model, shown, span, extra, out) {
   }
 }
 
-// derived: the store's derived series (deriveSeries results), in order.
+// One file's CSV. model: { capture, items } (a single file's model, or one file of a measurement:
+// measurementCsvs); derived: the store's derived series (deriveSeries results) on that file.
 export function captureCsv(model, isVisible, range, derived = []) {
   const c = model.capture;
   const span = frameSpan(c.time, range);
@@ -95,4 +96,16 @@ export function captureCsv(model, isVisible, range, derived = []) {
     }
   }
   return out.join('\n') + '\n';
+}
+
+// A measurement's CSVs: one per file with a shown item or a derived series, each as that file
+// exported alone (its own rows, rate and frame numbers; the range on the shared time), its
+// derived series beside it. [{ file (model.files entry), text }]
+export function measurementCsvs(model, isVisible, range, derived = []) {
+  return model.files.flatMap((f) => {
+    const items = model.items.filter((it) => it.file === f.index);
+    const own = derived.filter((d) => (d.file ?? model.base) === f.index);
+    if (!own.length && !items.some((it) => it.groups.some((g) => isVisible(g.id)))) return [];
+    return [{ file: f, text: captureCsv({ capture: f.capture, items }, isVisible, range, own) }];
+  });
 }
