@@ -4,8 +4,7 @@
 // A new capture clears them. Refs as plots/custom-series.js; groups() as plots/index.js draws.
 import { deriveSeries } from '../../lib/index.js';
 import { createHub } from '../state/hub.js';
-import { columnLabel, derivedGroup } from '../state/derived.js';
-import { withSegmentsAsBodies } from '../state/model-kinds.js';
+import { columnLabel, derivedGroup, specFile } from '../state/derived.js';
 import { PALETTE } from '../theme.js';
 import { findColumn, findComponent, findItem, parseToken, plotParam } from './custom-series.js';
 
@@ -59,11 +58,18 @@ export function createCustomPlots({ store, notice }) {
     hub.emit('change', plots);
   });
 
-  // The result of a SPEC: the store's when shown, else computed once for the open model.
+  // The result of a SPEC: the store's when shown, else computed once for the open model, as the
+  // deriver does (state/derived.js: on the file holding its items; `file` says which).
   function result(model, spec) {
     const shown = store.derived.find((d) => d.spec === spec);
     if (shown) return Promise.resolve(shown);
-    if (!derived.has(spec)) derived.set(spec, deriveSeries(withSegmentsAsBodies(model.capture), spec));
+    if (!derived.has(spec)) {
+      const job = Promise.resolve().then(() => {
+        const file = specFile(model, spec); // throws where the items are in different files
+        return deriveSeries(model.files[file].capture, spec).then((r) => Object.assign(r, { file }));
+      });
+      derived.set(spec, job);
+    }
     return derived.get(spec);
   }
 
@@ -79,7 +85,7 @@ export function createCustomPlots({ store, notice }) {
       const part = g.series[col].label;
       const name = shortLabel(r); // "aircraft speed": the item is "aircraft"
       const item = name.endsWith(` ${part}`) ? name.slice(0, -part.length - 1) : name;
-      return { ref: { derived: spec, component: col }, item, part, unit: g.unit, file: model.base, values: r.values[col] };
+      return { ref: { derived: spec, component: col }, item, part, unit: g.unit, file: r.file ?? model.base, values: r.values[col] };
     }
     const item = ref && findItem(model, ref.item);
     const c = item && findComponent(item, ref.component);
