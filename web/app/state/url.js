@@ -4,6 +4,7 @@
 import { bytes, round } from '../format.js';
 import { fileHash } from './file-hash.js';
 import { isLocalFile, isUrl } from './source.js';
+import { plotParams } from '../plots/custom-series.js';
 
 const WRITE_EVERY_MS = 250;
 const QUANTITY_CODE = { position: 'p', angles: 'a', residual: 'r', values: 'v' };
@@ -21,6 +22,7 @@ const QUANTITY_CODE = { position: 'p', angles: 'a', residual: 'r', values: 'v' }
 //   &present=1                   open in presentation mode (ui/present.js)
 //   &mesh=BODY:URL               a mesh drawn for body BODY (scene/mesh.js); may repeat
 //   &ref=BODY                    the 3D view seen from body BODY's frame (scene/reference.js)
+//   &plot=m0:x,m1:x              a custom plot's series (plots/custom-series.js); one per plot
 export function encodeView(v) {
   const p = [];
   const enc = (s) => encodeURIComponent(s).replace(/%2C/gi, ',').replace(/%3A/gi, ':').replace(/%2F/gi, '/');
@@ -36,6 +38,7 @@ export function encodeView(v) {
   if (v.present) p.push('present=1');
   for (const m of v.mesh ?? []) p.push(`mesh=${enc(m)}`);
   if (v.ref) p.push(`ref=${enc(v.ref)}`);
+  for (const plot of v.plots ?? []) p.push(`plot=${plot}`); // already link-safe
   return p.join('&');
 }
 
@@ -74,17 +77,19 @@ export function decodeView(hash) {
   if (q.get('present') === '1') v.present = true;
   if (q.has('mesh')) v.mesh = q.getAll('mesh');
   if (q.get('ref')) v.ref = q.get('ref');
+  const plots = plotParams(hash);
+  if (plots.length) v.plots = plots;
   return v;
 }
 
-const hasView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'mesh', 'ref'].some((k) => k in v);
+const hasView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'mesh', 'ref', 'plots'].some((k) => k in v);
 
 const groupCode = (g) => `${g.item.id}${QUANTITY_CODE[g.quantity] ?? g.quantity}`;
 
 // The view now, as encodeView takes it; null with nothing open. fileId: the open local file's
 // { name, size, hash } once hashed; demoHref: the demo's address (left out of links); derived:
 // the derived series' SPECs.
-function currentView(store, playhead, { demoHref, fileId, derived, present }) {
+function currentView(store, playhead, { demoHref, fileId, derived, present, plots }) {
   const m = store.model;
   if (!m) return null;
   const v = {};
@@ -109,12 +114,13 @@ function currentView(store, playhead, { demoHref, fileId, derived, present }) {
   v.present = present;
   v.mesh = store.settings.meshLinks;
   v.ref = m.items.find((it) => it.type === 'body' && it.id === store.settings.referenceFrame)?.name;
+  v.plots = plots;
   return v;
 }
 
 // Restores a link's view through the playhead, the store and the deriver (whose errors the
 // notice shows).
-function applyView(v, store, playhead, deriver) {
+function applyView(v, store, playhead, deriver, custom) {
   const m = store.model;
   if (v.speed) playhead.setSpeed(v.speed);
   playhead.setRange(v.range ?? null); // a range turns the loop on: the link's loop after it
@@ -136,11 +142,12 @@ function applyView(v, store, playhead, deriver) {
   if (v.mesh) store.set('meshLinks', v.mesh);
   if (v.ref) store.set('referenceFrame', m.items.find((it) => it.type === 'body' && it.name === v.ref)?.id ?? '');
   for (const spec of v.derived ?? []) deriver.add(spec, { reveal: false }).catch(() => null);
+  if (v.plots) custom?.restore(v.plots);
 }
 
 // About 95 lines: the link waiting for its capture, the open file's id and the write timer are
 // shared by every listener here, and split apart they would be passed around.
-export function createUrlState({ store, playhead, notice, deriver, demoUrl, presenting = () => false }) {
+export function createUrlState({ store, playhead, notice, deriver, demoUrl, presenting = () => false, custom = null }) {
   const demoHref = new URL(demoUrl, location.href).href;
   const initial = decodeView(location.hash);
   // The view a link asks for, waiting for its capture; for a local file, until that file is dropped.
@@ -149,7 +156,7 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
   let timer = 0;
   let suspended = !!initial.file; // keep a local-file link in the address bar until it is answered
 
-  const current = () => currentView(store, playhead, { demoHref, fileId, derived: deriver.specs, present: presenting() });
+  const current = () => currentView(store, playhead, { demoHref, fileId, derived: deriver.specs, present: presenting(), plots: custom?.params });
 
   function write() {
     timer = 0;
@@ -163,7 +170,7 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
     if (!timer && !suspended) timer = setTimeout(write, WRITE_EVERY_MS);
   }
 
-  const apply = (v) => applyView(v, store, playhead, deriver);
+  const apply = (v) => applyView(v, store, playhead, deriver, custom);
 
   const describeFile = (f) => `${f.name} (${bytes(f.size)})`;
 
@@ -220,6 +227,7 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
   store.on('camera', schedule);
   store.on('derived', schedule);
   store.on('settings', (s, key) => key === 'referenceFrame' && schedule());
+  custom?.on(schedule);
   playhead.on('time', schedule);
   playhead.on('state', schedule);
 
