@@ -3,7 +3,7 @@
 import { round } from './format.js';
 import { statsFor } from './ui/info-stats.js';
 
-export function createViewerApi({ store, playhead, scene, plots, opener, urlState, exporter, notice, deriver, presentation }) {
+export function createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation }) {
   // One file's kind, frames, rate and items ({ name, tracked }).
   function fileSummary(m, f) {
     return {
@@ -21,7 +21,15 @@ export function createViewerApi({ store, playhead, scene, plots, opener, urlStat
     if (!m) return null;
     const files = m.files.map((f) => fileSummary(m, f));
     const { name, ...first } = files[0];
-    return { ...first, files };
+    return { ...first, files, comparison: compared() };
+  }
+
+  // The compared capture's summary (as summary(), with its name), or null (state/compare.js).
+  function compared() {
+    const c = comparison?.model;
+    if (!c) return null;
+    const files = c.files.map((f) => fileSummary(c, f));
+    return { ...files[0], name: comparison.current.name, files };
   }
 
   return {
@@ -31,6 +39,17 @@ export function createViewerApi({ store, playhead, scene, plots, opener, urlStat
     // Where an item ('b0' body, 'm3' marker; 'f2.b0' in a measurement's file 2) is drawn in the
     // 3D view now, in client pixels, or null.
     screenPoint: (id) => scene.screenPoint(id),
+    // Opens a second capture (or an array: a measurement) to compare: align 'start' (default),
+    // { event: NAME } or { offset: s } (compared time = time - offset); resolves to summary().
+    // Its ghosts' screenPoint ids are 'cmp:<id>' (the compared file's item ids).
+    compare: (src, { align } = {}) => compareUi.open(src, { align }).then(summary),
+    // The comparison: { name, align, offset, matched, unmatched, differences } or null;
+    // differences over the selected range (or all): [{ item, quantity, series, unit, mean, max, frames }].
+    comparison: () => comparison?.describe(playhead.range) ?? null,
+    setCompareOffset: (s) => comparison?.setOffset(s),
+    closeComparison: () => comparison?.close(),
+    // The drawn plots' series by group id: [{ label, dash }] (dash: a compared series').
+    plotSeries: () => plots.series(),
     // The 3D view (scene/index.js): what it draws (programs, draw calls, glyphs, marker colours,
     // trail segments), the screen's up in world coordinates, a body's glyph, a mesh on a body.
     sceneStats: () => scene.stats?.() ?? null,

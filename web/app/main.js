@@ -8,6 +8,9 @@ import { createDeriver } from './state/derived.js';
 import { createPlayhead } from './state/playhead.js';
 import { createStore } from './state/store.js';
 import { createUrlState } from './state/url.js';
+import { createComparison } from './state/compare.js';
+import { createCompareUi } from './ui/compare.js';
+import { createInfoCompare } from './ui/info-compare.js';
 import { createChannelList } from './ui/channels.js';
 import { installDrop, installFilePicker } from './ui/drop.js';
 import { createExport } from './ui/export.js';
@@ -36,20 +39,23 @@ const notice = createNotice($('#notice'));
 const progress = createProgress($('#progress'));
 const toast = createToast($('#toast'));
 
+const comparison = createComparison({ store }); // a second trial compared (state/compare.js)
 const viewportNote = $('#viewport-note');
 const scene = createScene($('#viewport'), {
   store,
   playhead,
+  comparison,
   onNotice: (text) => {
     viewportNote.textContent = text;
     viewportNote.hidden = false;
   },
 });
 const deriver = createDeriver({ store, notice });
-const plots = createPlots($('#panel-plots'), { store, playhead, angleConvention: createAngleConvention({ store, deriver }) });
+const plots = createPlots($('#panel-plots'), { store, playhead, comparison, angleConvention: createAngleConvention({ store, deriver }) });
 createChannelList($('#panel-channels'), { store, deriver });
 createInfo($('#panel-info'), { store, playhead });
 createInfoFiles($('#panel-info'), { store });
+createInfoCompare($('#panel-info'), { store, playhead, comparison });
 createTransport($('#transport'), { store, playhead });
 createViewTools({ store, scene, notice });
 createFileInfo({ store });
@@ -91,7 +97,8 @@ const opener = createOpener({
 // Every opener funnels into open(); a failure is shown by the funnel, so callers may ignore it.
 const open = (src) => opener.open(src).catch(() => null);
 installFilePicker($('#open-button'), $('#file-input'), open);
-installDrop($('#drop-overlay'), open);
+const compareUi = createCompareUi({ after: $('#open-button'), viewport: $('#viewport'), comparison, store, notice });
+installDrop($('#drop-overlay'), (src, how) => (how?.compare ? compareUi.open(src).catch(() => null) : open(src)));
 
 const help = createHelp({ dialog: $('#help-dialog'), table: $('#help-keys'), button: $('#help-button'), close: $('#help-close') });
 installKeyboard({
@@ -107,7 +114,7 @@ installKeyboard({
   onPresent: presentation.toggle,
 });
 
-window.viewer = createViewerApi({ store, playhead, scene, plots, opener, urlState, exporter, notice, deriver, presentation });
+window.viewer = createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation });
 
 const first = urlState.initialSource();
 opener.open(first).catch((err) => {

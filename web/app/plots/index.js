@@ -32,7 +32,7 @@ function onSettledResize(element, fn) {
 
 // About 100 lines: the plot list, page order and hover state are shared by sync() and the store
 // and playhead listeners below; each plot's own work is in plots/plot.js.
-export function createPlots(container, { store, playhead, angleConvention = null }) {
+export function createPlots(container, { store, playhead, angleConvention = null, comparison = null }) {
   const list = el('div', 'plot-list');
   const empty = el('p', 'plot-empty', 'No channels selected. Pick bodies, markers or channels in the Channels tab.');
   container.append(empty, list);
@@ -79,7 +79,8 @@ export function createPlots(container, { store, playhead, angleConvention = null
       if (!plot) {
         const onRemove = g.spec ? () => store.removeDerived(g.spec) : null;
         const capture = model.files[fileOf(g)]?.capture ?? model.capture; // x: its own file's time
-        plot = createPlot(g, { capture, playhead, range, hover, onRemove });
+        const shown = comparison ? comparison.withCompared(g, capture.time) : g; // + dashed compared series (state/compare.js)
+        plot = createPlot(shown, { capture, playhead, range, hover, onRemove });
         angleConvention?.attach(g, plot.card.el); // a body's angles: the convention select (ui/angle-convention.js)
         plots.set(g.id, plot);
       }
@@ -99,6 +100,14 @@ export function createPlots(container, { store, playhead, angleConvention = null
     lastRange = null;
   });
   store.on('visible', sync);
+  // A comparison opened or closed: every plot again (their series change); a new offset: new data.
+  comparison?.on('change', () => {
+    if (model !== store.model) return; // a new capture: its own listener rebuilds
+    for (const plot of plots.values()) plot.destroy();
+    plots.clear();
+    sync();
+  });
+  comparison?.on('offset', () => plots.forEach((plot) => plot.refresh()));
   store.on('derived', sync);
   // After the Plots tab is shown (ui/tabs.js switches to it on the same event), the card mounted
   // and uPlot has sized it (one frame more), bring it into sight and highlight it.
@@ -137,6 +146,8 @@ export function createPlots(container, { store, playhead, angleConvention = null
     get count() {
       return plots.size;
     },
+    // For tests: each drawn plot's series ({ label, dash }: dash set on a compared series), by group id.
+    series: () => Object.fromEntries(order.filter((p) => p.u).map((p) => [p.group.id, p.u.series.slice(1).map((s) => ({ label: s.label, dash: s.dash ?? null }))])),
     // The drawn plots as one PNG (plots/image.js), at `scale` times the screen's pixels.
     image(scale) {
       const drawn = order.filter((p) => p.u);

@@ -117,6 +117,7 @@ export function plotOptions({ group, width, range, plugins }) {
         width: 1.6,
         spanGaps: false,
         points: { show: false },
+        ...(s.dash ? { dash: s.dash, width: 1.3 } : {}), // a compared trial's series (state/compare.js)
       })),
     ],
     plugins: [...plugins, stylePlugin(group.id)],

@@ -5,6 +5,7 @@
 // again (a second open compiles none).
 import { buildContent } from './content.js';
 import { createFraming } from './framing.js';
+import { createGhost } from './ghost.js';
 import { createLabelLayer } from './labels.js';
 import { disposeMesh, loadMesh, parseMeshLinks } from './mesh.js';
 import { createPicker } from './picking.js';
@@ -18,7 +19,7 @@ const DEFAULT_SCALE = { step: 100, major: 500 };
 
 // About 130 lines: the composition of the parts and the store and playhead listeners that drive
 // them, which share the current capture's content and meshes; each part's work is in its module.
-export function createScene(container, { store, playhead, onNotice }) {
+export function createScene(container, { store, playhead, onNotice, comparison = null }) {
   let labels = null;
   let picker = null;
   const view = createView(container, {
@@ -36,7 +37,9 @@ export function createScene(container, { store, playhead, onNotice }) {
   let content = null; // the open capture's objects (scene/content.js)
   let meshes = new Map(); // body id -> the attached mesh of the open capture
   let currentIndex = 0;
-  picker = createPicker(container, view, { store, pickables: () => content?.pickables(currentIndex) ?? [] });
+  // The compared capture's ghosts (scene/ghost.js), when a comparison can be opened.
+  const ghost = comparison && createGhost({ scene: view.scene, labels, dotTexture, comparison, store, bounds: () => content?.bounds, index: () => currentIndex, viewWidth: view.width, onChange: () => view.requestRender() });
+  picker = createPicker(container, view, { store, pickables: () => ghost?.pickables(content?.pickables(currentIndex) ?? []) ?? content?.pickables(currentIndex) ?? [] });
   const framing = createFraming(view, {
     store,
     followed: (out) => !!store.settings.follow && !!content && content.position(store.settings.follow, currentIndex, out),
@@ -78,6 +81,7 @@ export function createScene(container, { store, playhead, onNotice }) {
     if (!content) return;
     currentIndex = i;
     content.update(i, store.settings);
+    ghost?.update(i);
     framing.follow();
     view.requestRender();
   }
@@ -168,6 +172,7 @@ export function createScene(container, { store, playhead, onNotice }) {
       offTime();
       offTheme();
       offCamera();
+      ghost?.dispose();
       clear();
       dotTexture.dispose();
       view.dispose();

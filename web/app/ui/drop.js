@@ -1,6 +1,7 @@
 // Drag and drop anywhere on the page: the overlay shows while files are dragged over it. One
 // dropped file is handed to onFile as it is; several files, or a folder (read through
 // webkitGetAsEntry where the browser has it; its .tsv files, in name order), as an array.
+// onFile's second argument: { compare } (Alt or Shift held: open it to compare, ui/compare.js).
 const TSV = /\.tsv$/i;
 
 // Every file under a FileSystemEntry (a folder read in batches, as readEntries gives them).
@@ -62,7 +63,7 @@ export function installDrop(overlay, onFile) {
     overlay.hidden = true;
     if (taken) return;
     droppedFiles(e.dataTransfer)
-      .then((f) => f && onFile(f))
+      .then((f) => f && onFile(f, { compare: e.altKey || e.shiftKey }))
       .catch((err) => console.warn('[viewer] could not read the dropped folder:', err));
   });
 }

@@ -1,0 +1,261 @@
+// Two trials compared (issue 13): reach_01 open, reach_02 compared (tests/data/compare, written by
+// make_compare.py), aligned by an event. The ghosts' screen positions, the dashed series' values
+// and the Info differences are checked against the two files' own rows, read here.
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+
+export const tests = [];
+const test = (name, fn) => tests.push({ name, fn });
+
+const DIR = 'tests/data/compare';
+const A = ['reach_01.tsv', 'reach_01_6D.tsv'];
+const B = ['reach_02.tsv', 'reach_02_6D.tsv'];
+const hosted = (names) => names.map((n) => `hosted/${n}`);
+
+// A fixture's header, its data rows as numbers, and its events ({ name: time }).
+function table(ctx, name) {
+  const lines = readFileSync(join(ctx.root, DIR, name), 'latin1').split('\r\n');
+  const at = lines.findIndex((l) => l.startsWith('Frame\t'));
+  const events = Object.fromEntries(lines.slice(0, at).filter((l) => l.startsWith('EVENT\t')).map((l) => l.split('\t')).map((p) => [p[1], Number(p[3])]));
+  const fields = (l) => (l.endsWith('\t') ? l.slice(0, -1) : l).split('\t'); // 6D rows end in a tab
+  const rows = lines.slice(at + 1).filter(Boolean).map((l) => fields(l).map(Number));
+  return { header: lines[at].split('\t'), rows, events };
+}
+
+// The row of `rows` (time in column 1) nearest t, or null outside them by more than half a frame.
+function nearestRow(rows, t) {
+  let best = null;
+  for (const r of rows) if (!best || Math.abs(r[1] - t) < Math.abs(best[1] - t)) best = r;
+  const half = (rows[1][1] - rows[0][1]) / 2;
+  return t < rows[0][1] - half || t > rows[rows.length - 1][1] + half ? null : best;
+}
+
+async function openPage(ctx) {
+  const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 }, serviceWorkers: 'block' });
+  ctx.cleanup = () => context.close();
+  const page = await context.newPage();
+  page.problems = [];
+  page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+  await page.route('**/hosted/**', (r) => {
+    const name = decodeURIComponent(new URL(r.request().url()).pathname.split('/hosted/')[1]);
+    try {
+      r.fulfill({ status: 200, body: readFileSync(join(ctx.root, DIR, name)), contentType: 'text/tab-separated-values' });
+    } catch {
+      r.fulfill({ status: 404, body: 'not found' });
+    }
+  });
+  await page.goto(ctx.baseUrl);
+  await page.waitForFunction(() => ['ready', 'error'].includes(document.body.dataset.state), null, { timeout: 30_000 });
+  return page;
+}
+
+// Where the viewer's camera (state().camera, 40° vertical field, Z up, the toolbar's view offset)
+// puts world point p, in client pixels: the projection done here, not by three.js.
+async function projected(page, p) {
+  const { cam, box } = await page.evaluate(() => {
+    const r = document.querySelector('.scene-canvas').getBoundingClientRect();
+    const bar = document.querySelector('#viewport .view-tools');
+    const pad = bar ? Math.min(r.height * 0.25, bar.offsetTop + bar.offsetHeight) : 0;
+    return { cam: window.viewer.state().camera, box: { left: r.left, top: r.top, width: r.width, height: r.height + pad } };
+  });
+  const sub = (a, b) => a.map((v, i) => v - b[i]);
+  const dot = (a, b) => a.reduce((s, v, i) => s + v * b[i], 0);
+  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+  const unit = (a) => a.map((v) => v / Math.hypot(...a));
+  const f = unit(sub(cam.target, cam.position));
+  const r = unit(cross(f, [0, 0, 1]));
+  const u = cross(r, f);
+  const d = sub(p, cam.position);
+  const t = Math.tan((40 * Math.PI) / 360);
+  const nx = dot(d, r) / (dot(d, f) * t * (box.width / box.height));
+  const ny = dot(d, u) / (dot(d, f) * t);
+  return { x: box.left + ((nx + 1) / 2) * box.width, y: box.top + ((1 - ny) / 2) * box.height };
+}
+
+function near(actual, want, what, tol = 2) {
+  assert.ok(actual, `${what}: not drawn`);
+  const dist = Math.hypot(actual.x - want.x, actual.y - want.y);
+  assert.ok(dist <= tol, `${what}: drawn at (${actual.x.toFixed(1)}, ${actual.y.toFixed(1)}), expected (${want.x.toFixed(1)}, ${want.y.toFixed(1)}): ${dist.toFixed(1)} px off`);
+}
+
+const seekTo = async (page, t) => {
+  await page.evaluate((s) => window.viewer.seek(s), t);
+  await page.waitForFunction((s) => Math.abs(window.viewer.state().time - s) < 1e-9, t);
+};
+
+// Mean and max |a - b| of column `col` over A's rows in [t0, t1], B at t - offset (nearest row).
+function expectedDiff(a, b, col, offset, range = null) {
+  let sum = 0;
+  let max = 0;
+  let n = 0;
+  for (const r of a.rows) {
+    if (range && (r[1] < range[0] || r[1] > range[1])) continue;
+    const q = nearestRow(b.rows, r[1] - offset);
+    if (!q) continue;
+    const d = Math.abs(r[col] - q[col]);
+    sum += d;
+    max = Math.max(max, d);
+    n++;
+  }
+  return { mean: sum / n, max, frames: n };
+}
+
+async function openPair(ctx) {
+  const page = await openPage(ctx);
+  await page.evaluate((src) => window.viewer.load(src), hosted(A));
+  const s = await page.evaluate((src) => window.viewer.compare(src, { align: { event: 'Hit' } }), hosted(B));
+  return { page, s };
+}
+
+test('compare: a trial aligned by an event draws its ghosts at the aligned time, and summary().comparison is its summary', async (ctx) => {
+  const { page, s } = await openPair(ctx);
+  const a3 = table(ctx, A[0]);
+  const b3 = table(ctx, B[0]);
+  const b6 = table(ctx, B[1]);
+  // summary().comparison: the compared set's own files, kinds, frames, rates and items.
+  assert.equal(s.files.length, 2, 'the open set');
+  assert.ok(s.comparison, 'summary().comparison');
+  assert.deepEqual(s.comparison.files.map((f) => [f.name, f.kind, f.frames, f.frequency]), [['reach_02.tsv', '3D', 150, 100], ['reach_02_6D.tsv', '6D', 150, 100]]);
+  assert.deepEqual(s.comparison.files[0].items.map((it) => [it.name, it.tracked]), [['WandTip', 150], ['WandTail', 150], ['Ref', 150], ['Stray', 150]]);
+  assert.deepEqual(s.comparison.files[1].items.map((it) => it.name), ['Wand', 'Base']);
+  const c = await page.evaluate(() => window.viewer.comparison());
+  const offset = a3.events.Hit - b3.events.Hit; // 0.80 - 1.13
+  assert.ok(Math.abs(c.offset - offset) < 1e-9, `offset ${c.offset}, expected ${offset}`);
+  assert.deepEqual(c.align, { event: 'Hit' });
+  assert.deepEqual(c.unmatched, ['Stray']);
+  // Seek to known times: each ghost is where the compared file is at time - offset.
+  const bx = b6.header.indexOf('Wand X');
+  const tip = b3.header.indexOf('WandTip X');
+  for (const t of [0.25, 0.5, 0.93]) {
+    await seekTo(page, t);
+    const row6 = nearestRow(b6.rows, t - offset);
+    const row3 = nearestRow(b3.rows, t - offset);
+    assert.ok(Math.abs(row6[1] - (t - offset)) < 1e-6, 'the fixture has a row at the aligned time');
+    near(await page.evaluate(() => window.viewer.screenPoint('cmp:f1.b0')), await projected(page, row6.slice(bx, bx + 3)), `t=${t}: ghost Wand`);
+    near(await page.evaluate(() => window.viewer.screenPoint('cmp:m0')), await projected(page, row3.slice(tip, tip + 3)), `t=${t}: ghost WandTip`);
+  }
+  // Before the compared trial starts (t - offset < 0 needs t < -0.33: never) and after it ends
+  // (1.49 s): at t = 1.19, t - offset = 1.52 is past its end: no ghost.
+  await seekTo(page, 1.19);
+  assert.equal(await page.evaluate(() => window.viewer.screenPoint('cmp:f1.b0')), null, 'no ghost past the compared trial');
+  assert.deepEqual(page.problems, []);
+});
+
+test('compare: matching plots get the compared series dashed, shifted by the alignment; the offset control moves them', async (ctx) => {
+  const { page } = await openPair(ctx);
+  const b6 = table(ctx, B[1]);
+  const a6 = table(ctx, A[1]);
+  const offset = a6.events.Hit - b6.events.Hit;
+  await page.waitForFunction(() => window.viewer.plotSeries()['f1.b0:position']);
+  const series = await page.evaluate(() => window.viewer.plotSeries()['f1.b0:position']);
+  assert.deepEqual(series.map((x) => x.label), ['X', 'Y', 'Z', 'X cmp', 'Y cmp', 'Z cmp']);
+  assert.deepEqual(series.map((x) => !!x.dash), [false, false, false, true, true, true]);
+  // The legend's compared values at the playhead: the compared file at time - offset.
+  const legend = async () => page.evaluate(() => [...document.querySelectorAll('.plot-card[data-group="f1.b0:position"] .legend-item')].map((b) => [b.querySelector('.legend-label').textContent, b.querySelector('.legend-value').textContent]));
+  const bx = b6.header.indexOf('Wand X');
+  await seekTo(page, 0.5);
+  let row = nearestRow(b6.rows, 0.5 - offset);
+  // The legend's format: fewer decimals as the magnitude grows (3 below 100, 2 below 1000, else 1).
+  const shown = (v) => v.toFixed(Math.abs(v) >= 1000 ? 1 : Math.abs(v) >= 100 ? 2 : 3);
+  const want = (r) => [['X cmp', shown(r[bx])], ['Y cmp', shown(r[bx + 1])], ['Z cmp', shown(r[bx + 2])]];
+  assert.deepEqual((await legend()).slice(3), want(row));
+  // The offset typed in the bar: the dashed series and the ghost follow (compared time = t - 0.1).
+  assert.equal(await page.isVisible('.compare-bar'), true);
+  assert.equal(await page.textContent('.compare-name'), 'reach_02');
+  await page.fill('.compare-offset', '0.1');
+  await page.waitForFunction(() => window.viewer.comparison().offset === 0.1);
+  await page.evaluate(() => window.viewer.seek(0.5)); // a seek redraws the legends
+  row = nearestRow(b6.rows, 0.4);
+  await page.waitForFunction((w) => document.querySelector('.plot-card[data-group="f1.b0:position"] .legend-item:nth-child(4) .legend-value').textContent === w, shown(row[bx]));
+  assert.deepEqual((await legend()).slice(3), want(row));
+  near(await page.evaluate(() => window.viewer.screenPoint('cmp:f1.b0')), await projected(page, row.slice(bx, bx + 3)), 'ghost Wand at offset 0.1');
+  // Screenshot for a look: ghosts beside the trial, dashed lines in the plots.
+  await page.evaluate(() => window.viewer.setCompareOffset(-0.33));
+  await page.evaluate(() => window.viewer.seek(0.6));
+  await page.waitForTimeout(0); // a turn of the event loop, no timing: the screenshot waits for a frame itself
+  await page.screenshot({ path: join(ctx.artifacts, 'compare.png') });
+  // Close: no ghost, no dashed series; a new open clears a comparison too.
+  await page.click('.compare-close');
+  await page.waitForFunction(() => window.viewer.summary().comparison === null);
+  assert.equal(await page.evaluate(() => window.viewer.screenPoint('cmp:f1.b0')), null);
+  assert.deepEqual((await page.evaluate(() => window.viewer.plotSeries()['f1.b0:position'])).map((x) => x.label), ['X', 'Y', 'Z']);
+  await page.evaluate((src) => window.viewer.compare(src), hosted([B[1]]));
+  assert.ok(Math.abs((await page.evaluate(() => window.viewer.comparison().offset)) - 0) < 1e-9, "align 'start': both start at 0 s");
+  await page.evaluate((src) => window.viewer.load(src), hosted([A[1]]));
+  assert.equal(await page.evaluate(() => window.viewer.summary().comparison), null, 'a new open closes the comparison');
+  assert.equal(await page.isVisible('.compare-bar'), false);
+  assert.deepEqual(page.problems, []);
+});
+
+test('compare: Info gives the mean and max |difference| of each matched series, as the two files say', async (ctx) => {
+  const { page } = await openPair(ctx);
+  const a3 = table(ctx, A[0]);
+  const b3 = table(ctx, B[0]);
+  const a6 = table(ctx, A[1]);
+  const b6 = table(ctx, B[1]);
+  const offset = a6.events.Hit - b6.events.Hit;
+  const check = async (range) => {
+    const diffs = await page.evaluate(() => window.viewer.comparison().differences);
+    const find = (item, quantity, series) => diffs.find((d) => d.item === item && d.quantity === quantity && d.series === series);
+    const cases = [
+      ['Wand', 'position', 'X', a6, b6, a6.header.indexOf('Wand X')],
+      ['Wand', 'position', 'Z', a6, b6, a6.header.indexOf('Wand X') + 2],
+      ['Wand', 'angles', 'Yaw', a6, b6, a6.header.indexOf('Wand X') + 5],
+      ['WandTail', 'position', 'Y', a3, b3, a3.header.indexOf('WandTail Y')],
+    ];
+    for (const [item, q, s, a, b, col] of cases) {
+      const got = find(item, q, s);
+      const want = expectedDiff(a, b, col, offset, range);
+      assert.ok(got, `${item} ${q} ${s}: no difference row`);
+      assert.equal(got.frames, want.frames, `${item} ${q} ${s}: frames`);
+      assert.ok(Math.abs(got.mean - want.mean) < 1e-6 && Math.abs(got.max - want.max) < 1e-6, `${item} ${q} ${s}: ${got.mean}, ${got.max}; expected ${want.mean}, ${want.max}`);
+    }
+    assert.equal(diffs.some((d) => d.item.startsWith('Stray')), false, 'an unmatched marker has no difference');
+    return diffs;
+  };
+  const all = await check(null);
+  // A's frames whose aligned time (t + 0.33 s) is inside B (0-1.49 s, half a frame more): 0-1.16 s.
+  assert.equal(all.find((d) => d.item === 'Wand').frames, 117);
+  await page.evaluate(() => window.viewer.setRange(0.3, 0.9));
+  await page.waitForFunction(() => window.viewer.state().range?.[0] === 0.3);
+  await check([0.3, 0.9]);
+  // The Info section says it in text.
+  await page.click('#tab-info');
+  await page.waitForSelector('[data-section="compare"]');
+  const text = await page.textContent('[data-section="compare"]');
+  assert.match(text, /reach_02\.tsv, reach_02_6D\.tsv/);
+  assert.match(text, /Event “Hit”/);
+  assert.match(text, /Stray/);
+  const want = expectedDiff(a6, b6, a6.header.indexOf('Wand X'), offset, [0.3, 0.9]);
+  await page.waitForFunction(() => document.querySelector('[data-section="compare"]').textContent.includes('range 0.300'));
+  const row = await page.evaluate(() => [...document.querySelectorAll('[data-section="compare"] .info-compare tr')].map((tr) => [...tr.children].map((td) => td.textContent)).find((r) => r[0] === 'Wand' && r[1] === 'Position X'));
+  assert.deepEqual(row, ['Wand', 'Position X', `${want.mean.toFixed(2)} mm`, `${want.max.toFixed(2)} mm`, String(want.frames)]);
+  await page.locator('[data-section="compare"]').screenshot({ path: join(ctx.artifacts, 'compare-info.png') });
+  assert.deepEqual(page.problems, []);
+});
+
+test('compare: a file dropped with Shift held is compared, not opened', async (ctx) => {
+  const page = await openPage(ctx);
+  await page.evaluate((src) => window.viewer.load(src), hosted([A[1]]));
+  const b64 = readFileSync(join(ctx.root, DIR, B[1])).toString('base64');
+  const dt = await page.evaluateHandle((data) => {
+    const d = new DataTransfer();
+    d.items.add(new File([Uint8Array.from(atob(data), (ch) => ch.charCodeAt(0))], 'reach_02_6D.tsv', { type: 'text/tab-separated-values' }));
+    return d;
+  }, b64);
+  await page.dispatchEvent('body', 'dragenter', { dataTransfer: dt });
+  await page.dispatchEvent('body', 'drop', { dataTransfer: dt, shiftKey: true });
+  await page.waitForFunction(() => window.viewer.summary().comparison !== null, null, { timeout: 30_000 });
+  const s = await page.evaluate(() => window.viewer.summary());
+  assert.equal(s.files[0].name, 'reach_01_6D.tsv', 'the open capture stays');
+  assert.equal(s.comparison.name, 'reach_02_6D.tsv');
+  // Bad input to compare: the message names the file, the comparison before stays.
+  const err = await page.evaluate(() => window.viewer.compare('hosted/nope.tsv').then(() => 'resolved', (e) => e.message));
+  assert.notEqual(err, 'resolved');
+  assert.match(await page.textContent('#notice'), /Could not compare “nope\.tsv”/);
+  assert.equal((await page.evaluate(() => window.viewer.summary())).comparison.name, 'reach_02_6D.tsv');
+  const noEvent = await page.evaluate(() => window.viewer.compare('hosted/reach_02_6D.tsv', { align: { event: 'Nope' } }).then(() => 'resolved', (e) => e.message));
+  assert.match(noEvent, /no event “Nope” in the open capture/);
+  assert.deepEqual(page.problems, []);
+});

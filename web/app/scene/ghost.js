@@ -1,0 +1,130 @@
+// The compared capture's ghosts in the 3D view: its bodies, markers and skeleton segments drawn by
+// the same parts as the open capture's (bodies.js, markers.js, skeleton.js), semi-transparent, with
+// no names or trails, at the compared time (main time - offset, state/compare.js). Every compared
+// item is drawn, matched or not; a matched one takes its match's colour. Ids are 'cmp:<id>'.
+import * as THREE from 'three';
+import { createBodies } from './bodies.js';
+import { createMarkers } from './markers.js';
+import { createSkeleton } from './skeleton.js';
+import { nearestIndex } from '../state/compare.js';
+
+export const GHOST_OPACITY = 0.38;
+const GHOST_SETTINGS = { labels: false, trailSeconds: 0, selected: '', follow: '' };
+
+// The ghost items of one compared file: ids 'cmp:<id>', labels marked, the match's colour, and
+// a click on one reveals its match's plot (picking.js pickGroup).
+function ghostItems(cmp, file) {
+  const matchOf = new Map(cmp.matches.map((m) => [m.cmp, m.main]));
+  return cmp.model.items
+    .filter((it) => it.file === file && ['body', 'marker', 'segment'].includes(it.type))
+    .map((it) => {
+      const main = matchOf.get(it);
+      return { ...it, id: `cmp:${it.id}`, label: `${it.label} (compared)`, color: main?.color ?? it.color, pickGroup: main ? `${main.id}:position` : `${it.id}:none` };
+    });
+}
+
+// The materials under `root`, each made see-through and kept at GHOST_OPACITY by hold().
+function ghostMaterials(root) {
+  const mats = new Set();
+  root.traverse((o) => [].concat(o.material ?? []).forEach((m) => mats.add(m)));
+  const hold = () => {
+    for (const m of mats) {
+      if (m.opacity !== GHOST_OPACITY || m.depthWrite) {
+        m.transparent = true;
+        m.opacity = GHOST_OPACITY;
+        m.depthWrite = false;
+      }
+    }
+  };
+  hold();
+  return hold;
+}
+
+// One compared file's parts in their own group (hidden when the compared time is outside it).
+function fileGhost(cmp, file, ctx) {
+  const { capture } = file;
+  const group = new THREE.Group();
+  ctx.root.add(group);
+  const items = ghostItems(cmp, file.index);
+  const common = { capture, root: group, labels: ctx.labels, disposables: ctx.disposables, trailCapacity: 2 };
+  const of = (type) => items.filter((it) => it.type === type);
+  const parts = [];
+  if (of('body').length) parts.push(createBodies({ ...common, items: of('body'), size: ctx.bodySize }));
+  if (of('marker').length) parts.push(createMarkers({ ...common, items: of('marker'), pointSize: ctx.pointSize, dotTexture: ctx.dotTexture }));
+  if (of('segment').length) parts.push(createSkeleton({ ...common, items: of('segment'), size: Math.max(40, ctx.bodySize * 0.12) }));
+  const hold = ghostMaterials(group);
+  let k = -1;
+  return {
+    // Poses at compared time t (s).
+    update(t) {
+      k = nearestIndex(capture.time, t);
+      group.visible = k >= 0;
+      if (k < 0) return;
+      for (const p of parts) p.update(k, GHOST_SETTINGS, capture.time);
+      hold();
+    },
+    pickables(out) {
+      if (k >= 0) for (const p of parts) p.pickables(k, out);
+    },
+  };
+}
+
+// comparison: state/compare.js; bounds(): the open content's bounds (glyph sizes as its own);
+// index(): the playhead's frame; onChange(): redraw. update(i) poses the ghosts at frame i.
+export function createGhost({ scene, labels, dotTexture, comparison, store, bounds, index, viewWidth, onChange }) {
+  let built = null; // { root, files, disposables, labels }
+
+  function clear() {
+    if (!built) return;
+    scene.remove(built.root);
+    for (const d of built.disposables) d.dispose();
+    built.labels.clear();
+    built = null;
+  }
+
+  function build(cmp) {
+    clear();
+    if (!cmp) return;
+    const root = new THREE.Group();
+    scene.add(root);
+    const size = new THREE.Vector3();
+    (bounds() ?? new THREE.Box3(new THREE.Vector3(), new THREE.Vector3(1000, 1000, 1000))).getSize(size);
+    const scope = labels.scope();
+    const ctx = {
+      root,
+      labels: scope,
+      disposables: [],
+      dotTexture,
+      bodySize: Math.min(1500, Math.max(120, size.length() * 0.36)), // as scene/content.js sizes glyphs
+      pointSize: viewWidth() < 600 ? 8 : 11,
+    };
+    const files = cmp.model.files.map((f) => fileGhost(cmp, f, ctx));
+    built = { root, files, disposables: ctx.disposables, labels: scope };
+    update(index());
+  }
+
+  function update(i) {
+    if (!built || !store.model) return;
+    const t = comparison.timeAt(i);
+    for (const f of built.files) f.update(t);
+  }
+
+  comparison.on('change', (cmp) => {
+    build(cmp);
+    onChange();
+  });
+  comparison.on('offset', () => {
+    update(index());
+    onChange();
+  });
+
+  return {
+    update,
+    // What can be pointed at: { item, x, y, z } of every ghost drawn (item ids 'cmp:<id>').
+    pickables(out = []) {
+      if (built) for (const f of built.files) f.pickables(out);
+      return out;
+    },
+    dispose: clear,
+  };
+}

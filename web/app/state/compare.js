@@ -1,0 +1,251 @@
+// The comparison: a second capture (or measurement) opened beside the open one, its model
+// (state/model.js), its items matched BY NAME (and type) to the open model's, and the alignment:
+// compared time = main time - offset. A new open (store 'capture') closes it. Events:
+//   'change' (comparison|null)  opened, re-aligned to another rule, or closed
+//   'offset' (offset)           the offset changed (the same capture: values are refilled in place)
+import { openCapture, openCaptures } from '../../lib/index.js';
+import { baseFile, buildModel } from './model.js';
+import { createHub } from './hub.js';
+import { indexAtTime } from './playhead.js';
+import { isUrl, sourceName } from './source.js';
+
+const MATCHED_TYPES = new Set(['body', 'marker', 'segment']);
+
+// The sample of `times` nearest t; -1 when t lies outside them by more than half a sample.
+export function nearestIndex(times, t) {
+  const n = times.length;
+  if (!n || !Number.isFinite(t)) return -1;
+  let k = indexAtTime(times, t);
+  if (k + 1 < n && Math.abs(times[k + 1] - t) < Math.abs(t - times[k])) k++;
+  const half = n > 1 ? (times[n - 1] - times[0]) / (n - 1) / 2 : 0;
+  return t < times[0] - half || t > times[n - 1] + half ? -1 : k;
+}
+
+// The tracked flags of a model item (bodies, markers, segments), or null (channels, plates).
+function trackedOf(model, item) {
+  const c = model.files[item.file]?.capture;
+  const list = { body: c?.bodies, marker: c?.markers, segment: c?.segments }[item.type];
+  return list?.[item.index]?.tracked ?? null;
+}
+
+// Writes into `out` (one per time in `times`) the compared series `values` (on `cmpTimes`) at
+// time - offset, nearest sample; NaN outside the compared capture or where it is untracked.
+export function resampleInto(out, times, offset, values, cmpTimes, tracked = null) {
+  for (let i = 0; i < times.length; i++) {
+    const j = nearestIndex(cmpTimes, times[i] - offset);
+    const v = j < 0 || (tracked && !tracked[j]) ? NaN : values[j];
+    out[i] = Number.isFinite(v) ? v : NaN;
+  }
+  return out;
+}
+
+// The first event named `name` in a model's files (its time base's first), or null.
+function findEvent(model, name) {
+  const order = [model.base, ...model.files.map((f) => f.index).filter((k) => k !== model.base)];
+  for (const k of order) {
+    const e = (model.files[k].capture.events ?? []).find((ev) => ev.name === name);
+    if (e) return e;
+  }
+  return null;
+}
+
+// The offset (s) for an alignment: 'start' (both start together), { event: NAME[, compareEvent:
+// NAME] } (the events' times coincide) or { offset: s }. Throws an Error naming what is missing.
+export function alignmentOffset(main, cmp, align = 'start') {
+  if (align == null || align === 'start' || align?.start) return main.capture.time[0] - cmp.capture.time[0];
+  if (typeof align === 'object' && 'offset' in align) {
+    const s = Number(align.offset);
+    if (!Number.isFinite(s)) throw new Error(`The offset must be a number of seconds, not “${align.offset}”.`);
+    return s;
+  }
+  if (typeof align === 'object' && align.event != null) {
+    const a = findEvent(main, String(align.event));
+    const bName = String(align.compareEvent ?? align.event);
+    const b = findEvent(cmp, bName);
+    if (!a) throw new Error(`There is no event “${align.event}” in the open capture.`);
+    if (!b) throw new Error(`There is no event “${bName}” in the compared capture.`);
+    return a.time - b.time;
+  }
+  throw new Error("Align by 'start', { event: NAME } or { offset: seconds }.");
+}
+
+// A plain copy of an alignment for state and the API.
+const alignOf = (align) => (align == null || align === 'start' ? 'start' : typeof align === 'object' ? { ...align } : align);
+
+// Matches by name: [{ main, cmp }] of items of one type and name (the first of duplicates), and
+// the compared items without a match.
+function matchItems(main, cmp) {
+  const key = (it) => `${it.type}\u0000${it.name}`;
+  const byKey = new Map();
+  for (const it of main.items) if (!byKey.has(key(it))) byKey.set(key(it), it);
+  const matches = [];
+  const unmatched = [];
+  const used = new Set();
+  for (const it of cmp.items) {
+    const m = byKey.get(key(it));
+    if (m && !used.has(m)) {
+      used.add(m);
+      matches.push({ main: m, cmp: it });
+    } else if (MATCHED_TYPES.has(it.type)) unmatched.push(it);
+  }
+  return { matches, unmatched };
+}
+
+export function createComparison({ store }) {
+  const hub = createHub();
+  let current = null; // { model, align, offset, matches, unmatched, name }
+  let job = 0;
+  let filled = new Map(); // group id + series label -> { out, times, values, cmpTimes, tracked }: refilled on offset
+
+  function close() {
+    job++;
+    if (!current) return;
+    current = null;
+    filled = new Map();
+    hub.emit('change', null);
+  }
+  store.on('capture', close);
+
+  // Opens `source` (File, Blob, URL, or an array of them: a measurement) to compare with the open
+  // capture; resolves to the comparison, rejects with the reader's error or an alignment's.
+  async function open(source, { align = 'start', signal } = {}) {
+    const main = store.model;
+    if (!main) throw new Error('Open a capture first, then one to compare with it.');
+    const mine = ++job;
+    const abs = (s) => (isUrl(s) ? new URL(String(s), location.href).href : s);
+    let model;
+    if (Array.isArray(source)) {
+      const set = await openCaptures(source.map((s) => ({ name: sourceName(s), source: abs(s) })), { signal });
+      const captures = set.files.filter((f) => f.capture).map((f) => f.capture);
+      if (!captures.length) throw new Error(set.notices.map((n) => n.message).join(' ') || 'No file of the set could be opened.');
+      model = buildModel(captures[baseFile(captures)], { name: set.name, source: source[0] }, set);
+    } else {
+      const capture = await openCapture(abs(source), { signal });
+      model = buildModel(capture, { name: sourceName(source), source });
+    }
+    if (mine !== job || store.model !== main) throw Object.assign(new Error('Superseded by a newer open.'), { name: 'AbortError' });
+    const offset = alignmentOffset(main, model, align);
+    filled = new Map();
+    current = { model, align: alignOf(align), offset, name: model.source?.name ?? 'capture', ...matchItems(main, model) };
+    hub.emit('change', current);
+    return current;
+  }
+
+  function setOffset(seconds) {
+    const s = Number(seconds);
+    if (!current || !Number.isFinite(s) || s === current.offset) return;
+    current.offset = s;
+    current.align = { offset: s };
+    for (const f of filled.values()) resampleInto(f.out, f.times, s, f.values, f.cmpTimes, f.tracked);
+    hub.emit('offset', s);
+  }
+
+  // Re-aligns to another rule ('start', { event }, { offset }); throws as alignmentOffset does.
+  function setAlign(align) {
+    if (!current) return;
+    const offset = alignmentOffset(store.model, current.model, align);
+    setOffset(offset);
+    current.align = alignOf(align);
+    hub.emit('change', current);
+  }
+
+  const matchOf = (item) => current?.matches.find((m) => m.main === item) ?? null;
+
+  // The compared item's plot group matching `group` (same item name and type, same quantity).
+  function groupFor(group) {
+    const m = group.item && matchOf(group.item);
+    return m ? (m.cmp.groups.find((g) => g.quantity === group.quantity) ?? null) : null;
+  }
+
+  // `group` with the compared series added (dashed, on `times`: the plot's own file's time),
+  // kept up to date on offset changes; `group` itself when nothing matches.
+  function withCompared(group, times) {
+    const cg = groupFor(group);
+    if (!cg) return group;
+    const cm = current.model;
+    const cItem = matchOf(group.item).cmp;
+    const cmpTimes = cm.files[cItem.file].time;
+    const tracked = trackedOf(cm, cItem);
+    const extra = [];
+    for (const s of group.series) {
+      const c = cg.series.find((x) => x.label === s.label);
+      if (!c) continue;
+      const f = { out: new Float64Array(times.length), times, values: c.values, cmpTimes, tracked };
+      resampleInto(f.out, times, current.offset, f.values, cmpTimes, tracked);
+      filled.set(`${group.id}\u0000${s.label}`, f);
+      extra.push({ label: `${s.label} cmp`, values: f.out, color: s.color, dash: [6, 4], compared: true });
+    }
+    return extra.length ? { ...group, series: [...group.series, ...extra] } : group;
+  }
+
+  // Per matched series, over main times in [t0, t1] (null: all): mean and max |main - compared|
+  // (nearest compared sample; degrees wrapped to ±180), and the frames both have.
+  function differences(range = null) {
+    if (!current) return [];
+    const main = store.model;
+    const cm = current.model;
+    const out = [];
+    for (const { main: a, cmp: b } of current.matches) {
+      if (!MATCHED_TYPES.has(a.type)) continue;
+      const times = main.files[a.file].time;
+      const cmpTimes = cm.files[b.file].time;
+      const ta = trackedOf(main, a);
+      const tb = trackedOf(cm, b);
+      for (const g of a.groups) {
+        const cg = b.groups.find((x) => x.quantity === g.quantity);
+        if (!cg) continue;
+        for (const s of g.series) {
+          const c = cg.series.find((x) => x.label === s.label);
+          if (!c) continue;
+          let sum = 0;
+          let max = 0;
+          let n = 0;
+          for (let i = 0; i < times.length; i++) {
+            if (range && (times[i] < range[0] || times[i] > range[1])) continue;
+            const j = nearestIndex(cmpTimes, times[i] - current.offset);
+            if (j < 0 || (ta && !ta[i]) || (tb && !tb[j])) continue;
+            let d = s.values[i] - c.values[j];
+            if (!Number.isFinite(d)) continue;
+            if (g.unit === 'deg') d = ((((d + 180) % 360) + 360) % 360) - 180;
+            const ad = Math.abs(d);
+            sum += ad;
+            if (ad > max) max = ad;
+            n++;
+          }
+          out.push({ item: a.label, quantity: g.quantity, title: g.title, series: s.label, unit: g.unit, mean: n ? sum / n : NaN, max: n ? max : NaN, frames: n });
+        }
+      }
+    }
+    return out;
+  }
+
+  return {
+    on: hub.on,
+    open,
+    close,
+    setOffset,
+    setAlign,
+    withCompared,
+    differences,
+    // For the API: { name, align, offset, matched (labels here), unmatched (compared labels),
+    // differences(range) } or null.
+    describe(range = null) {
+      if (!current) return null;
+      const labels = (list) => list.map((it) => it.label);
+      const { name, align, offset } = current;
+      return { name, align, offset, matched: labels(current.matches.map((m) => m.main)), unmatched: labels(current.unmatched), differences: differences(range) };
+    },
+    // The open comparison ({ model, align, offset, matches, unmatched, name }) or null.
+    get current() {
+      return current;
+    },
+    get model() {
+      return current?.model ?? null;
+    },
+    // The compared capture's time at the open model's frame i (s).
+    timeAt(i) {
+      const t = store.model?.capture.time;
+      return current && t?.length ? t[Math.min(Math.max(i, 0), t.length - 1)] - current.offset : NaN;
+    },
+  };
+}
