@@ -84,14 +84,16 @@ const seekTo = async (page, t) => {
   await page.waitForFunction((s) => Math.abs(window.viewer.state().time - s) < 1e-9, t);
 };
 
-// Mean and max |a - b| of column `col` over A's rows in [t0, t1], B at t - offset (nearest row).
+// Mean and max |a - b| of column `col` over A's rows in [t0, t1], B at t - offset (nearest row);
+// `offset` may be a function: B's time at A's time t.
 function expectedDiff(a, b, col, offset, range = null) {
+  const toB = typeof offset === 'function' ? offset : (t) => t - offset;
   let sum = 0;
   let max = 0;
   let n = 0;
   for (const r of a.rows) {
     if (range && (r[1] < range[0] || r[1] > range[1])) continue;
-    const q = nearestRow(b.rows, r[1] - offset);
+    const q = nearestRow(b.rows, toB(r[1]));
     if (!q) continue;
     const d = Math.abs(r[col] - q[col]);
     sum += d;
@@ -101,10 +103,10 @@ function expectedDiff(a, b, col, offset, range = null) {
   return { mean: sum / n, max, frames: n };
 }
 
-async function openPair(ctx) {
+async function openPair(ctx, align = { event: 'Hit' }) {
   const page = await openPage(ctx);
   await page.evaluate((src) => window.viewer.load(src), hosted(A));
-  const s = await page.evaluate((src) => window.viewer.compare(src, { align: { event: 'Hit' } }), hosted(B));
+  const s = await page.evaluate(([src, how]) => window.viewer.compare(src, { align: how }), [hosted(B), align]);
   return { page, s };
 }
 
@@ -120,7 +122,7 @@ test('compare: a trial aligned by an event draws its ghosts at the aligned time,
   assert.deepEqual(s.comparison.files[0].items.map((it) => [it.name, it.tracked]), [['WandTip', 150], ['WandTail', 150], ['Ref', 150], ['Stray', 150]]);
   assert.deepEqual(s.comparison.files[1].items.map((it) => it.name), ['Wand', 'Base']);
   const c = await page.evaluate(() => window.viewer.comparison());
-  const offset = a3.events.Hit - b3.events.Hit; // 0.80 - 1.13
+  const offset = a3.events.Hit - b3.events.Hit; // 0.80 - 1.19
   assert.ok(Math.abs(c.offset - offset) < 1e-9, `offset ${c.offset}, expected ${offset}`);
   assert.deepEqual(c.align, { event: 'Hit' });
   assert.deepEqual(c.unmatched, ['Stray']);
@@ -135,8 +137,7 @@ test('compare: a trial aligned by an event draws its ghosts at the aligned time,
     near(await page.evaluate(() => window.viewer.screenPoint('cmp:f1.b0')), await projected(page, row6.slice(bx, bx + 3)), `t=${t}: ghost Wand`);
     near(await page.evaluate(() => window.viewer.screenPoint('cmp:m0')), await projected(page, row3.slice(tip, tip + 3)), `t=${t}: ghost WandTip`);
   }
-  // Before the compared trial starts (t - offset < 0 needs t < -0.33: never) and after it ends
-  // (1.49 s): at t = 1.19, t - offset = 1.52 is past its end: no ghost.
+  // Past the compared trial's end (1.49 s): at t = 1.19, t - offset = 1.58: no ghost.
   await seekTo(page, 1.19);
   assert.equal(await page.evaluate(() => window.viewer.screenPoint('cmp:f1.b0')), null, 'no ghost past the compared trial');
   assert.deepEqual(page.problems, []);
@@ -171,7 +172,7 @@ test('compare: matching plots get the compared series dashed, shifted by the ali
   assert.deepEqual((await legend()).slice(3), want(row));
   near(await page.evaluate(() => window.viewer.screenPoint('cmp:f1.b0')), await projected(page, row.slice(bx, bx + 3)), 'ghost Wand at offset 0.1');
   // Screenshot for a look: ghosts beside the trial, dashed lines in the plots.
-  await page.evaluate(() => window.viewer.setCompareOffset(-0.33));
+  await page.evaluate(() => window.viewer.setCompareOffset(0)); // half a cycle apart from the trial, to be seen
   await page.evaluate(() => window.viewer.seek(0.6));
   await page.waitForTimeout(0); // a turn of the event loop, no timing: the screenshot waits for a frame itself
   await page.screenshot({ path: join(ctx.artifacts, 'compare.png') });
@@ -215,8 +216,8 @@ test('compare: Info gives the mean and max |difference| of each matched series, 
     return diffs;
   };
   const all = await check(null);
-  // A's frames whose aligned time (t + 0.33 s) is inside B (0-1.49 s, half a frame more): 0-1.16 s.
-  assert.equal(all.find((d) => d.item === 'Wand').frames, 117);
+  // A's frames whose aligned time (t + 0.39 s) is inside B (0-1.49 s, half a frame more): 0-1.10 s.
+  assert.equal(all.find((d) => d.item === 'Wand' && d.series === 'X').frames, 111);
   await page.evaluate(() => window.viewer.setRange(0.3, 0.9));
   await page.waitForFunction(() => window.viewer.state().range?.[0] === 0.3);
   await check([0.3, 0.9]);
@@ -231,7 +232,38 @@ test('compare: Info gives the mean and max |difference| of each matched series, 
   await page.waitForFunction(() => document.querySelector('[data-section="compare"]').textContent.includes('range 0.300'));
   const row = await page.evaluate(() => [...document.querySelectorAll('[data-section="compare"] .info-compare tr')].map((tr) => [...tr.children].map((td) => td.textContent)).find((r) => r[0] === 'Wand' && r[1] === 'Position X'));
   assert.deepEqual(row, ['Wand', 'Position X', `${want.mean.toFixed(2)} mm`, `${want.max.toFixed(2)} mm`, String(want.frames)]);
-  await page.locator('[data-section="compare"]').screenshot({ path: join(ctx.artifacts, 'compare-info.png') });
+  await page.evaluate(() => document.querySelector('[data-section="compare"]').scrollIntoView());
+  await page.screenshot({ path: join(ctx.artifacts, 'compare-info.png') });
+  assert.deepEqual(page.problems, []);
+});
+
+test('compare: a cycle normalised between two events puts both trials in phase from Start to Hit', async (ctx) => {
+  const { page } = await openPair(ctx, { events: ['Start', 'Hit'] });
+  const a6 = table(ctx, A[1]);
+  const b6 = table(ctx, B[1]);
+  // B's time at A's time t: Start at Start, Hit at Hit, linear between (and beyond).
+  const [a1, a2, b1, b2] = [a6.events.Start, a6.events.Hit, b6.events.Start, b6.events.Hit];
+  const toB = (t) => b1 + ((t - a1) * (b2 - b1)) / (a2 - a1);
+  const c = await page.evaluate(() => window.viewer.comparison());
+  assert.ok(Math.abs(c.scale - (b2 - b1) / (a2 - a1)) < 1e-9 && Math.abs(c.offset - (a1 - b1)) < 1e-9, `scale ${c.scale}, offset ${c.offset}`);
+  const bx = b6.header.indexOf('Wand X');
+  for (const [t, pct] of [[0.2, 0], [0.5, 50], [0.8, 100]]) {
+    await seekTo(page, t);
+    const row = nearestRow(b6.rows, toB(t));
+    assert.ok(Math.abs(row[1] - toB(t)) < 1e-6);
+    near(await page.evaluate(() => window.viewer.screenPoint('cmp:f1.b0')), await projected(page, row.slice(bx, bx + 3)), `t=${t}: ghost Wand in the cycle`);
+    assert.equal(await page.textContent('.compare-cycle'), `cycle ${pct} %`);
+  }
+  assert.equal(await page.inputValue('.compare-align'), 'cycle:Start\u0000Hit');
+  const diffs = await page.evaluate(() => window.viewer.comparison().differences);
+  const x = diffs.find((d) => d.item === 'Wand' && d.quantity === 'position' && d.series === 'X');
+  const want = expectedDiff(a6, b6, bx, toB);
+  assert.equal(x.frames, want.frames);
+  assert.ok(Math.abs(x.mean - want.mean) < 1e-6 && Math.abs(x.max - want.max) < 1e-6, `${x.mean}, ${x.max}; expected ${want.mean}, ${want.max}`);
+  // In phase, only the width (4 %) and the 5 mm differ: less than aligned by Hit alone.
+  const byHit = expectedDiff(a6, b6, bx, a2 - b2);
+  assert.ok(want.mean < byHit.mean, `normalised ${want.mean} against ${byHit.mean} by Hit`);
+  await page.screenshot({ path: join(ctx.artifacts, 'compare-cycle.png') });
   assert.deepEqual(page.problems, []);
 });
 

@@ -97,7 +97,7 @@ const opener = createOpener({
 // Every opener funnels into open(); a failure is shown by the funnel, so callers may ignore it.
 const open = (src) => opener.open(src).catch(() => null);
 installFilePicker($('#open-button'), $('#file-input'), open);
-const compareUi = createCompareUi({ after: $('#open-button'), viewport: $('#viewport'), comparison, store, notice });
+const compareUi = createCompareUi({ after: $('#open-button'), viewport: $('#viewport'), comparison, store, playhead, notice });
 installDrop($('#drop-overlay'), (src, how) => (how?.compare ? compareUi.open(src).catch(() => null) : open(src)));
 
 const help = createHelp({ dialog: $('#help-dialog'), table: $('#help-keys'), button: $('#help-button'), close: $('#help-close') });

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Writes the compare fixture pair: two trials (reach_01, reach_02) of the same wand movement,
-each a 3D file (markers) and a 6D file (bodies) with EVENTs Start and Hit. reach_02 is the same
-movement 0.33 s later (its events at 0.53 and 1.13 s against 0.20 and 0.80 s), 4 % wider and
-5 mm further along X, and has one marker more (Stray). Run: python3 tests/data/compare/make_compare.py
+each a 3D file (markers) and a 6D file (bodies) with EVENTs Start and Hit; the movement's phase
+runs from Start (0) to Hit (1). reach_02 starts it 0.33 s later and takes 10 % longer (its events
+at 0.53 and 1.19 s against 0.20 and 0.80 s), is 4 % wider and 5 mm further along X, and has one
+marker more (Stray). Run: python3 tests/data/compare/make_compare.py
 """
 import math
 import os
@@ -13,7 +14,7 @@ FREQ = 100
 # name, frames, time stamp, event times (Start, Hit), amplitude, x offset (mm), extra markers
 TRIALS = [
     ("reach_01", 120, ("2026-05-04, 09:00:00.000", "1000.00000000"), (0.20, 0.80), 1.00, 0.0, []),
-    ("reach_02", 150, ("2026-05-04, 09:05:00.000", "1300.00000000"), (0.53, 1.13), 1.04, 5.0, ["Stray"]),
+    ("reach_02", 150, ("2026-05-04, 09:05:00.000", "1300.00000000"), (0.53, 1.19), 1.04, 5.0, ["Stray"]),
 ]
 BODIES = ["Wand", "Base"]
 MARKERS = ["WandTip", "WandTail", "Ref"]

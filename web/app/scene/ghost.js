@@ -8,7 +8,7 @@ import { createMarkers } from './markers.js';
 import { createSkeleton } from './skeleton.js';
 import { nearestIndex } from '../state/compare.js';
 
-export const GHOST_OPACITY = 0.38;
+export const GHOST_OPACITY = 0.5;
 const GHOST_SETTINGS = { labels: false, trailSeconds: 0, selected: '', follow: '' };
 
 // The ghost items of one compared file: ids 'cmp:<id>', labels marked, the match's colour, and

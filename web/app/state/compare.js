@@ -1,6 +1,8 @@
 // The comparison: a second capture (or measurement) opened beside the open one, its model
 // (state/model.js), its items matched BY NAME (and type) to the open model's, and the alignment:
-// compared time = main time - offset. A new open (store 'capture') closes it. Events:
+// compared time = main time - offset, or for a cycle normalised between two events (each file's
+// from the first to the second event is 0-100 %) pivot - offset + (time - pivot) x scale.
+// A new open (store 'capture') closes it. Events:
 //   'change' (comparison|null)  opened, re-aligned to another rule, or closed
 //   'offset' (offset)           the offset changed (the same capture: values are refilled in place)
 import { openCapture, openCaptures } from '../../lib/index.js';
@@ -29,10 +31,10 @@ function trackedOf(model, item) {
 }
 
 // Writes into `out` (one per time in `times`) the compared series `values` (on `cmpTimes`) at
-// time - offset, nearest sample; NaN outside the compared capture or where it is untracked.
-export function resampleInto(out, times, offset, values, cmpTimes, tracked = null) {
+// toCmp(time), nearest sample; NaN outside the compared capture or where it is untracked.
+export function resampleInto(out, times, toCmp, values, cmpTimes, tracked = null) {
   for (let i = 0; i < times.length; i++) {
-    const j = nearestIndex(cmpTimes, times[i] - offset);
+    const j = nearestIndex(cmpTimes, toCmp(times[i]));
     const v = j < 0 || (tracked && !tracked[j]) ? NaN : values[j];
     out[i] = Number.isFinite(v) ? v : NaN;
   }
@@ -49,28 +51,47 @@ function findEvent(model, name) {
   return null;
 }
 
-// The offset (s) for an alignment: 'start' (both start together), { event: NAME[, compareEvent:
-// NAME] } (the events' times coincide) or { offset: s }. Throws an Error naming what is missing.
-export function alignmentOffset(main, cmp, align = 'start') {
-  if (align == null || align === 'start' || align?.start) return main.capture.time[0] - cmp.capture.time[0];
-  if (typeof align === 'object' && 'offset' in align) {
-    const s = Number(align.offset);
-    if (!Number.isFinite(s)) throw new Error(`The offset must be a number of seconds, not “${align.offset}”.`);
-    return s;
+// The events named `name` in the open (main) and compared models; throws naming a missing one.
+function eventPair(main, cmp, name, cmpName = name) {
+  const a = findEvent(main, String(name));
+  const b = findEvent(cmp, String(cmpName));
+  if (!a) throw new Error(`There is no event “${name}” in the open capture.`);
+  if (!b) throw new Error(`There is no event “${cmpName}” in the compared capture.`);
+  return [a.time, b.time];
+}
+
+function givenOffset(value) {
+  const s = Number(value);
+  if (!Number.isFinite(s)) throw new Error(`The offset must be a number of seconds, not “${value}”.`);
+  return s;
+}
+
+// The time map { offset, scale, pivot } (compared time = pivot - offset + (t - pivot) x scale)
+// of an alignment: 'start' (both start together), { event: NAME[, compareEvent: NAME] } (the
+// events coincide), { offset: s }, or { events: [FROM, TO][, compareEvents] } (a cycle: both
+// files' FROM..TO span 0-100 %; an `offset` with it shifts that). Throws an Error saying why not.
+export function alignment(main, cmp, align = 'start') {
+  const plain = (offset) => ({ offset, scale: 1, pivot: 0 });
+  if (align == null || align === 'start') return plain(main.capture.time[0] - cmp.capture.time[0]);
+  if (typeof align !== 'object') throw new Error("Align by 'start', { event: NAME }, { events: [FROM, TO] } or { offset: seconds }.");
+  if (Array.isArray(align.events)) {
+    const [from, to] = align.events;
+    const [cFrom, cTo] = align.compareEvents ?? align.events;
+    const [a1, b1] = eventPair(main, cmp, from, cFrom);
+    const [a2, b2] = eventPair(main, cmp, to, cTo);
+    if (!(a2 > a1) || !(b2 > b1)) throw new Error(`The cycle's events must come one after the other in both files (“${from}” before “${to}”).`);
+    return { offset: 'offset' in align ? givenOffset(align.offset) : a1 - b1, scale: (b2 - b1) / (a2 - a1), pivot: a1 };
   }
-  if (typeof align === 'object' && align.event != null) {
-    const a = findEvent(main, String(align.event));
-    const bName = String(align.compareEvent ?? align.event);
-    const b = findEvent(cmp, bName);
-    if (!a) throw new Error(`There is no event “${align.event}” in the open capture.`);
-    if (!b) throw new Error(`There is no event “${bName}” in the compared capture.`);
-    return a.time - b.time;
+  if ('offset' in align) return plain(givenOffset(align.offset));
+  if (align.event != null) {
+    const [a, b] = eventPair(main, cmp, align.event, align.compareEvent ?? align.event);
+    return plain(a - b);
   }
-  throw new Error("Align by 'start', { event: NAME } or { offset: seconds }.");
+  throw new Error("Align by 'start', { event: NAME }, { events: [FROM, TO] } or { offset: seconds }.");
 }
 
 // A plain copy of an alignment for state and the API.
-const alignOf = (align) => (align == null || align === 'start' ? 'start' : typeof align === 'object' ? { ...align } : align);
+const alignOf = (align) => (align == null || align === 'start' ? 'start' : { ...align });
 
 // Matches by name: [{ main, cmp }] of items of one type and name (the first of duplicates), and
 // the compared items without a match.
@@ -93,7 +114,7 @@ function matchItems(main, cmp) {
 
 export function createComparison({ store }) {
   const hub = createHub();
-  let current = null; // { model, align, offset, matches, unmatched, name }
+  let current = null; // { model, align, offset, scale, pivot, matches, unmatched, name }
   let job = 0;
   let filled = new Map(); // group id + series label -> { out, times, values, cmpTimes, tracked }: refilled on offset
 
@@ -124,28 +145,34 @@ export function createComparison({ store }) {
       model = buildModel(capture, { name: sourceName(source), source });
     }
     if (mine !== job || store.model !== main) throw Object.assign(new Error('Superseded by a newer open.'), { name: 'AbortError' });
-    const offset = alignmentOffset(main, model, align);
+    const map = alignment(main, model, align);
     filled = new Map();
-    current = { model, align: alignOf(align), offset, name: model.source?.name ?? 'capture', ...matchItems(main, model) };
+    current = { model, align: alignOf(align), ...map, name: model.source?.name ?? 'capture', ...matchItems(main, model) };
     hub.emit('change', current);
     return current;
   }
 
+  // Compared time at main time t (s).
+  const toCmp = (t) => current.pivot - current.offset + (t - current.pivot) * current.scale;
+  const refill = () => {
+    for (const f of filled.values()) resampleInto(f.out, f.times, toCmp, f.values, f.cmpTimes, f.tracked);
+  };
+
+  // A new offset (a cycle stays normalised, shifted by it).
   function setOffset(seconds) {
     const s = Number(seconds);
     if (!current || !Number.isFinite(s) || s === current.offset) return;
     current.offset = s;
-    current.align = { offset: s };
-    for (const f of filled.values()) resampleInto(f.out, f.times, s, f.values, f.cmpTimes, f.tracked);
+    current.align = Array.isArray(current.align?.events) ? { ...current.align, offset: s } : { offset: s };
+    refill();
     hub.emit('offset', s);
   }
 
-  // Re-aligns to another rule ('start', { event }, { offset }); throws as alignmentOffset does.
+  // Re-aligns to another rule (as alignment() takes); throws as it does, changing nothing.
   function setAlign(align) {
     if (!current) return;
-    const offset = alignmentOffset(store.model, current.model, align);
-    setOffset(offset);
-    current.align = alignOf(align);
+    Object.assign(current, alignment(store.model, current.model, align), { align: alignOf(align) });
+    refill();
     hub.emit('change', current);
   }
 
@@ -171,7 +198,7 @@ export function createComparison({ store }) {
       const c = cg.series.find((x) => x.label === s.label);
       if (!c) continue;
       const f = { out: new Float64Array(times.length), times, values: c.values, cmpTimes, tracked };
-      resampleInto(f.out, times, current.offset, f.values, cmpTimes, tracked);
+      resampleInto(f.out, times, toCmp, f.values, cmpTimes, tracked);
       filled.set(`${group.id}\u0000${s.label}`, f);
       extra.push({ label: `${s.label} cmp`, values: f.out, color: s.color, dash: [6, 4], compared: true });
     }
@@ -202,7 +229,7 @@ export function createComparison({ store }) {
           let n = 0;
           for (let i = 0; i < times.length; i++) {
             if (range && (times[i] < range[0] || times[i] > range[1])) continue;
-            const j = nearestIndex(cmpTimes, times[i] - current.offset);
+            const j = nearestIndex(cmpTimes, toCmp(times[i]));
             if (j < 0 || (ta && !ta[i]) || (tb && !tb[j])) continue;
             let d = s.values[i] - c.values[j];
             if (!Number.isFinite(d)) continue;
@@ -232,8 +259,8 @@ export function createComparison({ store }) {
     describe(range = null) {
       if (!current) return null;
       const labels = (list) => list.map((it) => it.label);
-      const { name, align, offset } = current;
-      return { name, align, offset, matched: labels(current.matches.map((m) => m.main)), unmatched: labels(current.unmatched), differences: differences(range) };
+      const { name, align, offset, scale } = current;
+      return { name, align, offset, scale, matched: labels(current.matches.map((m) => m.main)), unmatched: labels(current.unmatched), differences: differences(range) };
     },
     // The open comparison ({ model, align, offset, matches, unmatched, name }) or null.
     get current() {
@@ -245,7 +272,16 @@ export function createComparison({ store }) {
     // The compared capture's time at the open model's frame i (s).
     timeAt(i) {
       const t = store.model?.capture.time;
-      return current && t?.length ? t[Math.min(Math.max(i, 0), t.length - 1)] - current.offset : NaN;
+      return current && t?.length ? toCmp(t[Math.min(Math.max(i, 0), t.length - 1)]) : NaN;
+    },
+    // Where main time t lies in a normalised cycle, 0-100 % (outside it: below 0 or above 100),
+    // or null when the alignment is not a cycle.
+    cyclePercent(t) {
+      const ev = current?.align?.events;
+      if (!Array.isArray(ev)) return null;
+      const a1 = findEvent(store.model, String(ev[0]))?.time;
+      const a2 = findEvent(store.model, String(ev[1]))?.time;
+      return Number.isFinite(a1) && a2 > a1 ? (100 * (t - a1)) / (a2 - a1) : null;
     },
   };
 }

@@ -1,7 +1,8 @@
 // Comparing two trials, the page's side: a Compare… button beside Open file (its own file
 // chooser), and while a comparison is open a bar over the 3D view with the compared file's name,
-// the alignment (start, an event both files have, or an offset), the offset in seconds as a number
-// and a slider, and a close button. open() is the one way in (button, Alt/Shift-drop, the API).
+// the alignment (start, an event both files have, a cycle between two events normalised 0-100 %,
+// or an offset), the offset in seconds as a number and a slider, the cycle's % at the playhead,
+// and a close button. open() is the one way in (button, Alt/Shift-drop, the API).
 import '../styles/compare.css';
 import { el } from '../dom.js';
 import { errorSentence, isCancel } from './open.js';
@@ -14,10 +15,27 @@ function commonEvents(main, cmp) {
   return [...names(main)].filter((n) => theirs.has(n));
 }
 
-const alignValue = (align) => (align === 'start' ? 'start' : align?.event != null ? `event:${align.event}` : 'offset');
+const SEP = '\u0000';
+const alignValue = (align) =>
+  align === 'start' ? 'start' : Array.isArray(align?.events) ? `cycle:${align.events.join(SEP)}` : align?.event != null ? `event:${align.event}` : 'offset';
+
+// The alignment an option's value stands for ('offset': the current offset, as it is).
+function alignFor(value, offset) {
+  if (value === 'start') return 'start';
+  if (value.startsWith('event:')) return { event: value.slice(6) };
+  if (value.startsWith('cycle:')) return { events: value.slice(6).split(SEP) };
+  return { offset };
+}
+
+// The select's options: Start, Event E per common event, Cycle A–B per pair in order, Offset.
+function alignOptions(events) {
+  const opt = (value, text) => Object.assign(el('option', null, text), { value });
+  const cycles = events.flatMap((a, i) => events.slice(i + 1).map((b) => opt(`cycle:${a}${SEP}${b}`, `Cycle ${a}–${b} (0–100 %)`)));
+  return [opt('start', 'Start'), ...events.map((n) => opt(`event:${n}`, `Event ${n}`)), ...cycles, opt('offset', 'Offset')];
+}
 
 // The bar's controls, built once; show(cmp) fills them for a comparison, hide() takes it away.
-function createBar(parent, { comparison, store, notice }) {
+function createBar(parent, { comparison, store, playhead, notice }) {
   const bar = el('div', 'compare-bar');
   bar.hidden = true;
   bar.setAttribute('role', 'group');
@@ -32,6 +50,8 @@ function createBar(parent, { comparison, store, notice }) {
   const slider = el('input', 'compare-slider');
   Object.assign(slider, { type: 'range', step: '0.005', title: 'Drag the offset' });
   slider.setAttribute('aria-label', 'Offset slider');
+  const cycle = el('span', 'compare-cycle');
+  cycle.title = 'Where the playhead is in the cycle';
   const close = el('button', 'compare-close', '×');
   Object.assign(close, { type: 'button', title: 'Stop comparing' });
   close.setAttribute('aria-label', 'Stop comparing');
@@ -39,7 +59,7 @@ function createBar(parent, { comparison, store, notice }) {
   offsetLabel.append(el('span', 'compare-label', 'Offset'), number, el('span', 'compare-unit', 's'), slider);
   const alignLabel = el('label', 'compare-field');
   alignLabel.append(el('span', 'compare-label', 'Align'), align);
-  bar.append(el('span', 'compare-label', 'Compared'), name, alignLabel, offsetLabel, close);
+  bar.append(el('span', 'compare-label', 'Compared'), name, alignLabel, offsetLabel, cycle, close);
   parent.append(bar);
 
   const setOffset = (v) => {
@@ -49,17 +69,26 @@ function createBar(parent, { comparison, store, notice }) {
   slider.addEventListener('input', () => setOffset(slider.value));
   close.addEventListener('click', () => comparison.close());
   align.addEventListener('change', () => {
-    const v = align.value;
     try {
-      comparison.setAlign(v === 'start' ? 'start' : v.startsWith('event:') ? { event: v.slice(6) } : { offset: comparison.current.offset });
+      comparison.setAlign(alignFor(align.value, comparison.current.offset));
     } catch (err) {
       notice.show('Could not align the trials', errorSentence(err), 'error');
     }
   });
 
+  // The cycle's % at main time t, when the alignment is a cycle.
+  function showCycle(t) {
+    const pct = comparison.cyclePercent(t);
+    cycle.hidden = pct === null;
+    if (pct !== null) cycle.textContent = `cycle ${pct.toFixed(0)} %`;
+  }
+  playhead.on('time', (i, t) => {
+    if (!bar.hidden) showCycle(t);
+  });
+
   function showOffset(offset) {
     const text = String(Math.round(offset * 1e4) / 1e4);
-    if (document.activeElement !== number) number.value = text;
+    if (Number(number.value) !== offset || number.value === '') number.value = text; // not while it is typed
     slider.value = String(offset);
   }
 
@@ -67,11 +96,7 @@ function createBar(parent, { comparison, store, notice }) {
     show(cmp) {
       name.textContent = cmp.name;
       name.title = cmp.model.files.map((f) => f.name).join(', ');
-      align.replaceChildren(el('option', null, 'Start'), ...commonEvents(store.model, cmp.model).map((n) => el('option', null, `Event ${n}`)), el('option', null, 'Offset'));
-      const opts = [...align.options];
-      opts[0].value = 'start';
-      opts.slice(1, -1).forEach((o, k) => (o.value = `event:${commonEvents(store.model, cmp.model)[k]}`));
-      opts[opts.length - 1].value = 'offset';
+      align.replaceChildren(...alignOptions(commonEvents(store.model, cmp.model)));
       align.value = alignValue(cmp.align);
       if (align.value === '') align.value = 'offset';
       // The slider spans either trial's length each way around the alignment's offset.
@@ -79,10 +104,11 @@ function createBar(parent, { comparison, store, notice }) {
       slider.min = String(cmp.offset - span);
       slider.max = String(cmp.offset + span);
       showOffset(cmp.offset);
+      showCycle(playhead.time);
       bar.hidden = false;
     },
     showOffset(offset) {
-      align.value = 'offset';
+      if (!align.value.startsWith('cycle:')) align.value = 'offset'; // a cycle stays normalised, shifted
       showOffset(offset);
     },
     hide: () => (bar.hidden = true),
@@ -90,7 +116,7 @@ function createBar(parent, { comparison, store, notice }) {
 }
 
 // button: where the Compare… button goes (after it); viewport: the 3D view, which holds the bar.
-export function createCompareUi({ after, viewport, comparison, store, notice }) {
+export function createCompareUi({ after, viewport, comparison, store, playhead, notice }) {
   const button = el('button', 'btn compare-btn');
   button.type = 'button';
   button.id = 'compare-button';
@@ -99,7 +125,7 @@ export function createCompareUi({ after, viewport, comparison, store, notice }) 
   const input = el('input');
   Object.assign(input, { type: 'file', id: 'compare-input', accept: '.tsv,.txt,text/tab-separated-values,text/plain', multiple: true, hidden: true });
   after.after(button, input);
-  const bar = createBar(viewport, { comparison, store, notice });
+  const bar = createBar(viewport, { comparison, store, playhead, notice });
   document.body.classList.toggle('comparing', false);
 
   // Opens `source` to compare (a File, URL or an array: one measurement); on failure shows why

@@ -8,8 +8,12 @@ import { fixed } from '../format.js';
 const RENDER_DELAY_MS = 120; // while the offset is dragged, the table follows at this pace
 
 // A plain description of an alignment.
-export function alignText(align) {
+export function alignText(align, scale = 1) {
   if (align === 'start') return 'Start (both starts together)';
+  if (Array.isArray(align?.events)) {
+    const [a, b] = align.events;
+    return `Cycle “${a}” – “${b}” normalised to 0–100 % in both (compared time × ${scale.toFixed(3)})`;
+  }
   if (align?.event != null) return `Event “${align.event}”${align.compareEvent != null ? ` / “${align.compareEvent}”` : ''} at the same time`;
   return 'Offset';
 }
@@ -66,8 +70,8 @@ export function createInfoCompare(container, { store, playhead, comparison }) {
     s.append(
       kvTable([
         ['Compared', files],
-        ['Aligned by', alignText(cmp.align)],
-        ['Offset', `${fixed(cmp.offset, 3)} s (compared time = time − offset)`],
+        ['Aligned by', alignText(cmp.align, cmp.scale)],
+        ['Offset', cmp.scale === 1 ? `${fixed(cmp.offset, 3)} s (compared time = time − offset)` : `${fixed(cmp.offset, 3)} s at “${cmp.align.events[0]}”`],
         ['Over', range ? `the range ${fixed(range[0], 3)} – ${fixed(range[1], 3)} s` : 'the whole capture'],
         ['Matched by name', String(cmp.matches.filter((m) => m.main.type !== 'channel').length)],
         ['Unmatched', unmatched.length ? `${unmatched.join(', ')} (drawn as ghosts, not plotted)` : 'none'],
