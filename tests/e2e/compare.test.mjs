@@ -252,7 +252,7 @@ test('compare: a cycle normalised between two events puts both trials in phase f
     const row = nearestRow(b6.rows, toB(t));
     assert.ok(Math.abs(row[1] - toB(t)) < 1e-6);
     near(await page.evaluate(() => window.viewer.screenPoint('cmp:f1.b0')), await projected(page, row.slice(bx, bx + 3)), `t=${t}: ghost Wand in the cycle`);
-    assert.equal(await page.textContent('.compare-cycle'), `cycle ${pct} %`);
+    assert.equal(await page.textContent('.compare-cycle'), `${pct} %`);
   }
   assert.equal(await page.inputValue('.compare-align'), 'cycle:Start\u0000Hit');
   const diffs = await page.evaluate(() => window.viewer.comparison().differences);

@@ -30,7 +30,7 @@ function alignFor(value, offset) {
 // The select's options: Start, Event E per common event, Cycle A–B per pair in order, Offset.
 function alignOptions(events) {
   const opt = (value, text) => Object.assign(el('option', null, text), { value });
-  const cycles = events.flatMap((a, i) => events.slice(i + 1).map((b) => opt(`cycle:${a}${SEP}${b}`, `Cycle ${a}–${b} (0–100 %)`)));
+  const cycles = events.flatMap((a, i) => events.slice(i + 1).map((b) => opt(`cycle:${a}${SEP}${b}`, `Cycle ${a}–${b}`)));
   return [opt('start', 'Start'), ...events.map((n) => opt(`event:${n}`, `Event ${n}`)), ...cycles, opt('offset', 'Offset')];
 }
 
@@ -51,7 +51,7 @@ function createBar(parent, { comparison, store, playhead, notice }) {
   Object.assign(slider, { type: 'range', step: '0.005', title: 'Drag the offset' });
   slider.setAttribute('aria-label', 'Offset slider');
   const cycle = el('span', 'compare-cycle');
-  cycle.title = 'Where the playhead is in the cycle';
+  cycle.title = 'Where the playhead is in the cycle (0–100 % from its first event to its second, in both trials)';
   const close = el('button', 'compare-close', '×');
   Object.assign(close, { type: 'button', title: 'Stop comparing' });
   close.setAttribute('aria-label', 'Stop comparing');
@@ -59,7 +59,7 @@ function createBar(parent, { comparison, store, playhead, notice }) {
   offsetLabel.append(el('span', 'compare-label', 'Offset'), number, el('span', 'compare-unit', 's'), slider);
   const alignLabel = el('label', 'compare-field');
   alignLabel.append(el('span', 'compare-label', 'Align'), align);
-  bar.append(el('span', 'compare-label', 'Compared'), name, alignLabel, offsetLabel, cycle, close);
+  bar.append(el('span', 'compare-label', 'vs'), name, alignLabel, offsetLabel, cycle, close);
   parent.append(bar);
 
   const setOffset = (v) => {
@@ -80,7 +80,7 @@ function createBar(parent, { comparison, store, playhead, notice }) {
   function showCycle(t) {
     const pct = comparison.cyclePercent(t);
     cycle.hidden = pct === null;
-    if (pct !== null) cycle.textContent = `cycle ${pct.toFixed(0)} %`;
+    if (pct !== null) cycle.textContent = `${pct.toFixed(0)} %`;
   }
   playhead.on('time', (i, t) => {
     if (!bar.hidden) showCycle(t);
@@ -95,7 +95,7 @@ function createBar(parent, { comparison, store, playhead, notice }) {
   return {
     show(cmp) {
       name.textContent = cmp.name;
-      name.title = cmp.model.files.map((f) => f.name).join(', ');
+      name.title = `Compared with ${cmp.model.files.map((f) => f.name).join(', ')}`;
       align.replaceChildren(...alignOptions(commonEvents(store.model, cmp.model)));
       align.value = alignValue(cmp.align);
       if (align.value === '') align.value = 'offset';
