@@ -126,7 +126,6 @@ export function createCompareUi({ after, viewport, comparison, store, playhead, 
   Object.assign(input, { type: 'file', id: 'compare-input', accept: '.tsv,.txt,text/tab-separated-values,text/plain', multiple: true, hidden: true });
   after.after(button, input);
   const bar = createBar(viewport, { comparison, store, playhead, notice });
-  document.body.classList.toggle('comparing', false);
 
   // Opens `source` to compare (a File, URL or an array: one measurement); on failure shows why
   // and rejects, and the comparison open before stays.
