@@ -115,13 +115,30 @@ function createBar(parent, { comparison, store, playhead, notice }) {
   };
 }
 
-// button: where the Compare… button goes (after it); viewport: the 3D view, which holds the bar.
+// The button's icon: a trial and its dashed twin.
+function compareIcon() {
+  const ns = 'http://www.w3.org/2000/svg';
+  const svg = document.createElementNS(ns, 'svg');
+  svg.setAttribute('class', 'icon');
+  svg.setAttribute('viewBox', '0 0 24 24');
+  svg.setAttribute('aria-hidden', 'true');
+  for (const [cx, dash] of [[9, null], [15, '3 2.2']]) {
+    const c = document.createElementNS(ns, 'circle');
+    for (const [k, v] of Object.entries({ cx, cy: 12, r: 6, fill: 'none', stroke: 'currentColor', 'stroke-width': 2 })) c.setAttribute(k, String(v));
+    if (dash) c.setAttribute('stroke-dasharray', dash);
+    svg.append(c);
+  }
+  return svg;
+}
+
+// after: the element the Compare… button goes after; viewport: the 3D view, which holds the bar.
 export function createCompareUi({ after, viewport, comparison, store, playhead, notice }) {
   const button = el('button', 'btn compare-btn');
   button.type = 'button';
   button.id = 'compare-button';
   button.title = 'Open a second capture to compare with this one (or drop it with Alt or Shift held)';
-  button.append(el('span', 'label', 'Compare…'));
+  button.setAttribute('aria-label', 'Compare…');
+  button.append(compareIcon(), el('span', 'label', 'Compare…'));
   const input = el('input');
   Object.assign(input, { type: 'file', id: 'compare-input', accept: '.tsv,.txt,text/tab-separated-values,text/plain', multiple: true, hidden: true });
   after.after(button, input);
