@@ -163,7 +163,7 @@ export function createScene(container, { store, playhead, onNotice, comparison =
       createVideoFrames(view, labels, {
         width,
         height,
-        pose: (i) => content && (content.update(i, store.settings), framing.follow()),
+        pose: (i) => content && (content.update(i, store.settings), ghost?.update(i), framing.follow()),
         restore: () => update(playhead.index),
       }),
     dispose() {
