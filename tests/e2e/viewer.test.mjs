@@ -51,10 +51,12 @@ async function chooseFile(page, file) {
 
 
 const noticeText = (page) => page.evaluate(() => (document.querySelector('#notice').hidden ? '' : document.querySelector('#notice').textContent.trim()));
-// The first file's summary (its `files` list is checked by measurement.test.mjs).
+// The first file's summary (its `files` list is checked by measurement.test.mjs, `comparison` by
+// compare.test.mjs).
 const summary = (page) => page.evaluate(() => {
   const s = window.viewer.summary();
   if (s) delete s.files;
+  if (s) delete s.comparison;
   return s;
 });
 const state = (page) => page.evaluate(() => window.viewer.state());
