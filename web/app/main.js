@@ -9,6 +9,9 @@ import { createDeriver } from './state/derived.js';
 import { createPlayhead } from './state/playhead.js';
 import { createStore } from './state/store.js';
 import { createUrlState } from './state/url.js';
+import { createComparison } from './state/compare.js';
+import { createCompareUi } from './ui/compare.js';
+import { createInfoCompare } from './ui/info-compare.js';
 import { createChannelList } from './ui/channels.js';
 import { installDrop, installFilePicker } from './ui/drop.js';
 import { createExport } from './ui/export.js';
@@ -38,10 +41,12 @@ const notice = createNotice($('#notice'));
 const progress = createProgress($('#progress'));
 const toast = createToast($('#toast'));
 
+const comparison = createComparison({ store }); // a second trial compared (state/compare.js)
 const viewportNote = $('#viewport-note');
 const scene = createScene($('#viewport'), {
   store,
   playhead,
+  comparison,
   onNotice: (text) => {
     viewportNote.textContent = text;
     viewportNote.hidden = false;
@@ -49,10 +54,11 @@ const scene = createScene($('#viewport'), {
 });
 const deriver = createDeriver({ store, notice });
 const custom = createCustomPlots({ store, notice }); // plots the user builds (Channels: New plot…)
-const plots = createPlots($('#panel-plots'), { store, playhead, angleConvention: createAngleConvention({ store, deriver }), custom });
+const plots = createPlots($('#panel-plots'), { store, playhead, comparison, angleConvention: createAngleConvention({ store, deriver }), custom });
 createChannelList($('#panel-channels'), { store, deriver, custom });
 createInfo($('#panel-info'), { store, playhead });
 createInfoFiles($('#panel-info'), { store });
+createInfoCompare($('#panel-info'), { store, playhead, comparison });
 createTransport($('#transport'), { store, playhead });
 createViewTools({ store, scene, notice });
 createPickActions($('#viewport'), { store, scene, deriver }); // distance and reference frame from a click in 3D
@@ -95,7 +101,8 @@ const opener = createOpener({
 // Every opener funnels into open(); a failure is shown by the funnel, so callers may ignore it.
 const open = (src) => opener.open(src).catch(() => null);
 installFilePicker($('#open-button'), $('#file-input'), open);
-installDrop($('#drop-overlay'), open);
+const compareUi = createCompareUi({ after: $('#open-button'), viewport: $('#viewport'), comparison, store, playhead, notice });
+installDrop($('#drop-overlay'), (src, how) => (how?.compare ? compareUi.open(src).catch(() => null) : open(src)));
 
 const help = createHelp({ dialog: $('#help-dialog'), table: $('#help-keys'), button: $('#help-button'), close: $('#help-close') });
 installKeyboard({
@@ -111,7 +118,9 @@ installKeyboard({
   onPresent: presentation.toggle,
 });
 
-window.viewer = createViewerApi({ store, playhead, scene, plots, opener, urlState, exporter, notice, deriver, presentation, custom });
+const custom = createCustomPlots({ store, notice }); // plots the user builds (Channels: New plot…)
+const plots = createPlots($('#panel-plots'), { store, playhead, comparison, angleConvention: createAngleConvention({ store, deriver }), custom });
+createChannelList($('#panel-channels'), { store, deriver, custom });
 
 const first = urlState.initialSource();
 opener.open(first).catch((err) => {

@@ -34,7 +34,7 @@ function onSettledResize(element, fn) {
 
 // About 100 lines: the plot list, page order and hover state are shared by sync() and the store
 // and playhead listeners below; each plot's own work is in plots/plot.js.
-export function createPlots(container, { store, playhead, angleConvention = null, custom = null }) {
+export function createPlots(container, { store, playhead, angleConvention = null, custom = null, comparison = null }) {
   const list = el('div', 'plot-list');
   const empty = el('p', 'plot-empty', 'No channels selected. Pick bodies, markers or channels in the Channels tab.');
   container.append(empty, list);
@@ -84,7 +84,7 @@ export function createPlots(container, { store, playhead, angleConvention = null
         const capture = model.files[fileOf(g)]?.capture ?? model.capture; // x: its own file's time
         plot = g.custom
           ? createCustomPlot(g, { model, playhead, range, hover, onRemove: () => custom.remove(g.id) }) // plots/custom.js
-          : createPlot(g, { capture, playhead, range, hover, onRemove });
+          : createPlot(comparison ? comparison.withCompared(g, capture.time) : g, { capture, playhead, range, hover, onRemove }); // + dashed compared series (state/compare.js)
         angleConvention?.attach(g, plot.card.el); // a body's angles: the convention select (ui/angle-convention.js)
         plots.set(g.id, plot);
       }
@@ -104,6 +104,14 @@ export function createPlots(container, { store, playhead, angleConvention = null
     lastRange = null;
   });
   store.on('visible', sync);
+  // A comparison opened or closed: every plot again (their series change); a new offset: new data.
+  comparison?.on('change', () => {
+    if (model !== store.model) return; // a new capture: its own listener rebuilds
+    for (const plot of plots.values()) plot.destroy();
+    plots.clear();
+    sync();
+  });
+  comparison?.on('offset', () => plots.forEach((plot) => plot.refresh()));
   store.on('derived', sync);
   custom?.on(sync);
   // After the Plots tab is shown (ui/tabs.js switches to it on the same event), the card mounted
@@ -145,6 +153,8 @@ export function createPlots(container, { store, playhead, angleConvention = null
     get count() {
       return plots.size;
     },
+    // For tests: each drawn plot's series ({ label, dash }: dash set on a compared series), by group id.
+    series: () => Object.fromEntries(order.filter((p) => p.u).map((p) => [p.group.id, p.u.series.slice(1).map((s) => ({ label: s.label, dash: s.dash ?? null }))])),
     // The drawn plots as one PNG (plots/image.js), at `scale` times the screen's pixels.
     image(scale) {
       const drawn = order.filter((p) => p.u);

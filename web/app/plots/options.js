@@ -118,6 +118,7 @@ export function plotOptions({ group, width, range, plugins }) {
         dash: s.dash, // filled samples (state/filled.js)
         spanGaps: false,
         points: { show: false },
+        ...(s.dash ? { dash: s.dash, width: 1.3 } : {}), // a compared trial's series (state/compare.js)
       })),
     ],
     plugins: [...plugins, stylePlugin(group.id)],

@@ -5,6 +5,7 @@
 // again (a second open compiles none).
 import { buildContent } from './content.js';
 import { createFraming } from './framing.js';
+import { createGhost } from './ghost.js';
 import { createLabelLayer } from './labels.js';
 import { disposeMesh, loadMesh, parseMeshLinks } from './mesh.js';
 import { createPicker } from './picking.js';
@@ -19,7 +20,7 @@ const DEFAULT_SCALE = { step: 100, major: 500 };
 
 // About 130 lines: the composition of the parts and the store and playhead listeners that drive
 // them, which share the current capture's content and meshes; each part's work is in its module.
-export function createScene(container, { store, playhead, onNotice }) {
+export function createScene(container, { store, playhead, onNotice, comparison = null }) {
   let labels = null;
   let picker = null;
   let namesCamera = null; // the camera as the names' lab positions need it (scene/reference.js)
@@ -40,7 +41,9 @@ export function createScene(container, { store, playhead, onNotice }) {
   let content = null; // the open capture's objects (scene/content.js)
   let meshes = new Map(); // body id -> the attached mesh of the open capture
   let currentIndex = 0;
-  picker = createPicker(container, view, { store, pickables: () => reference.pickables(content?.pickables(currentIndex) ?? []) });
+  // The compared capture's ghosts (scene/ghost.js), when a comparison can be opened.
+  const ghost = comparison && createGhost({ scene: view.scene, labels, dotTexture, comparison, store, bounds: () => content?.bounds, index: () => currentIndex, viewWidth: view.width, onChange: () => view.requestRender() });
+  picker = createPicker(container, view, { store, pickables: () => reference.pickables(ghost?.pickables(content?.pickables(currentIndex) ?? []) ?? content?.pickables(currentIndex) ?? []) });
   const framing = createFraming(view, {
     store,
     followed: (out) => !!store.settings.follow && !!content && content.position(store.settings.follow, currentIndex, out) && reference.toView(out),
@@ -78,12 +81,20 @@ export function createScene(container, { store, playhead, onNotice }) {
     if (links?.length) attachLinks(links);
   }
 
+  // The compared capture's ghosts at frame i, in the view's frame (a body's, where one is chosen).
+  function updateGhost(i) {
+    if (!ghost) return;
+    ghost.update(i);
+    if (ghost.root) reference.update(ghost.root, i);
+  }
+
   // Poses for frame index i.
   function update(i) {
     if (!content) return;
     currentIndex = i;
     reference.update(content.root, i);
     content.update(i, reference.settings(store.settings));
+    updateGhost(i);
     framing.follow();
     view.requestRender();
   }
@@ -181,7 +192,7 @@ export function createScene(container, { store, playhead, onNotice }) {
       createVideoFrames(view, reference.labelsInView(labels), {
         width,
         height,
-        pose: (i) => content && (reference.update(content.root, i), content.update(i, reference.settings(store.settings)), framing.follow()),
+        pose: (i) => content && (reference.update(content.root, i), content.update(i, reference.settings(store.settings)), updateGhost(i), framing.follow()),
         restore: () => update(playhead.index),
       }),
     dispose() {
@@ -190,6 +201,7 @@ export function createScene(container, { store, playhead, onNotice }) {
       offTime();
       offTheme();
       offCamera();
+      ghost?.dispose();
       clear();
       dotTexture.dispose();
       view.dispose();
