@@ -118,9 +118,7 @@ installKeyboard({
   onPresent: presentation.toggle,
 });
 
-const custom = createCustomPlots({ store, notice }); // plots the user builds (Channels: New plot…)
-const plots = createPlots($('#panel-plots'), { store, playhead, comparison, angleConvention: createAngleConvention({ store, deriver }), custom });
-createChannelList($('#panel-channels'), { store, deriver, custom });
+window.viewer = createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation, custom });
 
 const first = urlState.initialSource();
 opener.open(first).catch((err) => {
