@@ -90,8 +90,10 @@ async function viewer(browser, base, file, trail) {
   const stats = await page.evaluate(() => window.viewer.sceneStats?.() ?? null);
   await page.evaluate((s) => {
     const t = document.querySelector('#trail');
-    t.value = String(s);
-    t.dispatchEvent(new Event('input'));
+    if (s !== null) {
+      t.value = String(s);
+      t.dispatchEvent(new Event('input'));
+    }
     window.viewer.setLoop(true);
     window.viewer.play();
   }, trail);
@@ -130,12 +132,12 @@ async function main() {
   const f0 = (v) => (v == null ? '-' : v.toFixed(0));
   try {
     const cases = [
-      ['demo', null, 0],
+      ['demo', null, null], // as it opens: the default 3 s trails
       ['big', caps.big, 10],
       ['many', caps.many, 10],
       ['markers', caps.markers, 10],
     ].filter(([n]) => only.includes(n));
-    const labels = { demo: 'demo (6D, 1 body)', big: '10 bodies, big, 10 s trails', many: '50 bodies, 10 s trails', markers: '200 markers, 10 s trails' };
+    const labels = { demo: 'demo (6D, 2 bodies, 3 s trails)', big: '10 bodies, big, 10 s trails', many: '50 bodies, 10 s trails', markers: '200 markers, 10 s trails' };
     console.log(`software WebGL, ${VIEWPORT.width}x${VIEWPORT.height}, medians of ${RUNS} runs of ${SECONDS} s`);
     for (const [name, file, trail] of cases) {
       const v = await viewer(browser, server.url, file, trail);

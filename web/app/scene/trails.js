@@ -12,6 +12,12 @@ import { SCENE } from '../theme.js';
 
 const background = new THREE.Color();
 
+// A wide-line segment is an instance of six vertices, and on a software rasteriser the instances,
+// not the pixels, are the cost: the demo's two bodies with 3 s trails at 300 Hz (1800 segments)
+// took about 90 ms of the GPU process's CPU a frame, 400 segments about 20. A wide trail keeps at
+// most this many segments an item, sampled with a stride (a 10 s trail: one every 42 ms).
+export const WIDE_SEGMENTS_PER_ITEM = 240;
+
 // linewidth: pixels. Use: begin(); add(...) per item; end().
 // Geometry, material and object for `capacity` segments; setCount(n) draws the first n.
 function wideLines(capacity, linewidth) {
@@ -37,6 +43,7 @@ function plainLines(capacity) {
 }
 
 export function createTrails({ capacity, perItem, linewidth, disposables }) {
+  if (linewidth > 1) perItem = Math.min(perItem, WIDE_SEGMENTS_PER_ITEM);
   const { geom, mat, line, posBuf, colBuf, setCount } = linewidth > 1 ? wideLines(Math.max(1, capacity), linewidth) : plainLines(Math.max(1, capacity));
   posBuf.setUsage(THREE.DynamicDrawUsage);
   colBuf.setUsage(THREE.DynamicDrawUsage);
