@@ -8,6 +8,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { near, projected } from './project.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -89,36 +90,6 @@ function expectedFile(ctx, name) {
     frequency: e.frequency,
     items: e.items.map((n) => ({ name: n, tracked: PARTLY_TRACKED[n] ?? e.frames })),
   };
-}
-
-// Where the 3D view must draw world point p (mm): a pinhole camera at the page's camera pose
-// (state().camera), Z up, 40° vertical field of view, drawing the top of a frame taller than the
-// canvas by the view toolbar's reach (at most a quarter: scene/view.js), on the canvas's box.
-async function projected(page, p) {
-  const { cam, box } = await page.evaluate(() => {
-    const r = document.querySelector('.scene-canvas').getBoundingClientRect();
-    const bar = document.querySelector('#viewport .view-tools');
-    const pad = bar ? Math.min(r.height * 0.25, bar.offsetTop + bar.offsetHeight) : 0;
-    return { cam: window.viewer.state().camera, box: { left: r.left, top: r.top, width: r.width, height: r.height + pad } };
-  });
-  const sub = (a, b) => a.map((v, i) => v - b[i]);
-  const dot = (a, b) => a.reduce((s, v, i) => s + v * b[i], 0);
-  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-  const unit = (a) => a.map((v) => v / Math.hypot(...a));
-  const f = unit(sub(cam.target, cam.position));
-  const r = unit(cross(f, [0, 0, 1]));
-  const u = cross(r, f);
-  const d = sub(p, cam.position);
-  const t = Math.tan((40 * Math.PI) / 360);
-  const nx = dot(d, r) / (dot(d, f) * t * (box.width / box.height));
-  const ny = dot(d, u) / (dot(d, f) * t);
-  return { x: box.left + ((nx + 1) / 2) * box.width, y: box.top + ((1 - ny) / 2) * box.height };
-}
-
-function near(actual, want, what, tol = 2) {
-  assert.ok(actual, `${what}: not drawn`);
-  const dist = Math.hypot(actual.x - want.x, actual.y - want.y);
-  assert.ok(dist <= tol, `${what}: drawn at (${actual.x.toFixed(1)}, ${actual.y.toFixed(1)}), expected (${want.x.toFixed(1)}, ${want.y.toFixed(1)}): ${dist.toFixed(1)} px off`);
 }
 
 test('measurement: the dropped walk_01 set opens every file, each with its kind, rate, frames and items', async (ctx) => {

@@ -5,15 +5,17 @@ import { el } from '../dom.js';
 import { reading } from '../format.js';
 
 // onToggle(k): series k was clicked; returns whether it shows now. onRemove: the remove button's
-// action, or null for none.
-export function createCard(group, onToggle, onRemove = null) {
-  const card = el('section', 'plot-card');
+// action, or null for none. className: another class for the card; title: the title's text
+// (default: the group's title and unit).
+export function createCard(group, onToggle, onRemove = null, { className = '', title: titleText } = {}) {
+  const card = el('section', className ? `plot-card ${className}` : 'plot-card');
   card.dataset.group = group.id;
   const head = el('header', 'plot-head');
   const swatch = el('span', 'swatch');
   swatch.style.setProperty('--c', group.item.color);
   const name = el('span', 'plot-item', group.item.label);
-  const title = el('span', 'plot-title', group.title ? group.title + (group.unit ? ` (${group.unit})` : '') : '');
+  name.title = group.item.label;
+  const title = el('span', 'plot-title', titleText ?? (group.title ? group.title + (group.unit ? ` (${group.unit})` : '') : ''));
   title.hidden = !title.textContent;
   const legend = el('span', 'plot-legend');
   const values = group.series.map((s, k) => {
@@ -52,9 +54,13 @@ export function createCard(group, onToggle, onRemove = null) {
     heading: [name.textContent, title.textContent].filter(Boolean).join('  '),
     // Shows every series' value at frame `index`; `hover`: the values under the pointer.
     showValues(index, hover) {
+      this.showEach(() => index, hover);
+    },
+    // Shows series k's value at its sample indexOf(k) (a custom plot's series have their own files).
+    showEach(indexOf, hover) {
       card.classList.toggle('hovered', hover);
       group.series.forEach((s, k) => {
-        const text = reading(s.values[index]);
+        const text = reading(s.values[indexOf(k)]);
         if (values[k].textContent !== text) values[k].textContent = text;
       });
     },

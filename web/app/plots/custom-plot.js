@@ -3,8 +3,7 @@
 // come from several files, each drawn on its own file's time. The same interface as plots/plot.js,
 // plus showAt(t, hovered): every series' value at time t, each from its own file's sample.
 import uPlot from 'uplot';
-import { el } from '../dom.js';
-import { reading } from '../format.js';
+import { createCard } from './card.js';
 import { indexAtTime } from '../state/playhead.js';
 import { buildPlotData } from './decimate.js';
 import { PLOT_AREA_INSET_PX, plotOptions } from './options.js';
@@ -12,56 +11,6 @@ import { eventsPlugin, hoverPlugin, playheadPlugin, rangeSelectPlugin } from './
 import { attachPointer } from './pointer.js';
 
 const NULL_EXPAND = 2; // uPlot.join: a gap stays a gap between another file's samples
-
-// The card: header (swatch, name, title, legend, remove) and the body uPlot mounts in.
-function customCard(group, onToggle, onRemove) {
-  const card = el('section', 'plot-card custom-plot removable');
-  card.dataset.group = group.id;
-  const head = el('header', 'plot-head');
-  const swatch = el('span', 'swatch');
-  swatch.style.setProperty('--c', group.item.color);
-  const name = el('span', 'plot-item', group.item.label);
-  name.title = group.item.label;
-  const title = el('span', 'plot-title', [group.title, group.unit && `(${group.unit})`].filter(Boolean).join(' '));
-  title.hidden = !title.textContent;
-  const legend = el('span', 'plot-legend');
-  const values = group.series.map((s, k) => {
-    const b = el('button', 'legend-item');
-    b.type = 'button';
-    b.style.setProperty('--c', s.color);
-    b.title = `Show or hide ${s.label}`;
-    b.setAttribute('aria-pressed', 'true');
-    const v = el('span', 'legend-value', '—');
-    b.append(el('span', 'legend-label', s.label), v);
-    b.addEventListener('click', () => {
-      const show = onToggle(k);
-      if (show != null) b.setAttribute('aria-pressed', String(show));
-    });
-    legend.append(b);
-    return v;
-  });
-  const remove = el('button', 'plot-remove', '×');
-  remove.type = 'button';
-  remove.title = `Remove ${group.item.label}`;
-  remove.setAttribute('aria-label', remove.title);
-  remove.addEventListener('click', onRemove);
-  head.append(swatch, name, title, legend, remove);
-  const body = el('div', 'plot-body');
-  card.append(head, body);
-  return {
-    el: card,
-    body,
-    heading: [name.textContent, title.textContent].filter(Boolean).join('  '),
-    // indices[k]: the sample of series k's file to show.
-    show(indices, hovered) {
-      card.classList.toggle('hovered', hovered);
-      group.series.forEach((s, k) => {
-        const text = reading(s.values[indices[k]]);
-        if (values[k].textContent !== text) values[k].textContent = text;
-      });
-    },
-  };
-}
 
 // Consecutive equal times (a decimation bucket of one sample) as one, keeping a number over a gap:
 // uPlot.join keys the rows by time.
@@ -104,7 +53,7 @@ export function createCustomPlot(group, { model, playhead, range, hover, onRemov
   const gesture = { scrubbing: false };
   const line = playheadPlugin(() => playhead.time, range);
   const own = model.files[group.item.file].time;
-  const card = customCard(
+  const card = createCard(
     group,
     (k) => {
       if (!u) return null;
@@ -113,6 +62,7 @@ export function createCustomPlot(group, { model, playhead, range, hover, onRemov
       return show;
     },
     onRemove,
+    { className: 'custom-plot', title: [group.title, group.unit && `(${group.unit})`].filter(Boolean).join(' ') },
   );
   const data = (w) => plotData(group, model, range(), w - PLOT_AREA_INSET_PX);
   const baseTime = model.files[model.base].time;
@@ -125,7 +75,8 @@ export function createCustomPlot(group, { model, playhead, range, hover, onRemov
     },
     // Every series' value at time t (s): each file's sample at t.
     showAt(t, hovered) {
-      card.show(group.series.map((s) => model.sampleAt(s.file, t)), hovered);
+      const indices = group.series.map((s) => model.sampleAt(s.file, t));
+      card.showEach((k) => indices[k], hovered);
     },
     mount(w) {
       if (u) return;
