@@ -287,7 +287,8 @@ void angular_velocity(const double* rot, const uint8_t* tracked, const double* t
                            l[0] * r[3] + l[1] * r[2] - l[2] * r[1] + l[3] * r[0]};
       double w[3];
       rotation_vector_of(d, w);
-      for (int i = 0; i < 3; ++i) out.v[i][k] = finite_or_nan(w[i] / dt * kDeg);
+      const double scale = kDeg / dt;
+      for (int i = 0; i < 3; ++i) out.v[i][k] = finite_or_nan(w[i] * scale);
     } else {
       for (int i = 0; i < 3; ++i) out.v[i][k] = kNaN;
     }

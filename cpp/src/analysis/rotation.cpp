@@ -108,18 +108,61 @@ void rotation_vector_of(const double q_in[4], double v[3]) {
   if (q[0] < 0) {
     for (double& c : q) c = -c;
   }
-  const double n = std::sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  const double n2 = q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
   double f;
-  if (n < 1e-2 * q[0]) {
+  if (n2 < 1e-4 * q[0] * q[0]) {
     // 2 atan(x) / n with x = n / w < 0.01, by its series: the next term, x^10 / 11, is below
-    // 1e-21 of the sum. The common case between neighbouring frames, and cheaper than atan2.
-    const double x2 = (n / q[0]) * (n / q[0]);
-    f = 2 / q[0] * (1 + x2 * (-1.0 / 3 + x2 * (1.0 / 5 + x2 * (-1.0 / 7 + x2 * (1.0 / 9)))));
+    // 1e-21 of the sum. The common case between neighbouring frames: no square root, no atan2.
+    const double r = 1 / q[0];
+    const double x2 = n2 * r * r;
+    f = 2 * r * (1 + x2 * (-1.0 / 3 + x2 * (1.0 / 5 + x2 * (-1.0 / 7 + x2 * (1.0 / 9)))));
   } else {
+    const double n = std::sqrt(n2);
     f = n > 0 ? 2 * std::atan2(n, q[0]) / n : 2 / q[0];
   }
   for (int i = 0; i < 3; ++i) v[i] = f * q[i + 1];
 }
+
+namespace {
+
+// The unit quaternion (w, x, y, z) of a column-major matrix orthonormal to rounding (Shepperd's
+// method, as Eigen's; no normalisation: its norm is 1 to rounding already).
+void quaternion_of_orthonormal(const double* m, double q[4]) {
+  const double m00 = m[0], m10 = m[1], m20 = m[2], m01 = m[3], m11 = m[4], m21 = m[5], m02 = m[6], m12 = m[7],
+               m22 = m[8];
+  const double trace = m00 + m11 + m22;
+  if (trace > 0) {
+    const double t = std::sqrt(trace + 1);
+    const double s = 0.5 / t;
+    q[0] = 0.5 * t;
+    q[1] = (m21 - m12) * s;
+    q[2] = (m02 - m20) * s;
+    q[3] = (m10 - m01) * s;
+  } else if (m00 >= m11 && m00 >= m22) {
+    const double t = std::sqrt(m00 - m11 - m22 + 1);
+    const double s = 0.5 / t;
+    q[1] = 0.5 * t;
+    q[0] = (m21 - m12) * s;
+    q[2] = (m10 + m01) * s;
+    q[3] = (m20 + m02) * s;
+  } else if (m11 >= m22) {
+    const double t = std::sqrt(m11 - m22 - m00 + 1);
+    const double s = 0.5 / t;
+    q[2] = 0.5 * t;
+    q[0] = (m02 - m20) * s;
+    q[3] = (m21 + m12) * s;
+    q[1] = (m01 + m10) * s;
+  } else {
+    const double t = std::sqrt(m22 - m00 - m11 + 1);
+    const double s = 0.5 / t;
+    q[3] = 0.5 * t;
+    q[0] = (m10 - m01) * s;
+    q[1] = (m02 + m20) * s;
+    q[2] = (m12 + m21) * s;
+  }
+}
+
+}  // namespace
 
 bool projected_quaternion(const double* m, double max_deviation, double q[4]) {
   const double* c0 = m;
@@ -153,7 +196,8 @@ bool projected_quaternion(const double* m, double max_deviation, double q[4]) {
     const double r = 1 / det;
     for (int i = 0; i < 9; ++i) x[i] = 0.5 * (x[i] + cof[i] * r);
   }
-  quaternion_of(x, q);
+  // The steps leave X orthonormal to rounding (e -> e^2 / 8 from e < 1e-3).
+  quaternion_of_orthonormal(x, q);
   return true;
 }
 
