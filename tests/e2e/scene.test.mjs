@@ -192,6 +192,42 @@ test('scene: follow + Top + wheel zoom + step keeps the camera up vector', async
   assert.deepEqual(page.problems, []);
 });
 
+// The demo's rows of `body` (X, Y, Z in mm) at the given frames, read from the file itself.
+function demoPositions(root, body, frames) {
+  const lines = readFileSync(join(root, 'public/demo/gimbal-aircraft_6D.tsv'), 'latin1').split('\r\n');
+  const h = lines.findIndex((l) => l.startsWith('Frame\t'));
+  const col = lines[h].split('\t').indexOf(`${body} X`);
+  return frames.map((f) => lines[h + f].split('\t').slice(col, col + 3).map(Number));
+}
+
+test('scene: a body\'s trail is drawn through where the body was (wide lines, not instanced)', async (ctx) => {
+  const page = await openPage(ctx);
+  await page.evaluate(() => {
+    const names = document.querySelector('#labels');
+    if (names.checked) names.click();
+    window.viewer.seek(9);
+  });
+  await setTrail(page, 0);
+  await page.waitForTimeout(200);
+  const before = await canvasPixels(page);
+  await setTrail(page, 10);
+  await page.waitForTimeout(200);
+  const after = await canvasPixels(page);
+  await page.screenshot({ path: join(ctx.artifacts, 'scene-body-trails.png') });
+  const box = await page.locator('.scene-canvas').boundingBox();
+  // Frames 1.0, 2.5 and 4.0 s before the playhead (frame 2701 at 9 s, 300 Hz), both bodies.
+  for (const body of ['aircraft', 'gimbal']) {
+    for (const [f, p] of [2401, 1951, 1501].map((f, k, all) => [f, demoPositions(ctx.root, body, all)[k]])) {
+      const at = await page.evaluate((p) => window.viewer.projectPoint(p), p);
+      assert.ok(at, `${body} at frame ${f} is in view`);
+      const share = await changed(page, before, after, Math.round(at.x - box.x), Math.round(at.y - box.y), 3);
+      assert.ok(share > 0.1, `${body}'s trail at frame ${f} (${at.x.toFixed(0)}, ${at.y.toFixed(0)}): ${(share * 100).toFixed(0)}% of the pixels changed`);
+    }
+  }
+  assert.ok((await page.evaluate(() => window.viewer.sceneStats().trailSegments)) > 0);
+  assert.deepEqual(page.problems, []);
+});
+
 test('scene: a second open compiles no shader', async (ctx) => {
   const page = await openPage(ctx);
   const first = await page.evaluate(() => window.viewer.sceneStats().programs);

@@ -1,56 +1,72 @@
-// Trails: wide screen-space line segments over the last few seconds, for many items in one
-// geometry and one draw call. Allocated once at `capacity` segments in all; each item's trail
-// is sampled with a stride to at most `perItem` segments. The older end fades into the
-// background colour, and a gap in tracking stays a gap. linewidth 1 draws plain GL lines (two
-// vertices a segment, far cheaper on a software rasteriser than the wide lines' six).
+// Trails: line segments over the last few seconds, for many items in one geometry and one draw
+// call. Allocated once at `capacity` segments in all; each item's trail is sampled with a stride
+// to at most `perItem` segments. The older end fades into the background colour, and a gap in
+// tracking stays a gap. linewidth > 1 draws wide screen-space segments (scene/wide-lines.js),
+// linewidth 1 plain GL lines (two vertices a segment).
 import * as THREE from 'three';
-import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
-import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
-import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
 import { indexAtTime } from '../state/playhead.js';
 import { SCENE } from '../theme.js';
+import { createWideSegments } from './wide-lines.js';
 
 const background = new THREE.Color();
 
-// A wide-line segment is an instance of six vertices, and on a software rasteriser the instances,
-// not the pixels, are the cost: the demo's two bodies with 3 s trails at 300 Hz (1800 segments)
-// took about 90 ms of the GPU process's CPU a frame, 400 segments about 20. A wide trail keeps at
-// most this many segments an item, sampled with a stride (a 10 s trail: one every 42 ms).
+// A wide trail keeps at most this many segments an item, sampled with a stride (a 10 s trail: one
+// every 42 ms, still a smooth curve): what is uploaded each frame stays small with many items.
 export const WIDE_SEGMENTS_PER_ITEM = 240;
 
-// linewidth: pixels. Use: begin(); add(...) per item; end().
-// Geometry, material and object for `capacity` segments; setCount(n) draws the first n.
-function wideLines(capacity, linewidth) {
-  const geom = new LineSegmentsGeometry();
-  geom.setPositions(new Float32Array(capacity * 6));
-  geom.setColors(new Float32Array(capacity * 6));
-  geom.instanceCount = 0;
-  const posBuf = geom.attributes.instanceStart.data;
-  const colBuf = geom.attributes.instanceColorStart.data;
-  const mat = new LineMaterial({ vertexColors: true, linewidth, worldUnits: false, transparent: true, depthWrite: false });
-  return { geom, mat, line: new LineSegments2(geom, mat), posBuf, colBuf, setCount: (n) => (geom.instanceCount = n) };
-}
-
+// Plain GL lines with the wide segments' interface (set, colour, commit).
 function plainLines(capacity) {
-  const geom = new THREE.BufferGeometry();
-  const posBuf = new THREE.BufferAttribute(new Float32Array(capacity * 6), 3);
-  const colBuf = new THREE.BufferAttribute(new Float32Array(capacity * 6), 3);
-  geom.setAttribute('position', posBuf);
-  geom.setAttribute('color', colBuf);
-  geom.setDrawRange(0, 0);
-  const mat = new THREE.LineBasicMaterial({ vertexColors: true, transparent: true, depthWrite: false });
-  return { geom, mat, line: new THREE.LineSegments(geom, mat), posBuf, colBuf, setCount: (n) => geom.setDrawRange(0, 2 * n) };
+  const geometry = new THREE.BufferGeometry();
+  const pos = new THREE.BufferAttribute(new Float32Array(capacity * 6), 3).setUsage(THREE.DynamicDrawUsage);
+  const col = new THREE.BufferAttribute(new Float32Array(capacity * 6), 3).setUsage(THREE.DynamicDrawUsage);
+  geometry.setAttribute('position', pos);
+  geometry.setAttribute('color', col);
+  geometry.setDrawRange(0, 0);
+  const material = new THREE.LineBasicMaterial({ vertexColors: true, transparent: true, depthWrite: false });
+  const object = new THREE.LineSegments(geometry, material);
+  object.frustumCulled = false;
+  const p = pos.array;
+  const c = col.array;
+  return {
+    object,
+    geometry,
+    material,
+    set(i, ax, ay, az, bx, by, bz) {
+      const o = 6 * i;
+      p[o] = ax;
+      p[o + 1] = ay;
+      p[o + 2] = az;
+      p[o + 3] = bx;
+      p[o + 4] = by;
+      p[o + 5] = bz;
+    },
+    colour(i, r0, g0, b0, r1, g1, b1) {
+      const o = 6 * i;
+      c[o] = r0;
+      c[o + 1] = g0;
+      c[o + 2] = b0;
+      c[o + 3] = r1;
+      c[o + 4] = g1;
+      c[o + 5] = b1;
+    },
+    commit(count) {
+      geometry.setDrawRange(0, 2 * count);
+      if (!count) return;
+      for (const a of [pos, col]) {
+        a.clearUpdateRanges();
+        a.addUpdateRange(0, count * 6);
+        a.needsUpdate = true;
+      }
+    },
+  };
 }
 
+// linewidth: pixels. Use: begin(); add(...) per item; end().
 export function createTrails({ capacity, perItem, linewidth, disposables }) {
   if (linewidth > 1) perItem = Math.min(perItem, WIDE_SEGMENTS_PER_ITEM);
-  const { geom, mat, line, posBuf, colBuf, setCount } = linewidth > 1 ? wideLines(Math.max(1, capacity), linewidth) : plainLines(Math.max(1, capacity));
-  posBuf.setUsage(THREE.DynamicDrawUsage);
-  colBuf.setUsage(THREE.DynamicDrawUsage);
-  disposables.push(geom, mat);
-  line.frustumCulled = false;
-  const positions = posBuf.array;
-  const colors = colBuf.array;
+  const cap = Math.max(1, capacity);
+  const lines = linewidth > 1 ? createWideSegments(cap, linewidth) : plainLines(cap);
+  disposables.push(lines.geometry, lines.material);
   let n = 0;
 
   // The trail of `data` ({ x, y, z, tracked }) ending at frame i over `seconds` of `times`, in
@@ -62,41 +78,30 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
     const stride = Math.max(1, Math.ceil(span / perItem));
     const { x, y, z, tracked } = data;
     const bg = background.set(SCENE.background); // the theme's, now
-    for (let j = start; j + stride <= i && n < capacity; j += stride) {
+    for (let j = start; j + stride <= i && n < cap; j += stride) {
       const k = j + stride;
       if (!tracked[j] || !tracked[k] || !Number.isFinite(x[j]) || !Number.isFinite(x[k])) continue;
-      const p = n * 6;
-      positions[p] = x[j];
-      positions[p + 1] = y[j];
-      positions[p + 2] = z[j];
-      positions[p + 3] = x[k];
-      positions[p + 4] = y[k];
-      positions[p + 5] = z[k];
+      lines.set(n, x[j], y[j], z[j], x[k], y[k], z[k]);
       const a0 = 0.05 + 0.95 * ((j - start) / Math.max(1, span)) ** 1.5;
       const a1 = 0.05 + 0.95 * ((k - start) / Math.max(1, span)) ** 1.5;
-      colors[p] = bg.r + (rgb.r - bg.r) * a0;
-      colors[p + 1] = bg.g + (rgb.g - bg.g) * a0;
-      colors[p + 2] = bg.b + (rgb.b - bg.b) * a0;
-      colors[p + 3] = bg.r + (rgb.r - bg.r) * a1;
-      colors[p + 4] = bg.g + (rgb.g - bg.g) * a1;
-      colors[p + 5] = bg.b + (rgb.b - bg.b) * a1;
+      lines.colour(
+        n,
+        bg.r + (rgb.r - bg.r) * a0,
+        bg.g + (rgb.g - bg.g) * a0,
+        bg.b + (rgb.b - bg.b) * a0,
+        bg.r + (rgb.r - bg.r) * a1,
+        bg.g + (rgb.g - bg.g) * a1,
+        bg.b + (rgb.b - bg.b) * a1,
+      );
       n++;
     }
   }
 
   return {
-    line,
+    line: lines.object,
     begin: () => (n = 0),
     add,
-    end() {
-      setCount(n);
-      if (n) {
-        posBuf.addUpdateRange(0, n * 6);
-        colBuf.addUpdateRange(0, n * 6);
-        posBuf.needsUpdate = true;
-        colBuf.needsUpdate = true;
-      }
-    },
+    end: () => lines.commit(n),
     // Segments drawn now (for tests and the benchmark).
     get count() {
       return n;
