@@ -11,6 +11,7 @@ import { derivedGroup } from '../state/derived.js';
 import { plotsImage } from './image.js';
 import { createPlot } from './plot.js';
 import { createCustomPlot } from './custom-plot.js';
+import { onReadout } from '../state/readout.js';
 
 const RESIZE_SETTLE_MS = 60;
 const MIN_LIST_PX = 50; // narrower: the tab is hidden, plots mount when it shows
@@ -124,10 +125,12 @@ export function createPlots(container, { store, playhead, angleConvention = null
       requestAnimationFrame(() => highlight(plot.card.el));
     });
   });
-  playhead.on('time', (index) => {
+  playhead.on('time', () => {
+    for (const plot of plots.values()) plot.placePlayhead();
+  });
+  onReadout(playhead, (index) => {
+    if (!model || hover.plot !== null) return;
     for (const plot of plots.values()) {
-      plot.placePlayhead();
-      if (hover.plot !== null) continue;
       if (plot.showAt) plot.showAt(model.capture.time[index], false);
       else plot.card.showValues(model.indexIn(fileOf(plot.group), index), false);
     }

@@ -7,6 +7,7 @@ import '../styles/compare.css';
 import { el } from '../dom.js';
 import { errorSentence, isCancel } from './open.js';
 import { sourceName } from '../state/source.js';
+import { onReadout } from '../state/readout.js';
 
 // The names of events present in both models (the open one's order).
 function commonEvents(main, cmp) {
@@ -82,7 +83,7 @@ function createBar(parent, { comparison, store, playhead, notice }) {
     cycle.hidden = pct === null;
     if (pct !== null) cycle.textContent = `${pct.toFixed(0)} %`;
   }
-  playhead.on('time', (i, t) => {
+  onReadout(playhead, (i, t) => {
     if (!bar.hidden) showCycle(t);
   });
 

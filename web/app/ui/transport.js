@@ -4,6 +4,7 @@
 import { fixed, timeSpan } from '../format.js';
 import { gapItems, mergedGaps } from '../state/gaps.js';
 import { SPEEDS } from '../state/playhead.js';
+import { onReadout } from '../state/readout.js';
 
 const fmtTime = (t) => fixed(t, 3);
 
@@ -117,12 +118,16 @@ export function createTransport(root, { store, playhead }) {
 
   installScrub(track, playhead, span, () => model !== null);
 
-  function showTime(index, t) {
-    const capture = model?.capture;
-    if (!capture?.time.length) return;
+  function showPosition(index, t) {
+    if (!model?.capture.time.length) return;
     const p = `${(frac(t) * 100).toFixed(3)}%`;
     fill.style.width = p;
     knob.style.left = p;
+  }
+
+  function showTime(index) {
+    const capture = model?.capture;
+    if (!capture?.time.length) return;
     timeOut.textContent = fmtTime(capture.time[index]);
     frameOut.textContent = String(capture.frame?.[index] ?? index + 1);
     track.setAttribute('aria-valuenow', capture.time[index].toFixed(3));
@@ -161,11 +166,13 @@ export function createTransport(root, { store, playhead }) {
     track.setAttribute('aria-valuemax', n ? t[n - 1].toFixed(3) : '0');
     showEvents(events, m.capture.events ?? [], frac);
     root.classList.toggle('single-frame', n < 2);
-    showTime(playhead.index, playhead.time);
+    showPosition(playhead.index, playhead.time);
+    showTime(playhead.index);
     showState(playhead.state());
   });
   store.on('visible', refreshGaps);
   store.on('settings', (_, key) => key === 'follow' && refreshGaps());
-  playhead.on('time', showTime);
+  playhead.on('time', showPosition);
+  onReadout(playhead, showTime);
   playhead.on('state', showState);
 }
