@@ -630,7 +630,7 @@ test('a long open shows progress and can be cancelled; the open capture stays', 
   await page.setInputFiles('#file-input', big);
   await page.waitForSelector('#progress:not([hidden])', { timeout: 10_000 });
   assert.match(await page.textContent('#progress'), /big_6D\.tsv/);
-  await page.click('.progress-cancel');
+  await page.click('.progress-cancel', { force: true }); // no wait for 'stable': the bar moves while it reads
   await waitState(page, 'ready');
   assert.deepEqual(await summary(page), before);
   assert.match(await noticeText(page), /cancelled/);
