@@ -1,10 +1,12 @@
 // Issue 12's viewer parts: gap-filled series (filled:ITEM; the API, the Add form) equal to `sixdof
 // derive`, their filled samples dashed (canvas pixels at the demo aircraft's gap); the 3D view from
-// a body's frame against `sixdof derive relative:...`; adding from the 3D view (distance, frame).
+// a body's frame against `sixdof derive relative:...` and from a skeleton segment's, and the trails
+// in that frame, against the file's own rows; adding from the 3D view (distance, frame).
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { near as nearPx, projected } from './project.mjs';
 
 export const tests = [];
 const test = (name, fn, timeout) => tests.push({ name, fn, timeout });
@@ -181,7 +183,7 @@ test('frames: the 3D view from the gimbal: the gimbal stays put, the aircraft is
   }
   const bg = await pixelAt(page, { x: first.x, y: first.y - 300 });
   assert.ok(colour.some((v, k) => Math.abs(v - bg[k]) > 30), `the gimbal's pixel ${colour} is the background's ${bg}`);
-  assert.equal(await page.evaluate(() => window.viewer.sceneStats().trailSegments), 0, 'trails (lab paths) drawn in a body frame');
+  assert.ok((await page.evaluate(() => window.viewer.sceneStats().trailSegments)) > 0, 'no trails in a body frame');
   assert.equal(await page.isHidden('.reference-note'), true, 'a notice while the gimbal is tracked');
   await page.screenshot({ path: join(ctx.artifacts, 'frames-from-gimbal-1280x800.png') });
 
@@ -271,5 +273,175 @@ test('frames: the Add form builds a gap-filled SPEC (method, longest gap) and pl
   await page.waitForFunction(() => window.viewer.state().derived.includes('filled:aircraft:cubic:0.3'), null, { timeout: 20_000 });
   const legend = await page.$$eval('.plot-card[data-group="derived:filled:aircraft:cubic:0.3"] .legend-label', (e) => e.map((x) => x.textContent));
   assert.equal(legend.filter((l) => l.endsWith(' filled')).length, 6);
+  noProblems(page);
+});
+
+// ---- The view and the trails in a reference frame, against the files' own rows ----
+
+const SKELETON = 'tests/data/measurement/walk_01_s_Walker.tsv';
+
+// A TSV's header row (the one starting Frame) and its data rows as numbers (empty fields NaN).
+function rowsOf(ctx, file) {
+  const lines = readFileSync(join(ctx.root, file), 'latin1').split(/\r?\n/);
+  const at = lines.findIndex((l) => l.startsWith('Frame\t'));
+  const header = lines[at].split('\t');
+  const rows = lines.slice(at + 1).filter(Boolean).map((l) => l.split('\t').map((v) => (v.trim() === '' ? NaN : Number(v))));
+  return { header, rows };
+}
+
+// Pose readers from a file's row: { R (row-major 3x3), p } or null where a field is empty.
+// 6D body: `<name> X` Y Z, then Rot[0..8] (column-major) after it. Segment: `<name> X` Y Z QX QY
+// QZ QW (scalar last; normalised here), the columns after its name's (a skeleton export's header).
+function bodyPoseOf(header, name) {
+  const x = header.indexOf(`${name} X`);
+  const rot = header.indexOf('Rot[0]', x);
+  return (row) => {
+    const r = row.slice(rot, rot + 9);
+    const p = row.slice(x, x + 3);
+    if (![...r, ...p].every(Number.isFinite)) return null;
+    return { R: [[r[0], r[3], r[6]], [r[1], r[4], r[7]], [r[2], r[5], r[8]]], p };
+  };
+}
+function segmentPoseOf(header, name) {
+  const x = header.indexOf(name) + 1;
+  assert.ok(x > 0 && header[x] === 'X' && header[x + 6] === 'QW', `${name}: not X Y Z QX QY QZ QW`);
+  return (row) => {
+    const p = row.slice(x, x + 3);
+    const [a, b, c, w] = row.slice(x + 3, x + 7);
+    const n = Math.hypot(a, b, c, w);
+    if (![...p, a, b, c, w].every(Number.isFinite) || !(n > 0)) return null;
+    const [qx, qy, qz, qw] = [a / n, b / n, c / n, w / n];
+    const R = [
+      [1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw)],
+      [2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)],
+      [2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)],
+    ];
+    return { R, p };
+  };
+}
+// R_A^T (p - p_A).
+const inFrame = (A, p) => [0, 1, 2].map((c) => A.R[0][c] * (p[0] - A.p[0]) + A.R[1][c] * (p[1] - A.p[1]) + A.R[2][c] * (p[2] - A.p[2]));
+
+async function openSkeleton(ctx) {
+  const page = await openPage(ctx);
+  await page.setInputFiles('#file-input', join(ctx.root, SKELETON));
+  await page.waitForFunction(() => document.body.dataset.state === 'ready' && window.viewer.summary()?.kind === 'skeleton', null, { timeout: 30_000 });
+  return page;
+}
+
+test('frames: a skeleton segment as the reference frame: it stays put, another segment lands at its pose relative to it (the file\'s rows), the link keeps it', async (ctx) => {
+  const page = await openSkeleton(ctx);
+  const { header, rows } = rowsOf(ctx, SKELETON);
+  const names = header.filter((h, k) => header[k + 1] === 'X' && header[k + 7] === 'QW');
+  assert.equal(names.length, 21);
+  // The Frame select lists the segments, by name, in file order.
+  const options = await page.$$eval('#reference-frame option', (o) => o.map((x) => x.textContent));
+  assert.deepEqual(options, ['lab', ...names]);
+  const id = (name) => `s${names.indexOf(name)}`;
+  const hips = segmentPoseOf(header, 'Hips');
+  const hand = segmentPoseOf(header, 'LeftHand');
+  const times = [0.1, 0.36, 0.62, 0.9];
+  const lab = [];
+  for (const t of times) {
+    await seekDrawn(page, t);
+    lab.push(await page.evaluate((i) => window.viewer.screenPoint(i), id('Hips')));
+  }
+  const moved = Math.max(...lab.map((p) => Math.hypot(p.x - lab[0].x, p.y - lab[0].y)));
+  assert.ok(moved > 20, `Hips move only ${moved.toFixed(1)} px in the lab: the test would prove nothing`);
+
+  await page.selectOption('#reference-frame', { label: 'Hips' });
+  assert.equal((await state(page)).referenceFrame, 'Hips');
+  assert.equal(await page.evaluate(() => window.viewer.setReferenceFrame('LeftFoot')), true);
+  assert.equal(await page.$eval('#reference-frame', (s) => s.selectedOptions[0].textContent), 'LeftFoot');
+  assert.equal(await page.evaluate(() => window.viewer.setReferenceFrame('Hips')), true);
+  let first = null;
+  for (const t of times) {
+    const s = await seekDrawn(page, t);
+    const row = rows[s.index];
+    assert.ok(Math.abs(row[1] - s.time) < 1e-9, `row ${s.index} is not at ${s.time} s`);
+    const p = await page.evaluate((ids) => ids.map((i) => window.viewer.screenPoint(i)), [id('Hips'), id('LeftHand')]);
+    first ??= p[0];
+    assert.ok(near(p[0], first, 0.5), `t = ${t}: Hips moved on screen, ${JSON.stringify(p[0])} vs ${JSON.stringify(first)}`);
+    nearPx(p[0], await projected(page, [0, 0, 0]), `t = ${t}: Hips at the view's origin`, 1);
+    const want = inFrame(hips(row), hand(row).p);
+    nearPx(p[1], await projected(page, want), `t = ${t}: LeftHand at R_Hips^T (p_LeftHand - p_Hips) = ${want.map((v) => v.toFixed(1))}`, 1);
+  }
+  assert.equal(await page.isHidden('.reference-note'), true, 'a notice while Hips are tracked');
+  await page.screenshot({ path: join(ctx.artifacts, 'frames-skeleton-from-hips-1280x800.png') });
+  const link = await page.evaluate(() => window.viewer.link());
+  assert.match(link, /[#&]ref=Hips(&|$)/);
+  noProblems(page);
+});
+
+test('frames: trails in a body\'s frame: each sample in the reference pose at its own time (the file\'s rows), gaps where the reference is untracked', async (ctx) => {
+  const page = await openPage(ctx);
+  await page.$eval('#trail', (el) => {
+    el.value = '10';
+    el.dispatchEvent(new Event('input'));
+  });
+  const { header, rows } = rowsOf(ctx, DEMO);
+  const gimbal = bodyPoseOf(header, 'gimbal');
+  const aircraft = bodyPoseOf(header, 'aircraft');
+  const paths = () => page.evaluate(() => ({ b0: window.viewer.trailPath('b0'), b1: window.viewer.trailPath('b1') }));
+
+  // The lab: the lab path, and the file's positions.
+  await seekDrawn(page, 9.5);
+  let p = await paths();
+  assert.equal(p.b1.relative, false);
+  const x = header.indexOf('aircraft X');
+  for (const s of p.b1.segments.slice(0, 20)) assert.deepEqual(s.from, rows[s.j0].slice(x, x + 3));
+
+  // From the gimbal: the aircraft's path relative to the gimbal, sample by sample.
+  assert.equal(await page.evaluate(() => window.viewer.setReferenceFrame('gimbal')), true);
+  const check = async (t, refPose, itemPose, item) => {
+    await seekDrawn(page, t);
+    const path = (await paths())[item];
+    assert.equal(path.relative, true);
+    assert.ok(path.segments.length > 200, `${item} at ${t} s: ${path.segments.length} segments`);
+    assert.ok(path.segments.at(-1).t1 > t - 0.05 && path.segments[0].t0 < t - 9.9 + 0.05, `${item} at ${t} s: the trail spans ${path.segments[0].t0} .. ${path.segments.at(-1).t1}`);
+    let worst = 0;
+    for (const s of path.segments) {
+      for (const [j, got, drawn] of [[s.j0, s.from, s.drawnFrom], [s.j1, s.to, s.drawnTo]]) {
+        const A = refPose(rows[j]);
+        assert.ok(A, `${item}: a trail sample at ${rows[j][1]} s where the reference is untracked`);
+        const want = inFrame(A, itemPose(rows[j]).p);
+        worst = Math.max(worst, ...want.map((v, c) => Math.abs(v - got[c])));
+        assert.deepEqual(drawn, got.map(Math.fround), 'the buffer is not the computed point in Float32');
+      }
+    }
+    assert.ok(worst <= 1e-6, `${item} at ${t} s: a trail vertex ${worst} mm from R_A(t_i)^T (p_B(t_i) - p_A(t_i))`);
+    return path;
+  };
+  await check(13, gimbal, aircraft, 'b1');
+  p = await paths();
+  assert.equal(p.b0?.segments.length ?? 0, 0, 'the reference\'s own trail is drawn in its frame');
+  await page.screenshot({ path: join(ctx.artifacts, 'frames-trails-from-gimbal-1280x800.png') });
+  // The relative path is some 40 mm across, inside the aircraft's glyph: closer, without the glyph.
+  assert.equal(await page.evaluate(() => window.viewer.setGlyph('aircraft', 'none')), true);
+  await page.selectOption('#follow', 'b1');
+  const box = await page.locator('.scene-canvas').boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  for (let k = 0; k < 12; k++) await page.mouse.wheel(0, -300);
+  await seekDrawn(page, 13);
+  await page.screenshot({ path: join(ctx.artifacts, 'frames-trails-from-gimbal-close-1280x800.png') });
+  // What is drawn: the aircraft's colour under the newest trail vertices, as projected here.
+  const recent = (await paths()).b1.segments.slice(-40, -1);
+  let inked = 0;
+  for (const s of recent) {
+    const [r, g, b] = await pixelAt(page, await projected(page, s.to));
+    if (r > 90 && r > b + 40) inked++;
+  }
+  assert.ok(inked >= 0.8 * recent.length, `the aircraft's trail colour under ${inked} of ${recent.length} of its newest vertices`);
+  await page.selectOption('#follow', '');
+
+  // From the aircraft, over its gap (11.30 .. 11.597 s): the gimbal's trail has a gap there.
+  assert.equal(await page.evaluate(() => window.viewer.setReferenceFrame('aircraft')), true);
+  const path = await check(12.5, aircraft, gimbal, 'b0');
+  const inGap = path.segments.filter((s) => s.t1 > 11.3 && s.t0 < 11.597);
+  assert.deepEqual(inGap, [], 'trail segments drawn where the reference is untracked');
+  const around = path.segments.filter((s) => (s.t1 > 11.0 && s.t1 < 11.3) || (s.t0 > 11.597 && s.t0 < 11.9));
+  assert.ok(around.length > 10, 'no trail either side of the gap');
+  await page.screenshot({ path: join(ctx.artifacts, 'frames-trails-from-aircraft-gap-1280x800.png') });
+
   noProblems(page);
 });

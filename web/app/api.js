@@ -56,8 +56,10 @@ export function createViewerApi({ store, playhead, scene, plots, opener, compari
     cameraUp: () => scene.cameraUp?.() ?? null,
     setGlyph: (body, kind) => scene.setGlyph?.(body, kind) ?? false,
     attachMesh: (body, url) => scene.attachMesh(body, url),
-    // The 3D view seen from a body's frame (its name or id; null: the lab); false for no such body.
+    // The 3D view seen from a body's or segment's frame (its name or id; null: the lab); false for
+    // no such item. trailPath(id): item id's trail drawn now (scene/trails.js trailPath), or null.
     setReferenceFrame: (body) => scene.setReferenceFrame?.(body) ?? false,
+    trailPath: (id) => scene.trailPath?.(id) ?? null,
     // Where a point [x, y, z] in mm, in the view's frame (the lab's or the reference body's), is
     // drawn now, in client pixels, or null.
     projectPoint: (p) => scene.projectPoint?.(p) ?? null,

@@ -102,7 +102,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
       setGhost(body, k !== i);
       body.label.visible = settings.labels;
       body.label.position.set(data.x[k], data.y[k], data.z[k]);
-      trails.add(data, times, i, settings.trailSeconds, body.rgb);
+      trails.add(data, times, i, settings.trailSeconds, body.rgb, settings.trailFrame);
     }
     trails.end();
   }

@@ -167,8 +167,8 @@ export function createScene(container, { store, playhead, onNotice, comparison =
       return true;
     },
     attachMesh,
-    // The view seen from body `nameOrId`'s frame, or the lab's (null), framed anew; false when
-    // there is no such body (scene/reference.js).
+    // The view seen from body or segment `nameOrId`'s frame, or the lab's (null), framed anew;
+    // false when there is no such item (scene/reference.js).
     setReferenceFrame(nameOrId) {
       const ok = reference.choose(nameOrId);
       if (ok && content) {
@@ -183,6 +183,7 @@ export function createScene(container, { store, playhead, onNotice, comparison =
     get referenceFrame() {
       return reference.item?.name ?? null; // null: the lab
     },
+    trailPath: (id) => reference.trailPath(id),
     // What is drawn: programs and draw calls (view.stats), glyphs, marker colours, trail segments.
     stats: () => ({ ...view.stats(), ...(content?.describe() ?? {}) }),
     snapshot: view.snapshot,

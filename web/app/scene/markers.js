@@ -112,7 +112,7 @@ export function createMarkers({ items, capture, root, labels, disposables, point
     haloGeom.setDrawRange(0, h);
     haloAttr.needsUpdate = true;
     trails.begin();
-    if (settings.trailSeconds > 0) for (let j = 0; j < n; j++) trails.add(data[j], times, i, settings.trailSeconds, rgb[j]);
+    if (settings.trailSeconds > 0) for (let j = 0; j < n; j++) trails.add(data[j], times, i, settings.trailSeconds, rgb[j], settings.trailFrame);
     trails.end();
   }
 

@@ -129,7 +129,7 @@ export function createSkeleton({ items, capture, root, labels, disposables, size
       group.matrix.compose(p, q, one);
       group.matrixWorldNeedsUpdate = true;
       s.label.position.copy(p);
-      if (s.trailed) trails.add(data, times, i, settings.trailSeconds, s.rgb);
+      if (s.trailed) trails.add(data, times, i, settings.trailSeconds, s.rgb, settings.trailFrame);
     }
     trails.end();
     const out = bones.buf.array;

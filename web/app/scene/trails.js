@@ -2,7 +2,9 @@
 // geometry and one draw call. Allocated once at `capacity` segments in all; each item's trail
 // is sampled with a stride to at most `perItem` segments. The older end fades into the
 // background colour, and a gap in tracking stays a gap. linewidth 1 draws plain GL lines (two
-// vertices a segment, far cheaper on a software rasteriser than the wide lines' six).
+// vertices a segment, far cheaper on a software rasteriser than the wide lines' six). In a
+// reference frame (scene/reference.js trailFrame) each sample is placed in the reference's pose at
+// that sample's time: the path relative to the reference, with gaps where it is untracked.
 import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
@@ -11,6 +13,27 @@ import { indexAtTime } from '../state/playhead.js';
 import { SCENE } from '../theme.js';
 
 const background = new THREE.Color();
+const IDENTITY = new THREE.Matrix4();
+// The trails that last drew each item's data (for trailPath).
+const owners = new WeakMap();
+
+// The segments drawn now for an item's data ({ x, y, z, tracked } of a capture), or null:
+// { relative, ms, segments: [{ j0, j1, t0, t1, from, to, drawnFrom, drawnTo }] }: the ends' samples
+// of the capture and times, the ends as computed (doubles, mm, in the reference's frame when
+// relative) and as the GPU buffer holds them; ms: what the item's add() took.
+export function trailPath(data) {
+  return owners.get(data)?.path(data) ?? null;
+}
+
+// p (mm) in the frame of pose e (12 numbers: column-major R, origin): R^T (p - o), into out at o3.
+function toFrame(e, px, py, pz, out, o3) {
+  const dx = px - e[9];
+  const dy = py - e[10];
+  const dz = pz - e[11];
+  out[o3] = e[0] * dx + e[1] * dy + e[2] * dz;
+  out[o3 + 1] = e[3] * dx + e[4] * dy + e[5] * dz;
+  out[o3 + 2] = e[6] * dx + e[7] * dy + e[8] * dz;
+}
 
 // A wide-line segment is an instance of six vertices, and on a software rasteriser the instances,
 // not the pixels, are the cost: the demo's two bodies with 3 s trails at 300 Hz (1800 segments)
@@ -51,27 +74,48 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
   line.frustumCulled = false;
   const positions = posBuf.array;
   const colors = colBuf.array;
+  const exact = new Float64Array(Math.max(1, capacity) * 6); // the ends before Float32
+  const samples = new Int32Array(Math.max(1, capacity) * 2);
+  const records = new Map(); // data -> { gen, first, count, times, ms, relative }
+  const e = new Float64Array(12);
   let n = 0;
+  let gen = 0;
+  let frame = null; // the reference frame of this round's trails, or null (the lab)
+
+  // Sample j of (x, y, z) into exact at o3: as is, or in the reference's frame (false: a gap).
+  function point(data, times, j, o3) {
+    if (!frame) {
+      exact[o3] = data.x[j];
+      exact[o3 + 1] = data.y[j];
+      exact[o3 + 2] = data.z[j];
+      return true;
+    }
+    if (!frame.at(times, j, e)) return false;
+    toFrame(e, data.x[j], data.y[j], data.z[j], exact, o3);
+    return true;
+  }
 
   // The trail of `data` ({ x, y, z, tracked }) ending at frame i over `seconds` of `times`, in
-  // colour `rgb` (a THREE.Color).
-  function add(data, times, i, seconds, rgb) {
-    if (!(seconds > 0) || !data.tracked.length) return;
+  // colour `rgb` (a THREE.Color); `ref`: the reference frame (scene/reference.js) or none. The
+  // reference's own trail is not drawn in its frame (it would be a point).
+  function add(data, times, i, seconds, rgb, ref = null) {
+    if (!(seconds > 0) || !data.tracked.length || (ref && ref.data === data)) return;
+    const t0 = performance.now();
+    frame = ref;
+    const first = n;
     const start = indexAtTime(times, times[i] - seconds);
     const span = i - start;
     const stride = Math.max(1, Math.ceil(span / perItem));
-    const { x, y, z, tracked } = data;
+    const { x, tracked } = data;
     const bg = background.set(SCENE.background); // the theme's, now
     for (let j = start; j + stride <= i && n < capacity; j += stride) {
       const k = j + stride;
       if (!tracked[j] || !tracked[k] || !Number.isFinite(x[j]) || !Number.isFinite(x[k])) continue;
       const p = n * 6;
-      positions[p] = x[j];
-      positions[p + 1] = y[j];
-      positions[p + 2] = z[j];
-      positions[p + 3] = x[k];
-      positions[p + 4] = y[k];
-      positions[p + 5] = z[k];
+      if (!point(data, times, j, p) || !point(data, times, k, p + 3)) continue;
+      for (let c = 0; c < 6; c++) positions[p + c] = exact[p + c];
+      samples[2 * n] = j;
+      samples[2 * n + 1] = k;
       const a0 = 0.05 + 0.95 * ((j - start) / Math.max(1, span)) ** 1.5;
       const a1 = 0.05 + 0.95 * ((k - start) / Math.max(1, span)) ** 1.5;
       colors[p] = bg.r + (rgb.r - bg.r) * a0;
@@ -82,14 +126,42 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
       colors[p + 5] = bg.b + (rgb.b - bg.b) * a1;
       n++;
     }
+    let rec = records.get(data);
+    if (!rec) records.set(data, (rec = {}));
+    Object.assign(rec, { gen, first, count: n - first, times, relative: !!ref, ms: performance.now() - t0 });
+    owners.set(data, api);
   }
 
-  return {
+  function path(data) {
+    const rec = records.get(data);
+    if (!rec || rec.gen !== gen) return null;
+    const segments = [];
+    for (let s = rec.first; s < rec.first + rec.count; s++) {
+      const p = 6 * s;
+      segments.push({
+        j0: samples[2 * s], j1: samples[2 * s + 1], t0: rec.times[samples[2 * s]], t1: rec.times[samples[2 * s + 1]],
+        from: Array.from(exact.subarray(p, p + 3)), to: Array.from(exact.subarray(p + 3, p + 6)),
+        drawnFrom: Array.from(positions.subarray(p, p + 3)), drawnTo: Array.from(positions.subarray(p + 3, p + 6)),
+      });
+    }
+    return { relative: rec.relative, ms: rec.ms, segments };
+  }
+
+  // The line is under the content's root, which holds the inverse of the reference pose now: the
+  // line takes that pose, so relative paths are drawn in the reference's frame as it is drawn.
+  line.matrixAutoUpdate = false;
+  const api = {
     line,
-    begin: () => (n = 0),
+    begin() {
+      n = 0;
+      gen++;
+      frame = null;
+    },
     add,
     end() {
       setCount(n);
+      line.matrix.copy(frame ? frame.matrix : IDENTITY);
+      line.matrixWorldNeedsUpdate = true;
       if (n) {
         posBuf.addUpdateRange(0, n * 6);
         colBuf.addUpdateRange(0, n * 6);
@@ -97,9 +169,11 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
         colBuf.needsUpdate = true;
       }
     },
+    path,
     // Segments drawn now (for tests and the benchmark).
     get count() {
       return n;
     },
   };
+  return api;
 }

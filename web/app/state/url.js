@@ -21,7 +21,7 @@ const QUANTITY_CODE = { position: 'p', angles: 'a', residual: 'r', values: 'v' }
 //   &derived=velocity%3Aaircraft,distance%3Ap%3Aq   derived series' SPECs in order, each URI-encoded
 //   &present=1                   open in presentation mode (ui/present.js)
 //   &mesh=BODY:URL               a mesh drawn for body BODY (scene/mesh.js); may repeat
-//   &ref=BODY                    the 3D view seen from body BODY's frame (scene/reference.js)
+//   &ref=BODY                    the 3D view seen from body (or segment) BODY's frame (scene/reference.js)
 //   &plot=m0:x,m1:x              a custom plot's series (plots/custom-series.js); one per plot
 export function encodeView(v) {
   const p = [];
@@ -113,7 +113,7 @@ function currentView(store, playhead, { demoHref, fileId, derived, present, plot
   v.derived = derived;
   v.present = present;
   v.mesh = store.settings.meshLinks;
-  v.ref = m.items.find((it) => it.type === 'body' && it.id === store.settings.referenceFrame)?.name;
+  v.ref = m.items.find((it) => (it.type === 'body' || it.type === 'segment') && it.id === store.settings.referenceFrame)?.name;
   v.plots = plots;
   return v;
 }
@@ -140,7 +140,7 @@ function applyView(v, store, playhead, deriver, custom) {
   }
   if (v.cam) store.setCamera(v.cam, 'url');
   if (v.mesh) store.set('meshLinks', v.mesh);
-  if (v.ref) store.set('referenceFrame', m.items.find((it) => it.type === 'body' && it.name === v.ref)?.id ?? '');
+  if (v.ref) store.set('referenceFrame', m.items.find((it) => (it.type === 'body' || it.type === 'segment') && it.name === v.ref)?.id ?? '');
   for (const spec of v.derived ?? []) deriver.add(spec, { reveal: false }).catch(() => null);
   if (v.plots) custom?.restore(v.plots);
 }

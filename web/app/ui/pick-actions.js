@@ -47,7 +47,7 @@ export function createPickActions(container, { store, scene, deriver }) {
       const b = button(`Distance ${before.label} – ${item.label}`, () => deriver.add(`distance:${before.name}:${item.name}`).catch(() => null));
       b.dataset.action = 'distance';
     }
-    if (item.type === 'body' && scene.setReferenceFrame) {
+    if ((item.type === 'body' || item.type === 'segment') && scene.setReferenceFrame) {
       const isRef = store.settings.referenceFrame === item.id;
       const b = button(isRef ? 'Back to the lab frame' : 'Use as reference frame', () => scene.setReferenceFrame(isRef ? null : item.id));
       b.dataset.action = 'reference';

@@ -1,12 +1,12 @@
-// The 3D toolbar's "Frame" select: the view seen from the lab or from one of the capture's bodies
-// (scene.setReferenceFrame, scene/reference.js). Body names are file text: options get them as
-// textContent. Follows store.settings.referenceFrame, which a link may set.
+// The 3D toolbar's "Frame" select: the view seen from the lab, from one of the capture's bodies or
+// from a skeleton segment (listed after the bodies; scene.setReferenceFrame, scene/reference.js).
+// Names are file text: options get them as textContent. Follows store.settings.referenceFrame, which a link may set.
 import { $, el } from '../dom.js';
 
 export function createReferenceFrameSelect({ store, scene }) {
   if (!scene.available || !scene.setReferenceFrame) return null;
   const field = el('label', 'tool-field');
-  field.title = 'See the 3D view from a body: it stays fixed and everything else moves relative to it';
+  field.title = 'See the 3D view from a body or a skeleton segment: it stays fixed and everything else moves relative to it';
   const select = el('select');
   select.id = 'reference-frame';
   field.append(el('span', null, 'Frame'), select);
@@ -16,10 +16,10 @@ export function createReferenceFrameSelect({ store, scene }) {
   store.on('capture', (model) => {
     const lab = el('option', null, 'lab');
     lab.value = '';
-    const bodies = model.items.filter((it) => it.type === 'body');
-    select.replaceChildren(lab, ...bodies.map((b) => Object.assign(el('option', null, b.label), { value: b.id })));
+    const frames = [...model.items.filter((it) => it.type === 'body'), ...model.items.filter((it) => it.type === 'segment')];
+    select.replaceChildren(lab, ...frames.map((b) => Object.assign(el('option', null, b.label), { value: b.id })));
     select.value = '';
-    field.hidden = bodies.length === 0;
+    field.hidden = frames.length === 0;
   });
   store.on('settings', (s, key) => {
     if (key === 'referenceFrame' && select.value !== (s.referenceFrame || '')) select.value = s.referenceFrame || '';
