@@ -4,7 +4,8 @@
 // in that frame, against the file's own rows; adding from the 3D view (distance, frame).
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { existsSync, readFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { near as nearPx, projected } from './project.mjs';
 
@@ -322,9 +323,9 @@ function segmentPoseOf(header, name) {
 // R_A^T (p - p_A).
 const inFrame = (A, p) => [0, 1, 2].map((c) => A.R[0][c] * (p[0] - A.p[0]) + A.R[1][c] * (p[1] - A.p[1]) + A.R[2][c] * (p[2] - A.p[2]));
 
-async function openSkeleton(ctx) {
+async function openSkeleton(ctx, path = join(ctx.root, SKELETON)) {
   const page = await openPage(ctx);
-  await page.setInputFiles('#file-input', join(ctx.root, SKELETON));
+  await page.setInputFiles('#file-input', path);
   await page.waitForFunction(() => document.body.dataset.state === 'ready' && window.viewer.summary()?.kind === 'skeleton', null, { timeout: 30_000 });
   return page;
 }
@@ -370,6 +371,43 @@ test('frames: a skeleton segment as the reference frame: it stays put, another s
   await page.screenshot({ path: join(ctx.artifacts, 'frames-skeleton-from-hips-1280x800.png') });
   const link = await page.evaluate(() => window.viewer.link());
   assert.match(link, /[#&]ref=Hips(&|$)/);
+  noProblems(page);
+});
+
+test('frames: an untracked reference segment keeps its last pose, with the notice; nothing is drawn before its first', async (ctx) => {
+  // The skeleton file with Hips' quaternion emptied at frames 1-3 and 20-24 (rows 0-2, 19-23).
+  const text = readFileSync(join(ctx.root, SKELETON), 'latin1').split('\r\n');
+  const at = text.findIndex((l) => l.startsWith('Frame\t'));
+  const q = text[at].split('\t').indexOf('Hips') + 4; // QX
+  for (const r of [0, 1, 2, 19, 20, 21, 22, 23]) {
+    const f = text[at + 1 + r].split('\t');
+    f.fill('', q, q + 4);
+    text[at + 1 + r] = f.join('\t');
+  }
+  const dir = mkdtempSync(join(tmpdir(), 'frames-'));
+  const file = join(dir, 'walk_01_s_Walker.tsv');
+  writeFileSync(file, text.join('\r\n'), 'latin1');
+  let page;
+  try {
+    page = await openSkeleton(ctx, file);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+  const { header, rows } = rowsOf(ctx, SKELETON);
+  const names = header.filter((h, k) => header[k + 1] === 'X' && header[k + 7] === 'QW');
+  const hips = segmentPoseOf(header, 'Hips');
+  const hand = segmentPoseOf(header, 'LeftHand');
+  assert.equal(await page.evaluate(() => window.viewer.setReferenceFrame('Hips')), true);
+  await seekDrawn(page, 0.02);
+  assert.match(await page.textContent('.reference-note'), /Hips, which is not tracked yet at this time: nothing is drawn/);
+  assert.equal(await page.evaluate((i) => window.viewer.screenPoint(i), `s${names.indexOf('LeftHand')}`), null, 'LeftHand drawn before Hips were tracked');
+  const s = await seekDrawn(page, 0.42); // frame 22: Hips last tracked at frame 19 (0.36 s)
+  assert.equal(s.index, 21);
+  assert.match(await page.textContent('.reference-note'), /Seen from Hips, not tracked now: its last pose \(at 0\.360 s\) is kept/);
+  const want = inFrame(hips(rows[18]), hand(rows[21]).p);
+  nearPx(await page.evaluate((i) => window.viewer.screenPoint(i), `s${names.indexOf('LeftHand')}`), await projected(page, want), 'LeftHand against the last pose of Hips', 1);
+  await seekDrawn(page, 0.6);
+  assert.equal(await page.isHidden('.reference-note'), true, 'the notice stays once Hips are tracked');
   noProblems(page);
 });
 
