@@ -1,5 +1,7 @@
 #include "convert.h"
 
+#include "sixdof/analysis.h"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -104,6 +106,12 @@ val to_js(const Segment& s) {
   out.set("z", val::undefined());
   out.set("quaternion", val::undefined());
   out.set("tracked", val::undefined());
+  val angles = val::object();
+  angles.set("sequence", std::string(kSegmentSequence));
+  val values = val::array();
+  for (size_t i = 0; i < 3; ++i) values.set(i, val::undefined());
+  angles.set("values", values);
+  out.set("angles", angles);
   return out;
 }
 
@@ -191,17 +199,26 @@ val path_to_js(std::initializer_list<Key> path) {
   return p;
 }
 
-val array_views(const Capture& c) {
-  val out = val::array();
-  unsigned n = 0;
-  for_each_array(c, [&](std::initializer_list<Key>, const auto& a) { out.set(n++, view(a)); });
+SegmentAngles segment_angles(const Capture& c) {
+  analysis::Sequence seq;
+  analysis::parse_sequence(kSegmentSequence, &seq);
+  SegmentAngles out;
+  out.reserve(c.segments.size());
+  for (const Segment& s : c.segments) out.push_back(analysis::segment_angles(s, seq));
   return out;
 }
 
-val array_paths(const Capture& c) {
+val array_views(const Capture& c, const SegmentAngles& angles) {
   val out = val::array();
   unsigned n = 0;
-  for_each_array(c, [&](std::initializer_list<Key> path, const auto&) { out.set(n++, path_to_js(path)); });
+  for_each_array(c, angles, [&](std::initializer_list<Key>, const auto& a) { out.set(n++, view(a)); });
+  return out;
+}
+
+val array_paths(const Capture& c, const SegmentAngles& angles) {
+  val out = val::array();
+  unsigned n = 0;
+  for_each_array(c, angles, [&](std::initializer_list<Key> path, const auto&) { out.set(n++, path_to_js(path)); });
   return out;
 }
 

@@ -5,7 +5,8 @@
 // heap. The rows leave the heap block by block: _drain() moves the rows read so far into this
 // object's block, whose arrays _blockArrays() gives as views for JS to copy at once
 // (web/lib/assemble.js); after _finish(), _take() gives the capture's skeleton and its last rows
-// become the block. So every value is copied out of the heap once, and the heap stays small.
+// become the block. So every value is copied out of the heap once, and the heap stays small. Each
+// block's segment angles (convert.h segment_angles) are computed with it and cross with it.
 #pragma once
 
 #include <cstddef>
@@ -45,20 +46,24 @@ class JsReader {
   // Moves the rows read so far into the block (the previous block is freed); returns how many.
   double drain() {
     block_ = Capture();
+    angles_.clear();
     block_ = reader_->take_rows();
+    angles_ = segment_angles(block_);
     return static_cast<double>(block_.frame_count());
   }
 
-  emscripten::val block_arrays() const { return array_views(block_); }
+  emscripten::val block_arrays() const { return array_views(block_, angles_); }
 
   // Where each of block_arrays() goes in the skeleton (convert.h).
-  emscripten::val block_paths() const { return array_paths(block_); }
+  emscripten::val block_paths() const { return array_paths(block_, angles_); }
 
   // After a successful finish(): the capture's skeleton; the rows after the last drain become
   // the block.
   emscripten::val take() {
     block_ = Capture();
+    angles_.clear();
     block_ = reader_->take();
+    angles_ = segment_angles(block_);
     return skeleton(block_);
   }
 
@@ -67,6 +72,7 @@ class JsReader {
   std::vector<char> buffer_;
   double size_hint_;
   Capture block_;
+  SegmentAngles angles_;  // block_'s segments' angles
 };
 
 }  // namespace sixdof::wasm

@@ -164,5 +164,37 @@ TEST(AnalysisSegments, QuaternionAsColumnMajorRotation) {
   EXPECT_EQ(b.tracked[3], 0);
   EXPECT_TRUE(std::isnan(b.rotation[27]));
 }
+
+// A segment's angles (the viewer's plots): quarter turns about z, x and y are (0, 0, 90), (90, 0,
+// 0) and (0, 90, 0) in XYZ (the last at gimbal lock, where the third angle is 0 as SciPy sets it);
+// a zero quaternion is NaN; random quaternions give what angles:SEGMENT:XYZ's path gives (the SVD
+// projection, then euler_series) to 1e-9 deg.
+TEST(SegmentAngles, QuarterTurnsAndTheSpecPath) {
+  const double h = std::sqrt(0.5);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g;
+  const size_t n = 404;
+  Segment s;
+  s.name = "Hips";
+  s.quaternion.resize(4 * n);
+  const double q[4][4] = {{0, 0, h, h}, {h, 0, 0, h}, {0, h, 0, h}, {0, 0, 0, 0}};
+  for (size_t i = 0; i < 4 * n; ++i) s.quaternion[i] = i < 16 ? q[i / 4][i % 4] : g(rng);
+  for (Array<double>* a : {&s.x, &s.y, &s.z}) a->resize(n);
+  s.tracked.resize(n);
+  for (size_t i = 0; i < n; ++i) s.tracked[i] = 1;
+  Sequence xyz;
+  ASSERT_TRUE(parse_sequence("XYZ", &xyz));
+  const std::array<Array<double>, 3> e = segment_angles(s, xyz);
+  const double want[3][3] = {{0, 0, 90}, {90, 0, 0}, {0, 90, 0}};
+  for (int f = 0; f < 3; ++f) {
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(e[k][f], want[f][k], 1e-12) << "frame " << f << " angle " << k;
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isnan(e[k][3]));
+  const Body b = segment_as_body(s);
+  const EulerAngles spec = euler_series(project_rotations(b.rotation.data(), b.tracked.data(), n), xyz);
+  for (size_t f = 4; f < n; ++f) {
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(e[k][f], spec.angles[k][f], 1e-9) << "frame " << f << " angle " << k;
+  }
+}
 }  // namespace
 }  // namespace sixdof::analysis

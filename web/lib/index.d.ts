@@ -101,6 +101,12 @@ export interface Segment {
    */
   quaternion: Float64Array;
   tracked: Uint8Array;
+  /**
+   * Degrees, computed by the C++ analysis as the capture is read: the angles of the quaternion in
+   * `sequence` ('XYZ': R = Rx Ry Rz, roll pitch yaw), in sequence order, NaN where untracked; the
+   * numbers `sixdof derive FILE angles:SEGMENT:XYZ` writes.
+   */
+  angles: { sequence: 'XYZ'; values: [Float64Array, Float64Array, Float64Array] };
 }
 
 /** The force plate of a force export, from its FORCE_PLATE_* keys; NaN / '' where absent. */

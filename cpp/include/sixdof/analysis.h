@@ -90,6 +90,11 @@ struct EulerAngles {
   size_t gimbal_frames = 0;
 };
 EulerAngles euler_series(const Rotations& rotations, const Sequence& seq, const EulerOptions& options = {});
+// A skeleton segment's angles in `seq` (degrees, sequence order; NaN where the segment is
+// untracked): what `angles:SEGMENT:SEQ` gives, to rounding (the quaternion's rotation through
+// euler_angles, without the SVD projection). The viewer's segment angle plots are these, in XYZ
+// (cpp/wasm/convert.h).
+std::array<Array<double>, 3> segment_angles(const Segment& segment, const Sequence& seq);
 
 // ---- The file's own convention ----------------------------------------------------------------
 

@@ -1,40 +1,13 @@
-// Model items of skeleton segments ('segment': position and Roll Pitch Yaw from the quaternion)
+// Model items of skeleton segments ('segment': position and Roll Pitch Yaw, the C++'s XYZ angles)
 // and force plates ('plate': force, moment, centre of pressure), and the channel indices they
 // cover (which then get no channel item of their own; each group lists its file channels in
 // `channels`, for export). Item ids: s<i> / p<i>, f<file>s<i> after file 0.
 import { ANGLE_COLORS, AXIS, paletteColor } from '../theme.js';
 
-const RAD = 180 / Math.PI;
+// A segment's angles: the C++ analysis' XYZ angles (R = Rx(roll) Ry(pitch) Rz(yaw), as QTM's 6D
+// export gives them), computed with the capture as it is read (capture.segments[i].angles,
+// cpp/wasm/convert.h segment_angles): `sixdof derive FILE angles:SEGMENT:XYZ`.
 export const SEGMENT_ANGLE_NAMES = ['Roll', 'Pitch', 'Yaw'];
-
-// Roll, pitch, yaw (degrees) of unit quaternions (QX QY QZ QW per frame, scalar last) as QTM's
-// 6D export gives them: R = Rx(roll) Ry(pitch) Rz(yaw). NaN where the quaternion is not finite.
-export function quaternionAngles(q, frames) {
-  const roll = new Float64Array(frames);
-  const pitch = new Float64Array(frames);
-  const yaw = new Float64Array(frames);
-  for (let i = 0; i < frames; i++) {
-    const x = q[4 * i];
-    const y = q[4 * i + 1];
-    const z = q[4 * i + 2];
-    const w = q[4 * i + 3];
-    const n = x * x + y * y + z * z + w * w;
-    if (!(n > 0) || !Number.isFinite(n)) {
-      roll[i] = pitch[i] = yaw[i] = NaN;
-      continue;
-    }
-    const s = 2 / n; // tolerates quaternions a little off unit length (6 decimals in the file)
-    const r00 = 1 - s * (y * y + z * z);
-    const r01 = s * (x * y - z * w);
-    const r02 = s * (x * z + y * w);
-    const r12 = s * (y * z - x * w);
-    const r22 = 1 - s * (x * x + y * y);
-    pitch[i] = Math.asin(Math.max(-1, Math.min(1, r02))) * RAD;
-    roll[i] = Math.atan2(-r12, r22) * RAD;
-    yaw[i] = Math.atan2(-r01, r00) * RAD;
-  }
-  return [roll, pitch, yaw];
-}
 
 const xyzGroup = (id, quantity, title, unit, values) => ({
   id: `${id}:${quantity}`,
@@ -52,7 +25,7 @@ const segmentChannels = (seg, byName, parts) => parts.map((p) => byName.get(`${s
 function segmentItem(seg, i, ctx) {
   const id = `${ctx.prefix}s${i}`;
   const own = (parts) => segmentChannels(seg, ctx.byName, parts).filter((k) => k >= 0);
-  const angles = quaternionAngles(seg.quaternion, ctx.frames);
+  const angles = seg.angles?.values ?? [0, 1, 2].map(() => nanArray(ctx.frames)); // NaN: a capture made without them
   let tracked = 0;
   for (let k = 0; k < seg.tracked.length; k++) tracked += seg.tracked[k] ? 1 : 0;
   const groups = [
