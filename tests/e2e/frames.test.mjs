@@ -483,3 +483,41 @@ test('frames: trails in a body\'s frame: each sample in the reference pose at it
 
   noProblems(page);
 });
+
+test('frames: in a measurement, the Frame select lists the bodies then the skeleton\'s segments; from Hips, a marker of another file and its trail are where the files\' rows put them', async (ctx) => {
+  const page = await openPage(ctx);
+  const dir = join(ctx.root, 'tests/data/measurement');
+  await page.setInputFiles('#file-input', ['walk_01.tsv', 'walk_01_6D.tsv', 'walk_01_s_Walker.tsv'].map((f) => join(dir, f)));
+  await page.waitForFunction(() => document.body.dataset.state === 'ready' && window.viewer.summary()?.files?.length === 3, null, { timeout: 30_000 });
+  const skel = rowsOf(ctx, SKELETON);
+  const markers = rowsOf(ctx, 'tests/data/measurement/walk_01.tsv');
+  const segNames = skel.header.filter((h, k) => skel.header[k + 1] === 'X' && skel.header[k + 7] === 'QW');
+  const options = await page.$$eval('#reference-frame option', (o) => o.map((x) => x.textContent));
+  assert.deepEqual(options, ['lab', 'Pelvis cluster', 'Headband', ...segNames]);
+  assert.equal(await page.evaluate(() => window.viewer.setReferenceFrame('Hips')), true);
+  assert.equal((await state(page)).referenceFrame, 'Hips');
+  const hips = segmentPoseOf(skel.header, 'Hips');
+  const x = markers.header.indexOf('HeadFront X');
+  const byTime = new Map(skel.rows.map((r) => [r[1], r]));
+  for (const t of [0.3, 0.8]) {
+    const s = await seekDrawn(page, t);
+    const row = markers.rows[s.index];
+    const want = inFrame(hips(byTime.get(row[1])), row.slice(x, x + 3));
+    nearPx(await page.evaluate(() => window.viewer.screenPoint('m0')), await projected(page, want), `t = ${t}: HeadFront in Hips' frame`, 1);
+    const path = await page.evaluate(() => window.viewer.trailPath('m0'));
+    assert.equal(path.relative, true);
+    assert.ok(path.segments.length >= Math.round(t * 50) - 2, `t = ${t}: ${path.segments.length} trail segments`);
+    let worst = 0;
+    for (const seg of path.segments) {
+      for (const [j, got] of [[seg.j0, seg.from], [seg.j1, seg.to]]) {
+        const m = markers.rows[j];
+        const w = inFrame(hips(byTime.get(m[1])), m.slice(x, x + 3));
+        worst = Math.max(worst, ...w.map((v, c) => Math.abs(v - got[c])));
+      }
+    }
+    assert.ok(worst <= 1e-6, `t = ${t}: a trail vertex ${worst} mm from R_Hips(t_i)^T (p(t_i) - p_Hips(t_i))`);
+  }
+  await page.screenshot({ path: join(ctx.artifacts, 'frames-measurement-from-hips-1280x800.png') });
+  assert.match(await page.evaluate(() => window.viewer.link()), /[#&]ref=Hips(&|$)/);
+  noProblems(page);
+});
