@@ -65,6 +65,8 @@ function plainLines(capacity) {
   return { geom, mat, line: new THREE.LineSegments(geom, mat), posBuf, colBuf, setCount: (n) => geom.setDrawRange(0, 2 * n) };
 }
 
+// About 110 lines: the buffers, the per-item records and the round's reference frame are shared by
+// add, path and end.
 export function createTrails({ capacity, perItem, linewidth, disposables }) {
   if (linewidth > 1) perItem = Math.min(perItem, WIDE_SEGMENTS_PER_ITEM);
   const { geom, mat, line, posBuf, colBuf, setCount } = linewidth > 1 ? wideLines(Math.max(1, capacity), linewidth) : plainLines(Math.max(1, capacity));
@@ -127,8 +129,13 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
       n++;
     }
     let rec = records.get(data);
-    if (!rec) records.set(data, (rec = {}));
-    Object.assign(rec, { gen, first, count: n - first, times, relative: !!ref, ms: performance.now() - t0 });
+    if (!rec) records.set(data, (rec = { gen: 0, first: 0, count: 0, times: null, relative: false, ms: 0 }));
+    rec.gen = gen;
+    rec.first = first;
+    rec.count = n - first;
+    rec.times = times;
+    rec.relative = !!ref;
+    rec.ms = performance.now() - t0;
     owners.set(data, api);
   }
 
