@@ -521,3 +521,31 @@ test('frames: in a measurement, the Frame select lists the bodies then the skele
   assert.match(await page.evaluate(() => window.viewer.link()), /[#&]ref=Hips(&|$)/);
   noProblems(page);
 });
+
+test('frames: a link with a segment as the reference frame (ref=Hips) reopens the view from it', async (ctx) => {
+  const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 800 }, serviceWorkers: 'block' });
+  ctx.cleanup = () => context.close();
+  await context.route('**/hosted/**', (r) => r.fulfill({ status: 200, body: readFileSync(join(ctx.root, SKELETON)), contentType: 'text/tab-separated-values' }));
+  const open = async (url) => {
+    const page = await context.newPage();
+    page.problems = [];
+    page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+    await page.goto(url);
+    await page.waitForFunction(() => document.body.dataset.state === 'ready' && window.viewer.summary()?.kind === 'skeleton', null, { timeout: 30_000 });
+    return page;
+  };
+  const page = await open(`${ctx.baseUrl}?url=hosted/walk_01_s_Walker.tsv`);
+  assert.equal(await page.evaluate(() => window.viewer.setReferenceFrame('Hips')), true);
+  const s = await seekDrawn(page, 0.5);
+  const here = await page.evaluate(() => window.viewer.screenPoint('s8'));
+  const link = await page.evaluate(() => window.viewer.link());
+  assert.match(link, /[#&]ref=Hips(&|$)/);
+  const again = await open(link);
+  await again.waitForFunction((t) => window.viewer.state().referenceFrame === 'Hips' && Math.abs(window.viewer.state().time - t) < 1e-6, s.time);
+  await again.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  assert.equal(await again.$eval('#reference-frame', (e) => e.selectedOptions[0].textContent), 'Hips');
+  const there = await again.evaluate(() => window.viewer.screenPoint('s8'));
+  assert.ok(near(here, there, 1.5), `the link draws LeftHand at ${JSON.stringify(there)}, the page at ${JSON.stringify(here)}`);
+  noProblems(page);
+  noProblems(again);
+});
