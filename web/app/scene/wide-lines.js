@@ -113,6 +113,8 @@ export function createWideSegments(capacity, linewidth) {
       colour[o + 4] = colour[o + 7] = g1;
       colour[o + 5] = colour[o + 8] = b1;
     },
+    // Segment i's start (which 0) or end (which 1) as the buffer holds it.
+    drawn: (i, which) => Array.from((which ? end : start).subarray(12 * i, 12 * i + 3)),
     // Draw the first `count` segments (uploading only those).
     commit(count) {
       geometry.setDrawRange(0, 6 * count);
