@@ -73,6 +73,18 @@ async function seekIndex(page, t, index) {
   await frames2(page);
 }
 
+test('plots: every plot canvas is drawn by the CPU (willReadFrequently), custom plots too', async (ctx) => {
+  const { page } = await open(ctx);
+  await page.evaluate(() => window.viewer.addPlot([{ item: 'aircraft', component: 'X' }, { item: 'gimbal', component: 'X' }]));
+  await frames2(page);
+  const attrs = await page.evaluate(() =>
+    [...document.querySelectorAll('.plot-card canvas')].map((c) => c.getContext('2d').getContextAttributes().willReadFrequently),
+  );
+  assert.ok(attrs.length >= 4, `plot canvases: ${attrs.length}`);
+  assert.deepEqual(attrs, attrs.map(() => true));
+  assert.deepEqual(page.problems, []);
+});
+
 test('plots: a plot of four markers\' X built in the Channels tab: 4 series with the file\'s values; hover; the link reopens it; PNG', async (ctx) => {
   const { context, page } = await open(ctx, { downloads: true });
   await choose(page, join(ctx.root, SAMPLE));

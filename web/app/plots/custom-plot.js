@@ -3,6 +3,7 @@
 // come from several files, each drawn on its own file's time. The same interface as plots/plot.js,
 // plus showAt(t, hovered): every series' value at time t, each from its own file's sample.
 import uPlot from 'uplot';
+import { createUPlot } from './uplot.js';
 import { createCard } from './card.js';
 import { indexAtTime } from '../state/playhead.js';
 import { buildPlotData } from './decimate.js';
@@ -87,7 +88,7 @@ export function createCustomPlot(group, { model, playhead, range, hover, onRemov
         rangeSelectPlugin((r) => playhead.setRange(r), () => gesture.scrubbing),
         hoverPlugin((t) => hover.show(indexAtTime(own, t), true), () => hover.plot === plot),
       ];
-      u = new uPlot(plotOptions({ group, width, range, plugins }), data(width), card.body);
+      u = createUPlot(plotOptions({ group, width, range, plugins }), data(width), card.body);
       attachPointer(u, gesture, {
         playhead: Object.create(playhead, { times: { value: own } }), // the hovered time: of the samples read
         onEnter: () => (hover.plot = plot),

@@ -1,6 +1,6 @@
 // One plot: its card, and the uPlot in it once there is room (a hidden tab has none). mount(),
 // resize(width) and refresh() (new range) build and update it; destroy() removes it.
-import uPlot from 'uplot';
+import { createUPlot } from './uplot.js';
 import { indexAtTime } from '../state/playhead.js';
 import { createCard } from './card.js';
 import { buildPlotData } from './decimate.js';
@@ -42,7 +42,7 @@ export function createPlot(group, { capture, playhead, range, hover, onRemove = 
         rangeSelectPlugin((r) => playhead.setRange(r), () => gesture.scrubbing),
         hoverPlugin((t) => hover.show(indexAtTime(capture.time, t), true), () => hover.plot === plot),
       ];
-      u = new uPlot(plotOptions({ group, width, range, plugins }), data(width), card.body);
+      u = createUPlot(plotOptions({ group, width, range, plugins }), data(width), card.body);
       attachPointer(u, gesture, {
         playhead,
         onEnter: () => (hover.plot = plot),
