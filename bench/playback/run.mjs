@@ -1,10 +1,11 @@
 #!/usr/bin/env node
 // Playback benchmark (`npm run bench`, scripts/bench.sh): the viewer in headless Chromium with
-// software WebGL at 1280x800 playing the demo, a 10-body 200 MB capture with 10 s trails, 50
-// bodies and 200 markers with trails; beside a plain three.js scene of the same canvas size
-// (floor.html) measured in the same run. Prints medians of RUNS runs and ratios to the floor:
-// frames per second, the longest frame, a plot zoom's time, time to open and shader programs.
-//   node bench/playback/run.mjs [--dev] [--runs N] [--mb 200] [--only demo,big,many,markers] [--tree DIR]
+// software WebGL at 1280x800 playing the demo, a 45 KB export just opened, a 10-body 200 MB
+// capture with 10 s trails, 50 bodies and 200 markers with trails; beside a plain three.js scene
+// of the same canvas size (floor.html) measured in the same run. Prints medians of RUNS runs and
+// ratios to the floor: frames per second, the longest frame, a plot zoom's time, time to open and
+// shader programs.
+//   node bench/playback/run.mjs [--dev] [--runs N] [--mb 200] [--only demo,small,big,many,markers] [--tree DIR]
 // --tree serves the viewer of another checkout (an older revision, for A/B) with this one's data.
 import { readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
@@ -19,7 +20,7 @@ const args = process.argv.slice(2);
 const opt = (name, d) => (args.includes(name) ? args[args.indexOf(name) + 1] : d);
 const RUNS = Number(opt('--runs', 3));
 const SECONDS = Number(opt('--seconds', 3));
-const only = opt('--only', 'demo,big,many,markers').split(',');
+const only = opt('--only', 'demo,small,big,many,markers').split(',');
 const VIEWPORT = { width: 1280, height: 800 };
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
@@ -79,12 +80,32 @@ async function viewer(browser, base, file, trail) {
   await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 120_000 });
   const programsFirst = (await page.evaluate(() => window.viewer.sceneStats?.()))?.programs ?? null;
   let open = null;
+  let interactive = null;
   if (file) {
-    const t0 = Date.now();
+    // In the page: from the input's change event to ready with the new capture (its summary
+    // differs from the one open before), and to the first animation frame after it that came
+    // within 50 ms of the one before.
+    await page.evaluate(() => {
+      const input = document.querySelector('#file-input');
+      const key = () => JSON.stringify(window.viewer.summary());
+      const before = key();
+      window.__open = new Promise((ok) => {
+        input.addEventListener('change', () => {
+          const t0 = performance.now();
+          let ready = 0;
+          let last = 0;
+          requestAnimationFrame(function f(t) {
+            if (!ready && document.body.dataset.state === 'ready' && key() !== before) ready = performance.now();
+            if (ready && last && t - last < 50 && t > ready) return ok({ open: (ready - t0) / 1000, interactive: (t - t0) / 1000 });
+            last = t;
+            requestAnimationFrame(f);
+          });
+        }, { once: true, capture: true });
+      });
+    });
     await page.setInputFiles('#file-input', file);
-    await page.waitForFunction(() => document.body.dataset.state === 'loading', null, { timeout: 10_000 }).catch(() => {});
+    ({ open, interactive } = await page.evaluate(() => window.__open));
     await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 300_000, polling: 20 });
-    open = (Date.now() - t0) / 1000;
   }
   const after = await frames(page, 1000); // the first second after ready: any freeze shows here
   const stats = await page.evaluate(() => window.viewer.sceneStats?.() ?? null);
@@ -121,7 +142,7 @@ async function viewer(browser, base, file, trail) {
     return { w: c.clientWidth, h: c.clientHeight };
   });
   await page.close();
-  return { fps: median(runs.map((x) => x.fps)), longest: median(runs.map((x) => x.longest)), cost: medianCost(runs), zoom: median(zooms), open, afterLongest: after.longest, programsFirst, stats, size };
+  return { fps: median(runs.map((x) => x.fps)), longest: median(runs.map((x) => x.longest)), cost: medianCost(runs), zoom: median(zooms), open, interactive, afterLongest: after.longest, programsFirst, stats, size };
 }
 
 async function main() {
@@ -133,11 +154,12 @@ async function main() {
   try {
     const cases = [
       ['demo', null, null], // as it opens: the default 3 s trails
+      ['small', join(root, 'tests/data/samples/qtm-3d-2014-two-markers.tsv'), null], // the issue's 45 KB export: open to interactive
       ['big', caps.big, 10],
       ['many', caps.many, 10],
       ['markers', caps.markers, 10],
     ].filter(([n]) => only.includes(n));
-    const labels = { demo: 'demo (6D, 2 bodies, 3 s trails)', big: '10 bodies, big, 10 s trails', many: '50 bodies, 10 s trails', markers: '200 markers, 10 s trails' };
+    const labels = { demo: 'demo (6D, 2 bodies, 3 s trails)', small: '45 KB 3D export, opened', big: '10 bodies, big, 10 s trails', many: '50 bodies, 10 s trails', markers: '200 markers, 10 s trails' };
     console.log(`software WebGL, ${VIEWPORT.width}x${VIEWPORT.height}, medians of ${RUNS} runs of ${SECONDS} s`);
     for (const [name, file, trail] of cases) {
       const v = await viewer(browser, server.url, file, trail);
@@ -145,7 +167,7 @@ async function main() {
       console.log(
         `${labels[name].padEnd(30)} ${f2(v.fps).padStart(6)} fps (floor ${f2(fl.fps)}, ratio ${f2(v.fps / fl.fps)})` +
           `  longest ${f0(v.longest)} ms (floor ${f0(fl.longest)})  zoom ${f0(v.zoom)} ms` +
-          (v.open != null ? `  open ${f2(v.open)} s, longest frame after ${f0(v.afterLongest)} ms` : '') +
+          (v.open != null ? `  open ${f2(v.open)} s, interactive ${f2(v.interactive)} s, longest frame after ${f0(v.afterLongest)} ms` : '') +
           (v.stats ? `  programs ${v.programsFirst}->${v.stats.programs}, draw calls ${v.stats.calls}` : '') +
           `  canvas ${v.size.w}x${v.size.h}`,
       );
