@@ -94,40 +94,11 @@ Rotations project_rotations(const double* rot, const uint8_t* tracked, size_t fr
   return out;
 }
 
-void quaternion_of(const double* r9, double q[4]) {
-  const Eigen::Quaterniond e(Eigen::Map<const Eigen::Matrix3d>(r9).eval());
-  const double n = e.norm();
-  q[0] = e.w() / n;
-  q[1] = e.x() / n;
-  q[2] = e.y() / n;
-  q[3] = e.z() / n;
-}
-
-void rotation_vector_of(const double q_in[4], double v[3]) {
-  double q[4] = {q_in[0], q_in[1], q_in[2], q_in[3]};
-  if (q[0] < 0) {
-    for (double& c : q) c = -c;
-  }
-  const double n2 = q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-  double f;
-  if (n2 < 1e-4 * q[0] * q[0]) {
-    // 2 atan(x) / n with x = n / w < 0.01, by its series: the next term, x^10 / 11, is below
-    // 1e-21 of the sum. The common case between neighbouring frames: no square root, no atan2.
-    const double r = 1 / q[0];
-    const double x2 = n2 * r * r;
-    f = 2 * r * (1 + x2 * (-1.0 / 3 + x2 * (1.0 / 5 + x2 * (-1.0 / 7 + x2 * (1.0 / 9)))));
-  } else {
-    const double n = std::sqrt(n2);
-    f = n > 0 ? 2 * std::atan2(n, q[0]) / n : 2 / q[0];
-  }
-  for (int i = 0; i < 3; ++i) v[i] = f * q[i + 1];
-}
-
 namespace {
 
-// The unit quaternion (w, x, y, z) of a column-major matrix orthonormal to rounding (Shepperd's
-// method, as Eigen's; no normalisation: its norm is 1 to rounding already).
-void quaternion_of_orthonormal(const double* m, double q[4]) {
+// The quaternion (w, x, y, z) of a column-major rotation by Shepperd's method (as Eigen's), not
+// normalised: of a matrix orthonormal to rounding its norm is 1 to rounding already.
+void shepperd_quaternion(const double* m, double q[4]) {
   const double m00 = m[0], m10 = m[1], m20 = m[2], m01 = m[3], m11 = m[4], m21 = m[5], m02 = m[6], m12 = m[7],
                m22 = m[8];
   const double trace = m00 + m11 + m22;
@@ -164,6 +135,32 @@ void quaternion_of_orthonormal(const double* m, double q[4]) {
 
 }  // namespace
 
+void quaternion_of(const double* r9, double q[4]) {
+  shepperd_quaternion(r9, q);
+  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  for (int i = 0; i < 4; ++i) q[i] /= n;
+}
+
+void rotation_vector_of(const double q_in[4], double v[3]) {
+  double q[4] = {q_in[0], q_in[1], q_in[2], q_in[3]};
+  if (q[0] < 0) {
+    for (double& c : q) c = -c;
+  }
+  const double n2 = q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  double f;
+  if (n2 < 1e-4 * q[0] * q[0]) {
+    // 2 atan(x) / n with x = n / w < 0.01, by its series: the next term, x^10 / 11, is below
+    // 1e-21 of the sum. The common case between neighbouring frames: no square root, no atan2.
+    const double r = 1 / q[0];
+    const double x2 = n2 * r * r;
+    f = 2 * r * (1 + x2 * (-1.0 / 3 + x2 * (1.0 / 5 + x2 * (-1.0 / 7 + x2 * (1.0 / 9)))));
+  } else {
+    const double n = std::sqrt(n2);
+    f = n > 0 ? 2 * std::atan2(n, q[0]) / n : 2 / q[0];
+  }
+  for (int i = 0; i < 3; ++i) v[i] = f * q[i + 1];
+}
+
 bool projected_quaternion(const double* m, double max_deviation, double q[4]) {
   const double* c0 = m;
   const double* c1 = m + 3;
@@ -197,7 +194,7 @@ bool projected_quaternion(const double* m, double max_deviation, double q[4]) {
     for (int i = 0; i < 9; ++i) x[i] = 0.5 * (x[i] + cof[i] * r);
   }
   // The steps leave X orthonormal to rounding (e -> e^2 / 8 from e < 1e-3).
-  quaternion_of_orthonormal(x, q);
+  shepperd_quaternion(x, q);
   return true;
 }
 
