@@ -6,6 +6,7 @@
 import * as THREE from 'three';
 import '../styles/reference.css';
 import { trailPath } from './trails.js';
+import { isFrameItem } from '../state/model.js';
 
 // A body's pose at its sample j into e (12 numbers: column-major R, then the origin, mm): Rot[] as
 // read; false where untracked or a value is not finite.
@@ -137,7 +138,7 @@ export function createReference({ store, container }) {
   let trailFrame = null;
 
   // The model's body or segment by id, name or label; null when there is none.
-  const find = (key) => store.model?.items.find((it) => (it.type === 'body' || it.type === 'segment') && (it.id === key || it.name === key || it.label === key)) ?? null;
+  const find = (key) => store.model?.items.find((it) => isFrameItem(it) && (it.id === key || it.name === key || it.label === key)) ?? null;
 
   function select(id) {
     const item = id ? find(id) : null;

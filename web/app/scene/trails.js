@@ -90,11 +90,12 @@ function plainLines(capacity) {
 // add, path and end.
 export function createTrails({ capacity, perItem, linewidth, disposables }) {
   if (linewidth > 1) perItem = Math.min(perItem, WIDE_SEGMENTS_PER_ITEM);
-  const lines = linewidth > 1 ? createWideSegments(Math.max(1, capacity), linewidth) : plainLines(Math.max(1, capacity));
+  const cap = Math.max(1, capacity);
+  const lines = linewidth > 1 ? createWideSegments(cap, linewidth) : plainLines(cap);
   disposables.push(lines.geometry, lines.material);
   const line = lines.object;
-  const exact = new Float64Array(Math.max(1, capacity) * 6); // the ends before Float32
-  const samples = new Int32Array(Math.max(1, capacity) * 2);
+  const exact = new Float64Array(cap * 6); // the ends before Float32
+  const samples = new Int32Array(cap * 2);
   const records = new Map(); // data -> { gen, first, count, times, ms, relative }
   const e = new Float64Array(12);
   let n = 0;

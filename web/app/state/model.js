@@ -153,6 +153,10 @@ function ownItems(items, file, prefix) {
   return items;
 }
 
+// Whether a model item can be the 3D view's reference frame (a pose per frame): a 6D body or a
+// skeleton segment.
+export const isFrameItem = (it) => it.type === 'body' || it.type === 'segment';
+
 const rateOf = (capture) => (Number.isFinite(capture.metadata?.frequency) ? capture.metadata.frequency : NaN);
 
 // capture: the time base's capture; source: { name, source[, sources] }; set: the openCaptures

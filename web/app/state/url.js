@@ -5,6 +5,7 @@ import { bytes, round } from '../format.js';
 import { fileHash } from './file-hash.js';
 import { isLocalFile, isUrl } from './source.js';
 import { plotParams } from '../plots/custom-series.js';
+import { isFrameItem } from './model.js';
 
 const WRITE_EVERY_MS = 250;
 const QUANTITY_CODE = { position: 'p', angles: 'a', residual: 'r', values: 'v' };
@@ -113,7 +114,7 @@ function currentView(store, playhead, { demoHref, fileId, derived, present, plot
   v.derived = derived;
   v.present = present;
   v.mesh = store.settings.meshLinks;
-  v.ref = m.items.find((it) => (it.type === 'body' || it.type === 'segment') && it.id === store.settings.referenceFrame)?.name;
+  v.ref = m.items.find((it) => isFrameItem(it) && it.id === store.settings.referenceFrame)?.name;
   v.plots = plots;
   return v;
 }
@@ -140,7 +141,7 @@ function applyView(v, store, playhead, deriver, custom) {
   }
   if (v.cam) store.setCamera(v.cam, 'url');
   if (v.mesh) store.set('meshLinks', v.mesh);
-  if (v.ref) store.set('referenceFrame', m.items.find((it) => (it.type === 'body' || it.type === 'segment') && it.name === v.ref)?.id ?? '');
+  if (v.ref) store.set('referenceFrame', m.items.find((it) => isFrameItem(it) && it.name === v.ref)?.id ?? '');
   for (const spec of v.derived ?? []) deriver.add(spec, { reveal: false }).catch(() => null);
   if (v.plots) custom?.restore(v.plots);
 }

@@ -4,6 +4,7 @@
 // frame" (or back to the lab). Names are file text: set as textContent only.
 import { el } from '../dom.js';
 import '../styles/reference.css';
+import { isFrameItem } from '../state/model.js';
 
 const POINT_TYPES = ['body', 'segment', 'marker'];
 
@@ -47,7 +48,7 @@ export function createPickActions(container, { store, scene, deriver }) {
       const b = button(`Distance ${before.label} – ${item.label}`, () => deriver.add(`distance:${before.name}:${item.name}`).catch(() => null));
       b.dataset.action = 'distance';
     }
-    if ((item.type === 'body' || item.type === 'segment') && scene.setReferenceFrame) {
+    if (isFrameItem(item) && scene.setReferenceFrame) {
       const isRef = store.settings.referenceFrame === item.id;
       const b = button(isRef ? 'Back to the lab frame' : 'Use as reference frame', () => scene.setReferenceFrame(isRef ? null : item.id));
       b.dataset.action = 'reference';
