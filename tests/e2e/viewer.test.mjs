@@ -460,7 +460,9 @@ test('playback runs in real time at the chosen speed and loops', async (ctx) => 
       const seen = [];
       await new Promise((ok) => {
         const f = (now) => {
-          seen.push({ wall: (now - t0) / 1000, time: window.viewer.state().time - 1 });
+          // A frame's timestamp is when the frame began, which can be before play() was called
+          // when the frame was already under way: the playhead then shows the start, as here.
+          seen.push({ wall: Math.max(0, now - t0) / 1000, time: window.viewer.state().time - 1 });
           if (now - t0 < 1500 || seen.length < 4) requestAnimationFrame(f);
           else ok();
         };
