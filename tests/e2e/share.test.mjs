@@ -92,13 +92,22 @@ test('share link: time, range, speed, loop, channels and camera survive a new pa
   assert.deepEqual(page2.problems, []);
 });
 
-test('share link: playing never adds history entries, and the hash follows the time', async (ctx) => {
+test('share link: playing never adds history entries, rewrites the address only every 2 s, and the hash follows the time on pause', async (ctx) => {
   const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 } });
   ctx.cleanup = () => context.close();
   const page = await newPage(ctx, context, ctx.baseUrl);
   const h0 = await page.evaluate(() => history.length);
-  await page.evaluate(() => window.viewer.play());
-  await page.waitForTimeout(1500);
+  await page.waitForTimeout(400); // the address written after the open
+  // Each rewrite is a same-document navigation (the page's icon is fetched again): counted.
+  await page.evaluate(() => {
+    window.__writes = [];
+    const replace = history.replaceState.bind(history);
+    history.replaceState = (...a) => (window.__writes.push(performance.now()), replace(...a));
+    window.viewer.play();
+  });
+  await page.waitForTimeout(2500);
+  const writes = await page.evaluate(() => window.__writes.length);
+  assert.ok(writes <= 2, `the address was rewritten ${writes} times in 2.5 s of playing`);
   await page.evaluate(() => window.viewer.pause());
   await page.waitForTimeout(400);
   assert.equal(await page.evaluate(() => history.length), h0);

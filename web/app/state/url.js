@@ -8,6 +8,7 @@ import { plotParams } from '../plots/custom-series.js';
 import { isFrameItem } from './model.js';
 
 const WRITE_EVERY_MS = 250;
+const WRITE_PLAYING_MS = 2000;
 const QUANTITY_CODE = { position: 'p', angles: 'a', residual: 'r', values: 'v' };
 
 // The hash, as encodeView writes it and decodeView reads it:
@@ -155,6 +156,7 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
   let pending = hasView(initial) || initial.file ? initial : null;
   let fileId = null; // { name, size, hash } of the open local file
   let timer = 0;
+  let due = 0; // when the pending write runs
   let suspended = !!initial.file; // keep a local-file link in the address bar until it is answered
 
   const current = () => currentView(store, playhead, { demoHref, fileId, derived: deriver.specs, present: presenting(), plots: custom?.params });
@@ -167,8 +169,15 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
     const hash = `#${encodeView(v)}`;
     if (hash !== location.hash) history.replaceState(history.state, '', hash);
   }
+  // While playing the time changes every frame: the address follows every WRITE_PLAYING_MS
+  // (each write is a same-document navigation, which reloads the page's icon), and at once on pause.
   function schedule() {
-    if (!timer && !suspended) timer = setTimeout(write, WRITE_EVERY_MS);
+    if (suspended) return;
+    const at = performance.now() + (playhead.playing ? WRITE_PLAYING_MS : WRITE_EVERY_MS);
+    if (timer && due <= at) return;
+    clearTimeout(timer);
+    due = at;
+    timer = setTimeout(write, at - performance.now());
   }
 
   const apply = (v) => applyView(v, store, playhead, deriver, custom);
