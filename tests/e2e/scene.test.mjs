@@ -228,10 +228,9 @@ test('scene: a body\'s trail is drawn through where the body was (wide lines, no
   assert.deepEqual(page.problems, []);
 });
 
-test('scene: a second open compiles no shader', async (ctx) => {
-  const page = await openPage(ctx);
-  const first = await page.evaluate(() => window.viewer.sceneStats().programs);
-  await page.evaluate(() => {
+// Counts the shaders compiled from now on in window.__compiled.
+const countCompiles = (page) =>
+  page.evaluate(() => {
     window.__compiled = 0;
     const real = WebGL2RenderingContext.prototype.compileShader;
     WebGL2RenderingContext.prototype.compileShader = function (s) {
@@ -239,10 +238,36 @@ test('scene: a second open compiles no shader', async (ctx) => {
       return real.call(this, s);
     };
   });
+const frames2 = (page) => page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+const warmed = (page) => page.waitForFunction(() => window.viewer.sceneStats().warm, null, { timeout: 20_000 });
+
+test('scene: a second open compiles no shader', async (ctx) => {
+  const page = await openPage(ctx);
+  await warmed(page);
+  const first = await page.evaluate(() => window.viewer.sceneStats().programs);
+  await countCompiles(page);
   await page.evaluate(() => window.viewer.load('./demo/gimbal-aircraft_6D.tsv'));
   await page.waitForTimeout(300);
   const after = await page.evaluate(() => ({ compiled: window.__compiled, programs: window.viewer.sceneStats().programs }));
   assert.equal(after.compiled, 0, `shaders compiled by the second open: ${after.compiled}`);
   assert.equal(after.programs, first);
+  assert.deepEqual(page.problems, []);
+});
+
+test('scene: once the page is idle after the demo, the first open of markers, a skeleton or force plates compiles no shader', async (ctx) => {
+  const page = await openPage(ctx);
+  await warmed(page);
+  const ids = await page.evaluate(() => window.viewer.sceneStats().programIds);
+  await countCompiles(page);
+  for (const f of ['samples/qtm-3d-2014-two-markers.tsv', 'fixtures/skeleton.tsv', 'fixtures/force.tsv']) {
+    const before = await page.evaluate(() => JSON.stringify(window.viewer.summary()));
+    await page.setInputFiles('#file-input', join(ctx.root, 'tests/data', f));
+    await page.waitForFunction((b) => document.body.dataset.state === 'ready' && JSON.stringify(window.viewer.summary()) !== b, before, { timeout: 30_000 });
+    await frames2(page);
+    const s = await page.evaluate(() => ({ compiled: window.__compiled, ids: window.viewer.sceneStats().programIds, calls: window.viewer.sceneStats().calls }));
+    assert.ok(s.calls > 0, `${f}: nothing drawn`);
+    assert.equal(s.compiled, 0, `${f}: ${s.compiled} shaders compiled`);
+    assert.deepEqual(s.ids.filter((id) => !ids.includes(id)), [], `${f}: new programs`);
+  }
   assert.deepEqual(page.problems, []);
 });

@@ -14,6 +14,7 @@ import { circleTexture, GLYPHS } from './shapes.js';
 import { unavailableScene } from './unavailable.js';
 import { createVideoFrames } from './video-frames.js';
 import { createView } from './view.js';
+import { warmPrograms } from './warm-up.js';
 import { onThemeChange } from '../theme.js';
 
 const DEFAULT_SCALE = { step: 100, major: 500 };
@@ -79,6 +80,19 @@ export function createScene(container, { store, playhead, onNotice, comparison =
     update(playhead.index);
     const links = store.settings.meshLinks;
     if (links?.length) attachLinks(links);
+    warmSoon();
+  }
+
+  // Once, when the page is next idle after the first capture is drawn (scene/warm-up.js).
+  let warm = null; // the warm-up's content, kept for its programs; false while waiting
+  function warmSoon() {
+    if (warm !== null) return;
+    warm = false;
+    const idle = window.requestIdleCallback ?? ((f) => setTimeout(f, 500));
+    idle(() => {
+      warm = warmPrograms(view, { dotTexture });
+      view.render(); // in the same task: only this drawing is ever shown
+    }, { timeout: 3000 });
   }
 
   // The compared capture's ghosts at frame i, in the view's frame (a body's, where one is chosen).
@@ -185,7 +199,7 @@ export function createScene(container, { store, playhead, onNotice, comparison =
     },
     trailPath: (id) => reference.trailPath(id),
     // What is drawn: programs and draw calls (view.stats), glyphs, marker colours, trail segments.
-    stats: () => ({ ...view.stats(), ...(content?.describe() ?? {}) }),
+    stats: () => ({ ...view.stats(), warm: !!warm, ...(content?.describe() ?? {}) }),
     snapshot: view.snapshot,
     captureStream: view.captureStream,
     // Frames drawn now at width x height for the video export (scene/video-frames.js).
@@ -204,6 +218,7 @@ export function createScene(container, { store, playhead, onNotice, comparison =
       offCamera();
       ghost?.dispose();
       clear();
+      if (warm) warm.dispose();
       dotTexture.dispose();
       view.dispose();
     },

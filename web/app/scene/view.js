@@ -130,9 +130,11 @@ export function createView(container, { afterRender }) {
     resize,
     dispose,
     snapshot: (scale = 1) => snapshot(renderer, render, scale),
-    // Shader programs alive, draw calls and triangles of the last render, antialiasing.
+    // Shader programs alive (and their ids, which grow with each program made), draw calls and
+    // triangles of the last render, antialiasing.
     stats: () => ({
       programs: renderer.info.programs?.length ?? 0,
+      programIds: renderer.info.programs?.map((p) => p.id) ?? [],
       calls: renderer.info.render.calls,
       triangles: renderer.info.render.triangles,
       antialias: renderer.getContextAttributes()?.antialias ?? null,
