@@ -81,7 +81,13 @@ async function viewer(browser, base, file, trail) {
   const programsFirst = (await page.evaluate(() => window.viewer.sceneStats?.()))?.programs ?? null;
   let open = null;
   let interactive = null;
+  let programsMade = null;
   if (file) {
+    // As a user opens a file: once the page is idle after its first capture (it has made every
+    // kind's shader programs then, scene/warm-up.js), 500 ms later.
+    await page.waitForFunction(() => window.viewer.sceneStats?.()?.warm !== false, null, { timeout: 30_000 });
+    await page.waitForTimeout(500);
+    const idsBefore = (await page.evaluate(() => window.viewer.sceneStats?.()))?.programIds ?? [];
     // In the page: from the input's change event to ready with the new capture (its summary
     // differs from the one open before), and to the first animation frame after it that came
     // within 50 ms of the one before.
@@ -106,6 +112,8 @@ async function viewer(browser, base, file, trail) {
     await page.setInputFiles('#file-input', file);
     ({ open, interactive } = await page.evaluate(() => window.__open));
     await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 300_000, polling: 20 });
+    const idsAfter = (await page.evaluate(() => window.viewer.sceneStats?.()))?.programIds ?? [];
+    programsMade = idsAfter.filter((id) => !idsBefore.includes(id)).length;
   }
   const after = await frames(page, 1000); // the first second after ready: any freeze shows here
   const stats = await page.evaluate(() => window.viewer.sceneStats?.() ?? null);
@@ -142,7 +150,7 @@ async function viewer(browser, base, file, trail) {
     return { w: c.clientWidth, h: c.clientHeight };
   });
   await page.close();
-  return { fps: median(runs.map((x) => x.fps)), longest: median(runs.map((x) => x.longest)), cost: medianCost(runs), zoom: median(zooms), open, interactive, afterLongest: after.longest, programsFirst, stats, size };
+  return { fps: median(runs.map((x) => x.fps)), longest: median(runs.map((x) => x.longest)), cost: medianCost(runs), zoom: median(zooms), open, interactive, afterLongest: after.longest, programsFirst, programsMade, stats, size };
 }
 
 async function main() {
@@ -167,7 +175,7 @@ async function main() {
       console.log(
         `${labels[name].padEnd(30)} ${f2(v.fps).padStart(6)} fps (floor ${f2(fl.fps)}, ratio ${f2(v.fps / fl.fps)})` +
           `  longest ${f0(v.longest)} ms (floor ${f0(fl.longest)})  zoom ${f0(v.zoom)} ms` +
-          (v.open != null ? `  open ${f2(v.open)} s, interactive ${f2(v.interactive)} s, longest frame after ${f0(v.afterLongest)} ms` : '') +
+          (v.open != null ? `  open ${f2(v.open)} s, interactive ${f2(v.interactive)} s, longest frame after ${f0(v.afterLongest)} ms, programs made by the open ${v.programsMade}` : '') +
           (v.stats ? `  programs ${v.programsFirst}->${v.stats.programs}, draw calls ${v.stats.calls}` : '') +
           `  canvas ${v.size.w}x${v.size.h}`,
       );

@@ -85,6 +85,49 @@ test('plots: every plot canvas is drawn by the CPU (willReadFrequently), custom 
   assert.deepEqual(page.problems, []);
 });
 
+test('plots: Ctrl+wheel zooms every plot about the pointer, a horizontal or Shift wheel pans, a plain wheel scrolls the list; the link keeps the range', async (ctx) => {
+  const { page } = await open(ctx);
+  const span = await page.evaluate(() => (window.viewer.seek(1e9), window.viewer.state().time)); // the demo starts at 0 s
+  const box = await page.locator('.plot-card .u-over').first().boundingBox();
+  const timeAt = (f, r) => r[0] + f * (r[1] - r[0]);
+  // Zoom in about 30 % across the plot: that time stays 30 % across.
+  await page.mouse.move(box.x + box.width * 0.3, box.y + box.height / 2);
+  const before = [0, span];
+  const at = timeAt(0.3, before);
+  await page.keyboard.down('Control');
+  await page.mouse.wheel(0, -300);
+  await page.keyboard.up('Control');
+  await page.waitForFunction(() => window.viewer.state().range !== null);
+  const zoomed = (await state(page)).range;
+  const want = Math.exp(-300 * 0.002) * span;
+  assert.ok(Math.abs(zoomed[1] - zoomed[0] - want) < 0.02 * span, `zoomed to ${JSON.stringify(zoomed)}, width ${want} expected`);
+  assert.ok(Math.abs((at - zoomed[0]) / (zoomed[1] - zoomed[0]) - 0.3) < 0.01, `the pointer's time moved: ${JSON.stringify(zoomed)}`);
+  assert.equal((await state(page)).loop, true, 'a first range turns Loop on, as a drag zoom');
+  // Pan right by a horizontal wheel of a tenth of the plot's width: a tenth of the range later.
+  await page.mouse.wheel(box.width / 10, 0);
+  await page.waitForFunction((z) => window.viewer.state().range[0] !== z[0], zoomed);
+  const panned = (await state(page)).range;
+  const w = zoomed[1] - zoomed[0];
+  assert.ok(Math.abs(panned[0] - (zoomed[0] + w / 10)) < 0.01 * w && Math.abs(panned[1] - panned[0] - w) < 1e-6 * span, `panned to ${JSON.stringify(panned)} from ${JSON.stringify(zoomed)}`);
+  // Shift+wheel pans back (left), and never past the start.
+  await page.keyboard.down('Shift');
+  await page.mouse.wheel(0, -box.width * 20);
+  await page.keyboard.up('Shift');
+  await page.waitForFunction(() => window.viewer.state().range[0] === 0);
+  const start = (await state(page)).range;
+  assert.ok(Math.abs(start[1] - w) < 1e-6 * span, `the width changed at the start: ${JSON.stringify(start)}`);
+  // A plain wheel scrolls the plot list, the range stays.
+  const scrolled = await page.evaluate(() => document.querySelector('#panel-plots').scrollTop);
+  await page.mouse.wheel(0, 200);
+  await page.waitForTimeout(300);
+  assert.deepEqual((await state(page)).range, start);
+  assert.ok((await page.evaluate(() => document.querySelector('#panel-plots').scrollTop)) > scrolled, 'the list did not scroll');
+  // The link keeps the range.
+  const link = await page.evaluate(() => window.viewer.link());
+  assert.ok(new URLSearchParams(link.split('#')[1]).get('range')?.startsWith('0,'), link);
+  assert.deepEqual(page.problems, []);
+});
+
 test('plots: a plot of four markers\' X built in the Channels tab: 4 series with the file\'s values; hover; the link reopens it; PNG', async (ctx) => {
   const { context, page } = await open(ctx, { downloads: true });
   await choose(page, join(ctx.root, SAMPLE));

@@ -10,6 +10,7 @@ import { buildPlotData } from './decimate.js';
 import { PLOT_AREA_INSET_PX, plotOptions } from './options.js';
 import { eventsPlugin, hoverPlugin, playheadPlugin, rangeSelectPlugin } from './plugins.js';
 import { attachPointer } from './pointer.js';
+import { attachWheel } from './wheel.js';
 
 const NULL_EXPAND = 2; // uPlot.join: a gap stays a gap between another file's samples
 
@@ -97,6 +98,7 @@ export function createCustomPlot(group, { model, playhead, range, hover, onRemov
           hover.show(playhead.index, false);
         },
       });
+      attachWheel(u, playhead); // Ctrl+wheel zooms, a horizontal wheel pans
       plot.showAt(baseTime[playhead.index], false);
     },
     resize(w) {

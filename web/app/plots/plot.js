@@ -7,6 +7,7 @@ import { buildPlotData } from './decimate.js';
 import { PLOT_AREA_INSET_PX, plotOptions } from './options.js';
 import { eventsPlugin, hoverPlugin, playheadPlugin, rangeSelectPlugin } from './plugins.js';
 import { attachPointer } from './pointer.js';
+import { attachWheel } from './wheel.js';
 
 // capture: the open capture; range(): the shown time range; hover: { plot, show(index, hover) },
 // shared by the plots (which one is under the pointer, and how to show values on all of them);
@@ -51,6 +52,7 @@ export function createPlot(group, { capture, playhead, range, hover, onRemove = 
           hover.show(playhead.index, false);
         },
       });
+      attachWheel(u, playhead); // Ctrl+wheel zooms, a horizontal wheel pans
       card.showValues(playhead.index, false);
     },
     // A new width (the panel was resized); nothing for a change under 2 px.

@@ -171,13 +171,14 @@ export function createPlayhead() {
     },
     // The range that playback loops over and the plots show; null for the whole capture. A range
     // turns the loop on; clearing it gives the loop back as it was before (or as the user set it).
-    setRange(r) {
+    // keepLoop: a range that replaces a range leaves Loop as it is (a wheel's zoom or pan).
+    setRange(r, { keepLoop = false } = {}) {
       if (r && !(r[1] > r[0])) r = null;
       const full = r && r[0] <= first() && r[1] >= lastTime();
       const next = r && !full ? [r[0], r[1]] : null;
       if (next) {
         if (loopBeforeRange === null) loopBeforeRange = loop;
-        loop = true;
+        if (!(keepLoop && range)) loop = true;
       } else if (range && loopBeforeRange !== null) {
         loop = loopBeforeRange;
         loopBeforeRange = null;

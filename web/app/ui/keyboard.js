@@ -18,7 +18,7 @@ export const SHORTCUTS = [
 export const GESTURES = [
   ['3D view', 'Drag to orbit, right-drag or two fingers to pan, wheel or pinch to zoom, double-click to frame'],
   ['3D view', 'Point at a body or marker for its name and position; click or tap it to plot it'],
-  ['Plot', 'Click to seek, drag to zoom a time range (Loop turns on: playback loops over it), double-click to reset'],
+  ['Plot', 'Click to seek, drag or Ctrl+wheel (pinch) to zoom a time range (Loop turns on: playback loops over it), Shift+wheel or a sideways swipe to pan it, double-click to reset'],
   ['Plot', 'Point at it for the time of the values in the headers'],
   ['Plot', 'Shift-drag, or drag with a finger, to scrub'],
   ['Timeline', 'Click or drag to scrub; the red marks are gaps (frames without tracking)'],
