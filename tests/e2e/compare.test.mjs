@@ -115,6 +115,35 @@ test('compare: a trial aligned by an event draws its ghosts at the aligned time,
   assert.deepEqual(page.problems, []);
 });
 
+test('compare: pointing at a matched ghost offers its match\'s plot and a click shows it; an unmatched ghost says it is not in the open capture and a click does nothing', async (ctx) => {
+  const { page } = await openPair(ctx);
+  await seekTo(page, 0.5);
+  const tipAt = async (id) => {
+    const p = await page.evaluate((i) => window.viewer.screenPoint(i), id);
+    assert.ok(p, `${id} is drawn`);
+    await page.mouse.move(p.x, p.y);
+    await page.waitForFunction(() => !document.querySelector('.scene-tip').hidden);
+    return { p, text: await page.evaluate(() => document.querySelector('.scene-tip').textContent) };
+  };
+  const stray = await tipAt('cmp:m3');
+  assert.match(stray.text, /Stray \(compared\)/);
+  assert.match(stray.text, /not in the open capture/);
+  const before = await page.evaluate(() => ({ plots: window.viewer.state().plots, visible: JSON.stringify(window.viewer.state().visible) }));
+  await page.mouse.click(stray.p.x, stray.p.y);
+  await page.waitForTimeout(300);
+  const after = await page.evaluate(() => ({ plots: window.viewer.state().plots, visible: JSON.stringify(window.viewer.state().visible) }));
+  assert.deepEqual(after, before, 'a click on an unmatched ghost changed the plots');
+  // WandTip's ghost: its match's position plot, shown by a click when hidden.
+  await page.evaluate(() => window.viewer.setVisible('WandTip', 'position', false));
+  assert.equal((await page.evaluate(() => window.viewer.state().visible)).WandTip.position, false);
+  const tip = await tipAt('cmp:m0');
+  assert.match(tip.text, /WandTip \(compared\)/);
+  assert.match(tip.text, /click to plot/);
+  await page.mouse.click(tip.p.x, tip.p.y);
+  await page.waitForFunction(() => window.viewer.state().visible.WandTip.position === true);
+  assert.deepEqual(page.problems, []);
+});
+
 test('compare: matching plots get the compared series dashed, shifted by the alignment; the offset control moves them', async (ctx) => {
   const { page } = await openPair(ctx);
   const b6 = table(ctx, B[1]);

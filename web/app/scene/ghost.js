@@ -12,14 +12,14 @@ export const GHOST_OPACITY = 0.5;
 const GHOST_SETTINGS = { labels: false, trailSeconds: 0, selected: '', follow: '' };
 
 // The ghost items of one compared file: ids 'cmp:<id>', labels marked, the match's colour, and
-// a click on one reveals its match's plot (picking.js pickGroup).
+// a click on one reveals its match's plot (picking.js pickGroup); an unmatched one has none.
 function ghostItems(cmp, file) {
   const matchOf = new Map(cmp.matches.map((m) => [m.cmp, m.main]));
   return cmp.model.items
     .filter((it) => it.file === file && ['body', 'marker', 'segment'].includes(it.type))
     .map((it) => {
       const main = matchOf.get(it);
-      return { ...it, id: `cmp:${it.id}`, label: `${it.label} (compared)`, color: main?.color ?? it.color, pickGroup: main ? `${main.id}:position` : `${it.id}:none` };
+      return { ...it, id: `cmp:${it.id}`, label: `${it.label} (compared)`, color: main?.color ?? it.color, pickGroup: main ? `${main.id}:position` : null };
     });
 }
 

@@ -11,7 +11,8 @@ const CLICK_MAX_MS = 600;
 
 const mm = (v) => fixed(v, 1, '', '–');
 
-// The tooltip: name (user text: never HTML), position in mm, and a hint where it is not plotted.
+// The tooltip: name (user text: never HTML), position in mm, and a hint where it is not plotted
+// (or, for a compared item with no match, that it has no plot here).
 function createTip(container) {
   const tip = document.createElement('div');
   tip.className = 'scene-tip';
@@ -28,8 +29,9 @@ function createTip(container) {
     show(hovered, plotted, width) {
       name.textContent = hovered.item.label;
       pos.textContent = `${mm(hovered.x)}, ${mm(hovered.y)}, ${mm(hovered.z)} mm${hovered.ghost ? ', last seen' : ''}`;
-      hint.textContent = plotted ? '' : 'click to plot';
-      hint.hidden = plotted;
+      const none = pickGroup(hovered.item) === null;
+      hint.textContent = none ? 'not in the open capture' : plotted ? '' : 'click to plot';
+      hint.hidden = plotted && !none;
       tip.hidden = false;
       const x = Math.min(hovered.sx + 14, width - tip.offsetWidth - 4);
       const y = Math.max(4, hovered.sy - tip.offsetHeight - 10);
@@ -38,8 +40,9 @@ function createTip(container) {
   };
 }
 
-// The plot group a click on an item shows: its own pickGroup (a force plate's force), else its position.
-const pickGroup = (item) => item.pickGroup ?? `${item.id}:position`;
+// The plot group a click on an item shows: its own pickGroup (a force plate's force), else its
+// position; null for an item with no plot (a compared item that matches none of the open capture's).
+const pickGroup = (item) => (item.pickGroup === undefined ? `${item.id}:position` : item.pickGroup);
 
 // toScreen(x, y, z): a world point's position in canvas pixels ({ sx, sy }), null behind the camera.
 function projector(camera, width, height) {
@@ -116,7 +119,7 @@ export function createPicker(container, view, { store, pickables }) {
     if (!click) return;
     pointer = { ...at, radius: radiusFor(e) };
     showTip();
-    if (hovered) {
+    if (hovered && pickGroup(hovered.item) !== null) {
       store.set('selected', hovered.item.id); // highlighted in the view (markers.js)
       store.reveal(pickGroup(hovered.item));
       showTip(); // the hint goes: it is plotted now
