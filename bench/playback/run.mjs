@@ -3,7 +3,7 @@
 // software WebGL at 1280x800 playing the demo, a 45 KB export just opened, a 10-body 200 MB
 // capture with 10 s trails, 50 bodies and 200 markers with trails; beside a plain three.js scene
 // of the same canvas size (floor.html) measured in the same run. Prints medians of RUNS runs and
-// ratios to the floor: frames per second, the longest frame, a plot zoom's time, time to open and
+// ratios to the floor: frames per second, the longest frame, a plot zoom's and pan's time, time to open and
 // shader programs.
 //   node bench/playback/run.mjs [--dev] [--runs N] [--mb 200] [--only demo,small,big,many,markers] [--tree DIR]
 // --tree serves the viewer of another checkout (an older revision, for A/B) with this one's data.
@@ -145,12 +145,29 @@ async function viewer(browser, base, file, trail) {
     );
     await page.evaluate(() => window.viewer.setRange(null));
   }
+  // A pan of the zoomed range: a horizontal wheel over the first plot (plots/wheel.js).
+  await page.evaluate(() => window.viewer.setRange(1, 2));
+  const pans = [];
+  for (let r = 0; r < RUNS; r++) {
+    pans.push(
+      await page.evaluate(
+        () =>
+          new Promise((ok) => {
+            const over = document.querySelector('.plot-card .u-over');
+            const t0 = performance.now();
+            over.dispatchEvent(new WheelEvent('wheel', { deltaX: over.clientWidth / 10, bubbles: true, cancelable: true }));
+            requestAnimationFrame(() => requestAnimationFrame(() => ok(performance.now() - t0)));
+          }),
+      ),
+    );
+  }
+  await page.evaluate(() => window.viewer.setRange(null));
   const size = await page.evaluate(() => {
     const c = document.querySelector('.scene-canvas');
     return { w: c.clientWidth, h: c.clientHeight };
   });
   await page.close();
-  return { fps: median(runs.map((x) => x.fps)), longest: median(runs.map((x) => x.longest)), cost: medianCost(runs), zoom: median(zooms), open, interactive, afterLongest: after.longest, programsFirst, programsMade, stats, size };
+  return { fps: median(runs.map((x) => x.fps)), longest: median(runs.map((x) => x.longest)), cost: medianCost(runs), zoom: median(zooms), pan: median(pans), open, interactive, afterLongest: after.longest, programsFirst, programsMade, stats, size };
 }
 
 async function main() {
@@ -174,7 +191,7 @@ async function main() {
       const fl = await floor(browser, server.url, v.size);
       console.log(
         `${labels[name].padEnd(30)} ${f2(v.fps).padStart(6)} fps (floor ${f2(fl.fps)}, ratio ${f2(v.fps / fl.fps)})` +
-          `  longest ${f0(v.longest)} ms (floor ${f0(fl.longest)})  zoom ${f0(v.zoom)} ms` +
+          `  longest ${f0(v.longest)} ms (floor ${f0(fl.longest)})  zoom ${f0(v.zoom)} ms, pan ${f0(v.pan)} ms` +
           (v.open != null ? `  open ${f2(v.open)} s, interactive ${f2(v.interactive)} s, longest frame after ${f0(v.afterLongest)} ms, programs made by the open ${v.programsMade}` : '') +
           (v.stats ? `  programs ${v.programsFirst}->${v.stats.programs}, draw calls ${v.stats.calls}` : '') +
           `  canvas ${v.size.w}x${v.size.h}`,
