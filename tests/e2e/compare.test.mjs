@@ -32,9 +32,12 @@ function nearestRow(rows, t) {
   return t < rows[0][1] - half || t > rows[rows.length - 1][1] + half ? null : best;
 }
 
-async function openPage(ctx) {
-  const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 }, serviceWorkers: 'block' });
-  ctx.cleanup = () => context.close();
+// A page with the fixtures served at hosted/; url: a link to open (the page's own context).
+async function openPage(ctx, { url = ctx.baseUrl, context = null } = {}) {
+  if (!context) {
+    context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 }, serviceWorkers: 'block' });
+    ctx.cleanup = () => context.close();
+  }
   const page = await context.newPage();
   page.problems = [];
   page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
@@ -46,7 +49,7 @@ async function openPage(ctx) {
       r.fulfill({ status: 404, body: 'not found' });
     }
   });
-  await page.goto(ctx.baseUrl);
+  await page.goto(url);
   await page.waitForFunction(() => ['ready', 'error'].includes(document.body.dataset.state), null, { timeout: 30_000 });
   return page;
 }
@@ -142,6 +145,48 @@ test('compare: pointing at a matched ghost offers its match\'s plot and a click 
   await page.mouse.click(tip.p.x, tip.p.y);
   await page.waitForFunction(() => window.viewer.state().visible.WandTip.position === true);
   assert.deepEqual(page.problems, []);
+});
+
+test('compare: Copy link keeps the comparison: a new page compares the same trial, aligned by the same event, then by the offset typed', async (ctx) => {
+  const { page, s } = await openPair(ctx);
+  const c = await page.evaluate(() => window.viewer.comparison());
+  const link = await page.evaluate(() => window.viewer.link());
+  const q = new URLSearchParams(link.split('#')[1]);
+  assert.deepEqual(q.getAll('cmp').map((u) => u.split('/').pop()), B);
+  assert.equal(q.get('align'), 'event:Hit');
+  const again = await openPage(ctx, { url: link, context: page.context() });
+  await again.waitForFunction(() => window.viewer.comparison() !== null, null, { timeout: 30_000 });
+  const c2 = await again.evaluate(() => window.viewer.comparison());
+  assert.deepEqual([c2.name, c2.align, c2.offset, c2.unmatched], [c.name, c.align, c.offset, c.unmatched]);
+  assert.deepEqual((await again.evaluate(() => window.viewer.summary())).comparison.files.map((f) => f.name), s.comparison.files.map((f) => f.name));
+  await seekTo(again, 0.5);
+  await seekTo(page, 0.5);
+  near(await again.evaluate(() => window.viewer.screenPoint('cmp:f1.b0')), await page.evaluate(() => window.viewer.screenPoint('cmp:f1.b0')), 'the ghost in the new page');
+  // An offset typed in the bar: the link carries it instead of the event.
+  await page.fill('.compare-offset', '0.1');
+  await page.waitForFunction(() => window.viewer.comparison().offset === 0.1);
+  const link2 = await page.evaluate(() => window.viewer.link());
+  assert.equal(new URLSearchParams(link2.split('#')[1]).get('cmpoff'), '0.1');
+  const third = await openPage(ctx, { url: link2, context: page.context() });
+  await third.waitForFunction(() => window.viewer.comparison()?.offset === 0.1, null, { timeout: 30_000 });
+  // Closed: the link compares nothing.
+  await page.click('.compare-close');
+  await page.waitForFunction(() => window.viewer.comparison() === null);
+  assert.equal(new URLSearchParams((await page.evaluate(() => window.viewer.link())).split('#')[1]).has('cmp'), false);
+  for (const p of [page, again, third]) assert.deepEqual(p.problems, []);
+});
+
+test('compare: a link that compared a local file names it and asks for it', async (ctx) => {
+  const page = await openPage(ctx);
+  await page.setInputFiles('#compare-input', join(ctx.root, DIR, B[0]));
+  await page.waitForFunction(() => window.viewer.comparison() !== null, null, { timeout: 30_000 });
+  const link = await page.evaluate(() => window.viewer.link());
+  assert.equal(new URLSearchParams(link.split('#')[1]).get('cmpfile'), B[0]);
+  const again = await openPage(ctx, { url: link, context: page.context() });
+  await again.waitForFunction(() => !document.querySelector('#notice').hidden, null, { timeout: 30_000 });
+  assert.match((await again.textContent('#notice')).replace(/\s+/g, ' '), /This link compared reach_02\.tsv Drop that file with Shift held/);
+  assert.equal(await again.evaluate(() => window.viewer.comparison()), null);
+  for (const p of [page, again]) assert.deepEqual(p.problems, []);
 });
 
 test('compare: matching plots get the compared series dashed, shifted by the alignment; the offset control moves them', async (ctx) => {

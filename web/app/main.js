@@ -73,7 +73,8 @@ const presentation = createPresentation({
   plotsPanel: $('#panel-plots'),
   onChange: () => urlState.update(),
 });
-const urlState = createUrlState({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on, custom });
+const compareLink = { state: comparison, open: (src, o) => compareUi.open(src, o) }; // compareUi: made below, called later
+const urlState = createUrlState({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on, custom, compare: compareLink });
 if (urlState.presentRequested) presentation.set(true); // a link cannot go fullscreen: no gesture
 const exporter = createExport({ button: $('#export-button'), menu: $('#export-menu'), store, playhead, scene, plots, toast, notice });
 installShare($('#share-button'), { urlState, toast });

@@ -114,7 +114,7 @@ function matchItems(main, cmp) {
 
 export function createComparison({ store }) {
   const hub = createHub();
-  let current = null; // { model, align, offset, scale, pivot, matches, unmatched, name }
+  let current = null; // { model, sources, align, offset, scale, pivot, matches, unmatched, name }
   let job = 0;
   let filled = new Map(); // group id + series label -> { out, times, values, cmpTimes, tracked }: refilled on offset
 
@@ -147,7 +147,8 @@ export function createComparison({ store }) {
     if (mine !== job || store.model !== main) throw Object.assign(new Error('Superseded by a newer open.'), { name: 'AbortError' });
     const map = alignment(main, model, align);
     filled = new Map();
-    current = { model, align: alignOf(align), ...map, name: model.source?.name ?? 'capture', ...matchItems(main, model) };
+    const sources = [].concat(source).map(abs); // URLs as absolute addresses, or Files (for the link)
+    current = { model, sources, align: alignOf(align), ...map, name: model.source?.name ?? 'capture', ...matchItems(main, model) };
     hub.emit('change', current);
     return current;
   }
@@ -262,7 +263,7 @@ export function createComparison({ store }) {
       const { name, align, offset, scale } = current;
       return { name, align, offset, scale, matched: labels(current.matches.map((m) => m.main)), unmatched: labels(current.unmatched), differences: differences(range) };
     },
-    // The open comparison ({ model, align, offset, matches, unmatched, name }) or null.
+    // The open comparison ({ model, sources, align, offset, matches, unmatched, name }) or null.
     get current() {
       return current;
     },

@@ -6,6 +6,7 @@ import { fileHash } from './file-hash.js';
 import { isLocalFile, isUrl } from './source.js';
 import { plotParams } from '../plots/custom-series.js';
 import { isFrameItem } from './model.js';
+import { applyCompare, compareView, decodeCompare, encodeCompare } from './url-compare.js';
 
 const WRITE_EVERY_MS = 250;
 const WRITE_PLAYING_MS = 2000;
@@ -25,6 +26,7 @@ const QUANTITY_CODE = { position: 'p', angles: 'a', residual: 'r', values: 'v' }
 //   &mesh=BODY:URL               a mesh drawn for body BODY (scene/mesh.js); may repeat
 //   &ref=BODY                    the 3D view seen from body (or segment) BODY's frame (scene/reference.js)
 //   &plot=m0:x,m1:x              a custom plot's series (plots/custom-series.js); one per plot
+//   &cmp=…&align=…&cmpoff=…      the compared capture and its alignment (state/url-compare.js)
 export function encodeView(v) {
   const p = [];
   const enc = (s) => encodeURIComponent(s).replace(/%2C/gi, ',').replace(/%3A/gi, ':').replace(/%2F/gi, '/');
@@ -41,6 +43,7 @@ export function encodeView(v) {
   for (const m of v.mesh ?? []) p.push(`mesh=${enc(m)}`);
   if (v.ref) p.push(`ref=${enc(v.ref)}`);
   for (const plot of v.plots ?? []) p.push(`plot=${plot}`); // already link-safe
+  p.push(...encodeCompare(v));
   return p.join('&');
 }
 
@@ -81,17 +84,17 @@ export function decodeView(hash) {
   if (q.get('ref')) v.ref = q.get('ref');
   const plots = plotParams(hash);
   if (plots.length) v.plots = plots;
-  return v;
+  return Object.assign(v, decodeCompare(hash, q));
 }
 
-const hasView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'mesh', 'ref', 'plots'].some((k) => k in v);
+const hasView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'mesh', 'ref', 'plots', 'cmp', 'cmpFile'].some((k) => k in v);
 
 const groupCode = (g) => `${g.item.id}${QUANTITY_CODE[g.quantity] ?? g.quantity}`;
 
 // The view now, as encodeView takes it; null with nothing open. fileId: the open local file's
 // { name, size, hash } once hashed; demoHref: the demo's address (left out of links); derived:
-// the derived series' SPECs.
-function currentView(store, playhead, { demoHref, fileId, derived, present, plots }) {
+// the derived series' SPECs; comparison: state/compare.js.
+function currentView(store, playhead, { demoHref, fileId, derived, present, plots, comparison }) {
   const m = store.model;
   if (!m) return null;
   const v = {};
@@ -117,12 +120,12 @@ function currentView(store, playhead, { demoHref, fileId, derived, present, plot
   v.mesh = store.settings.meshLinks;
   v.ref = m.items.find((it) => isFrameItem(it) && it.id === store.settings.referenceFrame)?.name;
   v.plots = plots;
-  return v;
+  return Object.assign(v, compareView(comparison));
 }
 
 // Restores a link's view through the playhead, the store and the deriver (whose errors the
-// notice shows).
-function applyView(v, store, playhead, deriver, custom) {
+// notice shows), and its comparison through compare ({ open, notice }).
+function applyView(v, store, playhead, deriver, custom, compare) {
   const m = store.model;
   if (v.speed) playhead.setSpeed(v.speed);
   playhead.setRange(v.range ?? null); // a range turns the loop on: the link's loop after it
@@ -145,11 +148,13 @@ function applyView(v, store, playhead, deriver, custom) {
   if (v.ref) store.set('referenceFrame', m.items.find((it) => isFrameItem(it) && it.name === v.ref)?.id ?? '');
   for (const spec of v.derived ?? []) deriver.add(spec, { reveal: false }).catch(() => null);
   if (v.plots) custom?.restore(v.plots);
+  if (compare) applyCompare(v, compare);
 }
 
 // About 95 lines: the link waiting for its capture, the open file's id and the write timer are
 // shared by every listener here, and split apart they would be passed around.
-export function createUrlState({ store, playhead, notice, deriver, demoUrl, presenting = () => false, custom = null }) {
+// compare: { state (state/compare.js), open (ui/compare.js open) } or null.
+export function createUrlState({ store, playhead, notice, deriver, demoUrl, presenting = () => false, custom = null, compare = null }) {
   const demoHref = new URL(demoUrl, location.href).href;
   const initial = decodeView(location.hash);
   // The view a link asks for, waiting for its capture; for a local file, until that file is dropped.
@@ -159,7 +164,7 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
   let due = 0; // when the pending write runs
   let suspended = !!initial.file; // keep a local-file link in the address bar until it is answered
 
-  const current = () => currentView(store, playhead, { demoHref, fileId, derived: deriver.specs, present: presenting(), plots: custom?.params });
+  const current = () => currentView(store, playhead, { demoHref, fileId, derived: deriver.specs, present: presenting(), plots: custom?.params, comparison: compare?.state });
 
   function write() {
     timer = 0;
@@ -180,7 +185,7 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
     timer = setTimeout(write, at - performance.now());
   }
 
-  const apply = (v) => applyView(v, store, playhead, deriver, custom);
+  const apply = (v) => applyView(v, store, playhead, deriver, custom, compare && { open: compare.open, notice });
 
   const describeFile = (f) => `${f.name} (${bytes(f.size)})`;
 
@@ -238,6 +243,8 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
   store.on('derived', schedule);
   store.on('settings', (s, key) => key === 'referenceFrame' && schedule());
   custom?.on(schedule);
+  compare?.state.on('change', schedule);
+  compare?.state.on('offset', schedule);
   playhead.on('time', schedule);
   playhead.on('state', schedule);
 
