@@ -154,6 +154,7 @@ export function createReference({ store, container }) {
   }
 
   function say(text) {
+    if (note.textContent === text && note.hidden === !text) return; // called every frame
     note.textContent = text;
     note.hidden = !text;
   }

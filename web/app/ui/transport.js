@@ -93,7 +93,7 @@ export function createTransport(root, { store, playhead }) {
   const frameEnd = $('#frame-end');
   const track = $('#timeline');
   const fill = $('#timeline-fill');
-  const knob = $('#timeline-knob');
+  const rail = $('#timeline-rail'); // the knob's: moved by its share of the track's width
   const band = $('#timeline-range');
   const events = $('#timeline-events');
   const gapBox = document.createElement('div');
@@ -120,9 +120,9 @@ export function createTransport(root, { store, playhead }) {
 
   function showPosition(index, t) {
     if (!model?.capture.time.length) return;
-    const p = `${(frac(t) * 100).toFixed(3)}%`;
-    fill.style.width = p;
-    knob.style.left = p;
+    const f = frac(t);
+    fill.style.transform = `scaleX(${f.toFixed(5)})`;
+    rail.style.transform = `translateX(${(f * 100).toFixed(3)}%)`;
   }
 
   function showTime(index) {
