@@ -189,6 +189,38 @@ test('compare: a link that compared a local file names it and asks for it', asyn
   for (const p of [page, again]) assert.deepEqual(p.problems, []);
 });
 
+test('compare: a compared measurement\'s force plates get ghost arrows, at the compared time and the open capture\'s scale', async (ctx) => {
+  const page = await openPage(ctx);
+  const files = ['walk_01.tsv', 'walk_01_f_1.tsv'].map((f) => join(ctx.root, 'tests/data/measurement', f));
+  const before = await page.evaluate(() => JSON.stringify(window.viewer.summary()));
+  await page.setInputFiles('#file-input', files);
+  await page.waitForFunction((b) => document.body.dataset.state === 'ready' && JSON.stringify(window.viewer.summary()) !== b, before, { timeout: 30_000 });
+  await page.setInputFiles('#compare-input', files);
+  await page.waitForFunction(() => window.viewer.comparison() !== null, null, { timeout: 30_000 });
+  const plate = await page.evaluate(() => window.viewer.summary().files.findIndex((f) => /force/i.test(f.kind)));
+  assert.ok(plate > 0, 'the force file is in the set');
+  const id = `f${plate}.p0`;
+  // A time with load on the plate: the ghost's arrow is where the open one's is (offset 0).
+  const loaded = await page.evaluate((i) => {
+    for (let t = 0.2; t < 3; t += 0.05) {
+      window.viewer.seek(t);
+      if (window.viewer.screenPoint(i)) return t;
+    }
+    return null;
+  }, id);
+  assert.ok(loaded !== null, 'no time with load on the plate');
+  await seekTo(page, loaded + 0.1);
+  near(await page.evaluate((i) => window.viewer.screenPoint(`cmp:${i}`), id), await page.evaluate((i) => window.viewer.screenPoint(i), id), 'the ghost arrow at offset 0');
+  // Offset 0.1 s: the ghost's centre of pressure is where the open capture's is 0.1 s before.
+  await page.fill('.compare-offset', '0.1');
+  await page.waitForFunction(() => window.viewer.comparison().offset === 0.1);
+  await seekTo(page, loaded + 0.1);
+  const ghost = await page.evaluate((i) => window.viewer.screenPoint(`cmp:${i}`), id);
+  await seekTo(page, loaded);
+  near(ghost, await page.evaluate((i) => window.viewer.screenPoint(i), id), 'the ghost arrow at offset 0.1');
+  assert.deepEqual(page.problems, []);
+});
+
 test('compare: matching plots get the compared series dashed, shifted by the alignment; the offset control moves them', async (ctx) => {
   const { page } = await openPair(ctx);
   const b6 = table(ctx, B[1]);

@@ -119,6 +119,7 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth, over
     bounds,
     frameBox,
     scale: { step: grid.step, major: grid.major },
+    nPerMm, // the force arrows' scale, undefined without plates (scene/ghost.js draws at it)
     update(i, settings) {
       for (const { part, file } of parts) part.update(at(file, i), settings);
     },

@@ -1,11 +1,13 @@
-// The compared capture's ghosts in the 3D view: its bodies, markers and skeleton segments drawn by
-// the same parts as the open capture's (bodies.js, markers.js, skeleton.js), semi-transparent, with
-// no names or trails, at the compared time (main time - offset, state/compare.js). Every compared
+// The compared capture's ghosts in the 3D view: its bodies, markers, skeleton segments and force
+// plates drawn by the same parts as the open capture's (bodies.js, markers.js, skeleton.js,
+// forceplates.js: the arrows at the open capture's scale), semi-transparent, with no names or
+// trails, at the compared time (main time - offset, state/compare.js). Every compared
 // item is drawn, matched or not; a matched one takes its match's colour. Ids are 'cmp:<id>'.
 import * as THREE from 'three';
 import { createBodies } from './bodies.js';
 import { createMarkers } from './markers.js';
 import { createSkeleton } from './skeleton.js';
+import { createForcePlates, forceScale } from './forceplates.js';
 import { nearestIndex } from '../state/compare.js';
 
 export const GHOST_OPACITY = 0.5;
@@ -16,10 +18,11 @@ const GHOST_SETTINGS = { labels: false, trailSeconds: 0, selected: '', follow: '
 function ghostItems(cmp, file) {
   const matchOf = new Map(cmp.matches.map((m) => [m.cmp, m.main]));
   return cmp.model.items
-    .filter((it) => it.file === file && ['body', 'marker', 'segment'].includes(it.type))
+    .filter((it) => it.file === file && ['body', 'marker', 'segment', 'plate'].includes(it.type))
     .map((it) => {
       const main = matchOf.get(it);
-      return { ...it, id: `cmp:${it.id}`, label: `${it.label} (compared)`, color: main?.color ?? it.color, pickGroup: main ? `${main.id}:position` : null };
+      const group = it.type === 'plate' ? 'force' : 'position';
+      return { ...it, id: `cmp:${it.id}`, label: `${it.label} (compared)`, color: main?.color ?? it.color, pickGroup: main ? `${main.id}:${group}` : null };
     });
 }
 
@@ -52,6 +55,7 @@ function fileGhost(cmp, file, ctx) {
   if (of('body').length) parts.push(createBodies({ ...common, items: of('body'), size: ctx.bodySize }));
   if (of('marker').length) parts.push(createMarkers({ ...common, items: of('marker'), pointSize: ctx.pointSize, dotTexture: ctx.dotTexture }));
   if (of('segment').length) parts.push(createSkeleton({ ...common, items: of('segment'), size: Math.max(40, ctx.bodySize * 0.12) }));
+  if (of('plate').length) parts.push(createForcePlates({ ...common, items: of('plate'), overlay: null, nPerMm: ctx.nPerMm ?? forceScale(capture) }));
   const hold = ghostMaterials(group);
   let k = -1;
   return {
@@ -70,8 +74,9 @@ function fileGhost(cmp, file, ctx) {
 }
 
 // comparison: state/compare.js; bounds(): the open content's bounds (glyph sizes as its own);
-// index(): the playhead's frame; onChange(): redraw. update(i) poses the ghosts at frame i.
-export function createGhost({ scene, labels, dotTexture, comparison, store, bounds, index, viewWidth, onChange }) {
+// nPerMm(): its force arrows' scale (undefined without plates); index(): the playhead's frame;
+// onChange(): redraw. update(i) poses the ghosts at frame i.
+export function createGhost({ scene, labels, dotTexture, comparison, store, bounds, nPerMm = () => undefined, index, viewWidth, onChange }) {
   let built = null; // { root, files, disposables, labels }
 
   function clear() {
@@ -97,6 +102,7 @@ export function createGhost({ scene, labels, dotTexture, comparison, store, boun
       dotTexture,
       bodySize: Math.min(1500, Math.max(120, size.length() * 0.36)), // as scene/content.js sizes glyphs
       pointSize: viewWidth() < 600 ? 8 : 11,
+      nPerMm: nPerMm(),
     };
     const files = cmp.model.files.map((f) => fileGhost(cmp, f, ctx));
     built = { root, files, disposables: ctx.disposables, labels: scope };

@@ -43,7 +43,7 @@ export function createScene(container, { store, playhead, onNotice, comparison =
   let meshes = new Map(); // body id -> the attached mesh of the open capture
   let currentIndex = 0;
   // The compared capture's ghosts (scene/ghost.js), when a comparison can be opened.
-  const ghost = comparison && createGhost({ scene: view.scene, labels, dotTexture, comparison, store, bounds: () => content?.bounds, index: () => currentIndex, viewWidth: view.width, onChange: () => view.requestRender() });
+  const ghost = comparison && createGhost({ scene: view.scene, labels, dotTexture, comparison, store, bounds: () => content?.bounds, nPerMm: () => content?.nPerMm, index: () => currentIndex, viewWidth: view.width, onChange: () => view.requestRender() });
   picker = createPicker(container, view, { store, pickables: () => reference.pickables(ghost?.pickables(content?.pickables(currentIndex) ?? []) ?? content?.pickables(currentIndex) ?? []) });
   const framing = createFraming(view, {
     store,
