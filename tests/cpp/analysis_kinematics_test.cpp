@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstring>
 #include <nlohmann/json.hpp>
 
 #include <random>
@@ -79,6 +80,35 @@ TEST(AnalysisKinematics, AGapStaysAGap) {
     EXPECT_TRUE(std::isnan(k.speed[i])) << i;
   }
   for (size_t i : {10, 16, 18, 22}) EXPECT_NEAR(k.velocity.v[0][i], 10.0, 1e-9) << i;
+}
+
+// Each output asked alone is the same bits as with all three, and the others stay empty.
+TEST(AnalysisKinematics, OutputsAskedAloneAreTheSame) {
+  Track m = motion(40, [](double t, int c) { return -4900.0 * (c + 1) * t * t + 300.0 * t + 10.0 * c; });
+  m.tracked[17] = 0;
+  m.y[25] = std::nan("");
+  for (double cutoff : {0.0, 12.0}) {
+    KinematicsOptions o;
+    o.cutoff = cutoff;
+    const Kinematics all = kinematics(m.ref(), m.t.data(), 40, o);
+    for (unsigned outputs : {unsigned(kVelocity), unsigned(kSpeed), unsigned(kAcceleration)}) {
+      o.outputs = outputs;
+      const Kinematics k = kinematics(m.ref(), m.t.data(), 40, o);
+      const bool v = outputs == kVelocity, s = outputs == kSpeed, a = outputs == kAcceleration;
+      EXPECT_EQ(k.speed.size(), s ? 40u : 0u);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(k.velocity.v[c].size(), v ? 40u : 0u);
+        EXPECT_EQ(k.acceleration.v[c].size(), a ? 40u : 0u);
+        for (size_t i = 0; i < 40; ++i) {
+          if (v) EXPECT_EQ(std::memcmp(&k.velocity.v[c][i], &all.velocity.v[c][i], 8), 0) << c << " " << i;
+          if (a) EXPECT_EQ(std::memcmp(&k.acceleration.v[c][i], &all.acceleration.v[c][i], 8), 0) << c << " " << i;
+        }
+      }
+      for (size_t i = 0; s && i < 40; ++i) EXPECT_EQ(std::memcmp(&k.speed[i], &all.speed[i], 8), 0) << i;
+      EXPECT_TRUE(!v || std::isnan(k.velocity.v[0][17]));
+      EXPECT_TRUE(!v || std::isfinite(k.velocity.v[0][20]));
+    }
+  }
 }
 
 TEST(AnalysisKinematics, ButterworthMatchesScipy) {

@@ -150,9 +150,12 @@ bool filtfilt(const Biquad& f, double* x, size_t n);
 // 1 / the median step of `time` over consecutive increasing finite times; 0 when there is none.
 double sampling_rate(const double* time, size_t frames);
 
+// Which of Kinematics's velocity, speed and acceleration kinematics() writes (a bit mask).
+enum KinematicsOutput : unsigned { kVelocity = 1, kSpeed = 2, kAcceleration = 4, kAllKinematics = 7 };
 struct KinematicsOptions {
   double cutoff = 0;  // Hz; 0 = unfiltered
   double fs = 0;      // sampling rate for the filter; 0 = from the median step of `time`
+  unsigned outputs = kAllKinematics;  // the arrays not asked for are left empty
 };
 // Per tracked stretch (consecutive frames tracked, with finite values and strictly increasing
 // finite time): optionally low-pass filtered (a stretch of at most kFiltfiltPad frames is left
@@ -172,7 +175,7 @@ struct Kinematics {
   bool filter_ok = true;       // false when the cutoff was not valid for fs (nothing filtered)
   std::vector<std::string> warnings;
 };
-// `want_acceleration` false skips that array (left empty).
+// `want_acceleration` false skips that array (left empty), as does options.outputs without it.
 Kinematics kinematics(const PointRef& p, const double* time, size_t frames, const KinematicsOptions& options = {},
                       bool want_acceleration = true);
 // The same into `out`, reusing the memory of its arrays where they are large enough: the first

@@ -164,22 +164,66 @@ Kinematics kinematics(const PointRef& p, const double* time, size_t frames, cons
   return out;
 }
 
+namespace {
+
+// Three-point derivatives on the real steps over frames i0..i1-1 (each with both neighbours in
+// the stretch): exact for quadratics; with equal steps v is (p+ - p-) / 2h and a is
+// (p+ - 2p + p-) / h^2. A frame's h2 and d2 are the next frame's h1 and d1 (the same operations
+// on the same operands), so each is computed once. kOut: KinematicsOutput bits.
+template <unsigned kOut>
+void differences(const double* const q[3], const double* time, size_t i0, size_t i1, Kinematics* out) {
+  double* v[3] = {out->velocity.v[0].data(), out->velocity.v[1].data(), out->velocity.v[2].data()};
+  double* a[3] = {out->acceleration.v[0].data(), out->acceleration.v[1].data(), out->acceleration.v[2].data()};
+  double* speed = out->speed.data();
+  double h1 = time[i0] - time[i0 - 1];
+  const double r1 = 1 / h1;
+  double d1[3];
+  for (int c = 0; c < 3; ++c) d1[c] = (q[c][i0] - q[c][i0 - 1]) * r1;
+  for (size_t i = i0; i < i1; ++i) {
+    const double h2 = time[i + 1] - time[i], h = h1 + h2;
+    const double r2 = 1 / h2, rh = 1 / h;
+    double s2 = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double d2 = (q[c][i + 1] - q[c][i]) * r2;
+      const double vc = (h2 * d1[c] + h1 * d2) * rh;
+      if (kOut & kVelocity) v[c][i] = finite_or_nan(vc);
+      if (kOut & kSpeed) s2 += vc * vc;
+      if (kOut & kAcceleration) a[c][i] = finite_or_nan(2 * (d2 - d1[c]) * rh);
+      d1[c] = d2;
+    }
+    if (kOut & kSpeed) speed[i] = finite_or_nan(std::sqrt(s2));
+    h1 = h2;
+  }
+}
+
+using Differences = void (*)(const double* const[3], const double*, size_t, size_t, Kinematics*);
+constexpr Differences kDifferences[8] = {differences<0>, differences<1>, differences<2>, differences<3>,
+                                         differences<4>, differences<5>, differences<6>, differences<7>};
+
+}  // namespace
+
 void kinematics(const PointRef& p, const double* time, size_t frames, const KinematicsOptions& options,
                 bool want_acceleration, Kinematics* result) {
   Kinematics& out = *result;
   out.short_stretches = 0;
   out.filter_ok = true;
   out.warnings.clear();
-  unwritten3(out.velocity, frames);
-  if (want_acceleration) unwritten3(out.acceleration, frames);
-  else for (auto& a : out.acceleration.v) a.clear();
-  unwritten(out.speed, frames);
+  const unsigned outputs = options.outputs & kAllKinematics & (want_acceleration ? kAllKinematics : ~unsigned(kAcceleration));
+  const bool want_v = outputs & kVelocity, want_s = outputs & kSpeed, want_a = outputs & kAcceleration;
+  auto size3 = [&](Vector3Series& s, bool want) {
+    if (want) unwritten3(s, frames);
+    else for (auto& a : s.v) a.clear();
+  };
+  size3(out.velocity, want_v);
+  size3(out.acceleration, want_a);
+  if (want_s) unwritten(out.speed, frames);
+  else out.speed.clear();
   auto undefined = [&](size_t i) {
-    for (int c = 0; c < 3; ++c) out.velocity.v[c][i] = kNaN;
-    if (want_acceleration) {
-      for (int c = 0; c < 3; ++c) out.acceleration.v[c][i] = kNaN;
+    for (int c = 0; c < 3; ++c) {
+      if (want_v) out.velocity.v[c][i] = kNaN;
+      if (want_a) out.acceleration.v[c][i] = kNaN;
     }
-    out.speed[i] = kNaN;
+    if (want_s) out.speed[i] = kNaN;
   };
 
   // Filtered coordinates where asked (new arrays); else the capture's own.
@@ -198,6 +242,7 @@ void kinematics(const PointRef& p, const double* time, size_t frames, const Kine
   }
 
   // Stretches: consecutive defined frames with strictly increasing finite time.
+  const Differences differences_of = kDifferences[outputs];
   size_t k = 0;
   while (k < frames) {
     if (!point_ok(p, k) || !std::isfinite(time[k])) {
@@ -218,21 +263,7 @@ void kinematics(const PointRef& p, const double* time, size_t frames, const Kine
       }
       for (int c = 0; c < 3; ++c) q[c] = filtered[c].data();
     }
-    // Three-point derivatives on the real steps h1, h2: exact for quadratics; with equal steps
-    // v is (p+ - p-) / 2h and a is (p+ - 2p + p-) / h^2.
-    for (size_t i = k + 1; i + 1 < end; ++i) {
-      const double h1 = time[i] - time[i - 1], h2 = time[i + 1] - time[i], h = h1 + h2;
-      const double r1 = 1 / h1, r2 = 1 / h2, rh = 1 / h;
-      double s2 = 0;
-      for (int c = 0; c < 3; ++c) {
-        const double d1 = (q[c][i] - q[c][i - 1]) * r1, d2 = (q[c][i + 1] - q[c][i]) * r2;
-        const double v = (h2 * d1 + h1 * d2) * rh, a = 2 * (d2 - d1) * rh;
-        out.velocity.v[c][i] = finite_or_nan(v);
-        s2 += v * v;
-        if (want_acceleration) out.acceleration.v[c][i] = finite_or_nan(a);
-      }
-      out.speed[i] = finite_or_nan(std::sqrt(s2));
-    }
+    if (n > 2) differences_of(q, time, k + 1, end - 1, &out);
     k = end;
   }
   if (out.short_stretches) {

@@ -182,6 +182,7 @@ DeriveResult point_spec(const Resolver& rs, const std::string& kind, const std::
   }
   KinematicsOptions o;
   o.cutoff = hz;
+  o.outputs = kind == "velocity" ? kVelocity : kind == "speed" ? kSpeed : kAcceleration;
   // The file's FREQUENCY where it has one (Time is printed to 5 decimals); else from Time.
   const double nominal = rs.c.metadata.frequency;
   const bool rate_from_time = !(std::isfinite(nominal) && nominal > 0);
@@ -197,7 +198,7 @@ DeriveResult point_spec(const Resolver& rs, const std::string& kind, const std::
                 " Hz low-pass, but the cutoff must be below half the sampling rate (" + half + " Hz).");
   }
   if (rs.uses) return {};
-  Kinematics k = kinematics(p, time, rs.frames, o, kind == "acceleration");
+  Kinematics k = kinematics(p, time, rs.frames, o);
   const std::string filt = hz > 0 ? "low-pass " + hz_text + " Hz" : "unfiltered";
   const char* v[3] = {"vx", "vy", "vz"};
   const char* a[3] = {"ax", "ay", "az"};
