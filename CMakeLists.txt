@@ -50,6 +50,7 @@ set(SIXDOF_ANALYSIS_SOURCES
   cpp/src/analysis/rotation.cpp
   cpp/src/analysis/euler.cpp
   cpp/src/analysis/kinematics.cpp
+  cpp/src/analysis/angular_velocity.cpp
   cpp/src/analysis/series.cpp
   cpp/src/analysis/spec.cpp
   cpp/src/analysis/segments.cpp
@@ -80,9 +81,14 @@ if(EMSCRIPTEN)
   # browsers before wasm SIMD (Safari before 16.4). web/lib/loader.js picks one. The one Embind
   # bindings file; the output goes next to the JS API that loads it.
   sixdof_core_library(sixdof_core_scalar)
-  function(sixdof_wasm_module target output core)
+  # The analysis twice too: with SIMD128 its two-frame code (angular_velocity.cpp) is wasm SIMD.
+  add_library(sixdof_analysis_scalar STATIC ${SIXDOF_ANALYSIS_SOURCES})
+  target_include_directories(sixdof_analysis_scalar PUBLIC cpp/include PRIVATE cpp/src/analysis)
+  target_link_libraries(sixdof_analysis_scalar PRIVATE sixdof_eigen)
+  target_compile_options(sixdof_analysis PRIVATE -msimd128)
+  function(sixdof_wasm_module target output core analysis)
     add_executable(${target} cpp/wasm/bindings.cpp cpp/wasm/convert.cpp cpp/wasm/js_analysis.cpp)
-    target_link_libraries(${target} PRIVATE ${core} sixdof_analysis)
+    target_link_libraries(${target} PRIVATE ${core} ${analysis})
     set_target_properties(${target} PROPERTIES
       OUTPUT_NAME ${output}
       SUFFIX ".mjs"
@@ -101,8 +107,8 @@ if(EMSCRIPTEN)
     target_compile_options(${target} PRIVATE -O3 ${ARGN})
     target_compile_options(${core} PRIVATE -O3 ${ARGN})
   endfunction()
-  sixdof_wasm_module(sixdof_wasm sixdof sixdof_core -msimd128 -msse2)
-  sixdof_wasm_module(sixdof_wasm_scalar sixdof-scalar sixdof_core_scalar)
+  sixdof_wasm_module(sixdof_wasm sixdof sixdof_core sixdof_analysis -msimd128 -msse2)
+  sixdof_wasm_module(sixdof_wasm_scalar sixdof-scalar sixdof_core_scalar sixdof_analysis_scalar)
   return()
 endif()
 

@@ -111,6 +111,63 @@ TEST(AnalysisKinematics, OutputsAskedAloneAreTheSame) {
   }
 }
 
+// angular_velocity's two-frame path against the one-frame formula written out here, bit for bit,
+// on rotations that take each way out of it: untracked frames, matrices far from orthogonal,
+// one and two Newton steps side by side, trace <= 0, large turns between neighbours, time that
+// stalls or is missing.
+TEST(AnalysisKinematics, AngularVelocityTwoFramePathHasTheSameBits) {
+  const size_t n = 4000;
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<double> rot(9 * n), t(n);
+  std::vector<uint8_t> tracked(n, 1);
+  const double noise[] = {0, 1e-12, 1e-9, 1e-6, 1e-5, 3e-4, 1e-2};
+  for (size_t k = 0; k < n; ++k) {
+    t[k] = static_cast<double>(k) / 300 + (k % 97 == 0 && k ? -1.0 / 300 : 0);  // a stall every 97
+    const double angle = 0.02 * static_cast<double>(k) + (k % 53 == 0 ? 1.0 : 0);
+    const Eigen::Vector3d axis(std::sin(1e-3 * k), std::cos(2e-3 * k), 0.5);
+    Eigen::Matrix3d r = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+    const double eps = noise[(k / 7) % 7];
+    for (int i = 0; i < 9; ++i) r.data()[i] += eps * u(rng);
+    if (k % 211 == 0) r *= 0.5;  // far from orthogonal
+    std::copy(r.data(), r.data() + 9, rot.data() + 9 * k);
+    if (k % 131 == 0) tracked[k] = 0;
+  }
+  t[1500] = std::nan("");
+  for (bool local : {false, true}) {
+    const Vector3Series w = angular_velocity(rot.data(), tracked.data(), t.data(), n, local);
+    size_t defined = 0;
+    for (size_t k = 0; k < n; ++k) {
+      double expected[3] = {kNaN, kNaN, kNaN};
+      double qa[4], qb[4], qc[4];
+      const double dt = k > 0 && k + 1 < n ? t[k + 1] - t[k - 1] : kNaN;
+      if (k > 0 && k + 1 < n && tracked[k - 1] && tracked[k] && tracked[k + 1] &&
+          projected_quaternion(rot.data() + 9 * (k - 1), kMaxDeviation, qa) &&
+          projected_quaternion(rot.data() + 9 * k, kMaxDeviation, qb) &&
+          projected_quaternion(rot.data() + 9 * (k + 1), kMaxDeviation, qc) && std::isfinite(dt) && dt > 0 &&
+          t[k] > t[k - 1] && t[k + 1] > t[k]) {
+        const double b[4] = {qa[0], -qa[1], -qa[2], -qa[3]};
+        const double* l = local ? b : qc;
+        const double* r = local ? qc : b;
+        const double d[4] = {l[0] * r[0] - l[1] * r[1] - l[2] * r[2] - l[3] * r[3],
+                             l[0] * r[1] + l[1] * r[0] + l[2] * r[3] - l[3] * r[2],
+                             l[0] * r[2] - l[1] * r[3] + l[2] * r[0] + l[3] * r[1],
+                             l[0] * r[3] + l[1] * r[2] - l[2] * r[1] + l[3] * r[0]};
+        double v[3];
+        rotation_vector_of(d, v);
+        for (int i = 0; i < 3; ++i) expected[i] = finite_or_nan(v[i] * (kDeg / dt));
+        ++defined;
+      }
+      for (int i = 0; i < 3; ++i) {
+        const bool same = std::isnan(expected[i]) ? std::isnan(w.v[i][k]) : std::memcmp(&expected[i], &w.v[i][k], 8) == 0;
+        EXPECT_TRUE(same) << "local " << local << " frame " << k << " component " << i << ": " << w.v[i][k]
+                          << " expected " << expected[i];
+      }
+    }
+    EXPECT_GT(defined, n * 3 / 4);
+  }
+}
+
 TEST(AnalysisKinematics, ButterworthMatchesScipy) {
   const nlohmann::json g = nlohmann::json::parse(test::read_file(test::data_path("golden/analysis/butter.json")));
   for (const auto& c : g["cases"]) {

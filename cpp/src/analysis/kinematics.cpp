@@ -1,5 +1,5 @@
 // Relative pose, the zero-lag Butterworth filter, velocity and acceleration by central
-// differences on the real time base, angular velocity from rotations, distance and angle.
+// differences on the real time base, distance and angle (angular velocity: angular_velocity.cpp).
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -270,61 +270,6 @@ void kinematics(const PointRef& p, const double* time, size_t frames, const Kine
     out.warnings.push_back(std::to_string(out.short_stretches) + " tracked stretch" +
                            (out.short_stretches == 1 ? " is" : "es are") + " at most " +
                            std::to_string(kFiltfiltPad) + " frames long, too short for the filter: left unfiltered.");
-  }
-}
-
-Vector3Series angular_velocity(const double* rot, const uint8_t* tracked, const double* time, size_t frames,
-                               bool local, double max_deviation) {
-  Vector3Series out;
-  angular_velocity(rot, tracked, time, frames, local, max_deviation, &out);
-  return out;
-}
-
-void angular_velocity(const double* rot, const uint8_t* tracked, const double* time, size_t frames, bool local,
-                      double max_deviation, Vector3Series* result) {
-  Vector3Series& out = *result;
-  unwritten3(out, frames);
-  for (auto& a : out.v) std::fill(a.begin(), a.begin() + std::min<size_t>(frames, 1), kNaN);
-  if (frames < 3) {
-    for (auto& a : out.v) std::fill(a.begin(), a.end(), kNaN);
-    return;
-  }
-  for (int i = 0; i < 3; ++i) out.v[i][frames - 1] = kNaN;
-  // Each frame's rotation as a unit quaternion, projected once: a window of three.
-  struct Q {
-    double q[4];
-    bool valid;
-  };
-  auto quat = [&](size_t k) {
-    Q out{{0, 0, 0, 0}, false};
-    if (tracked && !tracked[k]) return out;
-    out.valid = projected_quaternion(rot + 9 * k, max_deviation, out.q);
-    return out;
-  };
-  Q prev = quat(0), cur = quat(1);
-  for (size_t k = 1; k + 1 < frames; ++k) {
-    const Q next = quat(k + 1);
-    const double dt = time[k + 1] - time[k - 1];
-    if (prev.valid && cur.valid && next.valid && std::isfinite(dt) && dt > 0 && time[k] > time[k - 1] &&
-        time[k + 1] > time[k]) {
-      // global: q+ * conj(q-), the quaternion of R_k+1 R_k-1^T; local: conj(q-) * q+.
-      const double* a = next.q;
-      double b[4] = {prev.q[0], -prev.q[1], -prev.q[2], -prev.q[3]};
-      const double* l = local ? b : a;
-      const double* r = local ? a : b;
-      const double d[4] = {l[0] * r[0] - l[1] * r[1] - l[2] * r[2] - l[3] * r[3],
-                           l[0] * r[1] + l[1] * r[0] + l[2] * r[3] - l[3] * r[2],
-                           l[0] * r[2] - l[1] * r[3] + l[2] * r[0] + l[3] * r[1],
-                           l[0] * r[3] + l[1] * r[2] - l[2] * r[1] + l[3] * r[0]};
-      double w[3];
-      rotation_vector_of(d, w);
-      const double scale = kDeg / dt;
-      for (int i = 0; i < 3; ++i) out.v[i][k] = finite_or_nan(w[i] * scale);
-    } else {
-      for (int i = 0; i < 3; ++i) out.v[i][k] = kNaN;
-    }
-    prev = cur;
-    cur = next;
   }
 }
 

@@ -1,0 +1,191 @@
+// Angular velocity from the rotations between neighbouring frames (analysis.h), two frames at a
+// time where both take the common path (SSE2 natively, wasm SIMD128 where built with it), the
+// same operations in the same order lane by lane as the one-frame path: the same bits.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <new>
+
+#include "analysis_internal.h"
+#include "sixdof/analysis.h"
+
+namespace sixdof::analysis {
+
+namespace {
+
+typedef double F2 __attribute__((vector_size(16)));
+using M2 = decltype(F2{} < F2{});  // lanes all ones or zero
+
+bool all(M2 m) { return m[0] && m[1]; }
+
+F2 load2(const double* p) {
+  F2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+// Output frames a block, and the quaternions of the frame before each to the frame after each.
+constexpr size_t kBlock = 256;
+struct Window {
+  double q[4][kBlock + 2];
+  uint8_t valid[kBlock + 2];
+};
+
+void quaternion_one(const double* rot, const uint8_t* tracked, size_t k, double max_deviation, Window* w, size_t j) {
+  double q[4] = {0, 0, 0, 0};
+  w->valid[j] = (!tracked || tracked[k]) && projected_quaternion(rot + 9 * k, max_deviation, q);
+  for (int i = 0; i < 4; ++i) w->q[i][j] = q[i];
+}
+
+// projected_quaternion() of the matrices m (frame k) and m + 9 (frame k + 1) into window slots j,
+// j + 1 where both are near orthogonal with the same number of Newton steps, det > 0 and trace > 0
+// after them; else false with nothing written (the caller takes them one by one).
+bool quaternion_pair(const double* m, double max_deviation, Window* w, size_t j) {
+  if (!(max_deviation >= 1e-3)) return false;
+  F2 x[9];
+  for (int e = 0; e < 9; ++e) x[e] = F2{m[e], m[9 + e]};
+  auto dot = [](const F2* a, const F2* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  const F2 g00 = dot(x, x) - 1, g11 = dot(x + 3, x + 3) - 1, g22 = dot(x + 6, x + 6) - 1;
+  const F2 g01 = dot(x, x + 3), g02 = dot(x, x + 6), g12 = dot(x + 3, x + 6);
+  const F2 e2 = g00 * g00 + g11 * g11 + g22 * g22 + 2 * (g01 * g01 + g02 * g02 + g12 * g12);
+  if (!all(e2 < 1e-6)) return false;
+  const M2 one = e2 < 1e-14;
+  if (one[0] != one[1]) return false;
+  const int steps = one[0] ? 1 : 2;
+  for (int it = 0; it < steps; ++it) {
+    auto cross = [](const F2* a, const F2* b, F2* out) {
+      out[0] = a[1] * b[2] - a[2] * b[1];
+      out[1] = a[2] * b[0] - a[0] * b[2];
+      out[2] = a[0] * b[1] - a[1] * b[0];
+    };
+    F2 cof[9];
+    cross(x + 3, x + 6, cof);
+    cross(x + 6, x, cof + 3);
+    cross(x, x + 3, cof + 6);
+    const F2 det = dot(x, cof);
+    if (!all(det > 0)) return false;
+    const F2 r = 1 / det;
+    for (int i = 0; i < 9; ++i) x[i] = 0.5 * (x[i] + cof[i] * r);
+  }
+  // Shepperd's first case (shepperd_quaternion in rotation.cpp).
+  const F2 trace = x[0] + x[4] + x[8];
+  if (!all(trace > 0)) return false;
+  const F2 u = trace + 1;
+  const F2 t = F2{std::sqrt(u[0]), std::sqrt(u[1])};
+  const F2 s = 0.5 / t;
+  const F2 q[4] = {0.5 * t, (x[5] - x[7]) * s, (x[6] - x[2]) * s, (x[1] - x[3]) * s};
+  for (int i = 0; i < 4; ++i) std::memcpy(&w->q[i][j], &q[i], sizeof q[i]);
+  w->valid[j] = w->valid[j + 1] = 1;
+  return true;
+}
+
+// The window's quaternions for frames first..first+n-1 (slots 0..n-1).
+void quaternions(const double* rot, const uint8_t* tracked, size_t first, size_t n, double max_deviation, Window* w) {
+  size_t j = 0;
+  while (j < n) {
+    const size_t k = first + j;
+    if (j + 1 < n && (!tracked || (tracked[k] && tracked[k + 1])) && quaternion_pair(rot + 9 * k, max_deviation, w, j)) {
+      j += 2;
+      continue;
+    }
+    quaternion_one(rot, tracked, k, max_deviation, w, j++);
+  }
+}
+
+// Frame k (window slot j) from slots j - 1 and j + 1, one frame: global q+ * conj(q-), the
+// quaternion of R_k+1 R_k-1^T; local conj(q-) * q+.
+void angular_velocity_one(const Window& w, size_t j, const double* time, size_t k, bool local, Vector3Series* out) {
+  const double dt = time[k + 1] - time[k - 1];
+  if (!(w.valid[j - 1] && w.valid[j] && w.valid[j + 1] && std::isfinite(dt) && dt > 0 && time[k] > time[k - 1] &&
+        time[k + 1] > time[k])) {
+    for (int i = 0; i < 3; ++i) out->v[i][k] = kNaN;
+    return;
+  }
+  const double a[4] = {w.q[0][j + 1], w.q[1][j + 1], w.q[2][j + 1], w.q[3][j + 1]};
+  const double b[4] = {w.q[0][j - 1], -w.q[1][j - 1], -w.q[2][j - 1], -w.q[3][j - 1]};
+  const double* l = local ? b : a;
+  const double* r = local ? a : b;
+  const double d[4] = {l[0] * r[0] - l[1] * r[1] - l[2] * r[2] - l[3] * r[3],
+                       l[0] * r[1] + l[1] * r[0] + l[2] * r[3] - l[3] * r[2],
+                       l[0] * r[2] - l[1] * r[3] + l[2] * r[0] + l[3] * r[1],
+                       l[0] * r[3] + l[1] * r[2] - l[2] * r[1] + l[3] * r[0]};
+  double v[3];
+  rotation_vector_of(d, v);
+  const double scale = kDeg / dt;
+  for (int i = 0; i < 3; ++i) out->v[i][k] = finite_or_nan(v[i] * scale);
+}
+
+// Frames k and k + 1 (slots j, j + 1) at once where all four neighbouring rotations are valid,
+// time increases from k - 1 to k + 2 and both rotations between neighbours are small enough for
+// rotation_vector_of's series; else false with nothing written.
+bool angular_velocity_pair(const Window& w, size_t j, const double* time, size_t k, bool local, Vector3Series* out) {
+  if (!(w.valid[j - 1] && w.valid[j] && w.valid[j + 1] && w.valid[j + 2])) return false;
+  if (!(time[k] > time[k - 1] && time[k + 1] > time[k] && time[k + 2] > time[k + 1])) return false;
+  const F2 dt = F2{time[k + 1], time[k + 2]} - F2{time[k - 1], time[k]};
+  if (!std::isfinite(dt[0]) || !std::isfinite(dt[1])) return false;
+  F2 a[4], b[4];
+  for (int i = 0; i < 4; ++i) {
+    a[i] = load2(&w.q[i][j + 1]);
+    b[i] = load2(&w.q[i][j - 1]);
+    if (i) b[i] = -b[i];
+  }
+  const F2* l = local ? b : a;
+  const F2* r = local ? a : b;
+  F2 d[4] = {l[0] * r[0] - l[1] * r[1] - l[2] * r[2] - l[3] * r[3], l[0] * r[1] + l[1] * r[0] + l[2] * r[3] - l[3] * r[2],
+             l[0] * r[2] - l[1] * r[3] + l[2] * r[0] + l[3] * r[1], l[0] * r[3] + l[1] * r[2] - l[2] * r[1] + l[3] * r[0]};
+  // rotation_vector_of: the shorter way round (negation flips the sign bit), then the series.
+  const M2 flip = (d[0] < 0) & M2{INT64_MIN, INT64_MIN};
+  for (F2& c : d) c = (F2)((M2)c ^ flip);
+  const F2 n2 = d[1] * d[1] + d[2] * d[2] + d[3] * d[3];
+  if (!all(n2 < 1e-4 * d[0] * d[0])) return false;
+  const F2 rw = 1 / d[0];
+  const F2 x2 = n2 * rw * rw;
+  const F2 f = 2 * rw * (1 + x2 * (-1.0 / 3 + x2 * (1.0 / 5 + x2 * (-1.0 / 7 + x2 * (1.0 / 9)))));
+  const F2 scale = kDeg / dt;
+  for (int i = 0; i < 3; ++i) {
+    const F2 v = f * d[i + 1] * scale;
+    out->v[i][k] = finite_or_nan(v[0]);
+    out->v[i][k + 1] = finite_or_nan(v[1]);
+  }
+  return true;
+}
+
+}  // namespace
+
+Vector3Series angular_velocity(const double* rot, const uint8_t* tracked, const double* time, size_t frames,
+                               bool local, double max_deviation) {
+  Vector3Series out;
+  angular_velocity(rot, tracked, time, frames, local, max_deviation, &out);
+  return out;
+}
+
+void angular_velocity(const double* rot, const uint8_t* tracked, const double* time, size_t frames, bool local,
+                      double max_deviation, Vector3Series* result) {
+  Vector3Series& out = *result;
+  for (auto& a : out.v) {
+    if (!a.try_reserve(frames)) throw std::bad_alloc();
+    a.set_size(frames);
+  }
+  if (frames < 3) {
+    for (auto& a : out.v) std::fill(a.begin(), a.end(), kNaN);
+    return;
+  }
+  for (auto& a : out.v) a[0] = a[frames - 1] = kNaN;
+  Window w;
+  for (size_t k0 = 1; k0 + 1 < frames; k0 += kBlock) {
+    const size_t k1 = std::min(k0 + kBlock, frames - 1);  // output frames k0..k1-1
+    quaternions(rot, tracked, k0 - 1, k1 - k0 + 2, max_deviation, &w);
+    for (size_t k = k0; k < k1;) {
+      const size_t j = k - k0 + 1;
+      if (k + 1 < k1 && angular_velocity_pair(w, j, time, k, local, &out)) {
+        k += 2;
+        continue;
+      }
+      angular_velocity_one(w, j, time, k, local, &out);
+      ++k;
+    }
+  }
+}
+
+}  // namespace sixdof::analysis
