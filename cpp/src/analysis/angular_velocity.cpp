@@ -8,22 +8,12 @@
 #include <new>
 
 #include "analysis_internal.h"
+#include "pairs.h"
 #include "sixdof/analysis.h"
 
 namespace sixdof::analysis {
 
 namespace {
-
-typedef double F2 __attribute__((vector_size(16)));
-using M2 = decltype(F2{} < F2{});  // lanes all ones or zero
-
-bool all(M2 m) { return m[0] && m[1]; }
-
-F2 load2(const double* p) {
-  F2 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
 
 // Output frames a block, and the quaternions of the frame before each to the frame after each.
 constexpr size_t kBlock = 256;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "analysis_internal.h"
+#include "pairs.h"
 #include "sixdof/analysis.h"
 
 namespace sixdof::analysis {
@@ -171,7 +172,7 @@ namespace {
 // (p+ - 2p + p-) / h^2. A frame's h2 and d2 are the next frame's h1 and d1 (the same operations
 // on the same operands), so each is computed once. kOut: KinematicsOutput bits.
 template <unsigned kOut>
-void differences(const double* const q[3], const double* time, size_t i0, size_t i1, Kinematics* out) {
+void differences_one(const double* const q[3], const double* time, size_t i0, size_t i1, Kinematics* out) {
   double* v[3] = {out->velocity.v[0].data(), out->velocity.v[1].data(), out->velocity.v[2].data()};
   double* a[3] = {out->acceleration.v[0].data(), out->acceleration.v[1].data(), out->acceleration.v[2].data()};
   double* speed = out->speed.data();
@@ -194,6 +195,30 @@ void differences(const double* const q[3], const double* time, size_t i0, size_t
     if (kOut & kSpeed) speed[i] = finite_or_nan(std::sqrt(s2));
     h1 = h2;
   }
+}
+
+// The same two frames at a time (without the carry), the last odd frame by differences_one.
+template <unsigned kOut>
+void differences(const double* const q[3], const double* time, size_t i0, size_t i1, Kinematics* out) {
+  double* v[3] = {out->velocity.v[0].data(), out->velocity.v[1].data(), out->velocity.v[2].data()};
+  double* a[3] = {out->acceleration.v[0].data(), out->acceleration.v[1].data(), out->acceleration.v[2].data()};
+  size_t i = i0;
+  for (; i + 1 < i1; i += 2) {
+    const F2 t0 = load2(time + i);
+    const F2 h1 = t0 - load2(time + i - 1), h2 = load2(time + i + 1) - t0, h = h1 + h2;
+    const F2 r1 = 1 / h1, r2 = 1 / h2, rh = 1 / h;
+    F2 s2 = {0, 0};
+    for (int c = 0; c < 3; ++c) {
+      const F2 p0 = load2(q[c] + i);
+      const F2 d1 = (p0 - load2(q[c] + i - 1)) * r1, d2 = (load2(q[c] + i + 1) - p0) * r2;
+      const F2 vc = (h2 * d1 + h1 * d2) * rh;
+      if (kOut & kVelocity) store2(v[c] + i, finite_or_nan2(vc));
+      if (kOut & kSpeed) s2 += vc * vc;
+      if (kOut & kAcceleration) store2(a[c] + i, finite_or_nan2(2 * (d2 - d1) * rh));
+    }
+    if (kOut & kSpeed) store2(out->speed.data() + i, finite_or_nan2(F2{std::sqrt(s2[0]), std::sqrt(s2[1])}));
+  }
+  if (i < i1) differences_one<kOut>(q, time, i, i1, out);
 }
 
 using Differences = void (*)(const double* const[3], const double*, size_t, size_t, Kinematics*);
