@@ -124,10 +124,13 @@ const median = (xs) => {
 };
 
 // Each run: every body's velocity, acceleration and global angular velocity, by each side.
-export async function runDeriveBench(deriveSeries, capture, runs, now = () => performance.now()) {
+// `cpu`, where given, is an async clock of CPU ms (Chromium: the renderer's, from /proc), which a
+// loaded machine disturbs far less than the wall clock.
+export async function runDeriveBench(deriveSeries, capture, runs, now = () => performance.now(), cpu = null) {
   const bodies = capture.bodies;
   const n = capture.time.length;
   const times = { wasm: [], js: [], floor: [] };
+  const cpus = { wasm: [], js: [], floor: [] };
   let check = 0;
   const sides = {
     async wasm() {
@@ -148,9 +151,11 @@ export async function runDeriveBench(deriveSeries, capture, runs, now = () => pe
   };
   for (let r = 0; r < runs; r++) {
     for (const side of r % 2 ? ['js', 'wasm', 'floor'] : ['wasm', 'js', 'floor']) {
+      const c0 = cpu && (await cpu());
       const t0 = now();
       await sides[side]();
       times[side].push(now() - t0);
+      if (cpu) cpus[side].push((await cpu()) - c0);
     }
   }
   // Agreement where both are defined (the JS side does not project matrices onto rotations).
@@ -164,15 +169,25 @@ export async function runDeriveBench(deriveSeries, capture, runs, now = () => pe
       if (Number.isFinite(v[i][k]) && Number.isFinite(jv[i][k])) maxDiff = Math.max(maxDiff, Math.abs(v[i][k] - jv[i][k]));
     }
   }
-  return { frames: n, bodies: bodies.length, runs, wasm: median(times.wasm), js: median(times.js), floor: median(times.floor), maxDiff, check: Number.isFinite(check) };
+  const above = (t) => median(t.wasm.map((w, i) => w - t.floor[i]));
+  const stats = (t) => ({ wasm: median(t.wasm), js: median(t.js), floor: median(t.floor), above: above(t) });
+  return { frames: n, bodies: bodies.length, runs, ...stats(times), cpu: cpu ? stats(cpus) : null, maxDiff, check: Number.isFinite(check) };
 }
 
+// Above the floor: the median over runs of (wasm - floor) in the same run. CPU: Node's own, or
+// the renderer's in Chromium.
 export function formatDeriveResult(where, r) {
+  const ms = (v) => v.toFixed(0).padStart(7);
+  const lines = (t, unit) => [
+    `  deriveSeries (C++ in wasm) ${ms(t.wasm)} ms${unit}`,
+    `  plain JS                   ${ms(t.js)} ms${unit}   wasm/JS ${(t.wasm / t.js).toFixed(2)}`,
+    `  floor (outputs written)    ${ms(t.floor)} ms${unit}`,
+    `  wasm above the floor       ${ms(t.above)} ms${unit}`,
+  ];
   return [
     `${where}: velocity, acceleration, angular velocity of ${r.bodies} bodies x ${r.frames} frames, medians of ${r.runs} runs`,
-    `  deriveSeries (C++ in wasm) ${r.wasm.toFixed(0).padStart(7)} ms`,
-    `  plain JS                   ${r.js.toFixed(0).padStart(7)} ms   wasm/JS ${(r.wasm / r.js).toFixed(2)}`,
-    `  floor (outputs written)    ${r.floor.toFixed(0).padStart(7)} ms`,
+    ...lines(r, ''),
+    ...(r.cpu ? lines(r.cpu, ' CPU') : []),
     `  largest difference wasm - JS where both defined: ${r.maxDiff.toExponential(2)}`,
   ].join('\n');
 }

@@ -56,7 +56,7 @@ function derive(module, capture, spec, t) {
   a._release();
   a.delete();
   add('release', t0);
-  return values[0][capture.time.length >> 1];
+  return values[0][(capture.time.length >> 1) + 7]; // a defined frame (the gaps are at 1000 k)
 }
 
 const capture = synthCapture(frames, bodies);

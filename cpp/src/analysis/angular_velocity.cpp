@@ -15,7 +15,8 @@ namespace sixdof::analysis {
 
 namespace {
 
-// Output frames a block, and the quaternions of the frame before each to the frame after each.
+// kBlock output frames at a time; the window holds the quaternions of the frames from the one
+// before the block to the one after it (slot j: frame first + j).
 constexpr size_t kBlock = 256;
 struct Window {
   double q[4][kBlock + 2];
