@@ -81,7 +81,7 @@ if(EMSCRIPTEN)
   # browsers before wasm SIMD (Safari before 16.4). web/lib/loader.js picks one. The one Embind
   # bindings file; the output goes next to the JS API that loads it.
   sixdof_core_library(sixdof_core_scalar)
-  # The analysis twice too: with SIMD128 its two-frame code (angular_velocity.cpp) is wasm SIMD.
+  # The analysis twice too: with SIMD128 its two-frame code (cpp/src/analysis/pairs.h) is wasm SIMD.
   add_library(sixdof_analysis_scalar STATIC ${SIXDOF_ANALYSIS_SOURCES})
   target_include_directories(sixdof_analysis_scalar PUBLIC cpp/include PRIVATE cpp/src/analysis)
   target_link_libraries(sixdof_analysis_scalar PRIVATE sixdof_eigen)
