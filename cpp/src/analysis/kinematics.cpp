@@ -1,5 +1,5 @@
 // Relative pose, the zero-lag Butterworth filter, velocity and acceleration by central
-// differences on the real time base, angular velocity from rotations, distance and angle.
+// differences on the real time base, distance and angle (angular velocity: angular_velocity.cpp).
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "analysis_internal.h"
+#include "pairs.h"
 #include "sixdof/analysis.h"
 
 namespace sixdof::analysis {
@@ -164,22 +165,90 @@ Kinematics kinematics(const PointRef& p, const double* time, size_t frames, cons
   return out;
 }
 
+namespace {
+
+// Three-point derivatives on the real steps over frames i0..i1-1 (each with both neighbours in
+// the stretch): exact for quadratics; with equal steps v is (p+ - p-) / 2h and a is
+// (p+ - 2p + p-) / h^2. A frame's h2 and d2 are the next frame's h1 and d1 (the same operations
+// on the same operands), so each is computed once. kOut: KinematicsOutput bits.
+template <unsigned kOut>
+void differences_one(const double* const q[3], const double* time, size_t i0, size_t i1, Kinematics* out) {
+  double* v[3] = {out->velocity.v[0].data(), out->velocity.v[1].data(), out->velocity.v[2].data()};
+  double* a[3] = {out->acceleration.v[0].data(), out->acceleration.v[1].data(), out->acceleration.v[2].data()};
+  double* speed = out->speed.data();
+  double h1 = time[i0] - time[i0 - 1];
+  const double r1 = 1 / h1;
+  double d1[3];
+  for (int c = 0; c < 3; ++c) d1[c] = (q[c][i0] - q[c][i0 - 1]) * r1;
+  for (size_t i = i0; i < i1; ++i) {
+    const double h2 = time[i + 1] - time[i], h = h1 + h2;
+    const double r2 = 1 / h2, rh = 1 / h;
+    double s2 = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double d2 = (q[c][i + 1] - q[c][i]) * r2;
+      const double vc = (h2 * d1[c] + h1 * d2) * rh;
+      if (kOut & kVelocity) v[c][i] = finite_or_nan(vc);
+      if (kOut & kSpeed) s2 += vc * vc;
+      if (kOut & kAcceleration) a[c][i] = finite_or_nan(2 * (d2 - d1[c]) * rh);
+      d1[c] = d2;
+    }
+    if (kOut & kSpeed) speed[i] = finite_or_nan(std::sqrt(s2));
+    h1 = h2;
+  }
+}
+
+// The same two frames at a time (without the carry), the last odd frame by differences_one.
+template <unsigned kOut>
+void differences(const double* const q[3], const double* time, size_t i0, size_t i1, Kinematics* out) {
+  double* v[3] = {out->velocity.v[0].data(), out->velocity.v[1].data(), out->velocity.v[2].data()};
+  double* a[3] = {out->acceleration.v[0].data(), out->acceleration.v[1].data(), out->acceleration.v[2].data()};
+  size_t i = i0;
+  for (; i + 1 < i1; i += 2) {
+    const F2 t0 = load2(time + i);
+    const F2 h1 = t0 - load2(time + i - 1), h2 = load2(time + i + 1) - t0, h = h1 + h2;
+    const F2 r1 = 1 / h1, r2 = 1 / h2, rh = 1 / h;
+    F2 s2 = {0, 0};
+    for (int c = 0; c < 3; ++c) {
+      const F2 p0 = load2(q[c] + i);
+      const F2 d1 = (p0 - load2(q[c] + i - 1)) * r1, d2 = (load2(q[c] + i + 1) - p0) * r2;
+      const F2 vc = (h2 * d1 + h1 * d2) * rh;
+      if (kOut & kVelocity) store2(v[c] + i, finite_or_nan2(vc));
+      if (kOut & kSpeed) s2 += vc * vc;
+      if (kOut & kAcceleration) store2(a[c] + i, finite_or_nan2(2 * (d2 - d1) * rh));
+    }
+    if (kOut & kSpeed) store2(out->speed.data() + i, finite_or_nan2(F2{std::sqrt(s2[0]), std::sqrt(s2[1])}));
+  }
+  if (i < i1) differences_one<kOut>(q, time, i, i1, out);
+}
+
+using Differences = void (*)(const double* const[3], const double*, size_t, size_t, Kinematics*);
+constexpr Differences kDifferences[8] = {differences<0>, differences<1>, differences<2>, differences<3>,
+                                         differences<4>, differences<5>, differences<6>, differences<7>};
+
+}  // namespace
+
 void kinematics(const PointRef& p, const double* time, size_t frames, const KinematicsOptions& options,
                 bool want_acceleration, Kinematics* result) {
   Kinematics& out = *result;
   out.short_stretches = 0;
   out.filter_ok = true;
   out.warnings.clear();
-  unwritten3(out.velocity, frames);
-  if (want_acceleration) unwritten3(out.acceleration, frames);
-  else for (auto& a : out.acceleration.v) a.clear();
-  unwritten(out.speed, frames);
+  const unsigned outputs = options.outputs & kAllKinematics & (want_acceleration ? kAllKinematics : ~unsigned(kAcceleration));
+  const bool want_v = outputs & kVelocity, want_s = outputs & kSpeed, want_a = outputs & kAcceleration;
+  auto size3 = [&](Vector3Series& s, bool want) {
+    if (want) unwritten3(s, frames);
+    else for (auto& a : s.v) a.clear();
+  };
+  size3(out.velocity, want_v);
+  size3(out.acceleration, want_a);
+  if (want_s) unwritten(out.speed, frames);
+  else out.speed.clear();
   auto undefined = [&](size_t i) {
-    for (int c = 0; c < 3; ++c) out.velocity.v[c][i] = kNaN;
-    if (want_acceleration) {
-      for (int c = 0; c < 3; ++c) out.acceleration.v[c][i] = kNaN;
+    for (int c = 0; c < 3; ++c) {
+      if (want_v) out.velocity.v[c][i] = kNaN;
+      if (want_a) out.acceleration.v[c][i] = kNaN;
     }
-    out.speed[i] = kNaN;
+    if (want_s) out.speed[i] = kNaN;
   };
 
   // Filtered coordinates where asked (new arrays); else the capture's own.
@@ -198,6 +267,7 @@ void kinematics(const PointRef& p, const double* time, size_t frames, const Kine
   }
 
   // Stretches: consecutive defined frames with strictly increasing finite time.
+  const Differences differences_of = kDifferences[outputs];
   size_t k = 0;
   while (k < frames) {
     if (!point_ok(p, k) || !std::isfinite(time[k])) {
@@ -218,82 +288,13 @@ void kinematics(const PointRef& p, const double* time, size_t frames, const Kine
       }
       for (int c = 0; c < 3; ++c) q[c] = filtered[c].data();
     }
-    // Three-point derivatives on the real steps h1, h2: exact for quadratics; with equal steps
-    // v is (p+ - p-) / 2h and a is (p+ - 2p + p-) / h^2.
-    for (size_t i = k + 1; i + 1 < end; ++i) {
-      const double h1 = time[i] - time[i - 1], h2 = time[i + 1] - time[i], h = h1 + h2;
-      const double r1 = 1 / h1, r2 = 1 / h2, rh = 1 / h;
-      double s2 = 0;
-      for (int c = 0; c < 3; ++c) {
-        const double d1 = (q[c][i] - q[c][i - 1]) * r1, d2 = (q[c][i + 1] - q[c][i]) * r2;
-        const double v = (h2 * d1 + h1 * d2) * rh, a = 2 * (d2 - d1) * rh;
-        out.velocity.v[c][i] = finite_or_nan(v);
-        s2 += v * v;
-        if (want_acceleration) out.acceleration.v[c][i] = finite_or_nan(a);
-      }
-      out.speed[i] = finite_or_nan(std::sqrt(s2));
-    }
+    if (n > 2) differences_of(q, time, k + 1, end - 1, &out);
     k = end;
   }
   if (out.short_stretches) {
     out.warnings.push_back(std::to_string(out.short_stretches) + " tracked stretch" +
                            (out.short_stretches == 1 ? " is" : "es are") + " at most " +
                            std::to_string(kFiltfiltPad) + " frames long, too short for the filter: left unfiltered.");
-  }
-}
-
-Vector3Series angular_velocity(const double* rot, const uint8_t* tracked, const double* time, size_t frames,
-                               bool local, double max_deviation) {
-  Vector3Series out;
-  angular_velocity(rot, tracked, time, frames, local, max_deviation, &out);
-  return out;
-}
-
-void angular_velocity(const double* rot, const uint8_t* tracked, const double* time, size_t frames, bool local,
-                      double max_deviation, Vector3Series* result) {
-  Vector3Series& out = *result;
-  unwritten3(out, frames);
-  for (auto& a : out.v) std::fill(a.begin(), a.begin() + std::min<size_t>(frames, 1), kNaN);
-  if (frames < 3) {
-    for (auto& a : out.v) std::fill(a.begin(), a.end(), kNaN);
-    return;
-  }
-  for (int i = 0; i < 3; ++i) out.v[i][frames - 1] = kNaN;
-  // Each frame's rotation as a unit quaternion, projected once: a window of three.
-  struct Q {
-    double q[4];
-    bool valid;
-  };
-  auto quat = [&](size_t k) {
-    Q out{{0, 0, 0, 0}, false};
-    if (tracked && !tracked[k]) return out;
-    out.valid = projected_quaternion(rot + 9 * k, max_deviation, out.q);
-    return out;
-  };
-  Q prev = quat(0), cur = quat(1);
-  for (size_t k = 1; k + 1 < frames; ++k) {
-    const Q next = quat(k + 1);
-    const double dt = time[k + 1] - time[k - 1];
-    if (prev.valid && cur.valid && next.valid && std::isfinite(dt) && dt > 0 && time[k] > time[k - 1] &&
-        time[k + 1] > time[k]) {
-      // global: q+ * conj(q-), the quaternion of R_k+1 R_k-1^T; local: conj(q-) * q+.
-      const double* a = next.q;
-      double b[4] = {prev.q[0], -prev.q[1], -prev.q[2], -prev.q[3]};
-      const double* l = local ? b : a;
-      const double* r = local ? a : b;
-      const double d[4] = {l[0] * r[0] - l[1] * r[1] - l[2] * r[2] - l[3] * r[3],
-                           l[0] * r[1] + l[1] * r[0] + l[2] * r[3] - l[3] * r[2],
-                           l[0] * r[2] - l[1] * r[3] + l[2] * r[0] + l[3] * r[1],
-                           l[0] * r[3] + l[1] * r[2] - l[2] * r[1] + l[3] * r[0]};
-      double w[3];
-      rotation_vector_of(d, w);
-      const double scale = kDeg / dt;
-      for (int i = 0; i < 3; ++i) out.v[i][k] = finite_or_nan(w[i] * scale);
-    } else {
-      for (int i = 0; i < 3; ++i) out.v[i][k] = kNaN;
-    }
-    prev = cur;
-    cur = next;
   }
 }
 
