@@ -1,7 +1,7 @@
 // Names in the 3D view: DOM labels placed at projected world positions, text by textContent only.
 // A label added with { declutter: true } shows only where it overlaps no such label shown before it.
-// Labels are plain (uncomposited) elements, and a style is written only when it changes: each
-// composited layer costs the compositor a texture every frame.
+// Each shown label is its own composited layer (will-change: transform in styles/viewport.css),
+// moved by transform alone, and a style is written only when it changes: playing repaints no label.
 import * as THREE from 'three';
 
 export function createLabelLayer(parent) {
@@ -15,7 +15,6 @@ export function createLabelLayer(parent) {
       const el = document.createElement('span');
       el.className = `scene-label ${className}`;
       el.textContent = text;
-      el.style.willChange = 'auto';
       layer.appendChild(el);
       const label = { el, position: new THREE.Vector3(), visible: true, dx: 0, dy: 0, declutter, w: 0, h: 0, at: '' };
       labels.add(label);
