@@ -1,6 +1,6 @@
 // libFuzzer target: the analysis functions on random captures built from the bytes (NaN, inf,
-// zero, huge, degenerate and non-orthogonal matrices, repeated or backward times, one-frame
-// stretches). No crash, no infinity, and no NaN where a value is defined.
+// zero, huge, degenerate and non-orthogonal matrices, zero and non-unit quaternions, repeated or
+// backward times, one-frame stretches). No crash, no infinity, and no NaN where a value is defined.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -99,7 +99,35 @@ Capture make_capture(Bytes& b) {
     m.z[k] = b.value(500);
   }
   c.markers.push_back(std::move(m));
+  Segment seg;
+  seg.name = "s";
+  for (Array<double>* a : {&seg.x, &seg.y, &seg.z}) a->resize(frames);
+  seg.quaternion.resize(4 * frames);
+  seg.tracked.resize(frames);
+  for (size_t k = 0; k < frames; ++k) {
+    seg.tracked[k] = b.u8() % 6 != 0;
+    seg.x[k] = b.value(500);
+    seg.y[k] = b.value(500);
+    seg.z[k] = b.value(500);
+    const uint8_t kind = b.u8() % 3;
+    double q[4], n = 0;
+    for (double& v : q) {
+      v = b.value(1);
+      n += v * v;
+    }
+    n = std::sqrt(n);
+    // A unit quaternion, anything, or zeros.
+    for (int j = 0; j < 4; ++j) seg.quaternion[4 * k + j] = kind == 0 ? (std::isfinite(n) && n > 0.1 ? q[j] / n : j == 3) : kind == 1 ? q[j] : 0;
+  }
+  c.segments.push_back(std::move(seg));
   return c;
+}
+
+// A quaternion of frame k that is a rotation: finite and of unit length.
+bool unit_quaternion(const Segment& s, size_t k) {
+  const double* q = s.quaternion.data() + 4 * k;
+  const double n = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  return std::isfinite(n) && std::abs(n - 1) < 1e-9;
 }
 
 bool point_defined(const an::PointRef& p, size_t k) {
@@ -186,7 +214,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     require(finite_or_nan(d[k]) && finite_or_nan(a[k]));
     if (point_defined(m, k) && point_defined(o, k)) require(std::isfinite(d[k]));
   }
-  for (const char* spec : {"angles:b0", "angles:b1:zxz", "relative:b0:b1", "velocity:m:5", "speed:b0", "acceleration:m",
+  const Segment& seg = c.segments.front();
+  for (const char* name : {"XYZ", "zxz", "ZYX"}) {
+    an::Sequence seq;
+    require(an::parse_sequence(name, &seq));
+    const std::array<Array<double>, 3> ang = an::segment_angles(seg, seq);
+    for (size_t k = 0; k < frames; ++k) {
+      for (int i = 0; i < 3; ++i) {
+        require(finite_or_nan(ang[i][k]));
+        if (!seg.tracked[k]) require(std::isnan(ang[i][k]));
+        else if (unit_quaternion(seg, k)) require(std::isfinite(ang[i][k]) && std::abs(ang[i][k]) <= 360);
+      }
+    }
+  }
+  for (const char* spec : {"angles:s", "angles:s:zyx", "relative:s:b0", "angvel:s", "speed:s", "angles:b0", "angles:b1:zxz", "relative:b0:b1", "velocity:m:5", "speed:b0", "acceleration:m",
                            "angvel:b0:local", "distance:m:b0", "angle3:m:b0:b1", "angles:nope", "velocity:m:x",
                            "filled:m:cubic:0.05", "filled:b1", "filled:b0:linear:1e300"}) {
     const an::DeriveResult r = an::derive(c, spec);
