@@ -149,10 +149,8 @@ TEST(AnalysisKinematics, AngularVelocityTwoFramePathHasTheSameBits) {
         const double b[4] = {qa[0], -qa[1], -qa[2], -qa[3]};
         const double* l = local ? b : qc;
         const double* r = local ? qc : b;
-        const double d[4] = {l[0] * r[0] - l[1] * r[1] - l[2] * r[2] - l[3] * r[3],
-                             l[0] * r[1] + l[1] * r[0] + l[2] * r[3] - l[3] * r[2],
-                             l[0] * r[2] - l[1] * r[3] + l[2] * r[0] + l[3] * r[1],
-                             l[0] * r[3] + l[1] * r[2] - l[2] * r[1] + l[3] * r[0]};
+        double d[4];
+        quaternion_product(l, r, d);
         double v[3];
         rotation_vector_of(d, v);
         for (int i = 0; i < 3; ++i) expected[i] = finite_or_nan(v[i] * (kDeg / dt));

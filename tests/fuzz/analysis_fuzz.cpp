@@ -50,6 +50,15 @@ void require(bool ok) {
 bool finite_or_nan(double v) { return std::isfinite(v) || std::isnan(v); }
 bool moderate(double v) { return std::isfinite(v) && std::abs(v) < 1e6; }
 
+// Frame k of a body, marker or segment: untracked one time in `one_in`, a position within ~scale.
+template <class Item>
+void place(Bytes& b, Item& it, size_t k, int one_in, double scale) {
+  it.tracked[k] = b.u8() % one_in != 0;
+  it.x[k] = b.value(scale);
+  it.y[k] = b.value(scale);
+  it.z[k] = b.value(scale);
+}
+
 Capture make_capture(Bytes& b) {
   Capture c;
   c.kind = Kind::k6D;
@@ -72,10 +81,7 @@ Capture make_capture(Bytes& b) {
     body.rotation.resize(9 * frames);
     body.tracked.resize(frames);
     for (size_t k = 0; k < frames; ++k) {
-      body.tracked[k] = b.u8() % 8 != 0;
-      body.x[k] = b.value(1000);
-      body.y[k] = b.value(1000);
-      body.z[k] = b.value(1000);
+      place(b, body, k, 8, 1000);
       const uint8_t kind = b.u8() % 4;
       const double a = b.value(3), e = b.value(3);
       const double m[9] = {std::cos(a), std::sin(a), 0, -std::sin(a) * std::cos(e), std::cos(a) * std::cos(e), std::sin(e),
@@ -92,12 +98,7 @@ Capture make_capture(Bytes& b) {
   m.name = "m";
   for (Array<double>* a : {&m.x, &m.y, &m.z}) a->resize(frames);
   m.tracked.resize(frames);
-  for (size_t k = 0; k < frames; ++k) {
-    m.tracked[k] = b.u8() % 5 != 0;
-    m.x[k] = b.value(500);
-    m.y[k] = b.value(500);
-    m.z[k] = b.value(500);
-  }
+  for (size_t k = 0; k < frames; ++k) place(b, m, k, 5, 500);
   c.markers.push_back(std::move(m));
   Segment seg;
   seg.name = "s";
@@ -105,10 +106,7 @@ Capture make_capture(Bytes& b) {
   seg.quaternion.resize(4 * frames);
   seg.tracked.resize(frames);
   for (size_t k = 0; k < frames; ++k) {
-    seg.tracked[k] = b.u8() % 6 != 0;
-    seg.x[k] = b.value(500);
-    seg.y[k] = b.value(500);
-    seg.z[k] = b.value(500);
+    place(b, seg, k, 6, 500);
     const uint8_t kind = b.u8() % 3;
     double q[4], n = 0;
     for (double& v : q) {

@@ -17,6 +17,15 @@ inline double finite_or_nan(double v) { return std::isfinite(v) ? v : kNaN; }
 void quaternion_of(const double* r9, double q[4]);
 // Rotation vector (radians) of a unit quaternion; the shorter way round.
 void rotation_vector_of(const double q[4], double v[3]);
+// The Hamilton product l * r of quaternions (w, x, y, z), into d: doubles, or two frames at once
+// (pairs.h F2), with the same operations in the same order either way.
+template <class T>
+inline void quaternion_product(const T* l, const T* r, T* d) {
+  d[0] = l[0] * r[0] - l[1] * r[1] - l[2] * r[2] - l[3] * r[3];
+  d[1] = l[0] * r[1] + l[1] * r[0] + l[2] * r[3] - l[3] * r[2];
+  d[2] = l[0] * r[2] - l[1] * r[3] + l[2] * r[0] + l[3] * r[1];
+  d[3] = l[0] * r[3] + l[1] * r[2] - l[2] * r[1] + l[3] * r[0];
+}
 // The unit quaternion of project_rotation(m9, max_deviation).r, false where that is not valid:
 // the same polar factor, without the deviation and the matrix copies where M is within 1e-3 of
 // orthogonal (then ||M - R||_F < ||M^T M - I||_F < 1e-3), project_rotation itself elsewhere.

@@ -97,10 +97,8 @@ void angular_velocity_one(const Window& w, size_t j, const double* time, size_t 
   const double b[4] = {w.q[0][j - 1], -w.q[1][j - 1], -w.q[2][j - 1], -w.q[3][j - 1]};
   const double* l = local ? b : a;
   const double* r = local ? a : b;
-  const double d[4] = {l[0] * r[0] - l[1] * r[1] - l[2] * r[2] - l[3] * r[3],
-                       l[0] * r[1] + l[1] * r[0] + l[2] * r[3] - l[3] * r[2],
-                       l[0] * r[2] - l[1] * r[3] + l[2] * r[0] + l[3] * r[1],
-                       l[0] * r[3] + l[1] * r[2] - l[2] * r[1] + l[3] * r[0]};
+  double d[4];
+  quaternion_product(l, r, d);
   double v[3];
   rotation_vector_of(d, v);
   const double scale = kDeg / dt;
@@ -123,8 +121,8 @@ bool angular_velocity_pair(const Window& w, size_t j, const double* time, size_t
   }
   const F2* l = local ? b : a;
   const F2* r = local ? a : b;
-  F2 d[4] = {l[0] * r[0] - l[1] * r[1] - l[2] * r[2] - l[3] * r[3], l[0] * r[1] + l[1] * r[0] + l[2] * r[3] - l[3] * r[2],
-             l[0] * r[2] - l[1] * r[3] + l[2] * r[0] + l[3] * r[1], l[0] * r[3] + l[1] * r[2] - l[2] * r[1] + l[3] * r[0]};
+  F2 d[4];
+  quaternion_product(l, r, d);
   // rotation_vector_of: the shorter way round (negation flips the sign bit), then the series.
   const M2 flip = (d[0] < 0) & M2{INT64_MIN, INT64_MIN};
   for (F2& c : d) c = (F2)((M2)c ^ flip);
