@@ -2,6 +2,7 @@
 // { item, component } (an item's id or label, and a component code or label: 'x', 'a0', 'r',
 // 'v', 'fz' or 'X', 'Roll') or { derived, component } (a derived series' SPEC and its column,
 // by index or label). Pure: resolving needs only the model (state/model.js).
+import { rawParams } from '../state/hash.js';
 
 const QUANTITY_CODE = { position: '', angles: 'a', residual: 'r', values: 'v', force: 'f', moment: 'm', cop: 'c' };
 const XYZ = ['X', 'Y', 'Z'];
@@ -90,10 +91,7 @@ export function parseToken(token) {
 // Every plot= of a hash, in order, as lists of tokens (split before any decoding: a SPEC's ','
 // is encoded); [] when there is none.
 export function plotParams(hash) {
-  return String(hash ?? '')
-    .replace(/^#/, '')
-    .split('&')
-    .filter((kv) => kv.startsWith('plot='))
-    .map((kv) => kv.slice('plot='.length).split(',').filter(Boolean))
+  return rawParams(hash, 'plot')
+    .map((v) => v.split(',').filter(Boolean))
     .filter((tokens) => tokens.length > 0);
 }

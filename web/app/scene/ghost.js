@@ -7,6 +7,7 @@ import * as THREE from 'three';
 import { createBodies } from './bodies.js';
 import { createMarkers } from './markers.js';
 import { createSkeleton } from './skeleton.js';
+import { pickGroup } from './picking.js';
 import { createForcePlates, forceScale } from './forceplates.js';
 import { nearestIndex } from '../state/compare.js';
 
@@ -21,8 +22,7 @@ function ghostItems(cmp, file) {
     .filter((it) => it.file === file && ['body', 'marker', 'segment', 'plate'].includes(it.type))
     .map((it) => {
       const main = matchOf.get(it);
-      const group = it.type === 'plate' ? 'force' : 'position';
-      return { ...it, id: `cmp:${it.id}`, label: `${it.label} (compared)`, color: main?.color ?? it.color, pickGroup: main ? `${main.id}:${group}` : null };
+      return { ...it, id: `cmp:${it.id}`, label: `${it.label} (compared)`, color: main?.color ?? it.color, pickGroup: main ? pickGroup(main) : null };
     });
 }
 

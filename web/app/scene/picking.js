@@ -42,7 +42,7 @@ function createTip(container) {
 
 // The plot group a click on an item shows: its own pickGroup (a force plate's force), else its
 // position; null for an item with no plot (a compared item that matches none of the open capture's).
-const pickGroup = (item) => (item.pickGroup === undefined ? `${item.id}:position` : item.pickGroup);
+export const pickGroup = (item) => (item.pickGroup === undefined ? `${item.id}:position` : item.pickGroup);
 
 // toScreen(x, y, z): a world point's position in canvas pixels ({ sx, sy }), null behind the camera.
 function projector(camera, width, height) {

@@ -6,6 +6,7 @@
 //   &cmpoff=0.39                   the offset, s (alone: a given offset; with a cycle: its shift)
 // Event names are URI-encoded inside align= (they may hold ':' or ','), so it is read raw.
 import { round } from '../format.js';
+import { rawParams } from './hash.js';
 import { isUrl } from './source.js';
 
 const enc = encodeURIComponent;
@@ -37,17 +38,11 @@ export function encodeCompare(v) {
   return p;
 }
 
-// A hash parameter's raw (undecoded) value, or null.
-function raw(hash, key) {
-  const kv = String(hash).replace(/^#/, '').split('&').find((x) => x.startsWith(`${key}=`));
-  return kv ? kv.slice(key.length + 1) : null;
-}
-
 // The align rule of a link (as state/compare.js alignment() takes it), 'start' without one.
 function decodeAlign(hash, q) {
   const off = Number(q.get('cmpoff'));
   const offset = q.has('cmpoff') && Number.isFinite(off) ? { offset: off } : {};
-  const a = raw(hash, 'align');
+  const [a] = rawParams(hash, 'align');
   try {
     const [how, mine, theirs] = (a ?? '').split(':');
     const names = (s) => s.split(',').map(decodeURIComponent);

@@ -3,6 +3,7 @@
 // through the playhead and the store once its capture is open.
 import { bytes, round } from '../format.js';
 import { fileHash } from './file-hash.js';
+import { rawParams } from './hash.js';
 import { isLocalFile, isUrl } from './source.js';
 import { plotParams } from '../plots/custom-series.js';
 import { isFrameItem } from './model.js';
@@ -49,10 +50,10 @@ export function encodeView(v) {
 
 // The derived= SPECs, split before decoding (a SPEC may hold ',' encoded as %2C); [] when absent.
 function derivedSpecs(hash) {
-  const raw = String(hash).replace(/^#/, '').split('&').find((kv) => kv.startsWith('derived='));
+  const [raw] = rawParams(hash, 'derived');
   if (!raw) return [];
   try {
-    return raw.slice('derived='.length).split(',').filter(Boolean).map(decodeURIComponent);
+    return raw.split(',').filter(Boolean).map(decodeURIComponent);
   } catch {
     return []; // a malformed %-sequence: no SPECs rather than a broken page
   }
