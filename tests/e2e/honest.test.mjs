@@ -5,7 +5,7 @@
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { afterOpen } from './open.mjs';
+import { afterOpen, cancelOnProgress } from './open.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name: `honest: ${name}`, fn });
@@ -119,33 +119,18 @@ test('cancelling an open leaves state().error empty', async (ctx) => {
   await openFile(page, join(ctx.root, DATA, 'image.png'), 'error');
   assert.notEqual((await state(page)).error, '');
   // A big open (the demo's rows repeated to ~60 MB, made in the page), cancelled from the progress bar.
-  const where = await page.evaluate(async () => {
+  const cancelled = await cancelOnProgress(page);
+  await page.evaluate(async () => {
     const text = await (await fetch('./demo/gimbal-aircraft_6D.tsv')).text();
     const lines = text.split('\r\n');
     const head = lines.slice(0, 12).join('\r\n');
     const rows = lines.slice(12).filter(Boolean).join('\r\n');
     const parts = [head];
     for (let size = 0; size < 60e6; size += rows.length) parts.push(rows);
-    // The parser reads 60 MB in well under a second on a quiet machine, so a click sent from
-    // the test could arrive after the open ended (CI saw this). The button is clicked the moment
-    // the bar shows, after checking a user could click it: on screen and not covered.
-    const progress = document.getElementById('progress');
-    const clicked = new Promise((resolve) => {
-      new MutationObserver((_, observer) => {
-        if (progress.hidden) return;
-        observer.disconnect();
-        const button = progress.querySelector('.progress-cancel');
-        const r = button.getBoundingClientRect();
-        const hit = document.elementFromPoint(r.x + r.width / 2, r.y + r.height / 2);
-        const onScreen = r.width > 0 && r.x >= 0 && r.y >= 0 && r.right <= innerWidth && r.bottom <= innerHeight;
-        button.click();
-        resolve({ onScreen, uncovered: hit === button || button.contains(hit) });
-      }).observe(progress, { attributes: true, attributeFilter: ['hidden'] });
-    });
     window.viewer.load(new File([parts.join('\r\n') + '\r\n'], 'big_6D.tsv')).catch(() => null);
-    return clicked;
   });
-  assert.deepEqual(where, { onScreen: true, uncovered: true }, 'the Cancel button could not be clicked');
+  const { onScreen, uncovered } = await cancelled();
+  assert.deepEqual({ onScreen, uncovered }, { onScreen: true, uncovered: true }, 'the Cancel button could not be clicked');
   await waitState(page, 'ready');
   const s = await state(page);
   assert.equal(s.error, '');

@@ -25,3 +25,28 @@ export async function afterOpen(page, action, expected = 'ready') {
   const state = await page.evaluate(() => window.__openEnd);
   assert.equal(state, expected, `the open ended in '${state}', expected '${expected}' (${await noticeText(page)})`);
 }
+
+// Arms a click on the progress bar's Cancel for the moment the bar shows (before the open that
+// shows it starts): the reader opens tens of MB in well under a second on a quiet machine, so a
+// click sent from the test after seeing the bar can arrive after the open ended. Before clicking it
+// checks that a user could: the button on screen and not covered. Returns a function that resolves
+// to { onScreen, uncovered, text } (the bar's text when it showed).
+export async function cancelOnProgress(page) {
+  await page.evaluate(() => {
+    const progress = document.getElementById('progress');
+    window.__cancelled = new Promise((resolve) => {
+      new MutationObserver((_, observer) => {
+        if (progress.hidden) return;
+        observer.disconnect();
+        const button = progress.querySelector('.progress-cancel');
+        const r = button.getBoundingClientRect();
+        const hit = document.elementFromPoint(r.x + r.width / 2, r.y + r.height / 2);
+        const onScreen = r.width > 0 && r.x >= 0 && r.y >= 0 && r.right <= innerWidth && r.bottom <= innerHeight;
+        const text = progress.textContent;
+        button.click();
+        resolve({ onScreen, uncovered: hit === button || button.contains(hit), text });
+      }).observe(progress, { attributes: true, attributeFilter: ['hidden'] });
+    });
+  });
+  return () => page.evaluate(() => window.__cancelled);
+}

@@ -9,7 +9,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
-import { afterOpen } from './open.mjs';
+import { afterOpen, cancelOnProgress } from './open.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -629,10 +629,11 @@ test('a long open shows progress and can be cancelled; the open capture stays', 
     await page.context().close();
     rmSync(dir, { recursive: true, force: true });
   };
+  const cancelled = await cancelOnProgress(page);
   await page.setInputFiles('#file-input', big);
-  await page.waitForSelector('#progress:not([hidden])', { timeout: 10_000 });
-  assert.match(await page.textContent('#progress'), /big_6D\.tsv/);
-  await page.click('.progress-cancel', { force: true }); // no wait for 'stable': the bar moves while it reads
+  const bar = await cancelled();
+  assert.match(bar.text, /big_6D\.tsv/);
+  assert.deepEqual([bar.onScreen, bar.uncovered], [true, true], 'the Cancel button could not be clicked');
   await waitState(page, 'ready');
   assert.deepEqual(await summary(page), before);
   assert.match(await noticeText(page), /cancelled/);
