@@ -18,7 +18,7 @@ if [[ -n ${SIXDOF_BASELINE:-} ]]; then
   node bench/ab.mjs "$(bash scripts/baseline.sh "$SIXDOF_BASELINE")"
 fi
 printf '\n=== Derived series: deriveSeries (C++ in wasm) against plain JS (bench/derive/)\n'
-node bench/derive/node.mjs
+node --expose-gc bench/derive/node.mjs
 node bench/derive/chromium.mjs
 printf '\n=== Playback: the viewer against a plain three.js scene (bench/playback/)\n'
 node bench/playback/run.mjs

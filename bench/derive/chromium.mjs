@@ -40,7 +40,7 @@ const server = createServer((req, res) => {
 });
 await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
 const mark = markFlag();
-const browser = await launchChromium({ args: ['--headless=new', '--js-flags=--max-old-space-size=8192', mark] });
+const browser = await launchChromium({ args: ['--headless=new', '--js-flags=--max-old-space-size=8192 --expose-gc', mark] });
 try {
   const tab = await browser.newPage();
   // The renderer's CPU time (ms, 10 ms ticks; null off Linux), for the page to time each side by.

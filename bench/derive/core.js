@@ -131,23 +131,32 @@ export async function runDeriveBench(deriveSeries, capture, runs, now = () => pe
   const n = capture.time.length;
   const times = { wasm: [], js: [], floor: [] };
   const cpus = { wasm: [], js: [], floor: [] };
+  const specs = bodies.flatMap((b) => [`velocity:${b.name}`, `acceleration:${b.name}`, `angvel:${b.name}`]);
   let check = 0;
+  // Every side keeps what it made until it ends, as a caller keeps its results: an array dropped
+  // at once lets the next reuse its pages, which no caller holding 90 columns would see.
+  let kept = [];
   const sides = {
     async wasm() {
-      for (const b of bodies) {
-        for (const s of [`velocity:${b.name}`, `acceleration:${b.name}`, `angvel:${b.name}`]) check += (await deriveSeries(capture, s)).values[0][n >> 1];
-      }
+      for (const s of specs) kept.push(await deriveSeries(capture, s));
     },
     async js() {
       for (const b of bodies) {
-        check += jsDifferences(b, capture.time, false)[0][n >> 1];
-        check += jsDifferences(b, capture.time, true)[0][n >> 1];
-        check += jsAngularVelocity(b, capture.time)[0][n >> 1];
+        kept.push(
+          { values: jsDifferences(b, capture.time, false) },
+          { values: jsDifferences(b, capture.time, true) },
+          { values: jsAngularVelocity(b, capture.time) },
+        );
       }
     },
     async floor() {
-      for (let i = 0; i < 9 * bodies.length; i++) check += new Float64Array(n).fill(i)[n >> 1];
+      for (let i = 0; i < 9 * bodies.length; i++) kept.push({ values: [new Float64Array(n).fill(i)] });
     },
+  };
+  const drop = () => {
+    for (const r of kept) check += r.values[0][n >> 1];
+    kept = [];
+    globalThis.gc?.(); // (--expose-gc) the next side starts with them freed, not with a collection due
   };
   for (let r = 0; r < runs; r++) {
     for (const side of r % 2 ? ['js', 'wasm', 'floor'] : ['wasm', 'js', 'floor']) {
@@ -156,6 +165,7 @@ export async function runDeriveBench(deriveSeries, capture, runs, now = () => pe
       await sides[side]();
       times[side].push(now() - t0);
       if (cpu) cpus[side].push((await cpu()) - c0);
+      drop();
     }
   }
   // Agreement where both are defined (the JS side does not project matrices onto rotations).
@@ -169,8 +179,8 @@ export async function runDeriveBench(deriveSeries, capture, runs, now = () => pe
       if (Number.isFinite(v[i][k]) && Number.isFinite(jv[i][k])) maxDiff = Math.max(maxDiff, Math.abs(v[i][k] - jv[i][k]));
     }
   }
-  const above = (t) => median(t.wasm.map((w, i) => w - t.floor[i]));
-  const stats = (t) => ({ wasm: median(t.wasm), js: median(t.js), floor: median(t.floor), above: above(t) });
+  const above = (t, side) => median(t[side].map((w, i) => w - t.floor[i]));
+  const stats = (t) => ({ wasm: median(t.wasm), js: median(t.js), floor: median(t.floor), above: above(t, 'wasm') });
   return { frames: n, bodies: bodies.length, runs, ...stats(times), cpu: cpu ? stats(cpus) : null, maxDiff, check: Number.isFinite(check) };
 }
 

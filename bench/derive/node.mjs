@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // The derive benchmark in Node's V8 (bench/derive/core.js): node bench/derive/node.mjs
-// [--frames N] [--bodies B] [--runs R]. Prints medians (wall and CPU time); never passes or fails.
+// [--frames N] [--bodies B] [--runs R] (with node --expose-gc each side starts with the last one's
+// outputs collected). Prints medians (wall and CPU time); never passes or fails.
 import { deriveSeries } from '../../web/lib/index.js';
 import { formatDeriveResult, runDeriveBench, synthCapture } from './core.js';
 

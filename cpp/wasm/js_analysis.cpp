@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <new>
 #include <vector>
 
@@ -164,7 +165,8 @@ size_t count_of(double v, size_t limit) {
 }  // namespace
 
 JsStatistics::JsStatistics(double frames, double columns, bool with_time) {
-  const size_t n = count_of(frames, size_t(1) << 40), c = count_of(columns, 64);
+  // At most what an array of doubles can count (size_t is 32 bits in wasm32).
+  const size_t n = count_of(frames, std::numeric_limits<size_t>::max() / sizeof(double)), c = count_of(columns, 64);
   values_.resize(c);
   for (auto& a : values_) allocate(&a, n);
   if (with_time) allocate(&time_, n);
