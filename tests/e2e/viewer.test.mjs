@@ -228,6 +228,36 @@ test('Names says what is shown: many markers open without names; ticked, as many
   noProblems(page);
 });
 
+test("many bodies: as many names as fit without overlap; the demo's two always named", async (ctx) => {
+  const page = await openPage(ctx);
+  const shownBodyNames = () =>
+    page.evaluate(() => [...document.querySelectorAll('.scene-label.body')].filter((e) => e.style.display !== 'none').map((e) => e.getBoundingClientRect()));
+  // The demo: both names, wherever they fall.
+  await sceneSample(page);
+  assert.equal((await shownBodyNames()).length, 2);
+  // 30 bodies side by side (sixdof synth): their names would pile up.
+  const dir = mkdtempSync(join(tmpdir(), 'sixdof-e2e-swarm-'));
+  const file = join(dir, 'swarm_6D.tsv');
+  execFileSync(join(ctx.root, 'build/native/sixdof'), ['synth', '-o', file, '--bodies', '30', '--mb', '1']);
+  ctx.cleanup = async () => {
+    await page.context().close();
+    rmSync(dir, { recursive: true, force: true });
+  };
+  await afterOpen(page, () => chooseFile(page, file));
+  assert.equal(await page.locator('.scene-label.body').count(), 30);
+  assert.equal(await page.isChecked('#labels'), true);
+  await sceneSample(page);
+  const r = await shownBodyNames();
+  assert.ok(r.length >= 3 && r.length < 30, `${r.length} of 30 body names shown`);
+  let overlaps = 0;
+  for (let i = 0; i < r.length; i++) for (let j = i + 1; j < r.length; j++) {
+    if (r[i].left < r[j].right && r[j].left < r[i].right && r[i].top < r[j].bottom && r[j].top < r[i].bottom) overlaps++;
+  }
+  assert.equal(overlaps, 0, 'shown body names overlap');
+  await shoot(page, ctx, 'swarm-names-1280x720.png');
+  noProblems(page);
+});
+
 test('pointing at a marker names it; a click plots it and shows the Plots tab', async (ctx) => {
   const page = await openPage(ctx);
   await afterOpen(page, () => chooseFile(page, join(ctx.root, SAMPLES[0])));

@@ -7,9 +7,15 @@ import { glyphGeometry, triadGeometry } from './shapes.js';
 import { createTrails } from './trails.js';
 
 const GHOST_OPACITY = 0.22;
-// Trail segments of all bodies together: each segment is six vertices of a wide-line shader,
-// which on a software rasteriser costs more than the rest of the scene.
-const TRAIL_SEGMENTS_ALL_BODIES = 16000;
+// Trail segments of all bodies together (scene/wide-lines.js, four vertices a segment), shared
+// out between the bodies: up to 20 bodies keep trails.js's 240 each, 50 bodies 96 each (a 10 s
+// trail then has a segment every 104 ms). What a frame costs on a software rasteriser goes with
+// the segments: 50 bodies with 10 s trails, GPU-process CPU a frame, medians of 5 interleaved
+// runs, 187 ms at 240 each, 152 at 96, 125 without trails.
+const TRAIL_SEGMENTS_ALL_BODIES = 4800;
+// Up to this many bodies every name shows; more (a swarm of 50 drones), and as many as fit
+// without overlapping do, in file order, as markers' names do (scene/labels.js declutter).
+const NAMES_OF_ALL_BODIES_UP_TO = 8;
 
 // For each frame, the last frame at or before it that was tracked (-1: none yet).
 export function lastTrackedIndex(tracked) {
@@ -59,7 +65,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
     group.visible = false;
     root.add(group);
 
-    const label = labels.add(item.label, 'body');
+    const label = labels.add(item.label, 'body', { declutter: items.length > NAMES_OF_ALL_BODIES_UP_TO });
     label.el.style.setProperty('--c', item.color);
     label.dy = -28;
     return {
