@@ -228,7 +228,7 @@ test('Names says what is shown: many markers open without names; ticked, as many
   noProblems(page);
 });
 
-test("many bodies: as many names as fit without overlap; the demo's two always named", async (ctx) => {
+test("many bodies: as many names as fit without overlap, a followed one's first; the demo's two always named", async (ctx) => {
   const page = await openPage(ctx);
   const shownBodyNames = () =>
     page.evaluate(() => [...document.querySelectorAll('.scene-label.body')].filter((e) => e.style.display !== 'none').map((e) => e.getBoundingClientRect()));
@@ -254,6 +254,12 @@ test("many bodies: as many names as fit without overlap; the demo's two always n
     if (r[i].left < r[j].right && r[j].left < r[i].right && r[i].top < r[j].bottom && r[j].top < r[i].bottom) overlaps++;
   }
   assert.equal(overlaps, 0, 'shown body names overlap');
+  // A followed body's name is placed first: one hidden by the others shows once followed.
+  const hidden = await page.evaluate(() => [...document.querySelectorAll('.scene-label.body')].filter((e) => e.style.display === 'none').map((e) => e.textContent));
+  const name = hidden[hidden.length - 1];
+  await page.selectOption('#follow', { label: name });
+  await sceneSample(page);
+  assert.ok(await page.locator('.scene-label.body', { hasText: new RegExp(`^${name}$`) }).isVisible(), `followed ${name}, its name is hidden`);
   await shoot(page, ctx, 'swarm-names-1280x720.png');
   noProblems(page);
 });

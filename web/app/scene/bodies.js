@@ -107,6 +107,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
       group.visible = true;
       setGhost(body, k !== i);
       body.label.visible = settings.labels;
+      body.label.first = body.item.id === settings.selected || body.item.id === settings.follow;
       body.label.position.set(data.x[k], data.y[k], data.z[k]);
       trails.add(data, times, i, settings.trailSeconds, body.rgb, settings.trailFrame);
     }

@@ -1,5 +1,6 @@
 // Names in the 3D view: DOM labels placed at projected world positions, text by textContent only.
-// A label added with { declutter: true } shows only where it overlaps no such label shown before it.
+// A label added with { declutter: true } shows only where it overlaps no such label shown before it;
+// one whose `first` is set (the selected or followed item's) is placed before all the others.
 // Each shown label is its own composited layer (will-change: transform in styles/viewport.css),
 // moved by transform alone, and a style is written only when it changes: playing repaints no label.
 import * as THREE from 'three';
@@ -16,7 +17,7 @@ export function createLabelLayer(parent) {
       el.className = `scene-label ${className}`;
       el.textContent = text;
       layer.appendChild(el);
-      const label = { el, position: new THREE.Vector3(), visible: true, dx: 0, dy: 0, declutter, w: 0, h: 0, at: '' };
+      const label = { el, position: new THREE.Vector3(), visible: true, dx: 0, dy: 0, declutter, first: false, w: 0, h: 0, at: '' };
       labels.add(label);
       return label;
     },
@@ -55,7 +56,10 @@ export function createLabelLayer(parent) {
       const hide = (l) => {
         if (l.el.style.display !== 'none') l.el.style.display = 'none';
       };
-      for (const l of labels) {
+      const ordered = [];
+      for (const l of labels) if (l.first) ordered.push(l);
+      for (const l of labels) if (!l.first) ordered.push(l);
+      for (const l of ordered) {
         if (!l.visible) {
           hide(l);
           continue;

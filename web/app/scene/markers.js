@@ -99,6 +99,7 @@ export function createMarkers({ items, capture, root, labels, disposables, point
       }
       const l = names[j];
       l.visible = ok && settings.labels;
+      l.first = items[j].id === settings.selected || items[j].id === settings.follow;
       if (ok) l.position.set(mk.x[i], mk.y[i], mk.z[i]);
     }
     posAttr.needsUpdate = true;
