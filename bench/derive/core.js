@@ -179,8 +179,8 @@ export async function runDeriveBench(deriveSeries, capture, runs, now = () => pe
       if (Number.isFinite(v[i][k]) && Number.isFinite(jv[i][k])) maxDiff = Math.max(maxDiff, Math.abs(v[i][k] - jv[i][k]));
     }
   }
-  const above = (t, side) => median(t[side].map((w, i) => w - t.floor[i]));
-  const stats = (t) => ({ wasm: median(t.wasm), js: median(t.js), floor: median(t.floor), above: above(t, 'wasm') });
+  const above = (t) => median(t.wasm.map((w, i) => w - t.floor[i]));
+  const stats = (t) => ({ wasm: median(t.wasm), js: median(t.js), floor: median(t.floor), above: above(t) });
   return { frames: n, bodies: bodies.length, runs, ...stats(times), cpu: cpu ? stats(cpus) : null, maxDiff, check: Number.isFinite(check) };
 }
 

@@ -181,6 +181,19 @@ for (const file of SAMPLES) {
   });
 }
 
+// The boxes ({ left, right, top, bottom }) of the shown 3D-view names of a kind ('marker', 'body').
+const shownNames = (page, kind) =>
+  page.evaluate((k) => [...document.querySelectorAll(`.scene-label.${k}`)].filter((e) => e.style.display !== 'none').map((e) => e.getBoundingClientRect().toJSON()), kind);
+
+// How many pairs of the boxes overlap.
+function overlapping(r) {
+  let n = 0;
+  for (let i = 0; i < r.length; i++) for (let j = i + 1; j < r.length; j++) {
+    if (r[i].left < r[j].right && r[j].left < r[i].right && r[i].top < r[j].bottom && r[j].top < r[i].bottom) n++;
+  }
+  return n;
+}
+
 test('Names says what is shown: many markers open without names; ticked, as many as fit without overlap', async (ctx) => {
   const page = await openPage(ctx);
   const shownMarkerNames = () =>
@@ -197,15 +210,7 @@ test('Names says what is shown: many markers open without names; ticked, as many
   const shown = await shownMarkerNames();
   assert.ok(shown >= 6 && shown < 53, `ticking Names showed ${shown} of 53 marker names`);
   assert.ok(await page.locator('.scene-label.marker', { hasText: 'L_HEAD' }).isVisible());
-  const overlaps = await page.evaluate(() => {
-    const r = [...document.querySelectorAll('.scene-label.marker')].filter((e) => e.style.display !== 'none').map((e) => e.getBoundingClientRect());
-    let n = 0;
-    for (let i = 0; i < r.length; i++) for (let j = i + 1; j < r.length; j++) {
-      if (r[i].left < r[j].right && r[j].left < r[i].right && r[i].top < r[j].bottom && r[j].top < r[i].bottom) n++;
-    }
-    return n;
-  });
-  assert.equal(overlaps, 0, 'shown marker names overlap');
+  assert.equal(overlapping(await shownNames(page, 'marker')), 0, 'shown marker names overlap');
   // Closer in, more of them fit.
   const figure = await page.evaluate(() => window.viewer.screenPoint('m20'));
   await page.mouse.move(figure.x, figure.y);
@@ -230,8 +235,7 @@ test('Names says what is shown: many markers open without names; ticked, as many
 
 test("many bodies: as many names as fit without overlap, a followed one's first; the demo's two always named", async (ctx) => {
   const page = await openPage(ctx);
-  const shownBodyNames = () =>
-    page.evaluate(() => [...document.querySelectorAll('.scene-label.body')].filter((e) => e.style.display !== 'none').map((e) => e.getBoundingClientRect()));
+  const shownBodyNames = () => shownNames(page, 'body');
   // The demo: both names, wherever they fall.
   await sceneSample(page);
   assert.equal((await shownBodyNames()).length, 2);
@@ -249,11 +253,7 @@ test("many bodies: as many names as fit without overlap, a followed one's first;
   await sceneSample(page);
   const r = await shownBodyNames();
   assert.ok(r.length >= 3 && r.length < 30, `${r.length} of 30 body names shown`);
-  let overlaps = 0;
-  for (let i = 0; i < r.length; i++) for (let j = i + 1; j < r.length; j++) {
-    if (r[i].left < r[j].right && r[j].left < r[i].right && r[i].top < r[j].bottom && r[j].top < r[i].bottom) overlaps++;
-  }
-  assert.equal(overlaps, 0, 'shown body names overlap');
+  assert.equal(overlapping(r), 0, 'shown body names overlap');
   // A followed body's name is placed first: one hidden by the others shows once followed.
   const hidden = await page.evaluate(() => [...document.querySelectorAll('.scene-label.body')].filter((e) => e.style.display === 'none').map((e) => e.textContent));
   const name = hidden[hidden.length - 1];

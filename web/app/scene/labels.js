@@ -56,19 +56,10 @@ export function createLabelLayer(parent) {
       const hide = (l) => {
         if (l.el.style.display !== 'none') l.el.style.display = 'none';
       };
-      const ordered = [];
-      for (const l of labels) if (l.first) ordered.push(l);
-      for (const l of labels) if (!l.first) ordered.push(l);
-      for (const l of ordered) {
-        if (!l.visible) {
-          hide(l);
-          continue;
-        }
+      const place = (l) => {
+        if (!l.visible) return hide(l);
         v.copy(l.position).project(camera);
-        if (v.z > 1 || v.z < -1 || Math.abs(v.x) > 1.2 || Math.abs(v.y) > 1.2) {
-          hide(l);
-          continue;
-        }
+        if (v.z > 1 || v.z < -1 || Math.abs(v.x) > 1.2 || Math.abs(v.y) > 1.2) return hide(l);
         const x = ((v.x + 1) / 2) * width + l.dx;
         const y = ((1 - v.y) / 2) * height + l.dy;
         if (l.declutter) {
@@ -79,16 +70,15 @@ export function createLabelLayer(parent) {
             l.h = l.el.offsetHeight;
           }
           const box = [x - 2, y - 1, x + l.w + 2, y + l.h + 1];
-          if (placed.some((b) => box[0] < b[2] && b[0] < box[2] && box[1] < b[3] && b[1] < box[3])) {
-            hide(l);
-            continue;
-          }
+          if (placed.some((b) => box[0] < b[2] && b[0] < box[2] && box[1] < b[3] && b[1] < box[3])) return hide(l);
           placed.push(box);
         }
         if (l.el.style.display !== '') l.el.style.display = '';
         const at = `translate(${x.toFixed(0)}px, ${y.toFixed(0)}px)`;
         if (at !== l.at) l.el.style.transform = l.at = at;
-      }
+      };
+      for (const l of labels) if (l.first) place(l);
+      for (const l of labels) if (!l.first) place(l);
     },
   };
 }
