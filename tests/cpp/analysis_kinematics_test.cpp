@@ -113,8 +113,9 @@ TEST(AnalysisKinematics, OutputsAskedAloneAreTheSame) {
 
 // angular_velocity's two-frame path against the one-frame formula written out here, bit for bit,
 // on rotations that take each way out of it: untracked frames, matrices far from orthogonal,
-// one and two Newton steps side by side, trace <= 0, large turns between neighbours, time that
-// stalls or is missing.
+// one and two Newton steps side by side, each of Shepperd's four cases (trace > 0, then the largest
+// diagonal entry: axes near x, y and z turned past 120 degrees), large turns between neighbours,
+// time that stalls or is missing.
 TEST(AnalysisKinematics, AngularVelocityTwoFramePathHasTheSameBits) {
   const size_t n = 4000;
   std::mt19937 rng(12);
@@ -125,7 +126,7 @@ TEST(AnalysisKinematics, AngularVelocityTwoFramePathHasTheSameBits) {
   for (size_t k = 0; k < n; ++k) {
     t[k] = static_cast<double>(k) / 300 + (k % 97 == 0 && k ? -1.0 / 300 : 0);  // a stall every 97
     const double angle = 0.02 * static_cast<double>(k) + (k % 53 == 0 ? 1.0 : 0);
-    const Eigen::Vector3d axis(std::sin(1e-3 * k), std::cos(2e-3 * k), 0.5);
+    const Eigen::Vector3d axis(std::sin(1e-3 * k), std::cos(2e-3 * k), (k / 500) % 2 ? 2.0 : 0.5);
     Eigen::Matrix3d r = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
     const double eps = noise[(k / 7) % 7];
     for (int i = 0; i < 9; ++i) r.data()[i] += eps * u(rng);

@@ -30,8 +30,8 @@ void quaternion_one(const double* rot, const uint8_t* tracked, size_t k, double 
 }
 
 // projected_quaternion() of the matrices m (frame k) and m + 9 (frame k + 1) into window slots j,
-// j + 1 where both are near orthogonal with the same number of Newton steps, det > 0 and trace > 0
-// after them; else false with nothing written (the caller takes them one by one).
+// j + 1 where both are near orthogonal with the same number of Newton steps and det > 0 after
+// them; else false with nothing written (the caller takes them one by one).
 bool quaternion_pair(const double* m, double max_deviation, Window* w, size_t j) {
   if (!(max_deviation >= 1e-3)) return false;
   F2 x[9];
@@ -59,13 +59,22 @@ bool quaternion_pair(const double* m, double max_deviation, Window* w, size_t j)
     const F2 r = 1 / det;
     for (int i = 0; i < 9; ++i) x[i] = 0.5 * (x[i] + cof[i] * r);
   }
-  // Shepperd's first case (shepperd_quaternion in rotation.cpp).
-  const F2 trace = x[0] + x[4] + x[8];
-  if (!all(trace > 0)) return false;
-  const F2 u = trace + 1;
+  // Shepperd's method (shepperd_quaternion in rotation.cpp), its case chosen lane by lane: the
+  // trace where it is positive, else the largest diagonal entry (a body turned past 120 degrees).
+  const F2 m00 = x[0], m10 = x[1], m20 = x[2], m01 = x[3], m11 = x[4], m21 = x[5], m02 = x[6], m12 = x[7], m22 = x[8];
+  const M2 c0 = m00 + m11 + m22 > 0;
+  const M2 c1 = ~c0 & (m00 >= m11) & (m00 >= m22);
+  const M2 c2 = ~c0 & ~c1 & (m11 >= m22);
+  auto pick = [](M2 m, F2 a, F2 b) { return (F2)(((M2)a & m) | ((M2)b & ~m)); };
+  const F2 u = pick(c0, m00 + m11 + m22 + 1,
+                    pick(c1, m00 - m11 - m22 + 1, pick(c2, m11 - m22 - m00 + 1, m22 - m00 - m11 + 1)));
   const F2 t = F2{std::sqrt(u[0]), std::sqrt(u[1])};
   const F2 s = 0.5 / t;
-  const F2 q[4] = {0.5 * t, (x[5] - x[7]) * s, (x[6] - x[2]) * s, (x[1] - x[3]) * s};
+  const F2 h = 0.5 * t;
+  const F2 a = (m21 - m12) * s, b = (m02 - m20) * s, c = (m10 - m01) * s;
+  const F2 d = (m01 + m10) * s, e = (m02 + m20) * s, f = (m12 + m21) * s;
+  const F2 q[4] = {pick(c0, h, pick(c1, a, pick(c2, b, c))), pick(c0, a, pick(c1, h, pick(c2, d, e))),
+                   pick(c0, b, pick(c1, d, pick(c2, h, f))), pick(c0, c, pick(c1, e, pick(c2, f, h)))};
   for (int i = 0; i < 4; ++i) std::memcpy(&w->q[i][j], &q[i], sizeof q[i]);
   w->valid[j] = w->valid[j + 1] = 1;
   return true;
@@ -86,11 +95,11 @@ void quaternions(const double* rot, const uint8_t* tracked, size_t first, size_t
 
 // Frame k (window slot j) from slots j - 1 and j + 1, one frame: global q+ * conj(q-), the
 // quaternion of R_k+1 R_k-1^T; local conj(q-) * q+.
-void angular_velocity_one(const Window& w, size_t j, const double* time, size_t k, bool local, Vector3Series* out) {
+void angular_velocity_one(const Window& w, size_t j, const double* time, size_t k, bool local, double* const out[3]) {
   const double dt = time[k + 1] - time[k - 1];
   if (!(w.valid[j - 1] && w.valid[j] && w.valid[j + 1] && std::isfinite(dt) && dt > 0 && time[k] > time[k - 1] &&
         time[k + 1] > time[k])) {
-    for (int i = 0; i < 3; ++i) out->v[i][k] = kNaN;
+    for (int i = 0; i < 3; ++i) out[i][k] = kNaN;
     return;
   }
   const double a[4] = {w.q[0][j + 1], w.q[1][j + 1], w.q[2][j + 1], w.q[3][j + 1]};
@@ -102,13 +111,13 @@ void angular_velocity_one(const Window& w, size_t j, const double* time, size_t 
   double v[3];
   rotation_vector_of(d, v);
   const double scale = kDeg / dt;
-  for (int i = 0; i < 3; ++i) out->v[i][k] = finite_or_nan(v[i] * scale);
+  for (int i = 0; i < 3; ++i) out[i][k] = finite_or_nan(v[i] * scale);
 }
 
 // Frames k and k + 1 (slots j, j + 1) at once where all four neighbouring rotations are valid,
 // time increases from k - 1 to k + 2 and both rotations between neighbours are small enough for
 // rotation_vector_of's series; else false with nothing written.
-bool angular_velocity_pair(const Window& w, size_t j, const double* time, size_t k, bool local, Vector3Series* out) {
+bool angular_velocity_pair(const Window& w, size_t j, const double* time, size_t k, bool local, double* const out[3]) {
   if (!(w.valid[j - 1] && w.valid[j] && w.valid[j + 1] && w.valid[j + 2])) return false;
   if (!(time[k] > time[k - 1] && time[k + 1] > time[k] && time[k + 2] > time[k + 1])) return false;
   const F2 dt = F2{time[k + 1], time[k + 2]} - F2{time[k - 1], time[k]};
@@ -132,11 +141,7 @@ bool angular_velocity_pair(const Window& w, size_t j, const double* time, size_t
   const F2 x2 = n2 * rw * rw;
   const F2 f = 2 * rw * (1 + x2 * (-1.0 / 3 + x2 * (1.0 / 5 + x2 * (-1.0 / 7 + x2 * (1.0 / 9)))));
   const F2 scale = kDeg / dt;
-  for (int i = 0; i < 3; ++i) {
-    const F2 v = f * d[i + 1] * scale;
-    out->v[i][k] = finite_or_nan(v[0]);
-    out->v[i][k + 1] = finite_or_nan(v[1]);
-  }
+  for (int i = 0; i < 3; ++i) store2(out[i] + k, finite_or_nan2(f * d[i + 1] * scale));
   return true;
 }
 
@@ -162,16 +167,17 @@ void angular_velocity(const double* rot, const uint8_t* tracked, const double* t
   }
   for (auto& a : out.v) a[0] = a[frames - 1] = kNaN;
   Window w;
+  double* const o[3] = {out.v[0].data(), out.v[1].data(), out.v[2].data()};
   for (size_t k0 = 1; k0 + 1 < frames; k0 += kBlock) {
     const size_t k1 = std::min(k0 + kBlock, frames - 1);  // output frames k0..k1-1
     quaternions(rot, tracked, k0 - 1, k1 - k0 + 2, max_deviation, &w);
     for (size_t k = k0; k < k1;) {
       const size_t j = k - k0 + 1;
-      if (k + 1 < k1 && angular_velocity_pair(w, j, time, k, local, &out)) {
+      if (k + 1 < k1 && angular_velocity_pair(w, j, time, k, local, o)) {
         k += 2;
         continue;
       }
-      angular_velocity_one(w, j, time, k, local, &out);
+      angular_velocity_one(w, j, time, k, local, o);
       ++k;
     }
   }
