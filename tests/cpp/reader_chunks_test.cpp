@@ -174,6 +174,9 @@ TEST(Chunks, ALargeSyntheticFileStreamedInMegabytes) {
   const ParseResult whole = parse_string(text);
   ASSERT_FALSE(whole.error) << whole.error.message;
   EXPECT_GT(whole.capture.frame_count(), 5000u);
+  // The header announces the rows that follow: a synthetic file opens without a warning.
+  EXPECT_EQ(whole.capture.metadata.frames, static_cast<int64_t>(whole.capture.frame_count()));
+  EXPECT_TRUE(whole.capture.warnings.empty()) << whole.capture.warnings.front().message;
   EXPECT_TRUE(same_capture(parse_chunked(text, {1 << 20}).capture, whole.capture));
   EXPECT_TRUE(same_capture(parse_chunked(text, {4093, 65521}).capture, whole.capture));
 }
