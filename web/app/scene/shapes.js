@@ -35,13 +35,17 @@ function merged(parts) {
   return out;
 }
 
-// An arrow along +X of the given length (shaft + head), as geometries.
+// An arrow along +X of the given length (shaft + head), as geometries. Unlit, a 6-sided shaft
+// and an 8-sided head look as round as 10 and 14 sides, and the shaft needs no caps (the head's
+// base and the origin hide its ends): 28 triangles instead of 68. A software rasteriser pays per
+// triangle, and these are drawn for every body: 50 bodies' triads cost about 30 ms a frame here
+// with the finer arrows (design notes).
 function arrowParts(length, radius) {
   const shaftLen = length * 0.8;
-  const shaft = new THREE.CylinderGeometry(radius, radius, shaftLen, 10);
+  const shaft = new THREE.CylinderGeometry(radius, radius, shaftLen, 6, 1, true);
   shaft.rotateZ(-Math.PI / 2);
   shaft.translate(shaftLen / 2, 0, 0);
-  const head = new THREE.ConeGeometry(radius * 2.6, length * 0.2, 14);
+  const head = new THREE.ConeGeometry(radius * 2.6, length * 0.2, 8);
   head.rotateZ(-Math.PI / 2);
   head.translate(shaftLen + length * 0.1, 0, 0);
   return [shaft, head];
