@@ -6,7 +6,11 @@ import * as THREE from 'three';
 import { PALETTE } from '../theme.js';
 import { createTrails } from './trails.js';
 
-const TRAIL_SEGMENTS_ALL_MARKERS = 16000; // all markers together (see bodies.js)
+// Trail segments of all markers together (plain GL lines), shared out between them: 53 markers
+// keep 150 each (a 3 s trail at 100 Hz: one every other frame), 200 keep 40. A software
+// rasteriser pays per line: 200 markers with 10 s trails, GPU-process CPU a frame, two A/B runs,
+// 141 and 117 ms at 16000, 107 and 92 at 8000 (about 57 ms without trails).
+const TRAIL_SEGMENTS_ALL_MARKERS = 8000;
 const FADED_ALPHA = 0.55;
 
 // A marker name's group: the text before its first separator (L_KNEE -> L), else its leading
