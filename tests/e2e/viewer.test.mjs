@@ -162,6 +162,19 @@ test('the demo opens on first visit: 6D, two bodies, drawn', async (ctx) => {
   await shoot(page, ctx, 'demo-1280x720.png');
 });
 
+// The top bar gives the file's name its room before the counts after it: whole at 1280 wide, and
+// most of it on a tablet, where the buttons leave little (it was cut to "gi..." at 1024).
+test("the open file's name is shown whole at 1280x800 and mostly at 1024x768", async (ctx) => {
+  const page = await openPage(ctx, { width: 1280, height: 800 });
+  for (const [width, height, share] of [[1280, 800, 1], [1024, 768, 0.6]]) {
+    await page.setViewportSize({ width, height });
+    await page.waitForTimeout(100);
+    const { shown, whole } = await page.$eval('#file-name', (e) => ({ shown: e.clientWidth, whole: e.scrollWidth }));
+    assert.ok(shown >= share * whole - 1, `${width}x${height}: ${shown} of the name's ${whole} px shown`);
+  }
+  noProblems(page);
+});
+
 for (const file of SAMPLES) {
   test(`${file.split('/').pop()} through the file chooser replaces the demo and matches the CLI`, async (ctx) => {
     const page = await openPage(ctx);
