@@ -64,15 +64,11 @@ void synth_6d(const SynthOptions& o, Sink&& sink) {
         const double cp = std::cos(pitch * kDeg), sp = std::sin(pitch * kDeg);
         const double cy = std::cos(yaw * kDeg), sy = std::sin(yaw * kDeg);
         // R = Rx(roll) Ry(pitch) Rz(yaw), written column-major.
-        const double r[9] = {cp * cy,
-                             cr * sy + sr * sp * cy,
-                             sr * sy - cr * sp * cy,
-                             -cp * sy,
-                             cr * cy - sr * sp * sy,
-                             sr * cy + cr * sp * sy,
-                             sp,
-                             -sr * cp,
-                             cr * cp};
+        // clang-format off
+        const double r[9] = {cp * cy, cr * sy + sr * sp * cy, sr * sy - cr * sp * cy,
+                             -cp * sy, cr * cy - sr * sp * sy, sr * cy + cr * sp * sy,
+                             sp, -sr * cp, cr * cp};
+        // clang-format on
         put5(s, x);
         s += '\t';
         put5(s, y);

@@ -62,19 +62,21 @@ bool quaternion_pair(const double* m, double max_deviation, Window* w, size_t j)
   // Shepperd's method (shepperd_quaternion in rotation.cpp), its case chosen lane by lane: the
   // trace where it is positive, else the largest diagonal entry (a body turned past 120 degrees).
   const F2 m00 = x[0], m10 = x[1], m20 = x[2], m01 = x[3], m11 = x[4], m21 = x[5], m02 = x[6], m12 = x[7], m22 = x[8];
-  const M2 c0 = m00 + m11 + m22 > 0;
+  const F2 trace = m00 + m11 + m22;
+  const M2 c0 = trace > 0;
   const M2 c1 = ~c0 & (m00 >= m11) & (m00 >= m22);
   const M2 c2 = ~c0 & ~c1 & (m11 >= m22);
-  auto pick = [](M2 m, F2 a, F2 b) { return (F2)(((M2)a & m) | ((M2)b & ~m)); };
-  const F2 u = pick(c0, m00 + m11 + m22 + 1,
-                    pick(c1, m00 - m11 - m22 + 1, pick(c2, m11 - m22 - m00 + 1, m22 - m00 - m11 + 1)));
+  const F2 u = select2(c0, trace + 1,
+                       select2(c1, m00 - m11 - m22 + 1, select2(c2, m11 - m22 - m00 + 1, m22 - m00 - m11 + 1)));
   const F2 t = F2{std::sqrt(u[0]), std::sqrt(u[1])};
   const F2 s = 0.5 / t;
   const F2 h = 0.5 * t;
   const F2 a = (m21 - m12) * s, b = (m02 - m20) * s, c = (m10 - m01) * s;
   const F2 d = (m01 + m10) * s, e = (m02 + m20) * s, f = (m12 + m21) * s;
-  const F2 q[4] = {pick(c0, h, pick(c1, a, pick(c2, b, c))), pick(c0, a, pick(c1, h, pick(c2, d, e))),
-                   pick(c0, b, pick(c1, d, pick(c2, h, f))), pick(c0, c, pick(c1, e, pick(c2, f, h)))};
+  const F2 q[4] = {select2(c0, h, select2(c1, a, select2(c2, b, c))),
+                   select2(c0, a, select2(c1, h, select2(c2, d, e))),
+                   select2(c0, b, select2(c1, d, select2(c2, h, f))),
+                   select2(c0, c, select2(c1, e, select2(c2, f, h)))};
   for (int i = 0; i < 4; ++i) std::memcpy(&w->q[i][j], &q[i], sizeof q[i]);
   w->valid[j] = w->valid[j + 1] = 1;
   return true;

@@ -21,11 +21,13 @@ inline F2 load2(const double* p) {
 
 inline void store2(double* p, F2 v) { std::memcpy(p, &v, sizeof v); }
 
+// a in the lanes where m is true, else b (bit for bit).
+inline F2 select2(M2 m, F2 a, F2 b) { return (F2)(((M2)a & m) | ((M2)b & ~m)); }
+
 // finite_or_nan of each lane: v where v - v is 0, else the quiet NaN.
 inline F2 finite_or_nan2(F2 v) {
-  const M2 finite = (v - v) == 0;
   const M2 nan = M2{INT64_C(0x7ff8000000000000), INT64_C(0x7ff8000000000000)};
-  return (F2)(((M2)v & finite) | (nan & ~finite));
+  return select2((v - v) == 0, v, (F2)nan);
 }
 
 }  // namespace sixdof::analysis
