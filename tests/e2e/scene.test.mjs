@@ -122,6 +122,19 @@ test('scene: marker trails are drawn, and markers are coloured by name group', a
     assert.equal(off.markers.trailSegments, 0, 'no trail with Trail off');
     // 7 markers, 2 s at 100 Hz each: every segment is within the per-marker budget.
     assert.ok(on.markers.trailSegments >= 7 * 100, `marker trail segments: ${on.markers.trailSegments}`);
+    assert.equal(on.markers.trail.drawn, on.markers.trailSegments, 'segments in the buffers inside the window the shader draws');
+    // Playing, a frame uploads the segments that came into the window and the partial ends, not
+    // the whole buffer; after a jump back, nothing of the later window is drawn.
+    await page.evaluate(() => window.viewer.play());
+    await page.waitForTimeout(600);
+    const playing = await page.evaluate(() => window.viewer.sceneStats());
+    await page.evaluate(() => window.viewer.pause());
+    assert.ok(playing.markers.trail.uploaded > 0 && playing.markers.trail.uploaded <= playing.markers.trail.slots / 4, `uploaded ${playing.markers.trail.uploaded} of ${playing.markers.trail.slots} segments in a frame`);
+    await page.evaluate(() => window.viewer.seek(1.0));
+    await page.waitForTimeout(200);
+    const back = await page.evaluate(() => window.viewer.sceneStats());
+    assert.ok(back.markers.trailSegments >= 7 * 90 && back.markers.trailSegments < on.markers.trailSegments, `after the jump back: ${back.markers.trailSegments} segments`);
+    assert.equal(back.markers.trail.drawn, back.markers.trailSegments, 'after the jump back, segments drawn outside the trail');
     const share = await changed(page, before, after, 0, 0, null);
     log('const share = await ');
     assert.ok(share > 0.005, `the trails change the picture: ${(share * 100).toFixed(2)}%`);

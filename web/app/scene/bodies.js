@@ -161,6 +161,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
     describe: () => ({
       glyphs: Object.fromEntries(bodies.map((b) => [b.item.id, { kind: b.kind, mesh: !!b.mesh }])),
       trailSegments: trails.count,
+      trail: { drawn: trails.drawnCount(), uploaded: trails.uploaded, slots: trails.slots },
     }),
   };
 }

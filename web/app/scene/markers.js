@@ -146,6 +146,7 @@ export function createMarkers({ items, capture, root, labels, disposables, point
     groups: Object.fromEntries(items.map((it, j) => [it.id, groups[j].key])),
     halos: haloGeom.drawRange.count,
     trailSegments: trails.count,
+    trail: { drawn: trails.drawnCount(), uploaded: trails.uploaded, slots: trails.slots },
   });
 
   return { update, pickables, position, describe };

@@ -1,14 +1,18 @@
 // Trails: line segments over the last few seconds, for many items in one geometry and one draw
-// call. Allocated once at `capacity` segments in all; each item's trail is sampled with a stride
-// to at most `perItem` segments. The older end fades into the background colour, and a gap in
-// tracking stays a gap. linewidth > 1 draws wide screen-space segments (scene/wide-lines.js),
-// linewidth 1 plain GL lines (two vertices a segment). In a reference frame (scene/reference.js
-// trailFrame) each sample is placed in the reference's pose at that sample's time: the path
-// relative to the reference, with gaps where it is untracked.
+// call. An item's trail joins samples a fixed stride apart counted from sample 0 (j = m * stride),
+// so a segment, once written, stays as it is while the playhead moves: a frame writes and uploads
+// only the segments that came into the window and each item's two partial ends (the window's
+// first sample to the first stride sample, the last stride sample to the playhead). The GPU fades
+// each segment by its age and drops those outside the window (scene/wide-lines.js). Uploading
+// every segment every frame cost a software rasteriser a third of the frame with 200 markers.
+// A gap in tracking stays a gap. linewidth > 1 draws wide screen-space segments, linewidth 1
+// plain GL lines. In a reference frame (scene/reference.js trailFrame) each sample is placed in
+// the reference's pose at that sample's time: the path relative to the reference, with gaps where
+// it is untracked.
 import * as THREE from 'three';
 import { indexAtTime } from '../state/playhead.js';
 import { SCENE } from '../theme.js';
-import { createWideSegments } from './wide-lines.js';
+import { createTrailLines } from './wide-lines.js';
 
 const background = new THREE.Color();
 const IDENTITY = new THREE.Matrix4();
@@ -34,72 +38,63 @@ function toFrame(e, px, py, pz, out, o3) {
 }
 
 // A wide trail keeps at most this many segments an item, sampled with a stride (a 10 s trail: one
-// every 42 ms, still a smooth curve): what is uploaded each frame stays small with many items.
+// every 42 ms, still a smooth curve): what is drawn each frame stays small with many items.
 export const WIDE_SEGMENTS_PER_ITEM = 240;
 
-// Plain GL lines with the wide segments' interface (set, colour, drawn, commit).
-function plainLines(capacity) {
-  const geometry = new THREE.BufferGeometry();
-  const pos = new THREE.BufferAttribute(new Float32Array(capacity * 6), 3).setUsage(THREE.DynamicDrawUsage);
-  const col = new THREE.BufferAttribute(new Float32Array(capacity * 6), 3).setUsage(THREE.DynamicDrawUsage);
-  geometry.setAttribute('position', pos);
-  geometry.setAttribute('color', col);
-  geometry.setDrawRange(0, 0);
-  const material = new THREE.LineBasicMaterial({ vertexColors: true, transparent: true, depthWrite: false });
-  const object = new THREE.LineSegments(geometry, material);
-  object.frustumCulled = false;
-  const p = pos.array;
-  const c = col.array;
-  return {
-    object,
-    geometry,
-    material,
-    set(i, ax, ay, az, bx, by, bz) {
-      const o = 6 * i;
-      p[o] = ax;
-      p[o + 1] = ay;
-      p[o + 2] = az;
-      p[o + 3] = bx;
-      p[o + 4] = by;
-      p[o + 5] = bz;
-    },
-    colour(i, r0, g0, b0, r1, g1, b1) {
-      const o = 6 * i;
-      c[o] = r0;
-      c[o + 1] = g0;
-      c[o + 2] = b0;
-      c[o + 3] = r1;
-      c[o + 4] = g1;
-      c[o + 5] = b1;
-    },
-    // Segment i's start (which 0) or end (which 1) as the buffer holds it.
-    drawn: (i, which) => Array.from(p.subarray(6 * i + 3 * which, 6 * i + 3 * which + 3)),
-    commit(count) {
-      geometry.setDrawRange(0, 2 * count);
-      if (!count) return;
-      for (const a of [pos, col]) {
-        a.clearUpdateRanges();
-        a.addUpdateRange(0, count * 6);
-        a.needsUpdate = true;
-      }
-    },
-  };
+// The stride (samples a segment) of `seconds` of trail in `rows` segments at `times`' mean rate:
+// the same at every frame of a capture, so that the segments written stay valid.
+const rates = new WeakMap();
+function strideOf(times, seconds, rows) {
+  let rate = rates.get(times);
+  if (rate === undefined) {
+    const n = times.length;
+    rate = n > 1 ? (n - 1) / (times[n - 1] - times[0]) : 1;
+    if (!(rate > 0 && Number.isFinite(rate))) rate = 1;
+    rates.set(times, rate);
+  }
+  return Math.max(1, Math.ceil((seconds * rate) / rows));
 }
 
-// About 110 lines: the buffers, the per-item records and the round's reference frame are shared by
-// add, path and end.
+// About 150 lines: the buffers, the slots' contents, the per-item records and the round's window
+// and reference frame are shared by add, path and end. Slots are laid out in rows of one slot an
+// item: segment m of an item is in ring row m % rows, so the segments a frame adds for all items
+// are one contiguous range. Each item's two partial ends change every frame and are a small
+// buffer of their own (rows HEAD and TAIL), so that the ring's buffer is touched only when a row
+// comes into the window.
 export function createTrails({ capacity, perItem, linewidth, disposables }) {
   if (linewidth > 1) perItem = Math.min(perItem, WIDE_SEGMENTS_PER_ITEM);
-  const cap = Math.max(1, capacity);
-  const lines = linewidth > 1 ? createWideSegments(cap, linewidth) : plainLines(cap);
-  disposables.push(lines.geometry, lines.material);
-  const line = lines.object;
-  const exact = new Float64Array(cap * 6); // the ends before Float32
-  const samples = new Int32Array(cap * 2);
-  const records = new Map(); // data -> { gen, first, count, times, ms, relative }
+  const rows = Math.max(2, perItem);
+  const cols = Math.max(1, Math.floor(Math.max(1, capacity) / rows)); // items with a trail
+  const HEAD = rows; // the last stride sample to the playhead
+  const TAIL = rows + 1; // the window's first sample to the first stride sample
+  const slots = cols * (rows + 2);
+  const ring = createTrailLines(cols * rows, linewidth);
+  const ends = createTrailLines(cols * 2, linewidth);
+  disposables.push(ring.geometry, ring.material, ends.geometry, ends.material);
+  // Slot s (row * cols + col) is slot s of the ring or slot s - R of the ends.
+  const R = cols * rows;
+  const lines = {
+    set(s, ax, ay, az, bx, by, bz, j0, j1) {
+      if (s < R) ring.set(s, ax, ay, az, bx, by, bz, j0, j1);
+      else ends.set(s - R, ax, ay, az, bx, by, bz, j0, j1);
+    },
+    colour: (s, r, g, b) => (s < R ? ring.colour(s, r, g, b) : ends.colour(s - R, r, g, b)),
+    clear: (s) => (s < R ? ring.clear(s) : ends.clear(s - R)),
+    drawn: (s, which) => (s < R ? ring.drawn(s, which) : ends.drawn(s - R, which)),
+  };
+  const line = new THREE.Group();
+  line.add(ring.object, ends.object);
+  const exact = new Float64Array(slots * 6); // the ends before Float32
+  const samples = new Int32Array(slots * 2).fill(-1); // the ends' samples; -1: nothing drawn
+  const held = new Float64Array(cols * rows).fill(-1); // the m a ring slot holds
+  const dirty = new Uint8Array(rows + 2);
+  const records = new Map(); // data -> { col, gen, key..., mFirst, mLast, count, ms, relative }
   const e = new Float64Array(12);
   let n = 0;
+  let uploaded = 0; // segments uploaded by the last end()
   let gen = 0;
+  let lo = 0; // the window: samples lo .. hi
+  let hi = -1;
   let frame = null; // the reference frame of this round's trails, or null (the lab)
 
   // Sample j of (x, y, z) into exact at o3: as is, or in the reference's frame (false: a gap).
@@ -115,64 +110,147 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
     return true;
   }
 
+  function clear(slot) {
+    samples[2 * slot] = samples[2 * slot + 1] = -1;
+    lines.clear(slot);
+  }
+
+  // Slot `slot` joins samples j and k of data, or is cleared where either is a gap; 1 if drawn.
+  function write(slot, data, times, j, k) {
+    const p = 6 * slot;
+    const { x, tracked } = data;
+    if (!tracked[j] || !tracked[k] || !Number.isFinite(x[j]) || !Number.isFinite(x[k]) || !point(data, times, j, p) || !point(data, times, k, p + 3)) {
+      clear(slot);
+      return 0;
+    }
+    lines.set(slot, exact[p], exact[p + 1], exact[p + 2], exact[p + 3], exact[p + 4], exact[p + 5], j, k);
+    samples[2 * slot] = j;
+    samples[2 * slot + 1] = k;
+    return 1;
+  }
+
+  // Empties an item's column: nothing of it is drawn until it is written again.
+  function empty(col) {
+    for (let r = 0; r < rows + 2; r++) {
+      clear(r * cols + col);
+      if (r < rows) held[r * cols + col] = -1;
+      dirty[r] = 1;
+    }
+  }
+
+  // The record of `data` (a column of its own), or null when every column is taken this round.
+  function record(data) {
+    let rec = records.get(data);
+    if (rec) return rec;
+    let col = records.size;
+    if (col >= cols) {
+      const [old, free] = [...records].find(([, r]) => r.gen !== gen) ?? [];
+      if (!free) return null;
+      records.delete(old);
+      col = free.col;
+    }
+    records.set(data, (rec = { col, gen: -1, times: null, stride: 0, ref: null, rgb: new THREE.Color(-1, -1, -1), mFirst: 0, mLast: 0, count: 0, ms: 0, relative: false, cleared: true }));
+    return rec;
+  }
+
   // The trail of `data` ({ x, y, z, tracked }) ending at frame i over `seconds` of `times`, in
   // colour `rgb` (a THREE.Color); `ref`: the reference frame (scene/reference.js) or none. The
   // reference's own trail is not drawn in its frame (it would be a point).
   function add(data, times, i, seconds, rgb, ref = null) {
     if (!(seconds > 0) || !data.tracked.length || (ref && ref.data === data)) return;
     const t0 = performance.now();
+    const rec = record(data);
+    if (!rec) return;
     frame = ref;
-    const first = n;
-    const start = indexAtTime(times, times[i] - seconds);
-    const span = i - start;
-    const stride = Math.max(1, Math.ceil(span / perItem));
-    const { x, tracked } = data;
-    const bg = background.set(SCENE.background); // the theme's, now
-    for (let j = start; j + stride <= i && n < capacity; j += stride) {
-      const k = j + stride;
-      if (!tracked[j] || !tracked[k] || !Number.isFinite(x[j]) || !Number.isFinite(x[k])) continue;
-      const p = n * 6;
-      if (!point(data, times, j, p) || !point(data, times, k, p + 3)) continue;
-      lines.set(n, exact[p], exact[p + 1], exact[p + 2], exact[p + 3], exact[p + 4], exact[p + 5]);
-      samples[2 * n] = j;
-      samples[2 * n + 1] = k;
-      const a0 = 0.05 + 0.95 * ((j - start) / Math.max(1, span)) ** 1.5;
-      const a1 = 0.05 + 0.95 * ((k - start) / Math.max(1, span)) ** 1.5;
-      lines.colour(
-        n,
-        bg.r + (rgb.r - bg.r) * a0,
-        bg.g + (rgb.g - bg.g) * a0,
-        bg.b + (rgb.b - bg.b) * a0,
-        bg.r + (rgb.r - bg.r) * a1,
-        bg.g + (rgb.g - bg.g) * a1,
-        bg.b + (rgb.b - bg.b) * a1,
-      );
-      n++;
+    const stride = strideOf(times, seconds, rows);
+    const c = rec.col;
+    if (rec.times !== times || rec.stride !== stride || rec.ref !== ref || !rec.rgb.equals(rgb)) {
+      empty(c);
+      for (let r = 0; r < rows + 2; r++) lines.colour(r * cols + c, rgb.r, rgb.g, rgb.b);
+      Object.assign(rec, { times, stride, ref });
+      rec.rgb.copy(rgb);
     }
-    let rec = records.get(data);
-    if (!rec) records.set(data, (rec = { gen: 0, first: 0, count: 0, times: null, relative: false, ms: 0 }));
     rec.gen = gen;
-    rec.first = first;
-    rec.count = n - first;
-    rec.times = times;
-    rec.relative = !!ref;
-    rec.ms = performance.now() - t0;
+    rec.cleared = false;
+    const start = indexAtTime(times, times[i] - seconds);
+    lo = start;
+    hi = i;
+    const mLast = Math.floor(i / stride);
+    let mFirst = Math.ceil(start / stride);
+    const clipped = mLast - mFirst > rows; // more samples than the mean rate gives: the newest
+    if (clipped) mFirst = mLast - rows;
+    let count = 0;
+    for (let m = mFirst; m < mLast; m++) {
+      const r = m % rows;
+      const slot = r * cols + c;
+      if (held[slot] !== m) {
+        held[slot] = m;
+        write(slot, data, times, m * stride, (m + 1) * stride);
+        dirty[r] = 1;
+      }
+      if (samples[2 * slot] >= 0) count++;
+    }
+    const head = HEAD * cols + c;
+    const tail = TAIL * cols + c;
+    if (mFirst > mLast) {
+      // No stride sample inside the window: one segment from its first sample to the playhead.
+      clear(tail);
+      count += start < i ? write(head, data, times, start, i) : (clear(head), 0);
+    } else {
+      count += start < mFirst * stride && !clipped ? write(tail, data, times, start, mFirst * stride) : (clear(tail), 0);
+      count += mLast * stride < i ? write(head, data, times, mLast * stride, i) : (clear(head), 0);
+    }
+    dirty[HEAD] = dirty[TAIL] = 1;
+    Object.assign(rec, { mFirst, mLast, count, relative: !!ref, ms: performance.now() - t0 });
+    n += count;
     owners.set(data, api);
   }
 
+  // The segments drawn now for data, oldest first.
   function path(data) {
     const rec = records.get(data);
     if (!rec || rec.gen !== gen) return null;
+    const c = rec.col;
+    const order = [TAIL * cols + c];
+    for (let m = rec.mFirst; m < rec.mLast; m++) order.push((m % rows) * cols + c);
+    order.push(HEAD * cols + c);
     const segments = [];
-    for (let s = rec.first; s < rec.first + rec.count; s++) {
+    for (const s of order) {
+      if (samples[2 * s] < 0) continue;
       const p = 6 * s;
+      const [j0, j1] = [samples[2 * s], samples[2 * s + 1]];
       segments.push({
-        j0: samples[2 * s], j1: samples[2 * s + 1], t0: rec.times[samples[2 * s]], t1: rec.times[samples[2 * s + 1]],
+        j0, j1, t0: rec.times[j0], t1: rec.times[j1],
         from: Array.from(exact.subarray(p, p + 3)), to: Array.from(exact.subarray(p + 3, p + 6)),
         drawnFrom: lines.drawn(s, 0), drawnTo: lines.drawn(s, 1),
       });
     }
     return { relative: rec.relative, ms: rec.ms, segments };
+  }
+
+  // Items not drawn this round are emptied once; what changed goes to the GPU in runs of rows.
+  function end() {
+    uploaded = 0;
+    for (const rec of records.values()) {
+      if (rec.gen === gen || rec.cleared) continue;
+      empty(rec.col);
+      rec.cleared = true;
+    }
+    for (let r = 0; r < rows; r++) {
+      if (!dirty[r]) continue;
+      let r1 = r;
+      while (r1 < rows && dirty[r1]) dirty[r1++] = 0;
+      ring.upload(r * cols, (r1 - r) * cols);
+      uploaded += (r1 - r) * cols;
+      r = r1;
+    }
+    if (dirty[HEAD] || dirty[TAIL]) ends.upload(0, 2 * cols), (uploaded += 2 * cols);
+    dirty[HEAD] = dirty[TAIL] = 0;
+    background.set(SCENE.background); // the theme's, now
+    ring.draw(n ? R : 0, lo, hi, background);
+    ends.draw(n ? 2 * cols : 0, lo, hi, background);
+    line.matrix.copy(frame ? frame.matrix : IDENTITY);
+    line.matrixWorldNeedsUpdate = true;
   }
 
   // The line is under the content's root, which holds the inverse of the reference pose now: the
@@ -186,16 +264,18 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
       frame = null;
     },
     add,
-    end() {
-      lines.commit(n);
-      line.matrix.copy(frame ? frame.matrix : IDENTITY);
-      line.matrixWorldNeedsUpdate = true;
-    },
+    end,
     path,
-    // Segments drawn now (for tests and the benchmark).
+    // For tests and the benchmark: segments drawn now, as the shader's window test counts them
+    // in the buffers, and uploaded by the last frame, of `slots`.
     get count() {
       return n;
     },
+    drawnCount: () => ring.drawnCount() + ends.drawnCount(),
+    get uploaded() {
+      return uploaded;
+    },
+    slots,
   };
   return api;
 }

@@ -1,19 +1,50 @@
-// Wide screen-space line segments drawn WITHOUT instancing: each segment is four vertices (both
-// ends in every vertex, a corner attribute) and two indexed triangles, widened in the vertex
-// shader. three.js's LineSegments2 draws each segment as an instance, and a software rasteriser
-// (SwiftShader) pays per instance: 2400 wide segments cost about 100 ms a frame there, these 10.
-// Use: set(i, ax, ay, az, bx, by, bz) and colour(i, r0, g0, b0, r1, g1, b1), then commit(n).
+// The trails' GPU buffers: `slots` line segments in one draw call, each with the capture sample
+// index of both ends, so that the vertex shader fades a segment by its age and drops it when it
+// lies outside the samples drawn now (uniform `window`: first and last sample). What a segment
+// holds does not change as the playhead moves: a frame uploads only the segments that changed
+// (scene/trails.js), never the whole buffer. A software rasteriser pays for the upload of every
+// byte: 200 markers with 10 s trails spent about 29 ms of a 88 ms frame uploading their 8000
+// segments (GPU-process CPU, medians of 5 interleaved runs, the same with none uploaded).
+//
+// Wide segments (linewidth > 1) are four vertices (both ends in every vertex, a corner attribute)
+// and two indexed triangles, widened in the vertex shader, WITHOUT instancing: three.js's
+// LineSegments2 draws each segment as an instance, and SwiftShader pays per instance (2400 wide
+// segments cost about 100 ms a frame there, these 10). Linewidth 1: plain GL lines.
+//
+// Use: set(i, ax, ay, az, bx, by, bz, j0, j1), colour(i, r, g, b) (linear), clear(i); then
+// upload(first, count) for what changed and draw(count) (0: nothing).
 import * as THREE from 'three';
 
-const vertexShader = /* glsl */ `
+// Shared by both shaders: `samples` is (this end's sample, the other end's).
+const cullAndFade = /* glsl */ `
+attribute vec2 samples;
+uniform vec2 window;
+uniform vec3 background;
+varying vec3 vColor;
+
+bool outsideWindow() {
+  return min(samples.x, samples.y) < window.x || max(samples.x, samples.y) > window.y;
+}
+
+// The older end fades into the background (0.05 of the colour at the window's first sample).
+vec3 faded() {
+  float age = clamp((samples.x - window.x) / max(1.0, window.y - window.x), 0.0, 1.0);
+  return mix(background, color, 0.05 + 0.95 * pow(age, 1.5));
+}
+`;
+
+const CULLED = 'gl_Position = vec4(2.0, 2.0, 2.0, 1.0); return;'; // outside the clip volume
+
+const wideVertexShader = /* glsl */ `
 attribute vec3 segmentEnd;
 attribute vec2 corner; // x: 0 at the start, 1 at the end; y: -1 or 1, the side
 uniform vec2 resolution;
 uniform float linewidth;
-varying vec3 vColor;
+${cullAndFade}
 
 void main() {
-  vColor = color;
+  if (outsideWindow()) { ${CULLED} }
+  vColor = faded();
   vec4 a = modelViewMatrix * vec4(position, 1.0);
   vec4 b = modelViewMatrix * vec4(segmentEnd, 1.0);
   // An end behind the camera moves along the segment to the near plane (as LineMaterial does).
@@ -34,12 +65,21 @@ void main() {
 }
 `;
 
+const plainVertexShader = /* glsl */ `
+${cullAndFade}
+
+void main() {
+  if (outsideWindow()) { ${CULLED} }
+  vColor = faded();
+  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+}
+`;
+
 const fragmentShader = /* glsl */ `
-uniform float opacity;
 varying vec3 vColor;
 
 void main() {
-  gl_FragColor = vec4(vColor, opacity);
+  gl_FragColor = vec4(vColor, 1.0);
   #include <tonemapping_fragment>
   #include <colorspace_fragment>
 }
@@ -47,83 +87,122 @@ void main() {
 
 const viewport = new THREE.Vector4();
 
-// `capacity` segments, `linewidth` CSS pixels wide, vertex colours. Returns { object, geometry,
-// material, set, colour, commit }; the object is drawn transparent over the opaque scene.
-export function createWideSegments(capacity, linewidth) {
-  const n = Math.max(1, capacity);
-  const start = new Float32Array(n * 12);
-  const end = new Float32Array(n * 12);
-  const colour = new Float32Array(n * 12);
-  const corner = new Float32Array(n * 8);
-  const index = new Uint32Array(n * 6);
-  for (let i = 0; i < n; i++) {
-    corner.set([0, -1, 1, -1, 1, 1, 0, 1], 8 * i);
-    const v = 4 * i;
-    index.set([v, v + 1, v + 2, v, v + 2, v + 3], 6 * i);
-  }
+// `slots` segments, `linewidth` CSS pixels wide (1: plain GL lines). Returns { object, geometry,
+// material, set, colour, clear, drawn, upload, draw, setWindow }; drawn over the opaque scene.
+export function createTrailLines(slots, linewidth) {
+  const n = Math.max(1, slots);
+  const wide = linewidth > 1;
+  const V = wide ? 4 : 2; // vertices a segment
+  const start = new Float32Array(n * V * 3);
+  const colour = new Float32Array(n * V * 3);
+  const samples = new Float32Array(n * V * 2).fill(-1);
+  const end = wide ? new Float32Array(n * V * 3) : null;
   const geometry = new THREE.BufferGeometry();
   const attributes = {
     position: new THREE.BufferAttribute(start, 3),
-    segmentEnd: new THREE.BufferAttribute(end, 3),
     color: new THREE.BufferAttribute(colour, 3),
+    samples: new THREE.BufferAttribute(samples, 2),
   };
+  if (wide) attributes.segmentEnd = new THREE.BufferAttribute(end, 3);
   for (const [name, a] of Object.entries(attributes)) geometry.setAttribute(name, a.setUsage(THREE.DynamicDrawUsage));
-  geometry.setAttribute('corner', new THREE.BufferAttribute(corner, 2));
-  geometry.setIndex(new THREE.BufferAttribute(index, 1));
+  if (wide) {
+    const corner = new Float32Array(n * 8);
+    const index = new Uint32Array(n * 6);
+    for (let i = 0; i < n; i++) {
+      corner.set([0, -1, 1, -1, 1, 1, 0, 1], 8 * i);
+      const v = 4 * i;
+      index.set([v, v + 1, v + 2, v, v + 2, v + 3], 6 * i);
+    }
+    geometry.setAttribute('corner', new THREE.BufferAttribute(corner, 2));
+    geometry.setIndex(new THREE.BufferAttribute(index, 1));
+  }
   geometry.setDrawRange(0, 0);
+  const uniforms = { window: { value: new THREE.Vector2(0, -1) }, background: { value: new THREE.Color() } };
+  if (wide) Object.assign(uniforms, { resolution: { value: new THREE.Vector2(1, 1) }, linewidth: { value: linewidth } });
   const material = new THREE.ShaderMaterial({
-    uniforms: { resolution: { value: new THREE.Vector2(1, 1) }, linewidth: { value: linewidth }, opacity: { value: 1 } },
-    vertexShader,
+    uniforms,
+    vertexShader: wide ? wideVertexShader : plainVertexShader,
     fragmentShader,
     vertexColors: true,
     transparent: true,
     depthWrite: false,
   });
-  const object = new THREE.Mesh(geometry, material);
+  const object = wide ? new THREE.Mesh(geometry, material) : new THREE.LineSegments(geometry, material);
   object.frustumCulled = false;
-  object.raycast = () => {}; // never picked: the corner geometry is not where the line is drawn
-  object.onBeforeRender = (renderer) => {
-    renderer.getViewport(viewport);
-    material.uniforms.resolution.value.set(viewport.z, viewport.w);
-  };
+  object.raycast = () => {}; // never picked: what is drawn depends on the window
+  if (wide) {
+    object.onBeforeRender = (renderer) => {
+      renderer.getViewport(viewport);
+      uniforms.resolution.value.set(viewport.z, viewport.w);
+    };
+  }
 
   return {
     object,
     geometry,
     material,
-    // Segment i from (ax, ay, az) to (bx, by, bz).
-    set(i, ax, ay, az, bx, by, bz) {
-      const o = 12 * i;
-      for (let c = 0; c < 12; c += 3) {
-        start[o + c] = ax;
-        start[o + c + 1] = ay;
-        start[o + c + 2] = az;
-        end[o + c] = bx;
-        end[o + c + 1] = by;
-        end[o + c + 2] = bz;
+    // Segment i from (ax, ay, az), sample j0, to (bx, by, bz), sample j1.
+    set(i, ax, ay, az, bx, by, bz, j0, j1) {
+      for (let v = 0; v < V; v++) {
+        const atEnd = wide ? v === 1 || v === 2 : v === 1; // corner.x 1: the end
+        const o = 3 * (V * i + v);
+        start[o] = ax;
+        start[o + 1] = ay;
+        start[o + 2] = az;
+        if (wide) {
+          end[o] = bx;
+          end[o + 1] = by;
+          end[o + 2] = bz;
+        } else if (atEnd) {
+          start[o] = bx;
+          start[o + 1] = by;
+          start[o + 2] = bz;
+        }
+        samples[2 * (V * i + v)] = atEnd ? j1 : j0;
+        samples[2 * (V * i + v) + 1] = atEnd ? j0 : j1;
       }
     },
-    // Segment i's colours at its start and its end (linear RGB).
-    colour(i, r0, g0, b0, r1, g1, b1) {
-      const o = 12 * i;
-      colour[o] = colour[o + 9] = r0;
-      colour[o + 1] = colour[o + 10] = g0;
-      colour[o + 2] = colour[o + 11] = b0;
-      colour[o + 3] = colour[o + 6] = r1;
-      colour[o + 4] = colour[o + 7] = g1;
-      colour[o + 5] = colour[o + 8] = b1;
+    // Segment i's colour (linear RGB) where it is newest.
+    colour(i, r, g, b) {
+      for (let o = 3 * V * i; o < 3 * V * (i + 1); o += 3) {
+        colour[o] = r;
+        colour[o + 1] = g;
+        colour[o + 2] = b;
+      }
+    },
+    // Segment i is never drawn (samples -1, before any window).
+    clear(i) {
+      samples.fill(-1, 2 * V * i, 2 * V * (i + 1));
     },
     // Segment i's start (which 0) or end (which 1) as the buffer holds it.
-    drawn: (i, which) => Array.from((which ? end : start).subarray(12 * i, 12 * i + 3)),
-    // Draw the first `count` segments (uploading only those).
-    commit(count) {
-      geometry.setDrawRange(0, 6 * count);
-      if (!count) return;
+    drawn(i, which) {
+      const o = 3 * V * i + (!wide && which ? 3 : 0);
+      return Array.from((wide && which ? end : start).subarray(o, o + 3));
+    },
+    // Segments first .. first + count - 1 go to the GPU with the next draw.
+    upload(first, count) {
       for (const a of Object.values(attributes)) {
-        a.clearUpdateRanges();
-        a.addUpdateRange(0, count * 12);
+        a.addUpdateRange(first * V * a.itemSize, count * V * a.itemSize);
         a.needsUpdate = true;
       }
+    },
+    // Segments the shader draws now (their samples inside the window), counted on the CPU copy.
+    drawnCount() {
+      const [lo, hi] = [uniforms.window.value.x, uniforms.window.value.y];
+      let k = 0;
+      const count = geometry.drawRange.count / (wide ? 6 : 2);
+      for (let i = 0; i < count; i++) {
+        const a = samples[2 * V * i];
+        const b = samples[2 * V * i + 1];
+        if (Math.min(a, b) >= lo && Math.max(a, b) <= hi) k++;
+      }
+      return k;
+    },
+    // Draw the first `count` segments, those of samples lo .. hi, fading into `bg` (THREE.Color).
+    draw(count, lo, hi, bg) {
+      uniforms.window.value.set(lo, hi);
+      uniforms.background.value.copy(bg);
+      geometry.setDrawRange(0, (wide ? 6 : 2) * count);
     },
   };
 }
