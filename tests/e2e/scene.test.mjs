@@ -237,7 +237,11 @@ test('scene: a body\'s trail is drawn through where the body was (wide lines, no
       assert.ok(share > 0.1, `${body}'s trail at frame ${f} (${at.x.toFixed(0)}, ${at.y.toFixed(0)}): ${(share * 100).toFixed(0)}% of the pixels changed`);
     }
   }
-  assert.ok((await page.evaluate(() => window.viewer.sceneStats().trailSegments)) > 0);
+  const stats = await page.evaluate(() => window.viewer.sceneStats());
+  assert.ok(stats.trailSegments > 0);
+  // A column of slots for each of the two bodies, at most 240 segments and the two partial ends
+  // each: no slots drawn for items that are not there.
+  assert.ok(stats.trail.slots <= 2 * 242, `${stats.trail.slots} trail slots for 2 bodies`);
   assert.deepEqual(page.problems, []);
 });
 

@@ -41,10 +41,10 @@ function toFrame(e, px, py, pz, out, o3) {
 // every 42 ms, still a smooth curve): what is drawn each frame stays small with many items.
 export const WIDE_SEGMENTS_PER_ITEM = 240;
 
-// The stride (samples a segment) of `seconds` of trail in `rows` segments at `times`' mean rate:
-// the same at every frame of a capture, so that the segments written stay valid.
+// Samples a second over `times` (its mean rate), cached: the same at every frame of a capture, so
+// that the segments written stay valid.
 const rates = new WeakMap();
-function strideOf(times, seconds, rows) {
+function rateOf(times) {
   let rate = rates.get(times);
   if (rate === undefined) {
     const n = times.length;
@@ -52,7 +52,7 @@ function strideOf(times, seconds, rows) {
     if (!(rate > 0 && Number.isFinite(rate))) rate = 1;
     rates.set(times, rate);
   }
-  return Math.max(1, Math.ceil((seconds * rate) / rows));
+  return rate;
 }
 
 // About 150 lines: the buffers, the slots' contents, the per-item records and the round's window
@@ -62,9 +62,9 @@ function strideOf(times, seconds, rows) {
 // buffer of their own (rows HEAD and TAIL), so that the ring's buffer is touched only when a row
 // comes into the window.
 export function createTrails({ capacity, perItem, linewidth, disposables }) {
+  const cols = Math.max(1, Math.floor(Math.max(1, capacity) / Math.max(1, perItem))); // items with a trail
   if (linewidth > 1) perItem = Math.min(perItem, WIDE_SEGMENTS_PER_ITEM);
   const rows = Math.max(2, perItem);
-  const cols = Math.max(1, Math.floor(Math.max(1, capacity) / rows)); // items with a trail
   const HEAD = rows; // the last stride sample to the playhead
   const TAIL = rows + 1; // the window's first sample to the first stride sample
   const slots = cols * (rows + 2);
@@ -95,6 +95,7 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
   let gen = 0;
   let lo = 0; // the window: samples lo .. hi
   let hi = -1;
+  let usedRows = 0; // ring rows this round's trails take
   let frame = null; // the reference frame of this round's trails, or null (the lab)
 
   // Sample j of (x, y, z) into exact at o3: as is, or in the reference's frame (false: a gap).
@@ -149,7 +150,7 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
       records.delete(old);
       col = free.col;
     }
-    records.set(data, (rec = { col, gen: -1, times: null, stride: 0, ref: null, rgb: new THREE.Color(-1, -1, -1), mFirst: 0, mLast: 0, count: 0, ms: 0, relative: false, cleared: true }));
+    records.set(data, (rec = { col, gen: -1, times: null, stride: 0, used: 0, ref: null, rgb: new THREE.Color(-1, -1, -1), mFirst: 0, mLast: 0, count: 0, ms: 0, relative: false, cleared: true }));
     return rec;
   }
 
@@ -162,12 +163,17 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
     const rec = record(data);
     if (!rec) return;
     frame = ref;
-    const stride = strideOf(times, seconds, rows);
+    // The stride that fits `seconds` in the rows, and the rows that many strides take: a short
+    // trail draws only those (a slot outside the window costs a software rasteriser too).
+    const span = seconds * rateOf(times);
+    const stride = Math.max(1, Math.ceil(span / rows));
+    const used = Math.min(rows, Math.ceil(span / stride) + 2);
+    usedRows = Math.max(usedRows, used);
     const c = rec.col;
-    if (rec.times !== times || rec.stride !== stride || rec.ref !== ref || !rec.rgb.equals(rgb)) {
+    if (rec.times !== times || rec.stride !== stride || rec.used !== used || rec.ref !== ref || !rec.rgb.equals(rgb)) {
       empty(c);
       for (let r = 0; r < rows + 2; r++) lines.colour(r * cols + c, rgb.r, rgb.g, rgb.b);
-      Object.assign(rec, { times, stride, ref });
+      Object.assign(rec, { times, stride, used, ref });
       rec.rgb.copy(rgb);
     }
     rec.gen = gen;
@@ -177,11 +183,11 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
     hi = i;
     const mLast = Math.floor(i / stride);
     let mFirst = Math.ceil(start / stride);
-    const clipped = mLast - mFirst > rows; // more samples than the mean rate gives: the newest
-    if (clipped) mFirst = mLast - rows;
+    const clipped = mLast - mFirst > used; // more samples than the mean rate gives: the newest
+    if (clipped) mFirst = mLast - used;
     let count = 0;
     for (let m = mFirst; m < mLast; m++) {
-      const r = m % rows;
+      const r = m % used;
       const slot = r * cols + c;
       if (held[slot] !== m) {
         held[slot] = m;
@@ -212,7 +218,7 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
     if (!rec || rec.gen !== gen) return null;
     const c = rec.col;
     const order = [TAIL * cols + c];
-    for (let m = rec.mFirst; m < rec.mLast; m++) order.push((m % rows) * cols + c);
+    for (let m = rec.mFirst; m < rec.mLast; m++) order.push((m % rec.used) * cols + c);
     order.push(HEAD * cols + c);
     const segments = [];
     for (const s of order) {
@@ -247,7 +253,7 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
     if (dirty[HEAD] || dirty[TAIL]) ends.upload(0, 2 * cols), (uploaded += 2 * cols);
     dirty[HEAD] = dirty[TAIL] = 0;
     background.set(SCENE.background); // the theme's, now
-    ring.draw(n ? R : 0, lo, hi, background);
+    ring.draw(n ? usedRows * cols : 0, lo, hi, background);
     ends.draw(n ? 2 * cols : 0, lo, hi, background);
     line.matrix.copy(frame ? frame.matrix : IDENTITY);
     line.matrixWorldNeedsUpdate = true;
@@ -260,6 +266,7 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
     line,
     begin() {
       n = 0;
+      usedRows = 0;
       gen++;
       frame = null;
     },
