@@ -7,7 +7,7 @@ import { glyphGeometry, triadGeometry } from './shapes.js';
 import { createTrails } from './trails.js';
 
 const GHOST_OPACITY = 0.22;
-// Trail segments of all bodies together (scene/wide-lines.js, four vertices a segment), shared
+// Trail segments of all bodies together (scene/trail-lines.js, four vertices a segment), shared
 // out between the bodies: up to 20 bodies keep trails.js's 240 each, 50 bodies 96 each (a 10 s
 // trail then has a segment every 104 ms). What a frame costs on a software rasteriser goes with
 // the segments: 50 bodies with 10 s trails, GPU-process CPU a frame, medians of 5 interleaved

@@ -3,7 +3,7 @@
 // so a segment, once written, stays as it is while the playhead moves: a frame writes and uploads
 // only the segments that came into the window and each item's two partial ends (the window's
 // first sample to the first stride sample, the last stride sample to the playhead). The GPU fades
-// each segment by its age and drops those outside the window (scene/wide-lines.js). Uploading
+// each segment by its age and drops those outside the window (scene/trail-lines.js). Uploading
 // every segment every frame cost a software rasteriser a third of the frame with 200 markers.
 // A gap in tracking stays a gap. linewidth > 1 draws wide screen-space segments, linewidth 1
 // plain GL lines. In a reference frame (scene/reference.js trailFrame) each sample is placed in
@@ -12,7 +12,7 @@
 import * as THREE from 'three';
 import { indexAtTime } from '../state/playhead.js';
 import { SCENE } from '../theme.js';
-import { createTrailLines } from './wide-lines.js';
+import { createTrailLines } from './trail-lines.js';
 
 const background = new THREE.Color();
 const IDENTITY = new THREE.Matrix4();
@@ -86,7 +86,7 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
   line.add(ring.object, ends.object);
   const exact = new Float64Array(slots * 6); // the ends before Float32
   const samples = new Int32Array(slots * 2).fill(-1); // the ends' samples; -1: nothing drawn
-  const held = new Float64Array(cols * rows).fill(-1); // the m a ring slot holds
+  const held = new Int32Array(cols * rows).fill(-1); // the m a ring slot holds
   const dirty = new Uint8Array(rows + 2);
   const records = new Map(); // data -> { col, gen, key..., mFirst, mLast, count, ms, relative }
   const e = new Float64Array(12);
@@ -116,11 +116,12 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
     lines.clear(slot);
   }
 
-  // Slot `slot` joins samples j and k of data, or is cleared where either is a gap; 1 if drawn.
+  // Slot `slot` joins samples j < k of data, or is cleared where either is a gap or j >= k (no
+  // segment); 1 if drawn.
   function write(slot, data, times, j, k) {
     const p = 6 * slot;
     const { x, tracked } = data;
-    if (!tracked[j] || !tracked[k] || !Number.isFinite(x[j]) || !Number.isFinite(x[k]) || !point(data, times, j, p) || !point(data, times, k, p + 3)) {
+    if (!(j < k) || !tracked[j] || !tracked[k] || !Number.isFinite(x[j]) || !Number.isFinite(x[k]) || !point(data, times, j, p) || !point(data, times, k, p + 3)) {
       clear(slot);
       return 0;
     }
@@ -196,16 +197,11 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
       }
       if (samples[2 * slot] >= 0) count++;
     }
-    const head = HEAD * cols + c;
-    const tail = TAIL * cols + c;
-    if (mFirst > mLast) {
-      // No stride sample inside the window: one segment from its first sample to the playhead.
-      clear(tail);
-      count += start < i ? write(head, data, times, start, i) : (clear(head), 0);
-    } else {
-      count += start < mFirst * stride && !clipped ? write(tail, data, times, start, mFirst * stride) : (clear(tail), 0);
-      count += mLast * stride < i ? write(head, data, times, mLast * stride, i) : (clear(head), 0);
-    }
+    // The tail ends at the first stride sample (at the playhead when none is in the window, and
+    // at once when clipped); the head runs from the last one, or from the tail's end.
+    const tailEnd = clipped ? start : Math.min(mFirst * stride, i);
+    count += write(TAIL * cols + c, data, times, start, tailEnd);
+    count += write(HEAD * cols + c, data, times, Math.max(mLast * stride, tailEnd), i);
     dirty[HEAD] = dirty[TAIL] = 1;
     Object.assign(rec, { mFirst, mLast, count, relative: !!ref, ms: performance.now() - t0 });
     n += count;
@@ -250,8 +246,11 @@ export function createTrails({ capacity, perItem, linewidth, disposables }) {
       uploaded += (r1 - r) * cols;
       r = r1;
     }
-    if (dirty[HEAD] || dirty[TAIL]) ends.upload(0, 2 * cols), (uploaded += 2 * cols);
-    dirty[HEAD] = dirty[TAIL] = 0;
+    if (dirty[HEAD] || dirty[TAIL]) {
+      ends.upload(0, 2 * cols);
+      uploaded += 2 * cols;
+      dirty[HEAD] = dirty[TAIL] = 0;
+    }
     background.set(SCENE.background); // the theme's, now
     ring.draw(n ? usedRows * cols : 0, lo, hi, background);
     ends.draw(n ? 2 * cols : 0, lo, hi, background);
