@@ -2,6 +2,7 @@
 // body by a mesh= link (tests/data/meshes/), follow + Top + wheel + step keeping the camera's up,
 // and a second open compiling no shader. Screenshots in tests/artifacts/ for a human to look at.
 import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -257,6 +258,39 @@ const countCompiles = (page) =>
   });
 const frames2 = (page) => page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
 const warmed = (page) => page.waitForFunction(() => window.viewer.sceneStats().warm, null, { timeout: 20_000 });
+
+test("scene: a swarm's triads are lines in one draw call, the followed body's 3D arrows, and its first open compiles no shader", async (ctx) => {
+  const page = await openPage(ctx);
+  const dir = mkdtempSync(join(tmpdir(), 'sixdof-e2e-swarm-'));
+  const file = join(dir, 'swarm_6D.tsv');
+  execFileSync(join(ctx.root, 'build/native/sixdof'), ['synth', '-o', file, '--bodies', '30', '--mb', '1']);
+  const close = ctx.cleanup;
+  ctx.cleanup = async () => {
+    await close();
+    rmSync(dir, { recursive: true, force: true });
+  };
+  await warmed(page);
+  const ids = await page.evaluate(() => window.viewer.sceneStats().programIds);
+  await countCompiles(page);
+  await page.setInputFiles('#file-input', file);
+  await page.waitForFunction(() => document.body.dataset.state === 'ready' && window.viewer.summary()?.items.length === 30, null, { timeout: 30_000 });
+  await page.evaluate(() => window.viewer.seek(1));
+  await frames2(page);
+  const s = await page.evaluate(() => ({ compiled: window.__compiled, ...window.viewer.sceneStats() }));
+  assert.equal(s.compiled, 0, `${s.compiled} shaders compiled by the swarm's open`);
+  assert.deepEqual(s.programIds.filter((id) => !ids.includes(id)), [], 'new programs');
+  assert.equal(s.triads.arrows, 0);
+  assert.equal(s.triads.lines, 30);
+  // A glyph a body, the lines and the rest of the scene: not a triad mesh a body besides.
+  assert.ok(s.calls < 2 * 30, `${s.calls} draw calls for 30 bodies`);
+  const name = (await page.evaluate(() => window.viewer.summary().items))[7].name;
+  await page.selectOption('#follow', { label: name });
+  await frames2(page);
+  const f = await page.evaluate(() => window.viewer.sceneStats().triads);
+  assert.deepEqual(f, { arrows: 1, lines: 29 }, `following ${name}`);
+  await page.screenshot({ path: join(ctx.artifacts, 'swarm-triads-1280x720.png') });
+  assert.deepEqual(page.problems, []);
+});
 
 test('scene: a second open compiles no shader', async (ctx) => {
   const page = await openPage(ctx);

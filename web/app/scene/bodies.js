@@ -4,6 +4,7 @@
 // seen, drawn as a ghost.
 import * as THREE from 'three';
 import { glyphGeometry, triadGeometry } from './shapes.js';
+import { createAxisLines } from './axis-lines.js';
 import { createTrails } from './trails.js';
 
 const GHOST_OPACITY = 0.22;
@@ -13,9 +14,12 @@ const GHOST_OPACITY = 0.22;
 // the segments: 50 bodies with 10 s trails, GPU-process CPU a frame, medians of 5 interleaved
 // runs, 187 ms at 240 each, 152 at 96, 125 without trails.
 const TRAIL_SEGMENTS_ALL_BODIES = 4800;
-// Up to this many bodies every name shows; more (a swarm of 50 drones), and as many as fit
-// without overlapping do, in file order, as markers' names do (scene/labels.js declutter).
-const NAMES_OF_ALL_BODIES_UP_TO = 8;
+// Under this many bodies every name shows and every triad is 3D arrows. From it (a swarm of 50
+// drones), as many names as fit without overlapping show, in file order, as markers' names do
+// (scene/labels.js declutter), and the triads are lines, all in one draw call
+// (scene/axis-lines.js), but for the selected and the followed body's.
+export const SWARM_FROM = 9;
+const SWARM_TRIAD_PX = 2;
 
 // For each frame, the last frame at or before it that was tracked (-1: none yet).
 export function lastTrackedIndex(tracked) {
@@ -34,6 +38,9 @@ function setGhost(body, ghost) {
   for (const mat of body.materials) {
     mat.opacity = ghost ? GHOST_OPACITY : 1;
     mat.depthWrite = !ghost;
+    // Solid, no blending: a software rasteriser then skips reading the colour buffer (the same
+    // program: opacity is 1); 50 bodies, about 3 ms a frame.
+    mat.blending = ghost ? THREE.NormalBlending : THREE.NoBlending;
   }
   body.label.el.classList.toggle('ghost', ghost);
 }
@@ -41,7 +48,8 @@ function setGhost(body, ghost) {
 // items: the model's body items; size: a glyph's size in mm; trailCapacity: segments per body.
 // About 120 lines: the bodies, their shared glyph geometries and trails are used by every method.
 export function createBodies({ items, capture, root, labels, disposables, size, trailCapacity }) {
-  const triadGeom = triadGeometry(size * 0.5, size * 0.01);
+  const triadLength = size * 0.5;
+  const triadGeom = triadGeometry(triadLength, size * 0.01);
   const shapes = new Map(); // glyph kind -> geometry, shared by the bodies
   disposables.push(triadGeom, { dispose: () => shapes.forEach((g) => g?.dispose()) });
   const shape = (kind) => {
@@ -51,6 +59,12 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
   const perItem = Math.max(2, Math.min(trailCapacity, Math.floor(TRAIL_SEGMENTS_ALL_BODIES / Math.max(1, items.length))));
   const trails = createTrails({ capacity: perItem * items.length, perItem, linewidth: 2.5, disposables });
   root.add(trails.line);
+  const swarm = items.length >= SWARM_FROM;
+  const axisLines = swarm ? createAxisLines(items.length, SWARM_TRIAD_PX) : null;
+  if (axisLines) {
+    root.add(axisLines.object);
+    disposables.push(axisLines);
+  }
 
   const bodies = items.map((item) => {
     const data = capture.bodies[item.index];
@@ -61,15 +75,16 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
     disposables.push(bodyMat, triadMat);
     const glyph = new THREE.Mesh(shape('glyph'), bodyMat);
     const axes = new THREE.Mesh(triadGeom, triadMat);
+    axes.visible = !swarm;
     group.add(glyph, axes);
     group.visible = false;
     root.add(group);
 
-    const label = labels.add(item.label, 'body', { declutter: items.length > NAMES_OF_ALL_BODIES_UP_TO });
+    const label = labels.add(item.label, 'body', { declutter: swarm });
     label.el.style.setProperty('--c', item.color);
     label.dy = -28;
     return {
-      item, data, group, glyph, axes, kind: 'glyph', mesh: null, rgb: new THREE.Color(item.color),
+      item, data, group, glyph, axes, triad: true, kind: 'glyph', mesh: null, rgb: new THREE.Color(item.color),
       materials: [bodyMat, triadMat], ghost: null, lastTracked: lastTrackedIndex(data.tracked), label,
     };
   });
@@ -79,13 +94,14 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
     const g = body.mesh ? null : shape(body.kind);
     body.glyph.visible = !!g;
     if (g) body.glyph.geometry = g;
-    body.axes.visible = body.kind !== 'none' || !!body.mesh;
+    body.triad = body.kind !== 'none' || !!body.mesh;
+    body.axes.visible = body.triad && !swarm;
   }
 
   // Poses at frame i; names shown when settings.labels; trails over settings.trailSeconds.
   function update(i, settings, times) {
     trails.begin();
-    for (const body of bodies) {
+    bodies.forEach((body, n) => {
       const { data, group, lastTracked } = body;
       const k = data.tracked[i] ? i : lastTracked[i] ?? -1;
       const r = data.rotation;
@@ -94,7 +110,8 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
         // Never tracked yet: nothing to show (and never at the origin).
         group.visible = false;
         body.label.visible = false;
-        continue;
+        axisLines?.set(n, group.matrix, 0, 0);
+        return;
       }
       // Rot[] is column-major: R = [[r0 r3 r6],[r1 r4 r7],[r2 r5 r8]]; Matrix4.set is row-major.
       group.matrix.set(
@@ -109,9 +126,16 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
       body.label.visible = settings.labels;
       body.label.first = body.item.id === settings.selected || body.item.id === settings.follow;
       body.label.position.set(data.x[k], data.y[k], data.z[k]);
+      if (swarm) {
+        // The selected or followed body keeps its 3D arrows; the others' triads are lines.
+        body.axes.visible = body.triad && body.label.first;
+        const lines = body.triad && !body.label.first;
+        axisLines.set(n, group.matrix, triadLength, !lines ? 0 : body.ghost ? GHOST_OPACITY : 1);
+      }
       trails.add(data, times, i, settings.trailSeconds, body.rgb, settings.trailFrame);
-    }
+    });
     trails.end();
+    axisLines?.done();
   }
 
   // What can be pointed at now: { item, x, y, z, ghost } of every drawn body (mm).
@@ -162,6 +186,11 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
       glyphs: Object.fromEntries(bodies.map((b) => [b.item.id, { kind: b.kind, mesh: !!b.mesh }])),
       trailSegments: trails.count,
       trail: { drawn: trails.drawnCount(), uploaded: trails.uploaded, slots: trails.slots },
+      // Triads drawn now: as 3D arrows, and as lines (a swarm's).
+      triads: {
+        arrows: bodies.filter((b) => b.group.visible && b.axes.visible).length,
+        lines: axisLines?.drawn() ?? 0,
+      },
     }),
   };
 }

@@ -35,19 +35,16 @@ vec3 faded() {
 
 const CULLED = 'gl_Position = vec4(2.0, 2.0, 2.0, 1.0); return;'; // outside the clip volume
 
-const wideVertexShader = /* glsl */ `
-attribute vec3 segmentEnd;
-attribute vec2 corner; // x: 0 at the start, 1 at the end; y: -1 or 1, the side
+// A segment from `a` to `b` (view space) widened to `linewidth` CSS pixels on screen: the clip
+// position of this vertex (corner.x 0: at a, 1: at b; corner.y: the side). An end behind the
+// camera moves along the segment to the near plane (as LineMaterial does). Shared with
+// scene/axis-lines.js.
+export const widenGLSL = /* glsl */ `
+attribute vec2 corner;
 uniform vec2 resolution;
 uniform float linewidth;
-${cullAndFade}
 
-void main() {
-  if (outsideWindow()) { ${CULLED} }
-  vColor = faded();
-  vec4 a = modelViewMatrix * vec4(position, 1.0);
-  vec4 b = modelViewMatrix * vec4(segmentEnd, 1.0);
-  // An end behind the camera moves along the segment to the near plane (as LineMaterial does).
+vec4 widened(vec4 a, vec4 b) {
   bool perspective = projectionMatrix[2][3] == -1.0;
   if (perspective) {
     float near = -0.5 * projectionMatrix[3][2] / projectionMatrix[2][2];
@@ -61,7 +58,19 @@ void main() {
   vec2 normal = len > 0.0 ? vec2(-d.y, d.x) / len : vec2(0.0, 1.0);
   vec4 p = corner.x > 0.5 ? cb : ca;
   p.xy += normal * (corner.y * linewidth) / resolution * p.w;
-  gl_Position = p;
+  return p;
+}
+`;
+
+const wideVertexShader = /* glsl */ `
+attribute vec3 segmentEnd;
+${widenGLSL}
+${cullAndFade}
+
+void main() {
+  if (outsideWindow()) { ${CULLED} }
+  vColor = faded();
+  gl_Position = widened(modelViewMatrix * vec4(position, 1.0), modelViewMatrix * vec4(segmentEnd, 1.0));
 }
 `;
 
@@ -87,6 +96,27 @@ void main() {
 
 const viewport = new THREE.Vector4();
 
+// widenGLSL's per-vertex corners and two triangles for each of `n` segments of four vertices.
+export function wideQuads(geometry, n) {
+  const corner = new Float32Array(n * 8);
+  const index = new Uint32Array(n * 6);
+  for (let i = 0; i < n; i++) {
+    corner.set([0, -1, 1, -1, 1, 1, 0, 1], 8 * i);
+    const v = 4 * i;
+    index.set([v, v + 1, v + 2, v, v + 2, v + 3], 6 * i);
+  }
+  geometry.setAttribute('corner', new THREE.BufferAttribute(corner, 2));
+  geometry.setIndex(new THREE.BufferAttribute(index, 1));
+}
+
+// widenGLSL's `resolution` uniform kept to the viewport `object` is drawn into.
+export function trackResolution(object, uniforms) {
+  object.onBeforeRender = (renderer) => {
+    renderer.getViewport(viewport);
+    uniforms.resolution.value.set(viewport.z, viewport.w);
+  };
+}
+
 // `slots` segments, `linewidth` CSS pixels wide (1: plain GL lines). Returns { object, geometry,
 // material, set, colour, clear, drawn, upload, draw, setWindow }; drawn over the opaque scene.
 export function createTrailLines(slots, linewidth) {
@@ -105,17 +135,7 @@ export function createTrailLines(slots, linewidth) {
   };
   if (wide) attributes.segmentEnd = new THREE.BufferAttribute(end, 3);
   for (const [name, a] of Object.entries(attributes)) geometry.setAttribute(name, a.setUsage(THREE.DynamicDrawUsage));
-  if (wide) {
-    const corner = new Float32Array(n * 8);
-    const index = new Uint32Array(n * 6);
-    for (let i = 0; i < n; i++) {
-      corner.set([0, -1, 1, -1, 1, 1, 0, 1], 8 * i);
-      const v = 4 * i;
-      index.set([v, v + 1, v + 2, v, v + 2, v + 3], 6 * i);
-    }
-    geometry.setAttribute('corner', new THREE.BufferAttribute(corner, 2));
-    geometry.setIndex(new THREE.BufferAttribute(index, 1));
-  }
+  if (wide) wideQuads(geometry, n);
   geometry.setDrawRange(0, 0);
   const uniforms = { window: { value: new THREE.Vector2(0, -1) }, background: { value: new THREE.Color() } };
   if (wide) Object.assign(uniforms, { resolution: { value: new THREE.Vector2(1, 1) }, linewidth: { value: linewidth } });
@@ -130,12 +150,7 @@ export function createTrailLines(slots, linewidth) {
   const object = wide ? new THREE.Mesh(geometry, material) : new THREE.LineSegments(geometry, material);
   object.frustumCulled = false;
   object.raycast = () => {}; // never picked: what is drawn depends on the window
-  if (wide) {
-    object.onBeforeRender = (renderer) => {
-      renderer.getViewport(viewport);
-      uniforms.resolution.value.set(viewport.z, viewport.w);
-    };
-  }
+  if (wide) trackResolution(object, uniforms);
 
   return {
     object,

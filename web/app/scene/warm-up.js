@@ -1,14 +1,16 @@
 // Shader programs of every kind of item, made while the page is idle after its first capture: a
-// two-frame capture with a body, a marker, a skeleton segment and a force plate is built by the
+// two-frame capture with a swarm of bodies (scene/bodies.js: their triads are lines), a marker, a skeleton segment and a force plate is built by the
 // same code as any capture, drawn once, and kept (never shown again), so that its materials keep
 // their programs alive and the first open of another kind (markers after the 6D demo) compiles none.
 import { buildModel } from '../state/model.js';
+import { SWARM_FROM } from './bodies.js';
 import { buildContent } from './content.js';
 import { createLabelLayer } from './labels.js';
 
 const FORCE = ['Force_X', 'Force_Y', 'Force_Z', 'Moment_X', 'Moment_Y', 'Moment_Z', 'COP_X', 'COP_Y', 'COP_Z'];
 
-// Two frames 10 ms apart of one of each item kind, tracked, in the shape web/lib's reader gives.
+// Two frames 10 ms apart of one of each item kind (bodies: a swarm's), tracked, in the shape
+// web/lib's reader gives.
 export function warmCapture() {
   const f = (...v) => Float64Array.from(v);
   const tracked = () => Uint8Array.from([1, 1]);
@@ -21,13 +23,11 @@ export function warmCapture() {
     warnings: [],
     frame: Int32Array.from([1, 2]),
     time: f(0, 0.01),
-    bodies: [
-      {
-        name: 'body', x: f(0, 10), y: f(0, 0), z: f(100, 100), residual: f(0, 0),
-        angles: { names: ['Roll', 'Pitch', 'Yaw'], values: angles() },
-        rotation: Float64Array.from([...identity, ...identity]), tracked: tracked(),
-      },
-    ],
+    bodies: Array.from({ length: SWARM_FROM }, (_, n) => ({
+      name: `body ${n}`, x: f(0, 10), y: f(300 * n, 300 * n), z: f(100, 100), residual: f(0, 0),
+      angles: { names: ['Roll', 'Pitch', 'Yaw'], values: angles() },
+      rotation: Float64Array.from([...identity, ...identity]), tracked: tracked(),
+    })),
     markers: [{ name: 'marker', x: f(200, 210), y: f(0, 0), z: f(100, 100), type: null, tracked: tracked() }],
     channels: FORCE.map((name, k) => ({ name, values: f(k < 3 ? 100 : 0, k < 3 ? 100 : 0) })),
     segments: [
