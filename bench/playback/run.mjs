@@ -194,7 +194,8 @@ async function main() {
           `  longest ${f0(v.longest)} ms (floor ${f0(fl.longest)})  zoom ${f0(v.zoom)} ms, pan ${f0(v.pan)} ms` +
           (v.open != null ? `  open ${f2(v.open)} s, interactive ${f2(v.interactive)} s, longest frame after ${f0(v.afterLongest)} ms, programs made by the open ${v.programsMade}` : '') +
           (v.stats ? `  programs ${v.programsFirst}->${v.stats.programs}, draw calls ${v.stats.calls}` : '') +
-          `  canvas ${v.size.w}x${v.size.h}`,
+          `  canvas ${v.size.w}x${v.size.h}` +
+          (v.stats ? (v.stats.antialias ? ', multisampled' : ', not multisampled (software WebGL: scene/view.js; the floor is)') : ''),
       );
       if (v.cost && fl.cost)
         console.log(

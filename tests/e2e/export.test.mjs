@@ -224,7 +224,10 @@ test('export: PNG of the plots (with legends) and of the 3D view (2x) are real p
   });
   assert.equal(ss.width, css.w * 2);
   assert.equal(ss.height, css.h * 2);
-  assert.ok((await colours(page, scene.bytes)) > 20, 'the 3D PNG is (nearly) one colour');
+  // A one-colour canvas gives 1; the demo's scene 16 drawn without multisampling, as on
+  // software WebGL here (scene/view.js), more with it (edge pixels blend).
+  const sceneColours = await colours(page, scene.bytes);
+  assert.ok(sceneColours > 8, `the 3D PNG is (nearly) one colour: ${sceneColours}`);
   assert.equal(await page.evaluate(() => document.querySelector('.scene-canvas').width), css.cw, 'the canvas did not go back to its size');
   const one = pngSize((await exportFile(page, dir, 'scene-png')).bytes);
   assert.equal(one.width, css.w);

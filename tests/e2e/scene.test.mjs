@@ -292,6 +292,19 @@ test("scene: a swarm's triads are lines in one draw call, the followed body's 3D
   assert.deepEqual(page.problems, []);
 });
 
+test('scene: on software WebGL (SwiftShader, as here) the view is drawn without multisampling', async (ctx) => {
+  const page = await openPage(ctx);
+  const renderer = await page.evaluate(() => {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    return gl.getParameter(gl.getExtension('WEBGL_debug_renderer_info').UNMASKED_RENDERER_WEBGL);
+  });
+  assert.match(renderer, /SwiftShader/, 'these tests run on software WebGL');
+  const s = await page.evaluate(() => window.viewer.sceneStats());
+  assert.equal(s.antialias, false);
+  assert.ok(s.calls > 0, 'nothing drawn');
+  assert.deepEqual(page.problems, []);
+});
+
 test('scene: a second open compiles no shader', async (ctx) => {
   const page = await openPage(ctx);
   await warmed(page);

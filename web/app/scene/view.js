@@ -39,12 +39,30 @@ function captureStream(canvas, render, fps) {
   return stream;
 }
 
+// Whether WebGL here is drawn by a software rasteriser (SwiftShader, llvmpipe: no usable GPU).
+// There each of multisampling's four samples costs its share: GPU-process CPU a frame with and
+// without it, medians of 3 alternated pages, 61.6 and 55.0 ms (demo), 95.3 and 69.8 (50 bodies,
+// 10 s trails), 82.6 and 65.0 (200 markers, 10 s trails). So the view is drawn without it there
+// (edges a little jagged), and with it on a GPU, where it costs next to nothing.
+export function softwareRasteriser() {
+  try {
+    const gl = document.createElement('canvas').getContext('webgl2') ?? document.createElement('canvas').getContext('webgl');
+    if (!gl) return false;
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    gl.getExtension('WEBGL_lose_context')?.loseContext();
+    return /swiftshader|llvmpipe|softpipe|software/i.test(name);
+  } catch {
+    return false;
+  }
+}
+
 // About 85 lines: the renderer, camera, controls and the draw-on-demand flag are shared by every
 // method here (resize, render, snapshot, stream); the pure helpers are above.
 export function createView(container, { afterRender }) {
   let renderer;
   try {
-    renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true, powerPreference: 'high-performance' });
+    renderer = new THREE.WebGLRenderer({ antialias: !softwareRasteriser(), preserveDrawingBuffer: true, powerPreference: 'high-performance' });
   } catch {
     return null;
   }
