@@ -35,10 +35,10 @@ void main() {
 
 // `count` triads, `linewidth` CSS pixels wide. Returns { object, set, drawn, done, dispose }.
 export function createAxisLines(count, linewidth) {
-  const n = 3 * Math.max(1, count); // segments
-  const start = new Float32Array(n * 12);
-  const end = new Float32Array(n * 12);
-  const rgba = new Float32Array(n * 16);
+  const segments = 3 * Math.max(1, count);
+  const start = new Float32Array(segments * 12);
+  const end = new Float32Array(segments * 12);
+  const rgba = new Float32Array(segments * 16);
   const geometry = new THREE.BufferGeometry();
   const attributes = {
     position: new THREE.BufferAttribute(start, 3),
@@ -46,7 +46,7 @@ export function createAxisLines(count, linewidth) {
     rgba: new THREE.BufferAttribute(rgba, 4),
   };
   for (const [name, a] of Object.entries(attributes)) geometry.setAttribute(name, a.setUsage(THREE.DynamicDrawUsage));
-  wideQuads(geometry, n);
+  wideQuads(geometry, segments);
   const colours = [AXIS.x, AXIS.y, AXIS.z].map((c) => new THREE.Color(c)); // linear, as vertex colours are
   const uniforms = { resolution: { value: new THREE.Vector2(1, 1) }, linewidth: { value: linewidth } };
   const material = new THREE.ShaderMaterial({ uniforms, vertexShader, fragmentShader, transparent: true });
