@@ -53,12 +53,12 @@ function framesIn(page, ms) {
   );
 }
 
-async function floor(browser, base, size) {
+async function floor(browser, base, size, antialias = true) {
   const page = await browser.newPage({ viewport: VIEWPORT });
   const three = join(root, 'node_modules/three/build');
   await page.route('**/__floor.html*', (r) => r.fulfill({ contentType: 'text/html', body: readFileSync(join(root, 'bench/playback/floor.html')) }));
   await page.route('**/__three/*', (r) => r.fulfill({ contentType: 'text/javascript', body: readFileSync(join(three, r.request().url().split('/').pop())) }));
-  await page.goto(`${base}__floor.html?w=${size.w}&h=${size.h}`, { timeout: 120_000 });
+  await page.goto(`${base}__floor.html?w=${size.w}&h=${size.h}${antialias ? '' : '&aa=0'}`, { timeout: 120_000 });
   await page.waitForFunction(() => window.ready);
   await frames(page, 500);
   const runs = [];
@@ -189,6 +189,8 @@ async function main() {
     for (const [name, file, trail] of cases) {
       const v = await viewer(browser, server.url, file, trail);
       const fl = await floor(browser, server.url, v.size);
+      // The viewer is not multisampled on software WebGL: the same floor without, beside.
+      const plain = v.stats && !v.stats.antialias ? await floor(browser, server.url, v.size, false) : null;
       console.log(
         `${labels[name].padEnd(30)} ${f2(v.fps).padStart(6)} fps (floor ${f2(fl.fps)}, ratio ${f2(v.fps / fl.fps)})` +
           `  longest ${f0(v.longest)} ms (floor ${f0(fl.longest)})  zoom ${f0(v.zoom)} ms, pan ${f0(v.pan)} ms` +
@@ -197,6 +199,11 @@ async function main() {
           `  canvas ${v.size.w}x${v.size.h}` +
           (v.stats ? (v.stats.antialias ? ', multisampled' : ', not multisampled (software WebGL: scene/view.js; the floor is)') : ''),
       );
+      if (plain)
+        console.log(
+          `${''.padEnd(30)} floor not multisampled: ${f2(plain.fps)} fps (ratio ${f2(v.fps / plain.fps)}), longest ${f0(plain.longest)} ms` +
+            (v.cost && plain.cost ? `, GPU process ${f0(plain.cost.gpu)} ms a frame (ratio ${f2(v.cost.gpu / plain.cost.gpu)})` : ''),
+        );
       if (v.cost && fl.cost)
         console.log(
           `${''.padEnd(30)} CPU per frame: GPU process ${f0(v.cost.gpu)} ms (floor ${f0(fl.cost.gpu)}, ratio ${f2(v.cost.gpu / fl.cost.gpu)}),` +
