@@ -274,7 +274,7 @@ test("scene: a swarm's triads are lines in one draw call, the followed body's 3D
   await countCompiles(page);
   await page.setInputFiles('#file-input', file);
   await page.waitForFunction(() => document.body.dataset.state === 'ready' && window.viewer.summary()?.items.length === 30, null, { timeout: 30_000 });
-  await page.evaluate(() => window.viewer.seek(1));
+  await page.evaluate(() => window.viewer.seek(0.5)); // the capture is 0.76 s long
   await frames2(page);
   const s = await page.evaluate(() => ({ compiled: window.__compiled, ...window.viewer.sceneStats() }));
   assert.equal(s.compiled, 0, `${s.compiled} shaders compiled by the swarm's open`);

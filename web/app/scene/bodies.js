@@ -84,18 +84,20 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
     label.el.style.setProperty('--c', item.color);
     label.dy = -28;
     return {
-      item, data, group, glyph, axes, triad: true, kind: 'glyph', mesh: null, rgb: new THREE.Color(item.color),
+      item, data, group, glyph, axes, kind: 'glyph', mesh: null, rgb: new THREE.Color(item.color),
       materials: [bodyMat, triadMat], ghost: null, lastTracked: lastTrackedIndex(data.tracked), label,
     };
   });
+
+  // Whether body draws its triad: with any glyph but 'none', and with an attached mesh.
+  const hasTriad = (body) => body.kind !== 'none' || !!body.mesh;
 
   // The glyph shown: a mesh when one is attached (with the triad), else the chosen kind.
   function show(body) {
     const g = body.mesh ? null : shape(body.kind);
     body.glyph.visible = !!g;
     if (g) body.glyph.geometry = g;
-    body.triad = body.kind !== 'none' || !!body.mesh;
-    body.axes.visible = body.triad && !swarm;
+    body.axes.visible = hasTriad(body) && !swarm;
   }
 
   // Poses at frame i; names shown when settings.labels; trails over settings.trailSeconds.
@@ -128,9 +130,9 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
       body.label.position.set(data.x[k], data.y[k], data.z[k]);
       if (swarm) {
         // The selected or followed body keeps its 3D arrows; the others' triads are lines.
-        body.axes.visible = body.triad && body.label.first;
-        const lines = body.triad && !body.label.first;
-        axisLines.set(n, group.matrix, triadLength, !lines ? 0 : body.ghost ? GHOST_OPACITY : 1);
+        const triad = hasTriad(body);
+        body.axes.visible = triad && body.label.first;
+        axisLines.set(n, group.matrix, triadLength, !triad || body.label.first ? 0 : body.ghost ? GHOST_OPACITY : 1);
       }
       trails.add(data, times, i, settings.trailSeconds, body.rgb, settings.trailFrame);
     });

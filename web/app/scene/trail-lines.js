@@ -118,7 +118,7 @@ export function trackResolution(object, uniforms) {
 }
 
 // `slots` segments, `linewidth` CSS pixels wide (1: plain GL lines). Returns { object, geometry,
-// material, set, colour, clear, drawn, upload, draw, setWindow }; drawn over the opaque scene.
+// material, set, colour, clear, drawn, upload, drawnCount, draw }; drawn over the opaque scene.
 export function createTrailLines(slots, linewidth) {
   const n = Math.max(1, slots);
   const wide = linewidth > 1;

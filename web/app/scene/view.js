@@ -44,9 +44,11 @@ function captureStream(canvas, render, fps) {
 // without it, medians of 3 alternated pages, 61.6 and 55.0 ms (demo), 95.3 and 69.8 (50 bodies,
 // 10 s trails), 82.6 and 65.0 (200 markers, 10 s trails). So the view is drawn without it there
 // (edges a little jagged), and with it on a GPU, where it costs next to nothing.
-export function softwareRasteriser() {
+// The probe is a context of its own, about 7 ms here after the page's first (which starts the GPU
+// process, about 0.4 s, and is then this one); three.js needs WebGL 2, as the probe does.
+function softwareRasteriser() {
   try {
-    const gl = document.createElement('canvas').getContext('webgl2') ?? document.createElement('canvas').getContext('webgl');
+    const gl = document.createElement('canvas').getContext('webgl2');
     if (!gl) return false;
     const info = gl.getExtension('WEBGL_debug_renderer_info');
     const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));

@@ -1,7 +1,8 @@
 // Shader programs of every kind of item, made while the page is idle after its first capture: a
-// two-frame capture with a swarm of bodies (scene/bodies.js: their triads are lines), a marker, a skeleton segment and a force plate is built by the
-// same code as any capture, drawn once, and kept (never shown again), so that its materials keep
-// their programs alive and the first open of another kind (markers after the 6D demo) compiles none.
+// two-frame capture with a swarm of bodies (scene/bodies.js: their triads are lines), a marker, a
+// skeleton segment and a force plate is built by the same code as any capture, drawn once, and
+// kept (never shown again), so that its materials keep their programs alive and the first open of
+// another kind (markers after the 6D demo) compiles none.
 import { buildModel } from '../state/model.js';
 import { SWARM_FROM } from './bodies.js';
 import { buildContent } from './content.js';
