@@ -292,6 +292,34 @@ test("scene: a swarm's triads are lines in one draw call, the followed body's 3D
   assert.deepEqual(page.problems, []);
 });
 
+// The names and grid ticks shown in the 3D view, and how many of them overlap a control or notice
+// drawn over it (the toolbar's groups, the scale badge, the axes legend).
+const namesUnderControls = (page) =>
+  page.evaluate(() => {
+    const box = (e) => e.getBoundingClientRect();
+    const controls = [...document.querySelectorAll('.view-tools .seg, .view-tools .tool-field, .view-tools .tool-more, .scale-badge, .axes-legend')]
+      .map(box)
+      .filter((r) => r.width > 0 && r.height > 0);
+    const shown = [...document.querySelectorAll('.scene-label')].filter((e) => e.style.display !== 'none').map((e) => [e.textContent, box(e)]);
+    const hit = (a, b) => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+    return { shown: shown.length, under: shown.filter(([, r]) => controls.some((c) => hit(r, c))).map(([t]) => t) };
+  });
+
+test('scene: no name or grid tick shows half under the toolbar, the scale badge or the legend, at any window size', async (ctx) => {
+  const page = await openPage(ctx, { width: 1920, height: 1080 });
+  await frames2(page);
+  // At 1920x1080 the demo's grid puts a "-500" tick under the scale badge (seen in a screenshot).
+  for (const [width, height] of [[1920, 1080], [1280, 720], [390, 844], [1920, 1080]]) {
+    await page.setViewportSize({ width, height });
+    await page.waitForTimeout(200);
+    await frames2(page);
+    const r = await namesUnderControls(page);
+    assert.ok(r.shown >= 4, `${width}x${height}: only ${r.shown} names and ticks shown`);
+    assert.deepEqual(r.under, [], `${width}x${height}: shown under a control`);
+  }
+  assert.deepEqual(page.problems, []);
+});
+
 test('scene: on software WebGL (SwiftShader, as here) the view is drawn without multisampling', async (ctx) => {
   const page = await openPage(ctx);
   const renderer = await page.evaluate(() => {

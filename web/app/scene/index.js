@@ -18,6 +18,8 @@ import { warmPrograms } from './warm-up.js';
 import { onThemeChange } from '../theme.js';
 
 const DEFAULT_SCALE = { step: 100, major: 500 };
+// The controls and notices drawn over the view, which names and grid ticks keep out from.
+const OVERLAYS = '.view-tools > :not(.tool-more-menu), .tool-more-menu > *, .scale-badge, .axes-legend, .viewport-note, .reference-note';
 
 // About 130 lines: the composition of the parts and the store and playhead listeners that drive
 // them, which share the current capture's content and meshes; each part's work is in its module.
@@ -35,7 +37,7 @@ export function createScene(container, { store, playhead, onNotice, comparison =
     onNotice?.('The 3D view needs WebGL2, which this browser does not provide; the plots still work.');
     return unavailableScene();
   }
-  labels = createLabelLayer(container);
+  labels = createLabelLayer(container, { overlays: () => container.querySelectorAll(OVERLAYS) });
   const reference = createReference({ store, container }); // before build's capture listener
   namesCamera = reference.projecting(view.camera);
   const dotTexture = circleTexture();

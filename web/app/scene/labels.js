@@ -1,23 +1,70 @@
 // Names in the 3D view: DOM labels placed at projected world positions, text by textContent only.
 // A label added with { declutter: true } shows only where it overlaps no such label shown before it;
-// one whose `first` is set (the selected or followed item's) is placed before all the others.
-// Each shown label is its own composited layer (will-change: transform in styles/viewport.css),
+// one whose `first` is set (the selected or followed item's) is placed before all the others. No
+// label shows where it would fall under one of `overlays()` (the controls drawn over the view, such
+// as the toolbar and the scale badge), so no name or tick is half covered. Each shown label is its own composited layer (will-change: transform in styles/viewport.css),
 // moved by transform alone, and a style is written only when it changes: playing repaints no label.
 import * as THREE from 'three';
 
-export function createLabelLayer(parent) {
+// "-50% -100%" (a label's CSS translate) as fractions of its box, [-0.5, -1].
+export function anchorOf(translate) {
+  const parts = String(translate || '').split(/\s+/).map((p) => (p.endsWith('%') ? Number.parseFloat(p) / 100 : 0));
+  return [parts[0] || 0, parts[1] || 0];
+}
+
+const intersects = (a, b) => a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+
+// overlays(): the elements drawn over the view that labels keep out from (default none).
+export function createLabelLayer(parent, { overlays = () => [] } = {}) {
   const layer = document.createElement('div');
   layer.className = 'scene-labels';
   parent.appendChild(layer);
   const labels = new Set();
   const v = new THREE.Vector3();
+  // The overlays' boxes ([x0, y0, x1, y1] in the layer's pixels), measured before a frame's first
+  // write; and every label's size again: both change only when the layer or an overlay is resized
+  // (a new window size, presentation mode's larger type, a longer scale text).
+  let zones = null;
+  let drawn = true; // whether the layer has a box (not while hidden, as during a video export)
+  const observed = new WeakSet();
+  const resized = typeof ResizeObserver === 'function' ? new ResizeObserver((entries) => {
+    for (const e of entries) if (e.target === layer) drawn = e.contentRect.width > 0 && e.contentRect.height > 0;
+    zones = null;
+    for (const l of labels) l.w = 0;
+  }) : null;
+  resized?.observe(layer);
+  function measureZones() {
+    const origin = layer.getBoundingClientRect();
+    zones = [];
+    for (const el of overlays()) {
+      if (resized && !observed.has(el)) {
+        resized.observe(el);
+        observed.add(el);
+      }
+      const r = el.getBoundingClientRect();
+      if (r.width > 0 && r.height > 0) zones.push([r.left - origin.left, r.top - origin.top, r.right - origin.left, r.bottom - origin.top]);
+    }
+  }
+  // Labels to be shown and not measured yet (new, or after a resize): shown, then measured
+  // together, one layout for all. Sizes are read once: a label's text never changes.
+  function measure() {
+    if (!drawn) return;
+    const fresh = [];
+    for (const l of labels) if (l.visible && !l.w) fresh.push(l);
+    for (const l of fresh) l.el.style.display = '';
+    for (const l of fresh) {
+      l.w = l.el.offsetWidth;
+      l.h = l.el.offsetHeight;
+      [l.ax, l.ay] = anchorOf(getComputedStyle(l.el).translate);
+    }
+  }
   return {
     add(text, className = '', { declutter = false } = {}) {
       const el = document.createElement('span');
       el.className = `scene-label ${className}`;
       el.textContent = text;
       layer.appendChild(el);
-      const label = { el, position: new THREE.Vector3(), visible: true, dx: 0, dy: 0, declutter, first: false, w: 0, h: 0, at: '' };
+      const label = { el, position: new THREE.Vector3(), visible: true, dx: 0, dy: 0, declutter, first: false, w: 0, h: 0, ax: 0, ay: 0, at: '' };
       labels.add(label);
       return label;
     },
@@ -52,7 +99,9 @@ export function createLabelLayer(parent) {
       };
     },
     update(camera, width, height) {
-      const placed = []; // [x0, y0, x1, y1] of the decluttered labels shown so far
+      if (!zones) measureZones();
+      measure();
+      const placed = []; // boxes of the decluttered labels shown so far
       const hide = (l) => {
         if (l.el.style.display !== 'none') l.el.style.display = 'none';
       };
@@ -62,15 +111,11 @@ export function createLabelLayer(parent) {
         if (v.z > 1 || v.z < -1 || Math.abs(v.x) > 1.2 || Math.abs(v.y) > 1.2) return hide(l);
         const x = ((v.x + 1) / 2) * width + l.dx;
         const y = ((1 - v.y) / 2) * height + l.dy;
+        const x0 = x + l.ax * l.w, y0 = y + l.ay * l.h;
+        const box = [x0 - 2, y0 - 1, x0 + l.w + 2, y0 + l.h + 1];
+        if (zones.some((z) => intersects(box, z))) return hide(l);
         if (l.declutter) {
-          if (!l.w) {
-            // Measured once, the first time it is shown (the text never changes).
-            l.el.style.display = '';
-            l.w = l.el.offsetWidth;
-            l.h = l.el.offsetHeight;
-          }
-          const box = [x - 2, y - 1, x + l.w + 2, y + l.h + 1];
-          if (placed.some((b) => box[0] < b[2] && b[0] < box[2] && box[1] < b[3] && b[1] < box[3])) return hide(l);
+          if (placed.some((b) => intersects(box, b))) return hide(l);
           placed.push(box);
         }
         if (l.el.style.display !== '') l.el.style.display = '';

@@ -3,12 +3,7 @@
 // buffer to width x height at pixel ratio 1; draw(i) poses frame i and draws it synchronously (read
 // the canvas before yielding); end() gives the view its own size, pose and picture back.
 import * as THREE from 'three';
-
-// "-50% -100%" (a label's CSS translate) as fractions of its box, [-0.5, -1].
-function anchorOf(translate) {
-  const parts = String(translate || '').split(/\s+/).map((p) => (p.endsWith('%') ? Number.parseFloat(p) / 100 : 0));
-  return [parts[0] || 0, parts[1] || 0];
-}
+import { anchorOf } from './labels.js';
 
 // The look of a label element, read once from the page's CSS (names are text, never HTML).
 function styleOf(el) {
