@@ -64,6 +64,14 @@ bool quaternion_pair(const double* m, double max_deviation, Window* w, size_t j)
   const F2 m00 = x[0], m10 = x[1], m20 = x[2], m01 = x[3], m11 = x[4], m21 = x[5], m02 = x[6], m12 = x[7], m22 = x[8];
   const F2 trace = m00 + m11 + m22;
   const M2 c0 = trace > 0;
+  if (all(c0)) {  // both turned less than 120 degrees, nearly every frame: the trace case alone
+    const F2 t = F2{std::sqrt(trace[0] + 1), std::sqrt(trace[1] + 1)};
+    const F2 s = 0.5 / t;
+    const F2 q[4] = {0.5 * t, (m21 - m12) * s, (m02 - m20) * s, (m10 - m01) * s};
+    for (int i = 0; i < 4; ++i) std::memcpy(&w->q[i][j], &q[i], sizeof q[i]);
+    w->valid[j] = w->valid[j + 1] = 1;
+    return true;
+  }
   const M2 c1 = ~c0 & (m00 >= m11) & (m00 >= m22);
   const M2 c2 = ~c0 & ~c1 & (m11 >= m22);
   const F2 u = select2(c0, trace + 1,
