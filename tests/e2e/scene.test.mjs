@@ -300,15 +300,24 @@ const namesUnderControls = (page) =>
     const controls = [...document.querySelectorAll('.view-tools .seg, .view-tools .tool-field, .view-tools .tool-more, .scale-badge, .axes-legend')]
       .map(box)
       .filter((r) => r.width > 0 && r.height > 0);
-    const shown = [...document.querySelectorAll('.scene-label')].filter((e) => e.style.display !== 'none').map((e) => [e.textContent, box(e)]);
+    const view = box(document.querySelector('#viewport canvas'));
+    const shown = [...document.querySelectorAll('.scene-label')].filter((e) => e.style.display !== 'none').map((e) => [e.textContent, box(e), e]);
     const hit = (a, b) => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
-    return { shown: shown.length, under: shown.filter(([, r]) => controls.some((c) => hit(r, c))).map(([t]) => t) };
+    const ticks = shown.filter(([, , e]) => e.classList.contains('tick'));
+    return {
+      shown: shown.length,
+      under: shown.filter(([, r]) => controls.some((c) => hit(r, c))).map(([t]) => t),
+      // a grid tick over another name or letter, or cut by the view's edge
+      crowded: ticks.filter(([, r, e]) => shown.some(([, q, f]) => f !== e && hit(r, q))).map(([t]) => t),
+      cut: ticks.filter(([, r]) => r.left < view.left || r.top < view.top || r.right > view.right || r.bottom > view.bottom).map(([t]) => t),
+    };
   });
 
-test('scene: no name or grid tick shows half under the toolbar, the scale badge or the legend, at any window size', async (ctx) => {
+test('scene: no name or grid tick shows half under the toolbar, the scale badge or the legend, and no tick over a name or cut by the edge, at any window size', async (ctx) => {
   const page = await openPage(ctx, { width: 1920, height: 1080 });
   await frames2(page);
-  // At 1920x1080 the demo's grid puts a "-500" tick under the scale badge (seen in a screenshot).
+  // Seen in screenshots of the demo: at 1920x1080 a "-500" tick under the scale badge; on a phone
+  // the "500" tick under the axis letters Y and Z; on a tablet a "-500" cut by the bottom edge.
   for (const [width, height] of [[1920, 1080], [1280, 720], [390, 844], [1920, 1080]]) {
     await page.setViewportSize({ width, height });
     await page.waitForTimeout(200);
@@ -316,6 +325,8 @@ test('scene: no name or grid tick shows half under the toolbar, the scale badge 
     const r = await namesUnderControls(page);
     assert.ok(r.shown >= 4, `${width}x${height}: only ${r.shown} names and ticks shown`);
     assert.deepEqual(r.under, [], `${width}x${height}: shown under a control`);
+    assert.deepEqual(r.crowded, [], `${width}x${height}: ticks over other names`);
+    assert.deepEqual(r.cut, [], `${width}x${height}: ticks cut by the view's edge`);
   }
   assert.deepEqual(page.problems, []);
 });

@@ -46,22 +46,23 @@ export function buildGrid(box, labels, disposables) {
   // the origin is off the floor), every major line labelled in millimetres.
   const rulerY = Math.min(Math.max(0, cy - half), cy + half);
   const rulerX = Math.min(Math.max(0, cx - half), cx + half);
+  // The axes' names first: where a tick would cover one, the tick gives way.
+  const xName = labels.add('X mm', 'tick axis-name', { background: true });
+  xName.position.set(cx + half + major * 0.3, rulerY, zFloor);
+  const yName = labels.add('Y mm', 'tick axis-name', { background: true });
+  yName.position.set(rulerX, cy + half + major * 0.3, zFloor);
   for (let v = -half; v <= half + 1e-6; v += major) {
     if (Math.abs(cx + v) > 1e-6) {
-      const lx = labels.add(mmText(cx + v), 'tick');
+      const lx = labels.add(mmText(cx + v), 'tick', { background: true });
       lx.position.set(cx + v, rulerY, zFloor);
       lx.dy = 6;
     }
     if (Math.abs(cy + v) > 1e-6) {
-      const ly = labels.add(mmText(cy + v), 'tick');
+      const ly = labels.add(mmText(cy + v), 'tick', { background: true });
       ly.position.set(rulerX, cy + v, zFloor);
       ly.dy = 6;
     }
   }
-  const xName = labels.add('X mm', 'tick axis-name');
-  xName.position.set(cx + half + major * 0.3, rulerY, zFloor);
-  const yName = labels.add('Y mm', 'tick axis-name');
-  yName.position.set(rulerX, cy + half + major * 0.3, zFloor);
   return { grid, step, major, half, zFloor, center: new THREE.Vector3(cx, cy, zFloor) };
 }
 

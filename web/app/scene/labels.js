@@ -1,6 +1,8 @@
 // Names in the 3D view: DOM labels placed at projected world positions, text by textContent only.
-// A label added with { declutter: true } shows only where it overlaps no such label shown before it;
-// one whose `first` is set (the selected or followed item's) is placed before all the others. No
+// A label added with { declutter: true } shows only where it overlaps no label shown before it; one
+// whose `first` is set (the selected or followed item's) is placed before all the others, and one
+// added with { background: true } (a grid tick) after all the others, decluttered, and only where
+// it lies wholly inside the view: ticks give way to names and axis letters, and are never cut. No
 // label shows where it would fall under one of `overlays()` (the controls drawn over the view, such
 // as the toolbar and the scale badge), so no name or tick is half covered. Each shown label is its own composited layer (will-change: transform in styles/viewport.css),
 // moved by transform alone, and a style is written only when it changes: playing repaints no label.
@@ -59,12 +61,12 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
     }
   }
   return {
-    add(text, className = '', { declutter = false } = {}) {
+    add(text, className = '', { declutter = false, background = false } = {}) {
       const el = document.createElement('span');
       el.className = `scene-label ${className}`;
       el.textContent = text;
       layer.appendChild(el);
-      const label = { el, position: new THREE.Vector3(), visible: true, dx: 0, dy: 0, declutter, first: false, w: 0, h: 0, ax: 0, ay: 0, at: '' };
+      const label = { el, position: new THREE.Vector3(), visible: true, dx: 0, dy: 0, declutter: declutter || background, background, first: false, w: 0, h: 0, ax: 0, ay: 0, at: '' };
       labels.add(label);
       return label;
     },
@@ -72,7 +74,7 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
       label.el.remove();
       labels.delete(label);
     },
-    // Every label ({ el, position, visible, dx, dy, declutter }), for scene/video-frames.js.
+    // Every label ({ el, position, visible, dx, dy, declutter, background }), for scene/video-frames.js.
     entries: () => labels,
     clear() {
       for (const l of labels) l.el.remove();
@@ -101,7 +103,7 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
     update(camera, width, height) {
       if (!zones) measureZones();
       measure();
-      const placed = []; // boxes of the decluttered labels shown so far
+      const placed = []; // boxes of the labels shown so far
       const hide = (l) => {
         if (l.el.style.display !== 'none') l.el.style.display = 'none';
       };
@@ -114,16 +116,16 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
         const x0 = x + l.ax * l.w, y0 = y + l.ay * l.h;
         const box = [x0 - 2, y0 - 1, x0 + l.w + 2, y0 + l.h + 1];
         if (zones.some((z) => intersects(box, z))) return hide(l);
-        if (l.declutter) {
-          if (placed.some((b) => intersects(box, b))) return hide(l);
-          placed.push(box);
-        }
+        if (l.background && (x0 < 0 || y0 < 0 || x0 + l.w > width || y0 + l.h > height)) return hide(l);
+        if (l.declutter && placed.some((b) => intersects(box, b))) return hide(l);
+        placed.push(box);
         if (l.el.style.display !== '') l.el.style.display = '';
         const at = `translate(${x.toFixed(0)}px, ${y.toFixed(0)}px)`;
         if (at !== l.at) l.el.style.transform = l.at = at;
       };
       for (const l of labels) if (l.first) place(l);
-      for (const l of labels) if (!l.first) place(l);
+      for (const l of labels) if (!l.first && !l.background) place(l);
+      for (const l of labels) if (!l.first && l.background) place(l);
     },
   };
 }

@@ -41,7 +41,7 @@ export function createVideoFrames(view, labels, { width, height, pose, restore }
       // The ghost state changes over time: read it each frame.
       const ghost = l.el.classList.contains('ghost');
       if (ghost !== look.ghost) looks.set(l, (look = styleOf(l.el)));
-      out.push({ ...look, x: ((v.x + 1) / 2) * width, y: ((1 - v.y) / 2) * height, dx: l.dx, dy: l.dy, declutter: l.declutter });
+      out.push({ ...look, x: ((v.x + 1) / 2) * width, y: ((1 - v.y) / 2) * height, dx: l.dx, dy: l.dy, declutter: l.declutter, background: l.background });
     }
     return out;
   }
@@ -58,7 +58,7 @@ export function createVideoFrames(view, labels, { width, height, pose, restore }
       renderer.domElement.parentElement?.classList.add('video-exporting');
     },
     // Frame i drawn into `canvas` now; returns the names shown, in output pixels:
-    // [{ text, kind, color, border, fontSize, fontWeight, anchor, x, y, dx, dy, declutter }].
+    // [{ text, kind, color, border, fontSize, fontWeight, anchor, x, y, dx, dy, declutter, background }].
     draw(i) {
       if (renderer.domElement.width !== width || renderer.domElement.height !== height) {
         renderer.setPixelRatio(1); // the view was resized meanwhile

@@ -36,7 +36,8 @@ const abortError = () => new DOMException('The video export was cancelled.', 'Ab
 const nextTask = () => (globalThis.scheduler?.yield ? globalThis.scheduler.yield() : new Promise((ok) => setTimeout(ok, 0)));
 
 // One name at its label's place: a body in a pill of its colour, others as shadowed text.
-// placed: boxes of the decluttered names drawn so far (a name that overlaps one is left out).
+// placed: boxes of the names drawn so far (a decluttered name that overlaps one is left out, as is
+// a grid tick not wholly in the picture: scene/labels.js's rules).
 function drawName(g, n, s, placed) {
   const size = n.fontSize * s;
   g.font = `${n.fontWeight} ${size.toFixed(1)}px ${FONT}`;
@@ -46,11 +47,10 @@ function drawName(g, n, s, placed) {
   const bh = pill ? size * 1.3 + 10 * s : size * 1.3;
   const left = n.x + n.dx * s + n.anchor[0] * bw;
   const top = n.y + n.dy * s + n.anchor[1] * bh;
-  if (n.declutter) {
-    const box = [left - 2, top - 1, left + bw + 2, top + bh + 1];
-    if (placed.some((b) => box[0] < b[2] && b[0] < box[2] && box[1] < b[3] && b[1] < box[3])) return;
-    placed.push(box);
-  }
+  const box = [left - 2, top - 1, left + bw + 2, top + bh + 1];
+  if (n.background && (left < 0 || top < 0 || left + bw > g.canvas.width || top + bh > g.canvas.height)) return;
+  if (n.declutter && placed.some((b) => box[0] < b[2] && b[0] < box[2] && box[1] < b[3] && b[1] < box[3])) return;
+  placed.push(box);
   g.textBaseline = 'middle';
   if (pill) {
     g.beginPath();
@@ -121,7 +121,8 @@ export async function encodeVideo(scene, times, { t0, t1, width, height, fps, fo
       const names = frames.draw(i);
       g.drawImage(frames.canvas, 0, 0, width, height);
       const placed = [];
-      for (const n of names) drawName(g, n, s, placed);
+      for (const n of names) if (!n.background) drawName(g, n, s, placed);
+      for (const n of names) if (n.background) drawName(g, n, s, placed);
       drawCaptions(g, { height, s, time: times[i], title });
       await source.add(k / fps, 1 / fps);
       onProgress?.(k + 1, total);
