@@ -4,8 +4,9 @@
 // added with { background: true } (a grid tick) after all the others, decluttered, and only where
 // it lies wholly inside the view: ticks give way to names and axis letters, and are never cut. No
 // label shows where it would fall under one of `overlays()` (the controls drawn over the view, such
-// as the toolbar and the scale badge), so no name or tick is half covered. Each shown label is its own composited layer (will-change: transform in styles/viewport.css),
-// moved by transform alone, and a style is written only when it changes: playing repaints no label.
+// as the toolbar and the scale badge), so no name or tick is half covered. Each shown label is its
+// own composited layer (will-change: transform in styles/viewport.css), moved by transform alone,
+// and a style is written only when it changes: playing repaints no label.
 import * as THREE from 'three';
 
 // "-50% -100%" (a label's CSS translate) as fractions of its box, [-0.5, -1].
@@ -32,7 +33,7 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
   const resized = typeof ResizeObserver === 'function' ? new ResizeObserver((entries) => {
     for (const e of entries) if (e.target === layer) drawn = e.contentRect.width > 0 && e.contentRect.height > 0;
     zones = null;
-    for (const l of labels) l.w = 0;
+    for (const l of labels) l.sized = false;
   }) : null;
   resized?.observe(layer);
   function measureZones() {
@@ -52,9 +53,10 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
   function measure() {
     if (!drawn) return;
     const fresh = [];
-    for (const l of labels) if (l.visible && !l.w) fresh.push(l);
+    for (const l of labels) if (l.visible && !l.sized) fresh.push(l);
     for (const l of fresh) l.el.style.display = '';
     for (const l of fresh) {
+      l.sized = true;
       l.w = l.el.offsetWidth;
       l.h = l.el.offsetHeight;
       [l.ax, l.ay] = anchorOf(getComputedStyle(l.el).translate);
@@ -66,7 +68,7 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
       el.className = `scene-label ${className}`;
       el.textContent = text;
       layer.appendChild(el);
-      const label = { el, position: new THREE.Vector3(), visible: true, dx: 0, dy: 0, declutter: declutter || background, background, first: false, w: 0, h: 0, ax: 0, ay: 0, at: '' };
+      const label = { el, position: new THREE.Vector3(), visible: true, dx: 0, dy: 0, declutter: declutter || background, background, first: false, sized: false, w: 0, h: 0, ax: 0, ay: 0, at: '' };
       labels.add(label);
       return label;
     },
