@@ -17,6 +17,21 @@ export function anchorOf(translate) {
 
 const intersects = (a, b) => a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
 
+// A label's box at (x0, y0), w x h, with the margin kept between labels: [x0, y0, x1, y1].
+const boxOf = (x0, y0, w, h) => [x0 - 2, y0 - 1, x0 + w + 2, y0 + h + 1];
+
+// Whether label l (its `background` and `declutter`), with its box at (x0, y0), w x h, shows in a
+// picture of width x height: a background label only wholly inside it, a decluttered one only
+// clear of the boxes in `placed`, which gets the box of each label that shows. The view's rule
+// and the video export's (ui/video.js).
+export function admits(l, x0, y0, w, h, width, height, placed) {
+  if (l.background && (x0 < 0 || y0 < 0 || x0 + w > width || y0 + h > height)) return false;
+  const box = boxOf(x0, y0, w, h);
+  if (l.declutter && placed.some((b) => intersects(box, b))) return false;
+  placed.push(box);
+  return true;
+}
+
 // overlays(): the elements drawn over the view that labels keep out from (default none).
 export function createLabelLayer(parent, { overlays = () => [] } = {}) {
   const layer = document.createElement('div');
@@ -116,11 +131,8 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
         const x = ((v.x + 1) / 2) * width + l.dx;
         const y = ((1 - v.y) / 2) * height + l.dy;
         const x0 = x + l.ax * l.w, y0 = y + l.ay * l.h;
-        const box = [x0 - 2, y0 - 1, x0 + l.w + 2, y0 + l.h + 1];
-        if (zones.some((z) => intersects(box, z))) return hide(l);
-        if (l.background && (x0 < 0 || y0 < 0 || x0 + l.w > width || y0 + l.h > height)) return hide(l);
-        if (l.declutter && placed.some((b) => intersects(box, b))) return hide(l);
-        placed.push(box);
+        const box = boxOf(x0, y0, l.w, l.h);
+        if (zones.some((z) => intersects(box, z)) || !admits(l, x0, y0, l.w, l.h, width, height, placed)) return hide(l);
         if (l.el.style.display !== '') l.el.style.display = '';
         const at = `translate(${x.toFixed(0)}px, ${y.toFixed(0)}px)`;
         if (at !== l.at) l.el.style.transform = l.at = at;

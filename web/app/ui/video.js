@@ -3,6 +3,7 @@
 // through mediabunny's CanvasSource) and muxed by mediabunny. WebM/VP9, or MP4/H.264 where the
 // browser encodes it. A range of d seconds gives a video of d seconds, however slow the drawing.
 import { BufferTarget, CanvasSource, Mp4OutputFormat, Output, QUALITY_HIGH, WebMOutputFormat, canEncodeVideo } from 'mediabunny';
+import { admits } from '../scene/labels.js';
 import { indexAtTime } from '../state/playhead.js';
 
 export const VIDEO_FORMATS = {
@@ -36,8 +37,7 @@ const abortError = () => new DOMException('The video export was cancelled.', 'Ab
 const nextTask = () => (globalThis.scheduler?.yield ? globalThis.scheduler.yield() : new Promise((ok) => setTimeout(ok, 0)));
 
 // One name at its label's place: a body in a pill of its colour, others as shadowed text.
-// placed: boxes of the names drawn so far (a decluttered name that overlaps one is left out, as is
-// a grid tick not wholly in the picture: scene/labels.js's rules).
+// placed: boxes of the names drawn so far (scene/labels.js's admits decides which name shows).
 function drawName(g, n, s, placed) {
   const size = n.fontSize * s;
   g.font = `${n.fontWeight} ${size.toFixed(1)}px ${FONT}`;
@@ -47,10 +47,7 @@ function drawName(g, n, s, placed) {
   const bh = pill ? size * 1.3 + 10 * s : size * 1.3;
   const left = n.x + n.dx * s + n.anchor[0] * bw;
   const top = n.y + n.dy * s + n.anchor[1] * bh;
-  const box = [left - 2, top - 1, left + bw + 2, top + bh + 1];
-  if (n.background && (left < 0 || top < 0 || left + bw > g.canvas.width || top + bh > g.canvas.height)) return;
-  if (n.declutter && placed.some((b) => box[0] < b[2] && b[0] < box[2] && box[1] < b[3] && b[1] < box[3])) return;
-  placed.push(box);
+  if (!admits(n, left, top, bw, bh, g.canvas.width, g.canvas.height, placed)) return;
   g.textBaseline = 'middle';
   if (pill) {
     g.beginPath();
