@@ -331,6 +331,40 @@ test('scene: no name or grid tick shows half under the toolbar, the scale badge 
   assert.deepEqual(page.problems, []);
 });
 
+test("scene: two bodies side by side are both named, neither name over the other (the real two-body sample's gimbal and aircraft)", async (ctx) => {
+  // Seen in a screenshot of the sample at 1024x768 and in presentation mode: the aircraft's name
+  // lay over the gimbal's, which could not be read.
+  const page = await openPage(ctx, { width: 1024, height: 768 });
+  await openFile(page, join(ctx.root, 'tests/data/samples/synthetic-6d-two-bodies.tsv'), 3000);
+  await page.evaluate(() => window.viewer.seek(1.5));
+  const names = () =>
+    page.evaluate(() =>
+      [...document.querySelectorAll('.scene-label.body')]
+        .filter((e) => e.style.display !== 'none')
+        .map((e) => {
+          const r = e.getBoundingClientRect();
+          return { text: e.textContent, r: [r.left, r.top, r.right, r.bottom] };
+        }),
+    );
+  const overlap = (a, b) => a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+  for (const present of [false, true]) {
+    await page.evaluate((on) => window.viewer.setPresentation(on), present);
+    await page.waitForTimeout(300);
+    await frames2(page);
+    const shown = await names();
+    assert.deepEqual(shown.map((n) => n.text).sort(), ['rig0-gimbal 0', 'rig1-aircraft 1'], `presentation ${present}`);
+    assert.ok(!overlap(shown[0].r, shown[1].r), `presentation ${present}: the names overlap: ${JSON.stringify(shown)}`);
+    // Both still near their bodies: within four of their own heights above the body's point.
+    for (const n of shown) {
+      const at = await page.evaluate((id) => window.viewer.screenPoint(id), n.text.startsWith('rig0') ? 'b0' : 'b1');
+      const h = n.r[3] - n.r[1];
+      assert.ok(at && n.r[3] <= at.y + 1 && n.r[3] >= at.y - 4.5 * h - 30, `${n.text}: its name is ${at && at.y - n.r[3]} px above it`);
+    }
+  }
+  await page.screenshot({ path: join(ctx.artifacts, 'two-bodies-names-1024x768.png') });
+  assert.deepEqual(page.problems, []);
+});
+
 test('scene: on software WebGL (SwiftShader, as here) the view is drawn without multisampling', async (ctx) => {
   const page = await openPage(ctx);
   const renderer = await page.evaluate(() => {

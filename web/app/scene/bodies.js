@@ -80,7 +80,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
     group.visible = false;
     root.add(group);
 
-    const label = labels.add(item.label, 'body', { declutter: swarm });
+    const label = labels.add(item.label, 'body', { declutter: swarm, stack: !swarm }); // two bodies side by side: both named
     label.el.style.setProperty('--c', item.color);
     label.dy = -28;
     return {

@@ -2,8 +2,9 @@
 // A label added with { declutter: true } shows only where it overlaps no label shown before it; one
 // whose `first` is set (the selected or followed item's) is placed before all the others, and one
 // added with { background: true } (a grid tick) after all the others, decluttered, and only where
-// it lies wholly inside the view: ticks give way to names and axis letters, and are never cut. No
-// label shows where it would fall under one of `overlays()` (the controls drawn over the view, such
+// it lies wholly inside the view: ticks give way to names and axis letters, and are never cut. One
+// added with { stack: true } (a body's name) always shows, moved up clear of the names before it
+// where it can be (placeLabel). No label shows where it would fall under one of `overlays()` (the controls drawn over the view, such
 // as the toolbar and the scale badge), so no name or tick is half covered. Each shown label is its
 // own composited layer (will-change: transform in styles/viewport.css), moved by transform alone,
 // and a style is written only when it changes: playing repaints no label.
@@ -20,16 +21,38 @@ const intersects = (a, b) => a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] <
 // A label's box at (x0, y0), w x h, with the margin kept between labels: [x0, y0, x1, y1].
 const boxOf = (x0, y0, w, h) => [x0 - 2, y0 - 1, x0 + w + 2, y0 + h + 1];
 
-// Whether label l (its `background` and `declutter`), with its box at (x0, y0), w x h, shows in a
-// picture of width x height: a background label only wholly inside it, a decluttered one only
-// clear of the boxes in `placed`, which gets the box of each label that shows. The view's rule
-// and the video export's (ui/video.js).
-export function admits(l, x0, y0, w, h, width, height, placed) {
-  if (l.background && (x0 < 0 || y0 < 0 || x0 + w > width || y0 + h > height)) return false;
+// How many times a stacked label may move up to clear what is in its way.
+const STACK_STEPS = 3;
+
+// Where label l (its `background`, `declutter` and `stack`), with its box at (x0, y0), w x h,
+// shows in a picture of width x height: the top of its box (y0, or higher for a stacked label),
+// or null where it does not show. None shows where its box meets one of `zones` (the controls
+// over the view); a background label shows only wholly inside the picture; a decluttered one only
+// clear of the boxes in `placed`, which gets the box of each label that shows. A stacked one (a
+// body's name, always shown) moves up to just above what is in its way, a name placed before it
+// or a control, up to STACK_STEPS times, and where that finds no clear place it stays where it
+// was, over the other names: two bodies side by side are both named. The view's rule and the
+// video export's (ui/video.js).
+export function placeLabel(l, x0, y0, w, h, width, height, placed, zones = []) {
+  if (l.background && (x0 < 0 || y0 < 0 || x0 + w > width || y0 + h > height)) return null;
+  const crowded = l.declutter || l.stack;
+  for (let k = 0, top = y0; ; k++) {
+    const box = boxOf(x0, top, w, h);
+    const zone = zones.find((z) => intersects(box, z));
+    const name = crowded && !zone ? placed.find((b) => intersects(box, b)) : undefined;
+    if (!zone && !name) {
+      placed.push(box);
+      return top;
+    }
+    if (!l.stack || k === STACK_STEPS) break;
+    top = (zone ?? name)[1] - h - 2; // the box's bottom (top + h + 1) a pixel above it
+    if (top < 0) break; // not above the picture
+  }
+  if (!l.stack) return null;
   const box = boxOf(x0, y0, w, h);
-  if (l.declutter && placed.some((b) => intersects(box, b))) return false;
+  if (zones.some((z) => intersects(box, z))) return null;
   placed.push(box);
-  return true;
+  return y0;
 }
 
 // overlays(): the elements drawn over the view that labels keep out from (default none).
@@ -78,12 +101,12 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
     }
   }
   return {
-    add(text, className = '', { declutter = false, background = false } = {}) {
+    add(text, className = '', { declutter = false, background = false, stack = false } = {}) {
       const el = document.createElement('span');
       el.className = `scene-label ${className}`;
       el.textContent = text;
       layer.appendChild(el);
-      const label = { el, position: new THREE.Vector3(), visible: true, dx: 0, dy: 0, declutter: declutter || background, background, first: false, sized: false, w: 0, h: 0, ax: 0, ay: 0, at: '' };
+      const label = { el, position: new THREE.Vector3(), visible: true, dx: 0, dy: 0, declutter: declutter || background, background, stack: stack && !declutter && !background, first: false, sized: false, w: 0, h: 0, ax: 0, ay: 0, at: '' };
       labels.add(label);
       return label;
     },
@@ -91,7 +114,7 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
       label.el.remove();
       labels.delete(label);
     },
-    // Every label ({ el, position, visible, dx, dy, declutter, background }), for scene/video-frames.js.
+    // Every label ({ el, position, visible, dx, dy, declutter, background, stack }), for scene/video-frames.js.
     entries: () => labels,
     clear() {
       for (const l of labels) l.el.remove();
@@ -131,10 +154,10 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
         const x = ((v.x + 1) / 2) * width + l.dx;
         const y = ((1 - v.y) / 2) * height + l.dy;
         const x0 = x + l.ax * l.w, y0 = y + l.ay * l.h;
-        const box = boxOf(x0, y0, l.w, l.h);
-        if (zones.some((z) => intersects(box, z)) || !admits(l, x0, y0, l.w, l.h, width, height, placed)) return hide(l);
+        const top = placeLabel(l, x0, y0, l.w, l.h, width, height, placed, zones);
+        if (top === null) return hide(l);
         if (l.el.style.display !== '') l.el.style.display = '';
-        const at = `translate(${x.toFixed(0)}px, ${y.toFixed(0)}px)`;
+        const at = `translate(${x.toFixed(0)}px, ${(y + top - y0).toFixed(0)}px)`;
         if (at !== l.at) l.el.style.transform = l.at = at;
       };
       for (const l of labels) if (l.first) place(l);

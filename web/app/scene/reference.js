@@ -100,7 +100,7 @@ function labelsInView(labels, matrix, drawn) {
       for (const l of labels.entries()) {
         let w = views.get(l);
         if (!w) views.set(l, (w = { position: new THREE.Vector3() }));
-        Object.assign(w, { el: l.el, visible: l.visible && drawn(), dx: l.dx, dy: l.dy, declutter: l.declutter, background: l.background });
+        Object.assign(w, { el: l.el, visible: l.visible && drawn(), dx: l.dx, dy: l.dy, declutter: l.declutter, background: l.background, stack: l.stack });
         w.position.copy(l.position).applyMatrix4(matrix);
         out.push(w);
       }

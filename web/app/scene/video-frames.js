@@ -41,7 +41,7 @@ export function createVideoFrames(view, labels, { width, height, pose, restore }
       // The ghost state changes over time: read it each frame.
       const ghost = l.el.classList.contains('ghost');
       if (ghost !== look.ghost) looks.set(l, (look = styleOf(l.el)));
-      out.push({ ...look, x: ((v.x + 1) / 2) * width, y: ((1 - v.y) / 2) * height, dx: l.dx, dy: l.dy, declutter: l.declutter, background: l.background });
+      out.push({ ...look, x: ((v.x + 1) / 2) * width, y: ((1 - v.y) / 2) * height, dx: l.dx, dy: l.dy, declutter: l.declutter, background: l.background, stack: l.stack });
     }
     return out;
   }

@@ -3,7 +3,7 @@
 // through mediabunny's CanvasSource) and muxed by mediabunny. WebM/VP9, or MP4/H.264 where the
 // browser encodes it. A range of d seconds gives a video of d seconds, however slow the drawing.
 import { BufferTarget, CanvasSource, Mp4OutputFormat, Output, QUALITY_HIGH, WebMOutputFormat, canEncodeVideo } from 'mediabunny';
-import { admits } from '../scene/labels.js';
+import { placeLabel } from '../scene/labels.js';
 import { indexAtTime } from '../state/playhead.js';
 
 export const VIDEO_FORMATS = {
@@ -37,7 +37,7 @@ const abortError = () => new DOMException('The video export was cancelled.', 'Ab
 const nextTask = () => (globalThis.scheduler?.yield ? globalThis.scheduler.yield() : new Promise((ok) => setTimeout(ok, 0)));
 
 // One name at its label's place: a body in a pill of its colour, others as shadowed text.
-// placed: boxes of the names drawn so far (scene/labels.js's admits decides which name shows).
+// placed: boxes of the names drawn so far (scene/labels.js's placeLabel decides which name shows, and where).
 function drawName(g, n, s, placed) {
   const size = n.fontSize * s;
   g.font = `${n.fontWeight} ${size.toFixed(1)}px ${FONT}`;
@@ -46,8 +46,8 @@ function drawName(g, n, s, placed) {
   const bw = pill ? tw + 24 * s : tw;
   const bh = pill ? size * 1.3 + 10 * s : size * 1.3;
   const left = n.x + n.dx * s + n.anchor[0] * bw;
-  const top = n.y + n.dy * s + n.anchor[1] * bh;
-  if (!admits(n, left, top, bw, bh, g.canvas.width, g.canvas.height, placed)) return;
+  const top = placeLabel(n, left, n.y + n.dy * s + n.anchor[1] * bh, bw, bh, g.canvas.width, g.canvas.height, placed);
+  if (top === null) return;
   g.textBaseline = 'middle';
   if (pill) {
     g.beginPath();
