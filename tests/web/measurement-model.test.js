@@ -100,3 +100,23 @@ describe('buildModel on one file', () => {
     expect(model.indexIn(0, 17)).toBe(17);
   });
 });
+
+describe('derived series take the colour of the item they are about', () => {
+  it('velocity:B and relative:A:B are drawn in B’s colour, distance:P:Q in the palette’s', async () => {
+    const { deriveSeries } = await import('../../web/lib/index.js');
+    const { derivedGroup, subjectColor } = await import('../../web/app/state/derived.js');
+    const capture = await parseCapture(readFileSync(join(dir, 'walk_01_6D.tsv')));
+    const model = buildModel(capture, { name: 'walk_01_6D.tsv', source: null });
+    const [a, b] = model.items;
+    expect(a.color).not.toBe(b.color);
+    for (const spec of [`speed:${b.name}`, `velocity:${b.name}`, `relative:${a.name}:${b.name}`, `angles:${b.name}:ZYX`]) {
+      expect(subjectColor(model, 0, spec), spec).toBe(b.color);
+      const r = Object.assign(await deriveSeries(capture, spec), { file: 0, color: subjectColor(model, 0, spec) });
+      // The first derived series (index 0) would be the palette's first colour, a's.
+      expect(derivedGroup(r, 0).item.color, spec).toBe(b.color);
+    }
+    expect(derivedGroup(Object.assign(await deriveSeries(capture, `speed:${b.name}`), { color: b.color }), 0).series[0].color).toBe(b.color);
+    expect(subjectColor(model, 0, `distance:${a.name}:${b.name}`)).toBeUndefined();
+    expect(subjectColor(model, 0, 'velocity:nobody')).toBeUndefined();
+  });
+});

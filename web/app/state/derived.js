@@ -32,8 +32,19 @@ export function columnLabel(spec, column) {
   return column.startsWith(`${spec} `) ? column.slice(spec.length + 1) : column;
 }
 
-function seriesColor(kind, k, n, index) {
-  if (n === 1) return paletteColor(index);
+// The colour the 3D view gives the item a SPEC is about (velocity:X: X; relative:A:B: B, the body
+// described), so that its plot's swatch names the same thing; undefined where the SPEC is about
+// several items (distance, angle3) or the item has no colour.
+const SUBJECT_PART = { angles: 1, velocity: 1, speed: 1, acceleration: 1, angvel: 1, relative: 2 };
+export function subjectColor(model, file, spec) {
+  const parts = String(spec).split(':');
+  const name = parts[SUBJECT_PART[parts[0]]];
+  if (name === undefined) return undefined;
+  return model.items.find((it) => it.file === file && NAMED_TYPES.has(it.type) && it.name === name)?.color;
+}
+
+function seriesColor(kind, k, n, own) {
+  if (n === 1) return own;
   if (kind === 'angles') return ANGLE_COLORS[k % 3];
   if (kind === 'relative') return k < 3 ? AXIS_COLORS[k] : ANGLE_COLORS[(k - 3) % 3];
   return n <= 3 ? AXIS_COLORS[k] : paletteColor(k);
@@ -58,17 +69,18 @@ export function derivedGroup(result, index) {
   if (isFilledSpec(result.spec)) return filledGroup(result, index, columnLabel); // measured solid, filled dashed
   const kind = result.spec.split(':')[0];
   const n = result.columns.length;
+  const own = result.color ?? paletteColor(index);
   return {
     id: derivedGroupId(result.spec),
     quantity: 'derived',
     title: '', // the label says what it is, unit included
     unit: UNITS[kind] ?? '',
     spec: result.spec,
-    item: { id: `d${index}`, label: result.label, color: paletteColor(index), file: result.file }, // file: undefined = the time base
+    item: { id: `d${index}`, label: result.label, color: own, file: result.file }, // file: undefined = the time base
     series: result.columns.map((c, k) => ({
       label: columnLabel(result.spec, c),
       values: result.values[k],
-      color: seriesColor(kind, k, n, index),
+      color: seriesColor(kind, k, n, own),
     })),
   };
 }
@@ -94,7 +106,7 @@ export function createDeriver({ store, notice }) {
         if (shown) return shown;
         const file = specFile(model, spec);
         // A skeleton's segments are bodies to a SPEC (the C++ makes their rotations).
-        return deriveSeries(model.files[file].capture, spec).then((r) => Object.assign(r, { file }));
+        return deriveSeries(model.files[file].capture, spec).then((r) => Object.assign(r, { file, color: subjectColor(model, file, spec) }));
       })
       .then(
         (result) => {
