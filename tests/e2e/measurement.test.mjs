@@ -41,6 +41,7 @@ async function openPage(ctx, query = '') {
   const page = await context.newPage();
   page.problems = [];
   page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && m.text().includes('listener failed') && page.problems.push(`console: ${m.text()}`)); // a failure the page's hub caught
   await page.route('**/hosted/**', (r) => {
     const name = decodeURIComponent(new URL(r.request().url()).pathname.split('/hosted/')[1]);
     try {
@@ -127,6 +128,17 @@ test('measurement: the dropped walk_01 set opens every file, each with its kind,
   const rows = await page.$$eval('.info-files tbody tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
   assert.deepEqual(rows.map((r) => r.slice(1, 4)), SET.map((n) => expectedFile(ctx, n)).map((f) => [f.kind, `${f.frequency} Hz`, String(f.frames)]));
   assert.deepEqual(rows.map((r) => r[0].replace(' (time base)', '')), SET);
+  // The skeleton's and the plates' sections, read from their own files (not the time base's: the
+  // Info tab stopped short of them, its listener failing on the 3D file's missing plates).
+  const sections = await page.$$eval('.info-section', (ss) =>
+    ss.map((sec) => [sec.querySelector('h3')?.textContent, [...sec.querySelectorAll('tbody tr')].map((tr) => [...tr.cells].map((c) => c.textContent))]).filter(([t]) => t));
+  const titled = (re) => sections.find(([t]) => re.test(t))?.[1] ?? [];
+  const segments = titled(/^Skeleton/);
+  assert.equal(segments.length, 21, 'skeleton segments in Info');
+  assert.deepEqual(segments.find((r) => r[0] === 'Spine')?.slice(0, 2), ['Spine', 'Hips'], 'Spine’s parent');
+  const plates = titled(/^Force plates$/);
+  assert.equal(plates.length, 2, 'force plates in Info');
+  for (const r of plates) assert.match(r.slice(1, 3).join(' | '), /^Kistler 9281E \| 600 × \d+ mm$/);
   await page.screenshot({ path: join(ctx.artifacts, 'measurement-info-1280x720.png') });
   await page.click('#tab-plots');
   assert.deepEqual(page.problems, []);

@@ -15,18 +15,21 @@ function loadedPct(c, fp) {
 
 const COORDINATES = { local: 'plate (local)', lab: 'lab', unknown: 'not said (drawn as local)' };
 
-// m: the model; bar(pct): info.js's tracking bar.
+// m: the model; bar(pct): info.js's tracking bar. Each item is read from its own file's capture (of
+// a measurement, the skeleton and force files are not the time base's).
 export function kindSections(m, bar) {
   const out = [];
-  const c = m.capture;
+  const captureOf = (item) => m.files?.[item.file]?.capture ?? m.capture;
   const segments = m.items.filter((i) => i.type === 'segment');
-  if (segments.length) {
+  for (const file of new Set(segments.map((s) => s.file))) { // a section a skeleton (a file each)
+    const own = segments.filter((s) => s.file === file);
+    const c = captureOf(own[0]);
     const parents = skeletonParents(c.segments.map((s) => s.name), c.skeletonName);
     const name = (k) => (k >= 0 ? c.segments[k].name : '—');
     out.push({
       title: c.skeletonName ? `Skeleton ${c.skeletonName}` : 'Skeleton segments',
       headers: ['Segment', 'Parent', 'Tracked'],
-      rows: segments.map((s) => [s.label, name(parents[s.index]), bar(s.trackedPct)]),
+      rows: own.map((s) => [s.label, name(parents[s.index]), bar(s.trackedPct)]),
     });
   }
   const plates = m.items.filter((i) => i.type === 'plate');
@@ -35,6 +38,7 @@ export function kindSections(m, bar) {
       title: 'Force plates',
       headers: ['Plate', 'Model', 'Size', 'Data in', `Loaded (≥ ${FORCE_MIN_N} N)`],
       rows: plates.map((p) => {
+        const c = captureOf(p);
         const fp = c.forcePlates[p.index];
         const model = [fp.type, fp.model].filter(Boolean).join(' ') || '—';
         const size = Number.isFinite(fp.length) && Number.isFinite(fp.width) ? `${fixed(fp.length, 0)} × ${fixed(fp.width, 0)} mm` : '—';
