@@ -41,6 +41,7 @@ async function openPage(ctx, { url = ctx.baseUrl, context = null } = {}) {
   const page = await context.newPage();
   page.problems = [];
   page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && m.text().includes('listener failed') && page.problems.push(`console: ${m.text()}`)); // a failure the page's hub caught
   await page.route('**/hosted/**', (r) => {
     const name = decodeURIComponent(new URL(r.request().url()).pathname.split('/hosted/')[1]);
     try {

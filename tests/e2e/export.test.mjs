@@ -26,6 +26,7 @@ async function open(ctx, { width = 1280, height = 720 } = {}) {
   const page = await context.newPage();
   page.problems = [];
   page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && m.text().includes('listener failed') && page.problems.push(`console: ${m.text()}`)); // a failure the page's hub caught
   await page.goto(ctx.baseUrl);
   await waitState(page, 'ready');
   return { page, dir };

@@ -13,6 +13,7 @@ test('no WebGL: the plots, transport, tools, keys and export work; 3D pictures s
     const page = await browser.newPage({ viewport, acceptDownloads: true });
     const problems = [];
     page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+    page.on('console', (m) => m.type() === 'error' && m.text().includes('listener failed') && problems.push(`console: ${m.text()}`)); // a failure the page's hub caught
     await page.goto(ctx.baseUrl);
     await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 30_000 });
     assert.equal(await page.evaluate(() => !!document.createElement('canvas').getContext('webgl2')), false, 'WebGL is still on');

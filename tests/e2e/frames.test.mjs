@@ -24,6 +24,7 @@ async function openPage(ctx, { width = 1280, height = 800, url = ctx.baseUrl } =
   const page = await context.newPage();
   page.problems = [];
   page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && m.text().includes('listener failed') && page.problems.push(`console: ${m.text()}`)); // a failure the page's hub caught
   page.on('console', (m) => m.type() === 'error' && page.problems.push(`console.error: ${m.text()}`));
   await page.goto(url);
   await waitState(page, 'ready');
@@ -530,6 +531,7 @@ test('frames: a link with a segment as the reference frame (ref=Hips) reopens th
     const page = await context.newPage();
     page.problems = [];
     page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+    page.on('console', (m) => m.type() === 'error' && m.text().includes('listener failed') && page.problems.push(`console: ${m.text()}`)); // a failure the page's hub caught
     await page.goto(url);
     await page.waitForFunction(() => document.body.dataset.state === 'ready' && window.viewer.summary()?.kind === 'skeleton', null, { timeout: 30_000 });
     return page;

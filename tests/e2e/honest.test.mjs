@@ -18,6 +18,7 @@ async function openPage(ctx, { width = 1280, height = 720 } = {}) {
   const page = await context.newPage();
   page.problems = [];
   page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && m.text().includes('listener failed') && page.problems.push(`console: ${m.text()}`)); // a failure the page's hub caught
   page.on('console', (m) => m.type() === 'error' && page.problems.push(`console.error: ${m.text()}`));
   ctx.cleanup = () => context.close();
   await page.goto(ctx.baseUrl);

@@ -77,6 +77,7 @@ test('hosting: dist/ under /sixdof-viewer/ of a plain static server opens the de
   const page = await context.newPage();
   const problems = [];
   page.on('pageerror', (e) => problems.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && m.text().includes('listener failed') && problems.push(`console: ${m.text()}`)); // a failure the page's hub caught
   page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
   await page.goto(`${url}/sixdof-viewer/`);
   await waitState(page, 'ready');

@@ -18,6 +18,7 @@ async function open(ctx, viewport, hash = '') {
   const page = await context.newPage();
   const problems = [];
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && m.text().includes('listener failed') && problems.push(`console: ${m.text()}`)); // a failure the page's hub caught
   page.on('console', (m) => m.type() === 'error' && problems.push(`console.error: ${m.text()}`));
   page.problems = problems;
   await page.goto(ctx.baseUrl + hash, { waitUntil: 'domcontentloaded', timeout: 60_000 });

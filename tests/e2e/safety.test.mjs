@@ -20,6 +20,7 @@ async function open(ctx, query = '', wait = 'ready') {
   const page = await context.newPage();
   page.problems = [];
   page.on('pageerror', (e) => page.problems.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && m.text().includes('listener failed') && page.problems.push(`console: ${m.text()}`)); // a failure the page's hub caught
   await page.goto(ctx.baseUrl + query);
   await waitState(page, wait);
   return page;

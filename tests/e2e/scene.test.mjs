@@ -18,6 +18,7 @@ async function openPage(ctx, { width = 1280, height = 720, hash = '' } = {}) {
   const page = await context.newPage();
   const problems = [];
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && m.text().includes('listener failed') && problems.push(`console: ${m.text()}`)); // a failure the page's hub caught
   page.problems = problems;
   ctx.cleanup = () => context.close();
   // Fixtures outside the built site, served at /__fixtures/ (the page fetches them like any URL).
@@ -362,6 +363,27 @@ test("scene: two bodies side by side are both named, neither name over the other
     }
   }
   await page.screenshot({ path: join(ctx.artifacts, 'two-bodies-names-1024x768.png') });
+  assert.deepEqual(page.problems, []);
+});
+
+test('scene: no grid tick is drawn over a body (the walk_01 measurement at 1920x1080)', async (ctx) => {
+  // Seen in a screenshot: the "Y mm" and "2000" ticks lay over the pelvis cluster's cube.
+  const page = await openPage(ctx, { width: 1920, height: 1080 });
+  const dir = join(ctx.root, 'tests/data/measurement');
+  const set = ['walk_01.tsv', 'walk_01_6D.tsv', 'walk_01_a.tsv', 'walk_01_f_1.tsv', 'walk_01_f_2.tsv', 'walk_01_s_Walker.tsv'];
+  await page.setInputFiles('#file-input', set.map((f) => join(dir, f)));
+  await page.waitForFunction(() => document.body.dataset.state === 'ready' && window.viewer.summary()?.files?.length === 6, null, { timeout: 60_000 });
+  await frames2(page);
+  const r = await page.evaluate(() => {
+    const ticks = [...document.querySelectorAll('.scene-label.tick')].filter((e) => e.style.display !== 'none').map((e) => [e.textContent, e.getBoundingClientRect()]);
+    const bodies = ['f1.b0', 'f1.b1'].map((id) => window.viewer.screenPoint(id)).filter(Boolean); // the 6D file's (file 1)
+    const near = (p, q) => p.x > q.left - 12 && p.x < q.right + 12 && p.y > q.top - 12 && p.y < q.bottom + 12;
+    return { ticks: ticks.length, bodies: bodies.length, over: ticks.filter(([, q]) => bodies.some((p) => near(p, q))).map(([t]) => t) };
+  });
+  assert.equal(r.bodies, 2, 'both bodies on screen');
+  assert.ok(r.ticks >= 3, `only ${r.ticks} ticks shown`);
+  assert.deepEqual(r.over, [], 'ticks over a body');
+  await page.screenshot({ path: join(ctx.artifacts, 'ticks-off-bodies-1920x1080.png') });
   assert.deepEqual(page.problems, []);
 });
 

@@ -18,6 +18,7 @@ async function openFile(ctx, file, kind, { width = 1280, height = 760 } = {}) {
   const page = await context.newPage();
   page.problems = [];
   page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && m.text().includes('listener failed') && page.problems.push(`console: ${m.text()}`)); // a failure the page's hub caught
   page.on('console', (m) => m.type() === 'error' && page.problems.push(`console.error: ${m.text()}`));
   await page.goto(ctx.baseUrl);
   await page.waitForFunction(() => document.body.dataset.state === 'ready');
