@@ -20,6 +20,9 @@ const TRAIL_SEGMENTS_ALL_BODIES = 4800;
 // (scene/axis-lines.js), but for the selected and the followed body's.
 export const SWARM_FROM = 9;
 const SWARM_TRIAD_PX = 2;
+// A glyph's half-size in glyph sizes (shapes.js: the default cube is 0.2 across with its triad,
+// a box 0.5 long, the aircraft and the quadcopter 1.0 across): where grid ticks keep off.
+const CLEARANCE = { glyph: 0.2, box: 0.3, aircraft: 0.5, quadcopter: 0.5, none: 0.05 };
 
 // For each frame, the last frame at or before it that was tracked (-1: none yet).
 export function lastTrackedIndex(tracked) {
@@ -81,20 +84,25 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
     root.add(group);
 
     const label = labels.add(item.label, 'body', { declutter: swarm, stack: !swarm }); // two bodies side by side: both named
+    const obstacle = labels.addObstacle(); // no grid tick over the glyph
+    obstacle.radius = size * CLEARANCE.glyph;
     label.el.style.setProperty('--c', item.color);
     label.dy = -28;
     return {
       item, data, group, glyph, axes, kind: 'glyph', mesh: null, rgb: new THREE.Color(item.color),
-      materials: [bodyMat, triadMat], ghost: null, lastTracked: lastTrackedIndex(data.tracked), label,
+      materials: [bodyMat, triadMat], ghost: null, lastTracked: lastTrackedIndex(data.tracked), label, obstacle,
     };
   });
 
   // Whether body draws its triad: with any glyph but 'none', and with an attached mesh.
   const hasTriad = (body) => body.kind !== 'none' || !!body.mesh;
 
-  // The glyph shown: a mesh when one is attached (with the triad), else the chosen kind.
+  // The glyph shown: a mesh when one is attached (with the triad), else the chosen kind; and how
+  // far from the body's origin grid ticks keep (about the glyph's half-size; the triad's arrows
+  // may pass over a tick).
   function show(body) {
     const g = body.mesh ? null : shape(body.kind);
+    body.obstacle.radius = size * (body.mesh ? 0.5 : CLEARANCE[body.kind] ?? CLEARANCE.glyph);
     body.glyph.visible = !!g;
     if (g) body.glyph.geometry = g;
     body.axes.visible = hasTriad(body) && !swarm;
@@ -112,6 +120,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
         // Never tracked yet: nothing to show (and never at the origin).
         group.visible = false;
         body.label.visible = false;
+        body.obstacle.visible = false;
         axisLines?.set(n, group.matrix, 0, 0);
         return;
       }
@@ -128,6 +137,8 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
       body.label.visible = settings.labels;
       body.label.first = body.item.id === settings.selected || body.item.id === settings.follow;
       body.label.position.set(data.x[k], data.y[k], data.z[k]);
+      body.obstacle.position.copy(body.label.position);
+      body.obstacle.visible = !swarm;
       if (swarm) {
         // The selected or followed body keeps its 3D arrows; the others' triads are lines.
         const triad = hasTriad(body);

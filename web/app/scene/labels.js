@@ -2,7 +2,8 @@
 // A label added with { declutter: true } shows only where it overlaps no label shown before it; one
 // whose `first` is set (the selected or followed item's) is placed before all the others, and one
 // added with { background: true } (a grid tick) after all the others, decluttered, and only where
-// it lies wholly inside the view: ticks give way to names and axis letters, and are never cut. One
+// it lies wholly inside the view and clear of the obstacles (addObstacle: a body's glyph, as a
+// sphere): ticks give way to names, axis letters and bodies, and are never cut. One
 // added with { stack: true } (a body's name) always shows, moved up clear of the names before it
 // where it can be (placeLabel). No label shows where it would fall under one of `overlays()` (the controls drawn over the view, such
 // as the toolbar and the scale badge), so no name or tick is half covered. Each shown label is its
@@ -61,7 +62,10 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
   layer.className = 'scene-labels';
   parent.appendChild(layer);
   const labels = new Set();
+  const obstacles = new Set(); // { position, radius (mm), visible }: what ticks keep off
   const v = new THREE.Vector3();
+  const edge = new THREE.Vector3();
+  const right = new THREE.Vector3();
   // The overlays' boxes ([x0, y0, x1, y1] in the layer's pixels), measured before a frame's first
   // write; and every label's size again: both change only when the layer or an overlay is resized
   // (a new window size, presentation mode's larger type, a longer scale text).
@@ -114,21 +118,36 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
       label.el.remove();
       labels.delete(label);
     },
+    // A sphere drawn in the view ({ position, radius in mm, visible }, set by the caller each
+    // frame) that no background label (grid tick) covers.
+    addObstacle() {
+      const o = { position: new THREE.Vector3(), radius: 0, visible: false };
+      obstacles.add(o);
+      return o;
+    },
+    removeObstacle: (o) => obstacles.delete(o),
     // Every label ({ el, position, visible, dx, dy, declutter, background, stack }), for scene/video-frames.js.
     entries: () => labels,
     clear() {
       for (const l of labels) l.el.remove();
       labels.clear();
+      obstacles.clear();
     },
-    // The same layer with add() and clear() of its own labels only (one capture's).
+    // The same layer with add(), addObstacle() and clear() of its own labels only (one capture's).
     scope() {
       const own = new Set();
+      const ownObstacles = new Set();
       const layerApi = this;
       return {
         add(...a) {
           const l = layerApi.add(...a);
           own.add(l);
           return l;
+        },
+        addObstacle() {
+          const o = layerApi.addObstacle();
+          ownObstacles.add(o);
+          return o;
         },
         remove(l) {
           own.delete(l);
@@ -137,6 +156,8 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
         clear() {
           for (const l of own) layerApi.remove(l);
           own.clear();
+          for (const o of ownObstacles) layerApi.removeObstacle(o);
+          ownObstacles.clear();
         },
       };
     },
@@ -144,6 +165,23 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
       if (!zones) measureZones();
       measure();
       const placed = []; // boxes of the labels shown so far
+      // The zones and, for background labels, the obstacles' boxes: a square about each sphere's
+      // projected disc (its radius along the camera's right, which is row 0 of the view matrix).
+      let behind = zones;
+      if (obstacles.size) {
+        const m = camera.matrixWorldInverse.elements;
+        right.set(m[0], m[4], m[8]).normalize();
+        behind = zones.slice();
+        for (const o of obstacles) {
+          if (!o.visible || !(o.radius > 0)) continue;
+          v.copy(o.position).project(camera);
+          if (v.z > 1 || v.z < -1) continue;
+          edge.copy(o.position).addScaledVector(right, o.radius).project(camera);
+          const x = ((v.x + 1) / 2) * width, y = ((1 - v.y) / 2) * height;
+          const r = Math.hypot(((edge.x - v.x) / 2) * width, ((edge.y - v.y) / 2) * height);
+          behind.push([x - r, y - r, x + r, y + r]);
+        }
+      }
       const hide = (l) => {
         if (l.el.style.display !== 'none') l.el.style.display = 'none';
       };
@@ -154,7 +192,7 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
         const x = ((v.x + 1) / 2) * width + l.dx;
         const y = ((1 - v.y) / 2) * height + l.dy;
         const x0 = x + l.ax * l.w, y0 = y + l.ay * l.h;
-        const top = placeLabel(l, x0, y0, l.w, l.h, width, height, placed, zones);
+        const top = placeLabel(l, x0, y0, l.w, l.h, width, height, placed, l.background ? behind : zones);
         if (top === null) return hide(l);
         if (l.el.style.display !== '') l.el.style.display = '';
         const at = `translate(${x.toFixed(0)}px, ${(y + top - y0).toFixed(0)}px)`;
