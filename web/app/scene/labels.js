@@ -56,6 +56,27 @@ export function placeLabel(l, x0, y0, w, h, width, height, placed, zones = []) {
   return y0;
 }
 
+const ov = new THREE.Vector3(), edge = new THREE.Vector3(), right = new THREE.Vector3();
+
+// The boxes ([x0, y0, x1, y1] in pixels of a width x height picture) that background labels keep
+// out of: a square about each visible obstacle's projected disc, its radius measured along the
+// camera's right (row 0 of the view matrix). The view's and the video export's.
+export function obstacleBoxes(obstacles, camera, width, height) {
+  const out = [];
+  const m = camera.matrixWorldInverse.elements;
+  right.set(m[0], m[4], m[8]).normalize();
+  for (const o of obstacles) {
+    if (!o.visible || !(o.radius > 0)) continue;
+    ov.copy(o.position).project(camera);
+    if (ov.z > 1 || ov.z < -1) continue;
+    edge.copy(o.position).addScaledVector(right, o.radius).project(camera);
+    const x = ((ov.x + 1) / 2) * width, y = ((1 - ov.y) / 2) * height;
+    const r = Math.hypot(((edge.x - ov.x) / 2) * width, ((edge.y - ov.y) / 2) * height);
+    out.push([x - r, y - r, x + r, y + r]);
+  }
+  return out;
+}
+
 // overlays(): the elements drawn over the view that labels keep out from (default none).
 export function createLabelLayer(parent, { overlays = () => [] } = {}) {
   const layer = document.createElement('div');
@@ -64,8 +85,6 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
   const labels = new Set();
   const obstacles = new Set(); // { position, radius (mm), visible }: what ticks keep off
   const v = new THREE.Vector3();
-  const edge = new THREE.Vector3();
-  const right = new THREE.Vector3();
   // The overlays' boxes ([x0, y0, x1, y1] in the layer's pixels), measured before a frame's first
   // write; and every label's size again: both change only when the layer or an overlay is resized
   // (a new window size, presentation mode's larger type, a longer scale text).
@@ -126,8 +145,10 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
       return o;
     },
     removeObstacle: (o) => obstacles.delete(o),
-    // Every label ({ el, position, visible, dx, dy, declutter, background, stack }), for scene/video-frames.js.
+    // Every label ({ el, position, visible, dx, dy, declutter, background, stack }) and every
+    // obstacle, for scene/video-frames.js.
     entries: () => labels,
+    obstacles: () => obstacles,
     clear() {
       for (const l of labels) l.el.remove();
       labels.clear();
@@ -165,23 +186,8 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
       if (!zones) measureZones();
       measure();
       const placed = []; // boxes of the labels shown so far
-      // The zones and, for background labels, the obstacles' boxes: a square about each sphere's
-      // projected disc (its radius along the camera's right, which is row 0 of the view matrix).
-      let behind = zones;
-      if (obstacles.size) {
-        const m = camera.matrixWorldInverse.elements;
-        right.set(m[0], m[4], m[8]).normalize();
-        behind = zones.slice();
-        for (const o of obstacles) {
-          if (!o.visible || !(o.radius > 0)) continue;
-          v.copy(o.position).project(camera);
-          if (v.z > 1 || v.z < -1) continue;
-          edge.copy(o.position).addScaledVector(right, o.radius).project(camera);
-          const x = ((v.x + 1) / 2) * width, y = ((1 - v.y) / 2) * height;
-          const r = Math.hypot(((edge.x - v.x) / 2) * width, ((edge.y - v.y) / 2) * height);
-          behind.push([x - r, y - r, x + r, y + r]);
-        }
-      }
+      // The zones and, for background labels, the obstacles' boxes too.
+      const behind = obstacles.size ? zones.concat(obstacleBoxes(obstacles, camera, width, height)) : zones;
       const hide = (l) => {
         if (l.el.style.display !== 'none') l.el.style.display = 'none';
       };

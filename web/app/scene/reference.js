@@ -90,7 +90,7 @@ function projectingCamera(camera, matrix) {
   };
 }
 
-// The label list (scene/labels.js entries()) with each position moved by `matrix`, hidden when
+// The label and obstacle lists (scene/labels.js entries(), obstacles()) with each position moved by `matrix`, hidden when
 // !drawn(); the same object per label from call to call (the video export keys its looks on it).
 function labelsInView(labels, matrix, drawn) {
   const views = new WeakMap();
@@ -102,6 +102,18 @@ function labelsInView(labels, matrix, drawn) {
         if (!w) views.set(l, (w = { position: new THREE.Vector3() }));
         Object.assign(w, { el: l.el, visible: l.visible && drawn(), dx: l.dx, dy: l.dy, declutter: l.declutter, background: l.background, stack: l.stack });
         w.position.copy(l.position).applyMatrix4(matrix);
+        out.push(w);
+      }
+      return out;
+    },
+    obstacles() {
+      const out = [];
+      for (const o of labels.obstacles()) {
+        let w = views.get(o);
+        if (!w) views.set(o, (w = { position: new THREE.Vector3(), radius: 0, visible: false }));
+        w.position.copy(o.position).applyMatrix4(matrix);
+        w.radius = o.radius;
+        w.visible = o.visible && drawn();
         out.push(w);
       }
       return out;

@@ -3,7 +3,7 @@
 // buffer to width x height at pixel ratio 1; draw(i) poses frame i and draws it synchronously (read
 // the canvas before yielding); end() gives the view its own size, pose and picture back.
 import * as THREE from 'three';
-import { anchorOf } from './labels.js';
+import { anchorOf, obstacleBoxes } from './labels.js';
 
 // The look of a label element, read once from the page's CSS (names are text, never HTML).
 function styleOf(el) {
@@ -43,6 +43,7 @@ export function createVideoFrames(view, labels, { width, height, pose, restore }
       if (ghost !== look.ghost) looks.set(l, (look = styleOf(l.el)));
       out.push({ ...look, x: ((v.x + 1) / 2) * width, y: ((1 - v.y) / 2) * height, dx: l.dx, dy: l.dy, declutter: l.declutter, background: l.background, stack: l.stack });
     }
+    out.keepOff = labels.obstacles ? obstacleBoxes(labels.obstacles(), camera, width, height) : []; // the bodies ticks keep off
     return out;
   }
 
@@ -58,7 +59,8 @@ export function createVideoFrames(view, labels, { width, height, pose, restore }
       renderer.domElement.parentElement?.classList.add('video-exporting');
     },
     // Frame i drawn into `canvas` now; returns the names shown, in output pixels:
-    // [{ text, kind, color, border, fontSize, fontWeight, anchor, x, y, dx, dy, declutter, background }].
+    // [{ text, kind, color, border, fontSize, fontWeight, anchor, x, y, dx, dy, declutter, background, stack }],
+    // with keepOff: the boxes background names keep out of (the bodies).
     draw(i) {
       if (renderer.domElement.width !== width || renderer.domElement.height !== height) {
         renderer.setPixelRatio(1); // the view was resized meanwhile

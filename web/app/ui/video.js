@@ -38,7 +38,7 @@ const nextTask = () => (globalThis.scheduler?.yield ? globalThis.scheduler.yield
 
 // One name at its label's place: a body in a pill of its colour, others as shadowed text.
 // placed: boxes of the names drawn so far (scene/labels.js's placeLabel decides which name shows, and where).
-function drawName(g, n, s, placed) {
+function drawName(g, n, s, placed, keepOff = []) {
   const size = n.fontSize * s;
   g.font = `${n.fontWeight} ${size.toFixed(1)}px ${FONT}`;
   const tw = g.measureText(n.text).width;
@@ -46,7 +46,7 @@ function drawName(g, n, s, placed) {
   const bw = pill ? tw + 24 * s : tw;
   const bh = pill ? size * 1.3 + 10 * s : size * 1.3;
   const left = n.x + n.dx * s + n.anchor[0] * bw;
-  const top = placeLabel(n, left, n.y + n.dy * s + n.anchor[1] * bh, bw, bh, g.canvas.width, g.canvas.height, placed);
+  const top = placeLabel(n, left, n.y + n.dy * s + n.anchor[1] * bh, bw, bh, g.canvas.width, g.canvas.height, placed, n.background ? keepOff : []);
   if (top === null) return;
   g.textBaseline = 'middle';
   if (pill) {
@@ -119,7 +119,7 @@ export async function encodeVideo(scene, times, { t0, t1, width, height, fps, fo
       g.drawImage(frames.canvas, 0, 0, width, height);
       const placed = [];
       for (const n of names) if (!n.background) drawName(g, n, s, placed);
-      for (const n of names) if (n.background) drawName(g, n, s, placed);
+      for (const n of names) if (n.background) drawName(g, n, s, placed, names.keepOff);
       drawCaptions(g, { height, s, time: times[i], title });
       await source.add(k / fps, 1 / fps);
       onProgress?.(k + 1, total);
