@@ -387,6 +387,47 @@ test('scene: no grid tick is drawn over a body (the walk_01 measurement at 1920x
   assert.deepEqual(page.problems, []);
 });
 
+test("scene: a long body name is cut with an ellipsis, inside the view, on a phone and a laptop (names are text)", async (ctx) => {
+  // Seen in a screenshot at 390x844: an 80-character name ran off both sides of the view.
+  const long = '<img src=x onerror=alert(1)> gimbal with a very long name for the left-hand rig';
+  const dir = mkdtempSync(join(tmpdir(), 'sixdof-e2e-names-'));
+  const file = join(dir, 'names_6D.tsv');
+  const demo = readFileSync(join(ctx.root, 'public/demo/gimbal-aircraft_6D.tsv'), 'latin1');
+  writeFileSync(file, demo.replace('BODY_NAMES\tgimbal\t', `BODY_NAMES\t${long}\t`).replace('\tgimbal X\t', `\t${long} X\t`), 'utf8');
+  const page = await openPage(ctx, { width: 390, height: 844 });
+  const close = ctx.cleanup;
+  ctx.cleanup = async () => {
+    await close();
+    rmSync(dir, { recursive: true, force: true });
+  };
+  let dialogs = 0;
+  page.on('dialog', (d) => {
+    dialogs++;
+    d.dismiss();
+  });
+  await openFile(page, file, 4800);
+  await page.evaluate(() => window.viewer.seek(2));
+  for (const [width, height] of [[390, 844], [1280, 800]]) {
+    await page.setViewportSize({ width, height });
+    await page.waitForTimeout(300);
+    await frames2(page);
+    const r = await page.evaluate((name) => {
+      const e = [...document.querySelectorAll('.scene-label.body')].find((x) => x.textContent === name);
+      const view = document.querySelector('#viewport canvas').getBoundingClientRect();
+      const b = e.getBoundingClientRect();
+      return { shown: e.style.display !== 'none', cut: e.scrollWidth > e.clientWidth, w: b.width, left: b.left - view.left, right: view.right - b.right, view: view.width };
+    }, long);
+    assert.ok(r.shown, `${width}x${height}: the name is not shown`);
+    assert.ok(r.cut, `${width}x${height}: the name is not cut`);
+    assert.ok(r.w <= 0.45 * r.view + 1, `${width}x${height}: ${r.w} px wide in a ${r.view} px view`);
+    assert.ok(r.left >= 0 && r.right >= 0, `${width}x${height}: the name runs off the view (${r.left}, ${r.right})`);
+    await page.screenshot({ path: join(ctx.artifacts, `long-name-${width}x${height}.png`) });
+  }
+  assert.equal(dialogs, 0, 'the name ran as HTML');
+  assert.equal(await page.locator('img[src="x"]').count(), 0);
+  assert.deepEqual(page.problems, []);
+});
+
 test('scene: on software WebGL (SwiftShader, as here) the view is drawn without multisampling', async (ctx) => {
   const page = await openPage(ctx);
   const renderer = await page.evaluate(() => {

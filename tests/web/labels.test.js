@@ -55,3 +55,23 @@ describe('placeLabel', () => {
     expect(placeLabel(body, 100, 100, 80, 20, W, H, [], badge)).toBe(95 - 20 - 2);
   });
 });
+
+describe('fitText (the video export cuts a long name as the view does)', async () => {
+  const { fitText } = await import('../../web/app/ui/video.js');
+  // A context whose text is 10 px a code point.
+  const g = { measureText: (t) => ({ width: 10 * Array.from(t).length }) };
+
+  it('keeps a name that fits', () => {
+    expect(fitText(g, 'aircraft', 80)).toBe('aircraft');
+  });
+
+  it('cuts a longer one to the longest start that fits with an ellipsis', () => {
+    expect(fitText(g, '<img src=x onerror=alert(1)> gimbal', 80)).toBe('<img sr…');
+  });
+
+  it('never cuts an emoji in half', () => {
+    const cut = fitText(g, '✈️🚁🚁🚁 drone', 40);
+    expect(cut).toBe('✈️🚁…');
+    expect(cut.isWellFormed()).toBe(true);
+  });
+});

@@ -11,6 +11,11 @@
 // and a style is written only when it changes: playing repaints no label.
 import * as THREE from 'three';
 
+// A label's widest, as its CSS (styles/viewport.css) has it: 24 of its ems and 45% of the view's
+// width, its text cut with an ellipsis past that.
+export const LABEL_MAX_EM = 24;
+export const LABEL_MAX_SHARE = 0.45;
+
 // "-50% -100%" (a label's CSS translate) as fractions of its box, [-0.5, -1].
 export function anchorOf(translate) {
   const parts = String(translate || '').split(/\s+/).map((p) => (p.endsWith('%') ? Number.parseFloat(p) / 100 : 0));

@@ -3,7 +3,7 @@
 // through mediabunny's CanvasSource) and muxed by mediabunny. WebM/VP9, or MP4/H.264 where the
 // browser encodes it. A range of d seconds gives a video of d seconds, however slow the drawing.
 import { BufferTarget, CanvasSource, Mp4OutputFormat, Output, QUALITY_HIGH, WebMOutputFormat, canEncodeVideo } from 'mediabunny';
-import { placeLabel } from '../scene/labels.js';
+import { LABEL_MAX_EM, LABEL_MAX_SHARE, placeLabel } from '../scene/labels.js';
 import { indexAtTime } from '../state/playhead.js';
 
 export const VIDEO_FORMATS = {
@@ -36,13 +36,28 @@ function nearestIndex(times, t) {
 const abortError = () => new DOMException('The video export was cancelled.', 'AbortError');
 const nextTask = () => (globalThis.scheduler?.yield ? globalThis.scheduler.yield() : new Promise((ok) => setTimeout(ok, 0)));
 
+// `text`, or its longest start that fits in `max` px with an ellipsis after it, as the view's CSS
+// cuts a long name (text-overflow: ellipsis).
+export function fitText(g, text, max) {
+  if (g.measureText(text).width <= max) return text;
+  const chars = Array.from(text); // code points: never half an emoji
+  let lo = 0, hi = chars.length; // the longest start that fits is lo of them
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (g.measureText(`${chars.slice(0, mid).join('')}…`).width <= max) lo = mid;
+    else hi = mid - 1;
+  }
+  return `${chars.slice(0, lo).join('')}…`;
+}
+
 // One name at its label's place: a body in a pill of its colour, others as shadowed text.
 // placed: boxes of the names drawn so far (scene/labels.js's placeLabel decides which name shows, and where).
 function drawName(g, n, s, placed, keepOff = []) {
   const size = n.fontSize * s;
   g.font = `${n.fontWeight} ${size.toFixed(1)}px ${FONT}`;
-  const tw = g.measureText(n.text).width;
   const pill = n.kind === 'body';
+  const text = fitText(g, n.text, Math.min(LABEL_MAX_EM * size, LABEL_MAX_SHARE * g.canvas.width) - (pill ? 24 * s : 0));
+  const tw = g.measureText(text).width;
   const bw = pill ? tw + 24 * s : tw;
   const bh = pill ? size * 1.3 + 10 * s : size * 1.3;
   const left = n.x + n.dx * s + n.anchor[0] * bw;
@@ -60,13 +75,13 @@ function drawName(g, n, s, placed, keepOff = []) {
     g.stroke();
     g.setLineDash([]);
     g.fillStyle = n.color;
-    g.fillText(n.text, left + 12 * s, top + bh / 2);
+    g.fillText(text, left + 12 * s, top + bh / 2);
     return;
   }
   g.shadowColor = 'rgba(0, 0, 0, 0.95)';
   g.shadowBlur = 4 * s;
   g.fillStyle = n.color;
-  g.fillText(n.text, left, top + bh / 2);
+  g.fillText(text, left, top + bh / 2);
   g.shadowBlur = 0;
   g.shadowColor = 'transparent';
 }
