@@ -251,6 +251,33 @@ function cliColumns(ctx, path, spec) {
   return Object.fromEntries(header.map((h, k) => [h, rows.map((r) => (r[k] === '' ? NaN : Number(r[k])))]));
 }
 
+test("measurement: a body of the 6D file (not the time base) switches its angles' convention, the file's own marked, and back", async (ctx) => {
+  const page = await openPage(ctx);
+  await drop(page, ctx, SET);
+  assert.equal((await summary(page)).files.length, SET.length);
+  await page.evaluate(() => window.viewer.setVisible('Pelvis cluster', 'angles', true));
+  const card = '.plot-card[data-group="f1.b0:angles"]'; // walk_01_6D.tsv is file 1
+  await page.waitForSelector(`${card} select.angle-convention`);
+  await page.waitForFunction((c) => [...document.querySelector(`${c} select.angle-convention`).options].some((o) => o.textContent === "XYZ (the file's own)"), card);
+  await page.selectOption(`${card} select.angle-convention`, 'ZYX');
+  const spec = 'angles:Pelvis cluster:ZYX';
+  await page.waitForFunction((s) => window.viewer.state().derived.includes(s) && !document.querySelector('.plot-card[data-group="f1.b0:angles"]'), spec);
+  const derivedCard = `.plot-card[data-group="derived:${spec}"]`;
+  assert.equal(await page.$eval(`${derivedCard} select.angle-convention`, (s) => s.value), 'ZYX');
+  const r = await page.evaluate(async (s) => {
+    const x = await window.viewer.derive(s);
+    return { columns: x.columns, values: x.values.map((a) => Array.from(a, (v) => (Number.isNaN(v) ? null : v))) };
+  }, spec);
+  const cli = cliColumns(ctx, 'walk_01_6D.tsv', spec);
+  r.columns.forEach((c, k) => cli[c].forEach((want, i) => {
+    if (Number.isNaN(want)) assert.equal(r.values[k][i], null, `${c}[${i}]`);
+    else assert.ok(Math.abs(r.values[k][i] - want) <= 1e-9 * Math.max(1, Math.abs(want)), `${c}[${i}]: ${r.values[k][i]} vs ${want}`);
+  }));
+  await page.selectOption(`${derivedCard} select.angle-convention`, '');
+  await page.waitForFunction((s) => !window.viewer.state().derived.includes(s) && !!document.querySelector('.plot-card[data-group="f1.b0:angles"]'), spec);
+  assert.deepEqual(page.problems, []);
+});
+
 test('measurement: a derived series of a segment runs on the skeleton file; statistics of the 500 Hz analog file use its own time', async (ctx) => {
   const page = await openPage(ctx);
   await drop(page, ctx, SET);
