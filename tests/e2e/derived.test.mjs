@@ -6,6 +6,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { switchBack, switchConvention } from './convention.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -348,24 +349,12 @@ test('derived: statistics in the Info tab and viewer.stats over the selected ran
 
 test('derived: a body angle card switches convention (the file\'s own marked) to the derived angles of `sixdof derive`, and back', async (ctx) => {
   const { page } = await open(ctx);
-  const file = '.plot-card[data-group="b0:angles"]';
-  await page.waitForSelector(`${file} select.angle-convention`);
-  await page.waitForFunction((f) => [...document.querySelector(`${f} select.angle-convention`).options].some((o) => o.textContent === "XYZ (the file's own)"), file);
-  assert.equal(await page.$eval(`${file} select.angle-convention`, (s) => s.value), '');
-  await page.selectOption(`${file} select.angle-convention`, 'ZYX');
-  const spec = 'angles:gimbal:ZYX';
-  await page.waitForFunction((s) => window.viewer.state().derived.includes(s) && !document.querySelector('.plot-card[data-group="b0:angles"]'), spec);
-  const derivedCard = `.plot-card[data-group="derived:${spec}"]`;
-  assert.equal(await page.$eval(`${derivedCard} select.angle-convention`, (s) => s.value), 'ZYX');
-  const r = await page.evaluate(async (s) => {
-    const x = await window.viewer.derive(s);
-    return { columns: x.columns, values: x.values.map((a) => Array.from(a, (v) => (Number.isNaN(v) ? null : v))) };
-  }, spec);
-  assertSameAsCli(r, cliDerive(ctx, DEMO, [spec]));
-  await page.$eval(derivedCard, (e) => e.scrollIntoView());
+  const group = 'b0:angles';
+  const r = await switchConvention(page, { group, body: 'gimbal', own: 'XYZ', seq: 'ZYX' });
+  assertSameAsCli(r, cliDerive(ctx, DEMO, [r.spec]));
+  await page.$eval(r.derivedCard, (e) => e.scrollIntoView());
   await page.screenshot({ path: join(ctx.artifacts, 'derived-angle-convention-1280x800.png') });
   // Back to the file's columns: the derived card goes, the file's card returns.
-  await page.selectOption(`${derivedCard} select.angle-convention`, '');
-  await page.waitForFunction((s) => !window.viewer.state().derived.includes(s) && !!document.querySelector('.plot-card[data-group="b0:angles"]'), spec);
+  await switchBack(page, { group, ...r });
   assert.deepEqual(page.problems, []);
 });

@@ -9,6 +9,7 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { near, projected } from './project.mjs';
+import { switchBack, switchConvention } from './convention.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -256,25 +257,14 @@ test("measurement: a body of the 6D file (not the time base) switches its angles
   await drop(page, ctx, SET);
   assert.equal((await summary(page)).files.length, SET.length);
   await page.evaluate(() => window.viewer.setVisible('Pelvis cluster', 'angles', true));
-  const card = '.plot-card[data-group="f1.b0:angles"]'; // walk_01_6D.tsv is file 1
-  await page.waitForSelector(`${card} select.angle-convention`);
-  await page.waitForFunction((c) => [...document.querySelector(`${c} select.angle-convention`).options].some((o) => o.textContent === "XYZ (the file's own)"), card);
-  await page.selectOption(`${card} select.angle-convention`, 'ZYX');
-  const spec = 'angles:Pelvis cluster:ZYX';
-  await page.waitForFunction((s) => window.viewer.state().derived.includes(s) && !document.querySelector('.plot-card[data-group="f1.b0:angles"]'), spec);
-  const derivedCard = `.plot-card[data-group="derived:${spec}"]`;
-  assert.equal(await page.$eval(`${derivedCard} select.angle-convention`, (s) => s.value), 'ZYX');
-  const r = await page.evaluate(async (s) => {
-    const x = await window.viewer.derive(s);
-    return { columns: x.columns, values: x.values.map((a) => Array.from(a, (v) => (Number.isNaN(v) ? null : v))) };
-  }, spec);
-  const cli = cliColumns(ctx, 'walk_01_6D.tsv', spec);
+  const group = 'f1.b0:angles'; // walk_01_6D.tsv is file 1
+  const r = await switchConvention(page, { group, body: 'Pelvis cluster', own: 'XYZ', seq: 'ZYX' });
+  const cli = cliColumns(ctx, 'walk_01_6D.tsv', r.spec);
   r.columns.forEach((c, k) => cli[c].forEach((want, i) => {
     if (Number.isNaN(want)) assert.equal(r.values[k][i], null, `${c}[${i}]`);
     else assert.ok(Math.abs(r.values[k][i] - want) <= 1e-9 * Math.max(1, Math.abs(want)), `${c}[${i}]: ${r.values[k][i]} vs ${want}`);
   }));
-  await page.selectOption(`${derivedCard} select.angle-convention`, '');
-  await page.waitForFunction((s) => !window.viewer.state().derived.includes(s) && !!document.querySelector('.plot-card[data-group="f1.b0:angles"]'), spec);
+  await switchBack(page, { group, ...r });
   assert.deepEqual(page.problems, []);
 });
 
