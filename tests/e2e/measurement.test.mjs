@@ -5,7 +5,7 @@
 // expected.json and README (written by make_measurement.py), never from the viewer's own code.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { near, projected } from './project.mjs';
@@ -215,6 +215,35 @@ test('measurement: a failing member is named while the rest open; none opening k
   const s3 = await summary(page);
   assert.deepEqual(s3.files.map((f) => [f.name, f.frequency, f.frames]), [['walk_01.tsv', 50, 50], ['run_07.tsv', 100, 40]]);
   assert.match(await noticeText(page), /'run_07\.tsv' does not belong to the measurement 'walk_01'/);
+  assert.deepEqual(page.problems, []);
+});
+
+test('measurement: a member cut short is said in the notice, the Info badge and its warnings, named by its file', async (ctx) => {
+  // Only the time base's warnings were shown: a 6D file cut short opened in silence.
+  const dir = mkdtempSync(join(tmpdir(), 'sixdof-e2e-cut-'));
+  for (const name of SET) {
+    let bytes = readFileSync(join(ctx.root, DIR, name));
+    if (name === 'walk_01_6D.tsv') {
+      const rows = bytes.toString('latin1').replace(/\r\n$/, '').split('\r\n');
+      rows[rows.length - 1] = rows[rows.length - 1].slice(0, rows[rows.length - 1].length >> 1); // its last row cut in half
+      bytes = Buffer.from(rows.join('\r\n'), 'latin1');
+    }
+    writeFileSync(join(dir, name), bytes);
+  }
+  const page = await openPage(ctx);
+  const close = ctx.cleanup;
+  ctx.cleanup = async () => {
+    await close();
+    rmSync(dir, { recursive: true, force: true });
+  };
+  await page.setInputFiles('#file-input', SET.map((n) => join(dir, n)));
+  await page.waitForFunction((n) => document.body.dataset.state === 'ready' && window.viewer.summary()?.files?.length === n, SET.length, { timeout: 60_000 });
+  assert.match(await noticeText(page), /cut short.*walk_01_6D\.tsv: Line 66: the file ends inside this row/s);
+  assert.equal(await page.textContent('#tab-info .tab-badge'), '1');
+  await page.click('#tab-info');
+  const rows = await page.$$eval('.info-table.warnings tbody tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
+  assert.deepEqual(rows.map((r) => r.slice(0, 3)), [['walk_01_6D.tsv', 'TRUNCATED_ROW', '66']]);
+  await page.screenshot({ path: join(ctx.artifacts, 'measurement-cut-member-1280x720.png') });
   assert.deepEqual(page.problems, []);
 });
 

@@ -5,6 +5,7 @@ import { fixed } from '../format.js';
 import { createInfoStats } from './info-stats.js';
 import { kindSections } from './info-skel.js';
 import { gapsSection } from './info-gaps.js';
+import { modelWarnings } from './warnings.js';
 
 function table(headers, rows, className = '') {
   const t = el('table', `info-table ${className}`);
@@ -104,12 +105,14 @@ export function createInfo(container, { store, playhead }) {
     if (c.events?.length) {
       section('Events', table(['Event', 'Frame', 'Time'], c.events.map((e) => [e.name, String(e.frame), `${fixed(e.time, 3)} s`])));
     }
-    const warnings = c.warnings ?? [];
+    const warnings = modelWarnings(m); // of every file of a measurement, each named
+    const named = warnings.some((w) => w.file);
+    const row = (w) => [w.code, w.line ? String(w.line) : '—', w.message];
     section(
       `Parser warnings (${warnings.length})`,
       warnings.length
-        ? table(['Code', 'Line', 'Message'], warnings.map((w) => [w.code, w.line ? String(w.line) : '—', w.message]), 'warnings')
-        : el('p', 'info-ok', 'None: the file read cleanly.'),
+        ? table(named ? ['File', 'Code', 'Line', 'Message'] : ['Code', 'Line', 'Message'], warnings.map((w) => (named ? [w.file, ...row(w)] : row(w))), 'warnings')
+        : el('p', 'info-ok', m.files?.length > 1 ? 'None: every file read cleanly.' : 'None: the file read cleanly.'),
     );
     const keys = md.keys ?? [];
     section(

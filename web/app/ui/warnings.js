@@ -16,13 +16,21 @@ export function visibleWarnings(capture) {
   return (capture.warnings ?? []).filter((w) => w.code in VISIBLE_WARNINGS);
 }
 
+// Every file's warnings of model m, each with `file`: its file's name where m has several (a
+// measurement's member cut short is said as well as the time base), else ''.
+export function modelWarnings(m) {
+  const files = m.files?.length ? m.files : [{ name: '', capture: m.capture }];
+  const named = files.length > 1;
+  return files.flatMap((f) => (f.capture.warnings ?? []).map((w) => ({ ...w, file: named ? f.name : '' })));
+}
+
 export function createWarnings({ store, notice, tab }) {
   const badge = el('span', 'tab-badge');
   badge.hidden = true;
   tab.append(badge);
 
   store.on('capture', (m) => {
-    const list = visibleWarnings(m.capture);
+    const list = modelWarnings(m).filter((w) => w.code in VISIBLE_WARNINGS);
     const codes = [...new Set(list.map((w) => w.code))];
     badge.hidden = list.length === 0;
     tab.classList.toggle('warned', list.length > 0);
@@ -35,6 +43,7 @@ export function createWarnings({ store, notice, tab }) {
     tab.title = `${list.length} warning${list.length === 1 ? '' : 's'} that change what you see: details here`;
     const first = list[0];
     const more = codes.length > 1 ? ` (and ${codes.length - 1} more kind${codes.length > 2 ? 's' : ''} of warning)` : '';
-    notice.show(VISIBLE_WARNINGS[first.code] + more, `${first.message} Details in the Info tab.`, 'warning');
+    const where = first.file ? `${first.file}: ` : '';
+    notice.show(VISIBLE_WARNINGS[first.code] + more, `${where}${first.message} Details in the Info tab.`, 'warning');
   });
 }
