@@ -54,6 +54,8 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
   const triadLength = size * 0.5;
   const triadGeom = triadGeometry(triadLength, size * 0.01);
   const shapes = new Map(); // glyph kind -> geometry, shared by the bodies
+  // How far from a body's origin grid ticks keep, in mm, for its glyph kind or attached mesh.
+  const clearance = (kind, mesh) => size * (mesh ? 0.5 : CLEARANCE[kind] ?? CLEARANCE.glyph);
   disposables.push(triadGeom, { dispose: () => shapes.forEach((g) => g?.dispose()) });
   const shape = (kind) => {
     if (!shapes.has(kind)) shapes.set(kind, glyphGeometry(kind, size));
@@ -85,7 +87,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
 
     const label = labels.add(item.label, 'body', { declutter: swarm, stack: !swarm }); // two bodies side by side: both named
     const obstacle = labels.addObstacle(); // no grid tick over the glyph
-    obstacle.radius = size * CLEARANCE.glyph;
+    obstacle.radius = clearance('glyph', null);
     label.el.style.setProperty('--c', item.color);
     label.dy = -28;
     return {
@@ -102,7 +104,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
   // may pass over a tick).
   function show(body) {
     const g = body.mesh ? null : shape(body.kind);
-    body.obstacle.radius = size * (body.mesh ? 0.5 : CLEARANCE[body.kind] ?? CLEARANCE.glyph);
+    body.obstacle.radius = clearance(body.kind, body.mesh);
     body.glyph.visible = !!g;
     if (g) body.glyph.geometry = g;
     body.axes.visible = hasTriad(body) && !swarm;

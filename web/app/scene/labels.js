@@ -3,12 +3,13 @@
 // whose `first` is set (the selected or followed item's) is placed before all the others, and one
 // added with { background: true } (a grid tick) after all the others, decluttered, and only where
 // it lies wholly inside the view and clear of the obstacles (addObstacle: a body's glyph, as a
-// sphere): ticks give way to names, axis letters and bodies, and are never cut. One
-// added with { stack: true } (a body's name) always shows, moved up clear of the names before it
-// where it can be (placeLabel). No label shows where it would fall under one of `overlays()` (the controls drawn over the view, such
-// as the toolbar and the scale badge), so no name or tick is half covered. Each shown label is its
-// own composited layer (will-change: transform in styles/viewport.css), moved by transform alone,
-// and a style is written only when it changes: playing repaints no label.
+// sphere): ticks give way to names, axis letters and bodies, and are never cut. One added with
+// { stack: true } (a body's name) always shows, moved up clear of the names before it where it
+// can be (placeLabel). No label shows where it would fall under one of `overlays()` (the controls
+// drawn over the view, such as the toolbar and the scale badge), so no name or tick is half
+// covered. Each shown label is its own composited layer (will-change: transform in
+// styles/viewport.css), moved by transform alone, and a style is written only when it changes:
+// playing repaints no label.
 import * as THREE from 'three';
 
 // A label's widest, as its CSS (styles/viewport.css) has it: 24 of its ems and 45% of the view's

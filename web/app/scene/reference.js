@@ -90,8 +90,9 @@ function projectingCamera(camera, matrix) {
   };
 }
 
-// The label and obstacle lists (scene/labels.js entries(), obstacles()) with each position moved by `matrix`, hidden when
-// !drawn(); the same object per label from call to call (the video export keys its looks on it).
+// The label and obstacle lists (scene/labels.js entries(), obstacles()) with each position moved
+// by `matrix`, hidden when !drawn(); the same object per label from call to call (the video
+// export keys its looks on it).
 function labelsInView(labels, matrix, drawn) {
   const views = new WeakMap();
   return {

@@ -43,7 +43,7 @@ export function createVideoFrames(view, labels, { width, height, pose, restore }
       if (ghost !== look.ghost) looks.set(l, (look = styleOf(l.el)));
       out.push({ ...look, x: ((v.x + 1) / 2) * width, y: ((1 - v.y) / 2) * height, dx: l.dx, dy: l.dy, declutter: l.declutter, background: l.background, stack: l.stack });
     }
-    out.keepOff = labels.obstacles ? obstacleBoxes(labels.obstacles(), camera, width, height) : []; // the bodies ticks keep off
+    out.keepOff = obstacleBoxes(labels.obstacles(), camera, width, height); // the bodies ticks keep off
     return out;
   }
 

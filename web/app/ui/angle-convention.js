@@ -13,54 +13,46 @@ export function ownSequence(label) {
   return m ? m[1] : '';
 }
 
-// The body a card shows: { file, index, seq } for a file's angles group ("b3:angles" of the time
-// base, "f1.b3:angles" of file 1 of a measurement; seq '') or a derived "angles:NAME:SEQ" (on the
+// The body a card shows: { item, seq } (item: the model's body item, of any file of a measurement)
+// for a body's angles group of its file (seq '') or a derived "angles:NAME:SEQ" (the body of the
 // file its result came from); null for any other group.
 function cardBody(group, model) {
-  const own = /^(?:f(\d+)\.)?b(\d+):angles$/.exec(group.id);
-  if (own) {
-    const file = own[1] === undefined ? model.base : Number(own[1]);
-    const index = Number(own[2]);
-    return model.files[file]?.capture.bodies?.[index] ? { file, index, seq: '' } : null;
-  }
+  if (group.quantity === 'angles') return group.item?.type === 'body' ? { item: group.item, seq: '' } : null;
   const spec = group.spec ?? '';
   if (!spec.startsWith('angles:')) return null;
   const k = spec.lastIndexOf(':');
   const seq = spec.slice(k + 1);
   if (k <= 'angles'.length || !SEQUENCES.includes(seq)) return null;
   const file = group.item?.file ?? model.base;
-  const index = (model.files[file]?.capture.bodies ?? []).findIndex((b) => b.name === spec.slice('angles:'.length, k));
-  return index >= 0 ? { file, index, seq } : null;
+  const name = spec.slice('angles:'.length, k);
+  const item = model.items.find((it) => it.type === 'body' && it.file === file && it.name === name);
+  return item ? { item, seq } : null;
 }
 
 // attach(group, cardElement): adds the select to the card's header where the card is a body's
 // angles; nothing else.
 export function createAngleConvention({ store, deriver }) {
-  const own = new Map(); // "file:body" -> Promise of the body's own sequence, for the open capture
+  const own = new Map(); // body item id -> Promise of the body's own sequence, for the open capture
   let model = null;
-  const bodyOf = (m, at) => m.files[at.file].capture.bodies[at.index];
 
-  function ownOf(at) {
+  function ownOf(item) {
     if (store.model !== model) {
       model = store.model;
       own.clear();
     }
-    const key = `${at.file}:${at.index}`;
-    if (!own.has(key)) {
-      const capture = model.files[at.file].capture;
-      own.set(key, deriveSeries(capture, `angles:${bodyOf(model, at).name}`).then((r) => ownSequence(r.label), () => ''));
+    if (!own.has(item.id)) {
+      const capture = model.files[item.file].capture;
+      own.set(item.id, deriveSeries(capture, `angles:${item.name}`).then((r) => ownSequence(r.label), () => ''));
     }
-    return own.get(key);
+    return own.get(item.id);
   }
 
-  // Shows `seq` ('' = the file's columns) for the body `at` instead of what the card `from` shows.
-  async function show(at, seq, from) {
-    const m = store.model;
-    const body = bodyOf(m, at);
-    const fileId = `${at.file === m.base ? '' : `f${at.file}.`}b${at.index}:angles`; // state/model.js's ids
-    if (seq) await deriver.add(`angles:${body.name}:${seq}`);
+  // Shows `seq` ('' = the file's columns) for the body `item` instead of what the card `from` shows.
+  async function show(item, seq, from) {
+    const fileId = item.groups.find((g) => g.quantity === 'angles').id;
+    if (seq) await deriver.add(`angles:${item.name}:${seq}`);
     else store.setVisible(fileId, true);
-    if (from.seq) deriver.remove(`angles:${body.name}:${from.seq}`);
+    if (from.seq) deriver.remove(`angles:${item.name}:${from.seq}`);
     else store.setVisible(fileId, false);
   }
 
@@ -70,7 +62,7 @@ export function createAngleConvention({ store, deriver }) {
     if (!at) return;
     const select = el('select', 'angle-convention');
     select.title = 'Euler/Cardan sequence of this plot';
-    select.setAttribute('aria-label', `Angle convention of ${bodyOf(m, at).name}`);
+    select.setAttribute('aria-label', `Angle convention of ${at.item.name}`);
     const fileOption = el('option', null, 'as in the file');
     fileOption.value = '';
     select.append(fileOption, ...SEQUENCES.map((s) => {
@@ -79,7 +71,7 @@ export function createAngleConvention({ store, deriver }) {
       return o;
     }));
     select.value = at.seq;
-    ownOf(at).then((seq) => {
+    ownOf(at.item).then((seq) => {
       if (!seq) return;
       fileOption.textContent = `as in the file (${seq})`;
       const o = [...select.options].find((x) => x.value === seq);
@@ -88,7 +80,7 @@ export function createAngleConvention({ store, deriver }) {
     select.addEventListener('change', () => {
       const seq = select.value;
       select.disabled = true;
-      show(at, seq, at).catch(() => {
+      show(at.item, seq, at).catch(() => {
         select.value = at.seq; // the notice says why
         select.disabled = false;
       });

@@ -11,11 +11,6 @@ export const VISIBLE_WARNINGS = {
   FRAME_COUNT_MISMATCH: 'This file holds a different number of frames than it says',
 };
 
-// The warnings of a capture that VISIBLE_WARNINGS lists, in file order.
-export function visibleWarnings(capture) {
-  return (capture.warnings ?? []).filter((w) => w.code in VISIBLE_WARNINGS);
-}
-
 // Every file's warnings of model m, each with `file`: its file's name where m has several (a
 // measurement's member cut short is said as well as the time base), else ''.
 export function modelWarnings(m) {
@@ -24,13 +19,16 @@ export function modelWarnings(m) {
   return files.flatMap((f) => (f.capture.warnings ?? []).map((w) => ({ ...w, file: named ? f.name : '' })));
 }
 
+// Those of modelWarnings(m) that VISIBLE_WARNINGS lists, in file order.
+export const visibleWarnings = (m) => modelWarnings(m).filter((w) => w.code in VISIBLE_WARNINGS);
+
 export function createWarnings({ store, notice, tab }) {
   const badge = el('span', 'tab-badge');
   badge.hidden = true;
   tab.append(badge);
 
   store.on('capture', (m) => {
-    const list = modelWarnings(m).filter((w) => w.code in VISIBLE_WARNINGS);
+    const list = visibleWarnings(m);
     const codes = [...new Set(list.map((w) => w.code))];
     badge.hidden = list.length === 0;
     tab.classList.toggle('warned', list.length > 0);
