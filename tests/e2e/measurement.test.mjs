@@ -186,6 +186,34 @@ test('measurement: one seek moves a marker, a body and an analog reading from th
   assert.deepEqual(page.problems, []);
 });
 
+test("measurement: gaps of every file's items are listed in Info, marked on the timeline and reached with G", async (ctx) => {
+  // README: LWristOut (the 3D time base) hidden at frames 20-23; Headband (the 6D file) untracked
+  // at frames 33-34. Only the time base's gaps were found.
+  const page = await openPage(ctx);
+  await drop(page, ctx, SET);
+  const time = (path, frame) => {
+    const t = table(ctx, path);
+    return t.rows.find((r) => r[0] === frame)[t.header.indexOf('Time')];
+  };
+  await page.click('#tab-info');
+  const rows = await page.$$eval('.info-table.gaps tbody tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
+  const seconds = (v) => `${v.toFixed(3)} s`;
+  assert.deepEqual(rows.sort(), [
+    ['Headband', seconds(time('walk_01_6D.tsv', 33)), '33', '2', seconds(time('walk_01_6D.tsv', 35) - time('walk_01_6D.tsv', 33))],
+    ['LWristOut', seconds(time('walk_01.tsv', 20)), '20', '4', seconds(time('walk_01.tsv', 24) - time('walk_01.tsv', 20))],
+  ]);
+  await page.click('#tab-plots');
+  // Following the 6D file's body: its gap alone on the timeline, and G seeks to it.
+  await page.selectOption('#follow', { label: 'Headband' });
+  assert.equal(await page.locator('.timeline-gap').count(), 1);
+  assert.match(await page.locator('.timeline-gap').getAttribute('title'), /^Gap \(Headband\): .* frame 33, 2 frames$/);
+  await page.evaluate(() => window.viewer.seek(0));
+  await page.locator('#viewport').click({ position: { x: 5, y: 5 } }).catch(() => null);
+  await page.keyboard.press('g');
+  assert.equal(await page.evaluate(() => window.viewer.state().frame), 33);
+  assert.deepEqual(page.problems, []);
+});
+
 test('measurement: a failing member is named while the rest open; none opening keeps what was open', async (ctx) => {
   const page = await openPage(ctx);
   const broken = expected(ctx).broken;

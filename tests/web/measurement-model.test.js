@@ -8,6 +8,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { openCaptures, parseCapture } from '../../web/lib/index.js';
 import { baseFile, buildModel } from '../../web/app/state/model.js';
 import { specFile } from '../../web/app/state/derived.js';
+import { gapStarts, itemGaps } from '../../web/app/state/gaps.js';
 import { dataDir } from './helpers.js';
 
 const dir = join(dataDir, 'measurement');
@@ -63,6 +64,18 @@ describe('buildModel on a measurement', () => {
     }
     // sampleAt: any time, nearest sample (expected.json's probes between frames too).
     for (const p of expected.mapping) expect(model.sampleAt(0, p.time)).toBe(p.analog.index);
+  });
+
+  it("finds the gaps of every file's items, in the time base's rows and in their own", () => {
+    // The generator's gaps (make_measurement.py): LWristOut (3D, the time base) hidden at frames
+    // 20-23, the Headband (6D, file 2) untracked at frames 33-34. Only the time base's were found.
+    const gaps = itemGaps(model);
+    const id = (name) => model.items.find((it) => it.name === name).id;
+    expect(gaps.get(id('LWristOut'))).toEqual([{ start: 19, frames: 4 }]);
+    expect(id('Headband')).toBe('f2.b1');
+    expect(gaps.get('f2.b1')).toEqual([{ start: 32, frames: 2, own: { start: 32, frames: 2 } }]);
+    expect(gaps.get(id('Pelvis cluster'))).toEqual([]);
+    expect(gapStarts(model, model.items)).toEqual([19, 32]);
   });
 });
 

@@ -1,6 +1,8 @@
-// Gaps: the runs of frames in which a body, marker or segment of the time base's file is not tracked, per item of the open model,
-// and the gaps the timeline and the gap keys follow (the followed item's, else the plotted items',
-// else every item's). Rows are indices into capture.time; a gap is { start, frames }.
+// Gaps: the runs of frames in which a body, marker or segment is not tracked, per item of the open
+// model (every file of a measurement), and the gaps the timeline and the gap keys follow (the
+// followed item's, else the plotted items', else every item's). Rows are indices into the time
+// base's capture.time; a gap is { start, frames }, and a gap of another file's item also has
+// `own`: { start, frames } in that file's own rows.
 
 const cache = new WeakMap(); // model -> Map(item id -> gaps)
 
@@ -19,18 +21,27 @@ function runsOfZero(tracked) {
   return out;
 }
 
-// Map(item id -> [{ start, frames }]) for every body and marker of the model (computed once).
+// A gap of another file's samples in the time base's rows: from the time-base frame nearest its
+// first sample's time to the one nearest its last's (at least one frame), its own rows kept.
+function inBase(model, file, own) {
+  const t = model.files[file].time;
+  const start = model.sampleAt(model.base, t[own.start]);
+  const last = model.sampleAt(model.base, t[own.start + own.frames - 1]);
+  return { start, frames: Math.max(1, last - start + 1), own };
+}
+
+// Map(item id -> [{ start, frames[, own] }]) for every body, marker and segment of the model, of
+// every file (computed once).
 export function itemGaps(model) {
   let map = cache.get(model);
   if (map) return map;
   map = new Map();
-  const c = model.capture;
-  const list = { body: c.bodies, marker: c.markers, segment: c.segments };
   for (const it of model.items) {
-    // Rows are the time base's: items of a measurement's other files keep their own samples.
-    if (it.file !== model.base) continue;
-    const data = list[it.type]?.[it.index];
-    if (data?.tracked) map.set(it.id, runsOfZero(data.tracked));
+    const c = model.files[it.file].capture;
+    const data = { body: c.bodies, marker: c.markers, segment: c.segments }[it.type]?.[it.index];
+    if (!data?.tracked) continue;
+    const runs = runsOfZero(data.tracked);
+    map.set(it.id, it.file === model.base ? runs : runs.map((g) => inBase(model, it.file, g)));
   }
   cache.set(model, map);
   return map;

@@ -1,5 +1,6 @@
-// The Info tab's Gaps section: each body's and marker's runs of untracked frames (start time and
-// frame, length in frames and seconds), from state/gaps.js. gapsSection(model) -> { title, note,
+// The Info tab's Gaps section: each body's, marker's and segment's runs of untracked frames (start
+// time and frame, length in frames and seconds; of a measurement's other file in its own frames),
+// from state/gaps.js. gapsSection(model) -> { title, note,
 // content } for info.js to add, or null when nothing in the capture can have gaps.
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
@@ -18,16 +19,18 @@ function seconds(times, start, frames, frequency) {
 export function gapsSection(model) {
   const gaps = itemGaps(model);
   if (!gaps.size) return null;
-  const c = model.capture;
-  const frameOf = (i) => String(c.frame?.[i] ?? i + 1);
   const rows = [];
   let total = 0;
   for (const it of model.items) {
-    for (const g of gaps.get(it.id) ?? []) {
+    const f = model.files[it.file];
+    const c = f.capture;
+    for (const { own, ...inBase } of gaps.get(it.id) ?? []) {
       total++;
       if (rows.length >= MAX_ROWS) continue;
-      const len = seconds(c.time, g.start, g.frames, model.frequency);
-      rows.push([it.label, `${fixed(c.time[g.start], 3)} s`, frameOf(g.start), String(g.frames), `${fixed(len, 3)} s`]);
+      const g = own ?? inBase; // in the item's own file's rows
+      const len = seconds(c.time, g.start, g.frames, f.frequency);
+      const frame = String(c.frame?.[g.start] ?? g.start + 1);
+      rows.push([it.label, `${fixed(c.time[g.start], 3)} s`, frame, String(g.frames), `${fixed(len, 3)} s`]);
     }
   }
   const withGaps = [...gaps.values()].filter((list) => list.length).length;
