@@ -4,7 +4,9 @@
 Run once with Debian's SciPy (apt-get install -y python3-scipy): /usr/bin/python3 scripts/make-analysis-golden.py
 euler.json: rotation matrices (column-major, as Rot[] holds them) and Rotation.as_euler(seq,
 degrees=True) for all 24 sequences. butter.json: butter(2, fc, fs=fs, output='sos') and
-sosfiltfilt(sos, x) with its defaults on test signals. stats.json: series with gaps (null = NaN)
+sosfiltfilt(sos, x, padlen=...) with the padding analysis::filter_pad gives (two periods of the
+cutoff, at least 9, at most n - 1; scipy's own default of 9 leaves the filter's start-up at each
+end) on test signals. stats.json: series with gaps (null = NaN)
 on a time base with dropped frames, ranges [begin, end), and NumPy's statistics of each.
 fill.json: a point and a rotation through time with gaps, on a time base with dropped frames,
 and their gaps filled as analysis::fill_point/fill_rotations promise: cubic = CubicSpline (its
@@ -59,6 +61,11 @@ def euler():
     return {"scipy": scipy.__version__, "labels": [l for l, _ in rows], "matrices": matrices, "angles": angles}
 
 
+def padlen(fc, fs, n):
+    """analysis::filter_pad(fc, fs), at most n - 1 as analysis::filtfilt takes it."""
+    return min(max(9, int(np.ceil(2 * fs / fc))), n - 1)
+
+
 def butter_cases():
     rng = np.random.default_rng(7)
     cases = []
@@ -66,8 +73,8 @@ def butter_cases():
         t = np.arange(n) / fs
         x = 100 * np.sin(2 * np.pi * 2.0 * t) + 30 * t + rng.normal(0, 3, n)
         sos = butter(2, fc, fs=fs, output="sos")
-        y = sosfiltfilt(sos, x)
-        cases.append({"fc": fc, "fs": fs, "sos": sos[0].tolist(), "x": x.tolist(), "y": y.tolist()})
+        y = sosfiltfilt(sos, x, padlen=padlen(fc, fs, n))
+        cases.append({"fc": fc, "fs": fs, "pad": padlen(fc, fs, n), "sos": sos[0].tolist(), "x": x.tolist(), "y": y.tolist()})
     # One capture with gaps: stretches of 120, 9 (too short to filter: left as is) and 40 frames,
     # each filtered on its own; x, y, z are the same signal scaled by 1, -2, 0.5.
     fs, fc = 100.0, 6.0
@@ -76,7 +83,7 @@ def butter_cases():
     for n in (120, 9, 40):
         t = np.arange(n) / fs
         x = 50 * np.cos(2 * np.pi * 1.5 * t) + rng.normal(0, 2, n)
-        y = sosfiltfilt(sos, x) if n > 9 else x
+        y = sosfiltfilt(sos, x, padlen=padlen(fc, fs, n)) if n > 9 else x
         stretches.append({"x": x.tolist(), "y": y.tolist()})
     return {"scipy": scipy.__version__, "cases": cases,
             "gapped": {"fc": fc, "fs": fs, "gap": 5, "stretches": stretches}}

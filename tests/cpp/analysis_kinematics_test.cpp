@@ -180,8 +180,11 @@ TEST(AnalysisKinematics, ButterworthMatchesScipy) {
     EXPECT_NEAR(f.a2, sos[5], 1e-14);
     std::vector<double> x = c["x"];
     const std::vector<double> y = c["y"];
-    ASSERT_TRUE(filtfilt(f, x.data(), x.size()));
-    // Every sample, edges included: the same odd padding of 9 and the same initial state.
+    // The padding SciPy was given is filter_pad's, at most n - 1.
+    const size_t pad = filter_pad(c["fc"], c["fs"]);
+    EXPECT_EQ(std::min(pad, x.size() - 1), c["pad"].get<size_t>()) << c["fc"];
+    ASSERT_TRUE(filtfilt(f, x.data(), x.size(), pad));
+    // Every sample, edges included: the same odd padding and the same initial state.
     for (size_t i = 0; i < y.size(); ++i) EXPECT_NEAR(x[i], y[i], 1e-9 * (1 + std::abs(y[i]))) << c["fc"] << " " << i;
   }
   Biquad f;
@@ -191,6 +194,38 @@ TEST(AnalysisKinematics, ButterworthMatchesScipy) {
   double nine[9] = {1, 2, 3, 4, 5, 6, 7, 8, 9};
   EXPECT_FALSE(filtfilt(f, nine, 9));
   EXPECT_EQ(nine[8], 9);
+}
+
+// A point moving at 190 mm/s with a slow sway, 300 Hz, filtered at 8 Hz, tracked in two stretches:
+// the filtered velocity is within 3 mm/s of the true one at every frame, the ends of each stretch
+// included (what is left there is the odd extension's turn of the sway's curvature). scipy's default padding (9 samples) left the filter's start-up at the ends: 64 mm/s
+// off at the last frames (the demo's aircraft slowed from 130 to 79 mm/s before its gap).
+TEST(AnalysisKinematics, FilteredVelocityHoldsToTheEndsOfEachStretch) {
+  const double fs = 300, w = 2 * std::acos(-1.0) * 0.5;
+  const size_t n = 1000;
+  Track m;
+  for (size_t k = 0; k < n; ++k) {
+    const double t = k / fs;
+    m.t.push_back(t);
+    m.x.push_back(190 * t + 20 * std::sin(w * t));
+    m.y.push_back(-40 * t);
+    m.z.push_back(5);
+    m.tracked.push_back(k < 400 || k >= 420);  // a gap of 20 frames
+  }
+  KinematicsOptions o;
+  o.cutoff = 8;
+  const Kinematics kin = kinematics(m.ref(), m.t.data(), n, o);
+  EXPECT_TRUE(kin.warnings.empty());
+  size_t checked = 0;
+  double worst = 0;
+  for (size_t k = 0; k < n; ++k) {
+    if (!std::isfinite(kin.velocity.v[0][k])) continue;
+    worst = std::max(worst, std::abs(kin.velocity.v[0][k] - (190 + 20 * w * std::cos(w * m.t[k]))));
+    EXPECT_NEAR(kin.velocity.v[1][k], -40, 0.5) << k;
+    ++checked;
+  }
+  EXPECT_EQ(checked, n - 20 - 4);  // every frame but the gap and the first and last of each stretch
+  EXPECT_LT(worst, 3.0);
 }
 
 TEST(AnalysisKinematics, FilteredVelocityPerStretchMatchesScipy) {

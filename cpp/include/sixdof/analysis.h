@@ -142,10 +142,19 @@ struct Biquad {
 };
 // false when not 0 < cutoff < fs / 2 or either is not finite.
 bool butterworth_lowpass(double cutoff, double fs, Biquad* out);
-// The zero-lag filter of scipy.signal.sosfiltfilt(sos, x) with its defaults (padtype 'odd',
-// padlen 9): x[0..n) filtered in place. Needs n > 9: returns false and leaves x unchanged else.
+// The zero-lag filter of scipy.signal.sosfiltfilt(sos, x, padlen=min(pad, n - 1)) (padtype
+// 'odd', the steady state of a step scaled by the first sample as initial state): x[0..n)
+// filtered in place. Needs n > kFiltfiltPad (scipy's default padlen for one section, and the
+// shortest stretch filtered): returns false and leaves x unchanged else.
 constexpr size_t kFiltfiltPad = 9;
-bool filtfilt(const Biquad& f, double* x, size_t n);
+bool filtfilt(const Biquad& f, double* x, size_t n, size_t pad = kFiltfiltPad);
+// The padding kinematics() filters with: two periods of the cutoff (2 fs / cutoff samples), at
+// least kFiltfiltPad. The initial state is a constant's, so a moving point starts the filter off
+// its course; the error dies away with the time constant of the 2nd-order Butterworth (0.225 /
+// cutoff s, 0.225 fs / cutoff samples). scipy's 9 samples are one time constant at 8 Hz and 300
+// Hz and leave 37% of it at each end of a stretch: a velocity 40% off where tracking stops. Two
+// periods are 8.9 time constants: under 2e-4 of it left.
+size_t filter_pad(double cutoff, double fs);
 
 // 1 / the median step of `time` over consecutive increasing finite times; 0 when there is none.
 double sampling_rate(const double* time, size_t frames);
@@ -165,7 +174,7 @@ struct KinematicsOptions {
 //   a_k = 2 (d2 - d1) / (h1 + h2)
 // the derivatives of the parabola through the three samples, so exact for quadratics even where
 // frames were dropped. Undefined (NaN) at the first and last frame of each stretch.
-// The filter's padding is scipy's sosfiltfilt default: odd extension by 9 samples at each end.
+// The filter's padding: odd extension by filter_pad(cutoff, fs) samples at each end (at most n - 1).
 struct Kinematics {
   Vector3Series velocity;      // mm/s
   Vector3Series acceleration;  // mm/s^2

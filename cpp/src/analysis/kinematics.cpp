@@ -70,11 +70,15 @@ std::string hz(double v) {
   return buf;
 }
 
-// The low-pass for options.cutoff at options.fs, or at the rate of the median step of `time`.
+// The low-pass for options.cutoff at options.fs, or at the rate of the median step of `time`,
+// and its padding (filter_pad).
 bool design_filter(const KinematicsOptions& options, const double* time, size_t frames, Biquad* bq,
-                   std::vector<std::string>* warnings) {
+                   size_t* pad, std::vector<std::string>* warnings) {
   const double fs = options.fs > 0 ? options.fs : sampling_rate(time, frames);
-  if (butterworth_lowpass(options.cutoff, fs, bq)) return true;
+  if (butterworth_lowpass(options.cutoff, fs, bq)) {
+    *pad = filter_pad(options.cutoff, fs);
+    return true;
+  }
   warnings->push_back("The cutoff " + hz(options.cutoff) + " Hz is not between 0 and half the sampling rate (" +
                       hz(fs / 2) + " Hz): nothing was filtered.");
   return false;
@@ -133,12 +137,19 @@ bool butterworth_lowpass(double cutoff, double fs, Biquad* out) {
   return true;
 }
 
-bool filtfilt(const Biquad& f, double* x, size_t n) {
-  constexpr size_t pad = kFiltfiltPad;
-  if (n <= pad) return false;
+size_t filter_pad(double cutoff, double fs) {
+  const double periods = 2 * fs / cutoff;  // filtfilt takes at most the stretch's length - 1
+  return periods > kFiltfiltPad ? static_cast<size_t>(std::ceil(std::min(periods, 1e9))) : kFiltfiltPad;
+}
+
+bool filtfilt(const Biquad& f, double* x, size_t n, size_t padding) {
+  if (n <= kFiltfiltPad) return false;
+  const size_t pad = std::min(std::max(padding, size_t{1}), n - 1);
   // scipy's odd extension by `pad` samples at each end, kept apart so that x is filtered in
   // place: left, x, right forward; then right, x backward (the left pad's output is dropped).
-  double left[pad], right[pad];
+  std::vector<double> ends(2 * pad);
+  double* const left = ends.data();
+  double* const right = left + pad;
   for (size_t i = 0; i < pad; ++i) {
     left[i] = 2 * x[0] - x[pad - i];
     right[i] = 2 * x[n - 1] - x[n - 2 - i];
@@ -255,8 +266,9 @@ void kinematics(const PointRef& p, const double* time, size_t frames, const Kine
   const double* src[3] = {p.x, p.y, p.z};
   std::array<Array<double>, 3>& filtered = out.position;
   Biquad bq{};
+  size_t pad = kFiltfiltPad;
   const bool filter = options.cutoff > 0;
-  if (filter) out.filter_ok = design_filter(options, time, frames, &bq, &out.warnings);
+  if (filter) out.filter_ok = design_filter(options, time, frames, &bq, &pad, &out.warnings);
   for (int c = 0; c < 3; ++c) {
     if (filter && out.filter_ok) {
       unwritten(filtered[c], frames);
@@ -282,7 +294,7 @@ void kinematics(const PointRef& p, const double* time, size_t frames, const Kine
     const double* q[3] = {src[0], src[1], src[2]};
     if (filter && out.filter_ok) {
       if (n > kFiltfiltPad) {
-        for (int c = 0; c < 3; ++c) filtfilt(bq, filtered[c].data() + k, n);
+        for (int c = 0; c < 3; ++c) filtfilt(bq, filtered[c].data() + k, n, pad);
       } else {
         ++out.short_stretches;
       }
