@@ -167,6 +167,74 @@ TEST(AnalysisSpec, DemoAircraftInGimbalIsTheGeneratorsRelativeMotion) {
   std::cout << "[ demo ] aircraft in gimbal vs generator: max " << worst_angle << " deg, " << worst_mm << " mm\n";
 }
 
+// A marker accelerating at 1000 mm/s^2 exactly, 300 Hz, Time printed to 5 decimals as QTM prints
+// it: acceleration:M is 1000 at every interior frame, velocity 1000 t. Differences on the printed
+// times put a pattern of up to 900 mm/s^2 (at 1000 mm/s) into it; derive() takes them on the
+// grid the column rounds (grid_time). Frames 100 and 101 are dropped (the frame numbers skip).
+TEST(AnalysisSpec, DifferencesOnAPrintedTimeBaseAreTakenOnItsGrid) {
+  Capture c;
+  c.metadata.frequency = 300;
+  const size_t n = 600;
+  Marker m;
+  m.name = "M";
+  m.x = Array<double>(n);
+  m.y = Array<double>(n);
+  m.z = Array<double>(n);
+  m.tracked = Array<uint8_t>(n);
+  c.time = Array<double>(n);
+  c.frame = Array<int32_t>(n);
+  std::vector<double> exact(n);
+  for (size_t k = 0; k < n; ++k) {
+    const size_t j = k < 100 ? k : k + 2;
+    exact[k] = static_cast<double>(j) / 300;
+    char printed[32];
+    std::snprintf(printed, sizeof printed, "%.5f", exact[k]);
+    c.time[k] = std::strtod(printed, nullptr);
+    c.frame[k] = static_cast<int32_t>(j + 1);
+    m.x[k] = 500 * exact[k] * exact[k];
+    m.y[k] = -20 * exact[k];
+    m.z[k] = 3;
+    m.tracked[k] = 1;
+  }
+  c.markers.push_back(std::move(m));
+  const DeriveResult a = derive(c, "acceleration:M");
+  const DeriveResult v = derive(c, "velocity:M");
+  ASSERT_TRUE(a) << a.error;
+  ASSERT_TRUE(v) << v.error;
+  size_t checked = 0;
+  for (size_t k = 1; k + 1 < n; ++k) {
+    EXPECT_NEAR(a.derived.columns[0].values[k], 1000, 1e-4) << k;
+    EXPECT_NEAR(a.derived.columns[1].values[k], 0, 1e-4) << k;
+    EXPECT_NEAR(v.derived.columns[0].values[k], 1000 * exact[k], 1e-6) << k;
+    EXPECT_NEAR(v.derived.columns[1].values[k], -20, 1e-6) << k;
+    ++checked;
+  }
+  EXPECT_EQ(checked, n - 2);
+}
+
+TEST(AnalysisSpec, GridTimeUnroundsOnlyARoundedGrid) {
+  std::vector<double> printed = {0.00833, 0.01667, 0.025, 0.03333, std::nan(""), 0.05, 0.05833};  // 120 Hz, 5 decimals
+  std::vector<double> out;
+  ASSERT_TRUE(grid_time(printed.data(), printed.size(), 120, &out));
+  for (size_t k = 0; k < printed.size(); ++k) {
+    if (k == 4) {
+      EXPECT_TRUE(std::isnan(out[k]));
+      continue;
+    }
+    EXPECT_DOUBLE_EQ(out[k] - out[0], static_cast<double>(k) / 120) << k;
+  }
+  // Already the grid bit for bit, not this rate, another clock's jitter, no rate: left alone.
+  const std::vector<double> grid = {0, 0.01, 0.02, 0.03};
+  out.assign(1, -1);
+  EXPECT_FALSE(grid_time(grid.data(), grid.size(), 100, &out));
+  EXPECT_FALSE(grid_time(printed.data(), printed.size(), 100, &out));
+  const std::vector<double> jitter = {0, 0.0101, 0.0199, 0.0302};
+  EXPECT_FALSE(grid_time(jitter.data(), jitter.size(), 100, &out));
+  EXPECT_FALSE(grid_time(printed.data(), printed.size(), 0, &out));
+  EXPECT_FALSE(grid_time(printed.data(), printed.size(), std::nan(""), &out));
+  EXPECT_EQ(out, std::vector<double>{-1});
+}
+
 TEST(AnalysisSpec, MarkersAndNamesWithColons) {
   Capture c = load("samples/qtm-3d-2014-two-markers.tsv");
   ASSERT_EQ(c.markers.size(), 2u);

@@ -159,6 +159,16 @@ size_t filter_pad(double cutoff, double fs);
 // 1 / the median step of `time` over consecutive increasing finite times; 0 when there is none.
 double sampling_rate(const double* time, size_t frames);
 
+// The times derive() takes differences on (velocity, acceleration, angular velocity, the length
+// of gaps to fill). QTM prints Time to 5 decimals, so at 120 or 300 Hz each step is off by up to
+// 0.3% (1/300 s printed 0.00333 or 0.00334), which puts into an acceleration a pattern repeating
+// every three frames of about v * 0.003 / h (120 mm/s^2 at 130 mm/s and 300 Hz). Where every
+// finite time lies within 1% of a period of t0 + j / fs (t0 the first finite time, j whole:
+// dropped frames skip some j), `out` gets those times and the result is true; else (another
+// clock, a rate that does not fit, fs not positive) false. Also false where the column already
+// is that grid bit for bit (nothing to copy). `out` is left alone when false.
+bool grid_time(const double* time, size_t frames, double fs, std::vector<double>* out);
+
 // Which of Kinematics's velocity, speed and acceleration kinematics() writes (a bit mask).
 enum KinematicsOutput : unsigned { kVelocity = 1, kSpeed = 2, kAcceleration = 4, kAllKinematics = 7 };
 struct KinematicsOptions {

@@ -91,6 +91,27 @@ double sampling_rate(const double* time, size_t frames) {
   return step > 0 ? 1 / step : 0;
 }
 
+bool grid_time(const double* time, size_t frames, double fs, std::vector<double>* out) {
+  if (!(fs > 0) || !std::isfinite(fs)) return false;
+  size_t first = 0;
+  while (first < frames && !std::isfinite(time[first])) ++first;
+  if (first == frames) return false;
+  const double t0 = time[first];
+  bool same = true;
+  for (size_t k = first; k < frames; ++k) {
+    if (!std::isfinite(time[k])) continue;
+    const double j = (time[k] - t0) * fs, whole = std::nearbyint(j);
+    if (!(std::abs(j - whole) <= 0.01)) return false;
+    same = same && t0 + whole / fs == time[k];
+  }
+  if (same) return false;
+  out->resize(frames);
+  for (size_t k = 0; k < frames; ++k) {
+    (*out)[k] = std::isfinite(time[k]) ? t0 + std::nearbyint((time[k] - t0) * fs) / fs : time[k];
+  }
+  return true;
+}
+
 PointRef point_of(const Body& b) { return {b.x.data(), b.y.data(), b.z.data(), b.tracked.data()}; }
 PointRef point_of(const Marker& m) { return {m.x.data(), m.y.data(), m.z.data(), m.tracked.data()}; }
 

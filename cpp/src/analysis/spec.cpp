@@ -164,8 +164,8 @@ DeriveResult relative_spec(const Resolver& rs, const std::vector<std::string>& f
   return fail(usage);
 }
 
-DeriveResult point_spec(const Resolver& rs, const std::string& kind, const std::vector<std::string>& f, Derived d,
-                        const double* time) {
+DeriveResult point_spec(const Resolver& rs, const std::string& kind, const std::vector<std::string>& f, Derived d) {
+  const double* time = rs.time;
   const std::string whole = join(f, 1, f.size());
   PointRef p;
   Item item;
@@ -236,7 +236,7 @@ DeriveResult angvel_spec(const Resolver& rs, const std::vector<std::string>& f, 
   rs.use(body, kUseRotation | kUseTracked);
   rs.use_time();
   if (rs.uses) return {};
-  Vector3Series w = angular_velocity(body->rotation.data(), body->tracked.data(), rs.c.time.data(),
+  Vector3Series w = angular_velocity(body->rotation.data(), body->tracked.data(), rs.time,
                                            body->tracked.size(), local);
   const char* xyz[3] = {"wx", "wy", "wz"};
   add3(&d, std::move(w), xyz);
@@ -302,13 +302,15 @@ DeriveResult geometry_spec(const Resolver& rs, const std::string& kind, const st
   return out;
 }
 
-// The SPEC's kind and names, then (dry run) what it reads or (uses null) its columns.
-DeriveResult evaluate(const Capture& capture, std::string_view spec, size_t frames, SpecUses* uses) {
+// The SPEC's kind and names, then (dry run) what it reads or (uses null) its columns, with
+// differences taken on `time` (null in a dry run).
+DeriveResult evaluate(const Capture& capture, std::string_view spec, size_t frames, SpecUses* uses,
+                      const double* time = nullptr) {
   const std::vector<std::string> f = split(spec);
   const std::string& kind = f[0];
   Derived d;
   d.spec = std::string(spec);
-  const Resolver rs{capture, spec, frames, uses};
+  const Resolver rs{capture, spec, frames, uses, time};
   const bool known = kind == "angles" || kind == "relative" || kind == "velocity" || kind == "speed" ||
                      kind == "acceleration" || kind == "angvel" || kind == "distance" || kind == "angle3" ||
                      kind == "filled";
@@ -322,8 +324,8 @@ DeriveResult evaluate(const Capture& capture, std::string_view spec, size_t fram
   if (kind == "relative") return relative_spec(rs, f, std::move(d));
   if (kind == "angvel") return angvel_spec(rs, f, std::move(d));
   if (kind == "distance" || kind == "angle3") return geometry_spec(rs, kind, f, std::move(d));
-  if (kind == "filled") return filled_spec(rs, f, std::move(d), capture.time.data());
-  return point_spec(rs, kind, f, std::move(d), capture.time.data());
+  if (kind == "filled") return filled_spec(rs, f, std::move(d));
+  return point_spec(rs, kind, f, std::move(d));
 }
 
 // "" when every array the SPEC reads holds one element per frame (nine for rotations).
@@ -363,7 +365,9 @@ DeriveResult derive(const Capture& capture, std::string_view spec, size_t frames
   if (!dry) return dry;
   std::string sizes = check_sizes(capture, uses, frames);
   if (!sizes.empty()) return fail(std::move(sizes));
-  return evaluate(capture, spec, frames, nullptr);
+  std::vector<double> grid;  // the Time column unrounded, where it is a rounded grid
+  const bool on_grid = uses.time && grid_time(capture.time.data(), frames, capture.metadata.frequency, &grid);
+  return evaluate(capture, spec, frames, nullptr, on_grid ? grid.data() : capture.time.data());
 }
 
 }  // namespace sixdof::analysis

@@ -78,8 +78,8 @@ std::string parse_args(const Resolver& rs, const std::vector<std::string>& f, co
 
 }  // namespace
 
-DeriveResult filled_spec(const Resolver& rs, const std::vector<std::string>& f, Derived d,
-                         const double* time) {
+DeriveResult filled_spec(const Resolver& rs, const std::vector<std::string>& f, Derived d) {
+  const double* time = rs.time;
   FillArgs a;
   std::string error = parse_args(rs, f, d, &a);
   if (!error.empty()) return fail(std::move(error));

@@ -41,6 +41,7 @@ struct Resolver {
   std::string_view spec;
   size_t frames;
   SpecUses* uses;
+  const double* time;  // the times to take differences on (grid_time), null in a dry run
 
   const Body* body(const std::string& name) const {
     for (const Body& b : c.bodies) {
@@ -97,8 +98,7 @@ struct Resolver {
   }
 };
 
-// filled:ITEM[:linear|cubic][:MAXGAP_S] (spec_filled.cpp); `time` the capture's time base.
-DeriveResult filled_spec(const Resolver& rs, const std::vector<std::string>& f, Derived d,
-                         const double* time);
+// filled:ITEM[:linear|cubic][:MAXGAP_S] (spec_filled.cpp).
+DeriveResult filled_spec(const Resolver& rs, const std::vector<std::string>& f, Derived d);
 
 }  // namespace sixdof::analysis::spec_detail
