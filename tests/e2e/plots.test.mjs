@@ -283,6 +283,78 @@ test('plots: a measurement: a marker and an analog channel in one plot, each at 
   assert.deepEqual(page.problems, []);
 });
 
+// Every event name and dashed line the plots draw: CanvasRenderingContext2D wrapped before the
+// page runs, each call kept with its canvas (numbered), in device px.
+function recordEventDraws(names) {
+  const P = CanvasRenderingContext2D.prototype;
+  const { fillText, moveTo } = P;
+  const ids = new WeakMap();
+  let n = 0;
+  const canvasId = (c) => {
+    if (!ids.has(c)) ids.set(c, ++n);
+    return ids.get(c);
+  };
+  window.__eventDraws = [];
+  P.fillText = function (text, x, y, ...rest) {
+    if (names.includes(text)) {
+      window.__eventDraws.push({ kind: 'name', canvas: canvasId(this.canvas), text, x, align: this.textAlign, font: this.font, width: this.measureText(text).width });
+    }
+    return fillText.call(this, text, x, y, ...rest);
+  };
+  P.moveTo = function (x, y) {
+    if (this.getLineDash().length) window.__eventDraws.push({ kind: 'line', canvas: canvasId(this.canvas), x });
+    return moveTo.call(this, x, y);
+  };
+}
+
+// The plots redrawn (a theme set redraws every live plot), then what they drew of the events.
+async function eventDraws(page) {
+  await page.evaluate(() => {
+    window.__eventDraws = [];
+    window.viewer.setTheme('dark');
+  });
+  await frames2(page);
+  return page.evaluate(() => window.__eventDraws);
+}
+
+// Each name's horizontal extent [left, right] in device px and the dashed lines inside it.
+function namesCrossed(draws) {
+  const names = draws.filter((d) => d.kind === 'name');
+  assert.ok(names.length >= 2, `event names drawn: ${JSON.stringify(draws)}`);
+  return names
+    .map((d) => {
+      const left = d.align === 'right' || d.align === 'end' ? d.x - d.width : d.align === 'center' ? d.x - d.width / 2 : d.x;
+      const crossing = draws.filter((l) => l.kind === 'line' && l.canvas === d.canvas && l.x >= left - 1 && l.x <= left + d.width + 1);
+      return crossing.length ? `${d.text} at ${Math.round(left)}..${Math.round(left + d.width)} (${d.align}) crossed at ${crossing.map((l) => l.x)}` : null;
+    })
+    .filter(Boolean);
+}
+
+const namePx = (draws) => Math.min(...draws.filter((d) => d.kind === 'name').map((d) => parseFloat(/([0-9.]+)px/.exec(d.font)[1])));
+
+test('plots: event names sit beside their dashed lines, not through them ("LH$"), and grow in presentation', async (ctx) => {
+  const context = await ctx.browser.newContext({ viewport: { width: 1920, height: 1080 }, serviceWorkers: 'block' });
+  ctx.cleanup = () => context.close();
+  await context.addInitScript(recordEventDraws, ['LHS', 'RHS']);
+  const page = await newPage(context, ctx.baseUrl);
+  const files = ['walk_01.tsv', 'walk_01_6D.tsv', 'walk_01_a.tsv', 'walk_01_f_1.tsv', 'walk_01_f_2.tsv', 'walk_01_s_Walker.tsv'];
+  await choose(page, files.map((f) => join(ctx.root, 'tests/data/measurement', f)));
+  await frames2(page);
+  const off = await eventDraws(page);
+  assert.deepEqual(namesCrossed(off), [], 'a name drawn through by a dashed line');
+  await page.locator('.plot-card').first().screenshot({ path: join(ctx.artifacts, 'plots-event-names-1920x1080.png') });
+
+  await page.evaluate(() => window.viewer.setPresentation(true));
+  await page.selectOption('#present-focus', await page.evaluate(() => document.querySelector('.plot-card').dataset.group));
+  await frames2(page);
+  await frames2(page);
+  const on = await eventDraws(page);
+  assert.deepEqual(namesCrossed(on), [], 'a name drawn through by a dashed line in presentation');
+  assert.ok(namePx(on) >= namePx(off) * 1.3, `event names ${namePx(off)} px -> ${namePx(on)} px in presentation`);
+  await shot(ctx, page, 'event-names-present-1920x1080');
+  assert.deepEqual(page.problems, []);
+});
+
 // The visible controls of the 3D toolbar, the top bar and the transport, with their boxes.
 const controls = (page) =>
   page.evaluate(() => {

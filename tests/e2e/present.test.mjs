@@ -174,6 +174,109 @@ test('present: phone landscape 844x390: toolbar above the scene, legend clear of
   assert.deepEqual(page.problems, []);
 });
 
+// A touch phone's page (390x844 upright unless told), opened at hash.
+async function openPhone(ctx, viewport = { width: 390, height: 844 }, hash = '') {
+  const context = await ctx.browser.newContext({ viewport, hasTouch: true, isMobile: true, deviceScaleFactor: 2 });
+  ctx.cleanup = () => context.close();
+  const page = await context.newPage();
+  page.problems = [];
+  page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+  await page.goto(ctx.baseUrl + hash, { waitUntil: 'domcontentloaded', timeout: 60_000 });
+  await waitReady(page);
+  await frames2(page);
+  return page;
+}
+
+// The presentation button by its accessible name, which must be there, on screen and tappable.
+async function tappable(page, name) {
+  const button = page.getByRole('button', { name, exact: true });
+  const b = await button.boundingBox();
+  const { w, h } = await page.evaluate(() => ({ w: innerWidth, h: innerHeight }));
+  assert.ok(b && b.width >= 32 && b.height >= 32 && b.x >= 0 && b.y >= 0 && b.x + b.width <= w && b.y + b.height <= h, `"${name}" is not a tappable button on screen: ${JSON.stringify(b)}`);
+  return button;
+}
+
+test('present: a phone upright (390x844, touch) enters presentation with Present and leaves it with Exit; #present=1 too', async (ctx) => {
+  const page = await openPhone(ctx);
+  await (await tappable(page, 'Present')).tap();
+  await frames2(page);
+  assert.equal((await state(page)).presentation, true, 'Present turns it on');
+  await shot(ctx, page, 'phone-390x844-on');
+  await (await tappable(page, 'Exit presentation')).tap();
+  await frames2(page);
+  assert.equal((await state(page)).presentation, false, 'Exit leaves');
+
+  await page.goto('about:blank'); // a new document, not a hash change
+  await page.goto(`${ctx.baseUrl}#present=1`, { waitUntil: 'domcontentloaded', timeout: 60_000 });
+  await waitReady(page);
+  await frames2(page);
+  assert.equal((await state(page)).presentation, true);
+  await (await tappable(page, 'Exit presentation')).tap();
+  await frames2(page);
+  assert.equal((await state(page)).presentation, false, 'Exit leaves a #present=1 link');
+  // On its side too, and every control of the top bar on screen in presentation.
+  await page.setViewportSize({ width: 844, height: 390 });
+  await page.evaluate(() => window.viewer.setPresentation(true));
+  await frames2(page);
+  await tappable(page, 'Exit presentation');
+  assert.deepEqual(await outside(page), []);
+  await page.setViewportSize({ width: 390, height: 844 });
+  await frames2(page);
+  assert.deepEqual(await outside(page), []);
+  assert.deepEqual(page.problems, []);
+});
+
+test('present: no empty ⋯ menu in presentation on a phone (390x844, 844x390)', async (ctx) => {
+  const page = await openPhone(ctx);
+  for (const viewport of [{ width: 390, height: 844 }, { width: 844, height: 390 }]) {
+    const size = `${viewport.width}x${viewport.height}`;
+    await page.setViewportSize(viewport);
+    await page.evaluate(() => window.viewer.setPresentation(false));
+    await frames2(page);
+    assert.equal(await page.locator('#tool-more').isVisible(), true, `⋯ holds Shape, Trail and Names at ${size}`);
+    await page.evaluate(() => window.viewer.setPresentation(true));
+    await frames2(page);
+    // ⋯ hidden, or a menu of visible controls of a usable size.
+    if (await page.locator('#tool-more').isVisible()) {
+      await page.tap('#tool-more');
+      await frames2(page);
+      const shown = await page.evaluate(() =>
+        [...document.querySelectorAll('#tool-more-menu > *')].filter((e) => {
+          const r = e.getBoundingClientRect();
+          return r.width >= 24 && r.height >= 24;
+        }).length,
+      );
+      await shot(ctx, page, `phone-${size}-on-more`);
+      assert.ok(shown > 0, `⋯ opens an empty menu in presentation at ${size}`);
+    }
+    await shot(ctx, page, `phone-${size}-on`);
+  }
+  assert.deepEqual(page.problems, []);
+});
+
+test('present: the angle-order select of an angles plot grows with the type at 1920x1080', async (ctx) => {
+  const page = await open(ctx, { width: 1920, height: 1080 });
+  const select = () =>
+    page.evaluate(() => {
+      const s = document.querySelector('.plot-card .angle-convention');
+      const title = s.closest('.plot-head').querySelector('.plot-title');
+      return { font: parseFloat(getComputedStyle(s).fontSize), height: s.getBoundingClientRect().height, title: parseFloat(getComputedStyle(title).fontSize) };
+    });
+  const off = await select();
+  await page.evaluate(() => window.viewer.setPresentation(true));
+  await page.selectOption('#present-focus', 'both');
+  await frames2(page);
+  await frames2(page);
+  const on = await select();
+  const grew = on.title / off.title;
+  assert.ok(grew >= 1.3, `the plot's title ${off.title} -> ${on.title} px`);
+  assert.ok(on.font >= off.font * grew * 0.9, `the angle-order select ${off.font} -> ${on.font} px, the title grew ${grew.toFixed(2)}x`);
+  assert.ok(on.height >= off.height * grew * 0.9, `the angle-order select ${off.height} -> ${on.height} px high`);
+  await page.locator('.plot-card:has(.angle-convention) .plot-head').first().screenshot({ path: join(ctx.artifacts, 'present-1920-angle-convention.png') });
+  await shot(ctx, page, '1920-dark-on-both');
+  assert.deepEqual(page.problems, []);
+});
+
 test('present: the help dialog fits (scrolls) at 1280x720; the link notice clears the 3D toolbar', async (ctx) => {
   const page = await open(ctx, { width: 1280, height: 720 });
   await page.click('#help-button');

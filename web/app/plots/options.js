@@ -18,6 +18,9 @@ const ticks = { stroke: () => PLOT.grid, width: 1, size: 4 };
 const style = { scale: 1, focus: null };
 const live = new Map(); // uPlot -> its group's id, while it exists
 
+// The text scale now (1: the page's own size), for what plugins draw on the canvas.
+export const plotTextScale = () => style.scale;
+
 // A plot's height now: the focused plot's own, else the usual height grown with the type.
 export const plotHeight = (id) => (style.focus?.id === id ? style.focus.height : Math.round(PLOT_HEIGHT * Math.min(style.scale, 1.8)));
 const labelSize = (group) => (group.unit ? Math.round(18 * style.scale) : 0);

@@ -1,8 +1,13 @@
 // uPlot plugins: the capture's events as dashed lines, the playhead line, drag-to-select a time
 // range, and the values under the pointer. Each is { hooks } plus what its plot calls on it.
-import { PLOT } from '../theme.js';
+import { PLOT, PLOTS_IMAGE, plotFont } from '../theme.js';
+import { plotTextScale } from './options.js';
 
-// events(): [{ name, time }] of the open capture.
+const EVENT_FONT_PX = 12; // an event's name at the page's usual size
+
+// events(): [{ name, time }] of the open capture. Each name sits just right of its line (left of
+// it near the plot's right edge) on the page's background, so neither its own line nor another
+// event's line or a series runs through it; its size follows the text scale (setPlotStyle).
 export function eventsPlugin(events) {
   function draw(u) {
     const list = events();
@@ -10,24 +15,36 @@ export function eventsPlugin(events) {
     const { ctx } = u;
     const { top, height, left, width } = u.bbox;
     const px = devicePixelRatio;
+    const size = EVENT_FONT_PX * plotTextScale() * px;
+    const pad = Math.round(size / 4);
+    const shown = list.map((ev) => [ev, Math.round(u.valToPos(ev.time, 'x', true))]).filter(([, x]) => x >= left && x <= left + width);
     ctx.save();
     ctx.beginPath();
     ctx.rect(left, top, width, height);
     ctx.clip();
     ctx.strokeStyle = PLOT.eventStroke;
-    ctx.fillStyle = PLOT.eventFill;
     ctx.lineWidth = Math.max(1, px);
     ctx.setLineDash([4 * px, 4 * px]);
-    ctx.font = `${12 * px}px system-ui, sans-serif`;
-    ctx.textBaseline = 'top';
-    for (const ev of list) {
-      const x = Math.round(u.valToPos(ev.time, 'x', true));
-      if (x < left || x > left + width) continue;
+    for (const [, x] of shown) {
       ctx.beginPath();
       ctx.moveTo(x, top);
       ctx.lineTo(x, top + height);
       ctx.stroke();
-      ctx.fillText(String(ev.name), x + 4 * px, top + 3 * px);
+    }
+    ctx.font = plotFont(size);
+    ctx.textBaseline = 'top';
+    ctx.textAlign = 'left'; // uPlot leaves the y axis' alignment on the context
+    for (const [ev, x] of shown) {
+      const text = String(ev.name);
+      const w = ctx.measureText(text).width;
+      const gap = Math.max(2, px) + pad; // clear of the line's width
+      const at = x + gap + w + pad <= left + width ? x + gap : x - gap - w;
+      ctx.globalAlpha = 0.85; // a series under the name still shows faintly
+      ctx.fillStyle = PLOTS_IMAGE.background;
+      ctx.fillRect(at - pad, top, w + 2 * pad, size + 2 * pad);
+      ctx.globalAlpha = 1;
+      ctx.fillStyle = PLOT.eventFill;
+      ctx.fillText(text, at, top + pad);
     }
     ctx.restore();
   }

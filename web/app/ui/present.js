@@ -90,6 +90,7 @@ export function createPresentation({ button, themeButton, focus, plotsPanel, onC
     document.body.classList.toggle('presenting', on);
     button.setAttribute('aria-pressed', String(on));
     button.title = on ? 'Leave presentation (Esc or P)' : 'Presentation mode: large type, fullscreen (P)';
+    button.setAttribute('aria-label', on ? 'Exit presentation' : 'Present'); // the name where the label hides
     const label = button.querySelector('.label');
     if (label) label.textContent = on ? 'Exit' : 'Present';
     if (on && fullscreen && document.fullscreenEnabled && !document.fullscreenElement) {
