@@ -471,3 +471,93 @@ test('scene: once the page is idle after the demo, the first open of markers, a 
   }
   assert.deepEqual(page.problems, []);
 });
+
+const DYNAMIC = 'tests/data/samples/qtm-3d-2016-dynamic.tsv'; // 53 markers, 229 frames at 100 Hz
+
+// Item ids by name ({ SJN: 'm3', ... }) of the open file.
+const idsByName = (page) => page.evaluate(() => Object.fromEntries(window.viewer.summary().items.map((it, j) => [it.name, `m${j}`])));
+
+// The 3D canvas's colour at each client point ({ x, y }), from a screenshot the page decodes: [[r, g, b], ...].
+async function canvasColours(page, points) {
+  const b64 = await canvasPixels(page);
+  const box = await page.locator('.scene-canvas').boundingBox();
+  return page.evaluate(
+    async ({ b64, pts }) => {
+      const img = new Image(); // an img, not fetch(): the page's CSP allows data: images only
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = new OffscreenCanvas(img.width, img.height);
+      const g = c.getContext('2d');
+      g.drawImage(img, 0, 0);
+      return pts.map((p) => Array.from(g.getImageData(Math.round(p.x), Math.round(p.y), 1, 1).data.slice(0, 3)));
+    },
+    { b64, pts: points.map((p) => ({ x: p.x - box.x, y: p.y - box.y })) },
+  );
+}
+
+test("scene: a marker's swatch in its plot and in Channels is the colour the 3D view draws it in (qtm-3d-2016-dynamic)", async (ctx) => {
+  const page = await openPage(ctx);
+  await openFile(page, join(ctx.root, DYNAMIC), 229);
+  await page.evaluate(() => window.viewer.seek(2));
+  await setTrail(page, 0); // nothing drawn over a marker's dot
+  await frames2(page);
+  const drawn = await page.evaluate(() => window.viewer.sceneStats().markers.colors);
+  const swatch = await page.evaluate(() => {
+    const of = (sel, key) => Object.fromEntries([...document.querySelectorAll(sel)].map((e) => [key(e), e.querySelector('.swatch').style.getPropertyValue('--c')]));
+    return { plots: of('.plot-card', (c) => c.dataset.group.split(':')[0]), channels: of('.channel-item', (r) => r.dataset.itemId) };
+  });
+  const ids = await idsByName(page);
+  assert.equal(Object.keys(drawn).length, 53);
+  assert.equal(drawn[ids.L_HEAD], '#4dabf7', 'L_HEAD is the first group colour');
+  assert.notEqual(drawn[ids.R_HEAD], drawn[ids.L_HEAD], 'L_ and R_ groups differ');
+  assert.ok(Object.keys(swatch.plots).length >= 4, `plotted: ${Object.keys(swatch.plots)}`);
+  for (const [id, c] of Object.entries(swatch.plots)) assert.equal(c, drawn[id], `the plot of ${id}: its swatch`);
+  for (const id of Object.keys(drawn)) assert.equal(swatch.channels[id], drawn[id], `the Channels row of ${id}: its swatch`);
+  // What is on the canvas: the centre of each marker whose dot (11 px) no other covers is in its
+  // swatch's colour.
+  const apart = await page.evaluate((all) => {
+    const pts = all.map((id) => [id, window.viewer.screenPoint(id)]).filter(([, p]) => p);
+    return pts.filter(([id, p]) => pts.every(([j, q]) => j === id || Math.hypot(q.x - p.x, q.y - p.y) > 8)).map(([id, p]) => ({ id, p }));
+  }, Object.keys(drawn));
+  assert.ok(apart.length >= 5, `markers apart on screen: ${apart.length}`);
+  const px = await canvasColours(page, apart.map((a) => a.p));
+  const rgb = (hex) => [0, 2, 4].map((k) => parseInt(hex.slice(1 + k, 3 + k), 16));
+  apart.forEach(({ id }, k) => {
+    const want = rgb(swatch.channels[id]);
+    assert.ok(want.every((v, q) => Math.abs(v - px[k][q]) <= 24), `${id}: drawn ${px[k]}, its swatch ${want}`);
+  });
+  await page.screenshot({ path: join(ctx.artifacts, 'scene-marker-swatches.png') });
+  assert.deepEqual(page.problems, []);
+});
+
+test('scene: the click popup stays beside its marker as Follow moves the camera, and Esc closes it (qtm-3d-2016-dynamic, 1280x720)', async (ctx) => {
+  const page = await openPage(ctx);
+  await openFile(page, join(ctx.root, DYNAMIC), 229);
+  await page.evaluate(() => window.viewer.seek(2));
+  await frames2(page);
+  const ids = await idsByName(page);
+  // The popup's top left corner and where SJN is drawn, in client pixels.
+  const at = () =>
+    page.evaluate((id) => {
+      const box = document.querySelector('.pick-actions');
+      const r = box.getBoundingClientRect();
+      return { hidden: box.hidden, x: r.left, y: r.top, p: window.viewer.screenPoint(id) };
+    }, ids.SJN);
+  const p = await page.evaluate((id) => window.viewer.screenPoint(id), ids.SJN);
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.click(p.x, p.y);
+  await page.waitForSelector('.pick-actions:not([hidden])');
+  assert.equal(await page.textContent('.pick-title'), 'SJN');
+  const before = await at();
+  await page.selectOption('#follow', ids.SGL);
+  await frames2(page);
+  const after = await at();
+  await page.screenshot({ path: join(ctx.artifacts, 'scene-pick-popup-follow.png') });
+  assert.ok(Math.hypot(after.p.x - before.p.x, after.p.y - before.p.y) > 50, `Follow moved SJN on screen: ${JSON.stringify([before.p, after.p])}`);
+  assert.equal(after.hidden, false, 'SJN is still in view: its popup stays open');
+  const off = (s) => [s.x - s.p.x, s.y - s.p.y];
+  assert.ok(off(after).every((v, k) => Math.abs(v - off(before)[k]) < 2), `the popup is at ${off(after)} from SJN, was at ${off(before)}`);
+  await page.keyboard.press('Escape');
+  assert.equal(await page.isHidden('.pick-actions'), true, 'Esc closes the popup');
+  assert.deepEqual(page.problems, []);
+});

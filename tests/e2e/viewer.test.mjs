@@ -422,6 +422,55 @@ test('plots are drawn, follow the playhead and zoom', async (ctx) => {
   noProblems(page);
 });
 
+// The Residual series' colour against its background, in the page and in the plots PNG (decoded
+// by the page): { header, line, png, pngLine }: the contrast of the legend label's colour with the
+// card's background, the plot canvas's pixels in that colour, the contrast with the PNG's
+// background, and the PNG's pixels in that colour.
+function residualContrast(page, png) {
+  return page.evaluate(async (b64) => {
+    const rgb = (css) => css.match(/[\d.]+/g).slice(0, 3).map(Number);
+    const lum = (c) => c.map((v) => v / 255).map((v) => (v <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4)).reduce((s, v, k) => s + v * [0.2126, 0.7152, 0.0722][k], 0);
+    const contrast = (a, b) => (Math.max(lum(a), lum(b)) + 0.05) / (Math.min(lum(a), lum(b)) + 0.05);
+    const inColour = (d, c) => {
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) n += d[i + 3] > 250 && [0, 1, 2].every((k) => Math.abs(d[i + k] - c[k]) <= 8) ? 1 : 0;
+      return n;
+    };
+    const card = document.querySelector('.plot-card[data-group="b0:residual"]');
+    const colour = rgb(getComputedStyle(card.querySelector('.legend-label')).color);
+    let e = card;
+    while (getComputedStyle(e).backgroundColor.replace(/\s/g, '').match(/^(rgba\(.*,0\)|transparent)$/)) e = e.parentElement;
+    const canvas = card.querySelector('.plot-body canvas');
+    const line = inColour(canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data, colour);
+    const img = new Image(); // an img, not fetch(): the page's CSP allows data: images only
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = new OffscreenCanvas(img.width, img.height);
+    const g = c.getContext('2d');
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, img.width, img.height).data;
+    return { header: contrast(colour, rgb(getComputedStyle(e).backgroundColor)), line, png: contrast(colour, [d[0], d[1], d[2]]), pngLine: inColour(d, colour) };
+  }, png);
+}
+
+test('light theme: the Residual series reads at 3:1 or more in its header, its line and the plots PNG (and on dark)', async (ctx) => {
+  const page = await openPage(ctx);
+  for (const [theme, least] of [['light', 3], ['dark', 4.5]]) {
+    await page.evaluate((t) => window.viewer.setTheme(t), theme);
+    await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.evaluate(() => window.viewer.exportAs('plots-png'))]);
+    const png = readFileSync(await dl.path());
+    writeFileSync(join(ctx.artifacts, `residual-plots-${theme}.png`), png);
+    const r = await residualContrast(page, png.toString('base64'));
+    assert.ok(r.header >= least, `${theme}: the Residual label's contrast is ${r.header.toFixed(2)}:1`);
+    assert.ok(r.line > 200, `${theme}: the Residual line is not drawn in the label's colour (${r.line} pixels)`);
+    assert.ok(r.png >= least, `${theme}: the Residual colour's contrast in the plots PNG is ${r.png.toFixed(2)}:1`);
+    assert.ok(r.pngLine > 200, `${theme}: the plots PNG has ${r.pngLine} pixels in the Residual colour`);
+    await shoot(page, ctx, `residual-${theme}-1280x720.png`);
+  }
+  noProblems(page);
+});
+
 test('gaps are drawn as gaps: untracked frames are null in the plot data', async (ctx) => {
   const page = await openPage(ctx);
   const ink = async () =>

@@ -1,16 +1,43 @@
 // The viewer's colours for what is drawn from script (3D view, plot canvases, exported pictures),
 // in a dark and a light theme; the page's own colours are CSS variables (styles/, light.css).
 // SCENE, PLOT and PLOTS_IMAGE are live: setTheme() rewrites them, and themed() materials follow.
+import { Color } from 'three';
+
 export const AXIS = { x: '#ff6b6b', y: '#69db7c', z: '#4dabf7' };
 export const PALETTE = ['#4dabf7', '#ffa94d', '#69db7c', '#f783ac', '#b197fc', '#ffd43b', '#3bc9db', '#ff8787'];
 export const paletteColor = (i) => PALETTE[i % PALETTE.length];
 export const ANGLE_COLORS = ['#ffa94d', '#da77f2', '#3bc9db'];
-export const RESIDUAL_COLOR = '#ffd43b';
-export const MARKER_ITEM_COLOR = '#e9ecef'; // a marker's swatch in the lists
+// One colour for both themes (a plot's series colour is fixed when the plot is made): at least
+// 3.4:1 against the light theme's backgrounds (#fff, #f4f6f9) and 4.9:1 against the dark one's.
+export const RESIDUAL_COLOR = '#b07d00';
 
-// Markers in 3D by their Type column (QTM 2024 exports); without one, the first colour.
-export const MARKER_TYPE_COLORS = { Measured: '#a5d8ff', Mixed: '#ffa94d', Virtual: '#da77f2', 'Gap-filled': '#ffd43b' };
-export const MARKER_DEFAULT_COLOR = '#a5d8ff';
+// A marker name's group: the text before its first separator (L_KNEE -> L), else its leading
+// word (HeadFront -> Head), else the whole name.
+export function groupKey(name) {
+  const s = String(name ?? '');
+  const sep = s.match(/^(.+?)[_\-. :]/);
+  if (sep) return sep[1];
+  const word = s.match(/^([A-Z]*[a-z]+)(?=[A-Z0-9])/);
+  return word ? word[1] : s;
+}
+
+// The colour of each marker, by name group: names sharing a group key share a colour, each group
+// (or lone name) a different one: the palette in turn, then further hues. The 3D view draws a
+// marker in it and the lists and plots show it (its model item's colour). Returns
+// [{ key, color }] per name.
+export function markerGroups(names) {
+  const keys = new Map();
+  return names.map((n) => {
+    const key = groupKey(n);
+    if (!keys.has(key)) {
+      const g = keys.size;
+      const c = new Color(PALETTE[g % PALETTE.length]);
+      if (g >= PALETTE.length) c.offsetHSL((Math.floor(g / PALETTE.length) * 0.382) % 1, 0, -0.08);
+      keys.set(key, `#${c.getHexString()}`);
+    }
+    return { key, color: keys.get(key) };
+  });
+}
 
 const FONT_FAMILY = 'system-ui, -apple-system, "Segoe UI", Roboto, sans-serif';
 

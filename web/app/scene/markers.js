@@ -1,10 +1,13 @@
 // Markers in 3D: one THREE.Points with a position and an RGBA colour per marker, its name, its
 // trail (all markers' trails in one draw call), and a white halo behind the selected and the
-// followed marker. Colour by group (markerGroups); a Type other than Measured draws it faded.
-// An untracked marker is transparent, never at the origin.
+// followed marker. Each is drawn in its item's colour (by name group: theme.js markerGroups, the
+// colour its plots and list row show); a Type other than Measured draws it faded. An untracked
+// marker is transparent, never at the origin.
 import * as THREE from 'three';
-import { PALETTE } from '../theme.js';
+import { groupKey } from '../theme.js';
 import { createTrails } from './trails.js';
+
+export { groupKey, markerGroups } from '../theme.js'; // where tests/web/scene-groups.test.js finds them
 
 // Trail segments of all markers together (plain GL lines), shared out between them: 53 markers
 // keep 150 each (a 3 s trail at 100 Hz: one every other frame), 200 keep 40. A software
@@ -12,32 +15,6 @@ import { createTrails } from './trails.js';
 // 141 and 117 ms at 16000, 107 and 92 at 8000 (about 57 ms without trails).
 const TRAIL_SEGMENTS_ALL_MARKERS = 8000;
 const FADED_ALPHA = 0.55;
-
-// A marker name's group: the text before its first separator (L_KNEE -> L), else its leading
-// word (HeadFront -> Head), else the whole name.
-export function groupKey(name) {
-  const s = String(name ?? '');
-  const sep = s.match(/^(.+?)[_\-. :]/);
-  if (sep) return sep[1];
-  const word = s.match(/^([A-Z]*[a-z]+)(?=[A-Z0-9])/);
-  return word ? word[1] : s;
-}
-
-// Groups of marker names: names sharing a group key share a colour, each group (or lone name) a
-// different one: the palette in turn, then further hues. Returns [{ key, color }] per name.
-export function markerGroups(names) {
-  const keys = new Map();
-  return names.map((n) => {
-    const key = groupKey(n);
-    if (!keys.has(key)) {
-      const g = keys.size;
-      const c = new THREE.Color(PALETTE[g % PALETTE.length]);
-      if (g >= PALETTE.length) c.offsetHSL((Math.floor(g / PALETTE.length) * 0.382) % 1, 0, -0.08);
-      keys.set(key, `#${c.getHexString()}`);
-    }
-    return { key, color: keys.get(key) };
-  });
-}
 
 // items: the model's marker items; pointSize: pixels; dotTexture: the round sprite;
 // trailCapacity: segments per marker at most. About 100 lines: the buffers of points, halos and
@@ -64,8 +41,7 @@ export function createMarkers({ items, capture, root, labels, disposables, point
   points.frustumCulled = haloPoints.frustumCulled = false;
   haloPoints.renderOrder = -1;
   root.add(haloPoints, points);
-  const groups = markerGroups(items.map((it) => it.name));
-  const rgb = groups.map((g) => new THREE.Color(g.color));
+  const rgb = items.map((it) => new THREE.Color(it.color));
   const measured = (capture.typeNames ?? []).indexOf('Measured');
   const trails = createTrails({
     capacity: Math.min(TRAIL_SEGMENTS_ALL_MARKERS, trailCapacity * n),
@@ -142,8 +118,8 @@ export function createMarkers({ items, capture, root, labels, disposables, point
 
   // For tests and the benchmark: each marker's colour and group, the halos and trail segments.
   const describe = () => ({
-    colors: Object.fromEntries(items.map((it, j) => [it.id, groups[j].color])),
-    groups: Object.fromEntries(items.map((it, j) => [it.id, groups[j].key])),
+    colors: Object.fromEntries(items.map((it) => [it.id, it.color])),
+    groups: Object.fromEntries(items.map((it) => [it.id, groupKey(it.name)])),
     halos: haloGeom.drawRange.count,
     trailSegments: trails.count,
     trail: { drawn: trails.drawnCount(), uploaded: trails.uploaded, slots: trails.slots },

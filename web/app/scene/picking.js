@@ -1,6 +1,7 @@
 // Pointing in the 3D view: the nearest drawn body origin or marker within a few pixels of the
 // pointer (on screen, so a far marker is as easy to hit as a near one) gets a tooltip with its name
-// and position; a click or tap on it plots it (store.reveal).
+// and position; a click or tap on it plots it (store.reveal). After each drawing the container gets
+// a SCENE_DRAWN event, for what is kept beside an item as the view moves (ui/pick-actions.js).
 import * as THREE from 'three';
 import { fixed } from '../format.js';
 
@@ -10,6 +11,8 @@ const CLICK_MAX_PX = 5;
 const CLICK_MAX_MS = 600;
 
 const mm = (v) => fixed(v, 1, '', '–');
+
+export const SCENE_DRAWN = 'scene-drawn';
 
 // The tooltip: name (user text: never HTML), position in mm, and a hint where it is not plotted
 // (or, for a compared item with no match, that it has no plot here).
@@ -127,9 +130,11 @@ export function createPicker(container, view, { store, pickables }) {
   });
 
   return {
-    // After each drawing: the item under a still pointer moves with the playhead.
+    // After each drawing: the item under a still pointer moves with the playhead, and what is
+    // beside an item follows it (screenPoint).
     refresh() {
       if (pointer) showTip();
+      container.dispatchEvent(new Event(SCENE_DRAWN));
     },
     clear() {
       hovered = null;

@@ -2,7 +2,7 @@
 // files, one item per body, marker and channel (id, file, display label, colour, tracking
 // statistics) and its plot groups (series of values to plot).
 import { indexAtTime } from './playhead.js';
-import { ANGLE_COLORS, AXIS, MARKER_ITEM_COLOR, RESIDUAL_COLOR, paletteColor } from '../theme.js';
+import { ANGLE_COLORS, AXIS, RESIDUAL_COLOR, markerGroups, paletteColor } from '../theme.js';
 import { kindItems } from './model-kinds.js';
 
 function countTracked(tracked) {
@@ -93,10 +93,11 @@ function bodyItem(b, i, label, frames) {
   });
 }
 
-function markerItem(m, i, label, frames) {
+// color: its name group's (theme.js markerGroups), as the 3D view draws it.
+function markerItem(m, i, label, frames, color) {
   const id = `m${i}`;
   return item({
-    id, type: 'marker', index: i, name: m.name, label: label(m.name, `Marker ${i + 1}`), color: MARKER_ITEM_COLOR,
+    id, type: 'marker', index: i, name: m.name, label: label(m.name, `Marker ${i + 1}`), color,
     tracked: countTracked(m.tracked), frames, groups: [positionGroup(id, m)],
   });
 }
@@ -130,10 +131,12 @@ export function baseFile(captures) {
 function fileItems(capture, label) {
   const frames = capture.time.length;
   const kinds = kindItems(capture, { fileIndex: 0, item, label }); // segments and force plates
+  const markers = capture.markers ?? [];
+  const markerColors = markerGroups(markers.map((m) => m.name));
   const items = [
     ...(capture.bodies ?? []).map((b, i) => bodyItem(b, i, label, frames)),
     ...kinds.items,
-    ...(capture.markers ?? []).map((m, i) => markerItem(m, i, label, frames)),
+    ...markers.map((m, i) => markerItem(m, i, label, frames, markerColors[i].color)),
     ...(capture.channels ?? []).flatMap((c, i) => (kinds.covered.has(i) ? [] : [channelItem(c, i, label, frames)])),
   ];
   // A body or marker never tracked goes last (its plots would be empty); `never` marks it.

@@ -1,9 +1,12 @@
 // Adding from the 3D view: after a click on a body or marker (store.settings.selected, set by
 // scene/picking.js) a small popup beside it offers the distance to the item picked before it
 // (distance:P:Q through the deriver, as the Add form does) and, for a body, "Use as reference
-// frame" (or back to the lab). Names are file text: set as textContent only.
+// frame" (or back to the lab). It stays beside its item as the view moves (follow, orbit, play)
+// and closes when the item leaves the view; Esc or its × closes it. Names are file text: set as
+// textContent only.
 import { el } from '../dom.js';
 import '../styles/reference.css';
+import { SCENE_DRAWN } from '../scene/picking.js';
 import { isFrameItem } from '../state/model.js';
 
 const POINT_TYPES = ['body', 'segment', 'marker'];
@@ -23,9 +26,27 @@ export function createPickActions(container, { store, scene, deriver }) {
   box.append(title, close, actions);
   container.appendChild(box);
   let last = null; // the item picked last (model item), for a distance to the next one
+  let anchor = null; // the id of the item the popup is beside while it shows
 
-  const hide = () => (box.hidden = true);
+  const hide = () => {
+    box.hidden = true;
+    anchor = null;
+  };
   close.addEventListener('click', hide);
+  // On the window while capturing, as ui/keyboard.js listens (it stops Esc from going further).
+  window.addEventListener('keydown', (e) => e.key === 'Escape' && !box.hidden && hide(), true);
+
+  // Beside item `anchor` where it is drawn now, inside the view; closed when it is not in view.
+  function place() {
+    const p = scene.screenPoint(anchor);
+    const r = container.getBoundingClientRect();
+    if (!p || p.x < r.left || p.x > r.right || p.y < r.top || p.y > r.bottom) return hide();
+    const x = p.x - r.left + 14;
+    const y = p.y - r.top + 16;
+    box.style.left = `${Math.max(4, Math.min(x, r.width - box.offsetWidth - 4))}px`;
+    box.style.top = `${Math.max(4, Math.min(y, r.height - box.offsetHeight - 4))}px`;
+  }
+  container.addEventListener(SCENE_DRAWN, () => anchor && place());
 
   function button(text, run) {
     const b = el('button', 'btn small', text);
@@ -54,13 +75,9 @@ export function createPickActions(container, { store, scene, deriver }) {
       b.dataset.action = 'reference';
     }
     if (!actions.children.length) actions.append(el('span', 'pick-hint', 'Click another body or marker for their distance.'));
-    const p = scene.screenPoint(item.id);
-    const r = container.getBoundingClientRect();
     box.hidden = false;
-    const x = p ? p.x - r.left + 14 : 12;
-    const y = p ? p.y - r.top + 16 : 12;
-    box.style.left = `${Math.max(4, Math.min(x, r.width - box.offsetWidth - 4))}px`;
-    box.style.top = `${Math.max(4, Math.min(y, r.height - box.offsetHeight - 4))}px`;
+    anchor = item.id;
+    place();
   }
 
   store.on('capture', () => {
