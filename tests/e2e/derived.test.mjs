@@ -150,6 +150,41 @@ async function addWithForm(page, kind, items, { seq, cutoff, frame } = {}) {
   return spec;
 }
 
+test('derived: the Add form says a failure beside itself, not in a notice over it, until the form changes; the same item twice cannot be added', async (ctx) => {
+  const { page } = await open(ctx);
+  const noticeShown = () => page.evaluate(() => !document.querySelector('#notice').hidden);
+  await page.click('#tab-channels');
+  await page.click('.derive-summary');
+  // A cutoff above Nyquist (150 Hz here): the C++ sentence under the form; the notice, which
+  // floated over the form's selects, stays hidden.
+  await page.selectOption('.derive-form select >> nth=0', 'speed');
+  await page.fill('.derive-field input[type=number]', '200');
+  await page.click('.derive-actions button[type=submit]');
+  await page.waitForSelector('.derive-error:not([hidden])');
+  assert.match(await page.textContent('.derive-error'), /asks for a 200 Hz low-pass, but the cutoff must be below half the sampling rate \(150 Hz\)/);
+  assert.equal(await noticeShown(), false);
+  // Changing the form clears it; a good cutoff adds.
+  await page.fill('.derive-field input[type=number]', '10');
+  assert.equal(await page.isHidden('.derive-error'), true);
+  const spec = await page.textContent('.derive-spec');
+  assert.match(spec, /^speed:.*:10$/);
+  await page.click('.derive-actions button[type=submit]');
+  await page.waitForFunction((s) => window.viewer.state().derived.includes(s), spec);
+  assert.equal(await page.isHidden('.derive-error'), true);
+  // One item as P and Q: no SPEC, Add disabled, and why (the Add showed the Plots tab).
+  await page.click('#tab-channels');
+  await page.selectOption('.derive-form select >> nth=0', 'distance');
+  const fields = page.locator('.derive-field:not([hidden]) select');
+  await fields.nth(1).selectOption({ label: 'gimbal' });
+  await fields.nth(2).selectOption({ label: 'gimbal' });
+  assert.equal(await page.isDisabled('.derive-actions button[type=submit]'), true);
+  assert.equal(await page.textContent('.derive-spec'), 'Choose two different items.');
+  await fields.nth(2).selectOption({ label: 'aircraft' });
+  assert.equal(await page.textContent('.derive-spec'), 'distance:gimbal:aircraft');
+  await page.screenshot({ path: join(ctx.artifacts, 'derived-form-1280x800.png') });
+  assert.deepEqual(page.problems, []);
+});
+
 test('derived: the Add form builds relative, speed, angular velocity and angle3 SPECs from the file\'s names; the plots equal `sixdof derive`', async (ctx) => {
   const { page } = await open(ctx);
   const specs = [];
@@ -300,6 +335,30 @@ function statsOfText(texts, times, begin, end) {
   for (let i = begin; i < end; i++) if (texts[i] !== '') ss += (Number(texts[i]) - mean) ** 2;
   return { count: n, min, max, mean, sd: Math.sqrt(ss / (n - 1)), rms: Math.sqrt(sum2 / n), timeOfMin: tMin, timeOfMax: tMax };
 }
+
+test('derived: with more plots shown than Info lists statistics of, the derived series come first and a note says how many', async (ctx) => {
+  // 53 markers, every plot shown: 53 groups and the derived one; Info lists 24. The derived
+  // series (added last) was the one dropped, and nothing said so.
+  const { page } = await open(ctx);
+  await page.setInputFiles('#file-input', join(ctx.root, 'tests/data/samples/qtm-3d-2016-dynamic.tsv'));
+  await waitState(page, 'ready');
+  const groups = await page.evaluate(() => {
+    let n = 0;
+    for (const [label, quantities] of Object.entries(window.viewer.state().visible)) {
+      for (const q of Object.keys(quantities)) n += window.viewer.setVisible(label, q, true) ? 1 : 0;
+    }
+    return n;
+  });
+  assert.ok(groups > 24, `${groups} plot groups`);
+  const { label } = await derive(page, 'speed:L_HEAD');
+  await page.click('#tab-info');
+  await page.waitForFunction(() => document.querySelector('.info-stats-cut'), null, { timeout: 30_000 });
+  const titles = await page.$$eval('[data-testid="info-stats"] .info-stats-title', (ts) => ts.map((t) => t.textContent));
+  assert.equal(titles.length, 24);
+  assert.equal(titles[0], label);
+  assert.equal(await page.textContent('.info-stats-cut'), `The first 24 of the ${groups + 1} plots shown (derived series first); hide some in Channels to see the others here.`);
+  assert.deepEqual(page.problems, []);
+});
 
 test('derived: statistics in the Info tab and viewer.stats over the selected range equal the arithmetic of `sixdof derive`', async (ctx) => {
   const { page } = await open(ctx);

@@ -85,14 +85,15 @@ export function derivedGroup(result, index) {
   };
 }
 
-// add(spec, { reveal }) resolves to the deriveSeries result once it is in the store (and its plot
-// brought into sight unless reveal is false), or rejects with the error, whose sentence the
-// notice shows; the capture stays open either way. Calls are answered in the order made.
+// add(spec, { reveal, notify }) resolves to the deriveSeries result once it is in the store (and
+// its plot brought into sight unless reveal is false), or rejects with the error, whose sentence
+// the notice shows unless notify is false (the Add form says it beside itself); the capture stays
+// open either way. Calls are answered in the order made.
 export function createDeriver({ store, notice }) {
   let chain = Promise.resolve();
   const queued = []; // SPECs asked for and not answered yet, in order
 
-  function add(spec, { reveal = true } = {}) {
+  function add(spec, { reveal = true, notify = true } = {}) {
     const model = store.model;
     spec = String(spec ?? '');
     if (!model) return Promise.reject(new Error('Open a capture before adding a derived series.'));
@@ -119,7 +120,7 @@ export function createDeriver({ store, notice }) {
         },
         (err) => {
           settle();
-          if (store.model === model) notice.show(`Could not add “${spec}”`, err?.message ?? String(err), 'error');
+          if (store.model === model && notify) notice.show(`Could not add “${spec}”`, err?.message ?? String(err), 'error');
           throw err;
         },
       );

@@ -90,7 +90,12 @@ export function createDeriveForm({ store, deriver }) {
   add.type = 'submit';
   const row = el('div', 'derive-actions');
   row.append(spec, add);
-  form.append(kind.label, ...items.map((f) => f.label), seq.label, cutoff.label, frame.label, method.label, maxGap.label, row);
+  // Why the last Add failed (the deriver's sentence), here by the form rather than in the notice,
+  // which would float over it; cleared when the form changes or an Add succeeds.
+  const failure = el('p', 'derive-error');
+  failure.setAttribute('role', 'alert');
+  failure.hidden = true;
+  form.append(kind.label, ...items.map((f) => f.label), seq.label, cutoff.label, frame.label, method.label, maxGap.label, row, failure);
   root.append(summary, form);
 
   let usable = [];
@@ -125,15 +130,29 @@ export function createDeriveForm({ store, deriver }) {
     cutoff.label.hidden = !k.cutoff;
     frame.label.hidden = !k.frame;
     method.label.hidden = maxGap.label.hidden = !k.fill;
-    add.disabled = chosen().some((n) => !n);
-    spec.textContent = add.disabled ? '' : specNow();
+    // A distance, angle or relative pose of one item with itself is 0, undefined or the identity.
+    const ids = k.items.map((_, i) => items[i].control.value);
+    const repeated = new Set(ids).size < ids.length;
+    add.disabled = chosen().some((n) => !n) || repeated;
+    spec.textContent = repeated ? `Choose ${ids.length === 2 ? 'two' : 'three'} different items.` : add.disabled ? '' : specNow();
+    spec.classList.toggle('derive-hint', repeated);
   }
 
-  form.addEventListener('input', update);
-  form.addEventListener('change', update);
+  const changed = () => {
+    failure.hidden = true;
+    update();
+  };
+  form.addEventListener('input', changed);
+  form.addEventListener('change', changed);
   form.addEventListener('submit', (e) => {
     e.preventDefault();
-    if (!add.disabled) deriver.add(specNow()).catch(() => null); // the notice shows a failure
+    if (add.disabled) return;
+    failure.hidden = true;
+    deriver.add(specNow(), { notify: false }).catch((err) => {
+      failure.textContent = err?.message ?? String(err);
+      failure.hidden = false;
+      failure.scrollIntoView({ block: 'nearest' }); // on a phone the form ends below the fold
+    });
   });
 
   store.on('capture', (m) => {

@@ -6,7 +6,7 @@ import { el } from '../dom.js';
 import { fixed, reading } from '../format.js';
 import { derivedGroup } from '../state/derived.js';
 
-const MAX_GROUPS = 24; // the plots shown are few; a cap keeps a range drag cheap all the same
+const MAX_GROUPS = 24; // a range drag stays cheap with every plot shown; past it a note says so
 
 // Frames [begin, end) of `time` (increasing) within [t0, t1]; the whole base for null.
 export function rangeFrames(time, range) {
@@ -28,11 +28,12 @@ export function rangeFrames(time, range) {
   return [begin, Math.max(begin, end)];
 }
 
-// The plot groups shown: the file's visible ones, then the derived series (as plots/index.js).
+// The plot groups shown: the derived series (what the user added, listed first so that a cap
+// never drops them), then the file's visible ones.
 function shownGroups(store) {
   const m = store.model;
   if (!m) return [];
-  return [...m.groups.filter((g) => store.isVisible(g.id)), ...store.derived.map(derivedGroup)];
+  return [...store.derived.map(derivedGroup), ...m.groups.filter((g) => store.isVisible(g.id))];
 }
 
 // A group by a derived SPEC, a group id, or an item's label (with a quantity where it has several).
@@ -111,7 +112,8 @@ export function createInfoStats({ store, playhead }) {
   async function refresh() {
     const mine = ++generation;
     const m = store.model;
-    const groups = shownGroups(store).slice(0, MAX_GROUPS);
+    const shown = shownGroups(store);
+    const groups = shown.slice(0, MAX_GROUPS);
     const range = playhead.range;
     let results;
     try {
@@ -124,6 +126,10 @@ export function createInfoStats({ store, playhead }) {
     const children = [el('h3', null, `Statistics (${where})`)];
     if (results instanceof Error) children.push(el('p', 'info-note', `Statistics could not be computed: ${results.message}`));
     else if (!results.length) children.push(el('p', 'info-note', 'No plot is shown: show one or add a derived series.'));
+    else if (shown.length > groups.length) {
+      const more = `The first ${groups.length} of the ${shown.length} plots shown (derived series first); hide some in Channels to see the others here.`;
+      children.push(el('p', 'info-note info-stats-cut', more));
+    }
     for (const r of results instanceof Error ? [] : results) {
       const unit = r.unit ? ` (${r.unit})` : '';
       const title = el('h4', 'info-stats-title', `${r.title}${unit}`);
