@@ -106,6 +106,9 @@ export function plotOptions({ group, width, range, plugins }) {
         labelSize: labelSize(group),
         labelGap: 0,
         size: () => Math.round(Y_AXIS_PX * Math.max(1, style.scale * 0.9)),
+        // At least a quarter of the plot's height between ticks (uPlot's 30 px else): a short plot
+        // of -4..4 deg got a tick every 5, its one label "0".
+        space: (u, i, min, max, dim) => Math.max(16, Math.min(30, dim / 4)),
         values: (u, splits) => splits.map((v) => tick(v)),
         gap: 4,
         grid: gridLines,
