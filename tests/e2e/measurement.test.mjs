@@ -325,6 +325,33 @@ test("measurement: a body of the 6D file (not the time base) switches its angles
   assert.deepEqual(page.problems, []);
 });
 
+test("measurement: a skeleton segment's angles card switches convention (its own: XYZ from the quaternions) to `sixdof derive`'s, and back", async (ctx) => {
+  const page = await openPage(ctx);
+  await drop(page, ctx, SET);
+  // The skeleton is file 2; its first segment, Hips, is 'f2.s0'. Only 6D bodies had the select.
+  await page.evaluate(() => window.viewer.setVisible('Hips', 'angles', true));
+  const card = '.plot-card[data-group="f2.s0:angles"]';
+  await page.waitForSelector(`${card} select.angle-convention`);
+  assert.equal(await page.$eval(`${card} select.angle-convention`, (s) => s.selectedOptions[0].textContent), 'XYZ, from the quaternions');
+  await page.selectOption(`${card} select.angle-convention`, 'ZYX');
+  const spec = 'angles:Hips:ZYX';
+  await page.waitForFunction(([s, c]) => window.viewer.state().derived.includes(s) && !document.querySelector(c), [spec, card]);
+  const r = await page.evaluate(async (s) => {
+    const x = await window.viewer.derive(s);
+    return { columns: x.columns, values: x.values.map((a) => Array.from(a, (v) => (Number.isNaN(v) ? null : v))) };
+  }, spec);
+  const cli = cliColumns(ctx, 'walk_01_s_Walker.tsv', spec);
+  assert.equal(r.columns.length, 3);
+  r.columns.forEach((c, k) => cli[c].forEach((want, i) => {
+    if (Number.isNaN(want)) assert.equal(r.values[k][i], null, `${c} frame ${i}`);
+    else assert.ok(Math.abs(r.values[k][i] - want) < 1e-9, `${c} frame ${i}: ${r.values[k][i]} vs ${want}`);
+  }));
+  const derivedCard = `.plot-card[data-group="derived:${spec}"]`;
+  await page.selectOption(`${derivedCard} select.angle-convention`, '');
+  await page.waitForFunction(([s, c]) => !window.viewer.state().derived.includes(s) && !!document.querySelector(c), [spec, card]);
+  assert.deepEqual(page.problems, []);
+});
+
 test('measurement: a derived series of a segment runs on the skeleton file; statistics of the 500 Hz analog file use its own time', async (ctx) => {
   const page = await openPage(ctx);
   await drop(page, ctx, SET);

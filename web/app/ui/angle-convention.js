@@ -1,9 +1,11 @@
 // A body's angle plot in another Euler/Cardan convention: a select in the header of the file's
 // angles card and of each derived "angles:BODY:SEQ" card. Another sequence shows the derived
 // series angles:BODY:SEQ (the C++ analysis) in place of the file's plot; "the file's own" shows
-// the file's columns again. The file's own sequence (convention detection) is marked as such.
+// the file's columns again. The file's own sequence (convention detection) is marked as such. A
+// skeleton segment's card too: its own angles are the viewer's XYZ from the file's quaternions.
 import { deriveSeries } from '../../lib/index.js';
 import { el } from '../dom.js';
+import { isFrameItem } from '../state/model.js';
 import { SEQUENCES } from './derive-form.js';
 
 // The sequence deriveSeries names as the file's own in its label ("gimbal angles, XYZ (the
@@ -13,11 +15,11 @@ export function ownSequence(label) {
   return m ? m[1] : '';
 }
 
-// The body a card shows: { item, seq } (item: the model's body item, of any file of a measurement)
-// for a body's angles group of its file (seq '') or a derived "angles:NAME:SEQ" (the body of the
+// The body a card shows: { item, seq } (item: the model's body or segment item, of any file of a
+// measurement) for its angles group (seq '') or a derived "angles:NAME:SEQ" (the body of the
 // file its result came from); null for any other group.
 function cardBody(group, model) {
-  if (group.quantity === 'angles') return group.item?.type === 'body' ? { item: group.item, seq: '' } : null;
+  if (group.quantity === 'angles') return group.item && isFrameItem(group.item) ? { item: group.item, seq: '' } : null;
   const spec = group.spec ?? '';
   if (!spec.startsWith('angles:')) return null;
   const k = spec.lastIndexOf(':');
@@ -25,7 +27,7 @@ function cardBody(group, model) {
   if (k <= 'angles'.length || !SEQUENCES.includes(seq)) return null;
   const file = group.item?.file ?? model.base;
   const name = spec.slice('angles:'.length, k);
-  const item = model.items.find((it) => it.type === 'body' && it.file === file && it.name === name);
+  const item = model.items.find((it) => isFrameItem(it) && it.file === file && it.name === name);
   return item ? { item, seq } : null;
 }
 
@@ -63,7 +65,8 @@ export function createAngleConvention({ store, deriver }) {
     const select = el('select', 'angle-convention');
     select.title = 'Euler/Cardan sequence of this plot';
     select.setAttribute('aria-label', `Angle convention of ${at.item.name}`);
-    const fileOption = el('option', null, 'as in the file');
+    const segment = at.item.type === 'segment';
+    const fileOption = el('option', null, segment ? 'XYZ, from the quaternions' : 'as in the file');
     fileOption.value = '';
     select.append(fileOption, ...SEQUENCES.map((s) => {
       const o = el('option', null, s);
@@ -71,12 +74,14 @@ export function createAngleConvention({ store, deriver }) {
       return o;
     }));
     select.value = at.seq;
-    ownOf(at.item).then((seq) => {
-      if (!seq) return;
-      fileOption.textContent = `as in the file (${seq})`;
-      const o = [...select.options].find((x) => x.value === seq);
-      if (o) o.textContent = `${seq} (the file's own)`;
-    });
+    if (!segment) {
+      ownOf(at.item).then((seq) => {
+        if (!seq) return;
+        fileOption.textContent = `as in the file (${seq})`;
+        const o = [...select.options].find((x) => x.value === seq);
+        if (o) o.textContent = `${seq} (the file's own)`;
+      });
+    }
     select.addEventListener('change', () => {
       const seq = select.value;
       select.disabled = true;
