@@ -486,7 +486,8 @@ test('gaps are drawn as gaps: untracked frames are null in the plot data', async
         const x = Math.round((over.left - cr.left + (t / 15.99667) * over.width) * k);
         const d = g.getImageData(x, Math.round((over.top - cr.top) * k), 1, Math.round(over.height * k)).data;
         let n = 0;
-        for (let i = 0; i < d.length; i += 4) if (d[i] > 200 && d[i + 1] > 150 && d[i + 2] < 120) n++; // yellow series
+        // The residual's colour (#b07d00, theme.js RESIDUAL_COLOR), anti-aliased.
+        for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 176) <= 30 && Math.abs(d[i + 1] - 125) <= 30 && d[i + 2] <= 50) n++;
         return n;
       };
       return { gap: col(11.45), before: col(10.0) };
