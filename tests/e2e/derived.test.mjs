@@ -53,12 +53,19 @@ const derive = (page, spec) =>
     return { spec: r.spec, label: r.label, columns: r.columns, values: r.values.map((a) => Array.from(a, (v) => (Number.isNaN(v) ? null : v))) };
   }, spec);
 
-// The values of the plot card of `spec`, as its plot holds them (null for NaN).
+// The plot cards of `spec` (a relative pose has two: its position's, then its angles', id
+// '…#angles'): the first card's title, every card's own, and the legends in order.
+const cardsOf = (spec) => `.plot-card[data-group="derived:${spec}"], .plot-card[data-group="derived:${spec}#angles"]`;
 const plotted = (page, spec) =>
-  page.evaluate((s) => {
-    const d = window.viewer.state().derived.includes(s) && document.querySelector(`.plot-card[data-group="derived:${CSS.escape(s)}"]`);
-    return d ? { title: d.querySelector('.plot-item').textContent, legend: [...d.querySelectorAll('.legend-label')].map((e) => e.textContent) } : null;
-  }, spec);
+  page.evaluate(([s, sel]) => {
+    const cards = window.viewer.state().derived.includes(s) ? [...document.querySelectorAll(sel)] : [];
+    if (!cards.length) return null;
+    return {
+      title: cards[0].querySelector('.plot-item').textContent,
+      titles: cards.map((c) => c.querySelector('.plot-title').textContent),
+      legend: cards.flatMap((c) => [...c.querySelectorAll('.legend-label')].map((e) => e.textContent)),
+    };
+  }, [spec, cardsOf(spec)]);
 
 // One column against the CLI's text: empty where NaN, else equal to within 1e-9 (relative).
 function assertSameColumn(values, texts, name) {
@@ -105,20 +112,28 @@ test('derived: velocity, relative pose and distance through window.viewer.derive
   for (const r of results) assertSameAsCli(r, cli);
   const s = await state(page);
   assert.deepEqual(s.derived, API_SPECS);
-  assert.equal(s.plots, plots0 + 3);
+  assert.equal(s.plots, plots0 + 4); // the relative pose: its position's plot and its angles'
   assert.equal(s.error, '');
   for (const r of results) {
     const card = await plotted(page, r.spec);
     assert.ok(card, `no plot card for ${r.spec}`);
-    assert.equal(card.title, r.label);
     assert.equal(card.legend.length, r.columns.length);
+    if (r.spec.startsWith('relative:')) {
+      // mm and degrees on axes of their own: 20 degrees were a flat line beside 400 mm.
+      assert.equal(r.label, 'aircraft in gimbal, XYZ: position mm, angles deg');
+      assert.equal(card.title, 'aircraft in gimbal, XYZ');
+      assert.deepEqual(card.titles, ['Position (mm)', 'Angles (deg)']);
+    } else {
+      assert.equal(card.title, r.label);
+      assert.deepEqual(card.titles, ['']);
+    }
   }
   // The legends show the values at the playhead, as every plot does.
   await page.evaluate(() => window.viewer.seek(7.5));
   await page.waitForTimeout(100);
   const { index } = await state(page);
   for (const spec of API_SPECS) {
-    const shown = await page.$$eval(`.plot-card[data-group="derived:${spec}"] .legend-value`, (els) => els.map((e) => e.textContent));
+    const shown = await page.$$eval(cardsOf(spec).replaceAll('"]', '"] .legend-value'), (els) => els.map((e) => e.textContent));
     const r = results.find((x) => x.spec === spec);
     assert.deepEqual(shown, r.columns.map((c) => readingOf(cli.columns[c][index])), `${spec} at frame index ${index}`);
   }
@@ -126,9 +141,13 @@ test('derived: velocity, relative pose and distance through window.viewer.derive
   await page.click('.plot-card[data-group="derived:distance:gimbal:aircraft"] .plot-remove');
   const s2 = await state(page);
   assert.deepEqual(s2.derived, API_SPECS.slice(0, 2));
-  assert.equal(s2.plots, plots0 + 2);
+  assert.equal(s2.plots, plots0 + 3);
   assert.equal(await page.evaluate(() => window.viewer.removeDerived('velocity:aircraft')), true);
   assert.deepEqual((await state(page)).derived, API_SPECS.slice(1, 2));
+  // The relative pose's angles card removes the SPEC: both its cards go.
+  await page.click('.plot-card[data-group="derived:relative:gimbal:aircraft#angles"] .plot-remove');
+  assert.deepEqual((await state(page)).derived, []);
+  assert.equal((await state(page)).plots, plots0);
   assert.deepEqual(page.problems, []);
 });
 
@@ -196,7 +215,7 @@ test('derived: the Add form builds relative, speed, angular velocity and angle3 
   const cli = cliDerive(ctx, DEMO, specs);
   // The plotted series are the store's results: ask derive() for the same SPEC (answered from the store).
   for (const spec of specs) assertSameAsCli(await derive(page, spec), cli);
-  assert.equal((await page.$$('.plot-card[data-group^="derived:"]')).length, 3);
+  assert.equal((await page.$$('.plot-card[data-group^="derived:"]')).length, 4); // the relative pose's two
 
   // Markers: a 3D file's names in the lists (as text), the angle at Q of P-Q-R.
   const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.click('#open-button')]);

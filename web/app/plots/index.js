@@ -7,7 +7,7 @@
 import 'uplot/dist/uPlot.min.css';
 import { el } from '../dom.js';
 import { timeSpan } from '../format.js';
-import { derivedGroup } from '../state/derived.js';
+import { derivedGroups } from '../state/derived.js';
 import { plotsImage } from './image.js';
 import { createPlot } from './plot.js';
 import { createCustomPlot } from './custom-plot.js';
@@ -69,7 +69,7 @@ export function createPlots(container, { store, playhead, angleConvention = null
 
   function sync() {
     if (!model) return;
-    const wanted = [...(custom?.groups() ?? []), ...model.groups.filter((g) => store.isVisible(g.id)), ...store.derived.map(derivedGroup)];
+    const wanted = [...(custom?.groups() ?? []), ...model.groups.filter((g) => store.isVisible(g.id)), ...store.derived.flatMap(derivedGroups)];
     const ids = new Set(wanted.map((g) => g.id));
     for (const [id, plot] of plots) {
       if (!ids.has(id)) {

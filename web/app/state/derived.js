@@ -54,7 +54,7 @@ function seriesColor(kind, k, n, own) {
 // axes line up with the file's plots.
 const UNITS = {
   angles: 'deg',
-  relative: 'mm, deg',
+  relative: 'mm, deg', // derivedGroups plots it as two, 'mm' and 'deg'
   velocity: 'mm/s',
   speed: 'mm/s',
   acceleration: 'mm/s²',
@@ -83,6 +83,18 @@ export function derivedGroup(result, index) {
       color: seriesColor(kind, k, n, own),
     })),
   };
+}
+
+// The plots of result number `index`: derivedGroup's one, but a relative pose as two, its position
+// (mm; id derivedGroupId) and its angles (deg; that id + '#angles'), each on an axis of its own
+// unit: on one axis 20 degrees were a flat line beside 400 mm. Both cards are the one SPEC's (its
+// remove button removes both); viewer.stats and custom plots take derivedGroup's whole.
+export function derivedGroups(result, index) {
+  const whole = derivedGroup(result, index);
+  if (result.spec.split(':')[0] !== 'relative' || whole.series.length !== 6) return [whole];
+  const label = result.label.replace(/: position mm, angles deg$/, ''); // "aircraft in gimbal, XYZ"
+  const part = (suffix, title, unit, series) => ({ ...whole, id: whole.id + suffix, title, unit, item: { ...whole.item, label }, series });
+  return [part('', 'Position', 'mm', whole.series.slice(0, 3)), part('#angles', 'Angles', 'deg', whole.series.slice(3))];
 }
 
 // add(spec, { reveal, notify }) resolves to the deriveSeries result once it is in the store (and

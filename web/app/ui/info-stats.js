@@ -4,7 +4,7 @@
 import { seriesStatistics } from '../../lib/index.js';
 import { el } from '../dom.js';
 import { fixed, reading } from '../format.js';
-import { derivedGroup } from '../state/derived.js';
+import { derivedGroup, derivedGroups } from '../state/derived.js';
 
 const MAX_GROUPS = 24; // a range drag stays cheap with every plot shown; past it a note says so
 
@@ -33,7 +33,7 @@ export function rangeFrames(time, range) {
 function shownGroups(store) {
   const m = store.model;
   if (!m) return [];
-  return [...store.derived.map(derivedGroup), ...m.groups.filter((g) => store.isVisible(g.id))];
+  return [...store.derived.flatMap(derivedGroups), ...m.groups.filter((g) => store.isVisible(g.id))];
 }
 
 // A group by a derived SPEC, a group id, or an item's label (with a quantity where it has several).
@@ -50,10 +50,12 @@ async function groupStats(model, group, range) {
   const time = model.files[group.item?.file ?? model.base]?.time ?? model.capture.time; // the series' own file's
   const [begin, end] = rangeFrames(time, range);
   const stats = await seriesStatistics(group.series.map((s) => s.values), time, { begin, end });
-  const title = group.quantity === 'derived' ? group.item.label : `${group.item.label}, ${group.title || group.quantity}`;
+  // A derived label names its unit, except a relative pose's two plots' (derivedGroups: a title).
+  const named = group.quantity === 'derived' && !group.title;
+  const title = named ? group.item.label : `${group.item.label}, ${group.title || group.quantity}`;
   return {
     title,
-    unit: group.quantity === 'derived' ? '' : group.unit, // a derived label names its unit
+    unit: named ? '' : group.unit,
     range: range ? [...range] : null,
     frames: end - begin,
     series: group.series.map((s, k) => ({ label: s.label, ...stats[k] })),
