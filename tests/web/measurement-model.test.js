@@ -98,6 +98,21 @@ describe('specFile: the file of a measurement a derived SPEC runs on', () => {
     expect(specFile(model, 'velocity:Nobody')).toBe(0);
   });
 
+  it("names, for an unknown item, the file the SPEC ran on and what the measurement's other files hold", async () => {
+    const { deriveSeries } = await import('../../web/lib/index.js');
+    const { inMeasurement } = await import('../../web/app/state/derived.js');
+    const err = await deriveSeries(model.files[0].capture, 'velocity:FP1 Fz').catch((e) => e);
+    expect(err.code).toBe('BAD_SPEC');
+    expect(err.message).toMatch(/neither a body nor a marker of this file; its bodies are none/);
+    const said = inMeasurement(model, 0, err);
+    expect(said.code).toBe('BAD_SPEC');
+    expect(said.message).toMatch(/of this file \(walk_01\.tsv\); its bodies are none/);
+    expect(said.message).toMatch(/ In this measurement, walk_01_6D\.tsv has the bodies 'Pelvis cluster', 'Headband'; walk_01_s_Walker\.tsv has the segments 'Hips', '[^']+', '[^']+', '[^']+', '[^']+', … \(21\)\.$/);
+    // Another error, or a single file: unchanged.
+    const other = new Error('x');
+    expect(inMeasurement(model, 0, other)).toBe(other);
+  });
+
   it('refuses items of two files with a sentence naming them', () => {
     expect(() => specFile(model, 'distance:HeadFront:LeftFoot')).toThrow(/HeadFront \(walk_01\.tsv\), LeftFoot \(walk_01_s_Walker\.tsv\)/);
   });

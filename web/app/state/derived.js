@@ -2,7 +2,7 @@
 // SPEC ("velocity:aircraft:10"), kept in the store and plotted after the file's own groups. Of a
 // measurement, on the file that holds the items the SPEC names (specFile), on that file's time.
 // createDeriver().add(spec) is the one path for window.viewer.derive, the Add form and a link.
-import { deriveSeries } from '../../lib/index.js';
+import { CaptureError, deriveSeries } from '../../lib/index.js';
 import { ANGLE_COLORS, AXIS, paletteColor } from '../theme.js';
 import { filledGroup, isFilledSpec } from './filled.js';
 
@@ -23,6 +23,28 @@ export function specFile(model, spec) {
   if (k !== undefined) return k;
   const where = named.map((p) => `${p} (${model.files[names.findIndex((s) => s.has(p))].name})`).join(', ');
   throw new Error(`The items of “${spec}” are in different files of the measurement: ${where}. A derived series takes its items from one file.`);
+}
+
+// A SPEC of a measurement runs on one file (specFile: the time base where it names no item of
+// any), whose sentence for an unknown name lists that file's items only ("… of this file; its
+// bodies are none and its markers …"): the same error naming the file and what the others hold,
+// a few names each.
+const SHOWN_NAMES = 5;
+export function inMeasurement(model, file, err) {
+  if (model.files.length < 2 || err?.code !== 'BAD_SPEC' || !/ this file/.test(err.message)) return err;
+  const TYPES = { body: 'bodies', segment: 'segments', marker: 'markers' };
+  const held = model.files.filter((f) => f.index !== file).flatMap((f) => {
+    const parts = Object.entries(TYPES).flatMap(([type, word]) => {
+      const names = model.items.filter((it) => it.file === f.index && it.type === type && it.name).map((it) => `'${it.name}'`);
+      if (!names.length) return [];
+      const more = names.length > SHOWN_NAMES ? `, … (${names.length})` : '';
+      return [`the ${word} ${names.slice(0, SHOWN_NAMES).join(', ')}${more}`];
+    });
+    return parts.length ? [`${f.name} has ${parts.join(' and ')}`] : [];
+  });
+  if (!held.length) return err;
+  const name = model.files[file].name;
+  return new CaptureError('BAD_SPEC', `${err.message.replace(/ this file/g, ` this file (${name})`)} In this measurement, ${held.join('; ')}.`, { cause: err });
 }
 
 // The part of a column name after its SPEC ("velocity:aircraft x" -> "x"); a one-column SPEC's
@@ -112,12 +134,13 @@ export function createDeriver({ store, notice }) {
     queued.push(spec);
     const settle = () => queued.splice(queued.indexOf(spec), 1);
     let fresh = false;
+    let file = model.base; // the file the SPEC runs on
     const job = chain
       .then(() => {
         const shown = store.derived.find((d) => d.spec === spec);
         fresh = !shown;
         if (shown) return shown;
-        const file = specFile(model, spec);
+        file = specFile(model, spec);
         // A skeleton's segments are bodies to a SPEC (the C++ makes their rotations).
         return deriveSeries(model.files[file].capture, spec).then((r) => Object.assign(r, { file, color: subjectColor(model, file, spec) }));
       })
@@ -130,7 +153,8 @@ export function createDeriver({ store, notice }) {
           if (reveal) store.reveal(derivedGroupId(result.spec));
           return result;
         },
-        (err) => {
+        (failure) => {
+          const err = inMeasurement(model, file, failure);
           settle();
           if (store.model === model && notify) notice.show(`Could not add “${spec}”`, err?.message ?? String(err), 'error');
           throw err;
