@@ -223,7 +223,7 @@ TEST(AnalysisSpec, GridTimeUnroundsOnlyARoundedGrid) {
     }
     EXPECT_DOUBLE_EQ(out[k] - out[0], static_cast<double>(k) / 120) << k;
   }
-  // Already the grid bit for bit, not this rate, another clock's jitter, no rate: left alone.
+  // Already the grid (to 1e-9 of a period), not this rate, another clock's jitter, no rate: left alone.
   const std::vector<double> grid = {0, 0.01, 0.02, 0.03};
   out.assign(1, -1);
   EXPECT_FALSE(grid_time(grid.data(), grid.size(), 100, &out));

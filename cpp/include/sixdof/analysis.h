@@ -166,7 +166,8 @@ double sampling_rate(const double* time, size_t frames);
 // finite time lies within 1% of a period of t0 + j / fs (t0 the first finite time, j whole:
 // dropped frames skip some j), `out` gets those times and the result is true; else (another
 // clock, a rate that does not fit, fs not positive) false. Also false where the column already
-// is that grid bit for bit (nothing to copy). `out` is left alone when false.
+// is that grid to 1e-9 of a period (computed, not printed: nothing to copy). `out` is left alone
+// when false.
 bool grid_time(const double* time, size_t frames, double fs, std::vector<double>* out);
 
 // Which of Kinematics's velocity, speed and acceleration kinematics() writes (a bit mask).
