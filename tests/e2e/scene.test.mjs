@@ -6,6 +6,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { usePngDecoder } from './png.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -73,19 +74,11 @@ async function canvasPixels(page) {
 
 // The share of pixels that differ (any channel by more than 24) between two screenshots in a
 // square of half-side r around (cx, cy) (decoded by the browser); r null: the whole picture.
-function changed(page, a, b, cx, cy, r) {
+async function changed(page, a, b, cx, cy, r) {
+  await usePngDecoder(page);
   return page.evaluate(
     async ({ a, b, cx, cy, r }) => {
-      const load = async (b64) => {
-        const bmp = new Image(); // an img, not fetch(): the page's CSP allows data: images only
-        bmp.src = `data:image/png;base64,${b64}`;
-        await bmp.decode();
-        const c = new OffscreenCanvas(bmp.width, bmp.height);
-        const g = c.getContext('2d');
-        g.drawImage(bmp, 0, 0);
-        return g.getImageData(0, 0, bmp.width, bmp.height);
-      };
-      const [A, B] = [await load(a), await load(b)];
+      const [A, B] = [await window.decodePng(a), await window.decodePng(b)];
       if (r == null) [cx, cy, r] = [A.width >> 1, A.height >> 1, Math.max(A.width, A.height)];
       let n = 0;
       let diff = 0;
@@ -481,15 +474,12 @@ const idsByName = (page) => page.evaluate(() => Object.fromEntries(window.viewer
 async function canvasColours(page, points) {
   const b64 = await canvasPixels(page);
   const box = await page.locator('.scene-canvas').boundingBox();
+  await usePngDecoder(page);
   return page.evaluate(
     async ({ b64, pts }) => {
-      const img = new Image(); // an img, not fetch(): the page's CSP allows data: images only
-      img.src = `data:image/png;base64,${b64}`;
-      await img.decode();
-      const c = new OffscreenCanvas(img.width, img.height);
-      const g = c.getContext('2d');
-      g.drawImage(img, 0, 0);
-      return pts.map((p) => Array.from(g.getImageData(Math.round(p.x), Math.round(p.y), 1, 1).data.slice(0, 3)));
+      const d = await window.decodePng(b64);
+      const at = (p) => 4 * (Math.round(p.y) * d.width + Math.round(p.x));
+      return pts.map((p) => Array.from(d.data.slice(at(p), at(p) + 3)));
     },
     { b64, pts: points.map((p) => ({ x: p.x - box.x, y: p.y - box.y })) },
   );

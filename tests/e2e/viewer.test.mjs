@@ -10,6 +10,7 @@ import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'no
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterOpen, cancelOnProgress } from './open.mjs';
+import { usePngDecoder } from './png.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -426,7 +427,8 @@ test('plots are drawn, follow the playhead and zoom', async (ctx) => {
 // by the page): { header, line, png, pngLine }: the contrast of the legend label's colour with the
 // card's background, the plot canvas's pixels in that colour, the contrast with the PNG's
 // background, and the PNG's pixels in that colour.
-function residualContrast(page, png) {
+async function residualContrast(page, png) {
+  await usePngDecoder(page);
   return page.evaluate(async (b64) => {
     const rgb = (css) => css.match(/[\d.]+/g).slice(0, 3).map(Number);
     const lum = (c) => c.map((v) => v / 255).map((v) => (v <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4)).reduce((s, v, k) => s + v * [0.2126, 0.7152, 0.0722][k], 0);
@@ -442,13 +444,7 @@ function residualContrast(page, png) {
     while (getComputedStyle(e).backgroundColor.replace(/\s/g, '').match(/^(rgba\(.*,0\)|transparent)$/)) e = e.parentElement;
     const canvas = card.querySelector('.plot-body canvas');
     const line = inColour(canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data, colour);
-    const img = new Image(); // an img, not fetch(): the page's CSP allows data: images only
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = new OffscreenCanvas(img.width, img.height);
-    const g = c.getContext('2d');
-    g.drawImage(img, 0, 0);
-    const d = g.getImageData(0, 0, img.width, img.height).data;
+    const { data: d } = await window.decodePng(b64);
     return { header: contrast(colour, rgb(getComputedStyle(e).backgroundColor)), line, png: contrast(colour, [d[0], d[1], d[2]]), pngLine: inColour(d, colour) };
   }, png);
 }
