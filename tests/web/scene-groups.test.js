@@ -1,7 +1,7 @@
 // Marker colour groups by name (scene/markers.js) and mesh= link entries (scene/mesh.js): plain
 // functions of names, checked against groups written out by hand.
 import { describe, expect, it } from 'vitest';
-import { groupKey, markerGroups } from '../../web/app/scene/markers.js';
+import { groupKey, markerGroups } from '../../web/app/theme.js';
 import { parseMeshLinks } from '../../web/app/scene/mesh.js';
 
 describe('marker groups', () => {

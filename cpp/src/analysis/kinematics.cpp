@@ -97,22 +97,20 @@ bool grid_time(const double* time, size_t frames, double fs, std::vector<double>
   while (first < frames && !std::isfinite(time[first])) ++first;
   if (first == frames) return false;
   const double t0 = time[first];
-  // The largest distance from the grid, in periods, in one pass: j rounded to a whole by adding
-  // and taking away 1.5 * 2^52 (past 2^51 periods d comes out 0 or 1: the grid, or the column as
-  // it is), not by std::nearbyint, a libm call on x86-64 (the pass took 5 ms a million frames,
-  // now 1.4 natively).
+  // j rounded to a whole by adding and taking away 1.5 * 2^52 (past 2^51 periods the distance
+  // comes out 0 or 1: the grid, or the column as it is), not by std::nearbyint, a libm call on
+  // x86-64: the check took 5 ms a million frames with it, 1.4 natively without.
   constexpr double kRound = 6755399441055744.0;
+  const auto whole = [&](double t) { return ((t - t0) * fs + kRound) - kRound; };
+  // The largest distance from the grid, in periods, in one pass.
   double off = 0;
   for (size_t k = first; k < frames; ++k) {
-    const double j = (time[k] - t0) * fs;
-    const double d = std::abs(j - ((j + kRound) - kRound));
+    const double d = std::abs((time[k] - t0) * fs - whole(time[k]));
     off = d > off ? d : off;  // NaN (an untracked time) compares false: skipped
   }
   if (!(off <= 0.01) || off <= 1e-9) return false;
   out->resize(frames);
-  for (size_t k = 0; k < frames; ++k) {
-    (*out)[k] = std::isfinite(time[k]) ? t0 + std::nearbyint((time[k] - t0) * fs) / fs : time[k];
-  }
+  for (size_t k = 0; k < frames; ++k) (*out)[k] = std::isfinite(time[k]) ? t0 + whole(time[k]) / fs : time[k];
   return true;
 }
 

@@ -7,8 +7,6 @@ import * as THREE from 'three';
 import { groupKey } from '../theme.js';
 import { createTrails } from './trails.js';
 
-export { groupKey, markerGroups } from '../theme.js'; // where tests/web/scene-groups.test.js finds them
-
 // Trail segments of all markers together (plain GL lines), shared out between them: 53 markers
 // keep 150 each (a 3 s trail at 100 Hz: one every other frame), 200 keep 40. A software
 // rasteriser pays per line: 200 markers with 10 s trails, GPU-process CPU a frame, two A/B runs,

@@ -91,7 +91,7 @@ export function createDeriveForm({ store, deriver }) {
   const row = el('div', 'derive-actions');
   row.append(spec, add);
   // Why the last Add failed (the deriver's sentence), here by the form rather than in the notice,
-  // which would float over it; cleared when the form changes or an Add succeeds.
+  // which would float over it; cleared when the form changes or the next Add is made.
   const failure = el('p', 'derive-error');
   failure.setAttribute('role', 'alert');
   failure.hidden = true;

@@ -1,7 +1,7 @@
 // The Info tab's Gaps section: each body's, marker's and segment's runs of untracked frames (start
 // time and frame, length in frames and seconds; of a measurement's other file in its own frames),
-// from state/gaps.js. gapsSection(model) -> { title, note,
-// content } for info.js to add, or null when nothing in the capture can have gaps.
+// from state/gaps.js. gapsSection(model) -> { title, note, content } for info.js to add, or null
+// when nothing in the capture can have gaps.
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
 import { itemGaps } from '../state/gaps.js';
