@@ -1,5 +1,6 @@
 // The derive benchmark's body, for Node and the page alike: a synthetic capture, velocity,
-// acceleration and angular velocity of every body through deriveSeries (the C++ analysis in wasm)
+// acceleration and angular velocity of every body through deriveSeries (the C++ analysis in wasm,
+// a SPEC a call and as one list)
 // and the same written straightforwardly in JS, alternating, and the floor (the output arrays
 // allocated and written once). Returns medians in ms; never passes or fails.
 
@@ -123,14 +124,15 @@ const median = (xs) => {
   return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
 };
 
-// Each run: every body's velocity, acceleration and global angular velocity, by each side.
+// Each run: every body's velocity, acceleration and global angular velocity, by each side: the
+// wasm a SPEC a call (as the viewer's Add does) and as one list of the 30 SPECs (a link's).
 // `cpu`, where given, is an async clock of CPU ms (Chromium: the renderer's, from /proc), which a
 // loaded machine disturbs far less than the wall clock.
 export async function runDeriveBench(deriveSeries, capture, runs, now = () => performance.now(), cpu = null) {
   const bodies = capture.bodies;
   const n = capture.time.length;
-  const times = { wasm: [], js: [], floor: [] };
-  const cpus = { wasm: [], js: [], floor: [] };
+  const times = { wasm: [], list: [], js: [], floor: [] };
+  const cpus = { wasm: [], list: [], js: [], floor: [] };
   const specs = bodies.flatMap((b) => [`velocity:${b.name}`, `acceleration:${b.name}`, `angvel:${b.name}`]);
   let check = 0;
   // Every side keeps what it made until it ends, as a caller keeps its results: an array dropped
@@ -139,6 +141,9 @@ export async function runDeriveBench(deriveSeries, capture, runs, now = () => pe
   const sides = {
     async wasm() {
       for (const s of specs) kept.push(await deriveSeries(capture, s));
+    },
+    async list() {
+      kept.push(...(await deriveSeries(capture, specs)));
     },
     async js() {
       for (const b of bodies) {
@@ -159,7 +164,7 @@ export async function runDeriveBench(deriveSeries, capture, runs, now = () => pe
     globalThis.gc?.(); // (--expose-gc) the next side starts with them freed, not with a collection due
   };
   for (let r = 0; r < runs; r++) {
-    for (const side of r % 2 ? ['js', 'wasm', 'floor'] : ['wasm', 'js', 'floor']) {
+    for (const side of r % 2 ? ['js', 'list', 'wasm', 'floor'] : ['wasm', 'list', 'js', 'floor']) {
       const c0 = cpu && (await cpu());
       const t0 = now();
       await sides[side]();
@@ -179,8 +184,10 @@ export async function runDeriveBench(deriveSeries, capture, runs, now = () => pe
       if (Number.isFinite(v[i][k]) && Number.isFinite(jv[i][k])) maxDiff = Math.max(maxDiff, Math.abs(v[i][k] - jv[i][k]));
     }
   }
-  const above = (t) => median(t.wasm.map((w, i) => w - t.floor[i]));
-  const stats = (t) => ({ wasm: median(t.wasm), js: median(t.js), floor: median(t.floor), above: above(t) });
+  const stats = (t) => {
+    const above = (side) => median(side.map((w, i) => w - t.floor[i]));
+    return { wasm: median(t.wasm), list: median(t.list), js: median(t.js), floor: median(t.floor), above: above(t.wasm), listAbove: above(t.list) };
+  };
   return { frames: n, bodies: bodies.length, runs, ...stats(times), cpu: cpu ? stats(cpus) : null, maxDiff, check: Number.isFinite(check) };
 }
 
@@ -189,10 +196,11 @@ export async function runDeriveBench(deriveSeries, capture, runs, now = () => pe
 export function formatDeriveResult(where, r) {
   const ms = (v) => v.toFixed(0).padStart(7);
   const lines = (t, unit) => [
-    `  deriveSeries (C++ in wasm) ${ms(t.wasm)} ms${unit}`,
-    `  plain JS                   ${ms(t.js)} ms${unit}   wasm/JS ${(t.wasm / t.js).toFixed(2)}`,
-    `  floor (outputs written)    ${ms(t.floor)} ms${unit}`,
-    `  wasm above the floor       ${ms(t.above)} ms${unit}`,
+    `  deriveSeries, a SPEC a call ${ms(t.wasm)} ms${unit}`,
+    `  deriveSeries, one list      ${ms(t.list)} ms${unit}`,
+    `  plain JS                    ${ms(t.js)} ms${unit}   wasm/JS ${(t.wasm / t.js).toFixed(2)}, list/JS ${(t.list / t.js).toFixed(2)}`,
+    `  floor (outputs written)     ${ms(t.floor)} ms${unit}`,
+    `  above the floor: a SPEC a call ${ms(t.above)} ms${unit}, one list ${ms(t.listAbove)} ms${unit}`,
   ];
   return [
     `${where}: velocity, acceleration, angular velocity of ${r.bodies} bodies x ${r.frames} frames, medians of ${r.runs} runs`,

@@ -37,7 +37,9 @@ function derive(module, capture, spec, t) {
   };
   let t0 = cpu();
   const a = new module._Analysis(capture.bodies.map((b) => b.name), [], [], capture.time.length, capture.metadata.frequency);
-  const prepared = a._prepare(spec);
+  const list = typeof a._uses === 'function'; // a revision before lists took one SPEC
+  if (list) a._uses(spec);
+  const prepared = a._prepare(list ? [spec] : spec);
   add('prepare', t0);
   t0 = cpu();
   for (const { path, view } of prepared.arrays) {

@@ -164,8 +164,10 @@ int cmd_derive(const std::vector<std::string>& args) {
   if (int rc = read_capture(path, &c)) return rc;
   an::append_segment_bodies(&c);  // a skeleton export's segments derive as bodies
   std::vector<an::Derived> derived;
+  an::DeriveContext context;  // the time base's grid once; a point's differences once
+  for (const std::string& spec : specs) context.expect(spec);
   for (const std::string& spec : specs) {
-    an::DeriveResult r = an::derive(c, spec);
+    an::DeriveResult r = an::derive(c, spec, c.frame_count(), &context);
     if (!r) {
       std::cerr << "sixdof derive: " << r.error << "\n";
       return 2;

@@ -35,6 +35,7 @@ EMSCRIPTEN_BINDINGS(sixdof) {
   using sixdof::wasm::JsAnalysis;
   emscripten::class_<JsAnalysis>("_Analysis")
       .constructor<emscripten::val, emscripten::val, emscripten::val, double, double>()
+      .function("_uses", &JsAnalysis::uses)
       .function("_prepare", &JsAnalysis::prepare)
       .function("_run", &JsAnalysis::run)
       .function("_release", &JsAnalysis::release);

@@ -53,18 +53,57 @@ JsAnalysis::JsAnalysis(val body_names, val marker_names, val segment_names, doub
   capture_.metadata.frequency = frequency;
 }
 
-val JsAnalysis::prepare(const std::string& spec) {
-  release();
+namespace {
+
+// `what` of item `index` added to `list` (each index once, bits or-ed).
+void merge_use(std::vector<analysis::ItemUse>* list, const analysis::ItemUse& u) {
+  for (analysis::ItemUse& e : *list) {
+    if (e.index == u.index) {
+      e.what |= u.what;
+      return;
+    }
+  }
+  list->push_back(u);
+}
+
+// What a SPEC reads, as a key: SPECs with one key read the same arrays.
+std::string uses_key(const analysis::SpecUses& u) {
+  std::string key = u.time ? "t" : "";
+  for (const analysis::ItemUse& b : u.bodies) key += " b" + std::to_string(b.index) + ":" + std::to_string(b.what);
+  for (const analysis::ItemUse& m : u.markers) key += " m" + std::to_string(m.index) + ":" + std::to_string(m.what);
+  return key;
+}
+
+}  // namespace
+
+val JsAnalysis::uses(const std::string& spec) {
   val out = val::object();
-  const std::string error = analysis::spec_uses(capture_, spec, &uses_);
-  if (!error.empty()) {
-    out.set("error", error);
-    return out;
+  analysis::SpecUses u;
+  const std::string error = analysis::spec_uses(capture_, spec, &u);
+  out.set("error", error.empty() ? val::null() : val(error));
+  out.set("key", uses_key(u));
+  if (error.empty()) context_.expect(spec);
+  return out;
+}
+
+val JsAnalysis::prepare(val specs) {
+  free_items();
+  analysis::SpecUses all;
+  val errors = val::array();
+  const unsigned count = specs["length"].as<unsigned>();
+  for (unsigned i = 0; i < count; ++i) {
+    analysis::SpecUses u;
+    const std::string error = analysis::spec_uses(capture_, specs[i].as<std::string>(), &u);
+    errors.set(i, error.empty() ? val::null() : val(error));
+    if (!error.empty()) continue;
+    for (const analysis::ItemUse& b : u.bodies) merge_use(&all.bodies, b);
+    for (const analysis::ItemUse& m : u.markers) merge_use(&all.markers, m);
+    all.time = all.time || u.time;
   }
   using namespace analysis;
   const size_t n = frames_;
   // Every buffer first, then the views: an allocation may grow the heap and detach a view.
-  for (const ItemUse& u : uses_.bodies) {
+  for (const ItemUse& u : all.bodies) {
     if (u.index >= bodies_) {  // a segment: its pose, from which run() makes the body
       Segment& s = capture_.segments[u.index - bodies_];
       allocate(&s.x, n);
@@ -84,32 +123,39 @@ val JsAnalysis::prepare(const std::string& spec) {
       for (auto& a : b.angles) allocate(&a, n);
     }
   }
-  for (const ItemUse& u : uses_.markers) {
+  for (const ItemUse& u : all.markers) {
     Marker& m = capture_.markers[u.index];
     allocate(&m.x, n);
     allocate(&m.y, n);
     allocate(&m.z, n);
     allocate(&m.tracked, n);
   }
-  if (uses_.time) allocate(&capture_.time, n);
+  const bool new_time = all.time && !time_held_;
+  if (new_time) allocate(&capture_.time, n);
+  time_held_ = time_held_ || all.time;
 
   // Every array just allocated, by its path in the capture (convert.h's one table); the others
-  // are empty.
+  // are empty, or the time base JS filled for an earlier prepare().
+  uses_ = all;
+  segments_ = true;
   val arrays = val::array();
   unsigned k = 0;
   for_each_array(capture_, [&](std::initializer_list<Key> keys, const auto& a) {
-    if (a.size()) arrays.set(k++, entry(path_to_js(keys), view(a)));
+    const bool held_time = static_cast<const void*>(&a) == static_cast<const void*>(&capture_.time) && !new_time;
+    if (a.size() && !held_time) arrays.set(k++, entry(path_to_js(keys), view(a)));
   });
-  out.set("error", val::null());
+  val out = val::object();
+  out.set("errors", errors);
   out.set("arrays", arrays);
   return out;
 }
 
 val JsAnalysis::run(const std::string& spec) {
-  for (const analysis::ItemUse& u : uses_.bodies) {
+  for (const analysis::ItemUse& u : segments_ ? uses_.bodies : std::vector<analysis::ItemUse>{}) {
     if (u.index >= bodies_) capture_.bodies[u.index] = analysis::segment_as_body(capture_.segments[u.index - bodies_]);
   }
-  result_ = analysis::derive(capture_, spec, frames_);
+  segments_ = false;  // made, once a prepare()
+  result_ = analysis::derive(capture_, spec, frames_, &context_);
   const analysis::Derived& d = result_.derived;
   val out = val::object();
   out.set("spec", spec);
@@ -127,7 +173,7 @@ val JsAnalysis::run(const std::string& spec) {
   return out;
 }
 
-void JsAnalysis::release() {
+void JsAnalysis::free_items() {
   for (Body& b : capture_.bodies) {
     b.x = Array<double>();
     b.y = Array<double>();
@@ -149,8 +195,16 @@ void JsAnalysis::release() {
     s.quaternion = Array<double>();
     s.tracked = Array<uint8_t>();
   }
-  capture_.time = Array<double>();
   result_ = analysis::DeriveResult();
+  uses_ = analysis::SpecUses();
+  segments_ = false;
+}
+
+void JsAnalysis::release() {
+  free_items();
+  capture_.time = Array<double>();
+  time_held_ = false;
+  context_ = analysis::DeriveContext();
 }
 
 namespace {

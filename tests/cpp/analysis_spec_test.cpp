@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 
 #include "sixdof/analysis.h"
@@ -117,6 +118,48 @@ TEST(AnalysisSpec, EveryKindOnTheDemo) {
     if (std::isnan(vx)) EXPECT_TRUE(std::isnan(s.derived.columns[0].values[k]));
     else EXPECT_NEAR(s.derived.columns[0].values[k], std::sqrt(vx * vx + vy * vy + vz * vz), 1e-9);
   }
+}
+
+// Several SPECs through one DeriveContext (the CLI's and deriveSeries's lists): each result is
+// derive()'s alone, to the bit, whatever the order, with repeats, filters and other kinds between;
+// and the context computes a point's differences once for its SPECs of one ITEM[:HZ].
+TEST(AnalysisSpec, AContextGivesEachSpecsOwnResult) {
+  const Capture c = demo();
+  const size_t frames = c.frame_count();
+  const std::vector<std::string> specs = {
+      "acceleration:aircraft", "angvel:aircraft", "velocity:aircraft",  "speed:aircraft:8",
+      "velocity:aircraft:8",   "velocity:aircraft", "acceleration:aircraft:8", "distance:gimbal:aircraft",
+      "speed:aircraft:8",      "velocity:gimbal:0", "acceleration:gimbal:0", "velocity:nobody"};
+  DeriveContext context;
+  for (const std::string& s : specs) context.expect(s);
+  for (const std::string& s : specs) {
+    const DeriveResult alone = derive(c, s), shared = derive(c, s, frames, &context);
+    ASSERT_EQ(bool(alone), bool(shared)) << s;
+    EXPECT_EQ(alone.error, shared.error) << s;
+    EXPECT_EQ(alone.derived.label, shared.derived.label) << s;
+    EXPECT_EQ(alone.derived.warnings, shared.derived.warnings) << s;
+    ASSERT_EQ(alone.derived.columns.size(), shared.derived.columns.size()) << s;
+    for (size_t i = 0; i < alone.derived.columns.size(); ++i) {
+      const Array<double>& a = alone.derived.columns[i].values;
+      const Array<double>& b = shared.derived.columns[i].values;
+      ASSERT_EQ(a.size(), frames) << s;
+      ASSERT_EQ(b.size(), frames) << s;
+      EXPECT_EQ(std::memcmp(a.data(), b.data(), frames * sizeof(double)), 0) << s << " column " << i;
+    }
+  }
+  // Every output asked for was handed out: nothing is left held.
+  EXPECT_TRUE(context.kept.empty());
+  // Velocity then acceleration of one point: the second comes from the first's computation.
+  DeriveContext two;
+  two.expect("velocity:aircraft");
+  two.expect("acceleration:aircraft");
+  ASSERT_TRUE(derive(c, "velocity:aircraft", frames, &two));
+  ASSERT_EQ(two.kept.size(), 1u);
+  EXPECT_EQ(two.kept[0].first, "aircraft");
+  EXPECT_EQ(two.kept[0].second.acceleration.v[0].size(), frames);
+  EXPECT_TRUE(two.kept[0].second.velocity.v[0].empty());
+  ASSERT_TRUE(derive(c, "acceleration:aircraft", frames, &two));
+  EXPECT_TRUE(two.kept.empty());
 }
 
 // scripts/make-demo.mjs: the aircraft's attitude in the gimbal's frame (XYZ, degrees) and its

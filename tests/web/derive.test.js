@@ -130,6 +130,59 @@ describe('deriveSeries against sixdof derive', () => {
   });
 });
 
+describe('deriveSeries of a list of SPECs', () => {
+  const same = (a, b) => Buffer.compare(Buffer.from(a.buffer, a.byteOffset, a.byteLength), Buffer.from(b.buffer, b.byteOffset, b.byteLength)) === 0;
+  const skeleton = join(dataDir, 'measurement/walk_01_s_Walker.tsv');
+  const skeletonSpecs = (c) => {
+    const [hips, spine] = c.segments.map((s) => s.name);
+    return [`velocity:${hips}`, `angvel:${hips}`, `acceleration:${hips}`, `relative:${hips}:${spine}`, `speed:${spine}:6`, `velocity:${hips}`];
+  };
+  for (const [name, path, specsOf] of [
+    ['the demo', demo, specs6d],
+    ['a 3D fixture', fixture3d, specs3d],
+    ['a skeleton export', skeleton, skeletonSpecs],
+  ]) {
+    it(`gives, in order, each SPEC's own result to the bit, and the CLI's numbers, on ${name}`, async () => {
+      const c = await parseCapture(readBytes(path));
+      // Shuffled, with kinds of one point apart and a SPEC twice: what is shared is still each one's.
+      const specs = specsOf(c);
+      const list = [...specs.slice(1), specs[0], specs[2]].reverse();
+      const results = await deriveSeries(c, list);
+      expect(results.map((r) => r.spec)).toEqual(list);
+      for (let i = 0; i < list.length; i++) {
+        const alone = await deriveSeries(c, list[i]);
+        expect(results[i].label).toBe(alone.label);
+        expect(results[i].columns).toEqual(alone.columns);
+        expect(results[i].warnings).toEqual(alone.warnings);
+        expect(results[i].values.map((v, k) => same(v, alone.values[k]))).toEqual(alone.values.map(() => true));
+      }
+      if (path !== skeleton) {
+        const cli = cliDerive(path, list);
+        expect(cli.ok).toBe(true);
+        expectSameAsCli(results, cli.rows);
+      }
+    });
+  }
+
+  it('rejects with BAD_SPEC naming the bad SPEC, and a TypeError for an entry that is not a string', async () => {
+    const c = await parseCapture(readBytes(demo));
+    await expect(deriveSeries(c, ['velocity:aircraft', 'angvel:nobody'])).rejects.toMatchObject({ code: 'BAD_SPEC', message: expect.stringContaining("'angvel:nobody'") });
+    await expect(deriveSeries(c, ['velocity:aircraft', 'velocity:aircraft:200'])).rejects.toMatchObject({ code: 'BAD_SPEC', message: expect.stringContaining('200 Hz') });
+    await expect(deriveSeries(c, ['velocity:aircraft', 7])).rejects.toBeInstanceOf(TypeError);
+    expect(await deriveSeries(c, [])).toEqual([]);
+  });
+
+  it('keeps no input in the heap after a list: ten lists do not grow it', async () => {
+    const module = await loadModule();
+    const c = await parseCapture(readBytes(demo));
+    const specs = specs6d(c);
+    await deriveSeries(c, specs);
+    const heap = module._heapBytes();
+    for (let i = 0; i < 10; i++) await deriveSeries(c, specs);
+    expect(module._heapBytes()).toBe(heap);
+  });
+});
+
 describe('deriveSeries on the scalar build', () => {
   it('gives the same bits as the SIMD build (the analysis is compiled the same in both)', async () => {
     const validate = WebAssembly.validate;

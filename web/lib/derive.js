@@ -11,9 +11,11 @@ function arrayAt(capture, path) {
   return v;
 }
 
-// One derive on a module: prepare (the SPEC's buffers), copy in, run, copy out, release.
-// Returns the result, or throws a CaptureError 'BAD_SPEC'.
-export function deriveOn(module, capture, spec) {
+// SPECs derived on a module: those that read the same arrays (velocity and acceleration of one
+// body) are prepared, copied in and run together, and the time base is copied once; each result
+// is sliced out as soon as it is made. Returns the results in the order of `specs`, or throws a
+// CaptureError 'BAD_SPEC' (the first SPEC that names nothing valid, else the first to fail).
+export function deriveListOn(module, capture, specs) {
   const frames = capture.time.length;
   const frequency = Number.isFinite(capture.metadata?.frequency) ? capture.metadata.frequency : NaN;
   const analysis = new module._Analysis(
@@ -24,33 +26,55 @@ export function deriveOn(module, capture, spec) {
     frequency,
   );
   try {
-    const prepared = analysis._prepare(spec);
-    if (prepared.error) throw new CaptureError('BAD_SPEC', prepared.error);
-    // The views are valid until the next call into the module: fill them all first.
-    for (const { path, view } of prepared.arrays) {
-      const source = arrayAt(capture, path);
-      if (!ArrayBuffer.isView(source) || source.length !== view.length) {
-        const n = source && source.length;
-        throw new CaptureError('BAD_SPEC', `The capture's ${path.join('.')} has ${n} values, not ${view.length}.`);
+    const groups = new Map(); // what the SPECs read -> their indices in `specs`
+    specs.forEach((spec, i) => {
+      const { error, key } = analysis._uses(spec);
+      if (error) throw new CaptureError('BAD_SPEC', error);
+      groups.set(key, [...(groups.get(key) ?? []), i]);
+    });
+    const results = new Array(specs.length);
+    for (const indices of groups.values()) {
+      const prepared = analysis._prepare(indices.map((i) => specs[i]));
+      // The views are valid until the next call into the module: fill them all first.
+      for (const { path, view } of prepared.arrays) {
+        const source = arrayAt(capture, path);
+        if (!ArrayBuffer.isView(source) || source.length !== view.length) {
+          const n = source && source.length;
+          throw new CaptureError('BAD_SPEC', `The capture's ${path.join('.')} has ${n} values, not ${view.length}.`);
+        }
+        view.set(source);
       }
-      view.set(source);
+      for (const i of indices) {
+        const r = analysis._run(specs[i]);
+        if (r.error) throw new CaptureError('BAD_SPEC', r.error);
+        results[i] = { spec: r.spec, label: r.label, columns: r.columns, values: r.values.map((v) => v.slice()), warnings: r.warnings };
+      }
     }
-    const r = analysis._run(spec);
-    if (r.error) throw new CaptureError('BAD_SPEC', r.error);
-    const values = r.values.map((v) => v.slice());
-    return { spec: r.spec, label: r.label, columns: r.columns, values, warnings: r.warnings };
+    return results;
   } finally {
     analysis._release();
     analysis.delete();
   }
 }
 
+// One SPEC on a module (deriveListOn).
+export function deriveOn(module, capture, spec) {
+  return deriveListOn(module, capture, [spec])[0];
+}
+
 // Resolves to { spec, label, columns, values, warnings }: values one Float64Array per column,
-// NaN where undefined, the numbers `sixdof derive` writes. Rejects with a CaptureError: 'BAD_SPEC'
-// (the C++ sentence: what is wrong in the SPEC and what would be valid), 'LOAD', 'OUT_OF_MEMORY'.
+// NaN where undefined, the numbers `sixdof derive` writes. Given an array of SPECs, resolves to an
+// array of those, in order: the same numbers, with what the SPECs share read and computed once
+// (the time base; a point's differences for its velocity, speed and acceleration). Rejects with a
+// CaptureError: 'BAD_SPEC' (the C++ sentence: what is wrong in the SPEC and what would be valid;
+// for a list, the first SPEC that fails, and no result), 'LOAD', 'OUT_OF_MEMORY'.
 export async function deriveSeries(capture, spec) {
-  if (typeof spec !== 'string') throw new TypeError('deriveSeries() takes a SPEC string, such as "velocity:Drone".');
-  return withModule((module) => deriveOn(module, capture, spec));
+  const list = Array.isArray(spec);
+  const specs = list ? spec : [spec];
+  if (!specs.every((s) => typeof s === 'string')) {
+    throw new TypeError('deriveSeries() takes a SPEC string, such as "velocity:Drone", or an array of them.');
+  }
+  return withModule((module) => (list ? deriveListOn(module, capture, specs) : deriveOn(module, capture, spec)));
 }
 
 // run(module) on this thread's wasm module: a module that cannot load is a 'LOAD' error; a

@@ -339,6 +339,14 @@ export interface DerivedSeries {
  * 'OUT_OF_MEMORY'; with a TypeError when spec is not a string.
  */
 export function deriveSeries(capture: Capture, spec: string): Promise<DerivedSeries>;
+/**
+ * Several SPECs at once: the results in the order given, each the one deriveSeries(capture, spec)
+ * gives, to the bit. What they share is read and computed once: the time base, one copy of the
+ * arrays SPECs of one item read (velocity and acceleration of a body), and a point's differences
+ * for its velocity, speed and acceleration with one cutoff. Rejects as one SPEC does, for the
+ * first SPEC that fails, with no result; with a TypeError when an entry is not a string.
+ */
+export function deriveSeries(capture: Capture, specs: string[]): Promise<DerivedSeries[]>;
 
 /** Statistics of one series over a range of frames (analysis::statistics in C++). */
 export interface SeriesStatistics {

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "sixdof/array.h"
@@ -289,6 +290,25 @@ struct DeriveResult {
 // filled (the wasm build copies just what a SPEC reads); the first form uses frame_count().
 DeriveResult derive(const Capture& capture, std::string_view spec);
 DeriveResult derive(const Capture& capture, std::string_view spec, size_t frames);
+
+// What derive() carries from one SPEC to the next on one capture whose time base does not change
+// between them: the time base's grid (grid_time), found once; and the differences of a point,
+// taken once for the velocity, speed and acceleration SPECs of one ITEM[:HZ] that expect()
+// announced. Each result is the one derive() alone gives, to the bit.
+struct DeriveContext {
+  // A SPEC still to come: its point's differences are computed with the first such SPEC's.
+  void expect(std::string_view spec);
+
+  // derive()'s own (spec.cpp):
+  bool grid_found = false;
+  bool on_grid = false;
+  std::vector<double> grid;
+  // ITEM[:HZ] -> how many velocity, speed and acceleration SPECs of it are still to come
+  std::vector<std::pair<std::string, std::array<unsigned, 3>>> expected;
+  std::vector<std::pair<std::string, Kinematics>> kept;  // outputs computed for SPECs to come
+};
+// derive() with `context` (null: as derive()).
+DeriveResult derive(const Capture& capture, std::string_view spec, size_t frames, DeriveContext* context);
 
 // What derive() reads for a SPEC: per body or marker (by index), which of its arrays.
 enum UseBits : uint8_t {

@@ -164,6 +164,58 @@ DeriveResult relative_spec(const Resolver& rs, const std::vector<std::string>& f
   return fail(usage);
 }
 
+// Index 0, 1, 2 of a point SPEC's kind (velocity, speed, acceleration) in DeriveContext::expected.
+int point_kind(const std::string& kind) {
+  return kind == "velocity" ? 0 : kind == "speed" ? 1 : kind == "acceleration" ? 2 : -1;
+}
+
+Array<double>& first_array(Kinematics& k, int kind) {
+  return kind == 0 ? k.velocity.v[0] : kind == 1 ? k.speed : k.acceleration.v[0];
+}
+
+// The differences of kind `kind` of the point `key` (ITEM[:HZ]) with options `o`: those an
+// earlier SPEC of the context left for it, else computed together with those the context's SPECs
+// to come will ask for, which it keeps for them.
+Kinematics point_kinematics(const Resolver& rs, const std::string& key, int kind, const PointRef& p,
+                            KinematicsOptions o) {
+  DeriveContext* cx = rs.context;
+  if (!cx) return kinematics(p, rs.time, rs.frames, o);
+  unsigned later = 0;  // the outputs SPECs to come ask for
+  for (auto& [k, counts] : cx->expected) {
+    if (k != key) continue;
+    if (counts[kind]) --counts[kind];  // this one has come
+    for (int i = 0; i < 3; ++i) later |= counts[i] ? 1u << i : 0u;
+  }
+  for (size_t i = 0; i < cx->kept.size(); ++i) {
+    Kinematics& kept = cx->kept[i].second;
+    if (cx->kept[i].first != key || first_array(kept, kind).empty()) continue;
+    Kinematics out;
+    out.warnings = kept.warnings;
+    out.short_stretches = kept.short_stretches;
+    out.filter_ok = kept.filter_ok;
+    if (kind == 0) std::swap(out.velocity, kept.velocity);
+    if (kind == 1) std::swap(out.speed, kept.speed);
+    if (kind == 2) std::swap(out.acceleration, kept.acceleration);
+    if (kept.velocity.v[0].empty() && kept.speed.empty() && kept.acceleration.v[0].empty()) {
+      cx->kept.erase(cx->kept.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+    return out;
+  }
+  const unsigned own = 1u << kind;
+  o.outputs = own | later;
+  Kinematics k = kinematics(p, rs.time, rs.frames, o);
+  if (o.outputs == own) return k;
+  Kinematics rest;
+  rest.warnings = k.warnings;
+  rest.short_stretches = k.short_stretches;
+  rest.filter_ok = k.filter_ok;
+  if (kind != 0) std::swap(rest.velocity, k.velocity);
+  if (kind != 1) std::swap(rest.speed, k.speed);
+  if (kind != 2) std::swap(rest.acceleration, k.acceleration);
+  cx->kept.emplace_back(key, std::move(rest));
+  return k;
+}
+
 DeriveResult point_spec(const Resolver& rs, const std::string& kind, const std::vector<std::string>& f, Derived d) {
   const double* time = rs.time;
   const std::string whole = join(f, 1, f.size());
@@ -198,7 +250,7 @@ DeriveResult point_spec(const Resolver& rs, const std::string& kind, const std::
                 " Hz low-pass, but the cutoff must be below half the sampling rate (" + half + " Hz).");
   }
   if (rs.uses) return {};
-  Kinematics k = kinematics(p, time, rs.frames, o);
+  Kinematics k = point_kinematics(rs, whole, point_kind(kind), p, o);
   const std::string filt = hz > 0 ? "low-pass " + hz_text + " Hz" : "unfiltered";
   const char* v[3] = {"vx", "vy", "vz"};
   const char* a[3] = {"ax", "ay", "az"};
@@ -305,12 +357,12 @@ DeriveResult geometry_spec(const Resolver& rs, const std::string& kind, const st
 // The SPEC's kind and names, then (dry run) what it reads or (uses null) its columns, with
 // differences taken on `time` (null in a dry run).
 DeriveResult evaluate(const Capture& capture, std::string_view spec, size_t frames, SpecUses* uses,
-                      const double* time = nullptr) {
+                      const double* time = nullptr, DeriveContext* context = nullptr) {
   const std::vector<std::string> f = split(spec);
   const std::string& kind = f[0];
   Derived d;
   d.spec = std::string(spec);
-  const Resolver rs{capture, spec, frames, uses, time};
+  const Resolver rs{capture, spec, frames, uses, time, context};
   const bool known = kind == "angles" || kind == "relative" || kind == "velocity" || kind == "speed" ||
                      kind == "acceleration" || kind == "angvel" || kind == "distance" || kind == "angle3" ||
                      kind == "filled";
@@ -360,14 +412,39 @@ std::string spec_uses(const Capture& capture, std::string_view spec, SpecUses* o
 DeriveResult derive(const Capture& capture, std::string_view spec) { return derive(capture, spec, capture.frame_count()); }
 
 DeriveResult derive(const Capture& capture, std::string_view spec, size_t frames) {
+  return derive(capture, spec, frames, nullptr);
+}
+
+DeriveResult derive(const Capture& capture, std::string_view spec, size_t frames, DeriveContext* context) {
   SpecUses uses;
   const DeriveResult dry = evaluate(capture, spec, frames, &uses);
   if (!dry) return dry;
   std::string sizes = check_sizes(capture, uses, frames);
   if (!sizes.empty()) return fail(std::move(sizes));
-  std::vector<double> grid;  // the Time column unrounded, where it is a rounded grid
-  const bool on_grid = uses.time && grid_time(capture.time.data(), frames, capture.metadata.frequency, &grid);
-  return evaluate(capture, spec, frames, nullptr, on_grid ? grid.data() : capture.time.data());
+  if (!uses.time) return evaluate(capture, spec, frames, nullptr, capture.time.data(), context);
+  DeriveContext own;  // without a context, one for this SPEC
+  DeriveContext& cx = context ? *context : own;
+  if (!cx.grid_found) {  // the Time column unrounded, where it is a rounded grid
+    cx.on_grid = grid_time(capture.time.data(), frames, capture.metadata.frequency, &cx.grid);
+    cx.grid_found = true;
+  }
+  return evaluate(capture, spec, frames, nullptr, cx.on_grid ? cx.grid.data() : capture.time.data(), context);
+}
+
+void DeriveContext::expect(std::string_view spec) {
+  const std::vector<std::string> f = split(spec);
+  const int kind = point_kind(f[0]);
+  if (kind < 0 || f.size() < 2) return;
+  const std::string key = join(f, 1, f.size());
+  for (auto& [k, counts] : expected) {
+    if (k == key) {
+      ++counts[kind];
+      return;
+    }
+  }
+  std::array<unsigned, 3> counts{0, 0, 0};
+  counts[kind] = 1;
+  expected.emplace_back(key, counts);
 }
 
 }  // namespace sixdof::analysis

@@ -42,6 +42,7 @@ struct Resolver {
   size_t frames;
   SpecUses* uses;
   const double* time;  // the times to take differences on (grid_time), null in a dry run
+  DeriveContext* context = nullptr;  // what SPECs before and after this one share; may be null
 
   const Body* body(const std::string& name) const {
     for (const Body& b : c.bodies) {
