@@ -256,6 +256,13 @@ test('derived: a share link reopens the same derived plots; Copy link includes t
   const s3 = await state(page3);
   assert.deepEqual(s3.derived, ['distance:gimbal:aircraft']);
   assert.match(s3.error, /Could not add “velocity:nope” .*'nope'/);
+
+  // Two that do not fit: one notice names both (each used to replace the one before).
+  const page4 = await newPage(context, `${ctx.baseUrl}#derived=velocity%3Anope,distance%3Agimbal%3Aaircraft,angles%3Aaircraft%3AXYQ`);
+  await page4.waitForFunction(() => /derived series from the link/.test(window.viewer.state().error ?? ''), null, { timeout: 20_000 });
+  const s4 = await state(page4);
+  assert.deepEqual(s4.derived, ['distance:gimbal:aircraft']);
+  assert.match(s4.error, /^Could not add 2 derived series from the link “velocity:nope”: .*'nope'.*\n“angles:aircraft:XYQ”: .*'XYQ'/);
 });
 
 test('derived: a bad SPEC rejects with its sentence, shows it on the page and keeps the capture', async (ctx) => {

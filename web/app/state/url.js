@@ -124,9 +124,25 @@ function currentView(store, playhead, { demoHref, fileId, derived, present, plot
   return Object.assign(v, compareView(comparison));
 }
 
+// A link's derived SPECs, each on its own (one that does not fit the file leaves the others),
+// and one notice for all that failed once every one is answered: one at a time, each notice
+// replaced the one before, and a link with two bad SPECs said only the last.
+function addDerived(specs, store, deriver, notice) {
+  const model = store.model;
+  const asked = specs.map((spec) => deriver.add(spec, { reveal: false, notify: false }).then(() => null, (e) => ({ spec, e })));
+  Promise.all(asked).then((answers) => {
+    const failed = answers.filter(Boolean);
+    if (store.model !== model) return; // another capture opened meanwhile
+    if (failed.length === 1) notice.show(`Could not add “${failed[0].spec}”`, failed[0].e?.message ?? String(failed[0].e), 'error');
+    else if (failed.length) {
+      notice.show(`Could not add ${failed.length} derived series from the link`, failed.map(({ spec, e }) => `“${spec}”: ${e?.message ?? e}`).join('\n'), 'error');
+    }
+  });
+}
+
 // Restores a link's view through the playhead, the store and the deriver (whose errors the
 // notice shows), and its comparison through compare ({ open, notice }).
-function applyView(v, store, playhead, deriver, custom, compare) {
+function applyView(v, store, playhead, deriver, custom, compare, notice) {
   const m = store.model;
   if (v.speed) playhead.setSpeed(v.speed);
   playhead.setRange(v.range ?? null); // a range turns the loop on: the link's loop after it
@@ -147,7 +163,7 @@ function applyView(v, store, playhead, deriver, custom, compare) {
   if (v.cam) store.setCamera(v.cam, 'url');
   if (v.mesh) store.set('meshLinks', v.mesh);
   if (v.ref) store.set('referenceFrame', m.items.find((it) => isFrameItem(it) && it.name === v.ref)?.id ?? '');
-  for (const spec of v.derived ?? []) deriver.add(spec, { reveal: false }).catch(() => null);
+  if (v.derived?.length) addDerived(v.derived, store, deriver, notice);
   if (v.plots) custom?.restore(v.plots);
   if (compare) applyCompare(v, compare);
 }
@@ -186,7 +202,7 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
     timer = setTimeout(write, at - performance.now());
   }
 
-  const apply = (v) => applyView(v, store, playhead, deriver, custom, compare && { open: compare.open, notice });
+  const apply = (v) => applyView(v, store, playhead, deriver, custom, compare && { open: compare.open, notice }, notice);
 
   const describeFile = (f) => `${f.name} (${bytes(f.size)})`;
 
