@@ -91,10 +91,15 @@ test('frames: a gap-filled series is the CLI\'s, and its filled samples are draw
   assert.ok(r.values[6].every((f, i) => String(f) === cli[`${spec} filled`][i]), 'the filled flags differ from sixdof derive');
   const flags = r.values[6];
   assert.equal(flags.filter((f) => f === 1).length, 90, 'the 0.3 s gap (90 frames) is flagged');
-  // The card: each value column as measured and as filled, the flag column not plotted.
-  await page.waitForSelector(`.plot-card[data-group="derived:${spec}"] canvas`);
-  const legend = await page.$$eval(`.plot-card[data-group="derived:${spec}"] .legend-label`, (e) => e.map((x) => x.textContent));
-  assert.deepEqual(legend, ['x', 'x filled', 'y', 'y filled', 'z', 'z filled', 'X', 'X filled', 'Y', 'Y filled', 'Z', 'Z filled']);
+  // Two cards, position in mm and angles in deg (on one axis the degrees were a flat line beside
+  // the millimetres): each value column as measured and as filled, the flag column not plotted.
+  await page.waitForSelector(`.plot-card[data-group="derived:${spec}#angles"] canvas`);
+  const legends = (id) => page.$$eval(`.plot-card[data-group="${id}"] .legend-label`, (e) => e.map((x) => x.textContent));
+  const legend = await legends(`derived:${spec}`);
+  assert.deepEqual(legend, ['x', 'x filled', 'y', 'y filled', 'z', 'z filled']);
+  assert.deepEqual(await legends(`derived:${spec}#angles`), ['X', 'X filled', 'Y', 'Y filled', 'Z', 'Z filled']);
+  const titles = await page.$$eval(`.plot-card[data-group^="derived:${spec}"] .plot-title`, (e) => e.map((x) => x.textContent));
+  assert.deepEqual(titles, ['Position (mm)', "Angles XYZ (the file's own) (deg)"]);
   await page.evaluate(() => window.viewer.seek(0)); // the playhead away from the columns read
 
   // 60 columns over a measured stretch and over the gap (11.30 .. 11.597 s) less its edges: the
@@ -273,8 +278,8 @@ test('frames: the Add form builds a gap-filled SPEC (method, longest gap) and pl
   assert.equal(await page.textContent('.derive-spec'), 'filled:aircraft:cubic:0.3');
   await page.click('.derive-actions button[type=submit]');
   await page.waitForFunction(() => window.viewer.state().derived.includes('filled:aircraft:cubic:0.3'), null, { timeout: 20_000 });
-  const legend = await page.$$eval('.plot-card[data-group="derived:filled:aircraft:cubic:0.3"] .legend-label', (e) => e.map((x) => x.textContent));
-  assert.equal(legend.filter((l) => l.endsWith(' filled')).length, 6);
+  const cubic = [...(await legends('derived:filled:aircraft:cubic:0.3')), ...(await legends('derived:filled:aircraft:cubic:0.3#angles'))];
+  assert.equal(cubic.filter((l) => l.endsWith(' filled')).length, 6);
   noProblems(page);
 });
 

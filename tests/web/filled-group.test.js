@@ -4,7 +4,7 @@
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { deriveSeries, parseCapture } from '../../web/lib/index.js';
-import { columnLabel, derivedGroup } from '../../web/app/state/derived.js';
+import { columnLabel, derivedGroup, derivedGroups } from '../../web/app/state/derived.js';
 import { readBytes, root } from './helpers.js';
 
 describe('the filled plot group', () => {
@@ -32,5 +32,30 @@ describe('the filled plot group', () => {
       expect(bad).toBe(0);
       expect(filled.values.some((x) => !Number.isNaN(x))).toBe(true);
     }
+  });
+
+  it("plots a filled body as two cards, position in mm and angles in deg, as a relative pose", async () => {
+    const c = await parseCapture(readBytes(join(root, 'public/demo/gimbal-aircraft_6D.tsv')));
+    const body = await deriveSeries(c, 'filled:aircraft');
+    const cards = derivedGroups(body, 0);
+    expect(cards.map((g) => [g.id, g.title, g.unit])).toEqual([
+      ['derived:filled:aircraft', 'Position', 'mm'],
+      ['derived:filled:aircraft#angles', "Angles XYZ (the file's own)", 'deg'],
+    ]);
+    expect(cards.map((g) => g.series.map((s) => s.label))).toEqual([
+      ['x', 'x filled', 'y', 'y filled', 'z', 'z filled'],
+      ['X', 'X filled', 'Y', 'Y filled', 'Z', 'Z filled'],
+    ]);
+    expect(cards.every((g) => g.spec === 'filled:aircraft')).toBe(true); // either card's remove removes the SPEC
+    expect(cards[0].item.label).toBe('aircraft gap-filled (linear, rotation by SLERP, gaps up to 0.5 s)');
+    const relative = derivedGroups(await deriveSeries(c, 'relative:gimbal:aircraft'), 1);
+    expect(relative.map((g) => [g.title, g.unit, g.item.label])).toEqual([
+      ['Position', 'mm', 'aircraft in gimbal, XYZ'],
+      ['Angles', 'deg', 'aircraft in gimbal, XYZ'],
+    ]);
+    // A marker's filled positions stay one card, in mm.
+    const m = await parseCapture(readBytes(join(root, 'tests/data/fixtures/3d-gaps.tsv')));
+    const marker = derivedGroups(await deriveSeries(m, `filled:${m.markers[0].name}`), 0);
+    expect(marker.map((g) => [g.title, g.unit])).toEqual([['', 'mm']]);
   });
 });

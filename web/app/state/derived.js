@@ -107,16 +107,22 @@ export function derivedGroup(result, index) {
   };
 }
 
-// The plots of result number `index`: derivedGroup's one, but a relative pose as two, its position
-// (mm; id derivedGroupId) and its angles (deg; that id + '#angles'), each on an axis of its own
-// unit: on one axis 20 degrees were a flat line beside 400 mm. Both cards are the one SPEC's (its
-// remove button removes both); viewer.stats and custom plots take derivedGroup's whole.
+// The plots of result number `index`: derivedGroup's one, but a pose as two, its position (mm; id
+// derivedGroupId) and its angles (deg; that id + '#angles'), each on an axis of its own unit: on
+// one axis 20 degrees were a flat line beside 400 mm. A pose: a relative pose, or a body gap-filled
+// (its measured and filled series, two per column). Both cards are the one SPEC's (its remove
+// button removes both); viewer.stats and custom plots take derivedGroup's whole.
 export function derivedGroups(result, index) {
   const whole = derivedGroup(result, index);
-  if (result.spec.split(':')[0] !== 'relative' || whole.series.length !== 6) return [whole];
-  const label = result.label.replace(/: position mm, angles deg$/, ''); // "aircraft in gimbal, XYZ"
+  const kind = result.spec.split(':')[0];
+  const perColumn = kind === 'filled' ? 2 : 1;
+  if (!(kind === 'relative' || kind === 'filled') || whole.series.length !== 6 * perColumn) return [whole];
+  // "aircraft in gimbal, XYZ", "aircraft gap-filled (linear, rotation by SLERP, gaps up to 0.5 s)"
+  const [, label = result.label, convention = ''] = result.label.match(/^(.*): position mm, angles (.*?) ?deg$/) ?? [];
   const part = (suffix, title, unit, series) => ({ ...whole, id: whole.id + suffix, title, unit, item: { ...whole.item, label }, series });
-  return [part('', 'Position', 'mm', whole.series.slice(0, 3)), part('#angles', 'Angles', 'deg', whole.series.slice(3))];
+  const cut = 3 * perColumn;
+  const angles = convention ? `Angles ${convention}` : 'Angles'; // "Angles XYZ (the file's own)"
+  return [part('', 'Position', 'mm', whole.series.slice(0, cut)), part('#angles', angles, 'deg', whole.series.slice(cut))];
 }
 
 // add(spec, { reveal, notify }) resolves to the deriveSeries result once it is in the store (and
