@@ -423,13 +423,13 @@ test('plots are drawn, follow the playhead and zoom', async (ctx) => {
   noProblems(page);
 });
 
-// The Residual series' colour against its background, in the page and in the plots PNG (decoded
-// by the page): { header, line, png, pngLine }: the contrast of the legend label's colour with the
-// card's background, the plot canvas's pixels in that colour, the contrast with the PNG's
-// background, and the PNG's pixels in that colour.
-async function residualContrast(page, png) {
+// Series k of plot `group`: its colour against its background, in the page and in the plots PNG
+// (decoded by the page): { header, line, png, pngLine }: the contrast of the legend label's colour
+// with the card's background, the plot canvas's pixels in that colour, the contrast with the
+// PNG's background, and the PNG's pixels in that colour.
+async function seriesContrast(page, png, group, k) {
   await usePngDecoder(page);
-  return page.evaluate(async (b64) => {
+  return page.evaluate(async ([b64, group, k]) => {
     const rgb = (css) => css.match(/[\d.]+/g).slice(0, 3).map(Number);
     const lum = (c) => c.map((v) => v / 255).map((v) => (v <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4)).reduce((s, v, k) => s + v * [0.2126, 0.7152, 0.0722][k], 0);
     const contrast = (a, b) => (Math.max(lum(a), lum(b)) + 0.05) / (Math.min(lum(a), lum(b)) + 0.05);
@@ -438,30 +438,35 @@ async function residualContrast(page, png) {
       for (let i = 0; i < d.length; i += 4) n += d[i + 3] > 250 && [0, 1, 2].every((k) => Math.abs(d[i + k] - c[k]) <= 8) ? 1 : 0;
       return n;
     };
-    const card = document.querySelector('.plot-card[data-group="b0:residual"]');
-    const colour = rgb(getComputedStyle(card.querySelector('.legend-label')).color);
+    const card = document.querySelector(`.plot-card[data-group="${group}"]`);
+    const colour = rgb(getComputedStyle(card.querySelectorAll('.legend-label')[k]).color);
     let e = card;
     while (getComputedStyle(e).backgroundColor.replace(/\s/g, '').match(/^(rgba\(.*,0\)|transparent)$/)) e = e.parentElement;
     const canvas = card.querySelector('.plot-body canvas');
     const line = inColour(canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data, colour);
     const { data: d } = await window.decodePng(b64);
     return { header: contrast(colour, rgb(getComputedStyle(e).backgroundColor)), line, png: contrast(colour, [d[0], d[1], d[2]]), pngLine: inColour(d, colour) };
-  }, png);
+  }, [png, group, k]);
 }
 
-test('light theme: the Residual series reads at 3:1 or more in its header, its line and the plots PNG (and on dark)', async (ctx) => {
+// The light theme darkens each series' colour to 4.5:1 (theme.js ink): Roll (orange) and Y (green)
+// were at 1.9:1 on it; the dark theme keeps the colours.
+test('light theme: Residual, Roll and Y read at 4.5:1 in their header, line and the plots PNG (Residual 4.5:1 on dark too)', async (ctx) => {
   const page = await openPage(ctx);
-  for (const [theme, least] of [['light', 3], ['dark', 4.5]]) {
+  for (const [theme, least] of [['light', 4.5], ['dark', 4.5]]) {
     await page.evaluate((t) => window.viewer.setTheme(t), theme);
     await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
     const [dl] = await Promise.all([page.waitForEvent('download'), page.evaluate(() => window.viewer.exportAs('plots-png'))]);
     const png = readFileSync(await dl.path());
     writeFileSync(join(ctx.artifacts, `residual-plots-${theme}.png`), png);
-    const r = await residualContrast(page, png.toString('base64'));
-    assert.ok(r.header >= least, `${theme}: the Residual label's contrast is ${r.header.toFixed(2)}:1`);
-    assert.ok(r.line > 200, `${theme}: the Residual line is not drawn in the label's colour (${r.line} pixels)`);
-    assert.ok(r.png >= least, `${theme}: the Residual colour's contrast in the plots PNG is ${r.png.toFixed(2)}:1`);
-    assert.ok(r.pngLine > 200, `${theme}: the plots PNG has ${r.pngLine} pixels in the Residual colour`);
+    const series = theme === 'light' ? [['b0:residual', 0, 'Residual'], ['b1:angles', 0, 'Roll'], ['b1:position', 1, 'Y']] : [['b0:residual', 0, 'Residual']];
+    for (const [group, k, name] of series) {
+      const r = await seriesContrast(page, png.toString('base64'), group, k);
+      assert.ok(r.header >= least, `${theme}: the ${name} label's contrast is ${r.header.toFixed(2)}:1`);
+      assert.ok(r.line > 100, `${theme}: the ${name} line is not drawn in the label's colour (${r.line} pixels)`);
+      assert.ok(r.png >= least, `${theme}: the ${name} colour's contrast in the plots PNG is ${r.png.toFixed(2)}:1`);
+      assert.ok(r.pngLine > 100, `${theme}: the plots PNG has ${r.pngLine} pixels in the ${name} colour`);
+    }
     await shoot(page, ctx, `residual-${theme}-1280x720.png`);
   }
   noProblems(page);

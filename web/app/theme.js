@@ -7,9 +7,46 @@ export const AXIS = { x: '#ff6b6b', y: '#69db7c', z: '#4dabf7' };
 export const PALETTE = ['#4dabf7', '#ffa94d', '#69db7c', '#f783ac', '#b197fc', '#ffd43b', '#3bc9db', '#ff8787'];
 export const paletteColor = (i) => PALETTE[i % PALETTE.length];
 export const ANGLE_COLORS = ['#ffa94d', '#da77f2', '#3bc9db'];
-// One colour for both themes (a plot's series colour is fixed when the plot is made): at least
-// 3.4:1 against the light theme's backgrounds (#fff, #f4f6f9) and 4.9:1 against the dark one's.
+// 3.4:1 against the light theme's backgrounds (#fff, #f4f6f9), where ink() darkens it to 4.5:1,
+// and 4.9:1 against the dark one's.
 export const RESIDUAL_COLOR = '#b07d00';
+
+// The series colours above are made for the dark theme: on the light one's backgrounds (#fff,
+// #f4f6f9) green and orange came to 1.9:1. ink(color) is `color` in the dark theme and, in the
+// light one, the same hue darkened until it stands 4.5:1 against #f4f6f9 (what text needs: the
+// legend names a series in its line's colour, so line and name share it). Keeps an alpha suffix
+// (#rrggbbaa).
+const LIGHT_BACKGROUND = '#f4f6f9';
+const TEXT_CONTRAST = 4.5;
+const inks = new Map();
+// WCAG's relative luminance of '#rrggbb' (sRGB).
+function luminance(hex) {
+  const lin = (i) => {
+    const v = parseInt(hex.slice(i, i + 2), 16) / 255;
+    return v <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4;
+  };
+  return 0.2126 * lin(1) + 0.7152 * lin(3) + 0.0722 * lin(5);
+}
+export function contrast(a, b) {
+  const [la, lb] = [luminance(a), luminance(b)];
+  return (Math.max(la, lb) + 0.05) / (Math.min(la, lb) + 0.05);
+}
+export const ink = (color) => (current === 'light' ? lightInk(color) : color);
+// The light theme's ink of `color`, whichever theme is on (for a CSS variable the theme picks).
+export function lightInk(color) {
+  if (!/^#[0-9a-f]{6}([0-9a-f]{2})?$/i.test(color)) return color;
+  const key = color;
+  if (!inks.has(key)) {
+    const c = new Color(color.slice(0, 7)); // HSL in sRGB, as the hex is
+    const hsl = c.getHSL({});
+    while (contrast(`#${c.getHexString()}`, LIGHT_BACKGROUND) < TEXT_CONTRAST && hsl.l > 0.02) {
+      hsl.l -= 0.02;
+      c.setHSL(hsl.h, hsl.s, hsl.l);
+    }
+    inks.set(key, `#${c.getHexString()}${color.slice(7)}`);
+  }
+  return inks.get(key);
+}
 
 // A marker name's group: the text before its first separator (L_KNEE -> L), else its leading
 // word (HeadFront -> Head), else the whole name.

@@ -3,6 +3,7 @@
 // and a remove button where the plot can be removed (derived series).
 import { el } from '../dom.js';
 import { reading } from '../format.js';
+import { lightInk } from '../theme.js';
 
 // onToggle(k): series k was clicked; returns whether it shows now. onRemove: the remove button's
 // action, or null for none. className: another class for the card; title: the title's text
@@ -22,6 +23,7 @@ export function createCard(group, onToggle, onRemove = null, { className = '', t
     const b = el('button', 'legend-item');
     b.type = 'button';
     b.style.setProperty('--c', s.color);
+    b.style.setProperty('--c-light', lightInk(s.color)); // its name as text on the light theme
     b.title = `Show or hide ${s.label}`;
     b.setAttribute('aria-pressed', 'true');
     const v = el('span', 'legend-value', '—');

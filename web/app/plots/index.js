@@ -12,6 +12,7 @@ import { plotsImage } from './image.js';
 import { createPlot } from './plot.js';
 import { createCustomPlot } from './custom-plot.js';
 import { onReadout } from '../state/readout.js';
+import { ink } from '../theme.js';
 
 const RESIZE_SETTLE_MS = 60;
 const MIN_LIST_PX = 50; // narrower: the tab is hidden, plots mount when it shows
@@ -161,7 +162,7 @@ export function createPlots(container, { store, playhead, angleConvention = null
     // The drawn plots as one PNG (plots/image.js), at `scale` times the screen's pixels.
     image(scale) {
       const drawn = order.filter((p) => p.u);
-      const series = (p) => p.group.series.map((s, k) => ({ label: s.label, color: s.color, shown: p.u.series[k + 1].show }));
+      const series = (p) => p.group.series.map((s, k) => ({ label: s.label, color: ink(s.color), shown: p.u.series[k + 1].show }));
       return plotsImage(drawn.map((p) => ({ card: p.card.el, canvas: p.u.ctx.canvas, heading: p.card.heading, series: series(p) })), scale);
     },
   };

@@ -2,7 +2,7 @@
 // quantity, the shared cursor, and drag-to-select; behaviour comes in as plugins. Colours are read
 // from the live theme when drawn; setPlotStyle() rescales type and heights of every live plot.
 import { round } from '../format.js';
-import { PLOT, plotFont } from '../theme.js';
+import { PLOT, ink, plotFont } from '../theme.js';
 
 export const PLOT_HEIGHT = 150;
 export const Y_AXIS_PX = 58;
@@ -119,7 +119,7 @@ export function plotOptions({ group, width, range, plugins }) {
       { label: 'Time (s)' },
       ...group.series.map((s) => ({
         label: s.label,
-        stroke: s.color,
+        stroke: () => ink(s.color), // the light theme's darker ink there, redrawn on a switch
         width: 1.6,
         dash: s.dash, // filled samples (state/filled.js)
         spanGaps: false,
