@@ -551,3 +551,33 @@ test('scene: the click popup stays beside its marker as Follow moves the camera,
   assert.equal(await page.isHidden('.pick-actions'), true, 'Esc closes the popup');
   assert.deepEqual(page.problems, []);
 });
+
+test('scene: a click on the marker whose popup was closed (× or Esc) opens it again, and a click on another moves it there (qtm-3d-2016-dynamic)', async (ctx) => {
+  const page = await openPage(ctx);
+  await openFile(page, join(ctx.root, DYNAMIC), 229);
+  await page.evaluate(() => window.viewer.seek(2));
+  await frames2(page);
+  const ids = await idsByName(page);
+  const click = async (id) => {
+    const p = await page.evaluate((i) => window.viewer.screenPoint(i), id);
+    await page.mouse.move(p.x, p.y);
+    await page.mouse.click(p.x, p.y);
+  };
+  const shown = () => page.evaluate(() => (document.querySelector('.pick-actions').hidden ? null : document.querySelector('.pick-title').textContent));
+  await click(ids.SJN);
+  assert.equal(await shown(), 'SJN', 'the first click opens the popup');
+  await page.click('.pick-close');
+  assert.equal(await shown(), null, '× closes the popup');
+  await click(ids.SJN);
+  assert.equal(await shown(), 'SJN', 'a click on the same marker after × opens its popup again');
+  await page.screenshot({ path: join(ctx.artifacts, 'scene-pick-popup-reopened.png') });
+  await page.keyboard.press('Escape');
+  assert.equal(await shown(), null, 'Esc closes the popup');
+  await click(ids.SJN);
+  assert.equal(await shown(), 'SJN', 'a click on the same marker after Esc opens its popup again');
+  assert.equal(await page.locator('.pick-actions [data-action=distance]').count(), 0, 'no distance from a marker to itself');
+  await click(ids.SGL);
+  assert.equal(await shown(), 'SGL', 'a click on another marker moves the popup there');
+  assert.equal(await page.locator('.pick-actions [data-action=distance]').count(), 1, 'with the distance to the one before');
+  assert.deepEqual(page.problems, []);
+});

@@ -1,7 +1,9 @@
 // Pointing in the 3D view: the nearest drawn body origin or marker within a few pixels of the
 // pointer (on screen, so a far marker is as easy to hit as a near one) gets a tooltip with its name
-// and position; a click or tap on it plots it (store.reveal). After each drawing the container gets
-// a SCENE_DRAWN event, for what is kept beside an item as the view moves (ui/pick-actions.js).
+// and position; a click or tap on it selects and plots it (store.reveal), and the container gets a
+// SCENE_PICKED event naming it, on every click, also on the item already selected (the selection
+// itself does not change then, so the store says nothing). After each drawing the container gets a
+// SCENE_DRAWN event, for what is kept beside an item as the view moves (ui/pick-actions.js).
 import * as THREE from 'three';
 import { fixed } from '../format.js';
 
@@ -13,6 +15,7 @@ const CLICK_MAX_MS = 600;
 const mm = (v) => fixed(v, 1, '', '–');
 
 export const SCENE_DRAWN = 'scene-drawn';
+export const SCENE_PICKED = 'scene-picked'; // a CustomEvent; detail: { id } of the item clicked
 
 // The tooltip: name (user text: never HTML), position in mm, and a hint where it is not plotted
 // (or, for a compared item with no match, that it has no plot here).
@@ -124,6 +127,7 @@ export function createPicker(container, view, { store, pickables }) {
     showTip();
     if (hovered && pickGroup(hovered.item) !== null) {
       store.set('selected', hovered.item.id); // highlighted in the view (markers.js)
+      container.dispatchEvent(new CustomEvent(SCENE_PICKED, { detail: { id: hovered.item.id } }));
       store.reveal(pickGroup(hovered.item));
       showTip(); // the hint goes: it is plotted now
     }

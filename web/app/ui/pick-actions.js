@@ -1,12 +1,12 @@
-// Adding from the 3D view: after a click on a body or marker (store.settings.selected, set by
-// scene/picking.js) a small popup beside it offers the distance to the item picked before it
-// (distance:P:Q through the deriver, as the Add form does) and, for a body, "Use as reference
-// frame" (or back to the lab). It stays beside its item as the view moves (follow, orbit, play)
-// and closes when the item leaves the view; Esc or its × closes it. Names are file text: set as
-// textContent only.
+// Adding from the 3D view: after each click on a body or marker (scene/picking.js's SCENE_PICKED,
+// also on the item already selected, so a popup closed by × or Esc opens again) a small popup
+// beside it offers the distance to the item picked before it (distance:P:Q through the deriver,
+// as the Add form does) and, for a body, "Use as reference frame" (or back to the lab). It stays
+// beside its item as the view moves (follow, orbit, play) and closes when the item leaves the
+// view; Esc or its × closes it. Names are file text: set as textContent only.
 import { el } from '../dom.js';
 import '../styles/reference.css';
-import { SCENE_DRAWN } from '../scene/picking.js';
+import { SCENE_DRAWN, SCENE_PICKED } from '../scene/picking.js';
 import { isFrameItem } from '../state/model.js';
 
 const POINT_TYPES = ['body', 'segment', 'marker'];
@@ -84,9 +84,10 @@ export function createPickActions(container, { store, scene, deriver }) {
     last = null;
     hide();
   });
-  store.on('settings', (s, key) => {
-    if (key !== 'selected') return;
-    const item = s.selected ? store.model?.items.find((it) => it.id === s.selected) : null;
+  // Not the store's 'selected' setting: it changes only when another item is picked, and a click
+  // on the same item must open its closed popup again.
+  container.addEventListener(SCENE_PICKED, (e) => {
+    const item = store.model?.items.find((it) => it.id === e.detail.id);
     if (!item) return hide();
     const before = last;
     last = item;
