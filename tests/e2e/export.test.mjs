@@ -1,11 +1,13 @@
 // Export: CSV against the native CLI, PNG pictures with legends, video at capture time (read back
-// with mediabunny in Node: duration, frame count, size; one frame decoded in the page), Stop.
+// with mediabunny in Node: duration, frame count, size; one frame decoded in the page), the view
+// behind the dialog while it encodes, Stop.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { ALL_FORMATS, BufferSource, EncodedPacketSink, Input } from 'mediabunny';
+import { usePngDecoder } from './png.mjs';
 
 export const tests = [];
 // timeout: ms, for a test that needs more than the runner's default (software video encoding).
@@ -302,5 +304,51 @@ test('export: Stop ends a video export with no download and the view as it was',
   assert.equal(await page.evaluate(() => document.querySelector('#video-dialog progress').hidden), true);
   assert.equal(await page.evaluate(() => window.viewer.state().time), before, 'the playhead did not go back');
   assert.equal(await page.evaluate(() => document.querySelector('#video-dialog .video-start').disabled), false);
+  assert.deepEqual(page.problems, []);
+}, VIDEO_TEST_MS);
+
+// Pixels of a page screenshot inside the 3D view but clear of the dialog and of what floats over
+// the view (toolbar, scale badge, axes legend) that are far from the dark background: the scene's
+// bodies, grid, names and captions, dimmed by the dialog's backdrop.
+async function sceneBehindDialog(page) {
+  const b64 = (await page.screenshot()).toString('base64');
+  await usePngDecoder(page);
+  return page.evaluate(async (b64) => {
+    const rect = (sel) => document.querySelector(sel).getBoundingClientRect();
+    const view = rect('.viewport');
+    const dialog = rect('#video-dialog');
+    const top = Math.ceil(rect('.view-tools').bottom) + 4;
+    const bottom = Math.floor(Math.min(rect('.scale-badge').top, rect('.axes-legend').top)) - 4;
+    const right = Math.floor(Math.min(view.right, dialog.left)) - 4;
+    const d = await window.decodePng(b64);
+    let bright = 0;
+    for (let y = top; y < bottom; y++) {
+      for (let x = Math.ceil(view.left); x < right; x++) {
+        const i = 4 * (y * d.width + x);
+        if (Math.max(d.data[i], d.data[i + 1], d.data[i + 2]) > 60) bright++;
+      }
+    }
+    return { bright, area: (bottom - top) * (right - Math.ceil(view.left)) };
+  }, b64);
+}
+
+test('export: while a video is encoded the 3D view behind the dialog shows the frame being encoded, not a blank view', async (ctx) => {
+  const { page } = await open(ctx);
+  await page.evaluate(() => window.viewer.setRange(1, 3));
+  await videoDialog(page, { size: '1280x720', fps: 25, format: 'webm' });
+  await page.click('#video-dialog .video-start');
+  await page.waitForFunction(() => /Frame ([3-9]|\d\d+) of 50/.test(document.querySelector('#video-dialog .video-status').textContent), null, { timeout: 60_000 });
+  const shown = await page.evaluate(() => {
+    const c = document.querySelector('.viewport > canvas.video-shown');
+    return c && { width: c.width, height: c.height, visible: getComputedStyle(c).visibility === 'visible' && c.clientWidth > 0 };
+  });
+  const behind = await sceneBehindDialog(page);
+  await page.screenshot({ path: join(ctx.artifacts, 'export-video-encoding-1280x720.png') });
+  assert.ok(behind.bright > 300, `the view behind the dialog is blank: ${behind.bright} of ${behind.area} pixels are not background`);
+  assert.deepEqual(shown, { width: 1280, height: 720, visible: true }, 'the frame being encoded is shown in the view');
+  await page.click('#video-dialog .video-cancel');
+  await page.waitForFunction(() => /Stopped/.test(document.querySelector('#video-dialog .video-status').textContent), null, { timeout: 30_000 });
+  assert.equal(await page.locator('.video-shown').count(), 0, 'the view has its own canvas back');
+  assert.equal(await page.evaluate(() => getComputedStyle(document.querySelector('.scene-canvas')).visibility), 'visible');
   assert.deepEqual(page.problems, []);
 }, VIDEO_TEST_MS);

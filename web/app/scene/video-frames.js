@@ -1,7 +1,8 @@
 // Frames for the video export (ui/video.js): the 3D view drawn now, at a chosen size, for one frame
-// index, with where each shown name lands in that picture. Contract: begin() sizes the drawing
-// buffer to width x height at pixel ratio 1; draw(i) poses frame i and draws it synchronously (read
-// the canvas before yielding); end() gives the view its own size, pose and picture back.
+// index, with where each shown name lands in that picture. Contract: begin(shown) sizes the drawing
+// buffer to width x height at pixel ratio 1 and puts canvas `shown` (the video's frame as it is
+// encoded) in the view's place; draw(i) poses frame i and draws it synchronously (read the canvas
+// before yielding); end() gives the view its own size, pose and picture back.
 import * as THREE from 'three';
 import { anchorOf, obstacleBoxes } from './labels.js';
 
@@ -29,6 +30,7 @@ export function createVideoFrames(view, labels, { width, height, pose, restore }
   const v = new THREE.Vector3();
   const looks = new Map(); // label -> styleOf(label.el), read at first sight
   let saved = null;
+  let shownCanvas = null; // the canvas shown in the view's place while frames are drawn
 
   function names() {
     const out = [];
@@ -51,12 +53,20 @@ export function createVideoFrames(view, labels, { width, height, pose, restore }
     width,
     height,
     canvas: renderer.domElement,
-    begin() {
+    // shown: a canvas of the video's frames (names and time on them) to show meanwhile, or null.
+    begin(shown = null) {
       saved = { ratio: renderer.getPixelRatio(), size: renderer.getSize(new THREE.Vector2()) };
       renderer.setPixelRatio(1);
       renderer.setSize(width, height, false);
-      // The canvas shows the video's frames stretched meanwhile: hide it and the names (video.css).
+      // The canvas would show the video's frames stretched to the view, and the names stay where
+      // the view last drew them: both are hidden, and `shown` is drawn in their place at the
+      // video's proportions (video.css), so the view behind the dialog shows what is encoded.
       renderer.domElement.parentElement?.classList.add('video-exporting');
+      if (shown) {
+        shown.classList.add('video-shown');
+        renderer.domElement.after(shown); // under the toolbar and notices, as the canvas is
+        shownCanvas = shown;
+      }
     },
     // Frame i drawn into `canvas` now; returns the names shown, in output pixels:
     // [{ text, kind, color, border, fontSize, fontWeight, anchor, x, y, dx, dy, declutter, background, stack }],
@@ -80,6 +90,8 @@ export function createVideoFrames(view, labels, { width, height, pose, restore }
       renderer.setSize(saved.size.x, saved.size.y, false);
       saved = null;
       renderer.domElement.parentElement?.classList.remove('video-exporting');
+      shownCanvas?.remove();
+      shownCanvas = null;
       view.resize();
       restore();
       view.render();

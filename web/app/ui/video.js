@@ -126,7 +126,7 @@ export async function encodeVideo(scene, times, { t0, t1, width, height, fps, fo
   try {
     await output.start();
     started = true;
-    frames.begin();
+    frames.begin(out); // the view shows each frame as it is encoded
     for (let k = 0; k < total; k++) {
       if (signal?.aborted) throw abortError();
       const i = nearestIndex(times, t0 + k / fps);
