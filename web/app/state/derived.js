@@ -1,7 +1,8 @@
 // Derived series: deriveSeries (web/lib: the C++ analysis, in the wasm) on the open capture for a
 // SPEC ("velocity:aircraft:10"), kept in the store and plotted after the file's own groups. Of a
 // measurement, on the file that holds the items the SPEC names (specFile), on that file's time.
-// createDeriver().add(spec) is the one path for window.viewer.derive, the Add form and a link.
+// createDeriver().add(spec) is the one path for window.viewer.derive, the Add form and a link
+// (addAll: a link's SPECs, derived as one list where they can be).
 import { CaptureError, deriveSeries } from '../../lib/index.js';
 import { ANGLE_COLORS, AXIS, paletteColor } from '../theme.js';
 import { filledGroup, isFilledSpec } from './filled.js';
@@ -132,6 +133,7 @@ export function derivedGroups(result, index) {
 export function createDeriver({ store, notice }) {
   let chain = Promise.resolve();
   const queued = []; // SPECs asked for and not answered yet, in order
+  const listed = new Map(); // SPEC -> Promise of its result from addAll's list, for add() to take
 
   function add(spec, { reveal = true, notify = true } = {}) {
     const model = store.model;
@@ -143,12 +145,14 @@ export function createDeriver({ store, notice }) {
     let file = model.base; // the file the SPEC runs on
     const job = chain
       .then(() => {
+        const fromList = listed.get(spec);
+        listed.delete(spec);
         const shown = store.derived.find((d) => d.spec === spec);
         fresh = !shown;
         if (shown) return shown;
         file = specFile(model, spec);
         // A skeleton's segments are bodies to a SPEC (the C++ makes their rotations).
-        return deriveSeries(model.files[file].capture, spec).then((r) => Object.assign(r, { file, color: subjectColor(model, file, spec) }));
+        return (fromList ?? deriveSeries(model.files[file].capture, spec)).then((r) => Object.assign(r, { file, color: subjectColor(model, file, spec) }));
       })
       .then(
         (result) => {
@@ -170,8 +174,35 @@ export function createDeriver({ store, notice }) {
     return job;
   }
 
+  // add() of each SPEC, in order (the promises of each), with the SPECs of one file derived as one
+  // list first (deriveSeries of an array: the time base and the arrays SPECs share copied once, a
+  // point's velocity and acceleration computed together); where the list fails (a SPEC that does
+  // not fit the file), each is derived on its own, so that the others still open. A link's path.
+  function addAll(specs, options) {
+    const model = store.model;
+    const byFile = new Map();
+    for (const spec of new Set(specs.map(String))) {
+      if (!model || store.derived.some((d) => d.spec === spec) || listed.has(spec)) continue;
+      let file;
+      try {
+        file = specFile(model, spec);
+      } catch {
+        continue; // add() says why
+      }
+      byFile.set(file, [...(byFile.get(file) ?? []), spec]);
+    }
+    for (const [file, list] of byFile) {
+      if (list.length < 2) continue;
+      const capture = model.files[file].capture;
+      const all = deriveSeries(capture, list);
+      list.forEach((spec, i) => listed.set(spec, all.then((results) => results[i], () => deriveSeries(capture, spec))));
+    }
+    return specs.map((spec) => add(spec, options));
+  }
+
   return {
     add,
+    addAll,
     remove: (spec) => store.removeDerived(spec),
     // The SPECs shown, then those still being computed: what a share link keeps.
     get specs() {

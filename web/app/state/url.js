@@ -129,7 +129,7 @@ function currentView(store, playhead, { demoHref, fileId, derived, present, plot
 // replaced the one before, and a link with two bad SPECs said only the last.
 function addDerived(specs, store, deriver, notice) {
   const model = store.model;
-  const asked = specs.map((spec) => deriver.add(spec, { reveal: false, notify: false }).then(() => null, (e) => ({ spec, e })));
+  const asked = deriver.addAll(specs, { reveal: false, notify: false }).map((p, i) => p.then(() => null, (e) => ({ spec: specs[i], e })));
   Promise.all(asked).then((answers) => {
     const failed = answers.filter(Boolean);
     if (store.model !== model) return; // another capture opened meanwhile
