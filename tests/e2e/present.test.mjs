@@ -110,6 +110,88 @@ test('present: a chosen plot large at 1920x1080; P turns it on, Esc leaves', asy
   assert.deepEqual(page.problems, []);
 });
 
+const SAMPLE_53 = 'tests/data/samples/qtm-3d-2016-dynamic.tsv'; // 53 markers, 4 of them plotted on open
+
+// The picker's entries as { value, group }: group is the label of its <optgroup>, or ''.
+const pickerEntries = (page) =>
+  page.evaluate(() => [...document.querySelectorAll('#present-focus option')].map((o) => ({ value: o.value, group: o.parentElement.tagName === 'OPTGROUP' ? o.parentElement.label : '' })));
+
+test('present: Show offers every plot of the capture, and one not shown is shown large (1920x1080)', async (ctx) => {
+  const page = await open(ctx, { width: 1920, height: 1080 });
+  await page.setInputFiles('#file-input', join(ctx.root, SAMPLE_53));
+  await page.waitForFunction(() => document.querySelector('.file-name')?.textContent.includes('qtm-3d-2016') && document.body.dataset.state === 'ready', null, { timeout: 60_000 });
+  await frames2(page);
+  const shownBefore = await page.evaluate(() => [...document.querySelectorAll('.plot-card')].map((c) => c.dataset.group));
+  assert.ok(shownBefore.length < 53 && !shownBefore.includes('m30:position'), `plotted on open: ${shownBefore}`);
+  await page.evaluate(() => window.viewer.setPresentation(true));
+  await frames2(page);
+  const entries = await pickerEntries(page);
+  assert.equal(entries.length, 2 + 53, 'the 3D view, both, and each of the 53 markers\' plots');
+  assert.deepEqual(entries.filter((e) => !e.group).map((e) => e.value), ['scene', 'both', ...shownBefore], 'the shown plots first, as before');
+  assert.ok(entries.some((e) => e.value === 'm30:position' && e.group === 'Not shown'), 'a plot not shown is under "Not shown"');
+
+  await page.selectOption('#present-focus', 'm30:position');
+  await frames2(page);
+  await frames2(page);
+  await page.waitForFunction(() => document.querySelector('.plot-card.present-chosen canvas')?.getBoundingClientRect().height > 600, null, { timeout: 10_000 });
+  const chosen = await page.evaluate(() => {
+    const card = document.querySelector('.plot-card.present-chosen');
+    return { group: card.dataset.group, name: card.querySelector('.plot-item').textContent, shown: [...document.querySelectorAll('.plot-card')].filter((c) => c.offsetParent).length };
+  });
+  assert.deepEqual(chosen, { group: 'm30:position', name: 'L_TTC', shown: 1 }, 'the chosen plot alone, large');
+  assert.equal(await page.locator('#viewport').isVisible(), false);
+  assert.equal(await page.inputValue('#present-focus'), 'm30:position');
+  assert.ok((await pickerEntries(page)).some((e) => e.value === 'm30:position' && !e.group), 'now listed with the shown plots');
+  await shot(ctx, page, '1920-dark-on-not-shown');
+  // Leaving presentation keeps it plotted (what the user asked to see).
+  await page.evaluate(() => window.viewer.setPresentation(false));
+  await frames2(page);
+  assert.equal((await state(page)).visible.L_TTC.position, true);
+  assert.deepEqual(page.problems, []);
+});
+
+// The plots cut off by the Plots panel's bottom edge now: the header above it, the plot past it.
+const cutCards = (page) =>
+  page.evaluate(() => {
+    const bottom = document.querySelector('#panel-plots').getBoundingClientRect().bottom;
+    return [...document.querySelectorAll('#panel-plots .plot-card')]
+      .map((c) => [c.dataset.group, c.querySelector('.plot-head').getBoundingClientRect().top, c.querySelector('canvas').getBoundingClientRect().bottom])
+      .filter(([, top, end]) => top < bottom && end > bottom + 0.5)
+      .map(([id, top, end]) => `${id}: ${Math.round(top)}..${Math.round(end)} past ${Math.round(bottom)}`);
+  });
+
+test('present: with the 3D view beside them, the plots fit the panel whole, none cut off at its bottom (1920x1080)', async (ctx) => {
+  const page = await open(ctx, { width: 1920, height: 1080 });
+  // One body's three plots: whole outside presentation; their type grows 1.6 times in it.
+  await page.evaluate(() => ['position', 'angles', 'residual'].forEach((q) => window.viewer.setVisible('aircraft', q, false)));
+  await frames2(page);
+  assert.deepEqual(await cutCards(page), [], 'outside presentation');
+  await page.evaluate(() => window.viewer.setPresentation(true));
+  await page.selectOption('#present-focus', 'both');
+  await frames2(page);
+  await frames2(page);
+  await page.waitForTimeout(200); // plots drawn when the panel shows
+  assert.deepEqual(await cutCards(page), [], 'three plots in presentation');
+  const heights = await page.evaluate(() => [...document.querySelectorAll('.plot-card canvas')].map((c) => c.getBoundingClientRect().height));
+  assert.ok(heights.length === 3 && heights.every((h) => h >= 150), `no smaller than outside presentation: ${heights}`);
+  await shot(ctx, page, '1920-dark-on-both-fit');
+  // Six plots: those at the top fill the panel whole; the rest scroll in, the last one whole.
+  await page.evaluate(() => ['position', 'angles', 'residual'].forEach((q) => window.viewer.setVisible('aircraft', q, true)));
+  await frames2(page);
+  await frames2(page);
+  await page.waitForTimeout(200);
+  assert.deepEqual(await cutCards(page), [], 'six plots, the panel at its top');
+  await page.evaluate(() => (document.querySelector('#panel-plots').scrollTop = 1e6));
+  await frames2(page);
+  const last = await page.evaluate(() => {
+    const panel = document.querySelector('#panel-plots').getBoundingClientRect();
+    const r = [...document.querySelectorAll('#panel-plots .plot-card')].at(-1).getBoundingClientRect();
+    return { top: r.top - panel.top, over: r.bottom - panel.bottom };
+  });
+  assert.ok(last.top >= 0 && last.over <= 0.5, `the last plot scrolled to: ${JSON.stringify(last)}`);
+  assert.deepEqual(page.problems, []);
+});
+
 test('present: #present=1 opens in presentation mode (1920x1080)', async (ctx) => {
   const page = await open(ctx, { width: 1920, height: 1080 }, '#present=1');
   const s = await state(page);

@@ -71,6 +71,7 @@ const presentation = createPresentation({
   themeButton: $('#theme-button'),
   focus: $('#present-focus'),
   plotsPanel: $('#panel-plots'),
+  store,
   onChange: () => urlState.update(),
 });
 const compareLink = { state: comparison, open: (src, o) => compareUi.open(src, o) }; // compareUi: made below, called later

@@ -14,15 +14,18 @@ const tick = (v) => String(round(v, 3));
 const gridLines = { stroke: () => PLOT.grid, width: 1 };
 const ticks = { stroke: () => PLOT.grid, width: 1, size: 4 };
 
-// The text scale (1: the page's own size), and the one plot shown large ({ id, height }) or null.
-const style = { scale: 1, focus: null };
+// The text scale (1: the page's own size), the one plot shown large ({ id, height }) or null, and
+// the height of every other plot (null: the usual one for the scale).
+const style = { scale: 1, focus: null, height: null };
 const live = new Map(); // uPlot -> its group's id, while it exists
 
 // The text scale now (1: the page's own size), for what plugins draw on the canvas.
 export const plotTextScale = () => style.scale;
 
-// A plot's height now: the focused plot's own, else the usual height grown with the type.
-export const plotHeight = (id) => (style.focus?.id === id ? style.focus.height : Math.round(PLOT_HEIGHT * Math.min(style.scale, 1.8)));
+// The usual height of a plot at text scale `scale`: it grows with the type, up to 1.8 times.
+export const usualPlotHeight = (scale) => Math.round(PLOT_HEIGHT * Math.min(scale, 1.8));
+// A plot's height now: the focused plot's own, else the one set for all, else the usual height.
+export const plotHeight = (id) => (style.focus?.id === id ? style.focus.height : (style.height ?? usualPlotHeight(style.scale)));
 const labelSize = (group) => (group.unit ? Math.round(18 * style.scale) : 0);
 
 // Sets an axis font ([font, device px, css px] once uPlot has it) to `css` pixels.
@@ -44,10 +47,12 @@ function restyle(u) {
 }
 
 // scale: the type's size against the page's usual (1); focus: { id, height } of a plot to show
-// large, or null. Every live plot takes it at once, new plots when they are made.
-export function setPlotStyle({ scale = 1, focus = null } = {}) {
+// large, or null; height: every other plot's height in px, or null for the usual. Every live plot
+// takes it at once, new plots when they are made.
+export function setPlotStyle({ scale = 1, focus = null, height = null } = {}) {
   style.scale = scale;
   style.focus = focus;
+  style.height = height;
   for (const u of live.keys()) restyle(u);
 }
 

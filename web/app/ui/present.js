@@ -1,14 +1,18 @@
 // Presentation mode and the theme switch. Presentation: fullscreen where the browser allows (a
 // click or key may ask; a link cannot), type scaled to the screen (styles/present.css sets the
 // root size; the plots follow through setPlotStyle), only the essential controls, and the 3D view
-// or one chosen plot large. The theme (dark or light) is remembered in localStorage.
-import { redrawPlots, setPlotStyle } from '../plots/options.js';
+// or one chosen plot large (any plot of the capture: one not shown yet is shown), or both with the
+// plots sized to fit. The theme (dark or light) is remembered in localStorage.
+import { redrawPlots, setPlotStyle, usualPlotHeight } from '../plots/options.js';
 import { THEME_NAMES, setTheme, themeName } from '../theme.js';
 
 const THEME_KEY = 'sixdof-theme';
 const BASE_FONT_PX = 15; // the page's usual root size (styles/base.css)
 const SCENE = 'scene'; // the focus picker: the 3D view large
 const BOTH = 'both'; // the 3D view and the plots
+// Plots shrink to fit the panel down to this share of their usual height, and never below their
+// height outside presentation.
+const FIT_MIN = 2 / 3;
 
 function storedTheme() {
   try {
@@ -26,10 +30,55 @@ function plotCards(list) {
   ]);
 }
 
+// A plot group's heading as its card would have it (plots/card.js): the item, the title and unit.
+function groupHeading(g) {
+  const title = g.title ? g.title + (g.unit ? ` (${g.unit})` : '') : '';
+  return [g.item.label, title].filter(Boolean).join(' · ');
+}
+
+// The open capture's plot groups without a card now, as [group id, heading], in file order.
+function hiddenGroups(store, shown) {
+  const ids = new Set(shown.map(([id]) => id));
+  return (store.model?.groups ?? []).filter((g) => !ids.has(g.id)).map((g) => [g.id, groupHeading(g)]);
+}
+
+// A card's header, padding and border in px: its height less its plot's (none before it is drawn).
+const cardChrome = (card) => card.getBoundingClientRect().height - (card.querySelector('.uplot')?.getBoundingClientRect().height ?? 0);
+
+// With the 3D view beside them, a height for every plot: one at which all the shown cards fit the
+// panel whole, or else one at which the first cards fill it exactly, as many as can at `least` px
+// or more (the rest scroll in below); null where `usual` fits. The type grows more than the panel
+// does in presentation, so at the usual height the last card that fitted outside presentation
+// was cut off at the panel's bottom edge, its time axis hidden.
+function fitHeight(panel, usual, least) {
+  const room = panel.getBoundingClientRect().height;
+  const chrome = [...panel.querySelectorAll('.plot-card')].map(cardChrome);
+  let used = 0;
+  let height = null;
+  for (let k = 1; k <= chrome.length; k++) {
+    used += chrome[k - 1];
+    const share = Math.floor((room - used) / k);
+    if (share < least) break;
+    height = k === chrome.length ? Math.min(share, usual) : share;
+  }
+  return height === usual ? null : height;
+}
+
+// An <option> per [value, text]; the text is user text (names from files).
+function options(entries) {
+  return entries.map(([id, text]) => {
+    const o = document.createElement('option');
+    o.value = id;
+    o.textContent = text;
+    return o;
+  });
+}
+
 // button: presentation on/off; themeButton: dark/light; focus: the <select> of what is large;
-// plotsPanel: the Plots tab's panel; onChange(on): after each switch (the address keeps it).
-// About 90 lines: the mode, the focus and the sizing share one state and one layout pass.
-export function createPresentation({ button, themeButton, focus, plotsPanel, onChange }) {
+// plotsPanel: the Plots tab's panel; store: the open capture's plot groups, to show one that is
+// not shown yet; onChange(on): after each switch (the address keeps it).
+// About 100 lines: the mode, the focus and the sizing share one state and one layout pass.
+export function createPresentation({ button, themeButton, focus, plotsPanel, store, onChange }) {
   const root = document.documentElement;
   let on = false;
   let fullscreenByUs = false;
@@ -45,7 +94,8 @@ export function createPresentation({ button, themeButton, focus, plotsPanel, onC
     redrawPlots();
   }
 
-  // The plots' type and the chosen plot's height, once the layout has settled.
+  // The plots' type, the chosen plot's height or, with both views, the height that fits the
+  // panel, once the layout has settled.
   function layout() {
     cancelAnimationFrame(frame);
     frame = requestAnimationFrame(() => {
@@ -61,22 +111,23 @@ export function createPresentation({ button, themeButton, focus, plotsPanel, onC
         const head = target.querySelector('.plot-head')?.offsetHeight ?? 0;
         plotFocus = { id: chosen, height: Math.max(150, plotsPanel.clientHeight - head - 24) };
       }
-      setPlotStyle({ scale, focus: plotFocus });
+      const usual = usualPlotHeight(scale);
+      const height = on && chosen === BOTH ? fitHeight(plotsPanel, usual, Math.max(usual * FIT_MIN, usualPlotHeight(1))) : null;
+      setPlotStyle({ scale, focus: plotFocus, height });
     });
   }
 
-  // The picker's entries: the 3D view, both, and each plot shown now.
+  // The picker's entries: the 3D view, both, each plot shown now, then under "Not shown" every
+  // other plot group of the capture (choosing one shows it: see the change listener). Only a
+  // plot with a card can stay chosen; else the 3D view (or both, for a capture without one).
   function fillFocus() {
-    const entries = [[SCENE, '3D view'], [BOTH, '3D view and plots'], ...plotCards(plotsPanel)];
-    if (!entries.some(([id]) => id === chosen)) chosen = document.body.classList.contains('no-3d') ? BOTH : SCENE;
-    focus.replaceChildren(
-      ...entries.map(([id, text]) => {
-        const o = document.createElement('option');
-        o.value = id;
-        o.textContent = text;
-        return o;
-      }),
-    );
+    const shown = [[SCENE, '3D view'], [BOTH, '3D view and plots'], ...plotCards(plotsPanel)];
+    const hidden = hiddenGroups(store, shown);
+    if (!shown.some(([id]) => id === chosen)) chosen = document.body.classList.contains('no-3d') ? BOTH : SCENE;
+    const more = document.createElement('optgroup');
+    more.label = 'Not shown';
+    more.append(...options(hidden));
+    focus.replaceChildren(...options(shown), ...(hidden.length ? [more] : []));
     focus.value = chosen;
     document.body.dataset.presentFocus = chosen === SCENE || chosen === BOTH ? chosen : 'plot';
     layout();
@@ -115,8 +166,11 @@ export function createPresentation({ button, themeButton, focus, plotsPanel, onC
       // not remembered; the switch still holds for this page
     }
   });
+  // An entry under "Not shown" is shown first (the plots add its card at once, on the store's
+  // 'visible'), so that it can be the one shown large. It stays shown after the presentation.
   focus.addEventListener('change', () => {
     chosen = focus.value;
+    if (focus.selectedOptions[0]?.parentElement.tagName === 'OPTGROUP') store.setVisible(chosen, true);
     fillFocus();
   });
   // Leaving fullscreen by the browser's own Esc leaves presentation too.
