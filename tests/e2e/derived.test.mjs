@@ -182,6 +182,10 @@ test('derived: the Add form says a failure beside itself, not in a notice over i
   await page.waitForSelector('.derive-error:not([hidden])');
   assert.match(await page.textContent('.derive-error'), /asks for a 200 Hz low-pass, but the cutoff must be below half the sampling rate \(150 Hz\)/);
   assert.equal(await noticeShown(), false);
+  // A cutoff below 0: Add disabled, and the form says why (the browser's own bubble was all).
+  await page.fill('.derive-field input[type=number]', '-3');
+  assert.equal(await page.isDisabled('.derive-actions button[type=submit]'), true);
+  assert.equal(await page.textContent('.derive-spec'), 'The cutoff is a number of Hz, 0 or more (0: unfiltered).');
   // Changing the form clears it; a good cutoff adds.
   await page.fill('.derive-field input[type=number]', '10');
   assert.equal(await page.isHidden('.derive-error'), true);
@@ -256,6 +260,13 @@ test('derived: a share link reopens the same derived plots; Copy link includes t
   const s3 = await state(page3);
   assert.deepEqual(s3.derived, ['distance:gimbal:aircraft']);
   assert.match(s3.error, /Could not add “velocity:nope” .*'nope'/);
+
+  // The address edited by hand on the open page: the new SPECs are added, the new failure said.
+  await page3.evaluate(() => (location.hash = 'derived=speed%3Aaircraft%3Aabc,velocity%3Aaircraft'));
+  await page3.waitForFunction(() => window.viewer.state().derived.includes('velocity:aircraft'), null, { timeout: 20_000 });
+  await page3.waitForFunction(() => /speed:aircraft:abc/.test(window.viewer.state().error ?? ''), null, { timeout: 5000 });
+  assert.deepEqual((await state(page3)).derived, ['distance:gimbal:aircraft', 'velocity:aircraft']);
+  assert.doesNotMatch((await state(page3)).error, /velocity:nope/);
 
   // Two that do not fit: one notice names both (each used to replace the one before).
   const page4 = await newPage(context, `${ctx.baseUrl}#derived=velocity%3Anope,distance%3Agimbal%3Aaircraft,angles%3Aaircraft%3AXYQ`);

@@ -182,6 +182,25 @@ test('measurement: one seek moves a marker, a body and an analog reading from th
     const shown = await page.textContent('.plot-card[data-group="f3.c0:values"] .legend-value');
     assert.equal(Number(shown), Number(analog.rows[m.analog.index][fz].toFixed(3)), `t=${probe}: FP1 Fz reading`);
   }
+  // The events (in the 3D file) are drawn on every file's plots, one timeline: on the 6D body's
+  // and the analog channel's too (their dashed lines, in the events' yellow).
+  const yellow = (group) =>
+    page.evaluate((g) => {
+      const c = document.querySelector(`.plot-card[data-group="${g}"] .plot-body canvas`);
+      const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) n += d[i] > 200 && d[i + 1] > 160 && d[i + 2] < 110 ? 1 : 0;
+      return n;
+    }, group);
+  for (const g of ['f1.b0:position', 'f3.c0:values']) assert.ok((await yellow(g)) > 20, `no event lines on ${g}`);
+  // A plot shown after the seek reads its own file's sample at the time too (it read the 500 Hz
+  // file's sample numbered as the camera frame: 0.04 s at frame 21 of 50 Hz, near 0 N).
+  const m = mapping.find((x) => x.time === 0.5);
+  await page.evaluate(() => window.viewer.setVisible('FP1 Fz', 'values', false));
+  await page.evaluate(() => window.viewer.setVisible('FP1 Fz', 'values', true));
+  await page.waitForSelector('.plot-card[data-group="f3.c0:values"] canvas');
+  const fresh = await page.textContent('.plot-card[data-group="f3.c0:values"] .legend-value');
+  assert.equal(Number(fresh), Number(analog.rows[m.analog.index][fz].toFixed(3)), 'a newly shown FP1 Fz plot reads another sample');
   await page.screenshot({ path: join(ctx.artifacts, 'measurement-1280x720.png') });
   assert.deepEqual(page.problems, []);
 });
@@ -297,6 +316,31 @@ test('measurement: ?url=A&url=B opens a hosted set, and its Copy link reopens al
   assert.deepEqual(loaded.files.map((f) => [f.name, f.kind, f.frames, f.frequency]), [['walk_01_f_1.tsv', 'force', 500, 500], ['walk_01_f_2.tsv', 'force', 500, 500]]);
   assert.deepEqual(loaded, await summary(page2));
   assert.equal(await page2.evaluate(() => window.viewer.state().frame), 1);
+  assert.deepEqual(page.problems, []);
+  assert.deepEqual(page2.problems, []);
+});
+
+test('measurement: the link of a dropped set names every file, and waits for all of them before it restores', async (ctx) => {
+  const page = await openPage(ctx);
+  await drop(page, ctx, SET);
+  await page.evaluate(() => window.viewer.derive('angles:LeftLeg')); // a skeleton segment's
+  await page.evaluate(() => window.viewer.seek(0.5));
+  await page.waitForFunction(() => /file=walk_01\.tsv.*hash=/.test(window.viewer.link()) && /t=0\.5/.test(window.viewer.link()), null, { timeout: 10_000 });
+  const hash = new URL(await page.evaluate(() => window.viewer.link())).hash;
+  assert.deepEqual(new URLSearchParams(hash.slice(1)).getAll('with'), SET.slice(1));
+  // The link alone: it names the six files. One of them dropped: the rest are named, and the view
+  // waits (restored on the 3D file alone, the segment's SPEC failed and the view was lost).
+  const page2 = await openPage(ctx, hash);
+  assert.match(await noticeText(page2), /This link is for walk_01\.tsv \(\d+ kB\) and 5 more files.*Drop the 6 files together \(walk_01\.tsv, walk_01_6D\.tsv, /s);
+  await drop(page2, ctx, ['walk_01.tsv']);
+  await page2.waitForFunction(() => /Missing:/.test(document.querySelector('#notice').textContent));
+  assert.match(await noticeText(page2), /Missing: walk_01_6D\.tsv, walk_01_s_Walker\.tsv, walk_01_a\.tsv, walk_01_f_1\.tsv, walk_01_f_2\.tsv\./);
+  assert.deepEqual((await page2.evaluate(() => window.viewer.state())).derived, []);
+  // All six: the view comes back, the segment's angles with it.
+  await drop(page2, ctx, SET);
+  await page2.waitForFunction(() => window.viewer.state().derived.includes('angles:LeftLeg'), null, { timeout: 20_000 });
+  assert.equal(await page2.evaluate(() => window.viewer.state().time), 0.5);
+  assert.equal(await noticeText(page2), '');
   assert.deepEqual(page.problems, []);
   assert.deepEqual(page2.problems, []);
 });

@@ -34,6 +34,17 @@ function onSettledResize(element, fn) {
   }).observe(element);
 }
 
+// The events of every file of `model` ([{ name, time }]), each name and time once: QTM writes a
+// measurement's events into its 3D file, and plots of its 6D, skeleton, analog and force files
+// showed none.
+function measurementEvents(model) {
+  const seen = new Set();
+  return (model?.files ?? [{ capture: model?.capture }]).flatMap((f) => f.capture?.events ?? []).filter((e) => {
+    const key = `${e.name}\t${e.time}`;
+    return !seen.has(key) && seen.add(key);
+  });
+}
+
 // About 100 lines: the plot list, page order and hover state are shared by sync() and the store
 // and playhead listeners below; each plot's own work is in plots/plot.js.
 export function createPlots(container, { store, playhead, angleConvention = null, custom = null, comparison = null }) {
@@ -86,7 +97,7 @@ export function createPlots(container, { store, playhead, angleConvention = null
         const capture = model.files[fileOf(g)]?.capture ?? model.capture; // x: its own file's time
         plot = g.custom
           ? createCustomPlot(g, { model, playhead, range, hover, onRemove: () => custom.remove(g.id) }) // plots/custom.js
-          : createPlot(comparison ? comparison.withCompared(g, capture.time) : g, { capture, playhead, range, hover, onRemove }); // + dashed compared series (state/compare.js)
+          : createPlot(comparison ? comparison.withCompared(g, capture.time) : g, { capture, playhead, range, hover, onRemove, sampleOf: (i) => model.indexIn(fileOf(g), i), events: () => events }); // + dashed compared series (state/compare.js)
         angleConvention?.attach(g, plot.card.el); // a body's angles: the convention select (ui/angle-convention.js)
         plots.set(g.id, plot);
       }
@@ -98,11 +109,13 @@ export function createPlots(container, { store, playhead, angleConvention = null
   }
 
   let lastRange = null;
+  let events = []; // every file's events: one timeline, so each plot of a measurement draws them all
   store.on('capture', (m) => {
     for (const plot of plots.values()) plot.destroy();
     plots.clear();
     order = [];
     model = m;
+    events = measurementEvents(m);
     lastRange = null;
   });
   store.on('visible', sync);

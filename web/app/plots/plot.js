@@ -11,8 +11,10 @@ import { attachWheel } from './wheel.js';
 
 // capture: the open capture; range(): the shown time range; hover: { plot, show(index, hover) },
 // shared by the plots (which one is under the pointer, and how to show values on all of them);
-// onRemove: a remove button on the card calls it (derived series), or null.
-export function createPlot(group, { capture, playhead, range, hover, onRemove = null }) {
+// onRemove: a remove button on the card calls it (derived series), or null; sampleOf(index): the
+// sample of the plot's own file at the playhead's frame `index` (another rate in a measurement).
+// events(): the events to draw ([{ name, time }]; default the capture's own).
+export function createPlot(group, { capture, playhead, range, hover, onRemove = null, sampleOf = (index) => index, events = () => capture.events ?? [] }) {
   let u = null;
   let width = 0;
   const gesture = { scrubbing: false };
@@ -38,7 +40,7 @@ export function createPlot(group, { capture, playhead, range, hover, onRemove = 
       if (u) return;
       width = w;
       const plugins = [
-        eventsPlugin(() => capture.events ?? []),
+        eventsPlugin(events),
         line,
         rangeSelectPlugin((r) => playhead.setRange(r), () => gesture.scrubbing),
         hoverPlugin((t) => hover.show(indexAtTime(capture.time, t), true), () => hover.plot === plot),
@@ -53,7 +55,7 @@ export function createPlot(group, { capture, playhead, range, hover, onRemove = 
         },
       });
       attachWheel(u, playhead); // Ctrl+wheel zooms, a horizontal wheel pans
-      card.showValues(playhead.index, false);
+      card.showValues(sampleOf(playhead.index), false); // a 500 Hz file's plot shown at frame 21 of 50 Hz: its sample at that time, not its 21st
     },
     // A new width (the panel was resized); nothing for a change under 2 px.
     resize(w) {

@@ -17,6 +17,7 @@ const QUANTITY_CODE = { position: 'p', angles: 'a', residual: 'r', values: 'v' }
 //   #src=https://host/walk.tsv   the capture came from a URL (absent for the demo); a
 //                                measurement from URLs: one src= per file, in order
 //   #file=walk.tsv&size=1234&hash=s256:…   or a local file: name, size and a content hash
+//   &with=walk_6D.tsv            a local measurement's other files, by name; one per file
 //   &t=3.21                      current time, s (4 decimals)
 //   &range=1.2,4.5               the looped/zoomed range, s (4 decimals; absent: everything)
 //   &loop=1&speed=2              loop on, playback speed (absent: off, 1)
@@ -33,6 +34,7 @@ export function encodeView(v) {
   const enc = (s) => encodeURIComponent(s).replace(/%2C/gi, ',').replace(/%3A/gi, ':').replace(/%2F/gi, '/');
   for (const src of [].concat(v.src ?? [])) p.push(`src=${enc(src)}`);
   if (v.file) p.push(`file=${enc(v.file.name)}`, `size=${v.file.size}`, ...(v.file.hash ? [`hash=${enc(v.file.hash)}`] : []));
+  for (const name of v.file?.with ?? []) p.push(`with=${enc(name)}`);
   if (v.t != null) p.push(`t=${round(v.t, 4)}`);
   if (v.range) p.push(`range=${round(v.range[0], 4)},${round(v.range[1], 4)}`);
   if (v.loop) p.push('loop=1');
@@ -67,7 +69,7 @@ export function decodeView(hash) {
   const v = {};
   const srcs = q.getAll('src').filter(Boolean);
   if (srcs.length) v.src = srcs.length === 1 ? srcs[0] : srcs;
-  if (q.get('file')) v.file = { name: q.get('file'), size: Number(q.get('size')), hash: q.get('hash') || '' };
+  if (q.get('file')) v.file = { name: q.get('file'), size: Number(q.get('size')), hash: q.get('hash') || '', with: q.getAll('with').filter(Boolean) };
   const t = Number(q.get('t'));
   if (q.has('t') && Number.isFinite(t)) v.t = t;
   const r = nums(q.get('range'));
@@ -102,9 +104,9 @@ function currentView(store, playhead, { demoHref, fileId, derived, present, plot
   const src = m.source.source;
   const set = m.source.sources;
   if (set && set.every((s) => isUrl(s.source))) v.src = set.map((s) => new URL(String(s.source), location.href).href);
-  else if (set && fileId) v.file = fileId;
+  else if (set && fileId) v.file = { ...fileId, with: set.slice(1).map((s) => s.name) };
   else if (set) {
-    if (isLocalFile(src)) v.file = { name: set[0].name, size: src.size, hash: '' };
+    if (isLocalFile(src)) v.file = { name: set[0].name, size: src.size, hash: '', with: set.slice(1).map((s) => s.name) };
   } else if (isUrl(src)) {
     const href = new URL(String(src), location.href).href;
     if (href !== demoHref) v.src = href;
@@ -205,6 +207,10 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
   const apply = (v) => applyView(v, store, playhead, deriver, custom, compare && { open: compare.open, notice }, notice);
 
   const describeFile = (f) => `${f.name} (${bytes(f.size)})`;
+  // A link's files: "walk_01.tsv (30 kB)", or with a measurement's others "walk_01.tsv (30 kB)
+  // and 5 more files"; and what to drop.
+  const describeLink = (f) => (f.with?.length ? `${describeFile(f)} and ${f.with.length} more file${f.with.length > 1 ? 's' : ''}` : describeFile(f));
+  const dropWhat = (f) => (f.with?.length ? `Drop the ${f.with.length + 1} files together (${[f.name, ...f.with].join(', ')}) to restore the view.` : 'Drop that file to restore the view.');
 
   let opened = 0;
   store.on('capture', (model) => {
@@ -223,7 +229,7 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
         pending = null;
         apply(v);
       } else if (pending?.file) {
-        notice.show(`This link is for ${describeFile(pending.file)}`, 'Drop that file to restore the view.', 'info');
+        notice.show(`This link is for ${describeLink(pending.file)}`, dropWhat(pending.file), 'info');
       }
       schedule();
       return;
@@ -231,6 +237,15 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
     // A local file: identify it (asynchronously), then answer a waiting link.
     const want = pending?.file ? pending : null;
     const id = { name: model.source.sources?.[0].name ?? model.source.name, size: src.size, hash: '' };
+    // A measurement's link answered by some of its files: said, and the link waits for them all
+    // (restored on the first alone, its SPECs on the other files failed and the view was lost).
+    const names = new Set((model.source.sources ?? [model.source]).map((x) => x.name));
+    const missing = (want?.file.with ?? []).filter((n) => !names.has(n));
+    if (want && missing.length && id.name === want.file.name) {
+      notice.show(`This link is for ${describeLink(want.file)}`, `${dropWhat(want.file)} Missing: ${missing.join(', ')}.`, 'info');
+      schedule();
+      return;
+    }
     fileHash(src)
       .then((h) => {
         if (store.model !== model) return;
@@ -245,7 +260,7 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
           } else {
             notice.show(
               'This is not the file of the link',
-              `The link is for ${describeFile(want.file)}; this is ${describeFile(id)}. Its view was not restored.`,
+              `The link is for ${describeLink(want.file)}; this is ${describeFile(id)}. Its view was not restored.`,
               'info',
             );
           }
@@ -264,6 +279,18 @@ export function createUrlState({ store, playhead, notice, deriver, demoUrl, pres
   compare?.state.on('offset', schedule);
   playhead.on('time', schedule);
   playhead.on('state', schedule);
+  // The address edited by hand (replaceState, our own writes, fires no hashchange): on the same
+  // capture the new view applies at once, what failed before no longer said; another source or
+  // file opens as a link does, by loading the page anew.
+  window.addEventListener('hashchange', () => {
+    const v = decodeView(location.hash);
+    const now = current();
+    if (!now || pending) return location.reload();
+    const same = JSON.stringify([].concat(v.src ?? [])) === JSON.stringify([].concat(now.src ?? [])) && (v.file?.name ?? '') === (now.file?.name ?? '');
+    if (!same) return location.reload();
+    notice.hide();
+    apply(v);
+  });
 
   return {
     // What to open first: the link's URL, then ?url=, then the demo; several: an array (one

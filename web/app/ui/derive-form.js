@@ -133,9 +133,13 @@ export function createDeriveForm({ store, deriver }) {
     // A distance, angle or relative pose of one item with itself is 0, undefined or the identity.
     const ids = k.items.map((_, i) => items[i].control.value);
     const repeated = new Set(ids).size < ids.length;
-    add.disabled = chosen().some((n) => !n) || repeated;
-    spec.textContent = repeated ? `Choose ${ids.length === 2 ? 'two' : 'three'} different items.` : add.disabled ? '' : specNow();
-    spec.classList.toggle('derive-hint', repeated);
+    // A cutoff or gap below 0 (or not a number): said here, not only in the browser's own bubble.
+    const bad = (k.cutoff && !cutoff.control.validity.valid && 'The cutoff is a number of Hz, 0 or more (0: unfiltered).') ||
+      (k.fill && !maxGap.control.validity.valid && 'The longest gap is a number of seconds, 0 or more.') || '';
+    const hint = repeated ? `Choose ${ids.length === 2 ? 'two' : 'three'} different items.` : bad;
+    add.disabled = chosen().some((n) => !n) || !!hint;
+    spec.textContent = hint || (add.disabled ? '' : specNow());
+    spec.classList.toggle('derive-hint', !!hint);
   }
 
   const changed = () => {
