@@ -91,6 +91,10 @@ test('frames: a gap-filled series is the CLI\'s, and its filled samples are draw
   assert.ok(r.values[6].every((f, i) => String(f) === cli[`${spec} filled`][i]), 'the filled flags differ from sixdof derive');
   const flags = r.values[6];
   assert.equal(flags.filter((f) => f === 1).length, 90, 'the 0.3 s gap (90 frames) is flagged');
+  // Its statistics take each column whole: the gap it filled is not one any more (the measured
+  // half said "longest gap 0.303 s", the filled half "tracked 1.9%").
+  const stats = await page.evaluate((s) => window.viewer.stats(s), spec);
+  assert.deepEqual(stats.series.map((x) => [x.label, x.trackedShare, x.longestGap]), ['x', 'y', 'z', 'X', 'Y', 'Z'].map((l) => [l, 1, 0]));
   // Two cards, position in mm and angles in deg (on one axis the degrees were a flat line beside
   // the millimetres): each value column as measured and as filled, the flag column not plotted.
   await page.waitForSelector(`.plot-card[data-group="derived:${spec}#angles"] canvas`);
@@ -278,6 +282,7 @@ test('frames: the Add form builds a gap-filled SPEC (method, longest gap) and pl
   assert.equal(await page.textContent('.derive-spec'), 'filled:aircraft:cubic:0.3');
   await page.click('.derive-actions button[type=submit]');
   await page.waitForFunction(() => window.viewer.state().derived.includes('filled:aircraft:cubic:0.3'), null, { timeout: 20_000 });
+  const legends = (id) => page.$$eval(`.plot-card[data-group="${id}"] .legend-label`, (e) => e.map((x) => x.textContent));
   const cubic = [...(await legends('derived:filled:aircraft:cubic:0.3')), ...(await legends('derived:filled:aircraft:cubic:0.3#angles'))];
   assert.equal(cubic.filter((l) => l.endsWith(' filled')).length, 6);
   noProblems(page);

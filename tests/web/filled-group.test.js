@@ -3,7 +3,7 @@
 // column, the filled one only on the flagged frames (the aircraft's 0.3 s gap), dashed and labelled.
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { deriveSeries, parseCapture } from '../../web/lib/index.js';
+import { deriveSeries, parseCapture, seriesStatistics } from '../../web/lib/index.js';
 import { columnLabel, derivedGroup, derivedGroups } from '../../web/app/state/derived.js';
 import { readBytes, root } from './helpers.js';
 
@@ -48,6 +48,10 @@ describe('the filled plot group', () => {
     ]);
     expect(cards.every((g) => g.spec === 'filled:aircraft')).toBe(true); // either card's remove removes the SPEC
     expect(cards[0].item.label).toBe('aircraft gap-filled (linear, rotation by SLERP, gaps up to 0.5 s)');
+    // Statistics take each column whole: the 0.3 s gap is filled, so nothing is missing.
+    expect(cards.map((g) => g.statsSeries.map((x) => x.label))).toEqual([['x', 'y', 'z'], ['X', 'Y', 'Z']]);
+    const stats = await seriesStatistics(cards.flatMap((g) => g.statsSeries.map((x) => x.values)), c.time);
+    expect(stats.map((x) => [x.trackedShare, x.longestGap])).toEqual(stats.map(() => [1, 0]));
     const relative = derivedGroups(await deriveSeries(c, 'relative:gimbal:aircraft'), 1);
     expect(relative.map((g) => [g.title, g.unit, g.item.label])).toEqual([
       ['Position', 'mm', 'aircraft in gimbal, XYZ'],

@@ -120,10 +120,13 @@ export function derivedGroups(result, index) {
   if (!(kind === 'relative' || kind === 'filled') || whole.series.length !== 6 * perColumn) return [whole];
   // "aircraft in gimbal, XYZ", "aircraft gap-filled (linear, rotation by SLERP, gaps up to 0.5 s)"
   const [, label = result.label, convention = ''] = result.label.match(/^(.*): position mm, angles (.*?) ?deg$/) ?? [];
-  const part = (suffix, title, unit, series) => ({ ...whole, id: whole.id + suffix, title, unit, item: { ...whole.item, label }, series });
+  const part = (suffix, title, unit, series, stats) => ({ ...whole, id: whole.id + suffix, title, unit, item: { ...whole.item, label }, series, ...(stats && { statsSeries: stats }) });
   const cut = 3 * perColumn;
   const angles = convention ? `Angles ${convention}` : 'Angles'; // "Angles XYZ (the file's own)"
-  return [part('', 'Position', 'mm', whole.series.slice(0, cut)), part('#angles', angles, 'deg', whole.series.slice(cut))];
+  return [
+    part('', 'Position', 'mm', whole.series.slice(0, cut), whole.statsSeries?.slice(0, 3)),
+    part('#angles', angles, 'deg', whole.series.slice(cut), whole.statsSeries?.slice(3)),
+  ];
 }
 
 // add(spec, { reveal, notify }) resolves to the deriveSeries result once it is in the store (and

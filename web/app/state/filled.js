@@ -30,8 +30,13 @@ export function filledGroup(result, index, columnLabel) {
     series.push({ label, values: measured, color });
     series.push({ label: `${label} filled`, values: filled, color: `${color}${FILLED_ALPHA}`, dash: FILLED_DASH, filled: true });
   }
+  // Statistics take each column whole (ui/info-stats.js): the measured and filled halves apart
+  // said the gap that was filled was still there (the measured x "tracked 98%, longest gap
+  // 0.3 s") and that the filled x was one long gap.
+  const statsSeries = result.columns.slice(0, n).map((c, k) => ({ label: columnLabel(result.spec, c), values: result.values[k] }));
   return {
     id: `derived:${result.spec}`,
+    statsSeries,
     quantity: 'derived',
     title: '',
     unit: n > 3 ? 'mm, deg' : 'mm',

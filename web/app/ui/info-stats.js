@@ -49,7 +49,8 @@ function findGroup(store, key, quantity) {
 async function groupStats(model, group, range) {
   const time = model.files[group.item?.file ?? model.base]?.time ?? model.capture.time; // the series' own file's
   const [begin, end] = rangeFrames(time, range);
-  const stats = await seriesStatistics(group.series.map((s) => s.values), time, { begin, end });
+  const series = group.statsSeries ?? group.series; // a gap-filled column whole (state/filled.js)
+  const stats = await seriesStatistics(series.map((s) => s.values), time, { begin, end });
   // A derived label names its unit, except a relative pose's two plots' (derivedGroups: a title).
   const named = group.quantity === 'derived' && !group.title;
   const title = named ? group.item.label : `${group.item.label}, ${group.title || group.quantity}`;
@@ -58,7 +59,7 @@ async function groupStats(model, group, range) {
     unit: named ? '' : group.unit,
     range: range ? [...range] : null,
     frames: end - begin,
-    series: group.series.map((s, k) => ({ label: s.label, ...stats[k] })),
+    series: series.map((s, k) => ({ label: s.label, ...stats[k] })),
   };
 }
 
