@@ -63,7 +63,7 @@ struct Reader::Impl {
       return diag.too_many_columns(line, fields.size(), options.max_columns, offset);
     }
     if (fields.size() == 1 && capture.metadata.keys.empty() && capture.events.empty() && !header.seen) {
-      if (const char* sep = reader::other_separator(b, e)) return wrong_separator(sep, line, offset);
+      if (const char* sep = reader::other_separator(b, e)) return wrong_separator(sep, line, offset, std::string_view(b, e - b));
     }
     const std::string_view first = fields[0];
     const bool sample_header = first == "SAMPLE" && fields.size() > 1 && fields[1] == "TIME";
@@ -89,16 +89,35 @@ struct Reader::Impl {
                            std::to_string(header.line) + ", found '" + text::quote(first) + "'.");
     }
     header.line = line;
+    header.fields = fields.size();
     capture.kind = reader::decide_kind(capture.metadata, &fields);
     return builder.from_header(fields, capture.kind, capture.metadata, &header, offset);
   }
 
   // The first line of a comma- or semicolon-separated file.
-  bool wrong_separator(const char* sep, uint64_t line, uint64_t offset) {
+  // A CSV that starts "frame,time" (lower case: QTM's and so Excel's say Frame) is one the viewer's
+  // Export, `sixdof convert` or `sixdof derive` wrote.
+  bool wrong_separator(const char* sep, uint64_t line, uint64_t offset, std::string_view text) {
+    const bool ours = text.substr(0, 11) == "frame,time,";
     return diag.fail(ErrorCode::kWrongFormat, line, 0, offset,
                      reader::where(line, 0) + "this looks like a " + sep +
-                         "-separated file; QTM TSV exports are tab-separated. Export the measurement from QTM "
-                         "as TSV again, or save the sheet as \"Text (Tab delimited)\" and open that file.");
+                         "-separated file; QTM TSV exports are tab-separated. " +
+                         (ours ? "It looks like a CSV that Sixdof Viewer's Export or sixdof derive wrote: open the "
+                                 "QTM TSV export it was made from."
+                               : "Export the measurement from QTM as TSV again, or save the sheet as \"Text (Tab "
+                                 "delimited)\" and open that file."));
+  }
+
+  // No data row. One line of text without a tab (and no key) is not an export that has no rows.
+  bool no_rows() {
+    if (capture.metadata.keys.empty() && capture.events.empty() && header.fields == 1) {
+      return diag.fail(ErrorCode::kWrongFormat, header.line, 0, lines.bytes(),
+                       reader::where(header.line, 0) +
+                           "this is not a QTM TSV export: it has no tab-separated columns, no header keys "
+                           "(NO_OF_FRAMES, FREQUENCY, ...) and no data rows. Export the measurement from QTM as "
+                           "TSV and open that file.");
+    }
+    return diag.no_data(lines.line(), lines.bytes());
   }
 
   bool finish() {
@@ -111,9 +130,9 @@ struct Reader::Impl {
       if (capture.metadata.keys.empty() && capture.events.empty() && !header.seen) {
         return diag.fail(ErrorCode::kEmptyFile, 0, 0, 0, "The file holds only blank lines.");
       }
-      return diag.no_data(lines.line(), lines.bytes());
+      return no_rows();
     }
-    if (store.total_rows() == 0) return diag.no_data(lines.line(), lines.bytes());
+    if (store.total_rows() == 0) return no_rows();
     reader::summary_warnings(layout, rows.counts(), capture.metadata, store.total_rows(), diag);
     reader::build_arrays(layout, store, rows, capture, &capture, true);
     reader::describe_capture(diag, &capture);

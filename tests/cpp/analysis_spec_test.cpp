@@ -162,6 +162,30 @@ TEST(AnalysisSpec, AContextGivesEachSpecsOwnResult) {
   EXPECT_TRUE(two.kept.empty());
 }
 
+// Settings that leave the data as it was, or nearly nothing of it, say so: a gap limit shorter
+// than every gap, a cutoff under one cycle of the longest stretch. Sensible ones say nothing.
+TEST(AnalysisSpec, SettingsThatDoLittleSaySo) {
+  const Capture c = demo();
+  const DeriveResult unfilled = derive(c, "filled:aircraft:linear:0.1");
+  ASSERT_TRUE(unfilled);
+  EXPECT_EQ(unfilled.derived.warnings,
+            std::vector<std::string>{"aircraft: 1 gap longer than 0.1 s is left unfilled (the longest 90 frames, 0.3 s)."});
+  const DeriveResult filled = derive(c, "filled:aircraft");
+  ASSERT_TRUE(filled);
+  EXPECT_TRUE(filled.derived.warnings.empty());
+  const DeriveResult low = derive(c, "speed:aircraft:1e-9");
+  ASSERT_TRUE(low);
+  ASSERT_EQ(low.derived.warnings.size(), 1u);
+  EXPECT_EQ(low.derived.warnings[0],
+            "aircraft: The cutoff 1e-09 Hz is below one cycle over the longest tracked stretch (11.3 s): the filter "
+            "leaves little but each stretch's trend.");
+  for (const char* ok : {"speed:aircraft:0.1", "velocity:aircraft:8", "acceleration:gimbal:2"}) {
+    const DeriveResult r = derive(c, ok);
+    ASSERT_TRUE(r) << ok;
+    EXPECT_TRUE(r.derived.warnings.empty()) << ok << ": " << (r.derived.warnings.empty() ? "" : r.derived.warnings[0]);
+  }
+}
+
 // scripts/make-demo.mjs: the aircraft's attitude in the gimbal's frame (XYZ, degrees) and its
 // origin there (pivot + R * cg), as the generator defines them before its noise and rounding.
 double bump(double t, double t0, double t1) {

@@ -219,6 +219,21 @@ TEST(WrongFormat, ImagesDocumentsAndArchivesAreNamed) {
   }
 }
 
+// A line of text and nothing else is not an export without rows: it has no columns and no keys.
+TEST(WrongFormat, PlainTextIsNotAnExportWithoutRows) {
+  const ParseResult text = parse_string("hello world\n");
+  ASSERT_TRUE(text.error);
+  EXPECT_EQ(text.error.code, ErrorCode::kWrongFormat);
+  EXPECT_EQ(text.error.line, 1u);
+  EXPECT_EQ(text.error.message,
+            "Line 1: this is not a QTM TSV export: it has no tab-separated columns, no header keys (NO_OF_FRAMES, "
+            "FREQUENCY, ...) and no data rows. Export the measurement from QTM as TSV and open that file.");
+  // A column header with no rows is still an export that ends after its header.
+  const ParseResult header = parse_string("Frame\tTime\tM X\tM Y\tM Z\n");
+  ASSERT_TRUE(header.error);
+  EXPECT_EQ(header.error.code, ErrorCode::kNoData);
+}
+
 TEST(WrongFormat, CommaAndSemicolonSeparatedFilesAreNamed) {
   const ParseResult comma = parse_string("Frame,Time,M X,M Y,M Z\r\n1,0.00,1.5,2.5,3.5\r\n");
   ASSERT_TRUE(comma.error);
@@ -226,6 +241,14 @@ TEST(WrongFormat, CommaAndSemicolonSeparatedFilesAreNamed) {
   EXPECT_EQ(comma.error.message,
             "Line 1: this looks like a comma-separated file; QTM TSV exports are tab-separated. Export the "
             "measurement from QTM as TSV again, or save the sheet as \"Text (Tab delimited)\" and open that file.");
+  // One of our own CSVs (the viewer's Export, sixdof convert and derive write "frame,time,"):
+  // the TSV it came from is what opens.
+  const ParseResult ours = parse_string("frame,time,body,x,y,z\n1,0,aircraft,1.5,2.5,3.5\n");
+  ASSERT_TRUE(ours.error);
+  EXPECT_EQ(ours.error.code, ErrorCode::kWrongFormat);
+  EXPECT_EQ(ours.error.message,
+            "Line 1: this looks like a comma-separated file; QTM TSV exports are tab-separated. It looks like a "
+            "CSV that Sixdof Viewer's Export or sixdof derive wrote: open the QTM TSV export it was made from.");
   // Excel where the decimal separator is a comma writes semicolons; blank lines before it count.
   const ParseResult semicolon = parse_string("\r\nFrame;Time;M X\r\n1;0,00;1,5\r\n");
   ASSERT_TRUE(semicolon.error);

@@ -303,6 +303,7 @@ void kinematics(const PointRef& p, const double* time, size_t frames, const Kine
 
   // Stretches: consecutive defined frames with strictly increasing finite time.
   const Differences differences_of = kDifferences[outputs];
+  double longest_filtered = 0;  // s, the longest stretch filtered
   size_t k = 0;
   while (k < frames) {
     if (!point_ok(p, k) || !std::isfinite(time[k])) {
@@ -318,6 +319,7 @@ void kinematics(const PointRef& p, const double* time, size_t frames, const Kine
     if (filter && out.filter_ok) {
       if (n > kFiltfiltPad) {
         for (int c = 0; c < 3; ++c) filtfilt(bq, filtered[c].data() + k, n, pad);
+        longest_filtered = std::max(longest_filtered, time[end - 1] - time[k]);
       } else {
         ++out.short_stretches;
       }
@@ -325,6 +327,14 @@ void kinematics(const PointRef& p, const double* time, size_t frames, const Kine
     }
     if (n > 2) differences_of(q, time, k + 1, end - 1, &out);
     k = end;
+  }
+  // Under one period of the cutoff in the longest stretch, what passes is little but its trend:
+  // speed:ITEM:1e-9 was a flat 1e-18 mm/s without a word.
+  if (longest_filtered > 0 && options.cutoff * longest_filtered < 1) {
+    char secs[32];
+    std::snprintf(secs, sizeof secs, "%.3g", longest_filtered);
+    out.warnings.push_back("The cutoff " + hz(options.cutoff) + " Hz is below one cycle over the longest tracked stretch (" +
+                           secs + " s): the filter leaves little but each stretch's trend.");
   }
   if (out.short_stretches) {
     out.warnings.push_back(std::to_string(out.short_stretches) + " tracked stretch" +

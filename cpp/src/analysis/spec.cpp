@@ -262,7 +262,7 @@ DeriveResult point_spec(const Resolver& rs, const std::string& kind, const std::
     d.label = name + " speed, " + filt + ", mm/s";
   } else {
     add3(&d, std::move(k.acceleration), a);
-    d.label = name + " acceleration, " + filt + ", mm/s^2";
+    d.label = name + " acceleration, " + filt + ", mm/s\u00b2";  // as the plot axis writes it
   }
   for (std::string& w : k.warnings) d.warnings.push_back(name + ": " + w);
   DeriveResult out;

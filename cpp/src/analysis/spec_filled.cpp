@@ -1,6 +1,7 @@
 // The gap-filling SPEC, filled:ITEM[:linear|cubic][:MAXGAP_S]: the item's position (and a body's
 // rotation, by SLERP, as angles) with the gaps of at most MAXGAP_S seconds filled, and a 0/1
 // column "<spec> filled" saying which frames were filled (analysis.h, fill_point/fill_rotations).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -106,6 +107,26 @@ DeriveResult filled_spec(const Resolver& rs, const std::vector<std::string>& f, 
       periods >= static_cast<double>(frames) ? frames : static_cast<size_t>(periods);
   FilledPoint fp = fill_point(a.p, time, frames, max_gap, a.method);
   Array<uint8_t> flags = std::move(fp.filled);
+  // The gaps left (between the first and last defined position, longer than the longest to fill):
+  // filled:ITEM:0.1 on a file whose one gap is 0.3 s looked filled and was the raw file.
+  size_t left = 0, longest = 0;
+  {
+    size_t first = 0, last = frames;
+    while (first < frames && !std::isfinite(fp.p.v[0][first])) ++first;
+    while (last > first && !std::isfinite(fp.p.v[0][last - 1])) --last;
+    for (size_t k = first, run = 0; k < last; ++k) {
+      run = std::isfinite(fp.p.v[0][k]) ? 0 : run + 1;
+      if (run == 1) ++left;
+      longest = std::max(longest, run);
+    }
+  }
+  if (left) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%zu gap%s longer than %s s %s left unfilled (the longest %zu frames, %.3g s).", left,
+                  left == 1 ? "" : "s", a.max_gap_text.c_str(), left == 1 ? "is" : "are", longest,
+                  static_cast<double>(longest) / fs);
+    d.warnings.push_back(a.name + ": " + buf);
+  }
   const char* xyz[3] = {"x", "y", "z"};
   add3(&d, std::move(fp.p), xyz);
   std::string how = a.method_text;

@@ -72,6 +72,7 @@ struct Layout {
 struct Header {
   bool seen = false;
   uint64_t line = 0;
+  size_t fields = 0;  // in the header row
   // 2010 6D: one body's field names with a leading space and nothing else. The layout is then
   // inferred from the first row; the header gives the angle names.
   bool one_body_2010 = false;
