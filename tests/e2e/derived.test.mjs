@@ -215,6 +215,11 @@ test('derived: the Add form builds relative, speed, angular velocity and angle3 
   specs.push(await addWithForm(page, 'speed', ['aircraft'], { cutoff: 10 }));
   specs.push(await addWithForm(page, 'angvel', ['aircraft'], { frame: 'local' }));
   assert.deepEqual(specs, ['relative:gimbal:aircraft:ZYX', 'speed:aircraft:10', 'angvel:aircraft:local']);
+  // Angles after Relative: its own default sequence, not the ZYX chosen for the relative pose.
+  await page.click('#tab-channels');
+  await page.selectOption('.derive-form select >> nth=0', 'relative');
+  await page.selectOption('.derive-form select >> nth=0', 'angles');
+  assert.match(await page.textContent('.derive-spec'), /^angles:[^:]+$/);
   assert.deepEqual((await state(page)).derived, specs);
   const cli = cliDerive(ctx, DEMO, specs);
   // The plotted series are the store's results: ask derive() for the same SPEC (answered from the store).

@@ -216,10 +216,13 @@ test('Names says what is shown: many markers open without names; ticked, as many
   await afterOpen(page, () => chooseFile(page, join(ctx.root, SAMPLES[0])));
   assert.equal(await page.locator('.scene-label.marker').count(), 53);
   assert.equal(await page.isChecked('#labels'), false, 'Names is ticked but 53 marker names are hidden');
+  const why = () => page.evaluate(() => document.querySelector('#labels').closest('label').title);
+  assert.equal(await why(), 'Off: 53 markers. Tick to show as many names as fit.'); // it was off without a word
   await page.evaluate(() => window.viewer.seek(1.2));
   await sceneSample(page);
   assert.equal(await shownMarkerNames(), 0);
   await page.click('#labels');
+  assert.equal(await why(), 'Show names in the 3D view');
   await sceneSample(page);
   // As many names as fit without overlapping, the first in file order first.
   const shown = await shownMarkerNames();

@@ -34,6 +34,10 @@ export function createStore() {
     get settings() {
       return settings;
     },
+    // The user's own choice of Names (a capture of many markers turns them off until asked).
+    get namesWanted() {
+      return namesWanted;
+    },
     // set: the openCaptures result when several files opened as one measurement (capture is its
     // time base: state/model.js baseFile), else absent.
     setCapture(capture, source, set = null) {

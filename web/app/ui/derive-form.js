@@ -99,6 +99,7 @@ export function createDeriveForm({ store, deriver }) {
   root.append(summary, form);
 
   let usable = [];
+  let seqKind = ''; // the kind the sequence select was last filled for
   const current = () => KINDS.find((k) => k.kind === kind.control.value);
   const chosen = () => current().items.map((_, k) => usable.find((it) => it.id === items[k].control.value)?.name ?? '');
   // Only the options the kind takes (a hidden field keeps its value for when it shows again).
@@ -123,10 +124,13 @@ export function createDeriveForm({ store, deriver }) {
     });
     seq.label.hidden = !k.seq;
     if (k.seq) {
-      const keep = seq.control.value;
+      // Another kind starts at its own default: a sequence chosen for Angles carried over into
+      // a Relative SPEC unasked.
+      const keep = k.kind === seqKind ? seq.control.value : '';
       seq.control.replaceChildren(...select([['', k.seq], ...SEQUENCES.map((s) => [s, s])]).children);
       seq.control.value = SEQUENCES.includes(keep) ? keep : '';
     }
+    seqKind = k.kind;
     cutoff.label.hidden = !k.cutoff;
     frame.label.hidden = !k.frame;
     method.label.hidden = maxGap.label.hidden = !k.fill;

@@ -109,8 +109,16 @@ export function createViewTools({ store, scene, notice }) {
   });
 
   const labels = $('#labels');
-  labels.addEventListener('change', () => store.setLabels(labels.checked));
-  store.on('capture', () => {
+  const field = labels.closest('label');
+  const title = field?.title ?? '';
+  labels.addEventListener('change', () => {
+    store.setLabels(labels.checked);
+    if (field) field.title = title;
+  });
+  store.on('capture', (m) => {
     labels.checked = store.settings.labels;
+    // Off for a capture of many markers (state/store.js): the box says why, where one looks.
+    const markers = m.items.filter((it) => it.type === 'marker').length;
+    if (field) field.title = !labels.checked && store.namesWanted ? `Off: ${markers} markers. Tick to show as many names as fit.` : title;
   });
 }
