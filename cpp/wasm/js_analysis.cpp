@@ -55,17 +55,6 @@ JsAnalysis::JsAnalysis(val body_names, val marker_names, val segment_names, doub
 
 namespace {
 
-// `what` of item `index` added to `list` (each index once, bits or-ed).
-void merge_use(std::vector<analysis::ItemUse>* list, const analysis::ItemUse& u) {
-  for (analysis::ItemUse& e : *list) {
-    if (e.index == u.index) {
-      e.what |= u.what;
-      return;
-    }
-  }
-  list->push_back(u);
-}
-
 // What a SPEC reads, as a key: SPECs with one key read the same arrays.
 std::string uses_key(const analysis::SpecUses& u) {
   std::string key = u.time ? "t" : "";
@@ -89,16 +78,10 @@ val JsAnalysis::uses(const std::string& spec) {
 val JsAnalysis::prepare(val specs) {
   free_items();
   analysis::SpecUses all;
-  val errors = val::array();
   const unsigned count = specs["length"].as<unsigned>();
   for (unsigned i = 0; i < count; ++i) {
-    analysis::SpecUses u;
-    const std::string error = analysis::spec_uses(capture_, specs[i].as<std::string>(), &u);
-    errors.set(i, error.empty() ? val::null() : val(error));
-    if (!error.empty()) continue;
-    for (const analysis::ItemUse& b : u.bodies) merge_use(&all.bodies, b);
-    for (const analysis::ItemUse& m : u.markers) merge_use(&all.markers, m);
-    all.time = all.time || u.time;
+    analysis::SpecUses u;  // a SPEC that names nothing valid reads nothing (uses() said why)
+    if (analysis::spec_uses(capture_, specs[i].as<std::string>(), &u).empty()) analysis::merge_uses(&all, u);
   }
   using namespace analysis;
   const size_t n = frames_;
@@ -145,16 +128,17 @@ val JsAnalysis::prepare(val specs) {
     if (a.size() && !held_time) arrays.set(k++, entry(path_to_js(keys), view(a)));
   });
   val out = val::object();
-  out.set("errors", errors);
   out.set("arrays", arrays);
   return out;
 }
 
 val JsAnalysis::run(const std::string& spec) {
-  for (const analysis::ItemUse& u : segments_ ? uses_.bodies : std::vector<analysis::ItemUse>{}) {
-    if (u.index >= bodies_) capture_.bodies[u.index] = analysis::segment_as_body(capture_.segments[u.index - bodies_]);
+  if (segments_) {  // once a prepare()
+    for (const analysis::ItemUse& u : uses_.bodies) {
+      if (u.index >= bodies_) capture_.bodies[u.index] = analysis::segment_as_body(capture_.segments[u.index - bodies_]);
+    }
+    segments_ = false;
   }
-  segments_ = false;  // made, once a prepare()
   result_ = analysis::derive(capture_, spec, frames_, &context_);
   const analysis::Derived& d = result_.derived;
   val out = val::object();

@@ -28,9 +28,8 @@ class JsAnalysis {
   // velocity, speed and acceleration SPECs of one ITEM[:HZ].
   emscripten::val uses(const std::string& spec);
 
-  // For the SPECs (an array of strings) to run next: { errors, arrays }: errors one sentence or
-  // null per SPEC, as uses() gives; arrays, for each array the valid ones read, its path in the
-  // JS capture (["bodies", 0, "x"], ["bodies", 1, "angles", "values", 2], ["time"], ...) and a
+  // For the SPECs (an array of strings) to run next: { arrays }: for each array the valid ones
+  // read (uses() gives the sentence of the others), its path in the JS capture (["bodies", 0, "x"], ["bodies", 1, "angles", "values", 2], ["time"], ...) and a
   // Float64Array/Uint8Array view of a buffer of its length in the heap, for JS to fill with
   // view.set(array) before any other call into the module. Frees the previous SPECs' buffers
   // first, but the time base: filled once, it is kept until release() (and not listed again).

@@ -35,17 +35,16 @@ export const ink = (color) => (current === 'light' ? lightInk(color) : color);
 // The light theme's ink of `color`, whichever theme is on (for a CSS variable the theme picks).
 export function lightInk(color) {
   if (!/^#[0-9a-f]{6}([0-9a-f]{2})?$/i.test(color)) return color;
-  const key = color;
-  if (!inks.has(key)) {
+  if (!inks.has(color)) {
     const c = new Color(color.slice(0, 7)); // HSL in sRGB, as the hex is
     const hsl = c.getHSL({});
     while (contrast(`#${c.getHexString()}`, LIGHT_BACKGROUND) < TEXT_CONTRAST && hsl.l > 0.02) {
       hsl.l -= 0.02;
       c.setHSL(hsl.h, hsl.s, hsl.l);
     }
-    inks.set(key, `#${c.getHexString()}${color.slice(7)}`);
+    inks.set(color, `#${c.getHexString()}${color.slice(7)}`);
   }
-  return inks.get(key);
+  return inks.get(color);
 }
 
 // A marker name's group: the text before its first separator (L_KNEE -> L), else its leading

@@ -333,5 +333,7 @@ struct SpecUses {
 // needs values (a cutoff against the rate found from Time where the file has no FREQUENCY) is
 // left to derive().
 std::string spec_uses(const Capture& capture, std::string_view spec, SpecUses* out);
+// What `more` reads added to *into (each item once, its arrays or-ed; time if either reads it).
+void merge_uses(SpecUses* into, const SpecUses& more);
 
 }  // namespace sixdof::analysis

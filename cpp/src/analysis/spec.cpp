@@ -164,13 +164,29 @@ DeriveResult relative_spec(const Resolver& rs, const std::vector<std::string>& f
   return fail(usage);
 }
 
-// Index 0, 1, 2 of a point SPEC's kind (velocity, speed, acceleration) in DeriveContext::expected.
+// Index 0, 1, 2 of a point SPEC's kind (velocity, speed, acceleration) in DeriveContext::expected;
+// 1 << it is its KinematicsOutput bit.
 int point_kind(const std::string& kind) {
   return kind == "velocity" ? 0 : kind == "speed" ? 1 : kind == "acceleration" ? 2 : -1;
 }
 
-Array<double>& first_array(Kinematics& k, int kind) {
-  return kind == 0 ? k.velocity.v[0] : kind == 1 ? k.speed : k.acceleration.v[0];
+// The outputs of `from` that `outputs` (KinematicsOutput bits) names, moved into a Kinematics of
+// their own with `from`'s warnings and counts; `from` keeps the others.
+Kinematics take(Kinematics* from, unsigned outputs) {
+  Kinematics out;
+  out.warnings = from->warnings;
+  out.short_stretches = from->short_stretches;
+  out.filter_ok = from->filter_ok;
+  if (outputs & kVelocity) std::swap(out.velocity, from->velocity);
+  if (outputs & kSpeed) std::swap(out.speed, from->speed);
+  if (outputs & kAcceleration) std::swap(out.acceleration, from->acceleration);
+  return out;
+}
+
+// Which of the outputs `outputs` names `k` holds.
+unsigned held(const Kinematics& k, unsigned outputs) {
+  return ((outputs & kVelocity) && !k.velocity.v[0].empty() ? kVelocity : 0u) | ((outputs & kSpeed) && !k.speed.empty() ? kSpeed : 0u) |
+         ((outputs & kAcceleration) && !k.acceleration.v[0].empty() ? kAcceleration : 0u);
 }
 
 // The differences of kind `kind` of the point `key` (ITEM[:HZ]) with options `o`: those an
@@ -180,7 +196,8 @@ Kinematics point_kinematics(const Resolver& rs, const std::string& key, int kind
                             KinematicsOptions o) {
   DeriveContext* cx = rs.context;
   if (!cx) return kinematics(p, rs.time, rs.frames, o);
-  unsigned later = 0;  // the outputs SPECs to come ask for
+  const unsigned own = 1u << kind;  // kVelocity, kSpeed, kAcceleration
+  unsigned later = 0;               // the outputs SPECs to come ask for
   for (auto& [k, counts] : cx->expected) {
     if (k != key) continue;
     if (counts[kind]) --counts[kind];  // this one has come
@@ -188,31 +205,14 @@ Kinematics point_kinematics(const Resolver& rs, const std::string& key, int kind
   }
   for (size_t i = 0; i < cx->kept.size(); ++i) {
     Kinematics& kept = cx->kept[i].second;
-    if (cx->kept[i].first != key || first_array(kept, kind).empty()) continue;
-    Kinematics out;
-    out.warnings = kept.warnings;
-    out.short_stretches = kept.short_stretches;
-    out.filter_ok = kept.filter_ok;
-    if (kind == 0) std::swap(out.velocity, kept.velocity);
-    if (kind == 1) std::swap(out.speed, kept.speed);
-    if (kind == 2) std::swap(out.acceleration, kept.acceleration);
-    if (kept.velocity.v[0].empty() && kept.speed.empty() && kept.acceleration.v[0].empty()) {
-      cx->kept.erase(cx->kept.begin() + static_cast<std::ptrdiff_t>(i));
-    }
+    if (cx->kept[i].first != key || !held(kept, own)) continue;
+    Kinematics out = take(&kept, own);
+    if (!held(kept, kAllKinematics)) cx->kept.erase(cx->kept.begin() + static_cast<std::ptrdiff_t>(i));
     return out;
   }
-  const unsigned own = 1u << kind;
   o.outputs = own | later;
   Kinematics k = kinematics(p, rs.time, rs.frames, o);
-  if (o.outputs == own) return k;
-  Kinematics rest;
-  rest.warnings = k.warnings;
-  rest.short_stretches = k.short_stretches;
-  rest.filter_ok = k.filter_ok;
-  if (kind != 0) std::swap(rest.velocity, k.velocity);
-  if (kind != 1) std::swap(rest.speed, k.speed);
-  if (kind != 2) std::swap(rest.acceleration, k.acceleration);
-  cx->kept.emplace_back(key, std::move(rest));
+  if (o.outputs != own) cx->kept.emplace_back(key, take(&k, o.outputs & ~own));
   return k;
 }
 
@@ -407,6 +407,12 @@ std::string check_sizes(const Capture& c, const SpecUses& uses, size_t frames) {
 std::string spec_uses(const Capture& capture, std::string_view spec, SpecUses* out) {
   *out = SpecUses{};
   return evaluate(capture, spec, 0, out).error;
+}
+
+void merge_uses(SpecUses* into, const SpecUses& more) {
+  for (const ItemUse& b : more.bodies) add_use(&into->bodies, b.index, b.what);
+  for (const ItemUse& m : more.markers) add_use(&into->markers, m.index, m.what);
+  into->time = into->time || more.time;
 }
 
 DeriveResult derive(const Capture& capture, std::string_view spec) { return derive(capture, spec, capture.frame_count()); }

@@ -16,6 +16,10 @@ export function filledGroup(result, index, columnLabel) {
   const n = result.columns.length - 1; // the last column: the flags
   const flags = result.values[n];
   const series = [];
+  // Statistics take each column whole (ui/info-stats.js): the measured and filled halves apart
+  // said the gap that was filled was still there (the measured x "tracked 98%, longest gap
+  // 0.3 s") and that the filled x was one long gap.
+  const statsSeries = [];
   for (let k = 0; k < n; k++) {
     const v = result.values[k];
     const measured = new Float64Array(v.length);
@@ -29,11 +33,8 @@ export function filledGroup(result, index, columnLabel) {
     const color = COLORS[k % COLORS.length];
     series.push({ label, values: measured, color });
     series.push({ label: `${label} filled`, values: filled, color: `${color}${FILLED_ALPHA}`, dash: FILLED_DASH, filled: true });
+    statsSeries.push({ label, values: v });
   }
-  // Statistics take each column whole (ui/info-stats.js): the measured and filled halves apart
-  // said the gap that was filled was still there (the measured x "tracked 98%, longest gap
-  // 0.3 s") and that the filled x was one long gap.
-  const statsSeries = result.columns.slice(0, n).map((c, k) => ({ label: columnLabel(result.spec, c), values: result.values[k] }));
   return {
     id: `derived:${result.spec}`,
     statsSeries,
