@@ -53,6 +53,8 @@ set(SIXDOF_ANALYSIS_SOURCES
   cpp/src/analysis/angular_velocity.cpp
   cpp/src/analysis/series.cpp
   cpp/src/analysis/spec.cpp
+  cpp/src/analysis/spec_kinds.cpp
+  cpp/src/analysis/spec_parse.cpp
   cpp/src/analysis/segments.cpp
   cpp/src/analysis/spec_filled.cpp
 )
@@ -139,6 +141,7 @@ if(SIXDOF_TESTS)
     tests/cpp/analysis_convention_test.cpp
     tests/cpp/analysis_kinematics_test.cpp
     tests/cpp/analysis_spec_test.cpp
+    tests/cpp/analysis_spec_structure_test.cpp
     tests/cpp/analysis_uses_test.cpp
     tests/cpp/analysis_filled_test.cpp
   )

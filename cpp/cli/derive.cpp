@@ -4,6 +4,7 @@
 #include "derive.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "read_file.h"
 #include "report.h"
 #include "sixdof/analysis.h"
+#include "sixdof/spec.h"
 
 namespace sixdof::cli {
 
@@ -22,13 +24,45 @@ namespace {
 
 namespace an = sixdof::analysis;
 
+// The SPEC forms, from the table of kinds: "velocity:ITEM[:HZ]"; roles in upper case, options
+// in brackets, named by their placeholder.
+std::string spec_form(const an::SpecKind& k) {
+  std::string s = k.name;
+  for (const an::RoleDef& r : k.roles) {
+    std::string role = r.name;
+    for (char& ch : role) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    s += ":" + role;
+  }
+  for (const an::OptionDef& o : k.options) {
+    std::string what;
+    switch (o.type) {
+      case an::OptionType::kSequence: what = "SEQ"; break;
+      case an::OptionType::kCutoff: what = "HZ"; break;
+      case an::OptionType::kSeconds: what = "MAXGAP_S"; break;
+      default:
+        for (const auto& [value, text] : o.choices) what += (what.empty() ? "" : "|") + std::string(value);
+    }
+    s += "[:" + what + "]";
+  }
+  return s;
+}
+
 int derive_usage() {
   std::cerr << "usage: sixdof derive FILE SPEC... [-o OUT.csv]\n"
                "       sixdof derive --bench [--frames N] [--bodies B] [--runs R]\n"
-               "SPEC: angles:BODY[:SEQ] relative:A:B[:SEQ] velocity:ITEM[:HZ] speed:ITEM[:HZ]\n"
-               "      acceleration:ITEM[:HZ] angvel:BODY[:global|local] distance:P:Q angle3:P:Q:R\n"
-               "      filled:ITEM[:linear|cubic][:MAXGAP_S]  gaps of at most MAXGAP_S seconds (0.5) filled;\n"
-               "        a body's rotation by SLERP (as angles); a 0/1 column '<SPEC> filled' flags the filled frames\n";
+               "SPEC:";
+  size_t width = 5;
+  for (const an::SpecKind& k : an::spec_kinds()) {
+    const std::string form = spec_form(k);
+    if (width + 1 + form.size() > 96) {
+      std::cerr << "\n     ";
+      width = 5;
+    }
+    std::cerr << ' ' << form;
+    width += 1 + form.size();
+  }
+  std::cerr << "\n  filled: gaps of at most MAXGAP_S seconds (0.5) filled; a body's rotation by SLERP (as angles);\n"
+               "          a 0/1 column '<SPEC> filled' flags the filled frames\n";
   return 1;
 }
 
@@ -163,11 +197,19 @@ int cmd_derive(const std::vector<std::string>& args) {
   Capture c;
   if (int rc = read_capture(path, &c)) return rc;
   an::append_segment_bodies(&c);  // a skeleton export's segments derive as bodies
+  // Each SPEC parsed once; the context told of them all before the first is derived.
+  std::vector<an::ParsedSpec> parsed(specs.size());
+  for (size_t i = 0; i < specs.size(); ++i) {
+    if (an::SpecError e = an::parse_spec(c, specs[i], &parsed[i])) {
+      std::cerr << "sixdof derive: " << e.message << "\n";
+      return 2;
+    }
+  }
   std::vector<an::Derived> derived;
   an::DeriveContext context;  // the time base's grid once; a point's differences once
-  for (const std::string& spec : specs) context.expect(spec);
-  for (const std::string& spec : specs) {
-    an::DeriveResult r = an::derive(c, spec, c.frame_count(), &context);
+  for (const an::ParsedSpec& p : parsed) context.expect(p);
+  for (const an::ParsedSpec& p : parsed) {
+    an::DeriveResult r = an::derive(c, p, c.frame_count(), &context);
     if (!r) {
       std::cerr << "sixdof derive: " << r.error << "\n";
       return 2;

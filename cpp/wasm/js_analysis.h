@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sixdof/analysis.h"
+#include "sixdof/spec.h"
 #include "sixdof/capture.h"
 
 namespace sixdof::wasm {

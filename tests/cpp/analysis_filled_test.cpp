@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sixdof/analysis.h"
+#include "sixdof/spec.h"
 #include "test_util.h"
 
 namespace sixdof::analysis {

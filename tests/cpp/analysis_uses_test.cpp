@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "sixdof/analysis.h"
+#include "sixdof/spec.h"
 #include "test_util.h"
 
 namespace sixdof::analysis {

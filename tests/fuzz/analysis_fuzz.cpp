@@ -9,6 +9,7 @@
 #include <string>
 
 #include "sixdof/analysis.h"
+#include "sixdof/spec.h"
 
 namespace {
 

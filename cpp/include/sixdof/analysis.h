@@ -1,6 +1,7 @@
 // Analysis of a capture: rotations, Euler/Cardan angles in the 24 sequences, the file's own
 // convention, relative pose, velocities, angular velocity, marker geometry, statistics, gap
-// filling, and the SPEC strings ("angles:BODY:XYZ") that the CLI and the wasm build evaluate.
+// filling. The SPEC strings ("angles:BODY:XYZ") that the CLI and the wasm build evaluate are
+// sixdof/spec.h.
 //
 // Portable C++17 with Eigen, no I/O, no exceptions for bad input. Every function reads the
 // capture's own arrays (no copy of the capture) and writes new arrays with one element per frame
@@ -250,90 +251,5 @@ struct FilledRotations {
   size_t gaps_filled = 0;
 };
 FilledRotations fill_rotations(const Rotations& r, const double* time, size_t frames, size_t max_gap);
-
-// ---- SPEC strings -----------------------------------------------------------------------------
-//
-//   angles:BODY[:SEQ]          3 columns; without SEQ the file's convention, else XYZ
-//   relative:A:B[:SEQ]         x, y, z of B in A's frame, then 3 angles (default XYZ)
-//   velocity:ITEM[:HZ]         vx, vy, vz (mm/s); HZ the low-pass cutoff, 0 or absent = none
-//   speed:ITEM[:HZ]            1 column (mm/s)
-//   acceleration:ITEM[:HZ]     ax, ay, az (mm/s^2)
-//   angvel:BODY[:global|local] wx, wy, wz (deg/s)
-//   distance:P:Q               1 column (mm)
-//   angle3:P:Q:R               1 column, the angle at Q (degrees)
-//   filled:ITEM[:linear|cubic][:MAXGAP_S]
-//                              x, y, z (mm) with the gaps of at most MAXGAP_S seconds (default 0.5;
-//                              k missing frames last k frame periods) filled by fill_point (default
-//                              linear); a body also gets its rotation filled by SLERP, as 3 angles
-//                              in the file's convention (else XYZ); then "<spec> filled", 1 where
-//                              the frame was filled (position or rotation), else 0
-// ITEM, P, Q, R: a body (its origin) or a marker, by its name as in the file (bodies first).
-// Names may hold ':' when unambiguous: the parser tries every split of the fields.
-
-struct Column {
-  std::string name;      // "<spec> <component>", e.g. "velocity:Drone x"
-  Array<double> values;  // one per frame, NaN where undefined
-};
-struct Derived {
-  std::string spec;   // as given
-  std::string label;  // what it is, for a person: "Drone velocity, unfiltered, mm/s"
-  std::vector<Column> columns;
-  std::vector<std::string> warnings;  // full sentences (gimbal lock, short stretches, ...)
-};
-struct DeriveResult {
-  Derived derived;
-  std::string error;  // empty on success; else one sentence naming what is wrong and what is valid
-  explicit operator bool() const { return error.empty(); }
-};
-// Evaluates a SPEC. Reads only the arrays spec_uses() names (and the time base, frame numbers
-// aside): the others may be empty. `frames` is the frame count where capture.frame is not
-// filled (the wasm build copies just what a SPEC reads); the first form uses frame_count().
-DeriveResult derive(const Capture& capture, std::string_view spec);
-DeriveResult derive(const Capture& capture, std::string_view spec, size_t frames);
-
-// What derive() carries from one SPEC to the next on one capture whose time base does not change
-// between them: the time base's grid (grid_time), found once; and the differences of a point,
-// taken once for the velocity, speed and acceleration SPECs of one ITEM[:HZ] that expect()
-// announced. Each result is the one derive() alone gives, to the bit.
-struct DeriveContext {
-  // A SPEC still to come: its point's differences are computed with the first such SPEC's.
-  void expect(std::string_view spec);
-
-  // derive()'s own (spec.cpp):
-  bool grid_found = false;
-  bool on_grid = false;
-  std::vector<double> grid;
-  // ITEM[:HZ] -> how many velocity, speed and acceleration SPECs of it are still to come
-  std::vector<std::pair<std::string, std::array<unsigned, 3>>> expected;
-  std::vector<std::pair<std::string, Kinematics>> kept;  // outputs computed for SPECs to come
-};
-// derive() with `context` (null: as derive()).
-DeriveResult derive(const Capture& capture, std::string_view spec, size_t frames, DeriveContext* context);
-
-// What derive() reads for a SPEC: per body or marker (by index), which of its arrays.
-enum UseBits : uint8_t {
-  kUseX = 1,
-  kUseY = 2,
-  kUseZ = 4,
-  kUseRotation = 8,
-  kUseTracked = 16,
-  kUseAngles = 32,  // the file's own angle columns (angles:BODY without SEQ: the convention)
-};
-struct ItemUse {
-  size_t index;
-  uint8_t what;  // UseBits
-};
-struct SpecUses {
-  std::vector<ItemUse> bodies;   // each index once, in the order first named
-  std::vector<ItemUse> markers;
-  bool time = false;             // capture.time
-};
-// From the capture's names and metadata alone (no array is read): "" and *out filled, or the
-// sentence derive() gives for an unknown kind, name, sequence, frame or cutoff text. A check that
-// needs values (a cutoff against the rate found from Time where the file has no FREQUENCY) is
-// left to derive().
-std::string spec_uses(const Capture& capture, std::string_view spec, SpecUses* out);
-// What `more` reads added to *into (each item once, its arrays or-ed; time if either reads it).
-void merge_uses(SpecUses* into, const SpecUses& more);
 
 }  // namespace sixdof::analysis

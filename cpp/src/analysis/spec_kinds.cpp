@@ -1,0 +1,134 @@
+// The table of SPEC kinds (spec.h) and a SPEC made from its parts (format_spec).
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "sixdof/spec.h"
+#include "spec_internal.h"
+
+namespace sixdof::analysis {
+
+namespace {
+
+const OptionDef kSequenceOwn{"sequence", OptionType::kSequence, "Sequence", "the file's own (else XYZ)", {}, nullptr};
+const OptionDef kSequenceXyz{"sequence", OptionType::kSequence, "Sequence", "XYZ (default)", {}, nullptr};
+const OptionDef kCutoff{"cutoff", OptionType::kCutoff, "Low-pass (Hz)", "none", {}, "0"};
+const OptionDef kFrame{"frame", OptionType::kFrame, "Frame", "global", {{"global", "global"}, {"local", "the body's own"}}, "global"};
+const OptionDef kMethod{"method", OptionType::kMethod, "Fill", "linear", {{"linear", "linear"}, {"cubic", "cubic"}}, nullptr};
+const OptionDef kMaxGap{"max_gap", OptionType::kSeconds, "Longest gap (s)", "0.5", {}, nullptr};
+
+const RoleDef kBody{"body", "Body", Accepts::kBody};
+const RoleDef kOf{"item", "Of", Accepts::kPoint};
+
+std::vector<SpecKind> make_kinds() {
+  return {
+      {"angles", "Angles of a body", {kBody}, {kSequenceOwn}, {{"angles", "deg", false}}, 0},
+      {"relative",
+       "Pose of B relative to A",
+       {{"a", "A (reference)", Accepts::kBody}, {"b", "B", Accepts::kBody}},
+       {kSequenceXyz},
+       {{"position", "mm", false}, {"angles", "deg", false}},
+       1},
+      {"velocity", "Velocity", {kOf}, {kCutoff}, {{"velocity", "mm/s", false}}, 0},
+      {"speed", "Speed", {kOf}, {kCutoff}, {{"speed", "mm/s", false}}, 0},
+      {"acceleration", "Acceleration", {kOf}, {kCutoff}, {{"acceleration", "mm/s\u00b2", false}}, 0},
+      {"angvel", "Angular velocity", {kBody}, {kFrame}, {{"angular velocity", "deg/s", false}}, 0},
+      {"distance", "Distance P\u2013Q", {{"p", "P", Accepts::kPoint}, {"q", "Q", Accepts::kPoint}}, {}, {{"distance", "mm", false}}, -1},
+      {"angle3",
+       "Angle at Q of P\u2013Q\u2013R",
+       {{"p", "P", Accepts::kPoint}, {"q", "Q", Accepts::kPoint}, {"r", "R", Accepts::kPoint}},
+       {},
+       {{"angle", "deg", false}},
+       -1},
+      {"filled",
+       "Gap-filled position",
+       {kOf},
+       {kMethod, kMaxGap},
+       {{"position", "mm", false}, {"angles", "deg", true}, {"filled", "", false}},
+       0},
+  };
+}
+
+// "" when `value` is valid for `o`, else the error (its code, the value, the sentence).
+SpecError check_option(const OptionDef& o, const std::string& value) {
+  using spec_detail::error;
+  double v = 0;
+  switch (o.type) {
+    case OptionType::kSequence: {
+      Sequence s;
+      if (parse_sequence(value, &s)) return {};
+      return error("BAD_SEQUENCE", "The rotation sequence '" + value + "' is not one of the 24.", {{"value", value}});
+    }
+    case OptionType::kCutoff:
+      if (spec_detail::parse_hz(value, &v)) return {};
+      return error("BAD_CUTOFF", "The low-pass cutoff '" + value + "' must be a number of Hz (0 for no filter).", {{"value", value}});
+    case OptionType::kSeconds:
+      if (spec_detail::parse_hz(value, &v)) return {};
+      return error("BAD_MAX_GAP", "The longest gap '" + value + "' must be a number of seconds, 0 or more.", {{"value", value}});
+    case OptionType::kFrame:
+    case OptionType::kMethod:
+      for (const auto& [choice, text] : o.choices) {
+        if (value == choice) return {};
+      }
+      return error(o.type == OptionType::kFrame ? "BAD_FRAME" : "BAD_METHOD",
+                   "The " + std::string(o.name) + " '" + value + "' is not one of its choices.", {{"value", value}});
+  }
+  return {};
+}
+
+bool implicit(const OptionDef& o, const std::string& value) {
+  if (!o.implicit) return false;
+  if (o.type == OptionType::kCutoff) {
+    double v = 0;
+    return spec_detail::parse_hz(value, &v) && v == 0;
+  }
+  return value == o.implicit;
+}
+
+}  // namespace
+
+const std::vector<SpecKind>& spec_kinds() {
+  static const std::vector<SpecKind> kinds = make_kinds();
+  return kinds;
+}
+
+const SpecKind* find_kind(std::string_view name) {
+  for (const SpecKind& k : spec_kinds()) {
+    if (name == k.name) return &k;
+  }
+  return nullptr;
+}
+
+SpecError format_spec(const SpecRequest& request, std::string* out) {
+  using spec_detail::error;
+  const SpecKind* kind = find_kind(request.kind);
+  if (!kind) return error("BAD_REQUEST", "There is no SPEC kind '" + request.kind + "'.", {{"kind", request.kind}});
+  if (request.items.size() != kind->roles.size()) {
+    return error("BAD_REQUEST",
+                 "A '" + request.kind + "' SPEC names " + std::to_string(kind->roles.size()) + " item" +
+                     (kind->roles.size() == 1 ? "" : "s") + ", not " + std::to_string(request.items.size()) + ".",
+                 {{"kind", request.kind}});
+  }
+  for (const auto& [name, value] : request.options) {
+    bool known = false;
+    for (const OptionDef& o : kind->options) known = known || name == o.name;
+    if (!known) return error("BAD_REQUEST", "A '" + request.kind + "' SPEC has no option '" + name + "'.", {{"option", name}});
+  }
+  std::string s = kind->name;
+  for (const std::string& item : request.items) s += ":" + item;
+  for (const OptionDef& o : kind->options) {
+    for (const auto& [name, given] : request.options) {
+      if (name != o.name) continue;
+      std::string value = given;
+      while (!value.empty() && value.back() == ' ') value.pop_back();
+      while (!value.empty() && value.front() == ' ') value.erase(0, 1);
+      if (value.empty() || implicit(o, value)) continue;
+      if (SpecError e = check_option(o, value)) return e;
+      s += ":" + value;
+    }
+  }
+  *out = std::move(s);
+  return {};
+}
+
+}  // namespace sixdof::analysis

@@ -1,0 +1,178 @@
+// The SPEC layer as data: the table of kinds, a SPEC made from its parts, a result that says its
+// kind, items, parts, units and sequence, and failures with a code and fields.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "sixdof/analysis.h"
+#include "sixdof/spec.h"
+#include "test_util.h"
+
+namespace sixdof::analysis {
+namespace {
+
+Capture demo() {
+  ParseResult r = test::parse_string(test::read_file(std::string(SIXDOF_DATA_DIR) + "/../../public/demo/gimbal-aircraft_6D.tsv"));
+  EXPECT_FALSE(r.error);
+  return std::move(r.capture);
+}
+
+std::string field(const std::vector<std::pair<std::string, std::string>>& fields, const std::string& name) {
+  for (const auto& [k, v] : fields) {
+    if (k == name) return v;
+  }
+  return "(none)";
+}
+
+TEST(SpecStructure, TheTableNamesEveryKindOnce) {
+  std::vector<std::string> names;
+  for (const SpecKind& k : spec_kinds()) names.push_back(k.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"angles", "relative", "velocity", "speed", "acceleration", "angvel", "distance",
+                                             "angle3", "filled"}));
+  const SpecKind* rel = find_kind("relative");
+  ASSERT_NE(rel, nullptr);
+  ASSERT_EQ(rel->roles.size(), 2u);
+  EXPECT_EQ(rel->roles[0].accepts, Accepts::kBody);
+  EXPECT_EQ(rel->subject, 1);
+  ASSERT_EQ(rel->parts.size(), 2u);
+  EXPECT_STREQ(rel->parts[0].unit, "mm");
+  EXPECT_STREQ(rel->parts[1].unit, "deg");
+  EXPECT_EQ(find_kind("distance")->subject, -1);
+  EXPECT_EQ(find_kind("jerk"), nullptr);
+}
+
+TEST(SpecStructure, ASpecFromItsParts) {
+  auto make = [](SpecRequest r) {
+    std::string s;
+    const SpecError e = format_spec(r, &s);
+    return e ? "error " + e.code : s;
+  };
+  EXPECT_EQ(make({"velocity", {"aircraft"}, {{"cutoff", "6"}}}), "velocity:aircraft:6");
+  EXPECT_EQ(make({"velocity", {"aircraft"}, {{"cutoff", "0"}}}), "velocity:aircraft");  // 0: unfiltered, written as nothing
+  EXPECT_EQ(make({"speed", {"aircraft"}, {{"cutoff", " 2.5 "}}}), "speed:aircraft:2.5");
+  EXPECT_EQ(make({"angles", {"gimbal"}, {{"sequence", ""}}}), "angles:gimbal");
+  EXPECT_EQ(make({"angles", {"gimbal"}, {{"sequence", "zyx"}}}), "angles:gimbal:zyx");
+  EXPECT_EQ(make({"angvel", {"gimbal"}, {{"frame", "global"}}}), "angvel:gimbal");
+  EXPECT_EQ(make({"angvel", {"gimbal"}, {{"frame", "local"}}}), "angvel:gimbal:local");
+  EXPECT_EQ(make({"filled", {"a:b"}, {{"method", "cubic"}, {"max_gap", "0.2"}}}), "filled:a:b:cubic:0.2");
+  EXPECT_EQ(make({"filled", {"m"}, {{"max_gap", "0.2"}, {"method", "linear"}}}), "filled:m:linear:0.2");  // the table's order
+  EXPECT_EQ(make({"distance", {"P", "Q"}, {}}), "distance:P:Q");
+  EXPECT_EQ(make({"distance", {"P"}, {}}), "error BAD_REQUEST");
+  EXPECT_EQ(make({"jerk", {"P"}, {}}), "error BAD_REQUEST");
+  EXPECT_EQ(make({"velocity", {"P"}, {{"sequence", "XYZ"}}}), "error BAD_REQUEST");
+  EXPECT_EQ(make({"velocity", {"P"}, {{"cutoff", "fast"}}}), "error BAD_CUTOFF");
+  EXPECT_EQ(make({"angles", {"P"}, {{"sequence", "XYY"}}}), "error BAD_SEQUENCE");
+  EXPECT_EQ(make({"angvel", {"P"}, {{"frame", "sideways"}}}), "error BAD_FRAME");
+  EXPECT_EQ(make({"filled", {"P"}, {{"method", "slerp"}}}), "error BAD_METHOD");
+  EXPECT_EQ(make({"filled", {"P"}, {{"max_gap", "-1"}}}), "error BAD_MAX_GAP");
+}
+
+TEST(SpecStructure, AParsedSpecSaysWhatItNames) {
+  const Capture c = demo();
+  ParsedSpec p;
+  ASSERT_FALSE(parse_spec(c, "relative:gimbal:aircraft:zyx", &p));
+  EXPECT_STREQ(p.kind->name, "relative");
+  ASSERT_EQ(p.items.size(), 2u);
+  EXPECT_EQ(p.items[0].role, "a");
+  EXPECT_EQ(p.items[0].name, "gimbal");
+  EXPECT_EQ(p.items[1].name, "aircraft");
+  EXPECT_TRUE(p.items[1].body);
+  EXPECT_EQ(p.sequence, "zyx");
+  ASSERT_FALSE(parse_spec(c, "speed:aircraft:8", &p));
+  EXPECT_EQ(p.cutoff, 8);
+  EXPECT_EQ(p.point_key, "aircraft:8");
+  EXPECT_TRUE(p.uses.time);
+  // A parsed SPEC derives as the string does, to the bit.
+  const DeriveResult a = derive(c, p, c.frame_count()), b = derive(c, "speed:aircraft:8");
+  ASSERT_TRUE(a);
+  ASSERT_EQ(a.derived.columns.size(), 1u);
+  EXPECT_EQ(std::memcmp(a.derived.columns[0].values.data(), b.derived.columns[0].values.data(), c.frame_count() * sizeof(double)), 0);
+}
+
+TEST(SpecStructure, ResultsSayTheirPartsUnitsAndSequence) {
+  const Capture c = demo();
+  const DeriveResult rel = derive(c, "relative:gimbal:aircraft");
+  ASSERT_TRUE(rel) << rel.error;
+  const Derived& d = rel.derived;
+  EXPECT_EQ(d.kind, "relative");
+  EXPECT_EQ(d.subject, 1);
+  EXPECT_EQ(d.name, "aircraft in gimbal");
+  EXPECT_EQ(d.heading, "aircraft in gimbal, XYZ");
+  EXPECT_EQ(d.label, "aircraft in gimbal, XYZ: position mm, angles deg");
+  EXPECT_EQ(d.sequence, "XYZ");
+  EXPECT_EQ(d.sequence_source, "default");
+  ASSERT_EQ(d.parts.size(), 2u);
+  EXPECT_EQ(d.parts[0].name, "position");
+  EXPECT_EQ(d.parts[0].title, "Position");
+  EXPECT_EQ(d.parts[0].unit, "mm");
+  EXPECT_EQ(d.parts[1].first, 3u);
+  EXPECT_EQ(d.parts[1].count, 3u);
+  EXPECT_EQ(d.parts[1].title, "Angles");
+  std::vector<std::string> comps, units;
+  for (const Column& col : d.columns) comps.push_back(col.component), units.push_back(col.unit);
+  EXPECT_EQ(comps, (std::vector<std::string>{"x", "y", "z", "X", "Y", "Z"}));
+  EXPECT_EQ(units, (std::vector<std::string>{"mm", "mm", "mm", "deg", "deg", "deg"}));
+
+  const Derived own = derive(c, "angles:aircraft").derived;
+  EXPECT_EQ(own.sequence_source, "file");
+  EXPECT_EQ(own.label, own.heading + ", deg");
+  const Derived given = derive(c, "angles:aircraft:ZXZ").derived;
+  EXPECT_EQ(given.sequence, "ZXZ");
+  EXPECT_EQ(given.sequence_source, "given");
+  EXPECT_EQ(given.columns[2].component, "Z2");
+
+  const Derived speed = derive(c, "speed:aircraft").derived;
+  EXPECT_EQ(speed.of, "aircraft");  // its one column says "speed"
+  EXPECT_EQ(speed.name, "aircraft speed");
+  EXPECT_EQ(speed.columns[0].component, "speed");
+  EXPECT_EQ(speed.columns[0].unit, "mm/s");
+  EXPECT_EQ(derive(c, "velocity:aircraft").derived.of, "aircraft velocity");
+  const Derived dist = derive(c, "distance:gimbal:aircraft").derived;
+  EXPECT_EQ(dist.subject, -1);
+  EXPECT_EQ(dist.columns[0].component, "distance");
+
+  const Derived filled = derive(c, "filled:aircraft").derived;
+  ASSERT_EQ(filled.parts.size(), 3u);
+  EXPECT_EQ(filled.parts[1].title, "Angles " + filled.sequence + " (the file's own)");
+  EXPECT_EQ(filled.parts[2].name, "filled");
+  EXPECT_EQ(filled.columns.back().name, "filled:aircraft filled");
+  EXPECT_EQ(filled.heading, "aircraft gap-filled (linear, rotation by SLERP, gaps up to 0.5 s)");
+  EXPECT_EQ(filled.name, "aircraft gap-filled");
+}
+
+TEST(SpecStructure, FailuresCarryACodeAndFields) {
+  const Capture c = demo();
+  struct Case {
+    const char* spec;
+    const char* code;
+    const char* field;
+    const char* value;
+  };
+  for (const Case& k : std::vector<Case>{
+           {"jerk:aircraft", "UNKNOWN_KIND", "kind", "jerk"},
+           {"angles:", "NO_ITEM", "kind", "angles"},
+           {"angles:plane", "UNKNOWN_BODY", "name", "plane"},
+           {"speed:nose", "UNKNOWN_ITEM", "name", "nose"},
+           {"angles:gimbal:XYY", "BAD_SEQUENCE", "value", "XYY"},
+           {"velocity:aircraft:fast", "BAD_CUTOFF", "value", "fast"},
+           {"velocity:aircraft:200", "CUTOFF_TOO_HIGH", "nyquist", "150"},
+           {"angvel:aircraft:sideways", "BAD_FRAME", "value", "sideways"},
+           {"distance:gimbal", "BAD_FORM", "form", "distance:P:Q"},
+           {"filled:aircraft:slerp", "BAD_METHOD", "value", "slerp"},
+           {"filled:aircraft:cubic:x", "BAD_MAX_GAP", "value", "x"},
+       }) {
+    const DeriveResult r = derive(c, k.spec);
+    ASSERT_FALSE(r) << k.spec;
+    EXPECT_EQ(r.code, k.code) << k.spec;
+    EXPECT_EQ(field(r.fields, k.field), k.value) << k.spec;
+  }
+  // The file named in the sentence, where the caller gives its name.
+  ParsedSpec p;
+  const SpecError e = parse_spec(c, "speed:nose", &p, "walk.tsv");
+  EXPECT_NE(e.message.find("of this file (walk.tsv);"), std::string::npos) << e.message;
+}
+
+}  // namespace
+}  // namespace sixdof::analysis
