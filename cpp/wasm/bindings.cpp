@@ -34,8 +34,8 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .function("_take", &JsReader::take);
   using sixdof::wasm::JsAnalysis;
   emscripten::class_<JsAnalysis>("_Analysis")
-      .constructor<emscripten::val, emscripten::val, emscripten::val, double, double>()
-      .function("_uses", &JsAnalysis::uses)
+      .constructor<emscripten::val, emscripten::val, emscripten::val, double, double, std::string>()
+      .function("_parse", &JsAnalysis::parse)
       .function("_prepare", &JsAnalysis::prepare)
       .function("_run", &JsAnalysis::run)
       .function("_release", &JsAnalysis::release);
@@ -45,4 +45,6 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .function("_views", &JsStatistics::views)
       .function("_run", &JsStatistics::run);
   emscripten::function("_heapBytes", &heap_bytes);
+  emscripten::function("_specKinds", &sixdof::wasm::spec_kinds);
+  emscripten::function("_formatSpec", &sixdof::wasm::format_spec);
 }

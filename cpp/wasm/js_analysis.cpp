@@ -40,8 +40,11 @@ val entry(val p, val v) {
 
 }  // namespace
 
-JsAnalysis::JsAnalysis(val body_names, val marker_names, val segment_names, double frames, double frequency)
-    : bodies_(body_names["length"].as<unsigned>()), frames_(frames > 0 && frames < 9e15 ? static_cast<size_t>(frames) : 0) {
+JsAnalysis::JsAnalysis(val body_names, val marker_names, val segment_names, double frames, double frequency,
+                       const std::string& file_name)
+    : bodies_(body_names["length"].as<unsigned>()),
+      frames_(frames > 0 && frames < 9e15 ? static_cast<size_t>(frames) : 0),
+      file_name_(file_name) {
   const unsigned ns = segment_names["length"].as<unsigned>();
   capture_.bodies.resize(bodies_ + ns);
   capture_.segments.resize(ns);
@@ -63,25 +66,53 @@ std::string uses_key(const analysis::SpecUses& u) {
   return key;
 }
 
+val error_of(const std::string& code, const std::string& message, const std::vector<std::pair<std::string, std::string>>& fields) {
+  val e = val::object();
+  e.set("code", code);
+  e.set("message", message);
+  val f = val::object();
+  for (const auto& [k, v] : fields) f.set(k, v);
+  e.set("fields", f);
+  return e;
+}
+
 }  // namespace
 
-val JsAnalysis::uses(const std::string& spec) {
-  val out = val::object();
-  analysis::SpecUses u;
-  const std::string error = analysis::spec_uses(capture_, spec, &u);
-  out.set("error", error.empty() ? val::null() : val(error));
-  out.set("key", uses_key(u));
-  if (error.empty()) context_.expect(spec);
+val JsAnalysis::items(const std::vector<analysis::SpecItem>& list) const {
+  val out = val::array();
+  for (unsigned i = 0; i < list.size(); ++i) {
+    const analysis::SpecItem& it = list[i];
+    val o = val::object();
+    o.set("role", it.role);
+    o.set("name", it.name);
+    o.set("type", !it.body ? "marker" : it.index >= bodies_ ? "segment" : "body");
+    out.set(i, o);
+  }
   return out;
 }
 
-val JsAnalysis::prepare(val specs) {
+val JsAnalysis::parse(const std::string& spec) {
+  analysis::ParsedSpec p;
+  const analysis::SpecError e = analysis::parse_spec(capture_, spec, &p, file_name_);
+  val out = val::object();
+  out.set("error", e ? error_of(e.code, e.message, e.fields) : val::null());
+  if (e) return out;
+  out.set("index", static_cast<double>(parsed_.size()));
+  out.set("key", uses_key(p.uses));
+  out.set("kind", std::string(p.kind->name));
+  out.set("items", items(p.items));
+  context_.expect(p);
+  parsed_.push_back(std::move(p));
+  return out;
+}
+
+val JsAnalysis::prepare(val indices) {
   free_items();
   analysis::SpecUses all;
-  const unsigned count = specs["length"].as<unsigned>();
+  const unsigned count = indices["length"].as<unsigned>();
   for (unsigned i = 0; i < count; ++i) {
-    analysis::SpecUses u;  // a SPEC that names nothing valid reads nothing (uses() said why)
-    if (analysis::spec_uses(capture_, specs[i].as<std::string>(), &u).empty()) analysis::merge_uses(&all, u);
+    const unsigned k = indices[i].as<unsigned>();
+    if (k < parsed_.size()) analysis::merge_uses(&all, parsed_[k].uses);
   }
   using namespace analysis;
   const size_t n = frames_;
@@ -132,27 +163,59 @@ val JsAnalysis::prepare(val specs) {
   return out;
 }
 
-val JsAnalysis::run(const std::string& spec) {
+val JsAnalysis::run(double index) {
   if (segments_) {  // once a prepare()
     for (const analysis::ItemUse& u : uses_.bodies) {
       if (u.index >= bodies_) capture_.bodies[u.index] = analysis::segment_as_body(capture_.segments[u.index - bodies_]);
     }
     segments_ = false;
   }
-  result_ = analysis::derive(capture_, spec, frames_, &context_);
-  const analysis::Derived& d = result_.derived;
   val out = val::object();
-  out.set("spec", spec);
+  if (!(index >= 0 && index < static_cast<double>(parsed_.size()))) {
+    out.set("error", error_of("NO_ITEM", "No such parsed SPEC.", {}));
+    return out;
+  }
+  const analysis::ParsedSpec& p = parsed_[static_cast<size_t>(index)];
+  result_ = analysis::derive(capture_, p, frames_, &context_);
+  const analysis::Derived& d = result_.derived;
+  out.set("spec", p.spec);
+  out.set("error", result_ ? val::null() : error_of(result_.code, result_.error, result_.fields));
+  if (!result_) return out;
+  out.set("kind", d.kind);
   out.set("label", d.label);
-  out.set("error", result_.error.empty() ? val::null() : val(result_.error));
-  val warnings = val::array(), columns = val::array(), values = val::array();
+  out.set("heading", d.heading);
+  out.set("name", d.name);
+  out.set("of", d.of);
+  out.set("subject", d.subject);
+  out.set("sequence", d.sequence);
+  out.set("sequenceSource", d.sequence_source);
+  out.set("items", items(d.items));
+  val parts = val::array(), warnings = val::array(), columns = val::array(), info = val::array(), values = val::array();
+  for (unsigned i = 0; i < d.parts.size(); ++i) {
+    const analysis::DerivedPart& part = d.parts[i];
+    val o = val::object();
+    o.set("name", part.name);
+    o.set("title", part.title);
+    o.set("unit", part.unit);
+    o.set("first", static_cast<double>(part.first));
+    o.set("count", static_cast<double>(part.count));
+    parts.set(i, o);
+  }
   for (unsigned i = 0; i < d.warnings.size(); ++i) warnings.set(i, d.warnings[i]);
   for (unsigned i = 0; i < d.columns.size(); ++i) {
-    columns.set(i, d.columns[i].name);
-    values.set(i, view(d.columns[i].values));
+    const analysis::Column& c = d.columns[i];
+    columns.set(i, c.name);
+    val o = val::object();
+    o.set("component", c.component);
+    o.set("part", c.part);
+    o.set("unit", c.unit);
+    info.set(i, o);
+    values.set(i, view(c.values));
   }
+  out.set("parts", parts);
   out.set("warnings", warnings);
   out.set("columns", columns);
+  out.set("columnInfo", info);
   out.set("values", values);
   return out;
 }
@@ -189,6 +252,85 @@ void JsAnalysis::release() {
   capture_.time = Array<double>();
   time_held_ = false;
   context_ = analysis::DeriveContext();
+  parsed_.clear();
+}
+
+val spec_kinds() {
+  static const char* const types[] = {"sequence", "cutoff", "frame", "method", "seconds"};
+  val out = val::array();
+  const auto& kinds = analysis::spec_kinds();
+  for (unsigned i = 0; i < kinds.size(); ++i) {
+    const analysis::SpecKind& k = kinds[i];
+    val o = val::object(), roles = val::array(), options = val::array(), parts = val::array();
+    o.set("name", std::string(k.name));
+    o.set("text", std::string(k.text));
+    for (unsigned r = 0; r < k.roles.size(); ++r) {
+      val role = val::object();
+      role.set("name", std::string(k.roles[r].name));
+      role.set("text", std::string(k.roles[r].text));
+      role.set("accepts", k.roles[r].accepts == analysis::Accepts::kBody ? "body" : "point");
+      roles.set(r, role);
+    }
+    for (unsigned n = 0; n < k.options.size(); ++n) {
+      const analysis::OptionDef& d = k.options[n];
+      val opt = val::object(), choices = val::array();
+      opt.set("name", std::string(d.name));
+      opt.set("type", std::string(types[static_cast<int>(d.type)]));
+      opt.set("text", std::string(d.text));
+      opt.set("defaultText", std::string(d.default_text));
+      opt.set("implicit", d.implicit ? val(std::string(d.implicit)) : val::null());
+      unsigned c = 0;
+      auto choice = [&](const std::string& value, const std::string& text) {
+        val ch = val::object();
+        ch.set("value", value);
+        ch.set("text", text);
+        choices.set(c++, ch);
+      };
+      if (d.type == analysis::OptionType::kSequence) {
+        for (const std::string& s : analysis::sequence_names()) choice(s, s);
+      }
+      for (const auto& [value, text] : d.choices) choice(value, text);
+      opt.set("choices", choices);
+      options.set(n, opt);
+    }
+    for (unsigned p = 0; p < k.parts.size(); ++p) {
+      val part = val::object();
+      part.set("name", std::string(k.parts[p].name));
+      part.set("unit", std::string(k.parts[p].unit));
+      part.set("bodiesOnly", k.parts[p].bodies_only);
+      parts.set(p, part);
+    }
+    o.set("roles", roles);
+    o.set("options", options);
+    o.set("parts", parts);
+    o.set("subject", k.subject);
+    out.set(i, o);
+  }
+  return out;
+}
+
+val format_spec(val request) {
+  analysis::SpecRequest r;
+  r.kind = request["kind"].as<std::string>();
+  const val items = request["items"];
+  const unsigned n = items["length"].as<unsigned>();
+  for (unsigned i = 0; i < n; ++i) r.items.push_back(items[i].as<std::string>());
+  const val options = request["options"];
+  if (!options.isUndefined() && !options.isNull()) {
+    const val keys = val::global("Object").call<val>("keys", options);
+    const unsigned m = keys["length"].as<unsigned>();
+    for (unsigned i = 0; i < m; ++i) {
+      const std::string key = keys[i].as<std::string>();
+      const val v = options[key];
+      r.options.emplace_back(key, v.isUndefined() || v.isNull() ? "" : v.call<std::string>("toString"));
+    }
+  }
+  std::string spec;
+  const analysis::SpecError e = analysis::format_spec(r, &spec);
+  val out = val::object();
+  if (e) out.set("error", error_of(e.code, e.message, e.fields));
+  else out.set("spec", spec);
+  return out;
 }
 
 namespace {

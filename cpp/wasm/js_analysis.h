@@ -18,44 +18,60 @@ namespace sixdof::wasm {
 class JsAnalysis {
  public:
   // body_names, marker_names, segment_names: arrays of strings in capture order; frequency: the
-  // file's FREQUENCY (NaN where it has none), which the low-pass filter uses. Segments are bodies
-  // to a SPEC (analysis::segment_as_body): a SPEC naming one reads the segment's arrays.
+  // file's FREQUENCY (NaN where it has none), which the low-pass filter uses; file_name: named in
+  // sentences ("this file (walk.tsv)"), "" for "this file". Segments are bodies to a SPEC
+  // (analysis::segment_as_body): a SPEC naming one reads the segment's arrays.
   JsAnalysis(emscripten::val body_names, emscripten::val marker_names, emscripten::val segment_names, double frames,
-             double frequency);
+             double frequency, const std::string& file_name);
 
-  // For a SPEC still to come: { error, key }: error the sentence where it names no valid item,
-  // sequence or option, else null; SPECs of one key read the same arrays (prepare them together).
-  // A valid SPEC is announced to the context, which computes a point's differences once for the
-  // velocity, speed and acceleration SPECs of one ITEM[:HZ].
-  emscripten::val uses(const std::string& spec);
+  // Parses a SPEC, once: { error, index, key, kind, items }. error: { code, message, fields }
+  // where it names no valid item, sequence or option, else null; index: the SPEC's number for
+  // prepare() and run(); SPECs of one key read the same arrays (prepare them together); items:
+  // [{ role, name, type: 'body' | 'segment' | 'marker' }]. A valid SPEC is announced to the
+  // context, which computes a point's differences once for the velocity, speed and acceleration
+  // SPECs of one ITEM[:HZ].
+  emscripten::val parse(const std::string& spec);
 
-  // For the SPECs (an array of strings) to run next: { arrays }: for each array the valid ones
-  // read (uses() gives the sentence of the others), its path in the JS capture (["bodies", 0, "x"], ["bodies", 1, "angles", "values", 2], ["time"], ...) and a
+  // For the parsed SPECs (an array of parse()'s indices) to run next: { arrays }: for each array
+  // they read, its path in the JS capture (["bodies", 0, "x"], ["time"], ...) and a
   // Float64Array/Uint8Array view of a buffer of its length in the heap, for JS to fill with
   // view.set(array) before any other call into the module. Frees the previous SPECs' buffers
   // first, but the time base: filled once, it is kept until release() (and not listed again).
-  emscripten::val prepare(emscripten::val specs);
+  emscripten::val prepare(emscripten::val indices);
 
-  // derive() of one of the prepared SPECs: { spec, label, warnings, error, columns, values },
+  // derive() of a prepared SPEC (by parse()'s index): { spec, error, kind, label, heading, name,
+  // of, subject, sequence, sequenceSource, items, parts, warnings, columns, columnInfo, values },
   // values being views of the result columns, valid until the next call into the module (JS
-  // slices them). error is null on success, else the sentence (columns and values then empty).
-  emscripten::val run(const std::string& spec);
+  // slices them); error as parse()'s (the others then absent).
+  emscripten::val run(double index);
 
-  // Frees every buffer, the result and what the context carries.
+  // Frees every buffer, the parsed SPECs, the result and what the context carries.
   void release();
 
  private:
   Capture capture_;  // names and metadata; arrays only while prepared; bodies, then one per segment
   size_t bodies_;    // the capture's own bodies (the first bodies_ of capture_.bodies)
   size_t frames_;
+  std::string file_name_;
   void free_items();  // the buffers but the time base's, and the result
+  emscripten::val items(const std::vector<analysis::SpecItem>& list) const;
 
+  std::vector<analysis::ParsedSpec> parsed_;  // every SPEC parse() took, by index
   analysis::SpecUses uses_;        // what the prepared SPECs read together
   bool segments_ = false;          // uses_'s segments are still to be made bodies (in run())
   bool time_held_ = false;         // capture_.time is allocated (and filled by JS)
   analysis::DeriveContext context_;  // the time base's grid; a point's differences, once
   analysis::DeriveResult result_;
 };
+
+// The table of SPEC kinds (analysis::spec_kinds) as JS data: [{ name, text, roles: [{ name,
+// text, accepts: 'body' | 'point' }], options: [{ name, type, text, defaultText, choices: [{
+// value, text }], implicit }], parts: [{ name, unit, bodiesOnly }], subject }]; a sequence
+// option's choices are the 24 sequences.
+emscripten::val spec_kinds();
+// analysis::format_spec of { kind, items: [names], options: { name: value } }: { spec } or
+// { error: { code, message, fields } }.
+emscripten::val format_spec(emscripten::val request);
 
 // analysis::statistics() of `columns` series of `frames` values on one time base, for JS to fill.
 class JsStatistics {

@@ -1,6 +1,7 @@
 // deriveSeries(capture, spec): a derived series (angles, relative pose, velocity, angular
 // velocity, distances; the SPECs of `sixdof derive`) computed by the C++ analysis in the wasm
-// module of this thread, which gets a copy of just the arrays the SPEC reads.
+// module of this thread, which gets a copy of just the arrays the SPEC reads. The SPEC grammar
+// (specGrammar, parseSpec) is the C++'s table: nothing here parses a SPEC, a label or a sentence.
 
 import { CaptureError, fatalError } from './errors.js';
 import { dropModule, loadModule } from './loader.js';
@@ -11,43 +12,55 @@ function arrayAt(capture, path) {
   return v;
 }
 
-// SPECs derived on a module: those that read the same arrays (velocity and acceleration of one
-// body) are prepared, copied in and run together, and the time base is copied once; each result
-// is sliced out as soon as it is made. Returns the results in the order of `specs`, or throws a
-// CaptureError 'BAD_SPEC' (the first SPEC that names nothing valid, else the first to fail).
-export function deriveListOn(module, capture, specs) {
-  const frames = capture.time.length;
+// The module's analysis for `capture` (its names, frame count and rate; no arrays yet).
+function analysisOf(module, capture, fileName = '') {
   const frequency = Number.isFinite(capture.metadata?.frequency) ? capture.metadata.frequency : NaN;
-  const analysis = new module._Analysis(
+  return new module._Analysis(
     capture.bodies.map((b) => b.name),
     capture.markers.map((m) => m.name),
     (capture.segments ?? []).map((s) => s.name), // bodies to a SPEC: the C++ makes their rotations
-    frames,
+    capture.time?.length ?? 0,
     frequency,
+    String(fileName ?? ''),
   );
+}
+
+// The C++'s { code, message, fields } as the API's error.
+export function specError(e) {
+  return new CaptureError('BAD_SPEC', e.message, { reason: e.code, fields: e.fields });
+}
+
+// SPECs derived on a module: each parsed once by the C++; those that read the same arrays
+// (velocity and acceleration of one body) are prepared, copied in and run together, and the time
+// base is copied once; each result is sliced out as soon as it is made. Returns the results in
+// the order of `specs`, or throws a CaptureError 'BAD_SPEC' (the first SPEC that names nothing
+// valid, else the first to fail), with `reason` (the C++'s code) and `fields`.
+export function deriveListOn(module, capture, specs, { fileName } = {}) {
+  const analysis = analysisOf(module, capture, fileName);
   try {
-    const groups = new Map(); // what the SPECs read -> their indices in `specs`
+    const groups = new Map(); // what the SPECs read -> [{ i: place in `specs`, index: the parse's }]
     specs.forEach((spec, i) => {
-      const { error, key } = analysis._uses(spec);
-      if (error) throw new CaptureError('BAD_SPEC', error);
-      groups.set(key, [...(groups.get(key) ?? []), i]);
+      const parsed = analysis._parse(spec);
+      if (parsed.error) throw specError(parsed.error);
+      groups.set(parsed.key, [...(groups.get(parsed.key) ?? []), { i, index: parsed.index }]);
     });
     const results = new Array(specs.length);
-    for (const indices of groups.values()) {
-      const prepared = analysis._prepare(indices.map((i) => specs[i]));
+    for (const members of groups.values()) {
+      const prepared = analysis._prepare(members.map((m) => m.index));
       // The views are valid until the next call into the module: fill them all first.
       for (const { path, view } of prepared.arrays) {
         const source = arrayAt(capture, path);
         if (!ArrayBuffer.isView(source) || source.length !== view.length) {
           const n = source && source.length;
-          throw new CaptureError('BAD_SPEC', `The capture's ${path.join('.')} has ${n} values, not ${view.length}.`);
+          throw new CaptureError('BAD_SPEC', `The capture's ${path.join('.')} has ${n} values, not ${view.length}.`, { reason: 'BAD_SIZES' });
         }
         view.set(source);
       }
-      for (const i of indices) {
-        const r = analysis._run(specs[i]);
-        if (r.error) throw new CaptureError('BAD_SPEC', r.error);
-        results[i] = { spec: r.spec, label: r.label, columns: r.columns, values: r.values.map((v) => v.slice()), warnings: r.warnings };
+      for (const { i, index } of members) {
+        const r = analysis._run(index);
+        if (r.error) throw specError(r.error);
+        const { values, ...rest } = r;
+        results[i] = { ...rest, values: values.map((v) => v.slice()) };
       }
     }
     return results;
@@ -58,23 +71,64 @@ export function deriveListOn(module, capture, specs) {
 }
 
 // One SPEC on a module (deriveListOn).
-export function deriveOn(module, capture, spec) {
-  return deriveListOn(module, capture, [spec])[0];
+export function deriveOn(module, capture, spec, options) {
+  return deriveListOn(module, capture, [spec], options)[0];
 }
 
-// Resolves to { spec, label, columns, values, warnings }: values one Float64Array per column,
-// NaN where undefined, the numbers `sixdof derive` writes. Given an array of SPECs, resolves to an
-// array of those, in order: the same numbers, with what the SPECs share read and computed once
-// (the time base; a point's differences for its velocity, speed and acceleration). Rejects with a
-// CaptureError: 'BAD_SPEC' (the C++ sentence: what is wrong in the SPEC and what would be valid;
-// for a list, the first SPEC that fails, and no result), 'LOAD', 'OUT_OF_MEMORY'.
-export async function deriveSeries(capture, spec) {
+// What a SPEC names on `capture` (only its names are read: bodies', markers' and segments'),
+// parsed by the C++: { kind, items: [{ role, name, type }] }; throws a CaptureError 'BAD_SPEC'.
+export function parseSpecOn(module, capture, spec, { fileName } = {}) {
+  const analysis = analysisOf(module, capture, fileName);
+  try {
+    const parsed = analysis._parse(String(spec));
+    if (parsed.error) throw specError(parsed.error);
+    return { spec: String(spec), kind: parsed.kind, items: parsed.items };
+  } finally {
+    analysis._release();
+    analysis.delete();
+  }
+}
+
+// A SPEC from its parts ({ kind, items: [names], options: { sequence, cutoff, frame, method,
+// max_gap } }), as the C++ writes it; throws a CaptureError 'BAD_SPEC'.
+export function formatSpecOn(module, request) {
+  const r = module._formatSpec({ kind: String(request?.kind ?? ''), items: (request?.items ?? []).map(String), options: request?.options ?? {} });
+  if (r.error) throw specError(r.error);
+  return r.spec;
+}
+
+const toSpec = (module, s) => (typeof s === 'string' ? s : formatSpecOn(module, s));
+const isRequest = (s) => typeof s === 'string' || (s && typeof s === 'object' && typeof s.kind === 'string');
+
+// Resolves to { spec, kind, label, heading, name, of, subject, sequence, sequenceSource, items,
+// parts, columns, columnInfo, values, warnings } (web/lib/index.d.ts): values one Float64Array
+// per column, NaN where undefined, the numbers `sixdof derive` writes. A SPEC is a string or its
+// parts ({ kind, items, options }). Given an array, resolves to an array of results, in order:
+// the same numbers, with what the SPECs share read and computed once (the time base; a point's
+// differences for its velocity, speed and acceleration). options.fileName names the file in
+// sentences. Rejects with a CaptureError: 'BAD_SPEC' (the C++ sentence, `reason` its code and
+// `fields`; for a list, the first SPEC that fails, and no result), 'LOAD', 'OUT_OF_MEMORY'.
+export async function deriveSeries(capture, spec, options = {}) {
   const list = Array.isArray(spec);
   const specs = list ? spec : [spec];
-  if (!specs.every((s) => typeof s === 'string')) {
-    throw new TypeError('deriveSeries() takes a SPEC string, such as "velocity:Drone", or an array of them.');
+  if (!specs.every(isRequest)) {
+    throw new TypeError('deriveSeries() takes a SPEC string, such as "velocity:Drone", its parts ({ kind, items, options }), or an array of them.');
   }
-  return withModule((module) => (list ? deriveListOn(module, capture, specs) : deriveOn(module, capture, spec)));
+  return withModule((module) => {
+    const strings = specs.map((s) => toSpec(module, s));
+    return list ? deriveListOn(module, capture, strings, options) : deriveOn(module, capture, strings[0], options);
+  });
+}
+
+// What a SPEC names on the capture, without computing it: { spec, kind, items }.
+export async function parseSpec(capture, spec, options = {}) {
+  return withModule((module) => parseSpecOn(module, capture, toSpec(module, spec), options));
+}
+
+// The grammar of SPECs, from the C++'s table: { kinds: [{ name, text, roles, options, parts,
+// subject }], format(request) -> the SPEC string (throws a CaptureError 'BAD_SPEC') }.
+export async function specGrammar() {
+  return withModule((module) => ({ kinds: module._specKinds(), format: (request) => formatSpecOn(module, request) }));
 }
 
 // run(module) on this thread's wasm module: a module that cannot load is a 'LOAD' error; a

@@ -14,7 +14,7 @@
 //   BAD_SPEC   deriveSeries: the SPEC names no item, sequence or option of the capture
 //   INTERNAL   the parser stopped unexpectedly (a bug: please report it)
 export class CaptureError extends Error {
-  constructor(code, message, { line = 0, column = 0, offset = 0, status = 0, cause } = {}) {
+  constructor(code, message, { line = 0, column = 0, offset = 0, status = 0, reason, fields, cause } = {}) {
     super(message, cause === undefined ? undefined : { cause });
     this.name = code === 'CANCELLED' ? 'AbortError' : 'CaptureError';
     this.code = code;
@@ -22,12 +22,14 @@ export class CaptureError extends Error {
     this.column = column;
     this.offset = offset;
     if (status) this.status = status;
+    if (reason) this.reason = reason; // BAD_SPEC: the C++'s code (UNKNOWN_ITEM, BAD_CUTOFF, ...)
+    if (fields) this.fields = fields; // BAD_SPEC: what it names ({ name: 'nose' }, { value: 'fast' })
   }
 
   // What crosses postMessage (an Error subclass would arrive as a plain Error).
   toJSON() {
-    const { code, message, line, column, offset, status } = this;
-    return { code, message, line, column, offset, status };
+    const { code, message, line, column, offset, status, reason, fields } = this;
+    return { code, message, line, column, offset, status, reason, fields };
   }
 
   static fromJSON(data) {

@@ -11,7 +11,7 @@ import { DEFAULT_MAX_BYTES, checkBlobSize, normalizeSource, openSource } from '.
 
 export { CaptureError };
 export { baseName } from './measurement.js';
-export { deriveSeries, seriesStatistics } from './derive.js';
+export { deriveSeries, parseSpec, seriesStatistics, specGrammar } from './derive.js';
 
 // Opens the files of a QTM measurement (name.tsv, name_6D.tsv, ...) with openCapture, one after
 // another, grouped and on one timeline: see measurement.js.
