@@ -22,7 +22,7 @@ describe('the filled plot group', () => {
       const [measured, filled] = [g.series[2 * k], g.series[2 * k + 1]];
       expect(filled.dash?.length).toBe(2);
       expect(measured.dash).toBeUndefined();
-      expect(columnLabel(r.spec, r.columns[k])).toBe(measured.label);
+      expect(columnLabel(r, k)).toBe(measured.label);
       let bad = 0;
       for (let i = 0; i < flags.length; i++) {
         const v = r.values[k][i];

@@ -88,14 +88,14 @@ describe('specFile: the file of a measurement a derived SPEC runs on', () => {
     model = buildModel(captures[baseFile(captures)], { name: set.name, source: null, sources: [] }, set);
   });
 
-  it('is the file holding every item the SPEC names; other parts are options', () => {
-    expect(specFile(model, 'velocity:HeadFront:6')).toBe(0);
-    expect(specFile(model, 'distance:HeadFront:Chest')).toBe(0);
-    expect(specFile(model, 'angvel:Headband:local')).toBe(1);
-    expect(specFile(model, 'relative:Pelvis cluster:Headband:ZYX')).toBe(1);
-    expect(specFile(model, 'velocity:LeftFoot')).toBe(2);
+  it('is the file holding every item the SPEC names; other parts are options', async () => {
+    expect(await specFile(model, 'velocity:HeadFront:6')).toBe(0);
+    expect(await specFile(model, 'distance:HeadFront:Chest')).toBe(0);
+    expect(await specFile(model, 'angvel:Headband:local')).toBe(1);
+    expect(await specFile(model, 'relative:Pelvis cluster:Headband:ZYX')).toBe(1);
+    expect(await specFile(model, 'velocity:LeftFoot')).toBe(2);
     // No name at all: the time base (deriveSeries then names what is unknown).
-    expect(specFile(model, 'velocity:Nobody')).toBe(0);
+    expect(await specFile(model, 'velocity:Nobody')).toBe(0);
   });
 
   it("names, for an unknown item, the file the SPEC ran on and what the measurement's other files hold", async () => {
@@ -104,17 +104,17 @@ describe('specFile: the file of a measurement a derived SPEC runs on', () => {
     const err = await deriveSeries(model.files[0].capture, 'velocity:FP1 Fz').catch((e) => e);
     expect(err.code).toBe('BAD_SPEC');
     expect(err.message).toMatch(/neither a body nor a marker of this file; its bodies are none/);
-    const said = inMeasurement(model, 0, err);
+    const said = await inMeasurement(model, 0, err);
     expect(said.code).toBe('BAD_SPEC');
     expect(said.message).toMatch(/of this file \(walk_01\.tsv\); its bodies are none/);
     expect(said.message).toMatch(/ In this measurement, walk_01_6D\.tsv has the bodies 'Pelvis cluster', 'Headband'; walk_01_s_Walker\.tsv has the segments 'Hips', '[^']+', '[^']+', '[^']+', '[^']+', … \(21\)\.$/);
     // Another error, or a single file: unchanged.
     const other = new Error('x');
-    expect(inMeasurement(model, 0, other)).toBe(other);
+    expect(await inMeasurement(model, 0, other)).toBe(other);
   });
 
-  it('refuses items of two files with a sentence naming them', () => {
-    expect(() => specFile(model, 'distance:HeadFront:LeftFoot')).toThrow(/HeadFront \(walk_01\.tsv\), LeftFoot \(walk_01_s_Walker\.tsv\)/);
+  it('refuses items of two files with a sentence naming them', async () => {
+    await expect(specFile(model, 'distance:HeadFront:LeftFoot')).rejects.toThrow(/HeadFront \(walk_01\.tsv\), LeftFoot \(walk_01_s_Walker\.tsv\)/);
   });
 });
 
@@ -138,13 +138,13 @@ describe('derived series take the colour of the item they are about', () => {
     const [a, b] = model.items;
     expect(a.color).not.toBe(b.color);
     for (const spec of [`speed:${b.name}`, `velocity:${b.name}`, `relative:${a.name}:${b.name}`, `angles:${b.name}:ZYX`]) {
-      expect(subjectColor(model, 0, spec), spec).toBe(b.color);
-      const r = Object.assign(await deriveSeries(capture, spec), { file: 0, color: subjectColor(model, 0, spec) });
+      expect(await subjectColor(model, 0, spec), spec).toBe(b.color);
+      const r = Object.assign(await deriveSeries(capture, spec), { file: 0, color: await subjectColor(model, 0, spec) });
       // The first derived series (index 0) would be the palette's first colour, a's.
       expect(derivedGroup(r, 0).item.color, spec).toBe(b.color);
     }
     expect(derivedGroup(Object.assign(await deriveSeries(capture, `speed:${b.name}`), { color: b.color }), 0).series[0].color).toBe(b.color);
-    expect(subjectColor(model, 0, `distance:${a.name}:${b.name}`)).toBeUndefined();
-    expect(subjectColor(model, 0, 'velocity:nobody')).toBeUndefined();
+    expect(await subjectColor(model, 0, `distance:${a.name}:${b.name}`)).toBeUndefined();
+    expect(await subjectColor(model, 0, 'velocity:nobody')).toBeUndefined();
   });
 });

@@ -53,7 +53,7 @@ const scene = createScene($('#viewport'), {
   },
 });
 const deriver = createDeriver({ store, notice });
-const custom = createCustomPlots({ store, notice }); // plots the user builds (Channels: New plot…)
+const custom = createCustomPlots({ store, notice, deriver }); // plots the user builds (Channels: New plot…)
 const plots = createPlots($('#panel-plots'), { store, playhead, comparison, angleConvention: createAngleConvention({ store, deriver }), custom });
 createChannelList($('#panel-channels'), { store, deriver, custom });
 createInfo($('#panel-info'), { store, playhead });

@@ -25,9 +25,11 @@ function analysisOf(module, capture, fileName = '') {
   );
 }
 
-// The C++'s { code, message, fields } as the API's error.
-export function specError(e) {
-  return new CaptureError('BAD_SPEC', e.message, { reason: e.code, fields: e.fields });
+// The C++'s { code, message, fields } as the API's error; `spec` the SPEC it is about.
+export function specError(e, spec) {
+  const err = new CaptureError('BAD_SPEC', e.message, { reason: e.code, fields: e.fields });
+  if (spec !== undefined) err.spec = spec;
+  return err;
 }
 
 // SPECs derived on a module: each parsed once by the C++; those that read the same arrays
@@ -41,7 +43,7 @@ export function deriveListOn(module, capture, specs, { fileName } = {}) {
     const groups = new Map(); // what the SPECs read -> [{ i: place in `specs`, index: the parse's }]
     specs.forEach((spec, i) => {
       const parsed = analysis._parse(spec);
-      if (parsed.error) throw specError(parsed.error);
+      if (parsed.error) throw specError(parsed.error, spec);
       groups.set(parsed.key, [...(groups.get(parsed.key) ?? []), { i, index: parsed.index }]);
     });
     const results = new Array(specs.length);
@@ -58,7 +60,7 @@ export function deriveListOn(module, capture, specs, { fileName } = {}) {
       }
       for (const { i, index } of members) {
         const r = analysis._run(index);
-        if (r.error) throw specError(r.error);
+        if (r.error) throw specError(r.error, specs[i]);
         const { values, ...rest } = r;
         results[i] = { ...rest, values: values.map((v) => v.slice()) };
       }
@@ -81,7 +83,7 @@ export function parseSpecOn(module, capture, spec, { fileName } = {}) {
   const analysis = analysisOf(module, capture, fileName);
   try {
     const parsed = analysis._parse(String(spec));
-    if (parsed.error) throw specError(parsed.error);
+    if (parsed.error) throw specError(parsed.error, String(spec));
     return { spec: String(spec), kind: parsed.kind, items: parsed.items };
   } finally {
     analysis._release();
@@ -125,12 +127,26 @@ export async function parseSpec(capture, spec, options = {}) {
   return withModule((module) => parseSpecOn(module, capture, toSpec(module, spec), options));
 }
 
-// The grammar of SPECs, from the C++'s table: { kinds: [{ name, text, roles, options, parts,
-// subject }], format(request) -> the SPEC string (throws a CaptureError 'BAD_SPEC') }.
+// The grammar of SPECs, from the C++'s table, once per thread: { kinds: [{ name, text, roles,
+// options, parts, subject }], kind(name), format(request) -> the SPEC string, parse(capture,
+// spec, { fileName }) -> { spec, kind, items } (both throw a CaptureError 'BAD_SPEC') }: sync
+// once resolved, for forms and checks that run on every keystroke.
+let grammar = null;
 export async function specGrammar() {
-  return withModule((module) => ({ kinds: module._specKinds(), format: (request) => formatSpecOn(module, request) }));
+  grammar ??= withModule((module) => {
+    const kinds = module._specKinds();
+    return Object.freeze({
+      kinds,
+      kind: (name) => kinds.find((k) => k.name === name),
+      format: (request) => formatSpecOn(module, request),
+      parse: (capture, spec, options) => parseSpecOn(module, capture, spec, options),
+    });
+  }).catch((e) => {
+    grammar = null;
+    throw e;
+  });
+  return grammar;
 }
-
 // run(module) on this thread's wasm module: a module that cannot load is a 'LOAD' error; a
 // failure inside it other than a CaptureError drops the module (it may be broken) and becomes
 // 'OUT_OF_MEMORY' or the like (fatalError).

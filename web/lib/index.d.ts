@@ -206,6 +206,12 @@ export class CaptureError extends Error {
   readonly offset: number;
   /** The HTTP status, for code 'HTTP'. */
   readonly status?: number;
+  /** For 'BAD_SPEC': the C++'s code (UNKNOWN_KIND, NO_ITEM, UNKNOWN_BODY, UNKNOWN_ITEM, BAD_SEQUENCE, BAD_CUTOFF, CUTOFF_TOO_HIGH, BAD_FRAME, BAD_METHOD, BAD_MAX_GAP, BAD_FORM, NO_RATE, BAD_SIZES, BAD_REQUEST). */
+  readonly reason?: string;
+  /** For 'BAD_SPEC': what the error names ({ name: 'nose' }, { value: 'fast' }, { nyquist: '150' }, ...). */
+  readonly fields?: Record<string, string>;
+  /** For 'BAD_SPEC': the SPEC it is about. */
+  readonly spec?: string;
 }
 
 /** Parses bytes already in memory, in the calling thread. */
@@ -314,39 +320,123 @@ export function openCaptures(files: MeasurementSource[], options?: OpenCapturesO
 /** A file's base name: 'walk_01_s_Walker.tsv' with kind 'skeleton' -> 'walk_01'. Any suffix where kind is null. */
 export function baseName(name: string, kind?: Kind | null): string;
 
-/** A derived series: the columns of one SPEC, as `sixdof derive` writes them. */
+/** An item a SPEC names: its role in the kind ('body', 'a', 'b', 'item', 'p', 'q', 'r'), its name, what it is. */
+export interface SpecItem {
+  role: string;
+  name: string;
+  type: 'body' | 'segment' | 'marker';
+}
+
+/** A part of a result: columns [first, first + count) share its unit. */
+export interface DerivedPart {
+  /** 'position', 'angles', 'velocity', 'speed', 'acceleration', 'angular velocity', 'distance', 'angle', 'filled' (the 0/1 flags). */
+  name: string;
+  /** Its title in a plot of its own, where a result has several parts ('Position', "Angles ZYX (the file's own)"); else ''. */
+  title: string;
+  /** 'mm', 'deg', 'mm/s', 'mm/s²', 'deg/s'; '' for the flags. */
+  unit: string;
+  first: number;
+  count: number;
+}
+
+/** A derived series: the columns of one SPEC, as `sixdof derive` writes them, and what they are. */
 export interface DerivedSeries {
-  /** The SPEC as given. */
+  /** The SPEC as given (or as the C++ wrote it from its parts). */
   spec: string;
+  /** The SPEC's kind: 'angles', 'relative', 'velocity', 'speed', 'acceleration', 'angvel', 'distance', 'angle3', 'filled'. */
+  kind: string;
+  /** The items it names, in role order. */
+  items: SpecItem[];
+  /** The index in items of the item it is about (its colour in the viewer); -1 for distance and angle3. */
+  subject: number;
   /** What it is, for a person: "Drone velocity, unfiltered, mm/s". */
   label: string;
+  /** The label without its units: "Drone velocity, unfiltered", "B in A, XYZ". */
+  heading: string;
+  /** Short: "Drone velocity", "B in A", "distance P to Q". */
+  name: string;
+  /** What a column's series is of beside other series: "Drone" for speed:Drone (its one column says "speed"), else name. */
+  of: string;
+  /** The angles' sequence ('' where it has none) and where it came from. */
+  sequence: string;
+  sequenceSource: '' | 'given' | 'file' | 'default' | 'none found';
+  parts: DerivedPart[];
   /** Column names, "<spec> <component>" ("velocity:Drone vx"), or the SPEC for one column. */
   columns: string[];
+  /** Per column: its short name ('vx', 'X', 'speed'), part and unit. */
+  columnInfo: { component: string; part: string; unit: string }[];
   /** One array per column, one value per frame, NaN where undefined. */
   values: Float64Array[];
   /** Full sentences: gimbal lock, degenerate matrices, stretches too short to filter. */
   warnings: string[];
 }
 
+/** A SPEC from its parts: its kind, item names in role order, options by name (sequence, cutoff, frame, method, max_gap). */
+export interface SpecRequest {
+  kind: string;
+  items: string[];
+  options?: Record<string, string | number>;
+}
+
+/** Options of deriveSeries and parseSpec. */
+export interface DeriveOptions {
+  /** Named in sentences: "which this file (walk.tsv) does not have". */
+  fileName?: string;
+}
+
 /**
  * Evaluates a SPEC on a capture with the C++ analysis, in the calling thread; copies into the
  * wasm heap only the arrays the SPEC reads, and frees them after. SPECs:
  * angles:BODY[:SEQ], relative:A:B[:SEQ], velocity:ITEM[:HZ], speed:ITEM[:HZ],
- * acceleration:ITEM[:HZ], angvel:BODY[:global|local], distance:P:Q, angle3:P:Q:R
- * (SEQ: one of the 24 of SciPy's as_euler, "XYZ" intrinsic, "xyz" extrinsic; HZ: low-pass cutoff).
- * Rejects with a CaptureError 'BAD_SPEC' whose message names what is wrong and what is valid
- * (an unknown body or sequence, a cutoff at or above half the sampling rate), 'LOAD' or
- * 'OUT_OF_MEMORY'; with a TypeError when spec is not a string.
+ * acceleration:ITEM[:HZ], angvel:BODY[:global|local], distance:P:Q, angle3:P:Q:R,
+ * filled:ITEM[:linear|cubic][:MAXGAP_S]
+ * (SEQ: one of the 24 of SciPy's as_euler, "XYZ" intrinsic, "xyz" extrinsic; HZ: low-pass cutoff),
+ * or the same as a SpecRequest. Rejects with a CaptureError 'BAD_SPEC' whose message names what
+ * is wrong and what is valid (an unknown body or sequence, a cutoff at or above half the sampling
+ * rate), with its reason and fields; 'LOAD' or 'OUT_OF_MEMORY'; with a TypeError when spec is
+ * neither.
  */
-export function deriveSeries(capture: Capture, spec: string): Promise<DerivedSeries>;
+export function deriveSeries(capture: Capture, spec: string | SpecRequest, options?: DeriveOptions): Promise<DerivedSeries>;
 /**
  * Several SPECs at once: the results in the order given, each the one deriveSeries(capture, spec)
  * gives, to the bit. What they share is read and computed once: the time base, one copy of the
  * arrays SPECs of one item read (velocity and acceleration of a body), and a point's differences
  * for its velocity, speed and acceleration with one cutoff. Rejects as one SPEC does, for the
- * first SPEC that fails, with no result; with a TypeError when an entry is not a string.
+ * first SPEC that fails, with no result; with a TypeError when an entry is neither.
  */
-export function deriveSeries(capture: Capture, specs: string[]): Promise<DerivedSeries[]>;
+export function deriveSeries(capture: Capture, specs: (string | SpecRequest)[], options?: DeriveOptions): Promise<DerivedSeries[]>;
+
+/** What a SPEC names on a capture (only its names are read), without computing it; rejects as deriveSeries. */
+export function parseSpec(capture: Capture, spec: string | SpecRequest, options?: DeriveOptions): Promise<{ spec: string; kind: string; items: SpecItem[] }>;
+
+/** A kind of the C++'s table (cpp/include/sixdof/spec.h). */
+export interface SpecKind {
+  name: string;
+  /** For a person: 'Velocity', 'Pose of B relative to A'. */
+  text: string;
+  roles: { name: string; text: string; accepts: 'body' | 'point' }[];
+  /** In the order a SPEC writes them; implicit: the value written as nothing ('global'; '0' for a cutoff). */
+  options: {
+    name: string;
+    type: 'sequence' | 'cutoff' | 'frame' | 'method' | 'seconds';
+    text: string;
+    defaultText: string;
+    choices: { value: string; text: string }[];
+    implicit: string | null;
+  }[];
+  parts: { name: string; unit: string; bodiesOnly: boolean }[];
+  /** The role the result is about, -1 for none. */
+  subject: number;
+}
+
+/** The SPEC grammar, loaded once: its kinds; format() and parse() are synchronous and throw a CaptureError 'BAD_SPEC'. */
+export interface SpecGrammar {
+  readonly kinds: SpecKind[];
+  kind(name: string): SpecKind | undefined;
+  format(request: SpecRequest): string;
+  parse(capture: Capture, spec: string, options?: DeriveOptions): { spec: string; kind: string; items: SpecItem[] };
+}
+export function specGrammar(): Promise<SpecGrammar>;
 
 /** Statistics of one series over a range of frames (analysis::statistics in C++). */
 export interface SeriesStatistics {

@@ -2,9 +2,8 @@
 // item's component, a derived series' column), each series its own colour. add(refs) is the one
 // path for the plot builder (ui/plot-builder.js), window.viewer.addPlot and a link's plot=.
 // A new capture clears them. Refs as plots/custom-series.js; groups() as plots/index.js draws.
-import { deriveSeries } from '../../lib/index.js';
 import { createHub } from '../state/hub.js';
-import { columnLabel, derivedGroup, specFile } from '../state/derived.js';
+import { columnLabel, derivedGroup } from '../state/derived.js';
 import { PALETTE } from '../theme.js';
 import { findColumn, findComponent, findItem, parseToken, plotParam } from './custom-series.js';
 
@@ -15,7 +14,6 @@ const MAX_NAMED = 3; // a plot of more items is named by its count
 const seriesColor = (k) => (k < PALETTE.length ? PALETTE[k] : `hsl(${Math.round((k * 137.508) % 360)} 70% 62%)`);
 
 const uniq = (list) => [...new Set(list)];
-const shortLabel = (result) => result.label.split(',')[0]; // "aircraft speed, unfiltered, mm/s" -> "aircraft speed"
 
 // The group plots/index.js draws for plot `id` of resolved series [{ ref, item, part, unit, file,
 // values }].
@@ -45,46 +43,29 @@ function customGroup(id, series) {
   };
 }
 
-export function createCustomPlots({ store, notice }) {
+// deriver: state/derived.js's, whose result(spec) gives a derived series shown or not.
+export function createCustomPlots({ store, notice, deriver }) {
   const hub = createHub();
   let plots = []; // { id, series } in the order made
   let made = 0;
-  let derived = new Map(); // SPEC -> Promise of its deriveSeries result, for the open model
 
   store.on('capture', () => {
     plots = [];
     made = 0;
-    derived = new Map();
     hub.emit('change', plots);
   });
-
-  // The result of a SPEC: the store's when shown, else computed once for the open model, as the
-  // deriver does (state/derived.js: on the file holding its items; `file` says which).
-  function result(model, spec) {
-    const shown = store.derived.find((d) => d.spec === spec);
-    if (shown) return Promise.resolve(shown);
-    if (!derived.has(spec)) {
-      const job = Promise.resolve().then(() => {
-        const file = specFile(model, spec); // throws where the items are in different files
-        return deriveSeries(model.files[file].capture, spec).then((r) => Object.assign(r, { file }));
-      });
-      derived.set(spec, job);
-    }
-    return derived.get(spec);
-  }
 
   // One reference resolved on `model`, or null when it names nothing there.
   async function resolve(model, ref) {
     if (ref?.derived != null) {
       const spec = String(ref.derived);
-      const r = await result(model, spec).catch(() => null);
+      const r = await deriver.result(spec, model).catch(() => null);
       if (!r) return null;
       const g = derivedGroup(r, 0);
-      const col = findColumn(r, ref.component, (c) => columnLabel(spec, c));
+      const col = findColumn(r, ref.component, (c) => columnLabel(r, r.columns.indexOf(c)));
       if (col < 0) return null;
       const part = g.series[col].label;
-      const name = shortLabel(r); // "aircraft speed": the item is "aircraft"
-      const item = name.endsWith(` ${part}`) ? name.slice(0, -part.length - 1) : name;
+      const item = r.of; // "aircraft" for speed:aircraft, whose one column says "speed"
       return { ref: { derived: spec, component: col }, item, part, unit: g.unit, file: r.file ?? model.base, values: r.values[col] };
     }
     const item = ref && findItem(model, ref.item);

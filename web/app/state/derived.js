@@ -2,40 +2,52 @@
 // SPEC ("velocity:aircraft:10"), kept in the store and plotted after the file's own groups. Of a
 // measurement, on the file that holds the items the SPEC names (specFile), on that file's time.
 // createDeriver().add(spec) is the one path for window.viewer.derive, the Add form and a link
-// (addAll: a link's SPECs, derived as one list where they can be).
-import { CaptureError, deriveSeries } from '../../lib/index.js';
+// (addAll: a link's SPECs, derived as one list where they can be); result(spec) the one way to a
+// result not shown. What a result is (kind, items, parts, units, column names) is the C++'s
+// answer: nothing here parses a SPEC, a label or a sentence.
+import { CaptureError, deriveSeries, specGrammar } from '../../lib/index.js';
 import { ANGLE_COLORS, AXIS, paletteColor } from '../theme.js';
-import { filledGroup, isFilledSpec } from './filled.js';
+import { filledGroup } from './filled.js';
 
 const AXIS_COLORS = [AXIS.x, AXIS.y, AXIS.z];
 
 export const derivedGroupId = (spec) => `derived:${spec}`;
 
-const NAMED_TYPES = new Set(['body', 'segment', 'marker']);
+// An item a SPEC names, of a file of `model`, by the C++'s description of it ({ name, type }).
+const TYPES = { body: ['body', 'segment'], segment: ['body', 'segment'], marker: ['marker'] };
+const holds = (model, file, it) => model.items.some((m) => m.file === file && m.name === it.name && TYPES[it.type]?.includes(m.type));
 
 // The index of the file of `model` whose items a SPEC names: the first, time base first, holding
-// every part of the SPEC that names a body, segment or marker of any file (the other parts are
-// options: a cutoff, a sequence). Throws a sentence when the names are in different files.
-export function specFile(model, spec) {
-  const names = model.files.map((f) => new Set(model.items.filter((it) => it.file === f.index && NAMED_TYPES.has(it.type) && it.name).map((it) => it.name)));
-  const named = String(spec).split(':').slice(1).filter((p) => names.some((s) => s.has(p)));
+// every item the C++ finds it naming among the names of all the files; the time base where it
+// names none (deriveSeries then says what is unknown). Rejects with a sentence when the items are
+// in different files.
+export async function specFile(model, spec) {
+  const grammar = await specGrammar();
+  const named = (type) => [...new Set(model.items.filter((it) => it.type === type && it.name).map((it) => it.name))].map((name) => ({ name }));
+  const all = { bodies: named('body'), markers: named('marker'), segments: named('segment'), time: [], metadata: {} };
+  let items;
+  try {
+    items = grammar.parse(all, String(spec)).items;
+  } catch {
+    return model.base;
+  }
   const order = [model.base, ...model.files.map((f) => f.index).filter((k) => k !== model.base)];
-  const k = order.find((f) => named.every((p) => names[f].has(p)));
+  const k = order.find((f) => items.every((it) => holds(model, f, it)));
   if (k !== undefined) return k;
-  const where = named.map((p) => `${p} (${model.files[names.findIndex((s) => s.has(p))].name})`).join(', ');
+  const where = items.map((it) => `${it.name} (${model.files[order.find((f) => holds(model, f, it))].name})`).join(', ');
   throw new Error(`The items of “${spec}” are in different files of the measurement: ${where}. A derived series takes its items from one file.`);
 }
 
-// A SPEC of a measurement runs on one file (specFile: the time base where it names no item of
-// any), whose sentence for an unknown name lists that file's items only ("… of this file; its
-// bodies are none and its markers …"): the same error naming the file and what the others hold,
-// a few names each.
+// A SPEC of a measurement runs on one file (specFile), whose sentence for an unknown name lists
+// that file's items only: the sentence the C++ gives naming the file (err.spec parsed again with
+// the file's name), then what the other files hold, a few names each.
 const SHOWN_NAMES = 5;
-export function inMeasurement(model, file, err) {
-  if (model.files.length < 2 || err?.code !== 'BAD_SPEC' || !/ this file/.test(err.message)) return err;
-  const TYPES = { body: 'bodies', segment: 'segments', marker: 'markers' };
+const UNKNOWN = new Set(['UNKNOWN_BODY', 'UNKNOWN_ITEM']);
+export async function inMeasurement(model, file, err) {
+  if (model.files.length < 2 || err?.code !== 'BAD_SPEC' || !UNKNOWN.has(err.reason) || err.spec === undefined) return err;
+  const WORDS = { body: 'bodies', segment: 'segments', marker: 'markers' };
   const held = model.files.filter((f) => f.index !== file).flatMap((f) => {
-    const parts = Object.entries(TYPES).flatMap(([type, word]) => {
+    const parts = Object.entries(WORDS).flatMap(([type, word]) => {
       const names = model.items.filter((it) => it.file === f.index && it.type === type && it.name).map((it) => `'${it.name}'`);
       if (!names.length) return [];
       const more = names.length > SHOWN_NAMES ? `, … (${names.length})` : '';
@@ -44,99 +56,131 @@ export function inMeasurement(model, file, err) {
     return parts.length ? [`${f.name} has ${parts.join(' and ')}`] : [];
   });
   if (!held.length) return err;
-  const name = model.files[file].name;
-  return new CaptureError('BAD_SPEC', `${err.message.replace(/ this file/g, ` this file (${name})`)} In this measurement, ${held.join('; ')}.`, { cause: err });
+  const grammar = await specGrammar();
+  let named = err;
+  try {
+    grammar.parse(model.files[file].capture, err.spec, { fileName: model.files[file].name });
+  } catch (e) {
+    named = e;
+  }
+  return new CaptureError('BAD_SPEC', `${named.message} In this measurement, ${held.join('; ')}.`, { reason: err.reason, fields: err.fields, cause: err });
 }
 
-// The part of a column name after its SPEC ("velocity:aircraft x" -> "x"); a one-column SPEC's
-// column (named as the SPEC) by its kind ("distance:P:Q" -> "distance"); the whole name else.
-export function columnLabel(spec, column) {
-  if (column === spec) return spec.startsWith('angle3:') ? 'angle' : spec.split(':')[0];
-  return column.startsWith(`${spec} `) ? column.slice(spec.length + 1) : column;
-}
+// The short name of column k of a result ("vx", "X", "speed", "distance", "filled").
+export const columnLabel = (result, k) => result.columnInfo[k].component;
 
 // The colour the 3D view gives the item a SPEC is about (velocity:X: X; relative:A:B: B, the body
-// described), so that its plot's swatch names the same thing; undefined where the SPEC is about
-// several items (distance, angle3) or the item has no colour.
-const SUBJECT_PART = { angles: 1, velocity: 1, speed: 1, acceleration: 1, angvel: 1, relative: 2 };
-export function subjectColor(model, file, spec) {
-  const parts = String(spec).split(':');
-  const name = parts[SUBJECT_PART[parts[0]]];
-  if (name === undefined) return undefined;
-  return model.items.find((it) => it.file === file && NAMED_TYPES.has(it.type) && it.name === name)?.color;
+// described; the C++ says which: result.subject), so that its plot's swatch names the same thing;
+// undefined where the SPEC is about several items (distance, angle3), names none, or the item has
+// no colour. `what`: a result, or a SPEC (parsed on that file's capture).
+export async function subjectColor(model, file, what) {
+  let r = what;
+  if (typeof what === 'string') {
+    const grammar = await specGrammar();
+    try {
+      const parsed = grammar.parse(model.files[file].capture, what);
+      r = { ...parsed, subject: grammar.kind(parsed.kind).subject };
+    } catch {
+      return undefined;
+    }
+  }
+  const it = r.items?.[r.subject];
+  return it && model.items.find((m) => m.file === file && m.name === it.name && TYPES[it.type]?.includes(m.type))?.color;
 }
 
-function seriesColor(kind, k, n, own) {
+function seriesColor(result, k, own) {
+  const n = result.columns.length;
   if (n === 1) return own;
-  if (kind === 'angles') return ANGLE_COLORS[k % 3];
-  if (kind === 'relative') return k < 3 ? AXIS_COLORS[k] : ANGLE_COLORS[(k - 3) % 3];
+  const part = result.parts.find((p) => k >= p.first && k < p.first + p.count);
+  const j = k - (part?.first ?? 0);
+  if (part?.name === 'angles') return ANGLE_COLORS[j % 3];
+  if (result.parts.length > 1) return AXIS_COLORS[j % 3];
   return n <= 3 ? AXIS_COLORS[k] : paletteColor(k);
 }
 
-// The y axis' unit of each SPEC kind (cpp/include/sixdof/analysis.h), so that a derived plot's
-// axes line up with the file's plots.
-const UNITS = {
-  angles: 'deg',
-  relative: 'mm, deg', // derivedGroups plots it as two, 'mm' and 'deg'
-  velocity: 'mm/s',
-  speed: 'mm/s',
-  acceleration: 'mm/s²',
-  angvel: 'deg/s',
-  distance: 'mm',
-  angle3: 'deg',
-};
+// The parts of a result that are plotted (the 0/1 "filled" flags are not), each with its unit.
+const plotted = (result) => result.parts.filter((p) => p.unit);
 
 // The plot group of result number `index` of the store's derived list; its card is named by the
-// result's label ("aircraft velocity, unfiltered, mm/s"), one series per column.
+// result's label ("aircraft velocity, unfiltered, mm/s"), one series per column, on the unit of
+// its parts ("mm, deg" for a pose: derivedGroups plots it as two). `result` stays on the group.
 export function derivedGroup(result, index) {
-  if (isFilledSpec(result.spec)) return filledGroup(result, index, columnLabel); // measured solid, filled dashed
-  const kind = result.spec.split(':')[0];
-  const n = result.columns.length;
+  if (result.kind === 'filled') return filledGroup(result, index); // measured solid, filled dashed
   const own = result.color ?? paletteColor(index);
   return {
     id: derivedGroupId(result.spec),
     quantity: 'derived',
     title: '', // the label says what it is, unit included
-    unit: UNITS[kind] ?? '',
+    unit: [...new Set(plotted(result).map((p) => p.unit))].join(', '),
     spec: result.spec,
+    result,
     item: { id: `d${index}`, label: result.label, color: own, file: result.file }, // file: undefined = the time base
-    series: result.columns.map((c, k) => ({
-      label: columnLabel(result.spec, c),
+    series: result.columns.map((_, k) => ({
+      label: columnLabel(result, k),
       values: result.values[k],
-      color: seriesColor(kind, k, n, own),
+      color: seriesColor(result, k, own),
     })),
   };
 }
 
-// The plots of result number `index`: derivedGroup's one, but a pose as two, its position (mm; id
-// derivedGroupId) and its angles (deg; that id + '#angles'), each on an axis of its own unit: on
-// one axis 20 degrees were a flat line beside 400 mm. A pose: a relative pose, or a body gap-filled
-// (its measured and filled series, two per column). Both cards are the one SPEC's (its remove
-// button removes both); viewer.stats and custom plots take derivedGroup's whole.
+// The plots of result number `index`: derivedGroup's one, but a result of several parts (a pose:
+// a relative pose, a body gap-filled) as one card per part, its position (mm; id derivedGroupId)
+// and its angles (deg; that id + '#angles'), each on an axis of its own unit, titled by the part
+// and named by the result's heading. Both cards are the one SPEC's (its remove button removes
+// both); viewer.stats and custom plots take derivedGroup's whole.
 export function derivedGroups(result, index) {
   const whole = derivedGroup(result, index);
-  const kind = result.spec.split(':')[0];
-  const perColumn = kind === 'filled' ? 2 : 1;
-  if (!(kind === 'relative' || kind === 'filled') || whole.series.length !== 6 * perColumn) return [whole];
-  // "aircraft in gimbal, XYZ", "aircraft gap-filled (linear, rotation by SLERP, gaps up to 0.5 s)"
-  const [, label = result.label, convention = ''] = result.label.match(/^(.*): position mm, angles (.*?) ?deg$/) ?? [];
-  const part = (suffix, title, unit, series, stats) => ({ ...whole, id: whole.id + suffix, title, unit, item: { ...whole.item, label }, series, ...(stats && { statsSeries: stats }) });
-  const cut = 3 * perColumn;
-  const angles = convention ? `Angles ${convention}` : 'Angles'; // "Angles XYZ (the file's own)"
-  return [
-    part('', 'Position', 'mm', whole.series.slice(0, cut), whole.statsSeries?.slice(0, 3)),
-    part('#angles', angles, 'deg', whole.series.slice(cut), whole.statsSeries?.slice(3)),
-  ];
+  const parts = plotted(result);
+  if (parts.length < 2) return [whole];
+  const perColumn = whole.series.length / parts.reduce((n, p) => n + p.count, 0); // filled: measured and filled
+  return parts.map((p, i) => ({
+    ...whole,
+    id: i === 0 ? whole.id : `${whole.id}#${p.name}`,
+    title: p.title,
+    unit: p.unit,
+    item: { ...whole.item, label: result.heading },
+    series: whole.series.slice(p.first * perColumn, (p.first + p.count) * perColumn),
+    ...(whole.statsSeries && { statsSeries: whole.statsSeries.slice(p.first, p.first + p.count) }),
+  }));
 }
 
 // add(spec, { reveal, notify }) resolves to the deriveSeries result once it is in the store (and
 // its plot brought into sight unless reveal is false), or rejects with the error, whose sentence
 // the notice shows unless notify is false (the Add form says it beside itself); the capture stays
-// open either way. Calls are answered in the order made.
+// open either way. Calls are answered in the order made. result(spec) is the one way to a SPEC's
+// result for the open capture (custom plots, the convention select): computed once per capture,
+// whether shown or not; its `file` says which file of a measurement it ran on, its `color` the
+// colour of the item it is about.
 export function createDeriver({ store, notice }) {
   let chain = Promise.resolve();
   const queued = []; // SPECs asked for and not answered yet, in order
-  const listed = new Map(); // SPEC -> Promise of its result from addAll's list, for add() to take
+  const listed = new Map(); // SPEC -> Promise of its result from addAll's list, for result() to take
+  let cache = new Map(); // SPEC -> Promise of its result, for `cached`
+  let cached = null; // the model the cache is of
+
+  function result(spec, model = store.model) {
+    spec = String(spec ?? '');
+    if (!model) return Promise.reject(new Error('Open a capture before adding a derived series.'));
+    if (cached !== model) {
+      cache = new Map();
+      cached = model;
+    }
+    const shown = store.model === model && store.derived.find((d) => d.spec === spec);
+    if (shown) return Promise.resolve(shown);
+    if (!cache.has(spec)) {
+      const fromList = listed.get(spec);
+      listed.delete(spec);
+      cache.set(spec, (async () => {
+        const file = await specFile(model, spec); // rejects where the items are in different files
+        // A skeleton's segments are bodies to a SPEC (the C++ makes their rotations).
+        const r = await (fromList ?? deriveSeries(model.files[file].capture, spec)).catch((e) => {
+          throw Object.assign(e, { file });
+        });
+        return Object.assign(r, { file, color: await subjectColor(model, file, r) });
+      })());
+    }
+    return cache.get(spec);
+  }
 
   function add(spec, { reveal = true, notify = true } = {}) {
     const model = store.model;
@@ -145,29 +189,22 @@ export function createDeriver({ store, notice }) {
     queued.push(spec);
     const settle = () => queued.splice(queued.indexOf(spec), 1);
     let fresh = false;
-    let file = model.base; // the file the SPEC runs on
     const job = chain
       .then(() => {
-        const fromList = listed.get(spec);
-        listed.delete(spec);
-        const shown = store.derived.find((d) => d.spec === spec);
-        fresh = !shown;
-        if (shown) return shown;
-        file = specFile(model, spec);
-        // A skeleton's segments are bodies to a SPEC (the C++ makes their rotations).
-        return (fromList ?? deriveSeries(model.files[file].capture, spec)).then((r) => Object.assign(r, { file, color: subjectColor(model, file, spec) }));
+        fresh = !store.derived.some((d) => d.spec === spec);
+        return result(spec, model);
       })
       .then(
-        (result) => {
+        (r) => {
           settle();
-          if (store.model !== model) return result;
-          store.addDerived(result);
-          if (fresh && result.warnings?.length) notice.show(result.label, result.warnings.join(' '), 'info');
-          if (reveal) store.reveal(derivedGroupId(result.spec));
-          return result;
+          if (store.model !== model) return r;
+          store.addDerived(r);
+          if (fresh && r.warnings?.length) notice.show(r.label, r.warnings.join(' '), 'info');
+          if (reveal) store.reveal(derivedGroupId(r.spec));
+          return r;
         },
-        (failure) => {
-          const err = inMeasurement(model, file, failure);
+        async (failure) => {
+          const err = await inMeasurement(model, failure?.file ?? model.base, failure);
           settle();
           if (store.model === model && notify) notice.show(`Could not add “${spec}”`, err?.message ?? String(err), 'error');
           throw err;
@@ -183,29 +220,28 @@ export function createDeriver({ store, notice }) {
   // not fit the file), each is derived on its own, so that the others still open. A link's path.
   function addAll(specs, options) {
     const model = store.model;
-    const byFile = new Map();
-    for (const spec of new Set(specs.map(String))) {
-      if (!model || store.derived.some((d) => d.spec === spec) || listed.has(spec)) continue;
-      let file;
-      try {
-        file = specFile(model, spec);
-      } catch {
-        continue; // add() says why
+    const listing = (async () => {
+      const byFile = new Map();
+      for (const spec of new Set(specs.map(String))) {
+        if (!model || store.derived.some((d) => d.spec === spec) || listed.has(spec) || (cached === model && cache.has(spec))) continue;
+        const file = await specFile(model, spec).catch(() => null); // add() says why
+        if (file !== null) byFile.set(file, [...(byFile.get(file) ?? []), spec]);
       }
-      byFile.set(file, [...(byFile.get(file) ?? []), spec]);
-    }
-    for (const [file, list] of byFile) {
-      if (list.length < 2) continue;
-      const capture = model.files[file].capture;
-      const all = deriveSeries(capture, list);
-      list.forEach((spec, i) => listed.set(spec, all.then((results) => results[i], () => deriveSeries(capture, spec))));
-    }
+      for (const [file, list] of byFile) {
+        if (list.length < 2) continue;
+        const capture = model.files[file].capture;
+        const all = deriveSeries(capture, list);
+        list.forEach((spec, i) => listed.set(spec, all.then((results) => results[i], () => deriveSeries(capture, spec))));
+      }
+    })();
+    chain = chain.then(() => listing); // the adds below wait for the list
     return specs.map((spec) => add(spec, options));
   }
 
   return {
     add,
     addAll,
+    result,
     remove: (spec) => store.removeDerived(spec),
     // The SPECs shown, then those still being computed: what a share link keeps.
     get specs() {

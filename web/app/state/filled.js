@@ -8,17 +8,14 @@ const COLORS = [AXIS.x, AXIS.y, AXIS.z, ...ANGLE_COLORS];
 export const FILLED_DASH = [5, 4];
 const FILLED_ALPHA = 'b3'; // ~70 % opaque
 
-export const isFilledSpec = (spec) => String(spec).startsWith('filled:');
 
-// result: a deriveSeries result of a filled SPEC (its last column the 0/1 flags); index: its
-// place in the store's derived list; columnLabel(spec, column): the series' short name.
-export function filledGroup(result, index, columnLabel) {
+// result: a deriveSeries result of a filled SPEC (its last column the 0/1 flags, its part
+// "filled"); index: its place in the store's derived list.
+export function filledGroup(result, index) {
   const n = result.columns.length - 1; // the last column: the flags
   const flags = result.values[n];
   const series = [];
-  // Statistics take each column whole (ui/info-stats.js): the measured and filled halves apart
-  // said the gap that was filled was still there (the measured x "tracked 98%, longest gap
-  // 0.3 s") and that the filled x was one long gap.
+  // Statistics take each column whole (ui/info-stats.js), measured and filled samples together.
   const statsSeries = [];
   for (let k = 0; k < n; k++) {
     const v = result.values[k];
@@ -29,7 +26,7 @@ export function filledGroup(result, index, columnLabel) {
       measured[i] = isFilled ? NaN : v[i];
       filled[i] = isFilled ? v[i] : NaN;
     }
-    const label = columnLabel(result.spec, result.columns[k]);
+    const label = result.columnInfo[k].component;
     const color = COLORS[k % COLORS.length];
     series.push({ label, values: measured, color });
     series.push({ label: `${label} filled`, values: filled, color: `${color}${FILLED_ALPHA}`, dash: FILLED_DASH, filled: true });
@@ -40,8 +37,9 @@ export function filledGroup(result, index, columnLabel) {
     statsSeries,
     quantity: 'derived',
     title: '',
-    unit: n > 3 ? 'mm, deg' : 'mm',
+    unit: [...new Set(result.parts.filter((p) => p.unit).map((p) => p.unit))].join(', '),
     spec: result.spec,
+    result,
     item: { id: `d${index}`, label: result.label, color: paletteColor(index), file: result.file }, // file: undefined = the time base
     series,
   };

@@ -39,7 +39,7 @@ function fillItems(select, model, derived) {
       add(several ? `${title} · ${f.name}` : title, items.map((it) => [it.id, it.label]));
     }
   }
-  add('Derived series', derived.map((d) => [`${DERIVED_PREFIX}${d.spec}`, d.label.split(',')[0]]));
+  add('Derived series', derived.map((d) => [`${DERIVED_PREFIX}${d.spec}`, d.name]));
 }
 
 export function createPlotBuilder({ store, custom }) {
@@ -75,7 +75,7 @@ export function createPlotBuilder({ store, custom }) {
     const out = [];
     for (const o of items.selectedOptions) {
       const d = derivedOf(o.value);
-      const labels = d ? d.columns.map((c) => columnLabel(d.spec, c)) : componentsOf(model.items.find((it) => it.id === o.value)).map((c) => c.label);
+      const labels = d ? d.columns.map((_, k) => columnLabel(d, k)) : componentsOf(model.items.find((it) => it.id === o.value)).map((c) => c.label);
       for (const l of labels) if (!out.includes(l)) out.push(l);
     }
     return out;
@@ -113,7 +113,7 @@ export function createPlotBuilder({ store, custom }) {
       const d = derivedOf(o.value);
       let entry = null;
       if (d) {
-        const col = d.columns.findIndex((c) => columnLabel(d.spec, c) === label);
+        const col = d.columns.findIndex((_, k) => columnLabel(d, k) === label);
         if (col >= 0) entry = { ref: { derived: d.spec, component: col }, text: `${o.textContent} ${label}` };
       } else {
         const item = model.items.find((it) => it.id === o.value);
