@@ -198,8 +198,9 @@ TEST(AnalysisKinematics, ButterworthMatchesScipy) {
 
 // A point moving at 190 mm/s with a slow sway, 300 Hz, filtered at 8 Hz, tracked in two stretches:
 // the filtered velocity is within 3 mm/s of the true one at every frame, the ends of each stretch
-// included (what is left there is the odd extension's turn of the sway's curvature). scipy's default padding (9 samples) left the filter's start-up at the ends: 64 mm/s
-// off at the last frames (the demo's aircraft slowed from 130 to 79 mm/s before its gap).
+// included (what is left there is the odd extension's turn of the sway's curvature). With scipy's
+// default padding (9 samples) the filter's start-up is left at the ends, 64 mm/s off at the last
+// frames, and this fails.
 TEST(AnalysisKinematics, FilteredVelocityHoldsToTheEndsOfEachStretch) {
   const double fs = 300, w = 2 * std::acos(-1.0) * 0.5;
   const size_t n = 1000;

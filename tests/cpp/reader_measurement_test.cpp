@@ -321,7 +321,7 @@ TEST(Measurement, InspectShowsSegmentsAndThePlate) {
   ASSERT_EQ(j["skeleton"]["segments"].size(), 3u);
   EXPECT_EQ(j["skeleton"]["segments"][2]["name"], "Q_Head");
   EXPECT_EQ(j["skeleton"]["segments"][2]["tracked"], 9);
-  EXPECT_EQ(j["items"].size(), 21u);  // the channels, as before
+  EXPECT_EQ(j["items"].size(), 21u);  // the channels stay items beside the segments
   EXPECT_NE(text.str().find("skeleton:    Q, 3 segments\n"), std::string::npos) << text.str();
   EXPECT_NE(text.str().find("  Q_Head  tracked 9 of 10\n"), std::string::npos);
 

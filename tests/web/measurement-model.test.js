@@ -68,7 +68,7 @@ describe('buildModel on a measurement', () => {
 
   it("finds the gaps of every file's items, in the time base's rows and in their own", () => {
     // The generator's gaps (make_measurement.py): LWristOut (3D, the time base) hidden at frames
-    // 20-23, the Headband (6D, file 2) untracked at frames 33-34. Only the time base's were found.
+    // 20-23, the Headband (6D, file 2) untracked at frames 33-34: each found in its own file.
     const gaps = itemGaps(model);
     const id = (name) => model.items.find((it) => it.name === name).id;
     expect(gaps.get(id('LWristOut'))).toEqual([{ start: 19, frames: 4 }]);

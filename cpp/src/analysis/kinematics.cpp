@@ -328,8 +328,8 @@ void kinematics(const PointRef& p, const double* time, size_t frames, const Kine
     if (n > 2) differences_of(q, time, k + 1, end - 1, &out);
     k = end;
   }
-  // Under one period of the cutoff in the longest stretch, what passes is little but its trend:
-  // speed:ITEM:1e-9 was a flat 1e-18 mm/s without a word.
+  // Under one period of the cutoff in the longest stretch, what passes is little but its trend
+  // (a near-constant line), so the result carries a warning saying so.
   if (longest_filtered > 0 && options.cutoff * longest_filtered < 1) {
     char secs[32];
     std::snprintf(secs, sizeof secs, "%.3g", longest_filtered);

@@ -45,7 +45,7 @@ function measurementEvents(model) {
   });
 }
 
-// About 100 lines: the plot list, page order and hover state are shared by sync() and the store
+// One closure: the plot list, page order and hover state are shared by sync() and the store
 // and playhead listeners below; each plot's own work is in plots/plot.js.
 export function createPlots(container, { store, playhead, angleConvention = null, custom = null, comparison = null }) {
   const list = el('div', 'plot-list');

@@ -49,7 +49,7 @@ function setGhost(body, ghost) {
 }
 
 // items: the model's body items; size: a glyph's size in mm; trailCapacity: segments per body.
-// About 120 lines: the bodies, their shared glyph geometries and trails are used by every method.
+// One closure: the bodies, their shared glyph geometries and trails are used by every method.
 export function createBodies({ items, capture, root, labels, disposables, size, trailCapacity }) {
   const triadLength = size * 0.5;
   const triadGeom = triadGeometry(triadLength, size * 0.01);

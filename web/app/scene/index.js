@@ -21,7 +21,7 @@ const DEFAULT_SCALE = { step: 100, major: 500 };
 // The controls and notices drawn over the view, which names and grid ticks keep out from.
 const OVERLAYS = '.view-tools > :not(.tool-more-menu), .tool-more-menu > *, .scale-badge, .axes-legend, .viewport-note, .reference-note';
 
-// About 130 lines: the composition of the parts and the store and playhead listeners that drive
+// One closure: the composition of the parts and the store and playhead listeners that drive
 // them, which share the current capture's content and meshes; each part's work is in its module.
 export function createScene(container, { store, playhead, onNotice, comparison = null }) {
   let labels = null;

@@ -15,7 +15,7 @@ const TRAIL_SEGMENTS_ALL_MARKERS = 8000;
 const FADED_ALPHA = 0.55;
 
 // items: the model's marker items; pointSize: pixels; dotTexture: the round sprite;
-// trailCapacity: segments per marker at most. About 100 lines: the buffers of points, halos and
+// trailCapacity: segments per marker at most. One closure: the buffers of points, halos and
 // trails are shared by update, pickables and position.
 export function createMarkers({ items, capture, root, labels, disposables, pointSize, dotTexture, trailCapacity }) {
   const n = items.length;

@@ -131,7 +131,7 @@ function source(model, item) {
   return { item, data, poseInto, time: capture.time, last: lastPosed(data, poseInto) };
 }
 
-// container: the view's element, where the notice goes. About 120 lines: the reference, the
+// container: the view's element, where the notice goes. One closure: the reference, the
 // matrix and whether anything is drawn are shared by every method; the pure parts are above.
 export function createReference({ store, container }) {
   const note = document.createElement('div');

@@ -37,9 +37,8 @@ function merged(parts) {
 
 // An arrow along +X of the given length (shaft + head), as geometries. Unlit, a 6-sided shaft
 // and an 8-sided head look as round as 10 and 14 sides, and the shaft needs no caps (the head's
-// base and the origin hide its ends): 28 triangles instead of 68. A software rasteriser pays per
-// triangle, and these are drawn for every body: 50 bodies' triads cost about 30 ms a frame here
-// with the finer arrows (design notes).
+// base and the origin hide its ends): 28 triangles an arrow. A software rasteriser pays per
+// triangle, and these are drawn for every body (measurements: docs/design-notes.md, the 3D view).
 function arrowParts(length, radius) {
   const shaftLen = length * 0.8;
   const shaft = new THREE.CylinderGeometry(radius, radius, shaftLen, 6, 1, true);

@@ -55,7 +55,7 @@ function rateOf(times) {
   return rate;
 }
 
-// About 150 lines: the buffers, the slots' contents, the per-item records and the round's window
+// One closure: the buffers, the slots' contents, the per-item records and the round's window
 // and reference frame are shared by add, path and end. Slots are laid out in rows of one slot an
 // item: segment m of an item is in ring row m % rows, so the segments a frame adds for all items
 // are one contiguous range. Each item's two partial ends change every frame and are a small

@@ -1,6 +1,8 @@
-// The scene where the browser has no WebGL: the same members as createScene's, drawing nothing;
-// pictures and video reject with a sentence the page can show.
-const noWebGl = () => Promise.reject(new Error('The 3D view needs WebGL2, which this browser does not provide.'));
+// The scene where the browser has no WebGL: every member of createScene's (scene/index.js),
+// drawing nothing: lookups answer null (or false for "no such item"), pictures reject and video
+// frames throw with a sentence the page can show.
+const NO_WEBGL = 'The 3D view needs WebGL2, which this browser does not provide.';
+const noWebGl = () => Promise.reject(new Error(NO_WEBGL));
 
 export function unavailableScene() {
   return {
@@ -11,15 +13,22 @@ export function unavailableScene() {
     requestRender() {},
     render() {},
     camera: () => null,
-    screenPoint: () => null,
     cameraUp: () => null,
+    screenPoint: () => null,
+    scale: null,
     glyphs: [],
     setGlyph: () => false,
     attachMesh: noWebGl,
+    setReferenceFrame: () => false,
+    projectPoint: () => null,
+    referenceFrame: null,
+    trailPath: () => null,
     stats: () => null,
-    scale: null,
     snapshot: noWebGl,
     captureStream: () => null,
+    videoFrames() {
+      throw new Error(NO_WEBGL);
+    },
     dispose() {},
   };
 }

@@ -59,7 +59,7 @@ function softwareRasteriser() {
   }
 }
 
-// About 85 lines: the renderer, camera, controls and the draw-on-demand flag are shared by every
+// One closure: the renderer, camera, controls and the draw-on-demand flag are shared by every
 // method here (resize, render, snapshot, stream); the pure helpers are above.
 export function createView(container, { afterRender }) {
   let renderer;

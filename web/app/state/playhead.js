@@ -21,7 +21,7 @@ export function indexAtTime(times, t) {
   return lo;
 }
 
-// One closure of about 160 lines on purpose: every method reads and writes the same few variables
+// One closure on purpose: every method reads and writes the same few variables
 // (times, index, time, playing, speed, loop, range, the clock's anchor), which parts would share.
 // Events, with their arguments:
 //   'time'  (index, time)                   the current frame changed or was seeked

@@ -78,7 +78,7 @@ function installScrub(track, playhead, span, active) {
   track.addEventListener('pointercancel', release);
 }
 
-// About 90 lines: the buttons, the timeline and the time readout all follow the same playhead
+// One closure: the buttons, the timeline and the time readout all follow the same playhead
 // state and capture; the timeline's scrubbing is the function above.
 export function createTransport(root, { store, playhead }) {
   const $ = (sel) => root.querySelector(sel);

@@ -12,7 +12,7 @@ const loadVideo = () => (loading ??= import('./video.js'));
 const even = (n) => Math.max(2, 2 * Math.floor(n / 2)); // H.264 and VP9 want even sizes
 
 // dialog: the <dialog>; title(): the file's name for the caption; save(blob, ext): the download.
-// About 100 lines: the controls, the loaded encoder and the running job are shared by describe(),
+// One closure: the controls, the loaded encoder and the running job are shared by describe(),
 // fillFormats(), run() and the listeners; the encoding itself is in ui/video.js.
 export function createVideoDialog({ dialog, store, playhead, scene, title, save }) {
   const $ = (sel) => dialog.querySelector(sel);
