@@ -36,10 +36,16 @@ function derive(module, capture, spec, t) {
     t[kind][phase] += cpu() - t0;
   };
   let t0 = cpu();
-  const a = new module._Analysis(capture.bodies.map((b) => b.name), [], [], capture.time.length, capture.metadata.frequency);
-  const list = typeof a._uses === 'function'; // a revision before lists took one SPEC
-  if (list) a._uses(spec);
-  const prepared = a._prepare(list ? [spec] : spec);
+  const names = [capture.bodies.map((b) => b.name), [], [], capture.time.length, capture.metadata.frequency];
+  // Three revisions of the API: a SPEC parsed once (_parse, then its index), a list of SPEC
+  // strings (_uses), one SPEC a call.
+  const parsed = module._Analysis.prototype._parse !== undefined;
+  const a = parsed ? new module._Analysis(...names, '') : new module._Analysis(...names);
+  const list = typeof a._uses === 'function';
+  let index = spec;
+  if (parsed) index = a._parse(spec).index;
+  else if (list) a._uses(spec);
+  const prepared = a._prepare(parsed ? [index] : list ? [spec] : spec);
   add('prepare', t0);
   t0 = cpu();
   for (const { path, view } of prepared.arrays) {
@@ -49,7 +55,7 @@ function derive(module, capture, spec, t) {
   }
   add('copy-in', t0);
   t0 = cpu();
-  const r = a._run(spec);
+  const r = a._run(index);
   add('run', t0);
   t0 = cpu();
   const values = r.values.map((v) => v.slice());

@@ -19,9 +19,10 @@ const holds = (model, file, it) => model.items.some((m) => m.file === file && m.
 
 // The index of the file of `model` whose items a SPEC names: the first, time base first, holding
 // every item the C++ finds it naming among the names of all the files; the time base where it
-// names none (deriveSeries then says what is unknown). Rejects with a sentence when the items are
-// in different files.
+// names none (deriveSeries then says what is unknown) or the model has one file. Rejects with a
+// sentence when the items are in different files.
 export async function specFile(model, spec) {
+  if (model.files.length < 2) return model.base;
   const grammar = await specGrammar();
   const named = (type) => [...new Set(model.items.filter((it) => it.type === type && it.name).map((it) => it.name))].map((name) => ({ name }));
   const all = { bodies: named('body'), markers: named('marker'), segments: named('segment'), time: [], metadata: {} };

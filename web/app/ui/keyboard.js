@@ -6,6 +6,7 @@ export const SHORTCUTS = [
   ['Space', 'Play / pause'],
   ['← →', 'Previous / next frame (Shift: 10 frames)'],
   ['Home End', 'First / last frame'],
+  ['PageDown PageUp', 'A presenter\'s clicker: play / pause; back to the start (of the range)'],
   ['[ ]', 'Slower / faster'],
   ['L', 'Loop on / off'],
   ['G', 'Next gap (Shift: previous) of the followed item, else of the plotted ones'],
@@ -52,7 +53,25 @@ function seekGap(store, playhead, dir) {
   playhead.seekIndex(row);
 }
 
+// A list chosen from with the pointer gives the keys back to the page once chosen: otherwise Space
+// would open it again and the arrows change it, until the 3D view was clicked. A list reached with
+// Tab keeps them (its arrows and letters are how it is used from the keyboard).
+function releaseChosenLists() {
+  let pointed = null;
+  document.addEventListener('pointerdown', (e) => (pointed = e.target instanceof Element ? e.target.closest('select') : null), true);
+  document.addEventListener('keydown', () => (pointed = null), true);
+  document.addEventListener(
+    'change',
+    (e) => {
+      if (e.target === pointed && document.activeElement === pointed) pointed.blur();
+      pointed = null;
+    },
+    true,
+  );
+}
+
 export function installKeyboard({ playhead, scene, store, onEscape, onHelp, onPresent }) {
+  releaseChosenLists();
   window.addEventListener(
     'keydown',
     (e) => {
@@ -81,6 +100,12 @@ export function installKeyboard({ playhead, scene, store, onEscape, onHelp, onPr
         case 'End':
           playhead.pause();
           playhead.seekIndex(playhead.times.length - 1);
+          break;
+        case 'PageDown': // a clicker's "next"
+          if (!e.repeat) playhead.toggle();
+          break;
+        case 'PageUp': // a clicker's "previous": show it again from the start
+          playhead.seek(playhead.range ? playhead.range[0] : playhead.times[0]);
           break;
         case ']':
           playhead.faster();
