@@ -91,6 +91,14 @@ export function createTransport(root, { store, playhead }) {
   const timeEnd = $('#time-end');
   const frameOut = $('#frame-now');
   const frameEnd = $('#frame-end');
+  // Frame numbers that are not 1..n (a trimmed export starts at 982) read as the number and its
+  // place among the capture's frames, "frame 982 (1 of 15)", the count the title gives; else
+  // "frame 105 / 1617".
+  const frameOf = frameEnd.parentElement;
+  const frameCounted = $('#frame-index').parentElement;
+  const frameIndex = $('#frame-index');
+  const frameCount = $('#frame-count');
+  let numbered = false; // frame numbers other than 1..n
   const track = $('#timeline');
   const fill = $('#timeline-fill');
   const rail = $('#timeline-rail'); // the knob's: moved by its share of the track's width
@@ -130,6 +138,7 @@ export function createTransport(root, { store, playhead }) {
     if (!capture?.time.length) return;
     timeOut.textContent = fmtTime(capture.time[index]);
     frameOut.textContent = String(capture.frame?.[index] ?? index + 1);
+    if (numbered) frameIndex.textContent = String(index + 1);
     track.setAttribute('aria-valuenow', capture.time[index].toFixed(3));
     track.setAttribute('aria-valuetext', `${fmtTime(capture.time[index])} seconds, frame ${frameOut.textContent}`);
   }
@@ -162,6 +171,11 @@ export function createTransport(root, { store, playhead }) {
     const n = t.length;
     timeEnd.textContent = n ? fmtTime(t[n - 1]) : '—';
     frameEnd.textContent = n ? String(m.capture.frame?.[n - 1] ?? n) : '—';
+    const f = m.capture.frame;
+    numbered = !!(n && f?.length === n && (f[0] !== 1 || f[n - 1] !== n));
+    frameOf.hidden = numbered;
+    frameCounted.hidden = !numbered;
+    frameCount.textContent = String(n);
     track.setAttribute('aria-valuemin', n ? t[0].toFixed(3) : '0');
     track.setAttribute('aria-valuemax', n ? t[n - 1].toFixed(3) : '0');
     showEvents(events, m.capture.events ?? [], frac);

@@ -1,6 +1,7 @@
-// Playback keys whatever has focus: after a list is chosen from with the pointer (the speed, a
-// presentation's Show) Space plays and pauses and the arrows step, as before it was used; a list
-// reached with Tab keeps its own keys; a presenter's clicker (PageDown, PageUp) plays and restarts.
+// What a lesson needs of the transport. Playback keys whatever has focus: after a list is chosen
+// from with the pointer (the speed, a presentation's Show) Space plays and pauses and the arrows
+// step; a list reached with Tab keeps its own keys; a presenter's clicker (PageDown, PageUp) plays
+// and restarts. One way to count frames: a number and its place among the capture's frames.
 import assert from 'node:assert/strict';
 
 export const tests = [];
@@ -58,4 +59,18 @@ test('keys: a list reached with Tab keeps its arrows; a clicker plays with PageD
   await page.keyboard.press('PageUp');
   const back = await state(page);
   assert.equal(back.index, 0, 'PageUp goes back to the start');
+});
+
+test('frames: a trimmed export reads "frame 982 (1 of 15)", its count as the title says; the demo, numbered 1..n, "frame 1 / n"', async (ctx) => {
+  const page = await open(ctx);
+  const readout = () => page.evaluate(() => document.querySelector('.readout-frame').innerText.replace(/\s+/g, ' ').trim());
+  assert.match(await readout(), /^frame 1 \/ \d+$/);
+  const { readFileSync } = await import('node:fs');
+  const { join } = await import('node:path');
+  const buffer = readFileSync(join(ctx.root, 'tests/data/fixtures/6d-trimmed-events.tsv'));
+  await page.setInputFiles('#file-input', { name: 'trimmed_6D.tsv', mimeType: 'text/tab-separated-values', buffer });
+  await page.waitForFunction(() => window.viewer.state().frame === 982, null, { timeout: 60_000 });
+  assert.equal(await readout(), 'frame 982 (1 of 15)');
+  await page.keyboard.press('End');
+  assert.equal(await readout(), 'frame 996 (15 of 15)');
 });
