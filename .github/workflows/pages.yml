@@ -14,20 +14,18 @@ concurrency:
 jobs:
   build:
     runs-on: ubuntu-24.04
+    # Debian 12, the system scripts/bootstrap.sh sets up: it installs the packages the site needs
+    # (its one list; it runs apt-get itself, as root here), runs npm install and builds the wasm.
+    container: debian:bookworm
     steps:
       - uses: actions/checkout@v4
       - uses: actions/setup-node@v4
         with:
           node-version: 20
-      - name: Toolchain
-        run: |
-          sudo apt-get update -qq
-          sudo apt-get install -y -qq emscripten libfast-float-dev
-      - name: Build the wasm reader and the site
-        run: |
-          npm ci --no-audit --no-fund
-          bash scripts/build-wasm.sh
-          npx vite build
+      - name: Set up and build the wasm reader (scripts/bootstrap.sh --site)
+        run: bash scripts/bootstrap.sh --site
+      - name: Build the site
+        run: npx vite build
       - uses: actions/upload-pages-artifact@v3
         with:
           path: dist
