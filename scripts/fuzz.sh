@@ -1,12 +1,27 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets for N seconds in all (default 60): the reader for three quarters,
 # seeded with every fixture, then the analysis (tests/fuzz/analysis_fuzz.cpp) for the rest.
-# `npm run fuzz` runs them for 10 minutes. New crashes are written to tests/fuzz/crashes/; turn each
-# into a fixture in tests/data/malformed and a regression test.
+# `npm run fuzz` runs them for 10 minutes with --grow. New crashes are written to
+# tests/fuzz/crashes/; turn each into a fixture in tests/data/malformed and a regression test.
+#
+# The corpus: each target starts from its kept corpus, tests/fuzz/corpus/<target>/ (in git), and
+# fuzzes in a scratch copy, build/fuzz/work/<target>/, so a run leaves the tree clean and later
+# local runs start from what earlier ones found. --grow then merges (-merge=1) what the run found
+# into the kept corpus: `git status` shows the inputs that reach new code, to commit.
+#
+#   scripts/fuzz.sh [SECONDS] [--grow]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib.sh
-seconds=${1:-60}
+seconds=60
+grow=0
+for arg in "$@"; do
+  case $arg in
+    --grow) grow=1 ;;
+    *[!0-9]* | "") echo "fuzz: unknown argument '$arg' (scripts/fuzz.sh [SECONDS] [--grow])" >&2; exit 2 ;;
+    *) seconds=$arg ;;
+  esac
+done
 analysis_seconds=$(( seconds / 4 > 0 ? seconds / 4 : 1 ))
 reader_seconds=$(( seconds - analysis_seconds > 0 ? seconds - analysis_seconds : 1 ))
 if [[ ! -f build/fuzz/CMakeCache.txt ]]; then
@@ -15,32 +30,57 @@ if [[ ! -f build/fuzz/CMakeCache.txt ]]; then
 fi
 quiet_build build/fuzz --parallel 2 --target sixdof_fuzz sixdof_analysis_fuzz
 
-# The corpus: every fixture, prefixed with two chunk-size seed bytes.
-corpus=build/fuzz/corpus
-mkdir -p "$corpus" tests/fuzz/crashes
+# The reader's seeds: every fixture, prefixed with two chunk-size seed bytes.
+seeds=build/fuzz/seeds/reader
+mkdir -p "$seeds" tests/fuzz/crashes
 for f in tests/data/fixtures/*.tsv tests/data/malformed/* tests/data/samples/*.tsv tests/data/measurement/*.tsv; do
   [[ -f $f ]] || continue
   case $f in *.md|*.json) continue ;; esac
-  out="$corpus/seed-$(basename "$f")"
+  out="$seeds/seed-$(basename "$f")"
   [[ -f $out ]] || { printf '\x07\x00'; head -c 65536 "$f"; } > "$out"
 done
+
+# scratch TARGET: build/fuzz/work/TARGET, holding the kept corpus and what earlier runs found
+# (libFuzzer names an input by the SHA-1 of its bytes, so a copy over one is the same file).
+scratch() {
+  mkdir -p "tests/fuzz/corpus/$1" "build/fuzz/work/$1"
+  cp -r "tests/fuzz/corpus/$1/." "build/fuzz/work/$1/"
+}
+
+# grow FUZZER MAX_LEN TARGET DIRS...: merges into tests/fuzz/corpus/TARGET the inputs of DIRS that
+# reach code the kept corpus does not, each at most MAX_LEN bytes.
+grow() {
+  local fuzzer=$1 max_len=$2 kept=tests/fuzz/corpus/$3 before
+  shift 3
+  before=$(find "$kept" -type f | wc -l)
+  "$fuzzer" -merge=1 -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 "$kept" "$@" >build/fuzz/merge-$(basename "$kept").log 2>&1
+  echo "fuzz: tests/fuzz/corpus/$(basename "$kept"): $before -> $(find "$kept" -type f | wc -l) inputs, $(du -sh --apparent-size "$kept" | cut -f1)"
+}
+
 log=build/fuzz/last-run.log
 status=0
-./build/fuzz/sixdof_fuzz "$corpus" -max_total_time="$reader_seconds" -max_len=65536 -timeout=10 \
+scratch reader
+reader_work=build/fuzz/work/reader
+./build/fuzz/sixdof_fuzz "$reader_work" "$seeds" -max_total_time="$reader_seconds" -max_len=65536 -timeout=10 \
   -rss_limit_mb=2048 -artifact_prefix=tests/fuzz/crashes/ -print_final_stats=1 >"$log" 2>&1 || status=$?
-grep -E '^(#[0-9]+.*DONE|stat::number_of_executed_units|stat::peak_rss|SUMMARY|artifact_prefix)' "$log" || true
+grep -E '^(#[0-9]+.*(INITED|DONE)|stat::number_of_executed_units|stat::peak_rss|SUMMARY|artifact_prefix)' "$log" || true
 if [[ $status -ne 0 ]]; then
   grep -E '^==[0-9]+==ERROR|^    #[0-9] ' "$log" | head -20 || true
   echo "fuzz: the fuzzer found a failure (exit $status); see tests/fuzz/crashes/ and $log"
   exit 1
 fi
-mkdir -p build/fuzz/analysis-corpus
-./build/fuzz/sixdof_analysis_fuzz build/fuzz/analysis-corpus -max_total_time="$analysis_seconds" -max_len=4096 \
+scratch analysis
+analysis_work=build/fuzz/work/analysis
+./build/fuzz/sixdof_analysis_fuzz "$analysis_work" -max_total_time="$analysis_seconds" -max_len=4096 \
   -timeout=10 -rss_limit_mb=2048 -artifact_prefix=tests/fuzz/crashes/analysis- -print_final_stats=1 >"$log" 2>&1 || status=$?
-grep -E '^(#[0-9]+.*DONE|stat::number_of_executed_units|SUMMARY)' "$log" || true
+grep -E '^(#[0-9]+.*(INITED|DONE)|stat::number_of_executed_units|SUMMARY)' "$log" || true
 if [[ $status -ne 0 ]]; then
   grep -E '^==[0-9]+==ERROR|^    #[0-9] ' "$log" | head -20 || true
   echo "fuzz: the analysis fuzzer found a failure (exit $status); see tests/fuzz/crashes/ and $log"
   exit 1
 fi
 echo "fuzz: no crash in $seconds s (reader $reader_seconds s, analysis $analysis_seconds s)"
+if ((grow)); then
+  grow ./build/fuzz/sixdof_fuzz 65536 reader "$reader_work" "$seeds"
+  grow ./build/fuzz/sixdof_analysis_fuzz 4096 analysis "$analysis_work"
+fi
