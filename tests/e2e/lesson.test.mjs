@@ -73,4 +73,5 @@ test('frames: a trimmed export reads "frame 982 (1 of 15)", its count as the tit
   assert.equal(await readout(), 'frame 982 (1 of 15)');
   await page.keyboard.press('End');
   assert.equal(await readout(), 'frame 996 (15 of 15)');
+  await page.screenshot({ path: join(ctx.artifacts, 'lesson-frames-1280.png') });
 });
