@@ -39,6 +39,7 @@ std::string spec_form(const an::SpecKind& k) {
       case an::OptionType::kSequence: what = "SEQ"; break;
       case an::OptionType::kCutoff: what = "HZ"; break;
       case an::OptionType::kSeconds: what = "MAXGAP_S"; break;
+      case an::OptionType::kWrap: what = "unwrap"; break;
       default:
         for (const auto& [value, text] : o.choices) what += (what.empty() ? "" : "|") + std::string(value);
     }

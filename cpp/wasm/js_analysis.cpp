@@ -256,7 +256,7 @@ void JsAnalysis::release() {
 }
 
 val spec_kinds() {
-  static const char* const types[] = {"sequence", "cutoff", "frame", "method", "seconds"};
+  static const char* const types[] = {"sequence", "cutoff", "frame", "method", "seconds", "wrap"};
   val out = val::array();
   const auto& kinds = analysis::spec_kinds();
   for (unsigned i = 0; i < kinds.size(); ++i) {

@@ -2,6 +2,7 @@
 // kind, items, parts, units and sequence, and failures with a code and fields.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -172,6 +173,67 @@ TEST(SpecStructure, FailuresCarryACodeAndFields) {
   ParsedSpec p;
   const SpecError e = parse_spec(c, "speed:nose", &p, "walk.tsv");
   EXPECT_NE(e.message.find("of this file (walk.tsv);"), std::string::npos) << e.message;
+}
+
+}  // namespace
+}  // namespace sixdof::analysis
+
+namespace sixdof::analysis {
+namespace {
+
+// A body turning about z by 1 degree a frame for 400 frames: its yaw passes 180 twice.
+Capture spinning() {
+  Capture c;
+  const size_t n = 400;
+  c.frame.resize(n);
+  c.time.resize(n);
+  Body b;
+  b.name = "top";
+  for (Array<double>* a : {&b.x, &b.y, &b.z, &b.angles[0], &b.angles[1], &b.angles[2]}) a->resize(n);
+  b.rotation.resize(9 * n);
+  b.tracked.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    c.frame[k] = static_cast<int32_t>(k + 1);
+    c.time[k] = static_cast<double>(k) / 100;
+    const double a = static_cast<double>(k) * M_PI / 180, ca = std::cos(a), sa = std::sin(a);
+    const double r[9] = {ca, sa, 0, -sa, ca, 0, 0, 0, 1};  // Rz, column-major
+    for (int i = 0; i < 9; ++i) b.rotation[9 * k + i] = r[i];
+    b.x[k] = b.y[k] = b.z[k] = 0;
+    b.angles[0][k] = b.angles[1][k] = b.angles[2][k] = std::nan("");
+    b.tracked[k] = 1;
+  }
+  c.bodies.push_back(std::move(b));
+  return c;
+}
+
+TEST(SpecStructure, AnglesUnwrappedHaveNoJumpsOf360) {
+  const Capture c = spinning();
+  const DeriveResult wrapped = derive(c, "angles:top:XYZ"), unwrapped = derive(c, "angles:top:XYZ:unwrap");
+  ASSERT_TRUE(wrapped) << wrapped.error;
+  ASSERT_TRUE(unwrapped) << unwrapped.error;
+  EXPECT_EQ(unwrapped.derived.label, "top angles, XYZ, unwrapped, deg");
+  const Array<double>& z = wrapped.derived.columns[2].values;
+  const Array<double>& u = unwrapped.derived.columns[2].values;
+  double jump = 0, ujump = 0;
+  for (size_t k = 1; k < c.frame_count(); ++k) {
+    jump = std::max(jump, std::abs(z[k] - z[k - 1]));
+    ujump = std::max(ujump, std::abs(u[k] - u[k - 1]));
+    EXPECT_NEAR(std::remainder(u[k] - z[k], 360.0), 0, 1e-9) << k;  // the same angle
+  }
+  EXPECT_GT(jump, 300);          // ±180 wraps: 179 -> -180
+  EXPECT_NEAR(ujump, 1, 1e-6);   // a degree a frame throughout
+  EXPECT_NEAR(u[399], 399, 1e-6);
+  // relative too, and the option through format_spec (the wrapped default written as nothing).
+  const DeriveResult rel = derive(c, "relative:top:top:unwrap");
+  ASSERT_TRUE(rel) << rel.error;
+  EXPECT_EQ(rel.derived.parts[1].title, "Angles, unwrapped");
+  std::string s;
+  ASSERT_FALSE(format_spec({"angles", {"top"}, {{"sequence", "ZYX"}, {"wrap", "unwrap"}}}, &s));
+  EXPECT_EQ(s, "angles:top:ZYX:unwrap");
+  ASSERT_FALSE(format_spec({"angles", {"top"}, {{"wrap", "wrapped"}}}, &s));
+  EXPECT_EQ(s, "angles:top");
+  std::string t;
+  EXPECT_EQ(format_spec({"angles", {"top"}, {{"wrap", "rolled"}}}, &t).code, "BAD_WRAP");
 }
 
 }  // namespace

@@ -26,6 +26,12 @@ describe('specGrammar', () => {
     expect(seq.choices[0].value).toBe('XYZ');
     expect(g.kind('angvel').options[0].choices.map((c) => c.value)).toEqual(['global', 'local']);
     expect(g.kind('velocity').roles[0].accepts).toBe('point');
+    // An option added to the C++ table reaches every caller: angles unwrapped, for the Add form too.
+    const wrap = g.kind('angles').options.find((o) => o.name === 'wrap');
+    expect([wrap.type, wrap.implicit, wrap.choices.map((c) => c.value)]).toEqual(['wrap', 'wrapped', ['wrapped', 'unwrap']]);
+    expect(g.format({ kind: 'angles', items: ['gimbal'], options: { sequence: 'ZYX', wrap: 'unwrap' } })).toBe('angles:gimbal:ZYX:unwrap');
+    const r = await deriveSeries(demo, 'angles:aircraft:XYZ:unwrap');
+    expect(r.label).toBe('aircraft angles, XYZ, unwrapped, deg');
   });
 
   it('writes a SPEC from its parts, and says what is wrong in one', async () => {

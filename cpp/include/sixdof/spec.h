@@ -5,8 +5,10 @@
 // what it names and reads; a result (derive) says its kind, items, sequence, and per column its
 // component, part and unit; a failure carries a code and its fields beside the sentence.
 //
-//   angles:BODY[:SEQ]          3 columns; without SEQ the file's convention, else XYZ
-//   relative:A:B[:SEQ]         x, y, z of B in A's frame, then 3 angles (default XYZ)
+//   angles:BODY[:SEQ][:unwrap] 3 columns; without SEQ the file's convention, else XYZ; unwrap:
+//                              without the jumps of 360 degrees (each stretch from the first
+//                              frame's angle in [-180, 180])
+//   relative:A:B[:SEQ][:unwrap] x, y, z of B in A's frame, then 3 angles (default XYZ)
 //   velocity:ITEM[:HZ]         vx, vy, vz (mm/s); HZ the low-pass cutoff, 0 or absent = none
 //   speed:ITEM[:HZ]            1 column (mm/s)
 //   acceleration:ITEM[:HZ]     ax, ay, az (mm/s^2)
@@ -41,9 +43,9 @@ struct RoleDef {
   const char* text;  // for a person: "Body", "A (reference)", "Of"
   Accepts accepts;
 };
-enum class OptionType : uint8_t { kSequence, kCutoff, kFrame, kMethod, kSeconds };
+enum class OptionType : uint8_t { kSequence, kCutoff, kFrame, kMethod, kSeconds, kWrap };
 struct OptionDef {
-  const char* name;          // "sequence", "cutoff", "frame", "method", "max_gap"
+  const char* name;          // "sequence", "cutoff", "frame", "method", "max_gap", "wrap"
   OptionType type;
   const char* text;          // "Sequence", "Low-pass (Hz)", ...
   const char* default_text;  // what leaving it out means: "the file's own (else XYZ)", "none", ...
@@ -129,6 +131,7 @@ struct ParsedSpec {
   double cutoff = 0;            // Hz, 0 = unfiltered
   std::string cutoff_text;      // as given; "" when absent
   bool local = false;           // angvel's frame
+  bool unwrap = false;          // angles without the jumps of 360 degrees (angles, relative)
   FillMethod method = FillMethod::kLinear;
   std::string method_text = "linear";
   double max_gap_s = 0.5;

@@ -33,8 +33,11 @@ void add1(Derived* d, Array<double>&& v, const char* component, const char* part
   d->columns.push_back({d->spec, std::move(v), component, part, unit});
 }
 
-void add_angles(Derived* d, const Rotations& r, const Sequence& seq, const std::string& what, const std::string& title) {
-  EulerAngles e = euler_series(r, seq);
+void add_angles(Derived* d, const Rotations& r, const Sequence& seq, const std::string& what, const std::string& title,
+                bool unwrap) {
+  EulerOptions options;
+  options.unwrap = unwrap;
+  EulerAngles e = euler_series(r, seq, options);
   const std::string n = seq.name();
   extend_part(d, "angles", title, "deg", 3);
   for (int i = 0; i < 3; ++i) {
@@ -111,8 +114,9 @@ DeriveResult angles_result(const Run& run, const ParsedSpec& p) {
   Sequence seq;
   parse_sequence(d.sequence, &seq);
   const Rotations r = project_rotations(body.rotation.data(), body.tracked.data(), body.tracked.size());
-  add_angles(&d, r, seq, body.name, "");
-  return done(std::move(d), body.name + " angles, " + sequence_text(d), body.name + " angles", ", deg");
+  add_angles(&d, r, seq, body.name, "", p.unwrap);
+  return done(std::move(d), body.name + " angles, " + sequence_text(d) + (p.unwrap ? ", unwrapped" : ""), body.name + " angles",
+              ", deg");
 }
 
 DeriveResult relative_result(const Run& run, const ParsedSpec& p) {
@@ -127,9 +131,9 @@ DeriveResult relative_result(const Run& run, const ParsedSpec& p) {
   const char* xyz[3] = {"x", "y", "z"};
   add3(&d, std::move(rel.position), xyz, "position", "mm");
   d.parts.back().title = "Position";
-  add_angles(&d, rel.rotation, seq, b.name + " in " + a.name, "Angles");
+  add_angles(&d, rel.rotation, seq, b.name + " in " + a.name, p.unwrap ? "Angles, unwrapped" : "Angles", p.unwrap);
   const std::string name = b.name + " in " + a.name;
-  return done(std::move(d), name + ", " + d.sequence, name, ": position mm, angles deg");
+  return done(std::move(d), name + ", " + d.sequence + (p.unwrap ? ", unwrapped" : ""), name, ": position mm, angles deg");
 }
 
 // Index 0, 1, 2 of a point SPEC's kind (velocity, speed, acceleration) in DeriveContext::expected;

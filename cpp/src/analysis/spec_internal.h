@@ -45,7 +45,8 @@ struct Names {
 // X", ...) with the gimbal-lock and degenerate-matrix warnings about `what`, or one column named
 // as the SPEC. Each opens or extends its part in d->parts.
 void add3(Derived* d, Vector3Series&& v, const char* components[3], const char* part, const char* unit);
-void add_angles(Derived* d, const Rotations& r, const Sequence& seq, const std::string& what, const std::string& title);
+void add_angles(Derived* d, const Rotations& r, const Sequence& seq, const std::string& what, const std::string& title,
+                bool unwrap = false);
 void add1(Derived* d, Array<double>&& v, const char* component, const char* part, const char* unit);
 
 // A parsed SPEC's start of a result: spec, kind, items, subject.

@@ -16,17 +16,19 @@ const OptionDef kCutoff{"cutoff", OptionType::kCutoff, "Low-pass (Hz)", "none", 
 const OptionDef kFrame{"frame", OptionType::kFrame, "Frame", "global", {{"global", "global"}, {"local", "the body's own"}}, "global"};
 const OptionDef kMethod{"method", OptionType::kMethod, "Fill", "linear", {{"linear", "linear"}, {"cubic", "cubic"}}, nullptr};
 const OptionDef kMaxGap{"max_gap", OptionType::kSeconds, "Longest gap (s)", "0.5", {}, nullptr};
+const OptionDef kWrap{"wrap", OptionType::kWrap, "Angles", "\u00b1180\u00b0",
+                      {{"wrapped", "\u00b1180\u00b0"}, {"unwrap", "unwrapped (no jumps of 360\u00b0)"}}, "wrapped"};
 
 const RoleDef kBody{"body", "Body", Accepts::kBody};
 const RoleDef kOf{"item", "Of", Accepts::kPoint};
 
 std::vector<SpecKind> make_kinds() {
   return {
-      {"angles", "Angles of a body", {kBody}, {kSequenceOwn}, {{"angles", "deg", false}}, 0},
+      {"angles", "Angles of a body", {kBody}, {kSequenceOwn, kWrap}, {{"angles", "deg", false}}, 0},
       {"relative",
        "Pose of B relative to A",
        {{"a", "A (reference)", Accepts::kBody}, {"b", "B", Accepts::kBody}},
-       {kSequenceXyz},
+       {kSequenceXyz, kWrap},
        {{"position", "mm", false}, {"angles", "deg", false}},
        1},
       {"velocity", "Velocity", {kOf}, {kCutoff}, {{"velocity", "mm/s", false}}, 0},
@@ -67,10 +69,11 @@ SpecError check_option(const OptionDef& o, const std::string& value) {
       return error("BAD_MAX_GAP", "The longest gap '" + value + "' must be a number of seconds, 0 or more.", {{"value", value}});
     case OptionType::kFrame:
     case OptionType::kMethod:
+    case OptionType::kWrap:
       for (const auto& [choice, text] : o.choices) {
         if (value == choice) return {};
       }
-      return error(o.type == OptionType::kFrame ? "BAD_FRAME" : "BAD_METHOD",
+      return error(o.type == OptionType::kFrame ? "BAD_FRAME" : o.type == OptionType::kMethod ? "BAD_METHOD" : "BAD_WRAP",
                    "The " + std::string(o.name) + " '" + value + "' is not one of its choices.", {{"value", value}});
   }
   return {};

@@ -128,7 +128,16 @@ void use(ParsedSpec* p, const SpecItem& item, uint8_t what) {
   add_use(item.body ? &p->uses.bodies : &p->uses.markers, item.index, what);
 }
 
-SpecError parse_angles(const Names& n, const std::vector<std::string>& f, ParsedSpec* p) {
+// A last field "unwrap" that is not part of a name: taken off `f` (angles, relative).
+void take_unwrap(const Names& n, std::vector<std::string>* f, ParsedSpec* p) {
+  if (f->size() > 2 && f->back() == "unwrap" && !n.body(join(*f, 1, f->size()))) {
+    p->unwrap = true;
+    f->pop_back();
+  }
+}
+
+SpecError parse_angles(const Names& n, std::vector<std::string> f, ParsedSpec* p) {
+  take_unwrap(n, &f, p);
   const std::string whole = join(f, 1, f.size());
   const Body* body = n.body(whole);
   if (!body && f.size() > 2) {
@@ -144,7 +153,8 @@ SpecError parse_angles(const Names& n, const std::vector<std::string>& f, Parsed
   return {};
 }
 
-SpecError parse_relative(const Names& n, const std::vector<std::string>& f, ParsedSpec* p) {
+SpecError parse_relative(const Names& n, std::vector<std::string> f, ParsedSpec* p) {
+  take_unwrap(n, &f, p);
   // Every split into A, B and an optional sequence; the first that names two bodies.
   for (int with_seq = 0; with_seq < 2; ++with_seq) {
     const size_t end = f.size() - static_cast<size_t>(with_seq);
@@ -169,7 +179,7 @@ SpecError parse_relative(const Names& n, const std::vector<std::string>& f, Pars
     }
   }
   return error("BAD_FORM",
-               "The SPEC '" + p->spec + "' must be relative:A:B or relative:A:B:SEQ, with A and B bodies of " + n.this_file +
+               "The SPEC '" + p->spec + "' must be relative:A:B or relative:A:B:SEQ (then :unwrap, optionally), with A and B bodies of " + n.this_file +
                    " (" + n.bodies_list() + ").",
                {{"form", "relative:A:B[:SEQ]"}});
 }
