@@ -6,7 +6,8 @@ import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { parseCapture } from '../../web/lib/index.js';
 import { buildModel } from '../../web/app/state/model.js';
-import { alignment, createComparison, nearestIndex } from '../../web/app/state/compare.js';
+import { alignment, createComparison } from '../../web/app/state/compare.js';
+import { sampleWithin } from '../../web/lib/nearest.js';
 import { createStore } from '../../web/app/state/store.js';
 import { dataDir } from './helpers.js';
 
@@ -55,13 +56,13 @@ describe('comparing reach_01_6D with reach_02_6D', () => {
 
   it('takes the nearest sample, and none beyond half a frame outside', () => {
     const t = cmp.capture.time; // 0 ... 1.49 s at 100 Hz
-    expect(nearestIndex(t, 0.504)).toBe(50);
-    expect(nearestIndex(t, 0.506)).toBe(51);
-    expect(nearestIndex(t, -0.004)).toBe(0);
-    expect(nearestIndex(t, -0.006)).toBe(-1);
-    expect(nearestIndex(t, 1.494)).toBe(149);
-    expect(nearestIndex(t, 1.496)).toBe(-1);
-    expect(nearestIndex(t, NaN)).toBe(-1);
+    expect(sampleWithin(t, 0.504)).toBe(50);
+    expect(sampleWithin(t, 0.506)).toBe(51);
+    expect(sampleWithin(t, -0.004)).toBe(0);
+    expect(sampleWithin(t, -0.006)).toBe(-1);
+    expect(sampleWithin(t, 1.494)).toBe(149);
+    expect(sampleWithin(t, 1.496)).toBe(-1);
+    expect(sampleWithin(t, NaN)).toBe(-1);
   });
 });
 
@@ -72,7 +73,7 @@ describe('createComparison on the store', () => {
   let comparison;
   beforeAll(async () => {
     store = createStore();
-    store.setCapture(await parseCapture(bytes('reach_01_6D.tsv')), { name: 'reach_01_6D.tsv' });
+    store.setModel(buildModel(await parseCapture(bytes('reach_01_6D.tsv')), { name: 'reach_01_6D.tsv' }));
     comparison = createComparison({ store });
     await comparison.open(new File([bytes('reach_02_6D.tsv')], 'reach_02_6D.tsv'), { align: { event: 'Hit' } });
   });
@@ -104,7 +105,7 @@ describe('createComparison on the store', () => {
 
   it('is closed by a new open', () => {
     expect(comparison.current).not.toBeNull();
-    store.setCapture(store.model.capture, { name: 'again' });
+    store.setModel(buildModel(store.model.capture, { name: 'again' }));
     expect(comparison.current).toBeNull();
   });
 });

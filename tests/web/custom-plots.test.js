@@ -5,7 +5,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { openCaptures, parseCapture } from '../../web/lib/index.js';
-import { baseFile, buildModel } from '../../web/app/state/model.js';
+import { buildModel, measurementModel } from '../../web/app/state/model.js';
 import { decodeView, encodeView } from '../../web/app/state/url.js';
 import { componentsOf, findComponent, findItem, parseToken, plotParam, plotParams, seriesToken } from '../../web/app/plots/custom-series.js';
 import { dataDir, root } from './helpers.js';
@@ -21,8 +21,7 @@ describe('custom plot series on real captures', () => {
     const dir = join(dataDir, 'measurement');
     const names = ['walk_01.tsv', 'walk_01_s_Walker.tsv', 'walk_01_a.tsv', 'walk_01_f_1.tsv'];
     const set = await openCaptures(names.map((n) => new File([readFileSync(join(dir, n))], n)));
-    const captures = set.files.map((f) => f.capture);
-    walk = buildModel(captures[baseFile(captures)], { name: set.name, source: null, sources: [] }, set);
+    walk = measurementModel(set, { name: set.name, source: null, sources: [] });
   });
 
   it('codes a body as x y z, a0 a1 a2, r, with the labels its cards show', () => {

@@ -1,4 +1,4 @@
-// The viewer's model of a measurement (web/app/state/model.js buildModel) over openCaptures on the
+// The viewer's model of a measurement (web/app/state/model.js measurementModel) over openCaptures on the
 // walk_01 fixtures: files in the order given, the camera-rate time base, unique ids, and each
 // file's sample at a time-base frame as expected.json's mapping (the generator's) says.
 // Real wasm, in the calling thread.
@@ -6,7 +6,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { openCaptures, parseCapture } from '../../web/lib/index.js';
-import { baseFile, buildModel } from '../../web/app/state/model.js';
+import { buildModel, measurementModel } from '../../web/app/state/model.js';
 import { specFile } from '../../web/app/state/derived.js';
 import { gapStarts, itemGaps } from '../../web/app/state/gaps.js';
 import { dataDir } from './helpers.js';
@@ -22,8 +22,7 @@ describe('buildModel on a measurement', () => {
   let model;
   beforeAll(async () => {
     set = await openCaptures(ORDER.map(file));
-    const captures = set.files.map((f) => f.capture);
-    model = buildModel(captures[baseFile(captures)], { name: set.name, source: null, sources: [] }, set);
+    model = measurementModel(set, { name: set.name, source: null, sources: [] });
   });
 
   it('keeps the files in the order given, with the 3D file as the time base', () => {
@@ -84,8 +83,7 @@ describe('specFile: the file of a measurement a derived SPEC runs on', () => {
   beforeAll(async () => {
     const names = ['walk_01.tsv', 'walk_01_6D.tsv', 'walk_01_s_Walker.tsv'];
     const set = await openCaptures(names.map(file));
-    const captures = set.files.map((f) => f.capture);
-    model = buildModel(captures[baseFile(captures)], { name: set.name, source: null, sources: [] }, set);
+    model = measurementModel(set, { name: set.name, source: null, sources: [] });
   });
 
   it('is the file holding every item the SPEC names; other parts are options', () => {

@@ -88,16 +88,13 @@ const opener = createOpener({
   hasCapture: () => store.model !== null,
   notice,
   progress,
-  // capture: the one capture, or a measurement's time base (set: the openCaptures result).
-  onCapture(capture, source, set) {
+  onModel(model) {
     // Nothing to draw in 3D (analog, force, analysis exports): the plots take the whole page.
     // Set before the views build, so the 3D view frames the data at its real size.
-    const captures = set ? set.files.filter((f) => f.capture).map((f) => f.capture) : [capture];
-    const has3d = captures.some((c) => ['bodies', 'markers', 'segments', 'forcePlates'].some((k) => c[k]?.length > 0));
-    document.body.classList.toggle('no-3d', !has3d);
+    document.body.classList.toggle('no-3d', !model.has3d);
     // A new time base first, so no view sees an index past the new capture's end.
-    playhead.setTimebase(capture.time);
-    store.setCapture(capture, source, set);
+    playhead.setTimebase(model.capture.time);
+    store.setModel(model);
   },
 });
 // Every opener funnels into open(); a failure is shown by the funnel, so callers may ignore it.

@@ -1,6 +1,6 @@
 // A QTM measurement is several exports of one capture (name.tsv, name_6D.tsv, name_s_<skeleton>.tsv,
 // name_a.tsv, name_f_<n>.tsv, name_e.tsv): openSet opens each file with openCapture, groups them
-// by base name or TIME_STAMP, and maps a capture time to each file's nearest sample.
+// by base name or TIME_STAMP, and maps a capture time to each file's nearest sample (nearest.js).
 //
 // Contract: resolves when at least one file opened (the others carry their error and a notice);
 // rejects with a CaptureError of code 'NONE_OPENED' (errors: one per file) when none did, with
@@ -8,6 +8,7 @@
 // of named sources.
 
 import { CaptureError, cancelledError } from './errors.js';
+import { nearestSample } from './nearest.js';
 
 // The suffix QTM appends for each kind of export (after the base name, before .tsv).
 const SUFFIX = {
@@ -156,24 +157,12 @@ function notices(files, groups) {
   return out;
 }
 
-// Index of the sample of `time` (seconds, ascending) nearest t; a tie goes to the earlier sample.
-function nearest(time, t) {
-  let lo = 0;
-  let hi = time.length - 1;
-  while (lo < hi) {
-    const mid = (lo + hi) >> 1;
-    if (time[mid] < t) lo = mid + 1;
-    else hi = mid;
-  }
-  return lo > 0 && t - time[lo - 1] <= time[lo] - t ? lo - 1 : lo;
-}
-
 function sampleIndexOf(entry, t) {
   if (entry.start === null || Number.isNaN(t)) return -1;
   const time = entry.capture.time;
   if (t <= entry.start) return 0;
   if (t >= entry.end) return time.length - 1;
-  return nearest(time, t);
+  return nearestSample(time, t);
 }
 
 // Opens every file in order (one at a time, each through openCapture and so its Worker).

@@ -9,7 +9,7 @@ import { createMarkers } from './markers.js';
 import { createSkeleton } from './skeleton.js';
 import { pickGroup } from './picking.js';
 import { createForcePlates, forceScale } from './forceplates.js';
-import { nearestIndex } from '../state/compare.js';
+import { sampleWithin } from '../../lib/nearest.js';
 
 export const GHOST_OPACITY = 0.5;
 const GHOST_SETTINGS = { labels: false, trailSeconds: 0, selected: '', follow: '' };
@@ -61,7 +61,7 @@ function fileGhost(cmp, file, ctx) {
   return {
     // Poses at compared time t (s).
     update(t) {
-      k = nearestIndex(capture.time, t);
+      k = sampleWithin(capture.time, t);
       group.visible = k >= 0;
       if (k < 0) return;
       for (const p of parts) p.update(k, GHOST_SETTINGS, capture.time);

@@ -1,27 +1,17 @@
-// The comparison: a second capture (or measurement) opened beside the open one, its model
-// (state/model.js), its items matched BY NAME (and type) to the open model's, and the alignment:
-// compared time = main time - offset, or for a cycle normalised between two events (each file's
-// from the first to the second event is 0-100 %) pivot - offset + (time - pivot) x scale.
+// The comparison: a second capture (or measurement) opened beside the open one (its model from
+// state/open-model.js, as the page's), its items matched BY NAME (and type) to the open model's,
+// and the alignment: compared time = main time - offset, or for a cycle normalised between two
+// events (each file's from the first to the second event is 0-100 %) pivot - offset +
+// (time - pivot) x scale.
 // A new open (store 'capture') closes it. Events:
 //   'change' (comparison|null)  opened, re-aligned to another rule, or closed
 //   'offset' (offset)           the offset changed (the same capture: values are refilled in place)
-import { openCapture, openCaptures } from '../../lib/index.js';
-import { baseFile, buildModel } from './model.js';
 import { createHub } from './hub.js';
-import { indexAtTime } from './playhead.js';
-import { isUrl, sourceName } from './source.js';
+import { openModel } from './open-model.js';
+import { absolute } from './source.js';
+import { sampleWithin } from '../../lib/nearest.js';
 
 const MATCHED_TYPES = new Set(['body', 'marker', 'segment']);
-
-// The sample of `times` nearest t; -1 when t lies outside them by more than half a sample.
-export function nearestIndex(times, t) {
-  const n = times.length;
-  if (!n || !Number.isFinite(t)) return -1;
-  let k = indexAtTime(times, t);
-  if (k + 1 < n && Math.abs(times[k + 1] - t) < Math.abs(t - times[k])) k++;
-  const half = n > 1 ? (times[n - 1] - times[0]) / (n - 1) / 2 : 0;
-  return t < times[0] - half || t > times[n - 1] + half ? -1 : k;
-}
 
 // The tracked flags of a model item (bodies, markers, segments), or null (channels, plates).
 function trackedOf(model, item) {
@@ -31,10 +21,11 @@ function trackedOf(model, item) {
 }
 
 // Writes into `out` (one per time in `times`) the compared series `values` (on `cmpTimes`) at
-// toCmp(time), nearest sample; NaN outside the compared capture or where it is untracked.
+// toCmp(time), nearest sample (sampleWithin); NaN outside the compared capture or where it is
+// untracked.
 export function resampleInto(out, times, toCmp, values, cmpTimes, tracked = null) {
   for (let i = 0; i < times.length; i++) {
-    const j = nearestIndex(cmpTimes, toCmp(times[i]));
+    const j = sampleWithin(cmpTimes, toCmp(times[i]));
     const v = j < 0 || (tracked && !tracked[j]) ? NaN : values[j];
     out[i] = Number.isFinite(v) ? v : NaN;
   }
@@ -133,22 +124,12 @@ export function createComparison({ store }) {
     const main = store.model;
     if (!main) throw new Error('Open a capture first, then one to compare with it.');
     const mine = ++job;
-    const abs = (s) => (isUrl(s) ? new URL(String(s), location.href).href : s);
-    let model;
-    if (Array.isArray(source)) {
-      const set = await openCaptures(source.map((s) => ({ name: sourceName(s), source: abs(s) })), { signal });
-      const captures = set.files.filter((f) => f.capture).map((f) => f.capture);
-      if (!captures.length) throw new Error(set.notices.map((n) => n.message).join(' ') || 'No file of the set could be opened.');
-      model = buildModel(captures[baseFile(captures)], { name: set.name, source: source[0] }, set);
-    } else {
-      const capture = await openCapture(abs(source), { signal });
-      model = buildModel(capture, { name: sourceName(source), source });
-    }
+    const model = await openModel(source, { signal });
     if (mine !== job || store.model !== main) throw Object.assign(new Error('Superseded by a newer open.'), { name: 'AbortError' });
     const map = alignment(main, model, align);
     filled = new Map();
-    const sources = [].concat(source).map(abs); // URLs as absolute addresses, or Files (for the link)
-    current = { model, sources, align: alignOf(align), ...map, name: model.source?.name ?? 'capture', ...matchItems(main, model) };
+    const sources = [].concat(source).map(absolute); // URLs as absolute addresses, or Files (for the link)
+    current = { model, sources, align: alignOf(align), ...map, name: model.name, ...matchItems(main, model) };
     hub.emit('change', current);
     return current;
   }
@@ -230,7 +211,7 @@ export function createComparison({ store }) {
           let n = 0;
           for (let i = 0; i < times.length; i++) {
             if (range && (times[i] < range[0] || times[i] > range[1])) continue;
-            const j = nearestIndex(cmpTimes, toCmp(times[i]));
+            const j = sampleWithin(cmpTimes, toCmp(times[i]));
             if (j < 0 || (ta && !ta[i]) || (tb && !tb[j])) continue;
             let d = s.values[i] - c.values[j];
             if (!Number.isFinite(d)) continue;

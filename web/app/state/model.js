@@ -122,10 +122,13 @@ const CAMERA_KINDS = new Set(['3D', '6D', 'skeleton']);
 
 // The index, in `captures`, of the time base of a measurement: the first camera-rate file
 // (3D, 6D, skeleton), else the first file.
-export function baseFile(captures) {
+function baseFile(captures) {
   const k = captures.findIndex((c) => CAMERA_KINDS.has(c.kind));
   return k < 0 ? 0 : k;
 }
+
+// Whether a capture has anything the 3D view draws (bodies, markers, segments, force plates).
+const drawsIn3d = (c) => ['bodies', 'markers', 'segments', 'forcePlates'].some((k) => c[k]?.length > 0);
 
 // The items of one file; ids as a single open file has them ('b0', 'm3', 'c1').
 function fileItems(capture, label) {
@@ -162,24 +165,32 @@ export const isFrameItem = (it) => it.type === 'body' || it.type === 'segment';
 
 const rateOf = (capture) => (Number.isFinite(capture.metadata?.frequency) ? capture.metadata.frequency : NaN);
 
-// capture: the time base's capture; source: { name, source[, sources] }; set: the openCaptures
-// result when a measurement of several files was opened (its opened files become model.files, in
-// the order given), else null (model.files is the one file). indexIn(file, i): the sample of file
-// `file` nearest the time base's frame i; sampleAt(file, t): its sample nearest time t (s).
-export function buildModel(capture, source, set = null) {
-  const frames = capture.time.length;
+// A capture opened alone as a measurement of one file (openCaptures' name, files and notices),
+// the file named and sourced by `source` ({ name, source }). Its one file is its time base, so
+// it needs no sampleIndex.
+export function oneFile(capture, source) {
+  const name = source?.name ?? 'capture';
+  return { name, files: [{ name, capture, error: null, source: source ?? null }], notices: [] };
+}
+
+// The model of a measurement (openCaptures' result, or oneFile's): its opened files become
+// model.files in the order given; the first camera-rate file is the time base (model.base,
+// model.capture), whose ids are a single file's. source: { name, source[, sources] }, what the
+// page opened (kept as model.source for the link); each file's own is its entry's `source`.
+// indexIn(file, i): the sample of file `file` nearest the time base's frame i; sampleAt(file, t):
+// its sample at time t (s): the time base's last frame at or before t, another file's nearest.
+export function measurementModel(measurement, source) {
   const label = labeller();
-  const entries = set
-    ? set.files.map((f, entry) => ({ ...f, entry })).filter((f) => f.capture)
-    : [{ name: source?.name ?? 'capture', capture, entry: -1 }];
-  const base = Math.max(0, entries.findIndex((f) => f.capture === capture));
-  const sources = source?.sources ?? [];
+  const entries = measurement.files.map((f, entry) => ({ ...f, entry })).filter((f) => f.capture);
+  const base = baseFile(entries.map((f) => f.capture));
+  const capture = entries[base].capture;
+  const frames = capture.time.length;
   const baseTime = capture.time;
   const files = entries.map((f, k) => {
     const c = f.capture;
-    const sampleAt = k === base || !set ? (t) => indexAtTime(baseTime, t) : (t) => set.sampleIndex(f.entry, t);
+    const sampleAt = k === base ? (t) => indexAtTime(baseTime, t) : (t) => measurement.sampleIndex(f.entry, t);
     let map = null;
-    if (k !== base && set) {
+    if (k !== base) {
       map = new Int32Array(frames);
       for (let i = 0; i < frames; i++) map[i] = sampleAt(baseTime[i]);
     }
@@ -191,7 +202,7 @@ export function buildModel(capture, source, set = null) {
       frames: c.time.length,
       capture: c,
       time: c.time,
-      source: set ? (sources[f.entry] ?? null) : source,
+      source: f.source ?? null,
       map,
       sampleAt,
     };
@@ -199,6 +210,8 @@ export function buildModel(capture, source, set = null) {
   const items = files.flatMap((f) => ownItems(fileItems(f.capture, label), f.index, f.index === base ? '' : `f${f.index}.`));
   const times = capture.time;
   return {
+    // What the page shows as the model's name: the file's, or the measurement's base name.
+    name: source?.name ?? measurement.name,
     capture,
     source,
     frames,
@@ -208,7 +221,9 @@ export function buildModel(capture, source, set = null) {
     groups: items.flatMap((it) => it.groups.map((g) => ({ ...g, item: it }))),
     files,
     base,
-    notices: set?.notices ?? [],
+    // Whether any file has something to draw in 3D (else the plots take the whole page).
+    has3d: files.some((f) => drawsIn3d(f.capture)),
+    notices: measurement.notices,
     indexIn(file, i) {
       const map = files[file]?.map;
       return map ? map[Math.min(Math.max(i, 0), map.length - 1)] : i;
@@ -218,3 +233,6 @@ export function buildModel(capture, source, set = null) {
     },
   };
 }
+
+// The model of one capture opened alone (source: { name, source }).
+export const buildModel = (capture, source) => measurementModel(oneFile(capture, source), source);

@@ -3,6 +3,9 @@ export const isUrl = (source) => typeof source === 'string' || source instanceof
 
 export const isLocalFile = (source) => !!source && typeof source === 'object' && !(source instanceof URL) && 'size' in source;
 
+// A URL as an absolute address (relative to this page); a File or Blob as it is.
+export const absolute = (source) => (isUrl(source) ? new URL(String(source), location.href).href : source);
+
 // The name to show for a source: a file's name, else the last part of a URL's path.
 export function sourceName(source) {
   if (source && typeof source === 'object' && 'name' in source && source.name) return String(source.name);
@@ -16,4 +19,10 @@ export function sourceName(source) {
     }
   }
   return 'capture';
+}
+
+// The name to show while a source opens: a file's (a list of one: its file's), else "N files".
+export function openingName(source) {
+  if (!Array.isArray(source)) return sourceName(source);
+  return source.length === 1 ? sourceName(source[0]) : `${source.length} files`;
 }

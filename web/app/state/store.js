@@ -2,7 +2,6 @@
 // show, the derived series shown (state/derived.js), the view settings (trails, labels, follow)
 // and the camera pose; views listen to its events.
 import { createHub } from './hub.js';
-import { buildModel } from './model.js';
 
 const DEFAULT_PLOTTED_ITEMS = 4; // items whose plots show on open; the rest wait in the list
 // Captures with more markers than this open with names off: dozens of names hide the points.
@@ -38,10 +37,9 @@ export function createStore() {
     get namesWanted() {
       return namesWanted;
     },
-    // set: the openCaptures result when several files opened as one measurement (capture is its
-    // time base: state/model.js baseFile), else absent.
-    setCapture(capture, source, set = null) {
-      model = buildModel(capture, source, set);
+    // model: state/model.js's, of a capture or measurement opened (state/open-model.js).
+    setModel(next) {
+      model = next;
       visible = new Map();
       // Open with the first few items plotted; channel-only files plot more of theirs.
       const channelsOnly = model.items.length > 0 && model.items.every((i) => i.type === 'channel');

@@ -6,7 +6,7 @@
 import '../styles/compare.css';
 import { el } from '../dom.js';
 import { errorSentence, isCancel } from './open.js';
-import { sourceName } from '../state/source.js';
+import { openingName } from '../state/source.js';
 import { onReadout } from '../state/readout.js';
 
 // The names of events present in both models (the open one's order).
@@ -148,7 +148,7 @@ export function createCompareUi({ after, viewport, comparison, store, playhead, 
   // Opens `source` to compare (a File, URL or an array: one measurement); on failure shows why
   // and rejects, and the comparison open before stays.
   async function open(source, { align } = {}) {
-    const name = Array.isArray(source) ? (source.length === 1 ? sourceName(source[0]) : `${source.length} files`) : sourceName(source);
+    const name = openingName(source);
     button.disabled = true;
     try {
       return await comparison.open(source, { align });

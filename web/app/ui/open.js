@@ -1,10 +1,9 @@
 // The one way in: every open (drop, file picker, ?url=, window.viewer.load, the demo) goes
 // through open(). It sets document.body.dataset.state, shows progress for anything longer than a
 // blink, and on any failure shows the error sentence while the capture already open stays open.
-// An array opens as one measurement (openCaptures): the files that open do, a notice names the rest.
-import { openCapture, openCaptures } from '../../lib/index.js';
-import { baseFile } from '../state/model.js';
-import { isUrl, sourceName } from '../state/source.js';
+// An array opens as one measurement (state/open-model.js): the files that open do, a notice names the rest.
+import { openModel } from '../state/open-model.js';
+import { openingName } from '../state/source.js';
 
 const PROGRESS_DELAY_MS = 150;
 
@@ -38,33 +37,21 @@ export function errorSentence(err) {
   return /[.!?]$/.test(msg) ? msg : `${msg}.`;
 }
 
-// A URL as an absolute address; anything else as it is.
-const absolute = (source) => (isUrl(source) ? new URL(String(source), location.href).href : source);
-
-// The members of a set as { name, source } (source: a File, Blob or absolute URL).
-function members(list) {
-  return list.map((entry) => {
-    if (entry && typeof entry === 'object' && 'source' in entry && !(entry instanceof Blob)) {
-      return { name: String(entry.name), source: absolute(entry.source) };
-    }
-    return { name: sourceName(entry), source: absolute(entry) };
-  });
-}
-
-// The notice after a set opened: which files failed, which do not belong together; null if none.
-function setNotice(set) {
-  if (!set.notices.length) return null;
-  const failed = set.files.filter((f) => f.error).length;
-  const opened = set.files.length - failed;
+// The notice after a measurement opened: which files failed (one FILE_FAILED notice each), which
+// do not belong together; null if none.
+function measurementNotice(model) {
+  if (!model.notices.length) return null;
+  const failed = model.notices.filter((n) => n.code === 'FILE_FAILED').length;
+  const opened = model.files.length;
   const heading = failed
-    ? `Opened ${opened} of ${set.files.length} files of “${set.name}”`
-    : `Not all files are of “${set.name}”`;
-  return { heading, sentence: set.notices.map((n) => n.message).join(' '), kind: failed ? 'error' : 'info' };
+    ? `Opened ${opened} of ${opened + failed} files of “${model.name}”`
+    : `Not all files are of “${model.name}”`;
+  return { heading, sentence: model.notices.map((n) => n.message).join(' '), kind: failed ? 'error' : 'info' };
 }
 
-// About 85 lines: one job's controller, progress timer and state changes are shared by the
-// single-file and the set paths.
-export function createOpener({ onCapture, hasCapture, notice, progress, maxBytes }) {
+// One open at a time: a newer open (or Cancel, or Escape) aborts the one before, whose result is
+// then dropped. onModel(model): a model opened (state/open-model.js) and is the page's now.
+export function createOpener({ onModel, hasCapture, notice, progress, maxBytes }) {
   let current = null;
 
   function setState(s) {
@@ -73,8 +60,7 @@ export function createOpener({ onCapture, hasCapture, notice, progress, maxBytes
 
   // quiet: open without touching the page's state or message (a fallback behind an error).
   async function open(source, { quiet = false } = {}) {
-    const list = Array.isArray(source) ? members(source) : null;
-    const name = list ? (list.length === 1 ? list[0].name : `${list.length} files`) : sourceName(source);
+    const name = openingName(source);
     current?.controller.abort();
     const job = { controller: new AbortController(), name };
     current = job;
@@ -96,27 +82,18 @@ export function createOpener({ onCapture, hasCapture, notice, progress, maxBytes
       last = p;
       if (shown) progress.update(p.bytesDone, p.bytesTotal, performance.now() - started);
     };
-    const options = { onProgress, signal: job.controller.signal, ...(maxBytes ? { maxBytes } : {}) };
     const superseded = () => {
       if (job !== current) throw Object.assign(new Error('Superseded by a newer open.'), { name: 'AbortError' });
       if (job.controller.signal.aborted) throw Object.assign(new Error('Cancelled.'), { name: 'AbortError' });
     };
     try {
-      if (list) {
-        const set = await openCaptures(list, options);
-        superseded();
-        const captures = set.files.filter((f) => f.capture).map((f) => f.capture);
-        onCapture(captures[baseFile(captures)], { name: set.name, source: list[0].source, sources: list }, set);
-        const said = setNotice(set);
-        if (said && !quiet) notice.show(said.heading, said.sentence, said.kind);
-        if (!quiet) setState('ready');
-        return set;
-      }
-      const capture = await openCapture(absolute(source), options);
+      const model = await openModel(source, { onProgress, signal: job.controller.signal, maxBytes });
       superseded();
-      onCapture(capture, { name, source });
+      onModel(model);
+      const said = measurementNotice(model);
+      if (said && !quiet) notice.show(said.heading, said.sentence, said.kind);
       if (!quiet) setState('ready');
-      return capture;
+      return model;
     } catch (err) {
       if (job === current && !quiet) {
         if (isCancel(err)) {

@@ -4,7 +4,7 @@
 // browser encodes it. A range of d seconds gives a video of d seconds, however slow the drawing.
 import { BufferTarget, CanvasSource, Mp4OutputFormat, Output, QUALITY_HIGH, WebMOutputFormat, canEncodeVideo } from 'mediabunny';
 import { LABEL_MAX_EM, LABEL_MAX_SHARE, placeLabel } from '../scene/labels.js';
-import { indexAtTime } from '../state/playhead.js';
+import { nearestSample } from '../../lib/nearest.js';
 
 export const VIDEO_FORMATS = {
   webm: { label: 'WebM · VP9', codec: 'vp9', ext: 'webm', mime: 'video/webm', container: () => new WebMOutputFormat() },
@@ -26,12 +26,6 @@ export async function encodableFormats(width, height) {
 
 // Frames in `seconds` at `fps`: at least one.
 export const frameCount = (seconds, fps) => Math.max(1, Math.round(seconds * fps));
-
-// The frame whose time is nearest t.
-function nearestIndex(times, t) {
-  const i = indexAtTime(times, t);
-  return i + 1 < times.length && times[i + 1] - t < t - times[i] ? i + 1 : i;
-}
 
 const abortError = () => new DOMException('The video export was cancelled.', 'AbortError');
 const nextTask = () => (globalThis.scheduler?.yield ? globalThis.scheduler.yield() : new Promise((ok) => setTimeout(ok, 0)));
@@ -129,7 +123,7 @@ export async function encodeVideo(scene, times, { t0, t1, width, height, fps, fo
     frames.begin(out); // the view shows each frame as it is encoded
     for (let k = 0; k < total; k++) {
       if (signal?.aborted) throw abortError();
-      const i = nearestIndex(times, t0 + k / fps);
+      const i = nearestSample(times, t0 + k / fps); // the frame whose time is nearest
       const names = frames.draw(i);
       g.drawImage(frames.canvas, 0, 0, width, height);
       const placed = [];
