@@ -15,14 +15,9 @@ export function reading(v) {
   return v.toFixed(a >= 1000 ? 1 : a >= 100 ? 2 : 3);
 }
 
-// Decimal byte sizes ("1.5 MB"); '' for anything that is not a size.
-export function bytes(n) {
-  if (!(n >= 0)) return '';
-  if (n >= 1e9) return `${(n / 1e9).toFixed(2)} GB`;
-  if (n >= 1e6) return `${(n / 1e6).toFixed(1)} MB`;
-  if (n >= 1e3) return `${(n / 1e3).toFixed(0)} kB`;
-  return `${n} B`;
-}
+// Decimal byte sizes with decimals fixed per unit ("1.5 MB"; web/lib/sizes.js, beside the
+// reader's own form for sentences); '' for anything that is not a size.
+export { fixedBytes as bytes } from '../lib/sizes.js';
 
 // A length given in millimetres, in metres from 1 m up ("500 mm", "2 m").
 export const length = (mm) => (mm >= 1000 ? `${mm / 1000} m` : `${mm} mm`);

@@ -56,16 +56,3 @@ export function fatalError(thrown) {
     cause: thrown,
   });
 }
-
-const UNITS = ['bytes', 'kB', 'MB', 'GB', 'TB'];
-
-// 1500000000 -> "1.5 GB" (decimal units, as file managers and browsers show sizes).
-export function formatBytes(n) {
-  let i = 0;
-  let v = n;
-  while (v >= 1000 && i < UNITS.length - 1) {
-    v /= 1000;
-    i += 1;
-  }
-  return i === 0 ? `${n} bytes` : `${Number(v.toPrecision(3))} ${UNITS[i]}`;
-}

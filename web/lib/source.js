@@ -1,7 +1,8 @@
 // What openCapture reads from: a File or Blob (Blob.stream()), or an http(s) URL (the fetch()
 // body stream). Either way the bytes arrive as a stream of chunks and are never held whole.
 
-import { CaptureError, cancelledError, formatBytes } from './errors.js';
+import { CaptureError, cancelledError } from './errors.js';
+import { formatBytes } from './sizes.js';
 
 export const DEFAULT_MAX_BYTES = 1.5e9; // 1.5 GB
 
