@@ -11,3 +11,11 @@ export function el(tag, className, text) {
 // A canvas as a PNG Blob.
 export const canvasPng = (canvas) =>
   new Promise((ok, fail) => canvas.toBlob((b) => (b ? ok(b) : fail(new Error('The picture could not be encoded.'))), 'image/png'));
+
+// A form field: a <label class="className"> holding its text (a <span class="textClass">) and the
+// control, so a click on the text reaches the control.
+export function field(text, control, className = null, textClass = null) {
+  const label = el('label', className);
+  label.append(el('span', textClass, text), control);
+  return label;
+}

@@ -2,7 +2,7 @@
 // series shown) and a component (X, Roll, Residual, a derived column), add them to the list of
 // series, and make one plot of them all (plots/custom.js), as window.viewer.addPlot does.
 // Names are file text: options and chips get them as textContent.
-import { el } from '../dom.js';
+import { el, field } from '../dom.js';
 import { columnLabel } from '../state/derived.js';
 import { componentsOf, findComponent } from '../plots/custom-series.js';
 
@@ -10,11 +10,8 @@ const TYPES = [['body', 'Rigid bodies'], ['segment', 'Skeleton segments'], ['pla
 const DERIVED_PREFIX = 'derived:';
 const LIST_ROWS = 7;
 
-function field(text, control, cls = '') {
-  const label = el('label', `plot-builder-row ${cls}`.trim());
-  label.append(el('span', 'plot-builder-label', text), control);
-  return label;
-}
+// A row of the form (dom.js field), cls: a class more.
+const row = (text, control, cls = '') => field(text, control, `plot-builder-row ${cls}`.trim(), 'plot-builder-label');
 
 // The items <select>: per type (and file, in a measurement) an optgroup, then the derived series.
 function fillItems(select, model, derived) {
@@ -63,7 +60,7 @@ export function createPlotBuilder({ store, custom }) {
   const actions = el('div', 'plot-builder-actions');
   actions.append(status, clear, make);
   const hint = el('p', 'plot-builder-hint', 'Choose one or more items (Ctrl or Shift to pick several), a series, then Add; a plot may mix items, series and files.');
-  form.append(hint, field('Items', items, 'plot-builder-field'), field('Series', component), addButton, chosen, actions);
+  form.append(hint, row('Items', items, 'plot-builder-field'), row('Series', component), addButton, chosen, actions);
   root.append(summary, form);
 
   let model = null;

@@ -3,7 +3,7 @@
 // the grid scale badge; and a mesh file dropped onto a body's row in the Channels panel, which is
 // attached to that body. They set store settings or ask the scene. Shape, Trail and Names sit in
 // #tool-more-menu: in the row on a wide screen, behind the ⋯ button on a narrow one (CSS decides).
-import { $, el } from '../dom.js';
+import { $, el, field } from '../dom.js';
 import { length } from '../format.js';
 import { MESH_EXTENSIONS } from '../scene/mesh.js';
 import { createReferenceFrameSelect } from './reference-frame.js';
@@ -12,8 +12,6 @@ const GLYPH_LABELS = { glyph: 'Axes', aircraft: 'Aircraft', quadcopter: 'Quad', 
 
 // The Shape select, first of the less used settings (#tool-more-menu).
 function shapeSelect(scene) {
-  const field = el('label', 'tool-field');
-  field.title = 'How bodies are drawn: the followed body, or every body when none is followed';
   const select = el('select');
   select.id = 'glyph';
   for (const kind of scene.glyphs ?? []) {
@@ -21,9 +19,10 @@ function shapeSelect(scene) {
     o.value = kind;
     select.append(o);
   }
-  field.append(el('span', null, 'Shape'), select);
-  $('#tool-more-menu').prepend(field);
-  return { field, select };
+  const shape = field('Shape', select, 'tool-field');
+  shape.title = 'How bodies are drawn: the followed body, or every body when none is followed';
+  $('#tool-more-menu').prepend(shape);
+  return { field: shape, select };
 }
 
 // Drops of a mesh file (glTF/GLB, OBJ, STL) on a body's row ([data-item-id] in #panel-channels).
