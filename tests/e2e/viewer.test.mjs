@@ -371,16 +371,16 @@ test('seeking moves a body: the 3D view differs between two times', async (ctx) 
   assert.ok(differing(a, c) < 20, 'seeking back did not restore the picture');
 });
 
-test('an untracked body is a ghost at its last pose, never at the origin', async (ctx) => {
+test('an untracked body is drawn stale at its last pose, never at the origin', async (ctx) => {
   const page = await openPage(ctx);
   // The demo's aircraft is untracked in frames 3391..3480 (11.300 s .. 11.597 s).
   await page.evaluate(() => window.viewer.seek(11.45));
   const label = page.locator('.scene-label.body', { hasText: 'aircraft' });
-  await page.waitForFunction(() => [...document.querySelectorAll('.scene-label.body')].some((e) => e.classList.contains('ghost')));
-  assert.equal(await label.evaluate((e) => e.classList.contains('ghost')), true);
+  await page.waitForFunction(() => [...document.querySelectorAll('.scene-label.body')].some((e) => e.classList.contains('stale')));
+  assert.equal(await label.evaluate((e) => e.classList.contains('stale')), true);
   assert.equal(await label.isVisible(), true);
   await page.evaluate(() => window.viewer.seek(12.0));
-  await page.waitForFunction(() => ![...document.querySelectorAll('.scene-label.body')].some((e) => e.classList.contains('ghost')));
+  await page.waitForFunction(() => ![...document.querySelectorAll('.scene-label.body')].some((e) => e.classList.contains('stale')));
 });
 
 test('plots are drawn, follow the playhead and zoom', async (ctx) => {

@@ -1,13 +1,13 @@
 // Rigid bodies in 3D: each a glyph (a neutral cube and axis triad by default; aircraft,
 // quadcopter, box or none per body) or an attached mesh at its pose, its name, and its trail
 // (all bodies' trails in one draw call). Between tracked frames a body stays where it was last
-// seen, drawn as a ghost.
+// seen, drawn stale (see-through, its name dashed: 'not tracked').
 import * as THREE from 'three';
 import { glyphGeometry, triadGeometry } from './shapes.js';
 import { createAxisLines } from './axis-lines.js';
 import { createTrails } from './trails.js';
 
-const GHOST_OPACITY = 0.22;
+const STALE_OPACITY = 0.22;
 // Trail segments of all bodies together (scene/trail-lines.js, four vertices a segment), shared
 // out between the bodies: up to 20 bodies keep trails.js's 240 each, 50 bodies 96 each (a 10 s
 // trail then has a segment every 104 ms). What a frame costs on a software rasteriser goes with
@@ -35,17 +35,18 @@ export function lastTrackedIndex(tracked) {
   return out;
 }
 
-function setGhost(body, ghost) {
-  if (body.ghost === ghost) return;
-  body.ghost = ghost;
+// stale: the body is drawn at its last tracked pose, not at this frame's.
+function setStale(body, stale) {
+  if (body.stale === stale) return;
+  body.stale = stale;
   for (const mat of body.materials) {
-    mat.opacity = ghost ? GHOST_OPACITY : 1;
-    mat.depthWrite = !ghost;
+    mat.opacity = stale ? STALE_OPACITY : 1;
+    mat.depthWrite = !stale;
     // Solid, no blending: a software rasteriser then skips reading the colour buffer (the same
     // program: opacity is 1); 50 bodies, about 3 ms a frame.
-    mat.blending = ghost ? THREE.NormalBlending : THREE.NoBlending;
+    mat.blending = stale ? THREE.NormalBlending : THREE.NoBlending;
   }
-  body.label.el.classList.toggle('ghost', ghost);
+  body.label.el.classList.toggle('stale', stale);
 }
 
 // items: the model's body items; size: a glyph's size in mm; trailCapacity: segments per body.
@@ -92,7 +93,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
     label.dy = -28;
     return {
       item, data, group, glyph, axes, kind: 'glyph', mesh: null, rgb: new THREE.Color(item.color),
-      materials: [bodyMat, triadMat], ghost: null, lastTracked: lastTrackedIndex(data.tracked), label, obstacle,
+      materials: [bodyMat, triadMat], stale: null, lastTracked: lastTrackedIndex(data.tracked), label, obstacle,
     };
   });
 
@@ -135,7 +136,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
       );
       group.matrixWorldNeedsUpdate = true;
       group.visible = true;
-      setGhost(body, k !== i);
+      setStale(body, k !== i);
       body.label.visible = settings.labels;
       body.label.first = body.item.id === settings.selected || body.item.id === settings.follow;
       body.label.position.set(data.x[k], data.y[k], data.z[k]);
@@ -145,7 +146,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
         // The selected or followed body keeps its 3D arrows; the others' triads are lines.
         const triad = hasTriad(body);
         body.axes.visible = triad && body.label.first;
-        axisLines.set(n, group.matrix, triadLength, !triad || body.label.first ? 0 : body.ghost ? GHOST_OPACITY : 1);
+        axisLines.set(n, group.matrix, triadLength, !triad || body.label.first ? 0 : body.stale ? STALE_OPACITY : 1);
       }
       trails.add(data, times, i, settings.trailSeconds, body.rgb, settings.trailFrame);
     });
@@ -153,12 +154,12 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
     axisLines?.done();
   }
 
-  // What can be pointed at now: { item, x, y, z, ghost } of every drawn body (mm).
+  // What can be pointed at now: { item, x, y, z, stale } of every drawn body (mm).
   function pickables(i, out) {
     for (const b of bodies) {
       if (!b.group.visible) continue;
       const e = b.group.matrix.elements;
-      out.push({ item: b.item, x: e[12], y: e[13], z: e[14], ghost: !b.data.tracked[i] });
+      out.push({ item: b.item, x: e[12], y: e[13], z: e[14], stale: !b.data.tracked[i] });
     }
   }
 

@@ -123,7 +123,7 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth, over
     update(i, settings) {
       for (const { part, file } of parts) part.update(at(file, i), settings);
     },
-    // Everything that can be pointed at at frame i: { item, x, y, z[, ghost] } (mm).
+    // Everything that can be pointed at at frame i: { item, x, y, z[, stale] } (mm).
     pickables(i) {
       const out = [];
       for (const { part, file } of parts) part.pickables(at(file, i), out);

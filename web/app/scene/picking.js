@@ -34,7 +34,7 @@ function createTip(container) {
     // Beside the item at (sx, sy) in canvas pixels, kept inside a view `width` wide.
     show(hovered, plotted, width) {
       name.textContent = hovered.item.label;
-      pos.textContent = `${mm(hovered.x)}, ${mm(hovered.y)}, ${mm(hovered.z)} mm${hovered.ghost ? ', last seen' : ''}`;
+      pos.textContent = `${mm(hovered.x)}, ${mm(hovered.y)}, ${mm(hovered.z)} mm${hovered.stale ? ', last seen' : ''}`;
       const none = pickGroup(hovered.item) === null;
       hint.textContent = none ? 'not in the open capture' : plotted ? '' : 'click to plot';
       hint.hidden = plotted && !none;
@@ -76,7 +76,7 @@ function nearest(points, toScreen, px, py, radius) {
   return best;
 }
 
-// view: scene/view.js; pickables(): [{ item, x, y, z, ghost }] drawn now.
+// view: scene/view.js; pickables(): [{ item, x, y, z, stale }] drawn now.
 export function createPicker(container, view, { store, pickables }) {
   const { canvas, camera, width, height } = view;
   const tipBox = createTip(container);

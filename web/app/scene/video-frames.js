@@ -9,16 +9,16 @@ import { anchorOf, obstacleBoxes } from './labels.js';
 // The look of a label element, read once from the page's CSS (names are text, never HTML).
 function styleOf(el) {
   const cs = getComputedStyle(el);
-  const ghost = el.classList.contains('ghost');
+  const stale = el.classList.contains('stale');
   return {
     kind: ['body', 'marker', 'axis', 'tick'].find((k) => el.classList.contains(k)) ?? 'tick',
-    text: el.textContent + (ghost && el.classList.contains('body') ? ' · not tracked' : ''),
+    text: el.textContent + (stale && el.classList.contains('body') ? ' · not tracked' : ''),
     color: cs.color,
     border: cs.borderTopColor,
     fontSize: Number.parseFloat(cs.fontSize) || 13,
     fontWeight: cs.fontWeight || '400',
     anchor: anchorOf(cs.translate),
-    ghost,
+    stale,
   };
 }
 
@@ -40,9 +40,9 @@ export function createVideoFrames(view, labels, { width, height, pose, restore }
       if (v.z > 1 || v.z < -1 || Math.abs(v.x) > 1.2 || Math.abs(v.y) > 1.2) continue;
       let look = looks.get(l);
       if (!look) looks.set(l, (look = styleOf(l.el)));
-      // The ghost state changes over time: read it each frame.
-      const ghost = l.el.classList.contains('ghost');
-      if (ghost !== look.ghost) looks.set(l, (look = styleOf(l.el)));
+      // Being stale changes over time: read it each frame.
+      const stale = l.el.classList.contains('stale');
+      if (stale !== look.stale) looks.set(l, (look = styleOf(l.el)));
       out.push({ ...look, x: ((v.x + 1) / 2) * width, y: ((1 - v.y) / 2) * height, dx: l.dx, dy: l.dy, declutter: l.declutter, background: l.background, stack: l.stack });
     }
     out.keepOff = obstacleBoxes(labels.obstacles(), camera, width, height); // the bodies ticks keep off

@@ -63,7 +63,7 @@ function drawName(g, n, s, placed, keepOff = []) {
     g.roundRect(left, top, bw, bh, bh / 2);
     g.fillStyle = 'rgba(11, 15, 20, 0.82)';
     g.fill();
-    g.setLineDash(n.ghost ? [5 * s, 4 * s] : []);
+    g.setLineDash(n.stale ? [5 * s, 4 * s] : []);
     g.lineWidth = 2 * s;
     g.strokeStyle = n.border;
     g.stroke();
