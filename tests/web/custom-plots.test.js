@@ -1,12 +1,12 @@
 // Custom plots' series references and their link text (web/app/plots/custom-series.js): codes of
 // every component on real files' models (the real wasm parser, state/model.js), references by id
-// or label, and the plot= text read back by the share link's decoder (state/url.js).
+// or label, and the plot= text read back by the share link's decoder (state/link/codec.js).
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { openCaptures, parseCapture } from '../../web/lib/index.js';
 import { baseFile, buildModel } from '../../web/app/state/model.js';
-import { decodeView, encodeView } from '../../web/app/state/url.js';
+import { formatLink as encodeView, parseLink as decodeView } from '../../web/app/state/link/codec.js';
 import { componentsOf, findComponent, findItem, parseToken, plotParam, plotParams, seriesToken } from '../../web/app/plots/custom-series.js';
 import { dataDir, root } from './helpers.js';
 

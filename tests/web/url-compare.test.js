@@ -1,7 +1,7 @@
-// The comparison's part of a share link (web/app/state/url-compare.js), through the link's own
+// The comparison's part of a share link (web/app/state/link/codec.js), through the link's own
 // encodeView/decodeView: every alignment survives, event names with ':' and ',' included.
 import { describe, expect, test } from 'vitest';
-import { decodeView, encodeView } from '../../web/app/state/url.js';
+import { formatLink as encodeView, parseLink as decodeView } from '../../web/app/state/link/codec.js';
 
 const roundTrip = (v) => decodeView(`#${encodeView(v)}`);
 

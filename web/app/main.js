@@ -8,8 +8,8 @@ import { createScene } from './scene/index.js';
 import { createDeriver } from './state/derived.js';
 import { createPlayhead } from './state/playhead.js';
 import { createStore } from './state/store.js';
-import { createUrlState } from './state/url.js';
 import { createComparison } from './state/compare.js';
+import { createShareLink } from './state/link/index.js';
 import { createCompareUi } from './ui/compare.js';
 import { createInfoCompare } from './ui/info-compare.js';
 import { createChannelList } from './ui/channels.js';
@@ -54,6 +54,10 @@ const scene = createScene($('#viewport'), {
 });
 const deriver = createDeriver({ store, notice });
 const custom = createCustomPlots({ store, notice }); // plots the user builds (Channels: New plot…)
+// The share link, made before the views on purpose: it acts on a capture after every listener
+// (state/link/), so where it is made does not matter. compareUi and presentation: made below, called later.
+const compareLink = { state: comparison, open: (src, o) => compareUi.open(src, o) };
+const urlState = createShareLink({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on, custom, compare: compareLink });
 const plots = createPlots($('#panel-plots'), { store, playhead, comparison, angleConvention: createAngleConvention({ store, deriver }), custom });
 createChannelList($('#panel-channels'), { store, deriver, custom });
 createInfo($('#panel-info'), { store, playhead });
@@ -65,7 +69,6 @@ createPickActions($('#viewport'), { store, scene, deriver }); // distance and re
 createFileInfo({ store });
 createWarnings({ store, notice, tab: $('#tab-info') });
 createTabs({ store, hint: $('#plot-hint') });
-// Last of the capture listeners: a link's view is applied after every view has built.
 const presentation = createPresentation({
   button: $('#present-button'),
   themeButton: $('#theme-button'),
@@ -74,8 +77,6 @@ const presentation = createPresentation({
   store,
   onChange: () => urlState.update(),
 });
-const compareLink = { state: comparison, open: (src, o) => compareUi.open(src, o) }; // compareUi: made below, called later
-const urlState = createUrlState({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on, custom, compare: compareLink });
 if (urlState.presentRequested) presentation.set(true); // a link cannot go fullscreen: no gesture
 const exporter = createExport({ button: $('#export-button'), menu: $('#export-menu'), store, playhead, scene, plots, toast, notice });
 installShare($('#share-button'), { urlState, toast });

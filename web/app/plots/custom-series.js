@@ -1,10 +1,11 @@
 // The series a custom plot holds, as references and as share-link text. A reference is
 // { item, component } (an item's id or label, and a component code or label: 'x', 'a0', 'r',
 // 'v', 'fz' or 'X', 'Roll') or { derived, component } (a derived series' SPEC and its column,
-// by index or label). Pure: resolving needs only the model (state/model.js).
-import { rawParams } from '../state/hash.js';
+// by index or label). Pure: resolving needs only the model (state/model.js). The link text of
+// references is the share link's (state/link/codec.js), re-exported here for the plots.
+import { QUANTITY_CODES } from '../state/link/codec.js';
 
-const QUANTITY_CODE = { position: '', angles: 'a', residual: 'r', values: 'v', force: 'f', moment: 'm', cop: 'c' };
+export { parseToken, plotParam, plotParams, seriesToken } from '../state/link/codec.js';
 const XYZ = ['X', 'Y', 'Z'];
 
 const isXyz = (g) => g.series.length === 3 && g.series.every((s, k) => s.label === XYZ[k]);
@@ -12,7 +13,7 @@ const isXyz = (g) => g.series.length === 3 && g.series.every((s, k) => s.label =
 // The code of series k of group g: x y z for an X Y Z group (prefixed by its quantity's letter,
 // none for position), the letter alone for a one-series group, else the letter and k.
 export function componentCode(g, k) {
-  const prefix = QUANTITY_CODE[g.quantity] ?? g.quantity;
+  const prefix = g.quantity === 'position' ? '' : (QUANTITY_CODES[g.quantity] ?? g.quantity);
   if (isXyz(g)) return `${prefix}${XYZ[k].toLowerCase()}`;
   if (g.series.length === 1) return prefix || 'v';
   return `${prefix}${k}`;
@@ -53,45 +54,4 @@ export function findColumn(result, component, labelOf) {
   if (Number.isInteger(n) && String(component).trim() !== '') return n >= 0 && n < result.columns.length ? n : -1;
   const low = String(component).toLowerCase();
   return result.columns.findIndex((c) => labelOf(c).toLowerCase() === low || c.toLowerCase() === low);
-}
-
-// ---- the link: plot=TOKEN,TOKEN,... (one plot= per custom plot, in order) ----
-// An item's series is ITEM_ID:CODE ("m0:x", "f2.c1:v"); a derived column is SPEC@COLUMN with the
-// SPEC URI-encoded ("speed%3Aaircraft@0").
-
-const encodeSpec = (s) => encodeURIComponent(s).replace(/[!'()*~]/g, (c) => `%${c.charCodeAt(0).toString(16).toUpperCase()}`);
-
-// A resolved reference ({ item: id, component: code } or { derived: spec, component: column
-// index }) as a link token.
-export function seriesToken(ref) {
-  if (ref.derived != null) return `${encodeSpec(ref.derived)}@${Number(ref.component) || 0}`;
-  return `${ref.item}:${ref.component}`;
-}
-
-// The plot= value of one plot's resolved references.
-export const plotParam = (refs) => refs.map(seriesToken).join(',');
-
-// A link token as a reference, or null when it is not one (the caller names it as dropped).
-export function parseToken(token) {
-  const t = String(token);
-  const at = t.lastIndexOf('@');
-  if (at > 0) {
-    const column = t.slice(at + 1);
-    if (!/^\d+$/.test(column)) return null;
-    try {
-      return { derived: decodeURIComponent(t.slice(0, at)), component: Number(column) };
-    } catch {
-      return null; // a malformed %-sequence
-    }
-  }
-  const m = /^([A-Za-z0-9.]+):([A-Za-z0-9]+)$/.exec(t);
-  return m ? { item: m[1], component: m[2] } : null;
-}
-
-// Every plot= of a hash, in order, as lists of tokens (split before any decoding: a SPEC's ','
-// is encoded); [] when there is none.
-export function plotParams(hash) {
-  return rawParams(hash, 'plot')
-    .map((v) => v.split(',').filter(Boolean))
-    .filter((tokens) => tokens.length > 0);
 }

@@ -1,4 +1,4 @@
-// Copy link: copies the address of the current view (state/url.js) and says whether it could.
+// Copy link: copies the address of the current view (state/link/) and says whether it could.
 import { copyText } from './clipboard.js';
 
 export function installShare(button, { urlState, toast }) {

@@ -1,0 +1,186 @@
+// The share link's codec (web/app/state/link/codec.js): every form a link has been written in,
+// as the viewer before state/link/ wrote it (the hashes below are that code's output) and as
+// README.md's "Copy link" paragraph shows it, read to the state it means; parse → format → parse
+// gives the same state for each; and on a real measurement (the real wasm parser, state/model.js,
+// the real store) the visible groups written now, force plates included, reopen the same.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { openCaptures } from '../../web/lib/index.js';
+import { baseFile } from '../../web/app/state/model.js';
+import { createStore } from '../../web/app/state/store.js';
+import { createPlayhead } from '../../web/app/state/playhead.js';
+import { QUANTITY_CODES, formatLink, parseGroupCode, parseLink } from '../../web/app/state/link/codec.js';
+import { currentState } from '../../web/app/state/link/current.js';
+import { applyState } from '../../web/app/state/link/restore.js';
+import { componentCode } from '../../web/app/plots/custom-series.js';
+import { dataDir } from './helpers.js';
+
+const cmp1 = 'https://lab.example/trial2.tsv';
+
+// [what, hash as written before state/link/, the state it means]
+const EARLIER = [
+  [
+    "README's example: URL, time, range, loop, speed, camera, groups",
+    '#src=https://lab.example/walk.tsv&t=3.21&range=1.2,4.5&loop=1&speed=2&cam=1200,-830.5,950,10,20.3,0&show=b0p,b0a,b1p',
+    {
+      src: ['https://lab.example/walk.tsv'], t: 3.21, range: [1.2, 4.5], loop: true, speed: 2,
+      cam: { position: [1200, -830.5, 950], target: [10, 20.3, 0] },
+      show: [{ item: 'b0', quantity: 'position' }, { item: 'b0', quantity: 'angles' }, { item: 'b1', quantity: 'position' }],
+    },
+  ],
+  [
+    'a measurement from URLs, every group hidden',
+    '#src=https://lab.example/set/walk_01.tsv&src=https://lab.example/set/walk_01_6D.tsv&t=0.5&show=',
+    { src: ['https://lab.example/set/walk_01.tsv', 'https://lab.example/set/walk_01_6D.tsv'], t: 0.5, show: [] },
+  ],
+  [
+    'a local file: name, size, hash',
+    '#file=walk%201.tsv&size=1234&hash=s256:0123456789abcdef0123456789abcdef&t=1',
+    { file: { name: 'walk 1.tsv', size: 1234, hash: 's256:0123456789abcdef0123456789abcdef', with: [] }, t: 1 },
+  ],
+  [
+    "a local measurement: the first file and the others' names (with=)",
+    '#file=walk_01.tsv&size=30512&hash=q256:00ff&with=walk_01_6D.tsv&with=walk_01_s_Walker.tsv&t=0.5',
+    { file: { name: 'walk_01.tsv', size: 30512, hash: 'q256:00ff', with: ['walk_01_6D.tsv', 'walk_01_s_Walker.tsv'] }, t: 0.5 },
+  ],
+  [
+    "derived SPECs, one with ',' '&' and spaces",
+    '#t=2.5&derived=speed%3Aaircraft,distance%3Agimbal%3Aaircraft,angles%3AL%2C%20hip%20%26%20knee%3AZYX',
+    { t: 2.5, derived: ['speed:aircraft', 'distance:gimbal:aircraft', 'angles:L, hip & knee:ZYX'] },
+  ],
+  [
+    'presentation, meshes, a reference frame',
+    '#present=1&mesh=aircraft:https://lab.example/meshes/cube-600mm.stl&mesh=gimbal:https://lab.example/g.glb&ref=Hips',
+    { present: true, mesh: ['aircraft:https://lab.example/meshes/cube-600mm.stl', 'gimbal:https://lab.example/g.glb'], ref: 'Hips' },
+  ],
+  [
+    'two custom plots (plot=m0:x as README says it)',
+    '#t=1&plot=m0:x,m1:x,m2:x,m3:x&plot=speed%3Aaircraft@0,b1:a2,f1.p0:fz',
+    { t: 1, plots: [['m0:x', 'm1:x', 'm2:x', 'm3:x'], ['speed%3Aaircraft@0', 'b1:a2', 'f1.p0:fz']] },
+  ],
+  ['a comparison aligned by an event (README: cmp=URL&align=event:Hit)', `#cmp=${cmp1}&align=event:Hit`, { cmp: [cmp1], align: { event: 'Hit' } }],
+  [
+    "a compared measurement aligned by a cycle, each file's pair, shifted (README: align=cycle:Start,Hit, cmpoff=0.39)",
+    `#cmp=${cmp1}&cmp=https://lab.example/trial2_6D.tsv&align=cycle:Start,Hit:S%3A2,H%2C1&cmpoff=0.39`,
+    { cmp: [cmp1, 'https://lab.example/trial2_6D.tsv'], align: { events: ['Start', 'Hit'], compareEvents: ['S:2', 'H,1'], offset: 0.39 } },
+  ],
+  [
+    "the compared file's own event, names with ':' and spaces",
+    `#cmp=${cmp1}&align=event:Hit%3A%20left:Hit%20B`,
+    { cmp: [cmp1], align: { event: 'Hit: left', compareEvent: 'Hit B' } },
+  ],
+  ['a given offset alone', `#cmp=${cmp1}&cmpoff=-0.39`, { cmp: [cmp1], align: { offset: -0.39 } }],
+  ['a compared local file, named', '#cmpfile=trial%202.tsv&align=event:Hit', { cmpFile: ['trial 2.tsv'], align: { event: 'Hit' } }],
+];
+
+// Force plates' groups were written with the quantity's whole name (the link's table had no
+// letter for them); the one table now writes its letter. Both read as the same groups.
+const OLD_PLATE_CODES = '#show=p0force,p0moment,p0cop,b0r,c0v,f2.b0p,s0a';
+const PLATE_GROUPS = [
+  { item: 'p0', quantity: 'force' }, { item: 'p0', quantity: 'moment' }, { item: 'p0', quantity: 'cop' },
+  { item: 'b0', quantity: 'residual' }, { item: 'c0', quantity: 'values' }, { item: 'f2.b0', quantity: 'position' }, { item: 's0', quantity: 'angles' },
+];
+
+describe('share link codec: every earlier form', () => {
+  for (const [what, hash, state] of EARLIER) {
+    it(`reads ${what}, and writes it back as it was`, () => {
+      expect(parseLink(hash)).toEqual(state);
+      expect(`#${formatLink(parseLink(hash))}`).toBe(hash); // a link written now is the same text
+      expect(parseLink(formatLink(parseLink(hash)))).toEqual(state); // parse → format → parse
+    });
+  }
+
+  it("reads force plates' groups by the quantity's name or its letter, and writes the letter", () => {
+    expect(parseLink(OLD_PLATE_CODES)).toEqual({ show: PLATE_GROUPS });
+    const now = formatLink(parseLink(OLD_PLATE_CODES));
+    expect(now).toBe('show=p0f,p0m,p0c,b0r,c0v,f2.b0p,s0a');
+    expect(parseLink(now)).toEqual({ show: PLATE_GROUPS });
+  });
+
+  it('a show= code that names no group is left out; one of an unknown quantity is kept as written', () => {
+    expect(parseGroupCode('b0')).toBeNull();
+    expect(parseGroupCode('p')).toBeNull();
+    expect(parseGroupCode('<b>p')).toBeNull();
+    expect(parseGroupCode('b0q')).toEqual({ item: 'b0', quantity: 'q' });
+    expect(parseLink('#show=b0p,,zz,m3a').show).toEqual([{ item: 'b0', quantity: 'position' }, { item: 'm3', quantity: 'angles' }]);
+  });
+
+  it('reads nothing it cannot: empty, unknown keys, values that do not parse, malformed %-sequences', () => {
+    expect(parseLink('')).toEqual({});
+    expect(parseLink('#')).toEqual({});
+    expect(parseLink(undefined)).toEqual({});
+    expect(parseLink('#trail=3&foo=1&t=2')).toEqual({ t: 2 });
+    expect(parseLink('#t=abc&range=5,1&speed=-1&cam=1,2,3&loop=0&present=0&mesh=&ref=&src=&file=')).toEqual({});
+    expect(parseLink('#derived=%E0%A4&plot=%E0%A4%A@0').derived).toBeUndefined();
+    expect(parseLink('#cmp=https://x/a.tsv&align=event:%E0%A4').align).toBe('start');
+  });
+
+  it('every key of the state survives in one link, in the order the table documents', () => {
+    const all = {
+      ...EARLIER[0][2], ...EARLIER[4][2], ...EARLIER[5][2], ...EARLIER[6][2], ...EARLIER[8][2],
+      show: PLATE_GROUPS, t: 3.21,
+    };
+    const text = formatLink(all);
+    expect(parseLink(text)).toEqual(all);
+    const keys = text.split('&').map((kv) => kv.split('=')[0]);
+    expect([...new Set(keys)]).toEqual(['src', 't', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'present', 'mesh', 'ref', 'plot', 'cmp', 'align', 'cmpoff']);
+    const local = formatLink({ ...EARLIER[3][2], t: 1 });
+    expect(local.split('&').map((kv) => kv.split('=')[0])).toEqual(['file', 'size', 'hash', 'with', 'with', 't']);
+  });
+});
+
+describe('share link on a real measurement (bodies, segments, plates, channels)', () => {
+  let set;
+  let files;
+  beforeAll(async () => {
+    const dir = join(dataDir, 'measurement');
+    const names = ['walk_01.tsv', 'walk_01_6D.tsv', 'walk_01_s_Walker.tsv', 'walk_01_a.tsv', 'walk_01_f_1.tsv'];
+    files = names.map((n) => new File([readFileSync(join(dir, n))], n));
+    set = await openCaptures(files);
+  });
+  const open = () => {
+    const store = createStore();
+    const playhead = createPlayhead();
+    const captures = set.files.filter((f) => f.capture).map((f) => f.capture);
+    const base = captures[baseFile(captures)];
+    playhead.setTimebase(base.time);
+    store.setCapture(base, { name: set.name, source: files[0], sources: files.map((f) => ({ name: f.name, source: f })) }, set);
+    return { store, playhead };
+  };
+
+  it('the one table codes every quantity of the model, and the plot codes use its letters', () => {
+    const { store } = open();
+    const quantities = new Set(store.model.groups.map((g) => g.quantity));
+    expect([...quantities].sort()).toEqual(['angles', 'cop', 'force', 'moment', 'position', 'residual', 'values']);
+    for (const g of store.model.groups) {
+      expect(QUANTITY_CODES[g.quantity], g.id).toMatch(/^[a-z]$/);
+      if (g.quantity !== 'position') expect(componentCode(g, 0).startsWith(QUANTITY_CODES[g.quantity]), g.id).toBe(true);
+    }
+  });
+
+  it('the groups shown now reopen the same through the link, plates and prefixed files included', () => {
+    const a = open();
+    const groups = a.store.model.groups;
+    const chosen = groups.filter((g, k) => k % 3 === 0 || ['force', 'cop', 'values'].includes(g.quantity)).map((g) => g.id);
+    a.store.setVisible(groups.map((g) => g.id), false);
+    a.store.setVisible(chosen, true);
+    const text = formatLink(currentState(a.store, a.playhead, { demoHref: '' }));
+    expect(text).toMatch(/^file=walk_01\.tsv&size=\d+&with=walk_01_6D\.tsv&with=walk_01_s_Walker\.tsv&with=walk_01_a\.tsv&with=walk_01_f_1\.tsv&t=0&show=/);
+    expect(text).toMatch(/[=,]f\d\.p0f(,|&|$)/); // a plate's force by its letter
+
+    const b = open();
+    applyState(parseLink(text), { store: b.store, playhead: b.playhead });
+    const shown = (s) => s.model.groups.filter((g) => s.isVisible(g.id)).map((g) => g.id);
+    expect(shown(b.store)).toEqual(chosen);
+    expect(shown(b.store).length).toBeGreaterThan(5);
+  });
+
+  it("a link written before the plates had a letter opens their groups", () => {
+    const b = open();
+    const plate = b.store.model.items.find((it) => it.type === 'plate');
+    const old = `#show=${plate.id}force,${plate.id}cop`;
+    applyState(parseLink(old), { store: b.store, playhead: b.playhead });
+    expect(b.store.model.groups.filter((g) => b.store.isVisible(g.id)).map((g) => g.id)).toEqual([`${plate.id}:force`, `${plate.id}:cop`]);
+  });
+});
