@@ -165,15 +165,22 @@ describe('share link on a real measurement (bodies, segments, plates, channels)'
     const chosen = groups.filter((g, k) => k % 3 === 0 || ['force', 'cop', 'values'].includes(g.quantity)).map((g) => g.id);
     a.store.setVisible(groups.map((g) => g.id), false);
     a.store.setVisible(chosen, true);
-    const text = formatLink(currentState(a.store, a.playhead, { demoHref: '' }));
-    expect(text).toMatch(/^file=walk_01\.tsv&size=\d+&with=walk_01_6D\.tsv&with=walk_01_s_Walker\.tsv&with=walk_01_a\.tsv&with=walk_01_f_1\.tsv&t=0&show=/);
+    a.playhead.setSpeed(2);
+    a.playhead.setRange([0.2, 0.6]);
+    a.playhead.seek(0.4);
+    a.store.setCamera({ position: [2500, -1800.5, 1200], target: [0, 100, 900] });
+    const now = currentState(a.store, a.playhead, { demoHref: '' });
+    const text = formatLink(now);
+    expect(text).toMatch(/^file=walk_01\.tsv&size=\d+&with=walk_01_6D\.tsv&with=walk_01_s_Walker\.tsv&with=walk_01_a\.tsv&with=walk_01_f_1\.tsv&t=0\.4&range=0\.2,0\.6&loop=1&speed=2&cam=2500,-1800\.5,1200,0,100,900&show=/);
     expect(text).toMatch(/[=,]f\d\.p0f(,|&|$)/); // a plate's force by its letter
 
     const b = open();
+    globalThis.requestAnimationFrame ??= (fn) => setTimeout(fn, 0); // Node has no frames; applyState seeks again in one
     applyState(parseLink(text), { store: b.store, playhead: b.playhead });
     const shown = (s) => s.model.groups.filter((g) => s.isVisible(g.id)).map((g) => g.id);
     expect(shown(b.store)).toEqual(chosen);
     expect(shown(b.store).length).toBeGreaterThan(5);
+    expect(currentState(b.store, b.playhead, { demoHref: '' })).toEqual(now); // the same view, key for key
   });
 
   it("a link written before the plates had a letter opens their groups", () => {
