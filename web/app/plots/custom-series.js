@@ -6,6 +6,7 @@
 import { QUANTITY_CODES } from '../state/link/codec.js';
 
 export { parseToken, plotParam, plotParams, seriesToken } from '../state/link/codec.js';
+
 const XYZ = ['X', 'Y', 'Z'];
 
 const isXyz = (g) => g.series.length === 3 && g.series.every((s, k) => s.label === XYZ[k]);
