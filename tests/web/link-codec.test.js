@@ -7,7 +7,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { openCaptures } from '../../web/lib/index.js';
-import { baseFile } from '../../web/app/state/model.js';
+import { measurementModel } from '../../web/app/state/model.js';
 import { createStore } from '../../web/app/state/store.js';
 import { createPlayhead } from '../../web/app/state/playhead.js';
 import { QUANTITY_CODES, formatLink, parseGroupCode, parseLink } from '../../web/app/state/link/codec.js';
@@ -142,10 +142,9 @@ describe('share link on a real measurement (bodies, segments, plates, channels)'
   const open = () => {
     const store = createStore();
     const playhead = createPlayhead();
-    const captures = set.files.filter((f) => f.capture).map((f) => f.capture);
-    const base = captures[baseFile(captures)];
-    playhead.setTimebase(base.time);
-    store.setCapture(base, { name: set.name, source: files[0], sources: files.map((f) => ({ name: f.name, source: f })) }, set);
+    const model = measurementModel(set, { name: set.name, source: files[0], sources: files.map((f) => ({ name: f.name, source: f })) });
+    playhead.setTimebase(model.capture.time);
+    store.setModel(model);
     return { store, playhead };
   };
 
