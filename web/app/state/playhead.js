@@ -171,7 +171,8 @@ export function createPlayhead() {
     },
     // The range that playback loops over and the plots show; null for the whole capture. A range
     // turns the loop on; clearing it gives the loop back as it was before (or as the user set it).
-    // keepLoop: a range that replaces a range leaves Loop as it is (a wheel's zoom or pan).
+    // keepLoop: a range that replaces a range leaves Loop as it is (a wheel's zoom or pan). A range
+    // chosen anew (a drag on a plot) holds the playhead: one outside it moves to its start.
     setRange(r, { keepLoop = false } = {}) {
       if (r && !(r[1] > r[0])) r = null;
       const full = r && r[0] <= first() && r[1] >= lastTime();
@@ -184,6 +185,7 @@ export function createPlayhead() {
         loopBeforeRange = null;
       }
       range = next;
+      if (next && !keepLoop && !(time >= next[0] && time <= next[1])) setTime(next[0]);
       emitState();
     },
     get index() {
