@@ -284,7 +284,7 @@ test('plots: a measurement: a marker and an analog channel in one plot, each at 
 });
 
 // Every event name and dashed line the plots draw: CanvasRenderingContext2D wrapped before the
-// page runs, each call kept with its canvas (numbered), in device px.
+// page runs, each call kept with its canvas (numbered), in device px; a name with its card's group.
 function recordEventDraws(names) {
   const P = CanvasRenderingContext2D.prototype;
   const { fillText, moveTo } = P;
@@ -297,7 +297,7 @@ function recordEventDraws(names) {
   window.__eventDraws = [];
   P.fillText = function (text, x, y, ...rest) {
     if (names.includes(text)) {
-      window.__eventDraws.push({ kind: 'name', canvas: canvasId(this.canvas), text, x, align: this.textAlign, font: this.font, width: this.measureText(text).width });
+      window.__eventDraws.push({ kind: 'name', canvas: canvasId(this.canvas), group: this.canvas.closest('.plot-card')?.dataset.group ?? null, text, x, align: this.textAlign, font: this.font, width: this.measureText(text).width });
     }
     return fillText.call(this, text, x, y, ...rest);
   };
@@ -352,6 +352,37 @@ test('plots: event names sit beside their dashed lines, not through them ("LH$")
   assert.deepEqual(namesCrossed(on), [], 'a name drawn through by a dashed line in presentation');
   assert.ok(namePx(on) >= namePx(off) * 1.3, `event names ${namePx(off)} px -> ${namePx(on)} px in presentation`);
   await shot(ctx, page, 'event-names-present-1920x1080');
+  assert.deepEqual(page.problems, []);
+});
+
+test("plots: a custom plot draws the measurement's events as a file's plot does, where the time base has none", async (ctx) => {
+  const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 800 }, serviceWorkers: 'block' });
+  ctx.cleanup = () => context.close();
+  await context.addInitScript(recordEventDraws, ['LHS', 'RHS']);
+  const page = await newPage(context, ctx.baseUrl);
+  // The skeleton first: it is the time base (the first camera file), and has no events; QTM wrote
+  // them (LHS 0.1 s, RHS 0.6 s) into the 3D file.
+  await choose(page, ['walk_01_s_Walker.tsv', 'walk_01.tsv'].map((f) => join(ctx.root, 'tests/data/measurement', f)));
+  assert.deepEqual(await page.evaluate(() => window.viewer.summary().files.map((f) => f.name)), ['walk_01_s_Walker.tsv', 'walk_01.tsv']);
+  const onBase = await page.evaluate(() => window.viewer.addPlot([{ item: 'Hips', component: 'x' }]));
+  const onOther = await page.evaluate(() => window.viewer.addPlot([{ item: 'HeadFront', component: 'x' }, { item: 'Hips', component: 'z' }]));
+  const s = await state(page);
+  assert.ok(!s.customPlots[0].series[0].item.startsWith('f'), `Hips is the time base's: ${s.customPlots[0].series[0].item}`);
+  assert.equal(s.customPlots[1].series[0].item, 'f1.m0', "HeadFront is the 3D file's (file 1)");
+  await page.evaluate(() => window.viewer.setVisible('HeadFront', 'position', true));
+  await frames2(page);
+  const names = (draws) => {
+    const by = {};
+    for (const d of draws.filter((x) => x.kind === 'name')) (by[d.group] ??= new Set()).add(d.text);
+    return Object.fromEntries(Object.entries(by).map(([g, set]) => [g, [...set].sort()]));
+  };
+  const drawn = names(await eventDraws(page));
+  const filePlot = 'f1.m0:position';
+  assert.deepEqual(drawn[filePlot], ['LHS', 'RHS'], `a file's plot (${filePlot}) draws the 3D file's events: ${JSON.stringify(drawn)}`);
+  assert.deepEqual(drawn[onBase], ['LHS', 'RHS'], `the custom plot of the time base's segment: ${JSON.stringify(drawn)}`);
+  assert.deepEqual(drawn[onOther], ['LHS', 'RHS'], `the custom plot of two files: ${JSON.stringify(drawn)}`);
+  await page.evaluate(() => document.querySelector('#panel-plots').scrollTo(0, 0));
+  await shot(ctx, page, 'custom-events-1280x800');
   assert.deepEqual(page.problems, []);
 });
 

@@ -70,7 +70,7 @@ const presentation = createPresentation({
   button: $('#present-button'),
   themeButton: $('#theme-button'),
   focus: $('#present-focus'),
-  plotsPanel: $('#panel-plots'),
+  plots,
   store,
   onChange: () => urlState.update(),
 });

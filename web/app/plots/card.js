@@ -5,10 +5,16 @@ import { el } from '../dom.js';
 import { reading } from '../format.js';
 import { lightInk } from '../theme.js';
 
+// A group's title as its card shows it by default: its title and unit ('' without a title).
+export const cardTitle = (group) => (group.title ? group.title + (group.unit ? ` (${group.unit})` : '') : '');
+
+// The heading of a plot of `group` whose card's title is `title`, as one line of text.
+export const cardHeading = (group, title = cardTitle(group), gap = ' · ') => [group.item.label, title].filter(Boolean).join(gap);
+
 // onToggle(k): series k was clicked; returns whether it shows now. onRemove: the remove button's
 // action, or null for none. className: another class for the card; title: the title's text
-// (default: the group's title and unit).
-export function createCard(group, onToggle, onRemove = null, { className = '', title: titleText } = {}) {
+// (default: cardTitle).
+export function createCard(group, onToggle, onRemove = null, { className = '', title: titleText = cardTitle(group) } = {}) {
   const card = el('section', className ? `plot-card ${className}` : 'plot-card');
   card.dataset.group = group.id;
   const head = el('header', 'plot-head');
@@ -16,7 +22,7 @@ export function createCard(group, onToggle, onRemove = null, { className = '', t
   swatch.style.setProperty('--c', group.item.color);
   const name = el('span', 'plot-item', group.item.label);
   name.title = group.item.label;
-  const title = el('span', 'plot-title', titleText ?? (group.title ? group.title + (group.unit ? ` (${group.unit})` : '') : ''));
+  const title = el('span', 'plot-title', titleText);
   title.hidden = !title.textContent;
   const legend = el('span', 'plot-legend');
   const values = group.series.map((s, k) => {
@@ -52,13 +58,13 @@ export function createCard(group, onToggle, onRemove = null, { className = '', t
   return {
     el: card,
     body,
+    head,
+    // The title shown beside the item's name ('' for none).
+    title: titleText,
     // The heading as one line of text (for the plots picture).
-    heading: [name.textContent, title.textContent].filter(Boolean).join('  '),
-    // Shows every series' value at frame `index`; `hover`: the values under the pointer.
-    showValues(index, hover) {
-      this.showEach(() => index, hover);
-    },
-    // Shows series k's value at its sample indexOf(k) (a custom plot's series have their own files).
+    heading: cardHeading(group, titleText, '  '),
+    // Shows series k's value at its sample indexOf(k) (series of several files have their own
+    // samples); `hover`: the values under the pointer.
     showEach(indexOf, hover) {
       card.classList.toggle('hovered', hover);
       group.series.forEach((s, k) => {

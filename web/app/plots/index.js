@@ -3,19 +3,27 @@
 // its own file's time (a measurement's files have their own rates) and all on one time axis,
 // showing the playhead's range and time. Click seeks, drag zooms (every plot and the loop follow),
 // double-click resets, Shift-drag or a touch drag scrubs; the legends show the values at the
-// playhead or the pointer.
+// playhead or the pointer. Every plot is a plots/plot.js; this module holds them, and their style
+// (type scale, heights) is set here for all at once: presentation asks through the returned API.
 import 'uplot/dist/uPlot.min.css';
 import { el } from '../dom.js';
 import { timeSpan } from '../format.js';
 import { derivedGroups } from '../state/derived.js';
+import { createHub } from '../state/hub.js';
+import { cardHeading } from './card.js';
 import { plotsImage } from './image.js';
-import { createPlot } from './plot.js';
-import { createCustomPlot } from './custom-plot.js';
+import { fitHeight, usualPlotHeight } from './options.js';
+import { createPlot, fileOf } from './plot.js';
 import { onReadout } from '../state/readout.js';
 import { ink } from '../theme.js';
 
 const RESIZE_SETTLE_MS = 60;
 const MIN_LIST_PX = 50; // narrower: the tab is hidden, plots mount when it shows
+const FOCUS_MIN_PX = 150; // the plot shown large: at least this high
+const FOCUS_MARGIN_PX = 24; // the panel's room it leaves below the large plot's header
+
+// A custom plot's title: its series' part and unit, the unit alone where the parts differ.
+const customTitle = (g) => [g.title, g.unit && `(${g.unit})`].filter(Boolean).join(' ');
 
 // Brings a card into sight and restarts its highlight.
 function highlight(card) {
@@ -35,8 +43,7 @@ function onSettledResize(element, fn) {
 }
 
 // The events of every file of `model` ([{ name, time }]), each name and time once: QTM writes a
-// measurement's events into its 3D file, and plots of its 6D, skeleton, analog and force files
-// showed none.
+// measurement's events into its 3D file, and every plot, of any file or of several, draws them all.
 function measurementEvents(model) {
   const seen = new Set();
   return (model?.files ?? [{ capture: model?.capture }]).flatMap((f) => f.capture?.events ?? []).filter((e) => {
@@ -45,8 +52,6 @@ function measurementEvents(model) {
   });
 }
 
-// About 100 lines: the plot list, page order and hover state are shared by sync() and the store
-// and playhead listeners below; each plot's own work is in plots/plot.js.
 export function createPlots(container, { store, playhead, angleConvention = null, custom = null, comparison = null }) {
   const list = el('div', 'plot-list');
   const empty = el('p', 'plot-empty', 'No channels selected. Pick bodies, markers or channels in the Channels tab.');
@@ -55,21 +60,28 @@ export function createPlots(container, { store, playhead, angleConvention = null
   const plots = new Map(); // group id -> plot (plots/plot.js)
   let order = []; // the plots in page order
   let model = null;
-  // The file a plot's values are samples of (a derived series: the time base's).
-  const fileOf = (group) => group.item?.file ?? model.base;
+  // The type's scale (1: the page's own size), the one plot shown large ({ id, height }) or null,
+  // and the height of every other plot (null: the usual one for the scale).
+  const style = { scale: 1, focus: null, height: null };
+  const styleOf = (id) => ({ scale: style.scale, height: style.focus?.id === id ? style.focus.height : (style.height ?? usualPlotHeight(style.scale)) });
+  // 'change' once after the cards came or went (a microtask later: one for a whole rebuild).
+  const hub = createHub();
+  let notifying = false;
+  const changed = () => {
+    if (notifying) return;
+    notifying = true;
+    queueMicrotask(() => {
+      notifying = false;
+      hub.emit('change');
+    });
+  };
   const hover = {
     plot: null, // the plot under the pointer, or null
     // index: a sample of the hovered plot's file when hovered, else the playhead's frame; every
-    // plot shows its own file's sample at that time.
+    // plot shows its own files' samples at that time.
     show(index, hovered) {
-      const from = hovered && hover.plot ? fileOf(hover.plot.group) : null;
-      const t = from === null ? null : model.files[from].time[index];
-      for (const p of plots.values()) {
-        if (p.showAt) { p.showAt(from === null ? model.capture.time[index] : t, hovered); continue; } // custom: per series' file
-        const file = fileOf(p.group);
-        const k = from === null ? model.indexIn(file, index) : file === from ? index : model.sampleAt(file, t);
-        p.card.showValues(k, hovered);
-      }
+      const at = hovered && hover.plot ? { file: hover.plot.file, index } : { frame: index };
+      for (const p of plots.values()) p.show(at, hovered);
     },
   };
 
@@ -79,25 +91,33 @@ export function createPlots(container, { store, playhead, angleConvention = null
     if (!plot.u && list.clientWidth >= MIN_LIST_PX) plot.mount(plotWidth());
   };
 
+  function make(g) {
+    if (g.custom) {
+      const card = { className: 'custom-plot', title: customTitle(g) };
+      return createPlot(g, { model, playhead, range, hover, events: () => events, style: () => styleOf(g.id), onRemove: () => custom.remove(g.id), card }); // plots/custom.js
+    }
+    const onRemove = g.spec ? () => store.removeDerived(g.spec) : null;
+    const group = comparison ? comparison.withCompared(g, model.files[fileOf(model, g)].time) : g; // + dashed compared series (state/compare.js)
+    return createPlot(group, { model, playhead, range, hover, events: () => events, style: () => styleOf(g.id), onRemove });
+  }
+
   function sync() {
     if (!model) return;
     const wanted = [...(custom?.groups() ?? []), ...model.groups.filter((g) => store.isVisible(g.id)), ...store.derived.flatMap(derivedGroups)];
     const ids = new Set(wanted.map((g) => g.id));
+    let removed = false;
     for (const [id, plot] of plots) {
       if (!ids.has(id)) {
         plot.destroy();
         plots.delete(id);
+        removed = true;
       }
     }
     // Keep file order: re-append cards in the model's order (moves, not re-creates).
     order = wanted.map((g) => {
       let plot = plots.get(g.id);
       if (!plot) {
-        const onRemove = g.spec ? () => store.removeDerived(g.spec) : null;
-        const capture = model.files[fileOf(g)]?.capture ?? model.capture; // x: its own file's time
-        plot = g.custom
-          ? createCustomPlot(g, { model, playhead, range, hover, onRemove: () => custom.remove(g.id) }) // plots/custom.js
-          : createPlot(comparison ? comparison.withCompared(g, capture.time) : g, { capture, playhead, range, hover, onRemove, sampleOf: (i) => model.indexIn(fileOf(g), i), events: () => events }); // + dashed compared series (state/compare.js)
+        plot = make(g);
         angleConvention?.attach(g, plot.card.el); // a body's angles: the convention select (ui/angle-convention.js)
         plots.set(g.id, plot);
       }
@@ -106,14 +126,20 @@ export function createPlots(container, { store, playhead, angleConvention = null
       return plot;
     });
     empty.hidden = wanted.length > 0;
+    if (removed || order.length) changed();
+  }
+
+  function clear() {
+    if (plots.size) changed();
+    for (const plot of plots.values()) plot.destroy();
+    plots.clear();
+    order = [];
   }
 
   let lastRange = null;
   let events = []; // every file's events: one timeline, so each plot of a measurement draws them all
   store.on('capture', (m) => {
-    for (const plot of plots.values()) plot.destroy();
-    plots.clear();
-    order = [];
+    clear();
     model = m;
     events = measurementEvents(m);
     lastRange = null;
@@ -122,8 +148,7 @@ export function createPlots(container, { store, playhead, angleConvention = null
   // A comparison opened or closed: every plot again (their series change); a new offset: new data.
   comparison?.on('change', () => {
     if (model !== store.model) return; // a new capture: its own listener rebuilds
-    for (const plot of plots.values()) plot.destroy();
-    plots.clear();
+    clear();
     sync();
   });
   comparison?.on('offset', () => plots.forEach((plot) => plot.refresh()));
@@ -144,10 +169,7 @@ export function createPlots(container, { store, playhead, angleConvention = null
   });
   onReadout(playhead, (index) => {
     if (!model || hover.plot !== null) return;
-    for (const plot of plots.values()) {
-      if (plot.showAt) plot.showAt(model.capture.time[index], false);
-      else plot.card.showValues(model.indexIn(fileOf(plot.group), index), false);
-    }
+    for (const plot of plots.values()) plot.show({ frame: index }, false);
   });
   playhead.on('state', (s) => {
     const key = s.range ? s.range.join(',') : '';
@@ -167,6 +189,38 @@ export function createPlots(container, { store, playhead, angleConvention = null
   });
 
   return {
+    // The plots in page order: [{ id, title (beside the item's name), heading (item · title) }].
+    list: () => order.map((p) => ({ id: p.group.id, title: p.card.title, heading: cardHeading(p.group, p.card.title) })),
+    // The open capture's plot groups without a plot now, in file order: [{ id, heading }].
+    unshown() {
+      const ids = new Set(order.map((p) => p.group.id));
+      return (store.model?.groups ?? []).filter((g) => !ids.has(g.id)).map((g) => ({ id: g.id, heading: cardHeading(g) }));
+    },
+    // fn() after plots came or went.
+    on: (fn) => hub.on('change', fn),
+    // scale: the type's size against the page's usual (1). focus: the id of a plot to show large
+    // (it fills the panel below its header; its card gets the class present-chosen), or null.
+    // fit: null, or a share of the usual height: every other plot sized so that the cards fit the
+    // panel whole, or else the first ones fill it, none below that share nor below the height at
+    // scale 1 (the rest scroll in). Every plot takes it at once, new plots when they are made.
+    setStyle({ scale = 1, focus = null, fit = null } = {}) {
+      style.scale = scale;
+      let target = null;
+      for (const p of order) {
+        const mine = focus !== null && p.group.id === focus;
+        p.card.el.classList.toggle('present-chosen', mine);
+        if (mine) target = p;
+      }
+      style.focus = target ? { id: focus, height: Math.max(FOCUS_MIN_PX, container.clientHeight - target.card.head.offsetHeight - FOCUS_MARGIN_PX) } : null;
+      const usual = usualPlotHeight(scale);
+      const least = Math.max(usual * (fit ?? 0), usualPlotHeight(1));
+      style.height = fit === null ? null : fitHeight(container.getBoundingClientRect().height, order.map((p) => p.chrome()), usual, least);
+      for (const p of plots.values()) p.restyle();
+    },
+    // Every plot drawn again (a theme change: their colours are read when drawn).
+    redraw() {
+      for (const p of plots.values()) p.redraw();
+    },
     get count() {
       return plots.size;
     },

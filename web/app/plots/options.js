@@ -1,6 +1,7 @@
 // uPlot options for one plot group: the time axis, a y axis in the group's unit, a series per
 // quantity, the shared cursor, and drag-to-select; behaviour comes in as plugins. Colours are read
-// from the live theme when drawn; setPlotStyle() rescales type and heights of every live plot.
+// from the live theme when drawn; restyle() sets a live plot's type scale and height. The sizes of
+// plots in a panel: usualPlotHeight, fitHeight.
 import { round } from '../format.js';
 import { PLOT, ink, plotFont } from '../theme.js';
 
@@ -14,19 +15,26 @@ const tick = (v) => String(round(v, 3));
 const gridLines = { stroke: () => PLOT.grid, width: 1 };
 const ticks = { stroke: () => PLOT.grid, width: 1, size: 4 };
 
-// The text scale (1: the page's own size), the one plot shown large ({ id, height }) or null, and
-// the height of every other plot (null: the usual one for the scale).
-const style = { scale: 1, focus: null, height: null };
-const live = new Map(); // uPlot -> its group's id, while it exists
-
-// The text scale now (1: the page's own size), for what plugins draw on the canvas.
-export const plotTextScale = () => style.scale;
-
 // The usual height of a plot at text scale `scale`: it grows with the type, up to 1.8 times.
 export const usualPlotHeight = (scale) => Math.round(PLOT_HEIGHT * Math.min(scale, 1.8));
-// A plot's height now: the focused plot's own, else the one set for all, else the usual height.
-export const plotHeight = (id) => (style.focus?.id === id ? style.focus.height : (style.height ?? usualPlotHeight(style.scale)));
-const labelSize = (group) => (group.unit ? Math.round(18 * style.scale) : 0);
+
+// With the cards' chrome (each card's height less its plot's, px) in a panel `room` px high: a
+// height for every plot at which all the cards fit whole, or else one at which the first cards fill
+// it exactly, as many as can at `least` px or more (the rest scroll in below); null where `usual`
+// fits.
+export function fitHeight(room, chrome, usual, least) {
+  let used = 0;
+  let height = null;
+  for (let k = 1; k <= chrome.length; k++) {
+    used += chrome[k - 1];
+    const share = Math.floor((room - used) / k);
+    if (share < least) break;
+    height = k === chrome.length ? Math.min(share, usual) : share;
+  }
+  return height === usual ? null : height;
+}
+
+const labelSize = (group, scale) => (group.unit ? Math.round(18 * scale) : 0);
 
 // Sets an axis font ([font, device px, css px] once uPlot has it) to `css` pixels.
 function resizeFont(f, css) {
@@ -36,43 +44,23 @@ function resizeFont(f, css) {
   f[0] = f[0].replace(/[0-9.]+px/, `${f[1]}px`);
 }
 
-function restyle(u) {
-  const id = live.get(u);
+// A live uPlot made by plotOptions takes type scale `scale` and height `height` (px).
+export function restyle(u, { scale, height }) {
   for (const axis of u.axes) {
-    resizeFont(axis.font, TICK_PX * style.scale);
-    resizeFont(axis.labelFont, TICK_PX * style.scale);
-    if (axis.label) axis.labelSize = Math.round(18 * style.scale);
+    resizeFont(axis.font, TICK_PX * scale);
+    resizeFont(axis.labelFont, TICK_PX * scale);
+    if (axis.label) axis.labelSize = Math.round(18 * scale);
   }
-  u.setSize({ width: u.width, height: plotHeight(id) });
+  u.setSize({ width: u.width, height });
 }
 
-// scale: the type's size against the page's usual (1); focus: { id, height } of a plot to show
-// large, or null; height: every other plot's height in px, or null for the usual. Every live plot
-// takes it at once, new plots when they are made.
-export function setPlotStyle({ scale = 1, focus = null, height = null } = {}) {
-  style.scale = scale;
-  style.focus = focus;
-  style.height = height;
-  for (const u of live.keys()) restyle(u);
-}
-
-// Redraws every live plot (after a theme change: its colours are read when drawn).
-export function redrawPlots() {
-  for (const u of live.keys()) u.redraw(false, false);
-}
-
-const stylePlugin = (id) => ({
-  hooks: {
-    init: (u) => void live.set(u, id),
-    destroy: (u) => void live.delete(u),
-  },
-});
-
-// range(): the shown time range [t0, t1] in s.
-export function plotOptions({ group, width, range, plugins }) {
+// range(): the shown time range [t0, t1] in s; textScale(): the type's size against the page's
+// usual (1) now (the axes' sizes follow it; restyle sets their fonts); height: the plot's in px.
+export function plotOptions({ group, width, range, plugins, textScale = () => 1, height = usualPlotHeight(textScale()) }) {
+  const scale = textScale();
   return {
     width,
-    height: plotHeight(group.id),
+    height,
     legend: { show: false },
     pxAlign: 0,
     cursor: {
@@ -96,8 +84,8 @@ export function plotOptions({ group, width, range, plugins }) {
     axes: [
       {
         stroke: () => PLOT.axis,
-        font: plotFont(TICK_PX * style.scale),
-        size: () => Math.round(30 * style.scale),
+        font: plotFont(TICK_PX * scale),
+        size: () => Math.round(30 * textScale()),
         gap: 4,
         grid: gridLines,
         ticks,
@@ -105,12 +93,12 @@ export function plotOptions({ group, width, range, plugins }) {
       },
       {
         stroke: () => PLOT.axis,
-        font: plotFont(TICK_PX * style.scale),
-        labelFont: plotFont(TICK_PX * style.scale, 600),
+        font: plotFont(TICK_PX * scale),
+        labelFont: plotFont(TICK_PX * scale, 600),
         label: group.unit || undefined,
-        labelSize: labelSize(group),
+        labelSize: labelSize(group, scale),
         labelGap: 0,
-        size: () => Math.round(Y_AXIS_PX * Math.max(1, style.scale * 0.9)),
+        size: () => Math.round(Y_AXIS_PX * Math.max(1, textScale() * 0.9)),
         // At least a quarter of the plot's height between ticks (uPlot's 30 px else): a short plot
         // of -4..4 deg got a tick every 5, its one label "0".
         space: (u, i, min, max, dim) => Math.max(16, Math.min(30, dim / 4)),
@@ -132,6 +120,6 @@ export function plotOptions({ group, width, range, plugins }) {
         ...(s.dash ? { dash: s.dash, width: 1.3 } : {}), // a compared trial's series (state/compare.js)
       })),
     ],
-    plugins: [...plugins, stylePlugin(group.id)],
+    plugins,
   };
 }

@@ -1,21 +1,20 @@
-// uPlot plugins: the capture's events as dashed lines, the playhead line, drag-to-select a time
+// uPlot plugins: events as dashed lines, the playhead line, drag-to-select a time
 // range, and the values under the pointer. Each is { hooks } plus what its plot calls on it.
 import { PLOT, PLOTS_IMAGE, plotFont } from '../theme.js';
-import { plotTextScale } from './options.js';
 
 const EVENT_FONT_PX = 12; // an event's name at the page's usual size
 
-// events(): [{ name, time }] of the open capture. Each name sits just right of its line (left of
-// it near the plot's right edge) on the page's background, so neither its own line nor another
-// event's line or a series runs through it; its size follows the text scale (setPlotStyle).
-export function eventsPlugin(events) {
+// events(): [{ name, time }] to draw; textScale(): the type's size against the page's usual now.
+// Each name sits just right of its line (left of it near the plot's right edge) on the page's
+// background, so neither its own line nor another event's line or a series runs through it.
+export function eventsPlugin(events, textScale) {
   function draw(u) {
     const list = events();
     if (!list.length) return;
     const { ctx } = u;
     const { top, height, left, width } = u.bbox;
     const px = devicePixelRatio;
-    const size = EVENT_FONT_PX * plotTextScale() * px;
+    const size = EVENT_FONT_PX * textScale() * px;
     const pad = Math.round(size / 4);
     const shown = list.map((ev) => [ev, Math.round(u.valToPos(ev.time, 'x', true))]).filter(([, x]) => x >= left && x <= left + width);
     ctx.save();
