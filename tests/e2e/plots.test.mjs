@@ -283,6 +283,32 @@ test('plots: a measurement: a marker and an analog channel in one plot, each at 
   assert.deepEqual(page.problems, []);
 });
 
+test("plots: pointing at a file's plot of another rate than the time base's shows that file's sample time and value", async (ctx) => {
+  const { page } = await open(ctx);
+  await choose(page, MEASUREMENT.map((f) => join(ctx.root, f)));
+  assert.ok(await page.evaluate(() => window.viewer.setVisible('FP1 Fz', 'values', true)), 'no FP1 Fz plot');
+  const group = 'f1.c0:values'; // the analog file (500 Hz); the 3D file (50 Hz) is the time base
+  await page.evaluate((g) => document.querySelector(`.plot-card[data-group="${g}"]`).scrollIntoView(), group);
+  await page.waitForSelector(`.plot-card[data-group="${group}"] canvas`);
+  await frames2(page);
+  const analog = table(ctx, MEASUREMENT[1]);
+  const box = await page.locator(`.plot-card[data-group="${group}"] .u-over`).boundingBox();
+  let between = null;
+  for (let f = 0.4; f < 0.6 && !between; f += 0.0037) {
+    await page.mouse.move(box.x + box.width * f, box.y + box.height / 2);
+    await frames2(page);
+    const label = await page.evaluate((g) => document.querySelector(`.plot-card[data-group="${g}"] .plot-hover-time`).textContent, group);
+    const t = Number(label.replace(' s', ''));
+    if (Math.abs(t * 50 - Math.round(t * 50)) < 1e-6) continue; // on a camera frame
+    const j = analog.time.findIndex((x) => Math.abs(x - t) < 5e-4);
+    between = { t, j, value: await page.textContent(`.plot-card[data-group="${group}"] .legend-value`) };
+  }
+  assert.ok(between, "the pointer on the analog plot never showed an analog sample's time between camera frames");
+  assert.ok(between.j >= 0, `the hovered ${between.t} s is no analog sample's time`);
+  assert.equal(between.value, readingOf(analog.col('FP1 Fz')[between.j]), `FP1 Fz at the hovered ${between.t} s`);
+  assert.deepEqual(page.problems, []);
+});
+
 // Every event name and dashed line the plots draw: CanvasRenderingContext2D wrapped before the
 // page runs, each call kept with its canvas (numbered), in device px; a name with its card's group.
 function recordEventDraws(names) {
