@@ -14,7 +14,7 @@
 //   BAD_SPEC   deriveSeries: the SPEC names no item, sequence or option of the capture
 //   INTERNAL   the parser stopped unexpectedly (a bug: please report it)
 export class CaptureError extends Error {
-  constructor(code, message, { line = 0, column = 0, offset = 0, status = 0, cause } = {}) {
+  constructor(code, message, { line = 0, column = 0, offset = 0, status = 0, reason, fields, cause } = {}) {
     super(message, cause === undefined ? undefined : { cause });
     this.name = code === 'CANCELLED' ? 'AbortError' : 'CaptureError';
     this.code = code;
@@ -22,12 +22,14 @@ export class CaptureError extends Error {
     this.column = column;
     this.offset = offset;
     if (status) this.status = status;
+    if (reason) this.reason = reason; // BAD_SPEC: the C++'s code (UNKNOWN_ITEM, BAD_CUTOFF, ...)
+    if (fields) this.fields = fields; // BAD_SPEC: what it names ({ name: 'nose' }, { value: 'fast' })
   }
 
   // What crosses postMessage (an Error subclass would arrive as a plain Error).
   toJSON() {
-    const { code, message, line, column, offset, status } = this;
-    return { code, message, line, column, offset, status };
+    const { code, message, line, column, offset, status, reason, fields } = this;
+    return { code, message, line, column, offset, status, reason, fields };
   }
 
   static fromJSON(data) {
@@ -55,17 +57,4 @@ export function fatalError(thrown) {
   return new CaptureError('INTERNAL', `The parser stopped unexpectedly (${text}).`, {
     cause: thrown,
   });
-}
-
-const UNITS = ['bytes', 'kB', 'MB', 'GB', 'TB'];
-
-// 1500000000 -> "1.5 GB" (decimal units, as file managers and browsers show sizes).
-export function formatBytes(n) {
-  let i = 0;
-  let v = n;
-  while (v >= 1000 && i < UNITS.length - 1) {
-    v /= 1000;
-    i += 1;
-  }
-  return i === 0 ? `${n} bytes` : `${Number(v.toPrecision(3))} ${UNITS[i]}`;
 }
