@@ -16,12 +16,7 @@ namespace {
 
 const double kNaN = std::nan("");
 
-Capture demo() {
-  ParseResult r = test::parse_string(
-      test::read_file(std::string(SIXDOF_DATA_DIR) + "/../../public/demo/gimbal-aircraft_6D.tsv"));
-  EXPECT_FALSE(r.error);
-  return std::move(r.capture);
-}
+Capture demo() { return test::demo_capture(); }
 
 double num(const nlohmann::json& v) { return v.is_null() ? kNaN : v.get<double>(); }
 

@@ -14,11 +14,7 @@
 namespace sixdof::analysis {
 namespace {
 
-Capture demo() {
-  ParseResult r = test::parse_string(test::read_file(std::string(SIXDOF_DATA_DIR) + "/../../public/demo/gimbal-aircraft_6D.tsv"));
-  EXPECT_FALSE(r.error);
-  return std::move(r.capture);
-}
+Capture demo() { return test::demo_capture(); }
 
 std::string field(const std::vector<std::pair<std::string, std::string>>& fields, const std::string& name) {
   for (const auto& [k, v] : fields) {

@@ -20,11 +20,7 @@ Capture load(const std::string& rel) {
   return std::move(r.capture);
 }
 
-Capture demo() {
-  ParseResult r = test::parse_string(test::read_file(std::string(SIXDOF_DATA_DIR) + "/../../public/demo/gimbal-aircraft_6D.tsv"));
-  EXPECT_FALSE(r.error);
-  return std::move(r.capture);
-}
+Capture demo() { return test::demo_capture(); }
 
 std::vector<std::string> names(const Derived& d) {
   std::vector<std::string> n;

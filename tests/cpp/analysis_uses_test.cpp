@@ -12,11 +12,7 @@
 namespace sixdof::analysis {
 namespace {
 
-Capture demo() {
-  ParseResult r = test::parse_string(test::read_file(std::string(SIXDOF_DATA_DIR) + "/../../public/demo/gimbal-aircraft_6D.tsv"));
-  EXPECT_FALSE(r.error);
-  return std::move(r.capture);
-}
+Capture demo() { return test::demo_capture(); }
 
 // The capture's names and metadata, and only the arrays `u` names.
 Capture only(const Capture& c, const SpecUses& u) {

@@ -33,6 +33,13 @@ inline ParseResult parse_string(const std::string& text) { return parse(text.dat
 
 inline ParseResult parse_file(const std::string& rel) { return parse_string(read_file(data_path(rel))); }
 
+// The demo capture (public/demo/gimbal-aircraft_6D.tsv, made by scripts/make-demo.mjs), parsed.
+inline Capture demo_capture() {
+  ParseResult r = parse_string(read_file(std::string(SIXDOF_DATA_DIR) + "/../../public/demo/gimbal-aircraft_6D.tsv"));
+  EXPECT_FALSE(r.error) << r.error.message;
+  return std::move(r.capture);
+}
+
 // Parses in chunks of the given sizes, cycling through them.
 inline ParseResult parse_chunked(const std::string& text, const std::vector<size_t>& sizes,
                                  ReaderOptions options = {}) {
