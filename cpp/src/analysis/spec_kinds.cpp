@@ -17,7 +17,7 @@ const OptionDef kFrame{"frame", OptionType::kFrame, "Frame", "global", {{"global
 const OptionDef kMethod{"method", OptionType::kMethod, "Fill", "linear", {{"linear", "linear"}, {"cubic", "cubic"}}, nullptr};
 const OptionDef kMaxGap{"max_gap", OptionType::kSeconds, "Longest gap (s)", "0.5", {}, nullptr};
 const OptionDef kWrap{"wrap", OptionType::kWrap, "Angles", "\u00b1180\u00b0",
-                      {{"wrapped", "\u00b1180\u00b0"}, {"unwrap", "unwrapped (no jumps of 360\u00b0)"}}, "wrapped"};
+                      {{"wrapped", "\u00b1180\u00b0"}, {"unwrap", "unwrapped"}}, "wrapped"};
 
 const RoleDef kBody{"body", "Body", Accepts::kBody};
 const RoleDef kOf{"item", "Of", Accepts::kPoint};
