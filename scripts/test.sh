@@ -2,29 +2,108 @@
 # Every test: the C++ suite (natively, then under AddressSanitizer and UBSan), a bounded
 # libFuzzer run, the JS API against the real wasm (Vitest), and the viewer in headless Chromium.
 # scripts/bootstrap.sh has run first (npm test does that).
+#
+#   bash scripts/test.sh           everything (npm test)
+#   bash scripts/test.sh --quick   the native C++ tests and Vitest only (npm run test:quick)
+#
+# The fuzzer runs on one core for a fixed time, so it runs beside Vitest (which leaves a core
+# mostly idle while it waits on workers, servers and the browser); its output is printed when it
+# ends and its failure fails the run. Every step's wall and CPU seconds are printed at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib.sh
 export NODE_PATH=/usr/share/nodejs
 
+quick=0
+[[ ${1:-} == --quick ]] && quick=1
+
 step() { printf '\n=== %s\n' "$*"; }
 
+# timed NAME CMD...: runs CMD, adds "NAME  wall s  cpu s" to the summary; CPU is the user+system
+# time of CMD and the children it waited for (the summary's CPU column is what a busy machine
+# changes least).
+summary=()
+times_file=$(mktemp)
+timed() {
+  local name=$1 t0 c0 status=0
+  shift
+  t0=$(date +%s.%N)
+  cpu_now
+  c0=$cpu
+  "$@" || status=$?
+  add_time "$name" "$t0" "$c0"
+  return "$status"
+}
+# add_time NAME START CPU_AT_START [NOTE]: the summary line of a step that started then.
+add_time() {
+  cpu_now
+  summary+=("$(awk -v n="$1" -v t0="$2" -v t1="$(date +%s.%N)" -v c0="$3" -v c1="$cpu" -v note="${4:-}" \
+    'BEGIN { printf "  %-36s %7.1f s wall %7.1f s cpu %s", n, t1 - t0, c1 - c0, note }')")
+}
+# cpu: the user+system seconds of this shell's children so far (bash's `times`, second line).
+# `times` runs in this shell: in a $(...) subshell it would count that subshell's children only.
+cpu_now() {
+  times >"$times_file"
+  cpu=$(awk 'NR == 2 { for (i = 1; i <= 2; i++) { split($i, p, /[ms]/); s += p[1] * 60 + p[2] } print s }' "$times_file")
+}
+started=$(date +%s.%N)
+load_before=$(uptime | sed 's/.*load/load/')
+finish() {
+  local status=$?
+  printf '\n=== Times (before: %s; after: %s)\n' "$load_before" "$(uptime | sed 's/.*load/load/')"
+  printf '%s\n' "${summary[@]}"
+  awk -v t0="$started" -v t1="$(date +%s.%N)" 'BEGIN { printf "  %-36s %7.1f s wall\n", "all (after the bootstrap)", t1 - t0 }'
+  rm -f "$times_file"
+  return "$status"
+}
+trap finish EXIT
+
 step "C++ tests (GoogleTest)"
-ctest --test-dir build/native --output-on-failure --parallel 2
+timed "C++ tests" ctest --test-dir build/native --output-on-failure --parallel 2
 
-step "C++ tests under AddressSanitizer + UBSan"
-if [[ ! -f build/asan/CMakeCache.txt ]]; then
-  cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSIXDOF_SANITIZE=ON >/dev/null
+if ((quick)); then
+  step "JS API against the real wasm (Vitest)"
+  timed "Vitest" npx vitest run
+  exit 0
 fi
-quiet_build build/asan --parallel 2 --target sixdof_tests sixdof
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build/asan --output-on-failure --parallel 2
 
-step "Fuzzing the reader (${SIXDOF_FUZZ_SECONDS:-60} s)"
-bash scripts/fuzz.sh "${SIXDOF_FUZZ_SECONDS:-60}"
+asan_build() {
+  if [[ ! -f build/asan/CMakeCache.txt ]]; then
+    cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSIXDOF_SANITIZE=ON >/dev/null
+  fi
+  quiet_build build/asan --parallel 2 --target sixdof_tests sixdof
+}
+step "C++ tests under AddressSanitizer + UBSan"
+timed "ASan+UBSan build" asan_build
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  timed "ASan+UBSan tests" ctest --test-dir build/asan --output-on-failure --parallel 2
+
+step "Fuzzing the reader (${SIXDOF_FUZZ_SECONDS:-60} s, beside Vitest; its output follows Vitest's)"
+fuzz_log=$(mktemp)
+fuzz_started=$(date +%s.%N)
+bash scripts/fuzz.sh "${SIXDOF_FUZZ_SECONDS:-60}" >"$fuzz_log" 2>&1 &
+fuzz_pid=$!
+# The fuzzer's status, once (the EXIT trap must not leave it running when Vitest fails).
+trap 'kill "$fuzz_pid" 2>/dev/null || true; finish' EXIT
 
 step "JS API against the real wasm (Vitest)"
-npx vitest run
+vitest_status=0
+timed "Vitest" npx vitest run || vitest_status=$?
+
+fuzz_status=0
+cpu_now
+fuzz_cpu=$cpu
+wait "$fuzz_pid" || fuzz_status=$?
+trap finish EXIT
+add_time "fuzz build + run" "$fuzz_started" "$fuzz_cpu" "(from Vitest's start)"
+step "Fuzzing: the fuzzer's output"
+cat "$fuzz_log"
+rm -f "$fuzz_log"
+if ((vitest_status || fuzz_status)); then
+  ((vitest_status)) && echo "Vitest failed (exit $vitest_status)"
+  ((fuzz_status)) && echo "fuzzing failed (exit $fuzz_status)"
+  exit 1
+fi
 
 step "The viewer in headless Chromium"
-node tests/e2e/run.mjs
+timed "browser (e2e: site build + tests)" node tests/e2e/run.mjs

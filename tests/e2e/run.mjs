@@ -1,13 +1,24 @@
 #!/usr/bin/env node
 // The real-browser tests: builds the viewer (vite build into a temporary folder), serves it with
 // vite preview on a free port, drives Debian's Chromium through playwright-core, and stops it
-// all again. Exits non-zero when a test fails; the last line is "N passed, N failed".
+// all again. One browser and one built site serve every test; each test gets its own browser
+// context (its own storage, service workers and cookies) and its own ctx, so tests are
+// independent of each other and of their order, and two run at once by default. Exits non-zero
+// when a test fails; the last line is "N passed, N failed".
 //
 //   node tests/e2e/run.mjs            build + preview (what CI runs)
 //   node tests/e2e/run.mjs --dev      the vite dev server instead (faster while editing)
 //   node tests/e2e/run.mjs -g plots   only tests whose name contains "plots"
+//   node tests/e2e/run.mjs -j 1       one test at a time (default 2, or SIXDOF_E2E_JOBS)
+//   node tests/e2e/run.mjs --dist DIR serve DIR, a site already built by vite build, as is
+//
+// A test is { name, fn(ctx), timeout?, alone? }: fn gets ctx = { browser, baseUrl, root,
+// artifacts, distDir, cleanup }, sets ctx.cleanup to close what it opened, and throws to fail;
+// alone: true runs it with no other test at the same time. What a test prints is shown under
+// its result line.
 //
 // No mocks: the page runs the real web/lib API and the real wasm parser.
+import { AsyncLocalStorage } from 'node:async_hooks';
 import { mkdirSync, mkdtempSync, rmSync, existsSync } from 'node:fs';
 import { createServer as netServer } from 'node:net';
 import { tmpdir } from 'node:os';
@@ -38,7 +49,10 @@ const configFile = join(root, 'vite.config.js');
 const artifacts = join(root, 'tests/artifacts');
 const args = process.argv.slice(2);
 const dev = args.includes('--dev');
-const grep = args.includes('-g') ? args[args.indexOf('-g') + 1] : null;
+const option = (flag) => (args.includes(flag) ? args[args.indexOf(flag) + 1] : null);
+const grep = option('-g');
+const prebuilt = option('--dist');
+const jobs = Math.max(1, Number(option('-j') ?? process.env.SIXDOF_E2E_JOBS ?? 2) || 1);
 const TEST_TIMEOUT_MS = 90_000;
 
 function freePort() {
@@ -70,10 +84,12 @@ async function startServer() {
     await server.listen();
     return { url: `http://127.0.0.1:${port}/`, close: () => server.close() };
   }
-  const outDir = mkdtempSync(join(tmpdir(), 'sixdof-e2e-'));
-  const t0 = Date.now();
-  await build({ configFile, logLevel: 'warn', build: { outDir, emptyOutDir: true } });
-  console.log(`built in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+  const outDir = prebuilt ? resolve(prebuilt) : mkdtempSync(join(tmpdir(), 'sixdof-e2e-'));
+  if (!prebuilt) {
+    const t0 = Date.now();
+    await build({ configFile, logLevel: 'warn', build: { outDir, emptyOutDir: true } });
+    console.log(`built in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+  }
   const server = await preview({
     configFile,
     logLevel: 'warn',
@@ -85,9 +101,38 @@ async function startServer() {
     outDir,
     close: async () => {
       await new Promise((ok) => server.httpServer.close(ok));
-      rmSync(outDir, { recursive: true, force: true });
+      if (!prebuilt) rmSync(outDir, { recursive: true, force: true });
     },
   };
+}
+
+// console.log inside a test goes to that test's own lines (tests run side by side).
+const testLog = new AsyncLocalStorage();
+const print = console.log.bind(console);
+console.log = (...a) => {
+  const lines = testLog.getStore();
+  if (lines) lines.push(a.join(' '));
+  else print(...a);
+};
+
+// Runs one test with its own ctx; resolves to { ok, seconds, lines }.
+async function runOne(t, shared) {
+  const ctx = { ...shared, cleanup: null };
+  const lines = [];
+  const t0 = Date.now();
+  let error = null;
+  await testLog.run(lines, async () => {
+    try {
+      // A test may ask for more than the default; with `jobs` tests sharing the machine each has
+      // that many times its budget (a guard against a hang, not a speed check).
+      await withTimeout(t.fn(ctx), (t.timeout ?? TEST_TIMEOUT_MS) * (t.alone ? 1 : jobs), t.name);
+    } catch (err) {
+      error = err;
+    } finally {
+      await Promise.resolve(ctx.cleanup?.()).catch((err) => lines.push(`      cleanup failed: ${err?.message ?? err}`));
+    }
+  });
+  return { ok: !error, error, seconds: (Date.now() - t0) / 1000, lines };
 }
 
 async function main() {
@@ -97,33 +142,54 @@ async function main() {
     process.exit(1);
   }
   mkdirSync(artifacts, { recursive: true });
+  const started = Date.now();
   const server = await startServer();
   const browser = await launchChromium({ args: SOFTWARE_WEBGL_ARGS });
   // distDir: the built site (null with --dev), for tests that serve it themselves.
-  const ctx = { browser, baseUrl: server.url, root, artifacts, distDir: server.outDir ?? null };
+  const shared = { browser, baseUrl: server.url, root, artifacts, distDir: server.outDir ?? null };
+  const queue = tests.filter((t) => !grep || t.name.includes(grep));
+  const times = [];
   let passed = 0;
   let failed = 0;
-  try {
-    for (const t of tests) {
-      if (grep && !t.name.includes(grep)) continue;
-      const t0 = Date.now();
+  let running = 0;
+  let aloneRunning = false;
+  const report = (t, r) => {
+    times.push([r.seconds, t.name]);
+    if (r.ok) {
+      passed++;
+      print(`  ✓ ${t.name} (${r.seconds.toFixed(1)} s)`);
+    } else {
+      failed++;
+      print(`  ✗ ${t.name} (${r.seconds.toFixed(1)} s)\n      ${String(r.error?.stack ?? r.error).split('\n').slice(0, 6).join('\n      ')}`);
+    }
+    for (const l of r.lines) print(l);
+  };
+  // `jobs` workers take the next test in order; a test marked alone waits until the others are
+  // done and holds the rest back until it is.
+  const worker = async () => {
+    for (;;) {
+      while (aloneRunning || (queue[0]?.alone && running > 0)) await new Promise((ok) => setTimeout(ok, 50));
+      const t = queue.shift();
+      if (!t) return;
+      running++;
+      if (t.alone) aloneRunning = true;
       try {
-        await withTimeout(t.fn(ctx), t.timeout ?? TEST_TIMEOUT_MS, t.name); // a test may ask for more
-        passed++;
-        console.log(`  ✓ ${t.name} (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
-      } catch (err) {
-        failed++;
-        console.log(`  ✗ ${t.name}\n      ${String(err?.stack ?? err).split('\n').slice(0, 6).join('\n      ')}`);
+        report(t, await runOne(t, shared));
       } finally {
-        await ctx.cleanup?.();
-        ctx.cleanup = null;
+        running--;
+        if (t.alone) aloneRunning = false;
       }
     }
+  };
+  try {
+    await Promise.all(Array.from({ length: jobs }, worker));
   } finally {
     await browser.close().catch(() => {});
     await server.close().catch(() => {});
   }
-  console.log(`${passed} passed, ${failed} failed`);
+  const slowest = times.sort((a, b) => b[0] - a[0]).slice(0, 10);
+  if (slowest.length > 1) print(`\nslowest (of ${times.length}, ${jobs} at a time, ${((Date.now() - started) / 1000).toFixed(1)} s in all):\n${slowest.map(([s, n]) => `  ${s.toFixed(1).padStart(6)} s  ${n}`).join('\n')}`);
+  print(`${passed} passed, ${failed} failed`);
   process.exit(failed ? 1 : 0);
 }
 
