@@ -6,9 +6,10 @@
 #   bash scripts/test.sh           everything (npm test)
 #   bash scripts/test.sh --quick   the native C++ tests and Vitest only (npm run test:quick)
 #
-# The fuzzer runs on one core for a fixed time, so it runs beside Vitest (which leaves a core
-# mostly idle while it waits on workers, servers and the browser); its output is printed when it
-# ends and its failure fails the run. Every step's wall and CPU seconds are printed at the end.
+# The fuzzer runs on one core for a fixed time, so it runs beside Vitest and the browser tests
+# (which leave a core idle much of the time while they wait on workers, servers and the
+# browser); its output is printed at the end and its failure fails the run. Every step's wall and
+# CPU seconds are printed at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib.sh
@@ -67,10 +68,11 @@ if ((quick)); then
   exit 0
 fi
 
+# -O1 -g1: what AddressSanitizer recommends (reports keep their file:line stacks); the checks
+# are the same as at -O2 -g, and the build takes well under half the CPU time.
 asan_build() {
-  if [[ ! -f build/asan/CMakeCache.txt ]]; then
-    cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSIXDOF_SANITIZE=ON >/dev/null
-  fi
+  cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+    -DSIXDOF_SANITIZE=ON >/dev/null
   quiet_build build/asan --parallel 2 --target sixdof_tests sixdof
 }
 step "C++ tests under AddressSanitizer + UBSan"
@@ -78,32 +80,32 @@ timed "ASan+UBSan build" asan_build
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   timed "ASan+UBSan tests" ctest --test-dir build/asan --output-on-failure --parallel 2
 
-step "Fuzzing the reader (${SIXDOF_FUZZ_SECONDS:-60} s, beside Vitest; its output follows Vitest's)"
+step "Fuzzing the reader (${SIXDOF_FUZZ_SECONDS:-60} s, beside Vitest and the browser tests; its output comes last)"
 fuzz_log=$(mktemp)
 fuzz_started=$(date +%s.%N)
 bash scripts/fuzz.sh "${SIXDOF_FUZZ_SECONDS:-60}" >"$fuzz_log" 2>&1 &
 fuzz_pid=$!
-# The fuzzer's status, once (the EXIT trap must not leave it running when Vitest fails).
+# The fuzzer is stopped if this script ends before it (a failure, Ctrl-C).
 trap 'kill "$fuzz_pid" 2>/dev/null || true; finish' EXIT
 
 step "JS API against the real wasm (Vitest)"
 vitest_status=0
 timed "Vitest" npx vitest run || vitest_status=$?
 
+step "The viewer in headless Chromium"
+e2e_status=0
+timed "browser (e2e: site build + tests)" node tests/e2e/run.mjs || e2e_status=$?
+
 fuzz_status=0
 cpu_now
 fuzz_cpu=$cpu
 wait "$fuzz_pid" || fuzz_status=$?
 trap finish EXIT
-add_time "fuzz build + run" "$fuzz_started" "$fuzz_cpu" "(from Vitest's start)"
+add_time "fuzz build + run" "$fuzz_started" "$fuzz_cpu" "(beside the two above; wall from their start)"
 step "Fuzzing: the fuzzer's output"
 cat "$fuzz_log"
 rm -f "$fuzz_log"
-if ((vitest_status || fuzz_status)); then
-  ((vitest_status)) && echo "Vitest failed (exit $vitest_status)"
-  ((fuzz_status)) && echo "fuzzing failed (exit $fuzz_status)"
-  exit 1
-fi
-
-step "The viewer in headless Chromium"
-timed "browser (e2e: site build + tests)" node tests/e2e/run.mjs
+((vitest_status)) && echo "Vitest failed (exit $vitest_status)"
+((e2e_status)) && echo "the browser tests failed (exit $e2e_status)"
+((fuzz_status)) && echo "fuzzing failed (exit $fuzz_status)"
+exit $((vitest_status || e2e_status || fuzz_status))
