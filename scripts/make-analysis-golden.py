@@ -13,6 +13,11 @@ and their gaps filled as analysis::fill_point/fill_rotations promise: cubic = Cu
 default not-a-knot end conditions, which on four points give the one cubic through them) on two
 samples each side, linear (np.interp) where a side has only one, SLERP = scipy's Slerp between
 the edge rotations; gaps of more than 10 frames are left.
+angvel.json: a body turning with noise, tracked in stretches, on a time base at 100 Hz; its
+angular velocity as analysis::angular_velocity defines it (Rotation: (R_k+1 R_k-1^T).as_rotvec()
+/ (t_k+1 - t_k-1) global, (R_k-1^T R_k+1) local, in deg/s) and that low-passed per stretch of
+defined frames by sosfiltfilt as the 'angvel:BODY:HZ' SPEC does (a stretch of at most 9 frames
+left as it is).
 """
 import json
 import os
@@ -187,10 +192,50 @@ def fill_cases():
             "slerp": slerp}
 
 
+def angvel_cases():
+    rng = np.random.default_rng(31)
+    fs, fc, n = 100.0, 6.0, 300
+    t = np.arange(n) / fs
+    yaw = 200 * np.sin(2 * np.pi * 0.4 * t) + rng.normal(0, 0.8, n)  # through +-180: the sign flip
+    pitch = 25 * np.sin(2 * np.pi * 1.1 * t) + rng.normal(0, 0.8, n)
+    roll = 10 * t + rng.normal(0, 0.8, n)
+    rot = Rotation.from_euler("ZYX", np.stack([yaw, pitch, roll], axis=1), degrees=True)
+    tracked = np.ones(n, bool)
+    tracked[120:126] = False  # stretches of 120 and 154 frames,
+    tracked[280:283] = False  # then two of 7, too short to filter (5 defined frames each)
+    tracked[290:293] = False
+    sos = butter(2, fc, fs=fs, output="sos")
+    out = {"scipy": scipy.__version__, "fs": fs, "fc": fc, "time": t.tolist(), "tracked": tracked.astype(int).tolist(),
+           "matrices": [m.flatten(order="F").tolist() for m in rot.as_matrix()]}
+    for frame in ("global", "local"):
+        w = np.full((n, 3), np.nan)
+        for k in range(1, n - 1):
+            if tracked[k - 1] and tracked[k] and tracked[k + 1]:
+                d = rot[k + 1] * rot[k - 1].inv() if frame == "global" else rot[k - 1].inv() * rot[k + 1]
+                w[k] = np.degrees(d.as_rotvec()) / (t[k + 1] - t[k - 1])
+        raw = w.copy()
+        ok = np.isfinite(w[:, 0])
+        k = 0
+        while k < n:
+            if not ok[k]:
+                k += 1
+                continue
+            e = k
+            while e < n and ok[e]:
+                e += 1
+            if e - k > 9:
+                for c in range(3):
+                    w[k:e, c] = sosfiltfilt(sos, w[k:e, c], padlen=padlen(fc, fs, e - k))
+            k = e
+        js = lambda a: [None if not np.isfinite(v) else float(v) for v in a]
+        out[frame] = {"raw": [js(raw[:, c]) for c in range(3)], "filtered": [js(w[:, c]) for c in range(3)]}
+    return out
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     for name, data in (("euler.json", euler()), ("butter.json", butter_cases()), ("stats.json", stats_cases()),
-                       ("fill.json", fill_cases())):
+                       ("fill.json", fill_cases()), ("angvel.json", angvel_cases())):
         with open(os.path.join(OUT, name), "w") as f:
             json.dump(data, f)
             f.write("\n")

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -230,6 +231,105 @@ TEST(SpecStructure, AnglesUnwrappedHaveNoJumpsOf360) {
   EXPECT_EQ(s, "angles:top");
   std::string t;
   EXPECT_EQ(format_spec({"angles", {"top"}, {{"wrap", "rolled"}}}, &t).code, "BAD_WRAP");
+}
+
+}  // namespace
+}  // namespace sixdof::analysis
+
+namespace sixdof::analysis {
+namespace {
+
+// The golden body of angvel.json (scripts/make-analysis-golden.py): a capture at 100 Hz.
+Capture golden_turning(const nlohmann::json& g) {
+  Capture c;
+  const std::vector<double> t = g["time"];
+  const std::vector<int> tracked = g["tracked"];
+  const size_t n = t.size();
+  c.metadata.frequency = g["fs"];
+  c.frame.resize(n);
+  c.time.resize(n);
+  Body b;
+  b.name = "wing";
+  for (Array<double>* a : {&b.x, &b.y, &b.z, &b.angles[0], &b.angles[1], &b.angles[2]}) a->resize(n);
+  b.rotation.resize(9 * n);
+  b.tracked.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    c.frame[k] = static_cast<int32_t>(k + 1);
+    c.time[k] = t[k];
+    const std::vector<double> m = g["matrices"][k];
+    for (int i = 0; i < 9; ++i) b.rotation[9 * k + i] = m[i];
+    b.x[k] = b.y[k] = b.z[k] = 0;
+    b.angles[0][k] = b.angles[1][k] = b.angles[2][k] = std::nan("");
+    b.tracked[k] = static_cast<uint8_t>(tracked[k]);
+  }
+  c.bodies.push_back(std::move(b));
+  return c;
+}
+
+// angvel:BODY:HZ against SciPy: the angular velocity of Rotation's as_rotvec between neighbours,
+// then sosfiltfilt over each stretch of defined frames (two of 5 frames left as they are).
+TEST(SpecStructure, AngularVelocityLowPassMatchesScipy) {
+  const nlohmann::json g = nlohmann::json::parse(test::read_file(test::data_path("golden/analysis/angvel.json")));
+  const Capture c = golden_turning(g);
+  for (const char* frame : {"global", "local"}) {
+    const std::string base = std::string("angvel:wing") + (std::string(frame) == "local" ? ":local" : "");
+    const DeriveResult raw = derive(c, base), low = derive(c, base + ":6");
+    ASSERT_TRUE(raw) << raw.error;
+    ASSERT_TRUE(low) << low.error;
+    EXPECT_EQ(low.derived.label, std::string("wing angular velocity, ") + (std::string(frame) == "local" ? "body" : "global") +
+                                     " frame, low-pass 6 Hz, deg/s");
+    ASSERT_EQ(low.derived.warnings.size(), 1u);
+    EXPECT_EQ(low.derived.warnings[0], "wing: 2 tracked stretches are at most 9 frames long, too short for the filter: left unfiltered.");
+    size_t checked = 0;
+    double smoothed = 0;  // how far the filter moved the values: not nothing
+    for (int i = 0; i < 3; ++i) {
+      for (size_t k = 0; k < c.frame_count(); ++k) {
+        const auto& want_raw = g[frame]["raw"][i][k];
+        const auto& want = g[frame]["filtered"][i][k];
+        const double r = raw.derived.columns[i].values[k], v = low.derived.columns[i].values[k];
+        if (want.is_null()) {
+          EXPECT_TRUE(std::isnan(v)) << frame << " " << i << " " << k;
+          continue;
+        }
+        EXPECT_NEAR(r, want_raw.get<double>(), 1e-9 * (1 + std::abs(r))) << frame << " raw " << i << " " << k;
+        EXPECT_NEAR(v, want.get<double>(), 1e-8 * (1 + std::abs(v))) << frame << " " << i << " " << k;
+        smoothed = std::max(smoothed, std::abs(v - r));
+        ++checked;
+      }
+    }
+    EXPECT_EQ(checked, 3u * (118 + 152 + 5 + 5));
+    EXPECT_GT(smoothed, 10);  // deg/s: the noise taken out
+  }
+}
+
+TEST(SpecStructure, AngularVelocityLowPassInTheGrammar) {
+  std::string s;
+  ASSERT_FALSE(format_spec({"angvel", {"wing"}, {{"cutoff", "6"}}}, &s));
+  EXPECT_EQ(s, "angvel:wing:6");
+  ASSERT_FALSE(format_spec({"angvel", {"wing"}, {{"cutoff", "6"}, {"frame", "local"}}}, &s));
+  EXPECT_EQ(s, "angvel:wing:local:6");  // the table's order: frame, then cutoff
+  ASSERT_FALSE(format_spec({"angvel", {"wing"}, {{"cutoff", "0"}, {"frame", "global"}}}, &s));
+  EXPECT_EQ(s, "angvel:wing");
+  const nlohmann::json g = nlohmann::json::parse(test::read_file(test::data_path("golden/analysis/angvel.json")));
+  const Capture c = golden_turning(g);
+  struct Case {
+    const char* spec;
+    const char* code;
+  };
+  for (const Case& k : std::vector<Case>{{"angvel:wing:fast", "BAD_FRAME"},
+                                         {"angvel:wing:-3", "BAD_CUTOFF"},
+                                         {"angvel:wing:local:x6", "BAD_FRAME"},
+                                         {"angvel:wing:local:1e", "BAD_CUTOFF"},
+                                         {"angvel:wing:50", "CUTOFF_TOO_HIGH"},
+                                         {"angvel:tail:6", "UNKNOWN_BODY"}}) {
+    const DeriveResult r = derive(c, k.spec);
+    ASSERT_FALSE(r) << k.spec;
+    EXPECT_EQ(r.code, k.code) << k.spec << ": " << r.error;
+  }
+  for (const char* ok : {"angvel:wing:local:6", "angvel:wing:global:6", "angvel:wing:0", "angvel:wing:local"}) {
+    const DeriveResult r = derive(c, ok);
+    EXPECT_TRUE(r) << ok << ": " << r.error;
+  }
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ describe('specGrammar', () => {
     expect(seq.choices).toHaveLength(24);
     expect(seq.choices[0].value).toBe('XYZ');
     expect(g.kind('angvel').options[0].choices.map((c) => c.value)).toEqual(['global', 'local']);
+    expect(g.kind('angvel').options.map((o) => o.name)).toEqual(['frame', 'cutoff']); // the Add form's Low-pass field
     expect(g.kind('velocity').roles[0].accepts).toBe('point');
     // An option added to the C++ table reaches every caller: angles unwrapped, for the Add form too.
     const wrap = g.kind('angles').options.find((o) => o.name === 'wrap');
@@ -54,6 +55,26 @@ describe('specGrammar', () => {
     const b = await deriveSeries(demo, 'speed:aircraft:8');
     expect(a.spec).toBe('speed:aircraft:8');
     expect(Buffer.from(a.values[0].buffer).equals(Buffer.from(b.values[0].buffer))).toBe(true);
+  });
+
+  it('low-passes angular velocity as velocity is (issue 31): the cutoff in the SPEC, the label and the values', async () => {
+    const g = await specGrammar();
+    expect(g.format({ kind: 'angvel', items: ['aircraft'], options: { frame: 'local', cutoff: '6' } })).toBe('angvel:aircraft:local:6');
+    const raw = await deriveSeries(demo, 'angvel:aircraft:local');
+    const low = await deriveSeries(demo, { kind: 'angvel', items: ['aircraft'], options: { frame: 'local', cutoff: 6 } });
+    expect(low.spec).toBe('angvel:aircraft:local:6');
+    expect(low.label).toBe('aircraft angular velocity, body frame, low-pass 6 Hz, deg/s');
+    // The filter moves the values (the demo's rotations carry noise) but keeps their course.
+    let moved = 0;
+    let most = 0;
+    for (let k = 0; k < raw.values[0].length; k++) {
+      const d = Math.abs(low.values[0][k] - raw.values[0][k]);
+      if (Number.isFinite(d)) moved = Math.max(moved, d);
+      if (Number.isFinite(raw.values[0][k])) most = Math.max(most, Math.abs(raw.values[0][k]));
+    }
+    expect(moved).toBeGreaterThan(0.01);
+    expect(moved).toBeLessThan(most);
+    await expect(deriveSeries(demo, 'angvel:aircraft:200')).rejects.toMatchObject({ reason: 'CUTOFF_TOO_HIGH' });
   });
 });
 

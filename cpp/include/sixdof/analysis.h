@@ -215,6 +215,18 @@ Vector3Series angular_velocity(const double* rot, const uint8_t* tracked, const 
 void angular_velocity(const double* rot, const uint8_t* tracked, const double* time, size_t frames, bool local,
                       double max_deviation, Vector3Series* out);
 
+// Low-pass filters series computed without a filter (angular velocity) as kinematics() filters
+// positions: in place, zero-phase (filtfilt padded by filter_pad(cutoff, fs)), each stretch of
+// consecutive frames where all `count` series are finite on its own. A stretch of at most
+// kFiltfiltPad frames is left as it is and counted. ok is false (nothing filtered) where the
+// cutoff is not between 0 and fs / 2.
+struct StretchFilter {
+  bool ok = false;
+  size_t short_stretches = 0;
+  size_t longest = 0;  // frames in the longest stretch filtered
+};
+StretchFilter lowpass_stretches(double* const* series, size_t count, size_t frames, double cutoff, double fs);
+
 // |P - Q| (mm) and the angle P-Q-R at Q (degrees, [0, 180]); NaN where a point is untracked or
 // (angle) P or R coincides with Q.
 Array<double> distance(const PointRef& p, const PointRef& q, size_t frames);

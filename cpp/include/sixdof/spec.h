@@ -12,7 +12,9 @@
 //   velocity:ITEM[:HZ]         vx, vy, vz (mm/s); HZ the low-pass cutoff, 0 or absent = none
 //   speed:ITEM[:HZ]            1 column (mm/s)
 //   acceleration:ITEM[:HZ]     ax, ay, az (mm/s^2)
-//   angvel:BODY[:global|local] wx, wy, wz (deg/s)
+//   angvel:BODY[:global|local][:HZ]
+//                              wx, wy, wz (deg/s); HZ a low-pass of the result, as velocity's
+//                              (each stretch of defined frames on its own)
 //   distance:P:Q               1 column (mm)
 //   angle3:P:Q:R               1 column, the angle at Q (degrees)
 //   filled:ITEM[:linear|cubic][:MAXGAP_S]

@@ -192,6 +192,36 @@ bool filtfilt(const Biquad& f, double* x, size_t n, size_t padding) {
   return true;
 }
 
+StretchFilter lowpass_stretches(double* const* series, size_t count, size_t frames, double cutoff, double fs) {
+  StretchFilter out;
+  Biquad bq;
+  if (!butterworth_lowpass(cutoff, fs, &bq)) return out;
+  out.ok = true;
+  const size_t pad = filter_pad(cutoff, fs);
+  const auto defined = [&](size_t k) {
+    for (size_t c = 0; c < count; ++c) {
+      if (!std::isfinite(series[c][k])) return false;
+    }
+    return true;
+  };
+  for (size_t k = 0; k < frames;) {
+    if (!defined(k)) {
+      ++k;
+      continue;
+    }
+    size_t end = k + 1;
+    while (end < frames && defined(end)) ++end;
+    if (end - k > kFiltfiltPad) {
+      for (size_t c = 0; c < count; ++c) filtfilt(bq, series[c] + k, end - k, pad);
+      out.longest = std::max(out.longest, end - k);
+    } else {
+      ++out.short_stretches;
+    }
+    k = end;
+  }
+  return out;
+}
+
 Kinematics kinematics(const PointRef& p, const double* time, size_t frames, const KinematicsOptions& options,
                       bool want_acceleration) {
   Kinematics out;

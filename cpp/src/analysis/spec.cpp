@@ -191,24 +191,27 @@ PointRef point_ref(const Capture& c, const SpecItem& item) {
   return item.body ? point_of(c.bodies[item.index]) : point_of(c.markers[item.index]);
 }
 
+// The rate a SPEC's low-pass runs at: the file's FREQUENCY where it has one (Time is printed to
+// 5 decimals), else from Time; CUTOFF_TOO_HIGH where the cutoff is not below half of it.
+SpecError filter_rate(const Run& run, const ParsedSpec& p, double* fs) {
+  const double nominal = run.c.metadata.frequency;
+  *fs = std::isfinite(nominal) && nominal > 0 ? nominal : sampling_rate(run.time, run.frames);
+  Biquad unused;
+  if (!(p.cutoff > 0) || butterworth_lowpass(p.cutoff, *fs, &unused)) return {};
+  char half[32];
+  std::snprintf(half, sizeof half, "%g", *fs / 2);
+  return error("CUTOFF_TOO_HIGH",
+               "The SPEC '" + p.spec + "' asks for a " + p.cutoff_text +
+                   " Hz low-pass, but the cutoff must be below half the sampling rate (" + half + " Hz).",
+               {{"value", p.cutoff_text}, {"nyquist", half}});
+}
+
 DeriveResult point_result(const Run& run, const ParsedSpec& p) {
   const std::string kind = p.kind->name;
   KinematicsOptions o;
   o.cutoff = p.cutoff;
   o.outputs = kind == "velocity" ? kVelocity : kind == "speed" ? kSpeed : kAcceleration;
-  // The file's FREQUENCY where it has one (Time is printed to 5 decimals); else from Time.
-  const double nominal = run.c.metadata.frequency;
-  const bool rate_from_time = !(std::isfinite(nominal) && nominal > 0);
-  o.fs = rate_from_time ? sampling_rate(run.time, run.frames) : nominal;
-  Biquad unused;
-  if (p.cutoff > 0 && !butterworth_lowpass(p.cutoff, o.fs, &unused)) {
-    char half[32];
-    std::snprintf(half, sizeof half, "%g", o.fs / 2);
-    return failed(error("CUTOFF_TOO_HIGH",
-                        "The SPEC '" + p.spec + "' asks for a " + p.cutoff_text +
-                            " Hz low-pass, but the cutoff must be below half the sampling rate (" + half + " Hz).",
-                        {{"value", p.cutoff_text}, {"nyquist", half}}));
-  }
+  if (SpecError e = filter_rate(run, p, &o.fs)) return failed(e);
   Kinematics k = point_kinematics(run, p.point_key, point_kind(kind), point_ref(run.c, p.items[0]), o);
   const std::string& name = p.items[0].name;
   const std::string filt = p.cutoff > 0 ? "low-pass " + p.cutoff_text + " Hz" : "unfiltered";
@@ -233,12 +236,24 @@ DeriveResult point_result(const Run& run, const ParsedSpec& p) {
 
 DeriveResult angvel_result(const Run& run, const ParsedSpec& p) {
   const Body& body = run.c.bodies[p.items[0].index];
+  double fs = 0;
+  if (SpecError e = filter_rate(run, p, &fs)) return failed(e);
   Vector3Series w = angular_velocity(body.rotation.data(), body.tracked.data(), run.time, body.tracked.size(), p.local);
   Derived d = begin_result(p);
+  std::string label = body.name + " angular velocity, " + (p.local ? "body" : "global") + " frame";
+  if (p.cutoff > 0) {
+    double* const series[3] = {w.v[0].data(), w.v[1].data(), w.v[2].data()};
+    const StretchFilter f = lowpass_stretches(series, 3, run.frames, p.cutoff, fs);
+    label += ", low-pass " + p.cutoff_text + " Hz";
+    if (f.short_stretches) {
+      d.warnings.push_back(body.name + ": " + std::to_string(f.short_stretches) + " tracked stretch" +
+                           (f.short_stretches == 1 ? " is" : "es are") + " at most " + std::to_string(kFiltfiltPad) +
+                           " frames long, too short for the filter: left unfiltered.");
+    }
+  }
   const char* xyz[3] = {"wx", "wy", "wz"};
   add3(&d, std::move(w), xyz, "angular velocity", "deg/s");
-  return done(std::move(d), body.name + " angular velocity, " + (p.local ? "body" : "global") + " frame",
-              body.name + " angular velocity", ", deg/s");
+  return done(std::move(d), label, body.name + " angular velocity", ", deg/s");
 }
 
 DeriveResult geometry_result(const Run& run, const ParsedSpec& p) {

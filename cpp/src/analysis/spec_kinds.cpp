@@ -34,7 +34,7 @@ std::vector<SpecKind> make_kinds() {
       {"velocity", "Velocity", {kOf}, {kCutoff}, {{"velocity", "mm/s", false}}, 0},
       {"speed", "Speed", {kOf}, {kCutoff}, {{"speed", "mm/s", false}}, 0},
       {"acceleration", "Acceleration", {kOf}, {kCutoff}, {{"acceleration", "mm/s\u00b2", false}}, 0},
-      {"angvel", "Angular velocity", {kBody}, {kFrame}, {{"angular velocity", "deg/s", false}}, 0},
+      {"angvel", "Angular velocity", {kBody}, {kFrame, kCutoff}, {{"angular velocity", "deg/s", false}}, 0},
       {"distance", "Distance P\u2013Q", {{"p", "P", Accepts::kPoint}, {"q", "Q", Accepts::kPoint}}, {}, {{"distance", "mm", false}}, -1},
       {"angle3",
        "Angle at Q of P\u2013Q\u2013R",

@@ -1,5 +1,6 @@
 // parse_spec(): a SPEC string against a capture's names, once, into its kind, its items (names
 // may hold ':': every split of the fields is tried), its options and what it reads.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -184,6 +185,20 @@ SpecError parse_relative(const Names& n, std::vector<std::string> f, ParsedSpec*
                {{"form", "relative:A:B[:SEQ]"}});
 }
 
+// "" unless the SPEC's cutoff is at or above half the file's FREQUENCY (a rate found from Time
+// is derive()'s to check).
+SpecError check_cutoff(const Names& n, const ParsedSpec& p) {
+  const double nominal = n.c.metadata.frequency;
+  Biquad unused;
+  if (!(std::isfinite(nominal) && nominal > 0 && p.cutoff > 0) || butterworth_lowpass(p.cutoff, nominal, &unused)) return {};
+  char half[32];
+  std::snprintf(half, sizeof half, "%g", nominal / 2);
+  return error("CUTOFF_TOO_HIGH",
+               "The SPEC '" + p.spec + "' asks for a " + p.cutoff_text +
+                   " Hz low-pass, but the cutoff must be below half the sampling rate (" + half + " Hz).",
+               {{"value", p.cutoff_text}, {"nyquist", half}});
+}
+
 SpecError parse_point(const Names& n, const std::vector<std::string>& f, ParsedSpec* p) {
   const std::string whole = join(f, 1, f.size());
   SpecItem item{"item", "", false, 0};
@@ -201,39 +216,50 @@ SpecError parse_point(const Names& n, const std::vector<std::string>& f, ParsedS
   p->point_key = whole;
   use(p, item, kUsePoint);
   p->uses.time = true;
-  // The file's FREQUENCY where it has one; a rate found from Time is derive()'s to check.
-  const double nominal = n.c.metadata.frequency;
-  Biquad unused;
-  if (std::isfinite(nominal) && nominal > 0 && p->cutoff > 0 && !butterworth_lowpass(p->cutoff, nominal, &unused)) {
-    char half[32];
-    std::snprintf(half, sizeof half, "%g", nominal / 2);
-    return error("CUTOFF_TOO_HIGH",
-                 "The SPEC '" + p->spec + "' asks for a " + p->cutoff_text +
-                     " Hz low-pass, but the cutoff must be below half the sampling rate (" + half + " Hz).",
-                 {{"value", p->cutoff_text}, {"nyquist", half}});
-  }
-  return {};
+  return check_cutoff(n, *p);
 }
 
+bool is_frame(const std::string& s) { return s == "global" || s == "local"; }
+
+// angvel:BODY[:global|local][:HZ]: the body's name may end in what looks like a frame or a
+// number; the whole name is tried first, then each option taken off the end.
 SpecError parse_angvel(const Names& n, const std::vector<std::string>& f, ParsedSpec* p) {
-  const std::string whole = join(f, 1, f.size());
-  const Body* body = n.body(whole);
-  if (!body && f.size() > 2 && (f.back() == "global" || f.back() == "local")) {
-    body = n.body(join(f, 1, f.size() - 1));
-    p->local = f.back() == "local";
-    if (!body) return n.no_body(join(f, 1, f.size() - 1));
+  size_t end = f.size();  // f[1, end) names the body (and the frame)
+  const auto body_before = [&](size_t e) { return e > 1 ? n.body(join(f, 1, e)) : nullptr; };
+  const auto body_or_frame_before = [&](size_t e) { return body_before(e) || (e > 2 && is_frame(f[e - 1]) && body_before(e - 1)); };
+  if (!body_before(end) && end > 2 && body_or_frame_before(end - 1)) {
+    const std::string& hz = f[end - 1];
+    if (!is_frame(hz)) {
+      if (!parse_hz(hz, &p->cutoff)) {
+        if (hz.empty() || !(std::isdigit(static_cast<unsigned char>(hz[0])) || hz[0] == '-' || hz[0] == '+' || hz[0] == '.')) {
+          return error("BAD_FRAME", "The SPEC '" + p->spec + "' asks for the frame '" + hz + "': it must be 'global' or 'local'.",
+                       {{"value", hz}});
+        }
+        return error("BAD_CUTOFF",
+                     "The SPEC '" + p->spec + "' gives '" + hz + "' as the low-pass cutoff: it must be a number of Hz (0 for no filter).",
+                     {{"value", hz}});
+      }
+      p->cutoff_text = hz;
+      --end;
+    }
+  }
+  const Body* body = body_before(end);
+  if (!body && end > 2 && is_frame(f[end - 1])) {
+    body = body_before(end - 1);
+    p->local = f[end - 1] == "local";
+    if (!body) return n.no_body(join(f, 1, end - 1));
   }
   if (!body) {
-    if (f.size() > 2 && n.body(join(f, 1, f.size() - 1))) {
-      return error("BAD_FRAME", "The SPEC '" + p->spec + "' asks for the frame '" + f.back() + "': it must be 'global' or 'local'.",
-                   {{"value", f.back()}});
+    if (end > 2 && body_before(end - 1)) {
+      return error("BAD_FRAME", "The SPEC '" + p->spec + "' asks for the frame '" + f[end - 1] + "': it must be 'global' or 'local'.",
+                   {{"value", f[end - 1]}});
     }
-    return n.no_body(whole);
+    return n.no_body(join(f, 1, f.size()));
   }
   p->items = {n.item(body, "body")};
   use(p, p->items[0], kUseRotation | kUseTracked);
   p->uses.time = true;
-  return {};
+  return check_cutoff(n, *p);
 }
 
 // Splits f[1..] into as many point names as the kind has roles: every split, the first that
