@@ -1,11 +1,12 @@
 #!/usr/bin/env node
 // Playback benchmark (`npm run bench`, scripts/bench.sh): the viewer in headless Chromium with
 // software WebGL at 1280x800 playing the demo, a 45 KB export just opened, a 10-body 200 MB
-// capture with 10 s trails, 50 bodies and 200 markers with trails; beside a plain three.js scene
+// capture with 10 s trails, 50 bodies and 200 markers with trails, and the demo presented (P) at
+// 1920x1080 and 1280x720 as on a projector; each beside a plain three.js scene
 // of the same canvas size (floor.html) measured in the same run. Prints medians of RUNS runs and
 // ratios to the floor: frames per second, the longest frame, a plot zoom's and pan's time, time to open and
 // shader programs.
-//   node bench/playback/run.mjs [--dev] [--runs N] [--mb 200] [--only demo,small,big,many,markers] [--tree DIR]
+//   node bench/playback/run.mjs [--dev] [--runs N] [--mb 200] [--only demo,small,big,many,markers,present,present720] [--tree DIR]
 // --tree serves the viewer of another checkout (an older revision, for A/B) with this one's data.
 import { readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
@@ -20,7 +21,7 @@ const args = process.argv.slice(2);
 const opt = (name, d) => (args.includes(name) ? args[args.indexOf(name) + 1] : d);
 const RUNS = Number(opt('--runs', 3));
 const SECONDS = Number(opt('--seconds', 3));
-const only = opt('--only', 'demo,small,big,many,markers').split(',');
+const only = opt('--only', 'demo,small,big,many,markers,present,present720').split(',');
 const VIEWPORT = { width: 1280, height: 800 };
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
@@ -53,8 +54,8 @@ function framesIn(page, ms) {
   );
 }
 
-async function floor(browser, base, size, antialias = true) {
-  const page = await browser.newPage({ viewport: VIEWPORT });
+async function floor(browser, base, size, antialias = true, viewport = VIEWPORT) {
+  const page = await browser.newPage({ viewport });
   const three = join(root, 'node_modules/three/build');
   await page.route('**/__floor.html*', (r) => r.fulfill({ contentType: 'text/html', body: readFileSync(join(root, 'bench/playback/floor.html')) }));
   await page.route('**/__three/*', (r) => r.fulfill({ contentType: 'text/javascript', body: readFileSync(join(three, r.request().url().split('/').pop())) }));
@@ -74,8 +75,9 @@ function medianCost(runs) {
 }
 
 // Opens `file` through the file input (or the demo when null), plays it with trails, zooms.
-async function viewer(browser, base, file, trail) {
-  const page = await browser.newPage({ viewport: VIEWPORT });
+// present: in presentation mode (ui/present.js), at `viewport`.
+async function viewer(browser, base, file, trail, { viewport = VIEWPORT, present = false } = {}) {
+  const page = await browser.newPage({ viewport });
   await page.goto(base, { timeout: 120_000 });
   await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 120_000 });
   const programsFirst = (await page.evaluate(() => window.viewer.sceneStats?.()))?.programs ?? null;
@@ -114,6 +116,10 @@ async function viewer(browser, base, file, trail) {
     await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 300_000, polling: 20 });
     const idsAfter = (await page.evaluate(() => window.viewer.sceneStats?.()))?.programIds ?? [];
     programsMade = idsAfter.filter((id) => !idsBefore.includes(id)).length;
+  }
+  if (present) {
+    await page.evaluate(() => window.viewer.setPresentation(true));
+    await page.waitForTimeout(500); // the layout and the plots' type settle
   }
   const after = await frames(page, 1000); // the first second after ready: any freeze shows here
   const stats = await page.evaluate(() => window.viewer.sceneStats?.() ?? null);
@@ -183,14 +189,16 @@ async function main() {
       ['big', caps.big, 10],
       ['many', caps.many, 10],
       ['markers', caps.markers, 10],
+      ['present', null, null, { present: true, viewport: { width: 1920, height: 1080 } }], // a projector: the issue's 16-20 fps
+      ['present720', null, null, { present: true, viewport: { width: 1280, height: 720 } }],
     ].filter(([n]) => only.includes(n));
-    const labels = { demo: 'demo (6D, 2 bodies, 3 s trails)', small: '45 KB 3D export, opened', big: '10 bodies, big, 10 s trails', many: '50 bodies, 10 s trails', markers: '200 markers, 10 s trails' };
-    console.log(`software WebGL, ${VIEWPORT.width}x${VIEWPORT.height}, medians of ${RUNS} runs of ${SECONDS} s`);
-    for (const [name, file, trail] of cases) {
-      const v = await viewer(browser, server.url, file, trail);
-      const fl = await floor(browser, server.url, v.size);
+    const labels = { demo: 'demo (6D, 2 bodies, 3 s trails)', small: '45 KB 3D export, opened', big: '10 bodies, big, 10 s trails', many: '50 bodies, 10 s trails', markers: '200 markers, 10 s trails', present: 'demo presented, 1920x1080', present720: 'demo presented, 1280x720' };
+    console.log(`software WebGL, ${VIEWPORT.width}x${VIEWPORT.height} unless said, medians of ${RUNS} runs of ${SECONDS} s`);
+    for (const [name, file, trail, how = {}] of cases) {
+      const v = await viewer(browser, server.url, file, trail, how);
+      const fl = await floor(browser, server.url, v.size, true, how.viewport);
       // The viewer is not multisampled on software WebGL: the same floor without, beside.
-      const plain = v.stats && !v.stats.antialias ? await floor(browser, server.url, v.size, false) : null;
+      const plain = v.stats && !v.stats.antialias ? await floor(browser, server.url, v.size, false, how.viewport) : null;
       console.log(
         `${labels[name].padEnd(30)} ${f2(v.fps).padStart(6)} fps (floor ${f2(fl.fps)}, ratio ${f2(v.fps / fl.fps)})` +
           `  longest ${f0(v.longest)} ms (floor ${f0(fl.longest)})  zoom ${f0(v.zoom)} ms, pan ${f0(v.pan)} ms` +
