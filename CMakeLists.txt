@@ -57,6 +57,8 @@ set(SIXDOF_ANALYSIS_SOURCES
   cpp/src/analysis/spec_parse.cpp
   cpp/src/analysis/segments.cpp
   cpp/src/analysis/spec_filled.cpp
+  cpp/src/analysis/events.cpp
+  cpp/src/analysis/cycles.cpp
 )
 if(SIXDOF_EIGEN_INCLUDE_DIR)
   add_library(sixdof_eigen INTERFACE)
@@ -115,7 +117,7 @@ if(EMSCRIPTEN)
 endif()
 
 # The command-line tool.
-add_executable(sixdof cpp/cli/main.cpp cpp/cli/bench.cpp cpp/cli/derive.cpp cpp/cli/read_file.cpp cpp/cli/report.cpp
+add_executable(sixdof cpp/cli/main.cpp cpp/cli/bench.cpp cpp/cli/derive.cpp cpp/cli/events.cpp cpp/cli/read_file.cpp cpp/cli/report.cpp
   cpp/cli/synth.cpp cpp/cli/strtod_baseline.cpp)
 target_link_libraries(sixdof PRIVATE sixdof_core sixdof_analysis)
 target_include_directories(sixdof PRIVATE cpp/cli)
@@ -144,6 +146,7 @@ if(SIXDOF_TESTS)
     tests/cpp/analysis_spec_structure_test.cpp
     tests/cpp/analysis_uses_test.cpp
     tests/cpp/analysis_filled_test.cpp
+    tests/cpp/analysis_events_test.cpp
   )
   target_link_libraries(sixdof_tests PRIVATE sixdof_core sixdof_analysis GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json Eigen3::Eigen)
@@ -161,6 +164,8 @@ if(SIXDOF_TESTS)
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/malformed.mjs $<TARGET_FILE:sixdof>)
     add_test(NAME cli_derive
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/derive.mjs $<TARGET_FILE:sixdof>)
+    add_test(NAME cli_events
+      COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/events.mjs $<TARGET_FILE:sixdof>)
   endif()
 endif()
 

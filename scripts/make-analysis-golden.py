@@ -18,6 +18,10 @@ angular velocity as analysis::angular_velocity defines it (Rotation: (R_k+1 R_k-
 / (t_k+1 - t_k-1) global, (R_k-1^T R_k+1) local, in deg/s) and that low-passed per stretch of
 defined frames by sosfiltfilt as the 'angvel:BODY:HZ' SPEC does (a stretch of at most 9 frames
 left as it is).
+events.json: a plate's vertical force at 1000 Hz with an offset (-55 N unloaded) and loads read
+negative, noise, a 20 ms spike and a 30 ms dip, and its contacts found plainly (above 20 N of
+load for 50 ms or more, unloaded spells under 50 ms joined); a series over cycles and each cycle
+at 101 points by numpy.interp, with the mean and the sample SD across cycles.
 """
 import json
 import os
@@ -232,10 +236,51 @@ def angvel_cases():
     return out
 
 
+def events_cases():
+    rng = np.random.default_rng(27)
+    fs, n, offset = 1000.0, 4000, -55.0
+    t = np.arange(n) / fs
+    load = np.zeros(n)
+    for on, off in ((300, 900), (1500, 2100), (2700, 3300)):  # stance: a half sine of 800 N
+        k = np.arange(on, off)
+        load[on:off] = 800 * np.sin(np.pi * (k - on) / (off - on))
+    load[1200:1220] = 300  # a 20 ms spike: noise, not a contact
+    load[1800:1830] = 0    # a 30 ms dip inside a contact: not a flight
+    f = offset - load + rng.normal(0, 2, n)  # a load reads negative
+    loaded = -(f - offset) > 20
+    runs = []
+    k = 0
+    while k < n:
+        if not loaded[k]:
+            k += 1
+            continue
+        e = k
+        while e < n and loaded[e]:
+            e += 1
+        runs.append([k, e])
+        k = e
+    joined = []
+    for r in runs:
+        if joined and t[r[0]] - t[joined[-1][1]] < 0.05:
+            joined[-1][1] = r[1]
+        else:
+            joined.append(r)
+    contacts = [r for r in joined if t[min(r[1], n - 1)] - t[r[0]] >= 0.05]
+    # A series over three cycles (strike to strike) on an uneven time base, each at 101 points.
+    ts = np.cumsum(rng.uniform(0.008, 0.012, 600))
+    v = 30 * np.sin(2 * np.pi * ts / 1.2) + ts * 5
+    strikes = [0.5, 1.7, 2.9, 4.1]
+    curves = [np.interp(np.linspace(a, b, 101), ts, v) for a, b in zip(strikes[:-1], strikes[1:])]
+    c = np.array(curves)
+    return {"fs": fs, "offset": offset, "force": f.tolist(), "contacts": contacts,
+            "series": {"time": ts.tolist(), "values": v.tolist(), "strikes": strikes, "curves": c.tolist(),
+                       "mean": c.mean(axis=0).tolist(), "sd": c.std(axis=0, ddof=1).tolist()}}
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     for name, data in (("euler.json", euler()), ("butter.json", butter_cases()), ("stats.json", stats_cases()),
-                       ("fill.json", fill_cases()), ("angvel.json", angvel_cases())):
+                       ("fill.json", fill_cases()), ("angvel.json", angvel_cases()), ("events.json", events_cases())):
         with open(os.path.join(OUT, name), "w") as f:
             json.dump(data, f)
             f.write("\n")

@@ -5,6 +5,7 @@
 //   sixdof bench FILE [--runs N]
 //   sixdof synth -o FILE [--bodies N] [--mb M]
 //   sixdof derive FILE SPEC... [-o OUT.csv]
+//   sixdof events FILE... [--force-threshold N] [--min-peak N] [-o events.csv]
 //
 // Exit codes: 0 ok, 1 usage or I/O, 2 the file is not a readable QTM TSV export.
 
@@ -20,6 +21,7 @@
 
 #include "bench.h"
 #include "derive.h"
+#include "events.h"
 #include "read_file.h"
 #include "report.h"
 #include "synth.h"
@@ -35,7 +37,8 @@ int usage() {
                "  sixdof convert FILE -o OUT.csv   tidy long CSV (one row per frame and body/marker)\n"
                "  sixdof bench FILE [--runs N]     parse throughput and peak memory\n"
                "  sixdof synth -o FILE [--bodies N] [--mb M]   a synthetic 6D export\n"
-               "  sixdof derive FILE SPEC... [-o OUT.csv]   derived series (angles:BODY, velocity:ITEM, ...) as CSV\n";
+               "  sixdof derive FILE SPEC... [-o OUT.csv]   derived series (angles:BODY, velocity:ITEM, ...) as CSV\n"
+               "  sixdof events FILE... [-o events.csv]      the files' events and foot contacts from force plates\n";
   return 1;
 }
 
@@ -115,5 +118,6 @@ int main(int argc, char** argv) {
   }
   if (cmd == "synth") return cmd_synth(args);
   if (cmd == "derive") return sixdof::cli::cmd_derive(args);
+  if (cmd == "events") return sixdof::cli::cmd_events(args);
   return usage();
 }

@@ -1,0 +1,113 @@
+// Events and cycles (issue 27): one event model for the file's EVENT lines, events detected from
+// force plates, and events a user adds; foot contacts found where a plate's vertical force rises
+// through a threshold above its unloaded level; cycles from one event to the next of the same name
+// and context; any series over 0-100 % of each cycle (linear interpolation on time, as numpy's
+// interp), and the mean and SD of the cycles at each point.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sixdof/capture.h"
+
+namespace sixdof::analysis {
+
+enum class EventContext : uint8_t { kGeneral, kLeft, kRight };
+enum class EventSource : uint8_t { kFile, kDetected, kUser };
+// What an event's name says it is: a foot strike (contact), a foot off, or something else.
+enum class EventRole : uint8_t { kOther, kContact, kOff };
+
+struct GaitEvent {
+  std::string name;     // as the file names it, or what detection calls it ("Right Foot Strike")
+  double time = 0;      // s, on the capture's time base
+  int64_t frame = 0;    // the capture's frame (or sample) number
+  EventContext context = EventContext::kGeneral;
+  EventSource source = EventSource::kFile;
+};
+
+const char* context_name(EventContext c);  // "General", "Left", "Right"
+const char* source_name(EventSource s);    // "file", "detected", "user"
+
+// What QTM, Visual3D and C3D names say: "RHS", "LTO", "Right Foot Strike", "L_FO", "Left Foot
+// Off", "RFS", "L Heel Strike", "Foot Strike" (General). Case and separators (space, _, -) are
+// ignored; a name that is none of these is kOther with the context its side prefix gives, if any.
+struct EventMeaning {
+  EventRole role = EventRole::kOther;
+  EventContext context = EventContext::kGeneral;
+};
+EventMeaning event_meaning(std::string_view name);
+// The name detection gives: "Left Foot Strike", "Right Foot Off", "Foot Strike".
+std::string event_name(EventRole role, EventContext context);
+
+// The capture's own EVENT lines as GaitEvents (source kFile, context from the name).
+std::vector<GaitEvent> file_events(const Capture& capture);
+
+// ---- Contacts from a plate's vertical force ---------------------------------------------------
+
+struct ContactOptions {
+  double threshold = 20;     // N above the unloaded level
+  double min_contact = 0.05; // s: shorter loads are noise
+  double min_flight = 0.05;  // s: shorter unloaded spells do not end a contact
+  // N of load a contact reaches at its peak: a foot's load peaks at hundreds of N, while a
+  // treadmill plate with no foot on it reads up to 70 N of its neighbour's vibration (the
+  // running sample's left plate), in spells longer than min_contact.
+  double min_peak = 100;
+};
+struct Contact {
+  size_t on = 0;   // the first sample above the threshold
+  size_t off = 0;  // the first sample back below it (the stretch is [on, off))
+};
+struct Contacts {
+  std::vector<Contact> contacts;
+  double unloaded = 0;  // N: the level the plate reads with nothing on it
+  int sign = 1;         // +1 where a load reads above that level, -1 where below
+  std::string error;    // a sentence where nothing could be found (the threshold above every load)
+};
+// The unloaded level is where the force sits still most: the median of the samples in the
+// densest window `threshold` wide (a plate at rest stays within a few N; a foot's load sweeps
+// hundreds), so an offset (-55 N in one export) or a load read negative are found, not assumed.
+// NaN samples are neither loaded nor unloaded: they end a contact.
+Contacts detect_contacts(const double* vertical, const double* time, size_t n, const ContactOptions& options = {});
+
+// Every plate of a force capture: its contacts as "... Foot Strike" and "... Foot Off" events
+// (source kDetected). The context comes from the foot marker (a marker whose name says a side
+// and heel, toe, ankle, foot or a metatarsal) nearest the plate's centre of pressure at mid
+// contact in `markers` (a 3D capture on the same clock; may be null), else from a plate name
+// that says Left or Right, else General. `warnings` gets a sentence per plate with no contact.
+std::vector<GaitEvent> plate_events(const Capture& force, const Capture* markers, const ContactOptions& options,
+                                    std::vector<std::string>* warnings);
+
+// ---- Cycles and time normalisation ------------------------------------------------------------
+
+struct Cycle {
+  double start = 0, end = 0;  // s
+  double middle = -1;         // s: the middle event (foot off) inside the cycle, else -1
+  EventContext context = EventContext::kGeneral;
+};
+// From each event named `by` (and of `context`, unless kGeneral with any_context) to the next of
+// the same name and context; `middle` (may be empty) the first event of that name and context
+// inside each. `error` says why there is none: no event of that name, or only one.
+struct Cycles {
+  std::vector<Cycle> cycles;
+  std::string error;
+};
+Cycles find_cycles(const std::vector<GaitEvent>& events, std::string_view by, std::string_view middle = {});
+
+// `values` over [start, end] at `points` evenly spaced times (0, 1/(points-1), ... 100 %), linear
+// between the samples either side on `time` (numpy.interp over the defined samples in the cycle
+// and the one either side); NaN where the series is undefined at both neighbours or the cycle
+// lies outside the samples. `out` gets `points` values.
+void normalise_cycle(const double* values, const double* time, size_t n, double start, double end, size_t points,
+                     double* out);
+
+// Mean and sample SD (n - 1) across cycles at each point, over the cycles defined there.
+struct Ensemble {
+  std::vector<double> mean, sd;
+  std::vector<size_t> count;
+};
+Ensemble ensemble(const std::vector<std::vector<double>>& curves);
+
+}  // namespace sixdof::analysis

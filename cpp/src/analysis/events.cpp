@@ -1,0 +1,187 @@
+// Events (events.h): what a name says, the file's EVENT lines, and foot contacts found in a
+// plate's vertical force.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "sixdof/events.h"
+
+namespace sixdof::analysis {
+
+namespace {
+
+// Lower case with spaces, '_' and '-' taken out: "Right Foot Strike" -> "rightfootstrike".
+std::string squeezed(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    if (c == ' ' || c == '_' || c == '-' || c == '.') continue;
+    out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return out;
+}
+
+bool starts(const std::string& s, std::string_view p) { return s.compare(0, p.size(), p) == 0; }
+
+// The side a name starts with ("left...", "right...", or one letter l/r before the rest), and
+// the rest of the name.
+EventContext side_of(const std::string& s, std::string* rest) {
+  for (auto [word, c] : {std::pair{"left", EventContext::kLeft}, std::pair{"right", EventContext::kRight}}) {
+    if (starts(s, word)) {
+      *rest = s.substr(std::string_view(word).size());
+      return c;
+    }
+  }
+  if (!s.empty() && (s[0] == 'l' || s[0] == 'r')) {
+    *rest = s.substr(1);
+    return s[0] == 'l' ? EventContext::kLeft : EventContext::kRight;
+  }
+  *rest = s;
+  return EventContext::kGeneral;
+}
+
+EventRole role_of(const std::string& rest) {
+  for (const char* c : {"hs", "fs", "ic", "footstrike", "heelstrike", "footcontact", "initialcontact", "strike", "contact"}) {
+    if (rest == c) return EventRole::kContact;
+  }
+  for (const char* o : {"to", "fo", "footoff", "toeoff", "off"}) {
+    if (rest == o) return EventRole::kOff;
+  }
+  return EventRole::kOther;
+}
+
+}  // namespace
+
+const char* context_name(EventContext c) {
+  return c == EventContext::kLeft ? "Left" : c == EventContext::kRight ? "Right" : "General";
+}
+
+const char* source_name(EventSource s) {
+  return s == EventSource::kFile ? "file" : s == EventSource::kDetected ? "detected" : "user";
+}
+
+EventMeaning event_meaning(std::string_view name) {
+  const std::string s = squeezed(name);
+  EventMeaning m;
+  if (const EventRole general = role_of(s); general != EventRole::kOther && s.size() > 2) {
+    m.role = general;  // "Foot Strike", "Toe Off": no side (two letters alone are too little)
+    return m;
+  }
+  std::string rest;
+  m.context = side_of(s, &rest);
+  m.role = role_of(rest);
+  if (m.role == EventRole::kOther) {
+    // A side only where the name says it as a word: "Left turn", "R_peak"; not "Lap" or "Run".
+    const std::string lower = squeezed(name.substr(0, std::min<size_t>(name.size(), 5)));
+    const bool word = starts(lower, "left") || starts(lower, "right") ||
+                      (name.size() > 1 && (name[1] == ' ' || name[1] == '_' || name[1] == '-'));
+    if (!word) m.context = EventContext::kGeneral;
+  }
+  return m;
+}
+
+std::string event_name(EventRole role, EventContext context) {
+  std::string name = context == EventContext::kGeneral ? "" : std::string(context_name(context)) + " ";
+  return name + (role == EventRole::kOff ? "Foot Off" : role == EventRole::kContact ? "Foot Strike" : "Event");
+}
+
+std::vector<GaitEvent> file_events(const Capture& capture) {
+  std::vector<GaitEvent> out;
+  for (const Event& e : capture.events) {
+    GaitEvent g;
+    g.name = e.name;
+    g.time = e.time;
+    g.frame = e.frame;
+    g.context = event_meaning(e.name).context;
+    g.source = EventSource::kFile;
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+namespace {
+
+// The median of the samples in the densest window `width` wide of the sorted finite samples.
+double resting_level(const double* v, size_t n, double width) {
+  std::vector<double> s;
+  s.reserve(n);
+  for (size_t k = 0; k < n; ++k) {
+    if (std::isfinite(v[k])) s.push_back(v[k]);
+  }
+  if (s.empty()) return std::nan("");
+  std::sort(s.begin(), s.end());
+  size_t best = 0, best_count = 0;
+  for (size_t i = 0, j = 0; i < s.size(); ++i) {
+    while (j < s.size() && s[j] - s[i] <= width) ++j;
+    if (j - i > best_count) best = i, best_count = j - i;
+  }
+  return s[best + best_count / 2];
+}
+
+// +1 where the samples beyond the threshold lie above `level` more than below it (summed
+// distance), else -1.
+int load_sign(const double* v, size_t n, double level, double threshold) {
+  double above = 0, below = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const double d = v[k] - level;
+    if (d > threshold) above += d;
+    if (-d > threshold) below -= d;
+  }
+  return below > above ? -1 : 1;
+}
+
+}  // namespace
+
+Contacts detect_contacts(const double* vertical, const double* time, size_t n, const ContactOptions& options) {
+  Contacts out;
+  out.unloaded = resting_level(vertical, n, options.threshold);
+  if (!std::isfinite(out.unloaded)) {
+    out.error = "The plate has no force samples.";
+    return out;
+  }
+  out.sign = load_sign(vertical, n, out.unloaded, options.threshold);
+  const auto loaded = [&](size_t k) { return out.sign * (vertical[k] - out.unloaded) > options.threshold; };
+  std::vector<Contact> raw;
+  for (size_t k = 0; k < n;) {
+    if (!loaded(k)) {
+      ++k;
+      continue;
+    }
+    size_t end = k + 1;
+    while (end < n && loaded(end)) ++end;
+    raw.push_back({k, end});
+    k = end;
+  }
+  // A short unloaded spell between two loads does not end the contact; then a short load is noise.
+  for (const Contact& c : raw) {
+    if (!out.contacts.empty() && time[c.on] - time[out.contacts.back().off] < options.min_flight) {
+      out.contacts.back().off = c.off;
+    } else {
+      out.contacts.push_back(c);
+    }
+  }
+  const auto last = [&](const Contact& c) { return time[c.off < n ? c.off : n - 1]; };
+  const auto peak = [&](const Contact& c) {
+    double most = 0;
+    for (size_t k = c.on; k < c.off; ++k) most = std::max(most, out.sign * (vertical[k] - out.unloaded));
+    return most;
+  };
+  out.contacts.erase(std::remove_if(out.contacts.begin(), out.contacts.end(),
+                                    [&](const Contact& c) {
+                                      return last(c) - time[c.on] < options.min_contact || peak(c) < options.min_peak;
+                                    }),
+                     out.contacts.end());
+  if (out.contacts.empty()) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "No load exceeds the threshold of %g N above the unloaded level (%.1f N) for %g s or more and peaks at %g N "
+                  "or more.",
+                  options.threshold, out.unloaded, options.min_contact, options.min_peak);
+    out.error = buf;
+  }
+  return out;
+}
+
+}  // namespace sixdof::analysis
