@@ -7,6 +7,7 @@
 #include <emscripten/heap.h>
 
 #include "js_analysis.h"
+#include "js_events.h"
 #include "js_reader.h"
 
 namespace {
@@ -44,6 +45,11 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .constructor<double, double, bool>()
       .function("_views", &JsStatistics::views)
       .function("_run", &JsStatistics::run);
+  using sixdof::wasm::JsPlateEvents;
+  emscripten::class_<JsPlateEvents>("_PlateEvents")
+      .constructor<std::string, double, emscripten::val, double>()
+      .function("_views", &JsPlateEvents::views)
+      .function("_run", &JsPlateEvents::run);
   emscripten::function("_heapBytes", &heap_bytes);
   emscripten::function("_specKinds", &sixdof::wasm::spec_kinds);
   emscripten::function("_formatSpec", &sixdof::wasm::format_spec);

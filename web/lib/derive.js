@@ -150,7 +150,7 @@ export async function specGrammar() {
 // run(module) on this thread's wasm module: a module that cannot load is a 'LOAD' error; a
 // failure inside it other than a CaptureError drops the module (it may be broken) and becomes
 // 'OUT_OF_MEMORY' or the like (fatalError).
-async function withModule(run) {
+export async function withModule(run) {
   let module;
   try {
     module = await loadModule();

@@ -470,3 +470,40 @@ export function seriesStatistics(
   time?: Float64Array | null,
   range?: { begin?: number; end?: number },
 ): Promise<SeriesStatistics[]>;
+
+/** An event: the file's own EVENT lines, detected, or added by a user. */
+export interface GaitEvent {
+  /** As the file names it, or what detection calls it: 'Right Foot Strike', 'Left Foot Off', 'Foot Strike'. */
+  name: string;
+  context: 'Left' | 'Right' | 'General';
+  /** Seconds, on the time base of the capture it came from. */
+  time: number;
+  /** The frame (or, for a force file, the sample) number of that capture. */
+  frame: number;
+  source: 'file' | 'detected' | 'user';
+  /** Its capture's index in the list given to detectEvents. */
+  file: number;
+}
+
+export interface ContactOptions {
+  /** N above the plate's unloaded level (found from the data, as is a load's sign); default 20. */
+  threshold?: number;
+  /** s; shorter loads are noise; default 0.05. */
+  minContact?: number;
+  /** s; shorter unloaded spells do not end a contact; default 0.05. */
+  minFlight?: number;
+  /** N of load a contact reaches at its peak; default 100. */
+  minPeak?: number;
+}
+
+/**
+ * Foot contacts in every force plate of `captures` (one capture or a measurement's files), in
+ * time order, as `sixdof events` finds them: a strike and an off per contact, the side from the
+ * foot markers (heel, toe, ankle, metatarsal names with L/R) of the first capture with markers,
+ * nearest the centre of pressure at mid contact, else the plate's name, else General; a warning
+ * per plate without a contact.
+ */
+export function detectEvents(
+  captures: Capture | Capture[],
+  options?: ContactOptions,
+): Promise<{ events: GaitEvent[]; warnings: string[] }>;

@@ -72,11 +72,43 @@ struct Contacts {
 // NaN samples are neither loaded nor unloaded: they end a contact.
 Contacts detect_contacts(const double* vertical, const double* time, size_t n, const ContactOptions& options = {});
 
-// Every plate of a force capture: its contacts as "... Foot Strike" and "... Foot Off" events
-// (source kDetected). The context comes from the foot marker (a marker whose name says a side
-// and heel, toe, ankle, foot or a metatarsal) nearest the plate's centre of pressure at mid
-// contact in `markers` (a 3D capture on the same clock; may be null), else from a plate name
-// that says Left or Right, else General. `warnings` gets a sentence per plate with no contact.
+// Foot markers: markers whose names say a side and a heel, toe, ankle, foot or metatarsal
+// ("R_heel_T", "LHEE", "L_toe", "RMT5"), on their capture's time base; arrays borrowed.
+struct FootMarker {
+  EventContext side = EventContext::kGeneral;
+  const double* x = nullptr;
+  const double* y = nullptr;
+  const uint8_t* tracked = nullptr;
+};
+struct FootMarkers {
+  const double* time = nullptr;  // increasing
+  size_t frames = 0;
+  std::vector<FootMarker> markers;
+};
+// The side a marker's name says, where it names a foot marker; else kGeneral.
+EventContext foot_marker_side(std::string_view name);
+FootMarkers foot_markers(const Capture& capture);
+
+// A plate's vertical force and centre of pressure on its time base; arrays borrowed, cop_x and
+// cop_y may be null.
+struct PlateForce {
+  std::string name;
+  const double* vertical = nullptr;
+  const double* cop_x = nullptr;
+  const double* cop_y = nullptr;
+  const double* time = nullptr;
+  const int32_t* frame = nullptr;
+  size_t samples = 0;
+};
+
+// A plate's contacts as "... Foot Strike" and "... Foot Off" events (source kDetected), in time
+// order. The context comes from the foot marker nearest the centre of pressure at mid contact
+// (`feet` may be null or empty), else from a plate name that says Left or Right, else General.
+// `warning` gets a sentence where the plate has no contact.
+std::vector<GaitEvent> plate_events(const PlateForce& plate, const FootMarkers* feet, const ContactOptions& options,
+                                    std::string* warning);
+// Every plate of a force capture, with the foot markers of `markers` (a 3D capture on the same
+// clock; may be null); a warning per plate without a vertical force column or a contact.
 std::vector<GaitEvent> plate_events(const Capture& force, const Capture* markers, const ContactOptions& options,
                                     std::vector<std::string>* warnings);
 

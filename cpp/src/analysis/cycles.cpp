@@ -21,41 +21,28 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-// The side a foot marker's name says ("R_heel_T", "LHEE", "L_toe", "RMT5"), else kGeneral.
-EventContext foot_marker_side(const std::string& name) {
-  const std::string s = lower(name);
-  bool foot = false;
-  for (const char* part : {"hee", "toe", "ank", "foot", "mt", "met", "latfoot"}) foot = foot || s.find(part) != std::string::npos;
-  if (!foot || s.empty()) return EventContext::kGeneral;
-  if (s.rfind("left", 0) == 0 || s[0] == 'l') return EventContext::kLeft;
-  if (s.rfind("right", 0) == 0 || s[0] == 'r') return EventContext::kRight;
-  return EventContext::kGeneral;
-}
-
-// The frame of `markers` nearest time t (its time base increasing), or npos.
-size_t nearest_frame(const Capture& markers, double t) {
-  const Array<double>& time = markers.time;
-  if (time.size() == 0) return static_cast<size_t>(-1);
-  const double* b = time.data();
-  const double* e = b + time.size();
+// The frame of `feet` nearest time t, or npos.
+size_t nearest_frame(const FootMarkers& feet, double t) {
+  if (!feet.frames) return static_cast<size_t>(-1);
+  const double* b = feet.time;
+  const double* e = b + feet.frames;
   const double* it = std::lower_bound(b, e, t);
-  if (it == e) return time.size() - 1;
+  if (it == e) return feet.frames - 1;
   if (it != b && t - it[-1] < *it - t) --it;
   return static_cast<size_t>(it - b);
 }
 
 // The side of the foot marker nearest the centre of pressure (x, y) at time t, else kGeneral.
-EventContext foot_over(const Capture* markers, double t, double x, double y) {
-  if (!markers || !std::isfinite(x) || !std::isfinite(y)) return EventContext::kGeneral;
-  const size_t k = nearest_frame(*markers, t);
+EventContext foot_over(const FootMarkers* feet, double t, double x, double y) {
+  if (!feet || !std::isfinite(x) || !std::isfinite(y)) return EventContext::kGeneral;
+  const size_t k = nearest_frame(*feet, t);
   if (k == static_cast<size_t>(-1)) return EventContext::kGeneral;
   double best = std::numeric_limits<double>::infinity();
   EventContext side = EventContext::kGeneral;
-  for (const Marker& m : markers->markers) {
-    const EventContext s = foot_marker_side(m.name);
-    if (s == EventContext::kGeneral || k >= m.x.size() || !m.tracked[k]) continue;
+  for (const FootMarker& m : feet->markers) {
+    if (m.tracked && !m.tracked[k]) continue;
     const double d = std::hypot(m.x[k] - x, m.y[k] - y);
-    if (d < best) best = d, side = s;
+    if (d < best) best = d, side = m.side;
   }
   return side;
 }
@@ -67,44 +54,78 @@ EventContext plate_side(const std::string& name) {
   return EventContext::kGeneral;
 }
 
-GaitEvent detected(EventRole role, EventContext context, const Capture& force, size_t k) {
+GaitEvent detected(EventRole role, EventContext context, const PlateForce& plate, size_t k) {
   GaitEvent e;
   e.name = event_name(role, context);
   e.context = context;
-  e.time = force.time[k];
-  e.frame = force.frame[k];
+  e.time = plate.time[k];
+  e.frame = plate.frame ? plate.frame[k] : static_cast<int64_t>(k + 1);
   e.source = EventSource::kDetected;
   return e;
 }
 
 }  // namespace
 
+EventContext foot_marker_side(std::string_view name) {
+  const std::string s = lower(name);
+  bool foot = false;
+  for (const char* part : {"hee", "toe", "ank", "foot", "mt", "met"}) foot = foot || s.find(part) != std::string::npos;
+  if (!foot || s.empty()) return EventContext::kGeneral;
+  if (s.rfind("left", 0) == 0 || s[0] == 'l') return EventContext::kLeft;
+  if (s.rfind("right", 0) == 0 || s[0] == 'r') return EventContext::kRight;
+  return EventContext::kGeneral;
+}
+
+FootMarkers foot_markers(const Capture& capture) {
+  FootMarkers feet;
+  feet.time = capture.time.data();
+  feet.frames = capture.frame_count();
+  for (const Marker& m : capture.markers) {
+    const EventContext side = foot_marker_side(m.name);
+    if (side == EventContext::kGeneral || m.x.size() != feet.frames || m.tracked.size() != feet.frames) continue;
+    feet.markers.push_back({side, m.x.data(), m.y.data(), m.tracked.data()});
+  }
+  return feet;
+}
+
+std::vector<GaitEvent> plate_events(const PlateForce& plate, const FootMarkers* feet, const ContactOptions& options,
+                                    std::string* warning) {
+  std::vector<GaitEvent> out;
+  const Contacts c = detect_contacts(plate.vertical, plate.time, plate.samples, options);
+  if (!c.error.empty()) {
+    if (warning) *warning = "The plate '" + plate.name + "': " + c.error;
+    return out;
+  }
+  const auto cop = [&](const double* a, size_t k) { return a ? a[k] : kNaN; };
+  for (const Contact& contact : c.contacts) {
+    const size_t mid = (contact.on + contact.off) / 2;
+    EventContext side = foot_over(feet, plate.time[mid], cop(plate.cop_x, mid), cop(plate.cop_y, mid));
+    if (side == EventContext::kGeneral) side = plate_side(plate.name);
+    out.push_back(detected(EventRole::kContact, side, plate, contact.on));
+    if (contact.off < plate.samples) out.push_back(detected(EventRole::kOff, side, plate, contact.off));
+  }
+  return out;
+}
+
 std::vector<GaitEvent> plate_events(const Capture& force, const Capture* markers, const ContactOptions& options,
                                     std::vector<std::string>* warnings) {
   std::vector<GaitEvent> out;
   const size_t n = force.frame_count();
-  for (const ForcePlate& plate : force.force_plates) {
-    const int32_t fz = plate.force[2];
-    if (fz < 0 || static_cast<size_t>(fz) >= force.channels.size() || force.channels[fz].values.size() != n || force.time.size() != n) {
-      if (warnings) warnings->push_back("The plate '" + plate.name + "' has no vertical force (Force_Z) column.");
+  const FootMarkers feet = markers ? foot_markers(*markers) : FootMarkers{};
+  const auto column = [&](int32_t i) {
+    return i >= 0 && static_cast<size_t>(i) < force.channels.size() && force.channels[i].values.size() == n
+               ? force.channels[i].values.data()
+               : nullptr;
+  };
+  for (const ForcePlate& fp : force.force_plates) {
+    const PlateForce plate{fp.name, column(fp.force[2]), column(fp.cop[0]), column(fp.cop[1]), force.time.data(), force.frame.data(), n};
+    if (!plate.vertical || force.time.size() != n) {
+      if (warnings) warnings->push_back("The plate '" + fp.name + "' has no vertical force (Force_Z) column.");
       continue;
     }
-    const Contacts c = detect_contacts(force.channels[fz].values.data(), force.time.data(), n, options);
-    if (!c.error.empty()) {
-      if (warnings) warnings->push_back("The plate '" + plate.name + "': " + c.error);
-      continue;
-    }
-    const auto cop = [&](int axis, size_t k) {
-      const int32_t i = plate.cop[axis];
-      return i >= 0 && static_cast<size_t>(i) < force.channels.size() && k < force.channels[i].values.size() ? force.channels[i].values[k] : kNaN;
-    };
-    for (const Contact& contact : c.contacts) {
-      const size_t mid = (contact.on + contact.off) / 2;
-      EventContext side = foot_over(markers, force.time[mid], cop(0, mid), cop(1, mid));
-      if (side == EventContext::kGeneral) side = plate_side(plate.name);
-      out.push_back(detected(EventRole::kContact, side, force, contact.on));
-      if (contact.off < n) out.push_back(detected(EventRole::kOff, side, force, contact.off));
-    }
+    std::string warning;
+    for (GaitEvent& e : plate_events(plate, &feet, options, &warning)) out.push_back(std::move(e));
+    if (!warning.empty() && warnings) warnings->push_back(warning);
   }
   std::stable_sort(out.begin(), out.end(), [](const GaitEvent& a, const GaitEvent& b) { return a.time < b.time; });
   return out;

@@ -1,0 +1,44 @@
+// analysis::plate_events() for a plate whose arrays live in JS (web/lib/events.js): the plate's
+// vertical force, centre of pressure and time base, and the foot markers of the 3D capture given
+// with it, which C++ picks by name. JS fills the views, then run() finds the contacts.
+#pragma once
+
+#include <emscripten/val.h>
+
+#include <string>
+#include <vector>
+
+#include "sixdof/array.h"
+#include "sixdof/events.h"
+
+namespace sixdof::wasm {
+
+class JsPlateEvents {
+ public:
+  // samples: the plate's; marker_names: every marker of the 3D capture (an array of strings,
+  // may be empty), frames its frame count.
+  JsPlateEvents(const std::string& plate_name, double samples, emscripten::val marker_names, double frames);
+
+  // { vertical, copX, copY, time: Float64Array; frame: Int32Array; markerTime: Float64Array
+  // (null without foot markers); markers: [{ index, x, y: Float64Array, tracked: Uint8Array }] }
+  // for the foot markers (index: into the 3D capture's markers): views to fill before any other
+  // call into the module.
+  emscripten::val views();
+
+  // { events: [{ name, context, time, frame, source }], warning: string | null }.
+  emscripten::val run(double threshold, double min_contact, double min_flight, double min_peak);
+
+ private:
+  std::string name_;
+  Array<double> vertical_, cop_x_, cop_y_, time_, marker_time_;
+  Array<int32_t> frame_;
+  struct Foot {
+    unsigned index;
+    analysis::EventContext side;
+    Array<double> x, y;
+    Array<uint8_t> tracked;
+  };
+  std::vector<Foot> feet_;
+};
+
+}  // namespace sixdof::wasm

@@ -1,0 +1,63 @@
+// Events (cpp/include/sixdof/events.h) for captures the JS holds: foot contacts detected in the
+// force plates of a measurement's files, each plate's arrays copied into this thread's wasm
+// module with the foot markers of the 3D file given with them, and found there.
+import { withModule } from './derive.js';
+
+const DEFAULTS = { threshold: 20, minContact: 0.05, minFlight: 0.05, minPeak: 100 };
+
+function plateEventsOn(module, force, plate, markers, options) {
+  const names = markers ? markers.markers.map((m) => m.name) : [];
+  const column = (i) => (i >= 0 ? force.channels[i]?.values : null);
+  const job = new module._PlateEvents(plate.name, force.time.length, names, markers ? markers.time.length : 0);
+  try {
+    // The views are valid until the next call into the module: fill them all first.
+    const v = job._views();
+    const nan = (view, values) => (values && values.length === view.length ? view.set(values) : view.fill(NaN));
+    nan(v.vertical, column(plate.force[2]));
+    nan(v.copX, column(plate.cop[0]));
+    nan(v.copY, column(plate.cop[1]));
+    v.time.set(force.time);
+    v.frame.set(force.frame);
+    if (v.markerTime) v.markerTime.set(markers.time);
+    for (const f of v.markers) {
+      const m = markers.markers[f.index];
+      f.x.set(m.x);
+      f.y.set(m.y);
+      f.tracked.set(m.tracked);
+    }
+    return job._run(options.threshold, options.minContact, options.minFlight, options.minPeak);
+  } finally {
+    job.delete();
+  }
+}
+// Resolves to { events, warnings }: the foot contacts of every force plate in `captures` (one
+// capture or a measurement's list), each event { name ('Right Foot Strike', 'Left Foot Off',
+// 'Foot Strike'), context ('Left' | 'Right' | 'General'), time (s), frame (the plate file's
+// sample number), source: 'detected', file (its index in the list) }, in time order; a warning
+// per plate without a contact. A contact: the vertical force `threshold` N (default 20) above
+// the plate's unloaded level (found, as is the sign of a load) for `minContact` s (0.05), not
+// ended by unloaded spells under `minFlight` s (0.05), peaking at `minPeak` N (100) or more;
+// its side from the foot markers of the first capture with markers over the centre of
+// pressure, else the plate's name, else General. The same events as `sixdof events`.
+export async function detectEvents(captures, given = {}) {
+  const options = { ...DEFAULTS, ...given };
+  const list = Array.isArray(captures) ? captures : [captures];
+  const markers = list.find((c) => c.markers?.length) ?? null;
+  return withModule((module) => {
+    const events = [];
+    const warnings = [];
+    list.forEach((c, file) => {
+      for (const plate of c.forcePlates ?? []) {
+        if (!(plate.force[2] >= 0)) {
+          warnings.push(`The plate '${plate.name}' has no vertical force (Force_Z) column.`);
+          continue;
+        }
+        const r = plateEventsOn(module, c, plate, markers, options);
+        for (const e of r.events) events.push({ ...e, file });
+        if (r.warning) warnings.push(r.warning);
+      }
+    });
+    events.sort((a, b) => a.time - b.time);
+    return { events, warnings };
+  });
+}
