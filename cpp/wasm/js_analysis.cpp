@@ -10,6 +10,7 @@
 #include <new>
 #include <vector>
 
+#include "buffers.h"
 #include "convert.h"
 
 namespace sixdof::wasm {
@@ -17,19 +18,6 @@ namespace sixdof::wasm {
 using emscripten::val;
 
 namespace {
-
-// Buffers of n elements, not zeroed: JS overwrites every element.
-template <typename T>
-void allocate(Array<T>* a, size_t n) {
-  *a = Array<T>();
-  if (!a->try_reserve(n)) throw std::bad_alloc();
-  a->set_size(n);
-}
-
-template <typename T>
-val view(const Array<T>& a) {
-  return val(emscripten::typed_memory_view(a.size(), a.data()));
-}
 
 val entry(val p, val v) {
   val e = val::object();
@@ -332,17 +320,6 @@ val format_spec(val request) {
   else out.set("spec", spec);
   return out;
 }
-
-namespace {
-
-// A count from JS: 0 for NaN or negative, at most `limit`.
-size_t count_of(double v, size_t limit) {
-  if (!(v > 0)) return 0;
-  if (v >= static_cast<double>(limit)) return limit;
-  return static_cast<size_t>(v);
-}
-
-}  // namespace
 
 JsStatistics::JsStatistics(double frames, double columns, bool with_time) {
   // At most what an array of doubles can count (size_t is 32 bits in wasm32).

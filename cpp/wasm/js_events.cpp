@@ -4,37 +4,17 @@
 #include <emscripten/val.h>
 
 #include <limits>
-#include <new>
+
+#include "buffers.h"
 
 namespace sixdof::wasm {
 
 using emscripten::val;
 
-namespace {
-
-template <typename T>
-void allocate(Array<T>* a, size_t n) {
-  *a = Array<T>();
-  if (!a->try_reserve(n)) throw std::bad_alloc();
-  a->set_size(n);
-}
-
-template <typename T>
-val view(const Array<T>& a) {
-  return val(emscripten::typed_memory_view(a.size(), a.data()));
-}
-
-size_t count_of(double v) {
-  constexpr size_t limit = std::numeric_limits<size_t>::max() / sizeof(double);
-  if (!(v > 0)) return 0;
-  return v >= static_cast<double>(limit) ? limit : static_cast<size_t>(v);
-}
-
-}  // namespace
-
 JsPlateEvents::JsPlateEvents(const std::string& plate_name, double samples, val marker_names, double frames)
     : name_(plate_name) {
-  const size_t n = count_of(samples), m = count_of(frames);
+  constexpr size_t kMost = std::numeric_limits<size_t>::max() / sizeof(double);
+  const size_t n = count_of(samples, kMost), m = count_of(frames, kMost);
   for (Array<double>* a : {&vertical_, &cop_x_, &cop_y_, &time_}) allocate(a, n);
   allocate(&frame_, n);
   const unsigned count = marker_names.isArray() ? marker_names["length"].as<unsigned>() : 0;
