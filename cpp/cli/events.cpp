@@ -32,41 +32,17 @@ bool number(const std::string& s, double* out) {
   return !s.empty() && end && *end == '\0' && *out >= 0;
 }
 
-std::string base_name(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
-struct Row {
-  an::GaitEvent event;
-  std::string file;
-};
-
 }  // namespace
 
-int cmd_events(const std::vector<std::string>& args) {
-  std::vector<std::string> paths;
-  std::string out_path;
-  an::ContactOptions options;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const bool has_value = i + 1 < args.size();
-    if (a == "-o" && has_value) out_path = args[++i];
-    else if (a == "--force-threshold" && has_value && number(args[i + 1], &options.threshold)) ++i;
-    else if (a == "--min-peak" && has_value && number(args[i + 1], &options.min_peak)) ++i;
-    else if (!a.empty() && a[0] == '-' && a != "-") return events_usage();
-    else paths.push_back(a);
-  }
-  if (paths.empty()) return events_usage();
-  std::vector<Capture> captures(paths.size());
-  for (size_t i = 0; i < paths.size(); ++i) {
-    if (int rc = read_capture(paths[i], &captures[i])) return rc;
-  }
+// Every capture's own events and its plates' contacts (sides from the first capture with
+// markers), in time order; each plate's warning on stderr.
+std::vector<EventRow> collect_events(const std::vector<std::string>& paths, const std::vector<Capture>& captures,
+                                     const an::ContactOptions& options) {
   const Capture* markers = nullptr;
   for (const Capture& c : captures) {
     if (!markers && !c.markers.empty()) markers = &c;
   }
-  std::vector<Row> rows;
+  std::vector<EventRow> rows;
   for (size_t i = 0; i < captures.size(); ++i) {
     const std::string file = base_name(paths[i]);
     for (an::GaitEvent& e : an::file_events(captures[i])) rows.push_back({std::move(e), file});
@@ -75,7 +51,41 @@ int cmd_events(const std::vector<std::string>& args) {
     for (an::GaitEvent& e : an::plate_events(captures[i], markers, options, &warnings)) rows.push_back({std::move(e), file});
     for (const std::string& w : warnings) std::cerr << file << ": " << w << "\n";
   }
-  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.event.time < b.event.time; });
+  std::stable_sort(rows.begin(), rows.end(), [](const EventRow& a, const EventRow& b) { return a.event.time < b.event.time; });
+  return rows;
+}
+
+bool contact_option(const std::vector<std::string>& args, size_t* i, an::ContactOptions* options) {
+  const std::string& a = args[*i];
+  if (*i + 1 >= args.size()) return false;
+  double* target = a == "--force-threshold" ? &options->threshold : a == "--min-peak" ? &options->min_peak : nullptr;
+  if (!target || !number(args[*i + 1], target)) return false;
+  ++*i;
+  return true;
+}
+
+std::string base_name(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+int cmd_events(const std::vector<std::string>& args) {
+  std::vector<std::string> paths;
+  std::string out_path;
+  an::ContactOptions options;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "-o" && i + 1 < args.size()) out_path = args[++i];
+    else if (a.rfind("--", 0) == 0 && contact_option(args, &i, &options)) continue;
+    else if (!a.empty() && a[0] == '-' && a != "-") return events_usage();
+    else paths.push_back(a);
+  }
+  if (paths.empty()) return events_usage();
+  std::vector<Capture> captures(paths.size());
+  for (size_t i = 0; i < paths.size(); ++i) {
+    if (int rc = read_capture(paths[i], &captures[i])) return rc;
+  }
+  const std::vector<EventRow> rows = collect_events(paths, captures, options);
   std::ofstream file_out;
   if (!out_path.empty()) {
     file_out.open(out_path);
@@ -86,7 +96,7 @@ int cmd_events(const std::vector<std::string>& args) {
   }
   std::ostream& out = out_path.empty() ? std::cout : file_out;
   out << "name,context,time,frame,source,file\n";
-  for (const Row& r : rows) {
+  for (const EventRow& r : rows) {
     out << csv_field(r.event.name) << ',' << an::context_name(r.event.context) << ',' << format_double(r.event.time) << ','
         << r.event.frame << ',' << an::source_name(r.event.source) << ',' << csv_field(r.file) << '\n';
   }

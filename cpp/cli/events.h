@@ -5,9 +5,26 @@
 #include <string>
 #include <vector>
 
+#include "sixdof/capture.h"
+#include "sixdof/events.h"
+
 namespace sixdof::cli {
+
+struct EventRow {
+  analysis::GaitEvent event;
+  std::string file;  // the base name of the file it came from
+};
+// The captures' own EVENT lines and the contacts in their force plates (sides from the first
+// capture with markers), in time order; what each plate lacks on stderr.
+std::vector<EventRow> collect_events(const std::vector<std::string>& paths, const std::vector<Capture>& captures,
+                                     const analysis::ContactOptions& options);
+// --force-threshold N or --min-peak N at args[*i] into `options` (then *i at N); else false.
+bool contact_option(const std::vector<std::string>& args, size_t* i, analysis::ContactOptions* options);
+std::string base_name(const std::string& path);
 
 // Exit codes: 0 ok, 1 usage or I/O, 2 a file cannot be read.
 int cmd_events(const std::vector<std::string>& args);
+// `sixdof cycles FILE... --by NAME [--middle NAME] --series SPEC... [-o cycles.csv]`
+int cmd_cycles(const std::vector<std::string>& args);
 
 }  // namespace sixdof::cli

@@ -6,6 +6,7 @@
 //   sixdof synth -o FILE [--bodies N] [--mb M]
 //   sixdof derive FILE SPEC... [-o OUT.csv]
 //   sixdof events FILE... [--force-threshold N] [--min-peak N] [-o events.csv]
+//   sixdof cycles FILE... --by NAME [--middle NAME] --series SPEC... [-o cycles.csv]
 //
 // Exit codes: 0 ok, 1 usage or I/O, 2 the file is not a readable QTM TSV export.
 
@@ -38,7 +39,8 @@ int usage() {
                "  sixdof bench FILE [--runs N]     parse throughput and peak memory\n"
                "  sixdof synth -o FILE [--bodies N] [--mb M]   a synthetic 6D export\n"
                "  sixdof derive FILE SPEC... [-o OUT.csv]   derived series (angles:BODY, velocity:ITEM, ...) as CSV\n"
-               "  sixdof events FILE... [-o events.csv]      the files' events and foot contacts from force plates\n";
+               "  sixdof events FILE... [-o events.csv]      the files' events and foot contacts from force plates\n"
+               "  sixdof cycles FILE... --by NAME --series SPEC... [-o cycles.csv]   SPECs over 0-100 % of each cycle\n";
   return 1;
 }
 
@@ -119,5 +121,6 @@ int main(int argc, char** argv) {
   if (cmd == "synth") return cmd_synth(args);
   if (cmd == "derive") return sixdof::cli::cmd_derive(args);
   if (cmd == "events") return sixdof::cli::cmd_events(args);
+  if (cmd == "cycles") return sixdof::cli::cmd_cycles(args);
   return usage();
 }
