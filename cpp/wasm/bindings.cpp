@@ -50,6 +50,12 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .constructor<std::string, double, emscripten::val, double>()
       .function("_views", &JsPlateEvents::views)
       .function("_run", &JsPlateEvents::run);
+  using sixdof::wasm::JsCycles;
+  emscripten::class_<JsCycles>("_Cycles")
+      .constructor<double, double>()
+      .function("_views", &JsCycles::views)
+      .function("_run", &JsCycles::run);
+  emscripten::function("_findCycles", &sixdof::wasm::find_cycles);
   emscripten::function("_heapBytes", &heap_bytes);
   emscripten::function("_specKinds", &sixdof::wasm::spec_kinds);
   emscripten::function("_formatSpec", &sixdof::wasm::format_spec);

@@ -3,7 +3,10 @@
 
 #include <emscripten/val.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <vector>
 
 #include "buffers.h"
 
@@ -78,6 +81,85 @@ val JsPlateEvents::run(double threshold, double min_contact, double min_flight, 
   val out = val::object();
   out.set("events", list);
   out.set("warning", warning.empty() ? val::null() : val(warning));
+  return out;
+}
+
+namespace {
+
+analysis::EventContext context_of(const std::string& s) {
+  return s == "Left" ? analysis::EventContext::kLeft : s == "Right" ? analysis::EventContext::kRight : analysis::EventContext::kGeneral;
+}
+
+}  // namespace
+
+val find_cycles(val events, const std::string& by, const std::string& middle) {
+  std::vector<analysis::GaitEvent> list;
+  const unsigned n = events.isArray() ? events["length"].as<unsigned>() : 0;
+  for (unsigned i = 0; i < n; ++i) {
+    const val e = events[i];
+    analysis::GaitEvent g;
+    g.name = e["name"].as<std::string>();
+    g.time = e["time"].as<double>();
+    g.context = e["context"].isString() ? context_of(e["context"].as<std::string>()) : analysis::event_meaning(g.name).context;
+    list.push_back(std::move(g));
+  }
+  const analysis::Cycles c = analysis::find_cycles(list, by, middle);
+  val cycles = val::array();
+  for (unsigned i = 0; i < c.cycles.size(); ++i) {
+    const analysis::Cycle& cy = c.cycles[i];
+    val v = val::object();
+    v.set("start", cy.start);
+    v.set("end", cy.end);
+    v.set("middle", cy.middle >= 0 ? val(cy.middle) : val::null());
+    v.set("context", std::string(analysis::context_name(cy.context)));
+    cycles.set(i, v);
+  }
+  val out = val::object();
+  out.set("cycles", cycles);
+  out.set("error", c.error.empty() ? val::null() : val(c.error));
+  return out;
+}
+
+JsCycles::JsCycles(double samples, double cycles) {
+  constexpr size_t kMost = std::numeric_limits<size_t>::max() / sizeof(double);
+  const size_t n = count_of(samples, kMost), c = count_of(cycles, kMost);
+  allocate(&values_, n);
+  allocate(&time_, n);
+  allocate(&starts_, c);
+  allocate(&ends_, c);
+}
+
+val JsCycles::views() {
+  val out = val::object();
+  out.set("values", view(values_));
+  out.set("time", view(time_));
+  out.set("starts", view(starts_));
+  out.set("ends", view(ends_));
+  return out;
+}
+
+val JsCycles::run(double points_given) {
+  const size_t points = count_of(points_given, 100000), cycles = starts_.size();
+  allocate(&curves_, cycles * points);
+  std::vector<std::vector<double>> curves(cycles, std::vector<double>(points));
+  for (size_t i = 0; i < cycles; ++i) {
+    analysis::normalise_cycle(values_.data(), time_.data(), time_.size(), starts_[i], ends_[i], points, curves[i].data());
+    std::copy(curves[i].begin(), curves[i].end(), curves_.data() + i * points);
+  }
+  const analysis::Ensemble e = analysis::ensemble(curves);
+  allocate(&mean_, points);
+  allocate(&sd_, points);
+  allocate(&count_, points);
+  for (size_t p = 0; p < points; ++p) {
+    mean_[p] = e.mean.empty() ? std::nan("") : e.mean[p];
+    sd_[p] = e.sd.empty() ? std::nan("") : e.sd[p];
+    count_[p] = e.count.empty() ? 0 : static_cast<uint32_t>(e.count[p]);
+  }
+  val out = val::object();
+  out.set("curves", view(curves_));
+  out.set("mean", view(mean_));
+  out.set("sd", view(sd_));
+  out.set("count", view(count_));
   return out;
 }
 

@@ -1,9 +1,11 @@
 // detectEvents on the real wasm, against the native CLI (`sixdof events`) on the real running
-// trial: the same events, to the bit; the empty plate's sentence; options reach the C++.
+// trial: the same events, to the bit; the empty plate's sentence; options reach the C++. Cycles
+// and curves over 0-100 % against numpy's interp (golden data) and `sixdof cycles`, to the bit.
 import { execFileSync } from 'node:child_process';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { detectEvents, parseCapture } from '../../web/lib/index.js';
+import { readFileSync } from 'node:fs';
+import { deriveSeries, detectEvents, findCycles, normaliseCycles, parseCapture } from '../../web/lib/index.js';
 import { cliPath, dataDir, readBytes } from './helpers.js';
 
 const base = join(dataDir, 'samples/qtm-running-JDX_S999_run_0021');
@@ -48,5 +50,37 @@ describe('detectEvents', () => {
     const alone = await detectEvents(captures[2]);
     expect(alone.events.length).toBeGreaterThan(40);
     expect(new Set(alone.events.map((e) => e.context))).toEqual(new Set(['Right'])); // no markers: the plate's name
+  });
+});
+
+describe('findCycles and normaliseCycles', () => {
+  it("are numpy's interp over each cycle, with the mean and SD across cycles (golden data)", async () => {
+    const g = JSON.parse(readFileSync(join(dataDir, 'golden/analysis/events.json'), 'utf8')).series;
+    const strikes = g.strikes.map((time) => ({ name: 'RHS', time }));
+    const { cycles, error } = await findCycles(strikes, 'RHS');
+    expect(error).toBe(null);
+    expect(cycles.map((c) => [c.start, c.end, c.context])).toEqual([[0.5, 1.7, 'Right'], [1.7, 2.9, 'Right'], [2.9, 4.1, 'Right']]);
+    const r = await normaliseCycles(Float64Array.from(g.values), Float64Array.from(g.time), cycles);
+    const near = (a, b, tol) => a.every((v, i) => Math.abs(v - b[i]) <= tol * (1 + Math.abs(b[i])));
+    expect(r.curves.every((c, i) => c.length === 101 && near(c, g.curves[i], 1e-12))).toBe(true);
+    expect(near(r.mean, g.mean, 1e-12) && near(r.sd, g.sd, 1e-10)).toBe(true);
+    expect([...r.count].every((n) => n === 3)).toBe(true);
+    expect((await findCycles(strikes.slice(0, 1), 'RHS')).error).toMatch(/Only one event named 'RHS'/);
+    expect((await findCycles(strikes, 'LHS')).error).toBe("No event is named 'LHS': no cycles.");
+  });
+
+  it("give the running trial's curves that sixdof cycles writes, to the bit", async () => {
+    const spec = 'distance:R_heel_B:L_heel_B';
+    const { events } = await detectEvents(captures);
+    const { cycles } = await findCycles(events, 'Right Foot Strike');
+    const series = await deriveSeries(captures[0], spec);
+    const r = await normaliseCycles(series.values[0], captures[0].time, cycles);
+    const out = execFileSync(cliPath, ['cycles', files[0], files[2], '--by', 'Right Foot Strike', '--series', spec], { encoding: 'utf8' });
+    const rows = out.trim().split('\n').slice(1).map((l) => l.split(','));
+    const cli = (cycle) => rows.filter((x) => x[2] === 'Right' && x[3] === cycle).map((x) => (x[6] === '' ? NaN : Number(x[6])));
+    expect(cycles.length).toBeGreaterThan(8);
+    r.curves.forEach((c, i) => expect([...c]).toEqual(cli(String(i + 1))));
+    expect([...r.mean]).toEqual(cli('mean'));
+    expect([...r.sd]).toEqual(cli('sd'));
   });
 });

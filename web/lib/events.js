@@ -61,3 +61,39 @@ export async function detectEvents(captures, given = {}) {
     return { events, warnings };
   });
 }
+
+// Resolves to { cycles: [{ start, end, middle, context }], error }: from each event named `by`
+// to the next of that name and side (context), `middle` (an event name, may be omitted) the
+// first of its side inside each, as analysis::find_cycles; error says why there is none (no
+// event of that name, one only). Events are { name, time, context? } (detectEvents' or a
+// capture's own; without a context, the side the name says).
+export async function findCycles(events, by, { middle = '' } = {}) {
+  return withModule((module) => module._findCycles(events, String(by), String(middle ?? '')));
+}
+
+// Resolves to { curves: [Float64Array(points) per cycle], mean, sd: Float64Array(points), count }:
+// `values` (on `time`, s) over 0-100 % of each cycle ({ start, end }) at `points` points (101), by
+// linear interpolation in time (NaN where a gap lies between the samples either side), and the
+// mean and sample SD of the cycles defined at each point, in the wasm module of this thread.
+export async function normaliseCycles(values, time, cycles, { points = 101 } = {}) {
+  if (!(values instanceof Float64Array) || !(time instanceof Float64Array) || values.length !== time.length) {
+    throw new TypeError('normaliseCycles() takes a Float64Array series and its Float64Array time base, of one length.');
+  }
+  return withModule((module) => {
+    const job = new module._Cycles(values.length, cycles.length);
+    try {
+      const v = job._views();
+      v.values.set(values);
+      v.time.set(time);
+      cycles.forEach((c, i) => {
+        v.starts[i] = c.start;
+        v.ends[i] = c.end;
+      });
+      const r = job._run(points);
+      const curves = cycles.map((_, i) => r.curves.slice(i * points, (i + 1) * points));
+      return { curves, mean: r.mean.slice(), sd: r.sd.slice(), count: r.count.slice() };
+    } finally {
+      job.delete();
+    }
+  });
+}

@@ -507,3 +507,33 @@ export function detectEvents(
   captures: Capture | Capture[],
   options?: ContactOptions,
 ): Promise<{ events: GaitEvent[]; warnings: string[] }>;
+
+export interface GaitCycle {
+  start: number;
+  end: number;
+  /** The middle event's time (a foot off), or null. */
+  middle: number | null;
+  context: 'Left' | 'Right' | 'General';
+}
+
+/**
+ * Cycles from each event named `by` to the next of that name and side, as `sixdof cycles`
+ * finds them; error says why there is none (no event of that name, or one only).
+ */
+export function findCycles(
+  events: { name: string; time: number; context?: string }[],
+  by: string,
+  options?: { middle?: string },
+): Promise<{ cycles: GaitCycle[]; error: string | null }>;
+
+/**
+ * A series over 0-100 % of each cycle at `points` points (default 101), linear in time (NaN
+ * where a gap lies between the samples either side), with the mean and sample SD of the cycles
+ * at each point and how many cycles are defined there.
+ */
+export function normaliseCycles(
+  values: Float64Array,
+  time: Float64Array,
+  cycles: { start: number; end: number }[],
+  options?: { points?: number },
+): Promise<{ curves: Float64Array[]; mean: Float64Array; sd: Float64Array; count: Uint32Array }>;
