@@ -52,7 +52,7 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .function("_run", &JsPlateEvents::run);
   using sixdof::wasm::JsCycles;
   emscripten::class_<JsCycles>("_Cycles")
-      .constructor<double, double>()
+      .constructor<double, double, double>()
       .function("_views", &JsCycles::views)
       .function("_run", &JsCycles::run);
   emscripten::function("_findCycles", &sixdof::wasm::find_cycles);

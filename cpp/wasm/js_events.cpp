@@ -120,10 +120,11 @@ val find_cycles(val events, const std::string& by, const std::string& middle) {
   return out;
 }
 
-JsCycles::JsCycles(double samples, double cycles) {
+JsCycles::JsCycles(double samples, double cycles, double series) {
   constexpr size_t kMost = std::numeric_limits<size_t>::max() / sizeof(double);
   const size_t n = count_of(samples, kMost), c = count_of(cycles, kMost);
-  allocate(&values_, n);
+  values_.resize(count_of(series, 4096));
+  for (auto& v : values_) allocate(&v, n);
   allocate(&time_, n);
   allocate(&starts_, c);
   allocate(&ends_, c);
@@ -131,7 +132,9 @@ JsCycles::JsCycles(double samples, double cycles) {
 
 val JsCycles::views() {
   val out = val::object();
-  out.set("values", view(values_));
+  val values = val::array();
+  for (unsigned i = 0; i < values_.size(); ++i) values.set(i, view(values_[i]));
+  out.set("values", values);
   out.set("time", view(time_));
   out.set("starts", view(starts_));
   out.set("ends", view(ends_));
@@ -140,27 +143,27 @@ val JsCycles::views() {
 
 val JsCycles::run(double points_given) {
   const size_t points = count_of(points_given, 100000), cycles = starts_.size();
-  allocate(&curves_, cycles * points);
-  std::vector<std::vector<double>> curves(cycles, std::vector<double>(points));
-  for (size_t i = 0; i < cycles; ++i) {
-    analysis::normalise_cycle(values_.data(), time_.data(), time_.size(), starts_[i], ends_[i], points, curves[i].data());
-    std::copy(curves[i].begin(), curves[i].end(), curves_.data() + i * points);
+  out_.resize(values_.size());
+  val list = val::array();
+  for (size_t s = 0; s < values_.size(); ++s) {
+    Out& o = out_[s];
+    allocate(&o.curves, cycles * points);
+    for (size_t i = 0; i < cycles; ++i) {
+      analysis::normalise_cycle(values_[s].data(), time_.data(), time_.size(), starts_[i], ends_[i], points,
+                                o.curves.data() + i * points);
+    }
+    allocate(&o.mean, points);
+    allocate(&o.sd, points);
+    allocate(&o.count, points);
+    analysis::ensemble(o.curves.data(), cycles, points, o.mean.data(), o.sd.data(), o.count.data());
+    val v = val::object();
+    v.set("curves", view(o.curves));
+    v.set("mean", view(o.mean));
+    v.set("sd", view(o.sd));
+    v.set("count", view(o.count));
+    list.set(static_cast<unsigned>(s), v);
   }
-  const analysis::Ensemble e = analysis::ensemble(curves);
-  allocate(&mean_, points);
-  allocate(&sd_, points);
-  allocate(&count_, points);
-  for (size_t p = 0; p < points; ++p) {
-    mean_[p] = e.mean.empty() ? std::nan("") : e.mean[p];
-    sd_[p] = e.sd.empty() ? std::nan("") : e.sd[p];
-    count_[p] = e.count.empty() ? 0 : static_cast<uint32_t>(e.count[p]);
-  }
-  val out = val::object();
-  out.set("curves", view(curves_));
-  out.set("mean", view(mean_));
-  out.set("sd", view(sd_));
-  out.set("count", view(count_));
-  return out;
+  return list;
 }
 
 }  // namespace sixdof::wasm

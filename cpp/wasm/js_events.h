@@ -45,21 +45,27 @@ class JsPlateEvents {
 // middle (null where none), context }], error: string | null }.
 emscripten::val find_cycles(emscripten::val events, const std::string& by, const std::string& middle);
 
-// A series over cycles at `points` points (analysis::normalise_cycle), and their mean and SD at
-// each point (analysis::ensemble), for JS to fill.
+// Series on one time base over cycles at `points` points (analysis::normalise_cycle), and their
+// mean and SD at each point (analysis::ensemble), for JS to fill.
 class JsCycles {
  public:
-  JsCycles(double samples, double cycles);
-  // { values, time: Float64Array (the series and its time base), starts, ends: Float64Array (s,
-  // a cycle each) }: views to fill before any other call into the module.
+  JsCycles(double samples, double cycles, double series);
+  // { values: [Float64Array per series], time: Float64Array (their time base), starts, ends:
+  // Float64Array (s, a cycle each) }: views to fill before any other call into the module.
   emscripten::val views();
-  // { curves: Float64Array (cycles x points, cycle by cycle), mean, sd: Float64Array (points),
-  // count: Uint32Array }: views, valid until the next call into the module (JS slices them).
+  // Per series { curves: Float64Array (cycles x points, cycle by cycle), mean, sd: Float64Array
+  // (points), count: Uint32Array (size_t is 32 bits in wasm32) }: views, valid until the next
+  // call into the module (JS slices them).
   emscripten::val run(double points);
 
  private:
-  Array<double> values_, time_, starts_, ends_, curves_, mean_, sd_;
-  Array<uint32_t> count_;
+  std::vector<Array<double>> values_;
+  Array<double> time_, starts_, ends_;
+  struct Out {
+    Array<double> curves, mean, sd;
+    Array<size_t> count;
+  };
+  std::vector<Out> out_;
 };
 
 }  // namespace sixdof::wasm

@@ -82,5 +82,12 @@ describe('findCycles and normaliseCycles', () => {
     r.curves.forEach((c, i) => expect([...c]).toEqual(cli(String(i + 1))));
     expect([...r.mean]).toEqual(cli('mean'));
     expect([...r.sd]).toEqual(cli('sd'));
+    // A list of series on one time base: each the result it gives alone.
+    const speed = await deriveSeries(captures[0], 'speed:R_heel_B:8');
+    const both = await normaliseCycles([series.values[0], speed.values[0]], captures[0].time, cycles);
+    const alone = await normaliseCycles(speed.values[0], captures[0].time, cycles);
+    expect(both).toHaveLength(2);
+    expect([...both[0].mean]).toEqual([...r.mean]);
+    expect(both[1].curves.map((c) => [...c])).toEqual(alone.curves.map((c) => [...c]));
   });
 });

@@ -75,25 +75,31 @@ export async function findCycles(events, by, { middle = '' } = {}) {
 // `values` (on `time`, s) over 0-100 % of each cycle ({ start, end }) at `points` points (101), by
 // linear interpolation in time (NaN where a gap lies between the samples either side), and the
 // mean and sample SD of the cycles defined at each point, in the wasm module of this thread.
+// `values` may be a list of series on that time base: then a list of such results, the time
+// base copied in once.
 export async function normaliseCycles(values, time, cycles, { points = 101 } = {}) {
-  if (!(values instanceof Float64Array) || !(time instanceof Float64Array) || values.length !== time.length) {
-    throw new TypeError('normaliseCycles() takes a Float64Array series and its Float64Array time base, of one length.');
+  const list = Array.isArray(values) ? values : [values];
+  if (!(time instanceof Float64Array) || !list.every((v) => v instanceof Float64Array && v.length === time.length)) {
+    throw new TypeError('normaliseCycles() takes Float64Array series and their Float64Array time base, of one length.');
   }
-  return withModule((module) => {
-    const job = new module._Cycles(values.length, cycles.length);
+  const results = await withModule((module) => {
+    const job = new module._Cycles(time.length, cycles.length, list.length);
     try {
       const v = job._views();
-      v.values.set(values);
+      list.forEach((s, i) => v.values[i].set(s));
       v.time.set(time);
       cycles.forEach((c, i) => {
         v.starts[i] = c.start;
         v.ends[i] = c.end;
       });
-      const r = job._run(points);
-      const curves = cycles.map((_, i) => r.curves.slice(i * points, (i + 1) * points));
-      return { curves, mean: r.mean.slice(), sd: r.sd.slice(), count: r.count.slice() };
+      return job._run(points).map((r) => {
+        const all = r.curves.slice(); // one copy out; each cycle's curve a view of it
+        const curves = cycles.map((_, i) => all.subarray(i * points, (i + 1) * points));
+        return { curves, mean: r.mean.slice(), sd: r.sd.slice(), count: r.count.slice() };
+      });
     } finally {
       job.delete();
     }
   });
+  return Array.isArray(values) ? results : results[0];
 }

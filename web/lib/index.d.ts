@@ -529,8 +529,15 @@ export function findCycles(
 /**
  * A series over 0-100 % of each cycle at `points` points (default 101), linear in time (NaN
  * where a gap lies between the samples either side), with the mean and sample SD of the cycles
- * at each point and how many cycles are defined there.
+ * at each point and how many cycles are defined there. A list of series on one time base gives
+ * a list of results (the time base copied in once).
  */
+export function normaliseCycles(
+  values: Float64Array[],
+  time: Float64Array,
+  cycles: { start: number; end: number }[],
+  options?: { points?: number },
+): Promise<{ curves: Float64Array[]; mean: Float64Array; sd: Float64Array; count: Uint32Array }[]>;
 export function normaliseCycles(
   values: Float64Array,
   time: Float64Array,

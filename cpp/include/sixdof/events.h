@@ -141,5 +141,7 @@ struct Ensemble {
   std::vector<size_t> count;
 };
 Ensemble ensemble(const std::vector<std::vector<double>>& curves);
+// The same over `cycles` curves of `points` values laid end to end, into mean, sd and count.
+void ensemble(const double* curves, size_t cycles, size_t points, double* mean, double* sd, size_t* count);
 
 }  // namespace sixdof::analysis

@@ -165,13 +165,15 @@ Cycles find_cycles(const std::vector<GaitEvent>& events, std::string_view by, st
 void normalise_cycle(const double* values, const double* time, size_t n, double start, double end, size_t points,
                      double* out) {
   const double step = points > 1 ? (end - start) / static_cast<double>(points - 1) : 0;
+  // The first sample at or after each point: found once by bisection, then walked forward, as the
+  // points increase (a cycle of 101 points over 100 samples costs as much as the samples).
+  size_t j = static_cast<size_t>(std::lower_bound(time, time + n, start) - time);
   for (size_t i = 0; i < points; ++i) {
     const double x = i + 1 == points ? end : start + static_cast<double>(i) * step;
+    while (j < n && time[j] < x) ++j;
     out[i] = kNaN;
-    const double* k = std::lower_bound(time, time + n, x);
-    if (k == time + n) continue;
-    const size_t j = static_cast<size_t>(k - time);
-    if (*k == x) {
+    if (j == n) continue;
+    if (time[j] == x) {
       out[i] = values[j];
       continue;
     }
@@ -181,28 +183,37 @@ void normalise_cycle(const double* values, const double* time, size_t n, double 
   }
 }
 
-Ensemble ensemble(const std::vector<std::vector<double>>& curves) {
-  Ensemble e;
-  const size_t points = curves.empty() ? 0 : curves[0].size();
-  e.mean.assign(points, kNaN);
-  e.sd.assign(points, kNaN);
-  e.count.assign(points, 0);
+void ensemble(const double* curves, size_t cycles, size_t points, double* mean, double* sd, size_t* count) {
   for (size_t i = 0; i < points; ++i) {
     double sum = 0;
     size_t m = 0;
-    for (const auto& c : curves) {
-      if (i < c.size() && std::isfinite(c[i])) sum += c[i], ++m;
+    for (size_t c = 0; c < cycles; ++c) {
+      const double v = curves[c * points + i];
+      if (std::isfinite(v)) sum += v, ++m;
     }
-    e.count[i] = m;
+    count[i] = m;
+    mean[i] = sd[i] = kNaN;
     if (!m) continue;
-    const double mean = sum / static_cast<double>(m);
+    const double mu = sum / static_cast<double>(m);
     double ss = 0;
-    for (const auto& c : curves) {
-      if (i < c.size() && std::isfinite(c[i])) ss += (c[i] - mean) * (c[i] - mean);
+    for (size_t c = 0; c < cycles; ++c) {
+      const double v = curves[c * points + i];
+      if (std::isfinite(v)) ss += (v - mu) * (v - mu);
     }
-    e.mean[i] = mean;
-    e.sd[i] = m > 1 ? std::sqrt(ss / static_cast<double>(m - 1)) : 0;
+    mean[i] = mu;
+    sd[i] = m > 1 ? std::sqrt(ss / static_cast<double>(m - 1)) : 0;
   }
+}
+
+Ensemble ensemble(const std::vector<std::vector<double>>& curves) {
+  Ensemble e;
+  const size_t points = curves.empty() ? 0 : curves[0].size();
+  std::vector<double> flat(curves.size() * points, kNaN);
+  for (size_t c = 0; c < curves.size(); ++c) std::copy_n(curves[c].begin(), std::min(points, curves[c].size()), flat.begin() + c * points);
+  e.mean.resize(points);
+  e.sd.resize(points);
+  e.count.resize(points);
+  ensemble(flat.data(), curves.size(), points, e.mean.data(), e.sd.data(), e.count.data());
   return e;
 }
 
