@@ -10,6 +10,12 @@ export const ANGLE_COLORS = ['#ffa94d', '#da77f2', '#3bc9db'];
 // 3.4:1 against the light theme's backgrounds (#fff, #f4f6f9), where ink() darkens it to 4.5:1,
 // and 4.9:1 against the dark one's.
 export const RESIDUAL_COLOR = '#b07d00';
+// What the 3D view draws as lines besides the series colours (skeleton bones, force plate
+// outlines, force arrows); in the light theme, as every line there, in their ink().
+export const SCENE_LINES = { bone: '#dfe6ee', plateOutline: '#8aa0b6', force: '#ffd43b' };
+// Every line and trail of the 3D view stands at least this much against its background, in
+// both themes (WCAG's for graphics); a trail's older end fades no further (scene/trail-lines.js).
+export const LINE_CONTRAST = 3;
 
 // The series colours above are made for the dark theme: on the light one's backgrounds (#fff,
 // #f4f6f9) green and orange came to 1.9:1. ink(color) is `color` in the dark theme and, in the
@@ -17,6 +23,7 @@ export const RESIDUAL_COLOR = '#b07d00';
 // legend names a series in its line's colour, so line and name share it). Keeps an alpha suffix
 // (#rrggbbaa).
 const LIGHT_BACKGROUND = '#f4f6f9';
+const DARK_BACKGROUND = '#0b0f14'; // THEMES.dark.scene.background
 const TEXT_CONTRAST = 4.5;
 const inks = new Map();
 // WCAG's relative luminance of '#rrggbb' (sRGB).
@@ -47,14 +54,27 @@ export function lightInk(color) {
   return inks.get(color);
 }
 
-// A marker name's group: the text before its first separator (L_KNEE -> L), else its leading
-// word (HeadFront -> Head), else the whole name.
-export function groupKey(name) {
-  const s = String(name ?? '');
+// A marker name's group: the text before its first separator (L_KNEE -> L), else a side letter
+// before a capitalised word (LShoulderTop -> L), else its leading word (HeadFront -> Head), else
+// the whole name. `prefix` (markerPrefix) is left off first: Q_LShoulderTop -> L.
+export function groupKey(name, prefix = '') {
+  let s = String(name ?? '');
+  if (prefix && s.startsWith(prefix)) s = s.slice(prefix.length);
   const sep = s.match(/^(.+?)[_\-. :]/);
   if (sep) return sep[1];
+  const side = s.match(/^[LR](?=[A-Z][a-z])/);
+  if (side) return side[0];
   const word = s.match(/^([A-Z]*[a-z]+)(?=[A-Z0-9])/);
   return word ? word[1] : s;
+}
+
+// The prefix every one of `names` starts with, up to and with its first separator ('Q_' of
+// Q_LShoulderTop, Q_RKneeOut: a subject's or skeleton's name), or ''. Never a side (L_, R_):
+// a capture of one side's markers still groups by what follows.
+export function markerPrefix(names) {
+  const first = String(names[0] ?? '').match(/^(.+?[_\-. :])./)?.[1];
+  if (names.length < 2 || !first || /^(l|r|left|right)[_\-. :]$/i.test(first)) return '';
+  return names.every((n) => String(n ?? '').startsWith(first)) ? first : '';
 }
 
 // The colour of each marker, by name group: names sharing a group key share a colour, each group
@@ -63,12 +83,15 @@ export function groupKey(name) {
 // [{ key, color }] per name.
 export function markerGroups(names) {
   const keys = new Map();
+  const prefix = markerPrefix(names);
   return names.map((n) => {
-    const key = groupKey(n);
+    const key = groupKey(n, prefix);
     if (!keys.has(key)) {
       const g = keys.size;
       const c = new Color(PALETTE[g % PALETTE.length]);
       if (g >= PALETTE.length) c.offsetHSL((Math.floor(g / PALETTE.length) * 0.382) % 1, 0, -0.08);
+      // A further hue stands as the palette's do against the dark background (as text, 4.5:1).
+      while (contrast(`#${c.getHexString()}`, DARK_BACKGROUND) < TEXT_CONTRAST) c.offsetHSL(0, 0, 0.02);
       keys.set(key, `#${c.getHexString()}`);
     }
     return { key, color: keys.get(key) };
@@ -118,7 +141,7 @@ export const PLOTS_IMAGE = { ...THEMES.dark.image };
 
 let current = 'dark';
 const listeners = new Set();
-const materials = new Map(); // three.js material -> SCENE key of its colour
+const materials = new Map(); // three.js material -> its colour now (a function of the theme)
 
 export const themeName = () => current;
 
@@ -132,7 +155,7 @@ export function setTheme(name) {
   Object.assign(SCENE, t.scene);
   Object.assign(PLOT, t.plot);
   Object.assign(PLOTS_IMAGE, t.image);
-  for (const [mat, key] of materials) mat.color.set(SCENE[key]);
+  for (const [mat, colour] of materials) paint(mat, colour());
   for (const fn of listeners) fn(name);
   return true;
 }
@@ -143,10 +166,21 @@ export function onThemeChange(fn) {
   return () => listeners.delete(fn);
 }
 
-// A material whose colour is SCENE[key] now and after each theme change, until it is disposed.
-export function themed(material, key) {
-  material.color.set(SCENE[key]);
-  materials.set(material, key);
+function paint(material, colour) {
+  material.color.set(colour);
+  material.emissive?.set(colour);
+}
+
+function follow(material, colour) {
+  paint(material, colour());
+  materials.set(material, colour);
   material.addEventListener('dispose', () => materials.delete(material));
   return material;
 }
+
+// A material whose colour is SCENE[key] now and after each theme change, until it is disposed.
+export const themed = (material, key) => follow(material, () => SCENE[key]);
+
+// A material (of a line, an arrow) whose colour, and emissive colour if it has one, is ink(hex)
+// now and after each theme change, until it is disposed.
+export const inked = (material, hex) => follow(material, () => ink(hex));

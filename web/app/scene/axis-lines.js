@@ -7,7 +7,7 @@
 // Use: set(n, matrix, length, alpha) for triad n (a THREE.Matrix4 pose, `length` mm, alpha 0:
 // not drawn), then done() once a frame.
 import * as THREE from 'three';
-import { AXIS } from '../theme.js';
+import { AXIS, ink, onThemeChange } from '../theme.js';
 import { trackResolution, wideQuads, widenGLSL } from './trail-lines.js';
 
 const vertexShader = /* glsl */ `
@@ -47,7 +47,10 @@ export function createAxisLines(count, linewidth) {
   };
   for (const [name, a] of Object.entries(attributes)) geometry.setAttribute(name, a.setUsage(THREE.DynamicDrawUsage));
   wideQuads(geometry, segments);
-  const colours = [AXIS.x, AXIS.y, AXIS.z].map((c) => new THREE.Color(c)); // linear, as vertex colours are
+  const colours = [AXIS.x, AXIS.y, AXIS.z].map(() => new THREE.Color()); // linear, as vertex colours are
+  const paint = () => [AXIS.x, AXIS.y, AXIS.z].forEach((c, k) => colours[k].set(ink(c)));
+  paint();
+  const offTheme = onThemeChange(paint); // the next set() writes them
   const uniforms = { resolution: { value: new THREE.Vector2(1, 1) }, linewidth: { value: linewidth } };
   const material = new THREE.ShaderMaterial({ uniforms, vertexShader, fragmentShader, transparent: true });
   const object = new THREE.Mesh(geometry, material);
@@ -90,6 +93,7 @@ export function createAxisLines(count, linewidth) {
       for (const a of Object.values(attributes)) a.needsUpdate = true;
     },
     dispose() {
+      offTheme();
       geometry.dispose();
       material.dispose();
     },

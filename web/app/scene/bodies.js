@@ -5,7 +5,7 @@
 import * as THREE from 'three';
 import { glyphGeometry, triadGeometry } from './shapes.js';
 import { createAxisLines } from './axis-lines.js';
-import { createTrails } from './trails.js';
+import { createTrails, trailColour } from './trails.js';
 
 const STALE_OPACITY = 0.22;
 // Trail segments of all bodies together (scene/trail-lines.js, four vertices a segment), shared
@@ -92,7 +92,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
     label.el.style.setProperty('--c', item.color);
     label.dy = -28;
     return {
-      item, data, group, glyph, axes, kind: 'glyph', mesh: null, rgb: new THREE.Color(item.color),
+      item, data, group, glyph, axes, kind: 'glyph', mesh: null, 
       materials: [bodyMat, triadMat], stale: null, lastTracked: lastTrackedIndex(data.tracked), label, obstacle,
     };
   });
@@ -148,7 +148,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
         body.axes.visible = triad && body.label.first;
         axisLines.set(n, group.matrix, triadLength, !triad || body.label.first ? 0 : body.stale ? STALE_OPACITY : 1);
       }
-      trails.add(data, times, i, settings.trailSeconds, body.rgb, settings.trailFrame);
+      trails.add(data, times, i, settings.trailSeconds, trailColour(body.item.color), settings.trailFrame);
     });
     trails.end();
     axisLines?.done();

@@ -5,12 +5,11 @@ import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
+import { SCENE_LINES, inked } from '../theme.js';
 
 // QTM writes the centre of pressure as 0 below its threshold (20 N by default): no arrow there.
 export const FORCE_MIN_N = 20;
 const ARROW_TARGET_MM = 1000; // the largest force of the capture is drawn about this long
-const OUTLINE_COLOR = '#8aa0b6';
-const ARROW_COLOR = '#ffd43b';
 const SAMPLES_FOR_SCALE = 4000;
 
 const vec = (a) => new THREE.Vector3(a[0], a[1], a[2]);
@@ -90,10 +89,10 @@ function outline(frame, disposables) {
   const c = frame.corners;
   const geom = new LineSegmentsGeometry();
   geom.setPositions([0, 1, 1, 2, 2, 3, 3, 0].flatMap((k) => [c[k].x, c[k].y, c[k].z]));
-  const mat = new LineMaterial({ color: OUTLINE_COLOR, linewidth: 2, worldUnits: false });
+  const mat = inked(new LineMaterial({ linewidth: 2, worldUnits: false }), SCENE_LINES.plateOutline);
   const fillGeom = new THREE.BufferGeometry().setFromPoints([c[0], c[1], c[2], c[0], c[2], c[3]]);
   const fillMat = new THREE.MeshBasicMaterial({
-    color: OUTLINE_COLOR, transparent: true, opacity: 0.14, side: THREE.DoubleSide, depthWrite: false,
+    color: SCENE_LINES.plateOutline, transparent: true, opacity: 0.14, side: THREE.DoubleSide, depthWrite: false,
     polygonOffset: true, polygonOffsetFactor: -1, polygonOffsetUnits: -1,
   });
   disposables.push(geom, mat, fillGeom, fillMat);
@@ -104,7 +103,7 @@ function outline(frame, disposables) {
 
 // An arrow along +Y from the origin: the shaft scales to the length, the head keeps its size.
 function arrow(disposables) {
-  const mat = new THREE.MeshLambertMaterial({ color: ARROW_COLOR, emissive: ARROW_COLOR, emissiveIntensity: 0.35 });
+  const mat = inked(new THREE.MeshLambertMaterial({ emissiveIntensity: 0.35 }), SCENE_LINES.force);
   const shaftGeom = new THREE.CylinderGeometry(7, 7, 1, 12).translate(0, 0.5, 0);
   const headGeom = new THREE.ConeGeometry(22, 60, 16).translate(0, 30, 0);
   disposables.push(mat, shaftGeom, headGeom);

@@ -2,7 +2,7 @@
 // along each axis labelled in millimetres, and the global axes at the origin.
 import * as THREE from 'three';
 import { round } from '../format.js';
-import { AXIS, themed } from '../theme.js';
+import { AXIS, inked, themed } from '../theme.js';
 import { triad } from './shapes.js';
 
 // 1, 2, 5 x 10^k at or above v.
@@ -71,7 +71,7 @@ export function buildAxes(bounds, grid, labels, disposables) {
   const dataSize = new THREE.Vector3();
   bounds.getSize(dataSize);
   const axisLen = Math.min(grid.major * 0.5, Math.max(grid.step, dataSize.length() * 0.3));
-  const axisMats = [AXIS.x, AXIS.y, AXIS.z].map((c) => new THREE.MeshBasicMaterial({ color: c }));
+  const axisMats = [AXIS.x, AXIS.y, AXIS.z].map((c) => inked(new THREE.MeshBasicMaterial(), c));
   disposables.push(...axisMats);
   const axes = triad(axisLen, axisLen * 0.01, axisMats, disposables);
   axes.position.set(0, 0, 0);

@@ -4,8 +4,8 @@
 // colour its plots and list row show); a Type other than Measured draws it faded. An untracked
 // marker is transparent, never at the origin.
 import * as THREE from 'three';
-import { groupKey } from '../theme.js';
-import { createTrails } from './trails.js';
+import { markerGroups } from '../theme.js';
+import { createTrails, trailColour } from './trails.js';
 
 // Trail segments of all markers together (plain GL lines), shared out between them: 53 markers
 // keep 150 each (a 3 s trail at 100 Hz: one every other frame), 200 keep 40. A software
@@ -91,7 +91,7 @@ export function createMarkers({ items, capture, root, labels, disposables, point
     haloGeom.setDrawRange(0, h);
     haloAttr.needsUpdate = true;
     trails.begin();
-    if (settings.trailSeconds > 0) for (let j = 0; j < n; j++) trails.add(data[j], times, i, settings.trailSeconds, rgb[j], settings.trailFrame);
+    if (settings.trailSeconds > 0) for (let j = 0; j < n; j++) trails.add(data[j], times, i, settings.trailSeconds, trailColour(items[j].color), settings.trailFrame);
     trails.end();
   }
 
@@ -115,9 +115,10 @@ export function createMarkers({ items, capture, root, labels, disposables, point
   }
 
   // For tests and the benchmark: each marker's colour and group, the halos and trail segments.
+  const groups = markerGroups(items.map((it) => it.name));
   const describe = () => ({
     colors: Object.fromEntries(items.map((it) => [it.id, it.color])),
-    groups: Object.fromEntries(items.map((it) => [it.id, groupKey(it.name)])),
+    groups: Object.fromEntries(items.map((it, j) => [it.id, groups[j].key])),
     halos: haloGeom.drawRange.count,
     trailSegments: trails.count,
     trail: { drawn: trails.drawnCount(), uploaded: trails.uploaded, slots: trails.slots },

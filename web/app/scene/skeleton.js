@@ -6,11 +6,9 @@ import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
-import { AXIS } from '../theme.js';
+import { AXIS, SCENE_LINES, inked } from '../theme.js';
 import { triad } from './shapes.js';
-import { createTrails } from './trails.js';
-
-const BONE_COLOR = '#dfe6ee';
+import { createTrails, trailColour } from './trails.js';
 
 // QTM's skeleton (and its Motionbuilder-style names): each segment's parent, the first of the
 // candidates present (Spine2 and Spine1 are optional in some templates).
@@ -78,7 +76,7 @@ function boneLines(count, disposables) {
   geom.instanceCount = 0;
   const buf = geom.attributes.instanceStart.data;
   buf.setUsage(THREE.DynamicDrawUsage);
-  const mat = new LineMaterial({ color: BONE_COLOR, linewidth: 26, worldUnits: true });
+  const mat = inked(new LineMaterial({ linewidth: 26, worldUnits: true }), SCENE_LINES.bone);
   disposables.push(geom, mat);
   const line = new LineSegments2(geom, mat);
   line.frustumCulled = false;
@@ -88,7 +86,7 @@ function boneLines(count, disposables) {
 // items: the model's segment items of this capture; size: a triad's length in mm.
 export function createSkeleton({ items, capture, root, labels, disposables, size, trailCapacity }) {
   const parents = skeletonParents(capture.segments.map((s) => s.name), capture.skeletonName);
-  const triadMats = [AXIS.x, AXIS.y, AXIS.z].map((c) => new THREE.MeshBasicMaterial({ color: c }));
+  const triadMats = [AXIS.x, AXIS.y, AXIS.z].map((c) => inked(new THREE.MeshBasicMaterial(), c));
   disposables.push(...triadMats);
   const hasChild = new Set(parents.filter((p) => p >= 0));
   const segs = items.map((item) => {
@@ -102,7 +100,7 @@ export function createSkeleton({ items, capture, root, labels, disposables, size
     label.dx = 8;
     label.dy = -8;
     const trailed = parents[item.index] < 0 || !hasChild.has(item.index);
-    return { item, data, group, label, trailed, rgb: new THREE.Color(item.color), parent: parents[item.index] };
+    return { item, data, group, label, trailed, parent: parents[item.index] };
   });
   // The trailed segments' trails in one draw call (scene/trails.js).
   const trailedCount = segs.filter((s) => s.trailed).length;
@@ -129,7 +127,7 @@ export function createSkeleton({ items, capture, root, labels, disposables, size
       group.matrix.compose(p, q, one);
       group.matrixWorldNeedsUpdate = true;
       s.label.position.copy(p);
-      if (s.trailed) trails.add(data, times, i, settings.trailSeconds, s.rgb, settings.trailFrame);
+      if (s.trailed) trails.add(data, times, i, settings.trailSeconds, trailColour(s.item.color), settings.trailFrame);
     }
     trails.end();
     const out = bones.buf.array;

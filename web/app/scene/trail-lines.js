@@ -14,6 +14,7 @@
 // Use: set(i, ax, ay, az, bx, by, bz, j0, j1), colour(i, r, g, b) (linear), clear(i); then
 // upload(first, count) for what changed and draw(count) (0: nothing).
 import * as THREE from 'three';
+import { LINE_CONTRAST } from '../theme.js';
 
 // Shared by both shaders: `samples` is (this end's sample, the other end's).
 const cullAndFade = /* glsl */ `
@@ -26,12 +27,33 @@ bool outsideWindow() {
   return min(samples.x, samples.y) < window.x || max(samples.x, samples.y) > window.y;
 }
 
-// The older end fades into the background (0.05 of the colour at the window's first sample).
+// The older end fades towards the background, down to the share of the colour that still stands
+// LINE_CONTRAST against it at the window's first sample (fadeFloor, below, in JavaScript).
+float luminance(vec3 c) {
+  return dot(c, vec3(0.2126, 0.7152, 0.0722));
+}
+
 vec3 faded() {
   float age = clamp((samples.x - window.x) / max(1.0, window.y - window.x), 0.0, 1.0);
-  return mix(background, color, 0.05 + 0.95 * pow(age, 1.5));
+  float lb = luminance(background);
+  float lc = luminance(color);
+  float k = ${LINE_CONTRAST.toFixed(3)};
+  float target = lc >= lb ? k * (lb + 0.05) - 0.05 : (lb + 0.05) / k - 0.05;
+  float floor0 = clamp((target - lb) / (abs(lc - lb) < 1e-6 ? 1e-6 : lc - lb), 0.0, 1.0);
+  return mix(background, color, floor0 + (1.0 - floor0) * pow(age, 1.5));
 }
 `;
+
+// What faded() keeps of `color` at a trail's oldest end over `background` (linear THREE.Colors):
+// the least share whose mix with the background stands LINE_CONTRAST against it (1: the colour
+// itself is fainter than that).
+export function fadeFloor(color, background) {
+  const lum = (c) => 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
+  const [lb, lc] = [lum(background), lum(color)];
+  const target = lc >= lb ? LINE_CONTRAST * (lb + 0.05) - 0.05 : (lb + 0.05) / LINE_CONTRAST - 0.05;
+  const d = Math.abs(lc - lb) < 1e-6 ? 1e-6 : lc - lb;
+  return Math.min(1, Math.max(0, (target - lb) / d));
+}
 
 const CULLED = 'gl_Position = vec4(2.0, 2.0, 2.0, 1.0); return;'; // outside the clip volume
 

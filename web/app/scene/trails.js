@@ -11,7 +11,7 @@
 // it is untracked.
 import * as THREE from 'three';
 import { indexAtTime } from '../state/playhead.js';
-import { SCENE } from '../theme.js';
+import { SCENE, ink, themeName } from '../theme.js';
 import { createTrailLines } from './trail-lines.js';
 
 const background = new THREE.Color();
@@ -35,6 +35,15 @@ function toFrame(e, px, py, pz, out, o3) {
   out[o3] = e[0] * dx + e[1] * dy + e[2] * dz;
   out[o3 + 1] = e[3] * dx + e[4] * dy + e[5] * dz;
   out[o3 + 2] = e[6] * dx + e[7] * dy + e[8] * dz;
+}
+
+// The colour a trail of an item of colour `hex` is drawn in now: its ink() in this theme (a
+// THREE.Color, the same object for the same colour and theme).
+const inks = new Map();
+export function trailColour(hex) {
+  const key = `${themeName()}${hex}`;
+  if (!inks.has(key)) inks.set(key, new THREE.Color(ink(hex)));
+  return inks.get(key);
 }
 
 // A wide trail keeps at most this many segments an item, sampled with a stride (a 10 s trail: one
