@@ -1,9 +1,12 @@
-// Rigid bodies in 3D: each a glyph (a neutral cube and axis triad by default; aircraft,
+// Rigid bodies in 3D: each a glyph (a small cube and axis triad by default; axes alone, aircraft,
 // quadcopter, box or none per body) or an attached mesh at its pose, its name, and its trail
-// (all bodies' trails in one draw call). Between tracked frames a body stays where it was last
-// seen, drawn stale (see-through, its name dashed: 'not tracked').
+// (all bodies' trails in one draw call). A glyph is drawn at its body's own size (the span of its
+// markers, scene/body-markers.js) where it has one, times the view's glyph scale (larger when
+// presenting). Between tracked frames a body stays where it was last seen, drawn stale
+// (see-through, its name dashed: 'not tracked').
 import * as THREE from 'three';
-import { glyphGeometry, triadGeometry } from './shapes.js';
+import { glyphGeometry, paintTriad, triadGeometry } from './shapes.js';
+import { onThemeChange } from '../theme.js';
 import { createAxisLines } from './axis-lines.js';
 import { createTrails, trailColour } from './trails.js';
 
@@ -22,7 +25,7 @@ export const SWARM_FROM = 9;
 const SWARM_TRIAD_PX = 2;
 // A glyph's half-size in glyph sizes (shapes.js: the default cube is 0.2 across with its triad,
 // a box 0.5 long, the aircraft and the quadcopter 1.0 across): where grid ticks keep off.
-const CLEARANCE = { glyph: 0.2, box: 0.3, aircraft: 0.5, quadcopter: 0.5, none: 0.05 };
+const CLEARANCE = { glyph: 0.2, axes: 0.1, box: 0.3, aircraft: 0.5, quadcopter: 0.5, none: 0.05 };
 
 // For each frame, the last frame at or before it that was tracked (-1: none yet).
 export function lastTrackedIndex(tracked) {
@@ -49,15 +52,18 @@ function setStale(body, stale) {
   body.label.el.classList.toggle('stale', stale);
 }
 
-// items: the model's body items; size: a glyph's size in mm; trailCapacity: segments per body.
-// One closure: the bodies, their shared glyph geometries and trails are used by every method.
-export function createBodies({ items, capture, root, labels, disposables, size, trailCapacity }) {
+// items: the model's body items; size: a glyph's size in mm; sizes: item id -> that body's own
+// glyph size (mm), for those that have one; trailCapacity: segments per body. One closure: the
+// bodies, their shared glyph geometries (drawn scaled per body) and trails are used by every method.
+export function createBodies({ items, capture, root, labels, disposables, size, sizes = new Map(), trailCapacity }) {
   const triadLength = size * 0.5;
   const triadGeom = triadGeometry(triadLength, size * 0.01);
   const shapes = new Map(); // glyph kind -> geometry, shared by the bodies
+  let glyphScale = 1; // the view's (setGlyphScale)
   // How far from a body's origin grid ticks keep, in mm, for its glyph kind or attached mesh.
-  const clearance = (kind, mesh) => size * (mesh ? 0.5 : CLEARANCE[kind] ?? CLEARANCE.glyph);
-  disposables.push(triadGeom, { dispose: () => shapes.forEach((g) => g?.dispose()) });
+  const clearance = (body) => size * body.scale * glyphScale * (body.mesh ? 0.5 : CLEARANCE[body.kind] ?? CLEARANCE.glyph);
+  const offTheme = onThemeChange(() => paintTriad(triadGeom));
+  disposables.push(triadGeom, { dispose: () => shapes.forEach((g) => g?.dispose()) }, { dispose: offTheme });
   const shape = (kind) => {
     if (!shapes.has(kind)) shapes.set(kind, glyphGeometry(kind, size));
     return shapes.get(kind);
@@ -88,14 +94,24 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
 
     const label = labels.add(item.label, 'body', { declutter: swarm, stack: !swarm }); // two bodies side by side: both named
     const obstacle = labels.addObstacle(); // no grid tick over the glyph
-    obstacle.radius = clearance('glyph', null);
     label.el.style.setProperty('--c', item.color);
     label.dy = -28;
-    return {
-      item, data, group, glyph, axes, kind: 'glyph', mesh: null, 
+    const body = {
+      item, data, group, glyph, axes, kind: 'glyph', mesh: null, scale: (sizes.get(item.id) ?? size) / size,
       materials: [bodyMat, triadMat], stale: null, lastTracked: lastTrackedIndex(data.tracked), label, obstacle,
     };
+    resize(body);
+    return body;
   });
+
+  // The glyph and triad at the body's own size times the view's glyph scale (a mesh is drawn as
+  // it is, in mm, with the triad at that size too).
+  function resize(body) {
+    const k = body.scale * glyphScale;
+    body.glyph.scale.setScalar(k);
+    body.axes.scale.setScalar(k);
+    body.obstacle.radius = clearance(body);
+  }
 
   // Whether body draws its triad: with any glyph but 'none', and with an attached mesh.
   const hasTriad = (body) => body.kind !== 'none' || !!body.mesh;
@@ -105,7 +121,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
   // may pass over a tick).
   function show(body) {
     const g = body.mesh ? null : shape(body.kind);
-    body.obstacle.radius = clearance(body.kind, body.mesh);
+    body.obstacle.radius = clearance(body);
     body.glyph.visible = !!g;
     if (g) body.glyph.geometry = g;
     body.axes.visible = hasTriad(body) && !swarm;
@@ -146,7 +162,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
         // The selected or followed body keeps its 3D arrows; the others' triads are lines.
         const triad = hasTriad(body);
         body.axes.visible = triad && body.label.first;
-        axisLines.set(n, group.matrix, triadLength, !triad || body.label.first ? 0 : body.stale ? STALE_OPACITY : 1);
+        axisLines.set(n, group.matrix, triadLength * body.scale * glyphScale, !triad || body.label.first ? 0 : body.stale ? STALE_OPACITY : 1);
       }
       trails.add(data, times, i, settings.trailSeconds, trailColour(body.item.color), settings.trailFrame);
     });
@@ -178,6 +194,13 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
     update,
     pickables,
     position,
+    // Every glyph drawn k times its size (the next update draws it).
+    setGlyphScale(k) {
+      glyphScale = k;
+      bodies.forEach(resize);
+    },
+    // A body's glyph size as drawn (mm, before the view's glyph scale), or null: not a body here.
+    sizeOf: (id) => (byId(id) ? byId(id).scale * size : null),
     // Body `id` drawn as `kind` (shapes.js GLYPHS); false when there is no such body.
     setGlyph(id, kind) {
       const b = byId(id);
@@ -199,7 +222,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
     },
     // For tests and the benchmark: { id: { kind, mesh } } and the trail segments drawn.
     describe: () => ({
-      glyphs: Object.fromEntries(bodies.map((b) => [b.item.id, { kind: b.kind, mesh: !!b.mesh }])),
+      glyphs: Object.fromEntries(bodies.map((b) => [b.item.id, { kind: b.kind, mesh: !!b.mesh, size: b.scale * size * glyphScale }])),
       trailSegments: trails.count,
       trail: { drawn: trails.drawnCount(), uploaded: trails.uploaded, slots: trails.slots },
       // Triads drawn now: as 3D arrows, and as lines (a swarm's).

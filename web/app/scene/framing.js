@@ -1,11 +1,19 @@
-// Where the camera is: framing the data from a named direction, following a body or marker, and
-// the camera pose shared through the store (published when the user orbits, applied from a link).
+// Where the camera is: framing what moves from a named direction, following a body or marker (at a
+// distance from its size and how far it moves), and the camera pose shared through the store
+// (published when the user orbits, applied from a link).
 // The camera never looks straight along Z (polar angle kept off 0 and 180 degrees): there the
 // azimuth is ill-defined and a wheel zoom or a follow step could swing the view about Z.
 import * as THREE from 'three';
 import { DEFAULT_BOUNDS } from './content.js';
 
 const MIN_POLAR = 0.02; // rad from straight down or up (about 1.1 degrees)
+const MIN_RADIUS = 150; // mm: the least framed, a still marker or a small glyph
+const FIT_MARGIN = 1.08; // Fit leaves this much room about what it frames
+// Follow frames a sphere about the item: its glyph's size times this, or this share of how far
+// it moves (capped: following, the camera moves with it), whichever is larger.
+const FOLLOW_GLYPHS = 1.2;
+const FOLLOW_MOTION = 0.5;
+const FOLLOW_MOTION_MAX = 1500; // mm
 
 const VIEWS = {
   home: new THREE.Vector3(-0.6, -1.5, 1.0), // from behind and to the right, above
@@ -14,39 +22,67 @@ const VIEWS = {
   front: new THREE.Vector3(1, 0, 0.0001), // facing the nose (+X)
 };
 
-// Frames the data from `direction`: aims at the centre of its bounds (drawn a little towards the
-// floor) and backs off until frameBox, the data and the floor under it, fits the view.
-function frameCamera(camera, controls, bounds, frameBox, direction) {
-  const center = new THREE.Vector3();
-  bounds.getCenter(center);
-  const floorCenter = new THREE.Vector3();
-  frameBox.getCenter(floorCenter);
-  center.lerp(floorCenter, 0.35);
-  const size = new THREE.Vector3();
-  frameBox.getSize(size);
-  const radius = Math.max(size.length() / 2, 250);
+// How far from its centre the camera sees a sphere of `radius` (mm) whole, with a margin.
+function fitDistance(camera, radius) {
   const vfov = (camera.fov * Math.PI) / 180;
   const hfov = 2 * Math.atan(Math.tan(vfov / 2) * camera.aspect);
-  const dist = (radius / Math.sin(Math.min(vfov, hfov) / 2)) * 1.18;
-  const dir = direction.clone().normalize();
+  return (Math.max(radius, MIN_RADIUS) / Math.sin(Math.min(vfov, hfov) / 2)) * 1.18;
+}
+
+// The camera `dist` from `center` along `dir` (unit), aimed at it, with the zoom limits to match.
+function aim(camera, controls, center, dir, dist) {
   camera.position.copy(center).addScaledVector(dir, dist);
   camera.near = Math.max(0.5, dist / 500);
   camera.far = dist * 200;
   camera.updateProjectionMatrix();
   controls.target.copy(center);
-  controls.minDistance = radius / 40;
-  controls.maxDistance = dist * 40;
+  controls.minDistance = Math.min(controls.minDistance, dist / 40);
+  controls.maxDistance = Math.max(controls.maxDistance, dist * 40);
   controls.update();
 }
 
-// view: scene/view.js; followed(out): writes the followed item's position into out, false if none.
-export function createFraming(view, { store, followed }) {
+// How far from `center` along `dir` (unit, towards the camera) the camera sees every corner of
+// `box` inside its view, with a margin: the box as seen from there, not its bounding sphere (which
+// left the data a third smaller than the view).
+export function boxDistance(camera, box, center, dir) {
+  const tanV = Math.tan((camera.fov * Math.PI) / 360);
+  const tanH = tanV * camera.aspect;
+  const right = new THREE.Vector3().crossVectors(camera.up, dir).normalize();
+  const up = new THREE.Vector3().crossVectors(dir, right);
+  const q = new THREE.Vector3();
+  let dist = 0;
+  for (let k = 0; k < 8; k++) {
+    q.set(k & 1 ? box.max.x : box.min.x, k & 2 ? box.max.y : box.min.y, k & 4 ? box.max.z : box.min.z).sub(center);
+    const towards = q.dot(dir); // how much nearer the camera than the centre
+    dist = Math.max(dist, Math.abs(q.dot(right)) / tanH + towards, Math.abs(q.dot(up)) / tanV + towards);
+  }
+  return dist * FIT_MARGIN;
+}
+
+// Frames frameBox (what moves) from `direction`: aims at its centre and backs off until it fits.
+function frameCamera(camera, controls, frameBox, direction) {
+  const center = frameBox.getCenter(new THREE.Vector3());
+  const dir = direction.clone().normalize();
+  const dist = Math.max(boxDistance(camera, frameBox, center, dir), fitDistance(camera, MIN_RADIUS));
+  controls.minDistance = dist / 80;
+  controls.maxDistance = dist * 40;
+  aim(camera, controls, center, dir, dist);
+}
+
+// Follow's distance for an item of extent { size, radius } (content.js extent).
+export function followRadius({ size, radius }) {
+  return Math.max(FOLLOW_GLYPHS * size, FOLLOW_MOTION * Math.min(radius, FOLLOW_MOTION_MAX), MIN_RADIUS);
+}
+
+// view: scene/view.js; followed(out): writes the followed item's position into out, false if none;
+// extent(): the followed item's { size, radius } (content.js extent), or null.
+export function createFraming(view, { store, followed, extent }) {
   const { camera, controls } = view;
   controls.minPolarAngle = MIN_POLAR;
   controls.maxPolarAngle = Math.PI - MIN_POLAR;
-  let bounds = DEFAULT_BOUNDS.clone();
-  let frameBox = bounds.clone(); // what the camera frames: the data and the floor under it
+  let frameBox = DEFAULT_BOUNDS.clone(); // what the camera frames: what moves
   let followPrev = null; // where the followed item was at the last follow(), or null: centre on it
+  let zoom = false; // the next follow() that centres also sets the distance (followRadius)
   const target = new THREE.Vector3();
 
   let applyingPose = false;
@@ -68,6 +104,7 @@ export function createFraming(view, { store, followed }) {
     controls.update();
     applyingPose = false;
     followPrev = null;
+    zoom = false; // the link's distance is kept
     view.requestRender();
   }
 
@@ -80,8 +117,13 @@ export function createFraming(view, { store, followed }) {
     if (!followPrev) {
       followPrev = target.clone();
       const offset = camera.position.clone().sub(controls.target);
-      controls.target.copy(target);
-      camera.position.copy(target).add(offset);
+      const e = zoom && extent();
+      zoom = false;
+      if (e) aim(camera, controls, target, offset.normalize(), fitDistance(camera, followRadius(e)));
+      else {
+        controls.target.copy(target);
+        camera.position.copy(target).add(offset);
+      }
     } else {
       camera.position.x += target.x - followPrev.x;
       camera.position.y += target.y - followPrev.y;
@@ -93,8 +135,9 @@ export function createFraming(view, { store, followed }) {
   }
 
   function place(direction) {
-    frameCamera(camera, controls, bounds, frameBox, direction);
+    frameCamera(camera, controls, frameBox, direction);
     followPrev = null;
+    zoom = true;
     if (store.settings.follow) follow();
     store.setCamera(pose(), 'scene');
     view.requestRender();
@@ -104,13 +147,14 @@ export function createFraming(view, { store, followed }) {
     pose,
     applyPose,
     follow,
-    // A new item to follow, or none: the next follow() centres on it.
+    // A new item to follow, or none: the next follow() centres on it and zooms to it.
     refollow() {
       followPrev = null;
+      zoom = true;
       controls.zoomToCursor = !store.settings.follow;
     },
-    setBounds(data, framed) {
-      bounds = data;
+    // What Fit frames (a THREE.Box3, mm, in the view's frame).
+    setFrame(framed) {
       frameBox = framed;
       followPrev = null;
     },

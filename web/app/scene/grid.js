@@ -66,11 +66,13 @@ export function buildGrid(box, labels, disposables) {
   return { grid, step, major, half, zFloor, center: new THREE.Vector3(cx, cy, zFloor) };
 }
 
-// The global X (red), Y (green), Z (blue) arrows at the origin, sized to the data and the grid.
-export function buildAxes(bounds, grid, labels, disposables) {
+// The global X (red), Y (green), Z (blue) arrows at the origin, sized to the data and the grid,
+// and short of `motion` (a Box3 of what moves), to stay out of the bodies' way.
+export function buildAxes(bounds, grid, labels, disposables, motion) {
   const dataSize = new THREE.Vector3();
   bounds.getSize(dataSize);
-  const axisLen = Math.min(grid.major * 0.5, Math.max(grid.step, dataSize.length() * 0.3));
+  const clear = motion.isEmpty() ? Infinity : 0.8 * motion.distanceToPoint(new THREE.Vector3());
+  const axisLen = Math.min(grid.major * 0.5, Math.max(grid.step, dataSize.length() * 0.3), Math.max(grid.step, clear));
   const axisMats = [AXIS.x, AXIS.y, AXIS.z].map((c) => inked(new THREE.MeshBasicMaterial(), c));
   disposables.push(...axisMats);
   const axes = triad(axisLen, axisLen * 0.01, axisMats, disposables);

@@ -7,6 +7,7 @@ import { buildContent } from './content.js';
 import { createFraming } from './framing.js';
 import { createGhost } from './ghost.js';
 import { createLabelLayer } from './labels.js';
+import { createOriginInset } from './origin-inset.js';
 import { disposeMesh, loadMesh, parseMeshLinks } from './mesh.js';
 import { createPicker } from './picking.js';
 import { createReference } from './reference.js';
@@ -18,6 +19,9 @@ import { warmPrograms } from './warm-up.js';
 import { onThemeChange } from '../theme.js';
 
 const DEFAULT_SCALE = { step: 100, major: 500 };
+// Glyphs and marker dots are drawn this much larger in presentation (the root's class
+// 'presenting', ui/present.js), to be seen across a room.
+const PRESENT_GLYPH_SCALE = 1.6;
 // The controls and notices drawn over the view, which names and grid ticks keep out from.
 const OVERLAYS = '.view-tools > :not(.tool-more-menu), .tool-more-menu > *, .scale-badge, .axes-legend, .viewport-note, .reference-note';
 
@@ -27,8 +31,11 @@ export function createScene(container, { store, playhead, onNotice, comparison =
   let labels = null;
   let picker = null;
   let namesCamera = null; // the camera as the names' lab positions need it (scene/reference.js)
+  let content = null; // the open capture's objects (scene/content.js)
+  let inset = null; // the lab's axes in a corner when the origin is out of sight
   const view = createView(container, {
     afterRender() {
+      if (content) inset.render(view.renderer, view, content.root);
       labels.update(namesCamera, view.width(), view.height());
       picker.refresh();
     },
@@ -37,11 +44,11 @@ export function createScene(container, { store, playhead, onNotice, comparison =
     onNotice?.('The 3D view needs WebGL2, which this browser does not provide; the plots still work.');
     return unavailableScene();
   }
+  inset = createOriginInset();
   labels = createLabelLayer(container, { overlays: () => container.querySelectorAll(OVERLAYS) });
   const reference = createReference({ store, container }); // before build's capture listener
   namesCamera = reference.projecting(view.camera);
   const dotTexture = circleTexture();
-  let content = null; // the open capture's objects (scene/content.js)
   let meshes = new Map(); // body id -> the attached mesh of the open capture
   let currentIndex = 0;
   // The compared capture's ghosts (scene/ghost.js), when a comparison can be opened.
@@ -50,7 +57,14 @@ export function createScene(container, { store, playhead, onNotice, comparison =
   const framing = createFraming(view, {
     store,
     followed: (out) => !!store.settings.follow && !!content && content.position(store.settings.follow, currentIndex, out) && reference.toView(out),
+    extent: () => content?.extent(store.settings.follow) ?? null,
   });
+  const glyphScale = () => (document.documentElement.classList.contains('presenting') ? PRESENT_GLYPH_SCALE : 1);
+  const presenting = new MutationObserver(() => {
+    content?.setGlyphScale(glyphScale());
+    update(currentIndex);
+  });
+  presenting.observe(document.documentElement, { attributes: true, attributeFilter: ['class'] });
 
   function releaseMeshes() {
     for (const m of meshes.values()) disposeMesh(m);
@@ -72,7 +86,8 @@ export function createScene(container, { store, playhead, onNotice, comparison =
     releaseMeshes();
     view.resize(); // the layout may have just changed (a capture with or without 3D data)
     content = buildContent(model, { scene: view.scene, labels: labels.scope(), dotTexture, viewWidth: view.width(), overlay: container });
-    framing.setBounds(content.bounds, content.frameBox);
+    content.setGlyphScale(glyphScale());
+    framing.setFrame(content.frameBox);
     fit();
     currentIndex = playhead.index;
     reference.update(content.root, currentIndex);
@@ -189,7 +204,7 @@ export function createScene(container, { store, playhead, onNotice, comparison =
       const ok = reference.choose(nameOrId);
       if (ok && content) {
         reference.update(content.root, currentIndex);
-        framing.setBounds(...reference.boxes(content.bounds, content.frameBox));
+        framing.setFrame(...reference.boxes(content.frameBox));
         fit();
       }
       return ok;
@@ -201,7 +216,7 @@ export function createScene(container, { store, playhead, onNotice, comparison =
     },
     trailPath: (id) => reference.trailPath(id),
     // What is drawn: programs and draw calls (view.stats), glyphs, marker colours, trail segments.
-    stats: () => ({ ...view.stats(), warm: !!warm, ...(content?.describe() ?? {}) }),
+    stats: () => ({ ...view.stats(), warm: !!warm, originInset: inset.shown, ...(content?.describe() ?? {}) }),
     snapshot: view.snapshot,
     captureStream: view.captureStream,
     // Frames drawn now at width x height for the video export (scene/video-frames.js).
@@ -218,10 +233,12 @@ export function createScene(container, { store, playhead, onNotice, comparison =
       offTime();
       offTheme();
       offCamera();
+      presenting.disconnect();
       ghost?.dispose();
       clear();
       if (warm) warm.dispose();
       dotTexture.dispose();
+      inset.dispose();
       view.dispose();
     },
   };

@@ -124,5 +124,11 @@ export function createMarkers({ items, capture, root, labels, disposables, point
     trail: { drawn: trails.drawnCount(), uploaded: trails.uploaded, slots: trails.slots },
   });
 
-  return { update, pickables, position, describe };
+  // Dots drawn k times their size (larger when presenting).
+  function setPointScale(k) {
+    mat.size = pointSize * k;
+    haloMat.size = pointSize * 2 * k;
+  }
+
+  return { update, pickables, position, describe, setPointScale };
 }

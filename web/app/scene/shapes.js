@@ -1,11 +1,16 @@
 // The geometries and textures the 3D view is made of: arrows, axis triads, the glyphs that stand
-// for a rigid body (neutral box, aircraft, quadcopter), the round marker sprite. A glyph is one
-// merged geometry (one draw call); the triad carries its axis colours as vertex colours.
+// for a rigid body (a small cube, axes alone, neutral box, aircraft, quadcopter), the round marker
+// sprite. A glyph is one merged geometry (one draw call); the triad carries its axis colours as
+// vertex colours.
 import * as THREE from 'three';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
-import { AXIS } from '../theme.js';
+import { AXIS, ink } from '../theme.js';
 
-export const GLYPHS = ['glyph', 'aircraft', 'quadcopter', 'box', 'none'];
+// The kinds of glyph a body can be drawn as, in the Shape list's order, with their names there:
+// 'glyph' a small cube at the origin with the body's axes, 'axes' the axes alone (the body's own
+// markers stay in sight), 'none' nothing.
+export const GLYPHS = ['glyph', 'axes', 'aircraft', 'quadcopter', 'box', 'none'];
+export const GLYPH_LABELS = { glyph: 'Cube', axes: 'Axes', aircraft: 'Aircraft', quadcopter: 'Quad', box: 'Box', none: 'None' };
 
 export function circleTexture() {
   const c = document.createElement('canvas');
@@ -50,22 +55,31 @@ function arrowParts(length, radius) {
   return [shaft, head];
 }
 
-// The X (red), Y (green), Z (blue) arrows as one geometry with a colour attribute.
+// The X (red), Y (green), Z (blue) arrows as one geometry with a colour attribute (paintTriad).
 export function triadGeometry(length, radius) {
   const rot = [new THREE.Matrix4(), new THREE.Matrix4().makeRotationZ(Math.PI / 2), new THREE.Matrix4().makeRotationY(-Math.PI / 2)];
   const axes = [AXIS.x, AXIS.y, AXIS.z].map((hex, k) => {
     const g = merged(arrowParts(length, radius));
     g.applyMatrix4(rot[k]);
-    const c = new THREE.Color(hex);
-    const n = g.attributes.position.count;
-    const col = new Float32Array(n * 3);
-    for (let i = 0; i < n; i++) col.set([c.r, c.g, c.b], 3 * i);
-    g.setAttribute('color', new THREE.BufferAttribute(col, 3));
+    g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(g.attributes.position.count * 3), 3));
     return g;
   });
   const out = mergeGeometries(axes, false);
   for (const g of axes) g.dispose();
-  return out;
+  return paintTriad(out);
+}
+
+// A triadGeometry's X, Y, Z (a third of its vertices each) in their ink() for the theme now;
+// called again after a theme change.
+export function paintTriad(geometry) {
+  const col = geometry.attributes.color;
+  const per = col.count / 3;
+  [AXIS.x, AXIS.y, AXIS.z].forEach((hex, k) => {
+    const c = new THREE.Color(ink(hex));
+    for (let i = k * per; i < (k + 1) * per; i++) col.setXYZ(i, c.r, c.g, c.b);
+  });
+  col.needsUpdate = true;
+  return geometry;
 }
 
 // Three arrows X, Y, Z in a group, one mesh per axis with its material (the global axes).
@@ -118,7 +132,7 @@ function quadcopter(L) {
 }
 
 // The body-coloured part of a glyph, L its size in mm, as one merged geometry ('glyph': a cube
-// of L/5 at the triad's origin); null for 'none'.
+// of L/5 at the triad's origin); null for 'axes' and 'none'.
 export function glyphGeometry(kind, L) {
   if (kind === 'aircraft') return merged(aircraft(L));
   if (kind === 'quadcopter') return merged(quadcopter(L));

@@ -6,9 +6,8 @@
 import { $, el, field } from '../dom.js';
 import { length } from '../format.js';
 import { MESH_EXTENSIONS } from '../scene/mesh.js';
+import { GLYPH_LABELS } from '../scene/shapes.js';
 import { createReferenceFrameSelect } from './reference-frame.js';
-
-const GLYPH_LABELS = { glyph: 'Axes', aircraft: 'Aircraft', quadcopter: 'Quad', box: 'Box', none: 'None' };
 
 // The Shape select, first of the less used settings (#tool-more-menu).
 function shapeSelect(scene) {
@@ -101,10 +100,15 @@ export function createViewTools({ store, scene, notice }) {
 
   const trail = $('#trail');
   const trailOut = $('#trail-value');
+  const showTrail = (v) => (trailOut.textContent = v ? `${v} s` : 'off');
   trail.addEventListener('input', () => {
     const v = Number(trail.value);
-    trailOut.textContent = v ? `${v} s` : 'off';
+    showTrail(v);
     store.set('trailSeconds', v);
+  });
+  store.on('capture', () => {
+    trail.value = String(store.settings.trailSeconds); // short for a capture of many markers (state/store.js)
+    showTrail(store.settings.trailSeconds);
   });
 
   const labels = $('#labels');
