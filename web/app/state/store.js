@@ -6,6 +6,8 @@ import { createHub } from './hub.js';
 const DEFAULT_PLOTTED_ITEMS = 4; // items whose plots show on open; the rest wait in the list
 // Captures with more markers than this open with names off: dozens of names hide the points.
 const MAX_NAMED_MARKERS = 12;
+// ... and with trails of at most this long (s): dozens of 3 s trails tangle a runner.
+const MANY_MARKERS_TRAIL = 0.5;
 
 // Events, with their arguments:
 //   'capture'  (model)            a new capture replaced the old one
@@ -24,6 +26,7 @@ export function createStore() {
   // choice, which a capture with many markers overrides (off) until the user asks again.
   const settings = { trailSeconds: 3, labels: true, follow: '' };
   let namesWanted = true;
+  let trailWanted = settings.trailSeconds; // the user's last trail length, as namesWanted
 
   return {
     on: hub.on,
@@ -48,6 +51,7 @@ export function createStore() {
       settings.follow = '';
       const markerCount = model.files.reduce((n, f) => n + (f.capture.markers?.length ?? 0), 0);
       settings.labels = namesWanted && markerCount <= MAX_NAMED_MARKERS;
+      settings.trailSeconds = markerCount > MAX_NAMED_MARKERS ? Math.min(trailWanted, MANY_MARKERS_TRAIL) : trailWanted;
       derived = [];
       hub.emit('capture', model);
       hub.emit('visible', visible);
@@ -102,6 +106,7 @@ export function createStore() {
       this.set('labels', !!on);
     },
     set(key, value) {
+      if (key === 'trailSeconds') trailWanted = value;
       if (settings[key] === value) return;
       settings[key] = value;
       hub.emit('settings', settings, key);
