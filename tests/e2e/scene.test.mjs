@@ -581,3 +581,117 @@ test('scene: a click on the marker whose popup was closed (× or Esc) opens it a
   assert.equal(await page.locator('.pick-actions [data-action=distance]').count(), 1, 'with the distance to the one before');
   assert.deepEqual(page.problems, []);
 });
+
+// The bounding box (px) of the pixels that differ between two canvas screenshots.
+async function changedBox(page, a, b) {
+  await usePngDecoder(page);
+  return page.evaluate(
+    async ({ a, b }) => {
+      const [A, B] = [await window.decodePng(a), await window.decodePng(b)];
+      let [x0, y0, x1, y1] = [Infinity, Infinity, -1, -1];
+      for (let y = 0; y < A.height; y++) {
+        for (let x = 0; x < A.width; x++) {
+          const k = 4 * (y * A.width + x);
+          if (![0, 1, 2].some((q) => Math.abs(A.data[k + q] - B.data[k + q]) > 24)) continue;
+          [x0, y0, x1, y1] = [Math.min(x0, x), Math.min(y0, y), Math.max(x1, x), Math.max(y1, y)];
+        }
+      }
+      return { width: x1 - x0 + 1, height: y1 - y0 + 1 };
+    },
+    { a, b },
+  );
+}
+
+const quiet = (page) =>
+  page.evaluate(() => {
+    const names = document.querySelector('#labels');
+    if (names.checked) names.click();
+    const t = document.querySelector('#trail');
+    t.value = '0';
+    t.dispatchEvent(new Event('input'));
+    window.viewer.seek(9);
+  });
+
+test("scene: Fit frames what moves, not the floor and origin: the demo aircraft's cube is larger, the lab's axes in a corner while the origin is out of sight (1920x1080)", async (ctx) => {
+  // Seen at 1920x1080: the aircraft's cube 71 px tall (its orange pixels), the view framing the
+  // floor under the bodies and the lab origin.
+  const page = await openPage(ctx, { width: 1920, height: 1080 });
+  await quiet(page);
+  await frames2(page);
+  const cube = await canvasPixels(page);
+  assert.equal(await page.evaluate(() => window.viewer.setGlyph('b1', 'axes')), true);
+  await frames2(page);
+  const axes = await canvasPixels(page);
+  const box = await changedBox(page, cube, axes);
+  console.log(`aircraft cube: ${box.width} x ${box.height} px`);
+  assert.ok(box.height >= 85, `the aircraft's cube is ${box.height} px tall`);
+  // Every body on screen, inside the view.
+  const view = await page.locator('.scene-canvas').boundingBox();
+  for (const id of ['b0', 'b1']) {
+    const p = await page.evaluate((i) => window.viewer.screenPoint(i), id);
+    assert.ok(p && p.x > view.x && p.x < view.x + view.width && p.y > view.y && p.y < view.y + view.height, `${id} in view: ${JSON.stringify(p)}`);
+  }
+  // The lab's origin: the corner triad shows exactly while the origin is out of sight.
+  const origin = async () => {
+    const p = await page.evaluate(() => window.viewer.projectPoint([0, 0, 0]));
+    return !!p && p.x > view.x + 0.03 * view.width && p.x < view.x + 0.97 * view.width && p.y > view.y + 0.03 * view.height && p.y < view.y + 0.97 * view.height;
+  };
+  const seen = await origin();
+  assert.equal((await page.evaluate(() => window.viewer.sceneStats())).originInset, !seen, `origin in sight: ${seen}`);
+  await page.click('[data-view="top"]');
+  await frames2(page);
+  assert.equal((await page.evaluate(() => window.viewer.sceneStats())).originInset, !(await origin()), 'after Top');
+  await page.screenshot({ path: join(ctx.artifacts, 'scene-fit-top-1920x1080.png') });
+  assert.deepEqual(page.problems, []);
+});
+
+test('scene: Follow zooms to the followed body, from its size and how far it moves', async (ctx) => {
+  const page = await openPage(ctx);
+  const dist = () => page.evaluate(() => {
+    const c = window.viewer.state().camera;
+    return Math.hypot(...c.position.map((v, k) => v - c.target[k]));
+  });
+  const fitted = await dist();
+  await page.selectOption('#follow', 'b1');
+  await frames2(page);
+  const following = await dist();
+  const size = (await page.evaluate(() => window.viewer.sceneStats())).glyphs.b1.size;
+  assert.ok(following < 0.8 * fitted, `following from ${following.toFixed(0)} mm, Fit from ${fitted.toFixed(0)}`);
+  assert.ok(following > 2 * size, `following from ${following.toFixed(0)} mm, a glyph of ${size.toFixed(0)} mm`);
+  await page.screenshot({ path: join(ctx.artifacts, 'scene-follow-zoom.png') });
+  assert.deepEqual(page.problems, []);
+});
+
+// WCAG contrast of two [r, g, b] (bytes, sRGB).
+function contrastOf(a, b) {
+  const lum = (c) => c.map((v) => v / 255).map((v) => (v <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4)).reduce((s, v, k) => s + v * [0.2126, 0.7152, 0.0722][k], 0);
+  const [la, lb] = [lum(a), lum(b)];
+  return (Math.max(la, lb) + 0.05) / (Math.min(la, lb) + 0.05);
+}
+
+test('scene: trails stand 3:1 against the background in the light theme, at their oldest end too (the demo)', async (ctx) => {
+  // Seen in a screenshot of the light theme: the aircraft's orange trail at 1.1:1, gone.
+  const page = await openPage(ctx);
+  await page.evaluate(() => window.viewer.setTheme('light'));
+  await quiet(page);
+  await setTrail(page, 3);
+  await frames2(page);
+  const box = await page.locator('.scene-canvas').boundingBox();
+  // The trail's samples 0.5, 1.5 and 2.8 s before the playhead (frame 2701 at 9 s, 300 Hz); the
+  // pixel of most contrast within 2 px of each, against the view's corner (the background).
+  const frames = [2551, 2251, 1861];
+  const points = [];
+  for (const body of ['aircraft', 'gimbal']) {
+    for (const p of demoPositions(ctx.root, body, frames)) points.push(await page.evaluate((q) => window.viewer.projectPoint(q), p));
+  }
+  const near = points.flatMap((p) => [-2, -1, 0, 1, 2].flatMap((dx) => [-2, -1, 0, 1, 2].map((dy) => ({ x: p.x + dx, y: p.y + dy }))));
+  const px = await canvasColours(page, [{ x: box.x + 3, y: box.y + box.height - 3 }, ...near]);
+  const bg = px[0];
+  assert.ok(contrastOf(bg, [244, 246, 249]) < 1.1, `the background is the light theme's: ${bg}`);
+  points.forEach((p, k) => {
+    const best = Math.max(...px.slice(1 + 25 * k, 26 + 25 * k).map((c) => contrastOf(c, bg)));
+    assert.ok(best >= 2.9, `trail point ${k} (${frames[k % 3]}) at ${p.x.toFixed(0)}, ${p.y.toFixed(0)}: ${best.toFixed(2)}:1`);
+  });
+  await page.screenshot({ path: join(ctx.artifacts, 'scene-trails-light.png') });
+  assert.deepEqual(page.problems, []);
+});
