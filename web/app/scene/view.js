@@ -126,6 +126,9 @@ export function createView(container, { afterRender }) {
   const observer = new ResizeObserver(() => {
     resize();
     render(); // at once: a resize clears the drawing buffer
+    // And once more next frame: the names' layer (scene/labels.js) measures the controls it keeps
+    // out from again after its own resize callback, which may run after this one.
+    requestRender();
   });
   observer.observe(container);
   if (toolbar) observer.observe(toolbar); // it wraps, or changes in presentation: the offset follows
