@@ -2,7 +2,7 @@
 // along each axis labelled in millimetres, and the global axes at the origin.
 import * as THREE from 'three';
 import { round } from '../format.js';
-import { AXIS, themed } from '../theme.js';
+import { AXIS, inked, themed } from '../theme.js';
 import { triad } from './shapes.js';
 
 // 1, 2, 5 x 10^k at or above v.
@@ -66,12 +66,14 @@ export function buildGrid(box, labels, disposables) {
   return { grid, step, major, half, zFloor, center: new THREE.Vector3(cx, cy, zFloor) };
 }
 
-// The global X (red), Y (green), Z (blue) arrows at the origin, sized to the data and the grid.
-export function buildAxes(bounds, grid, labels, disposables) {
+// The global X (red), Y (green), Z (blue) arrows at the origin, sized to the data and the grid,
+// and short of `motion` (a Box3 of what moves), to stay out of the bodies' way.
+export function buildAxes(bounds, grid, labels, disposables, motion) {
   const dataSize = new THREE.Vector3();
   bounds.getSize(dataSize);
-  const axisLen = Math.min(grid.major * 0.5, Math.max(grid.step, dataSize.length() * 0.3));
-  const axisMats = [AXIS.x, AXIS.y, AXIS.z].map((c) => new THREE.MeshBasicMaterial({ color: c }));
+  const clear = motion.isEmpty() ? Infinity : 0.8 * motion.distanceToPoint(new THREE.Vector3());
+  const axisLen = Math.min(grid.major * 0.5, Math.max(grid.step, dataSize.length() * 0.3), Math.max(grid.step, clear));
+  const axisMats = [AXIS.x, AXIS.y, AXIS.z].map((c) => inked(new THREE.MeshBasicMaterial(), c));
   disposables.push(...axisMats);
   const axes = triad(axisLen, axisLen * 0.01, axisMats, disposables);
   axes.position.set(0, 0, 0);
