@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `npm run bench`: the reader natively against strtod, then in headless Chromium against
-# PapaParse and d3-dsv; derived series against plain JS (Node and Chromium); playback of the viewer
+# PapaParse and d3-dsv; derived series against plain JS (Node and Chromium); events and cycles
+# against plain JS (Node); playback of the viewer
 # against a plain three.js scene (bench/playback/). Prints medians and
 # ratios measured in the same run; never pass/fail.
 # SIXDOF_BASELINE=REV also measures revision REV's reader against this tree's (bench/ab.mjs).
@@ -20,6 +21,8 @@ fi
 printf '\n=== Derived series: deriveSeries (C++ in wasm) against plain JS (bench/derive/)\n'
 node --expose-gc bench/derive/node.mjs
 node bench/derive/chromium.mjs
+printf '\n=== Events and cycles: detectEvents, findCycles, normaliseCycles against plain JS (bench/events/)\n'
+node bench/events/node.mjs
 printf '\n=== Playback: the viewer against a plain three.js scene (bench/playback/)\n'
 node bench/playback/run.mjs
 if [[ -f bench/web/run.mjs ]]; then
