@@ -23,6 +23,7 @@ node --expose-gc bench/derive/node.mjs
 node bench/derive/chromium.mjs
 printf '\n=== Events and cycles: detectEvents, findCycles, normaliseCycles against plain JS (bench/events/)\n'
 node bench/events/node.mjs
+node bench/events/chromium.mjs
 printf '\n=== Playback: the viewer against a plain three.js scene (bench/playback/)\n'
 node bench/playback/run.mjs
 if [[ -f bench/web/run.mjs ]]; then
