@@ -127,14 +127,15 @@ async function shoot(page, ctx, name) {
   await page.screenshot({ path: join(ctx.artifacts, name) });
 }
 
-// A marker that is not plotted yet (the first four items are) with no other marker within 6 px
+// A marker that is not plotted yet (the first few items are) with no other marker within 6 px
 // on screen: a pointer on it is nearer to it than to any other. { i, x, y, name } or null.
 function apartMarker(page) {
   return page.evaluate(() => {
     const n = window.viewer.summary().items.length;
     const pts = Array.from({ length: n }, (_, i) => window.viewer.screenPoint(`m${i}`));
-    for (let i = 4; i < n; i++) {
+    for (let i = 0; i < n; i++) {
       const p = pts[i];
+      if (document.querySelector(`.plot-card[data-group="m${i}:position"]`)) continue;
       if (p && pts.every((q, j) => j === i || !q || Math.hypot(q.x - p.x, q.y - p.y) > 6)) {
         return { i, ...p, name: window.viewer.summary().items[i].name };
       }

@@ -55,7 +55,11 @@ function measurementEvents(model) {
 export function createPlots(container, { store, playhead, angleConvention = null, custom = null, comparison = null }) {
   const list = el('div', 'plot-list');
   const empty = el('p', 'plot-empty', 'No channels selected. Pick bodies, markers or channels in the Channels tab.');
-  container.append(empty, list);
+  // Under the plots when some items have none: how many do (a capture opens with the first few
+  // plotted, state/store.js), so a long list is not taken for the whole file.
+  const more = el('p', 'plot-more');
+  more.hidden = true;
+  container.append(empty, list, more);
 
   const plots = new Map(); // group id -> plot (plots/plot.js)
   let order = []; // the plots in page order
@@ -126,6 +130,9 @@ export function createPlots(container, { store, playhead, angleConvention = null
       return plot;
     });
     empty.hidden = wanted.length > 0;
+    const plotted = model.items.filter((it) => it.groups.some((g) => store.isVisible(g.id))).length;
+    more.hidden = plotted === 0 || plotted === model.items.length;
+    more.textContent = `${plotted} of ${model.items.length} items plotted: tick the others in the Channels tab.`;
     if (removed || order.length) changed();
   }
 

@@ -159,6 +159,18 @@ function ownItems(items, file, prefix) {
   return items;
 }
 
+// The order a measurement's plots stack in, and the order the store plots items on open: what a
+// set is for before its markers (a drone's 6D body before the 3D file's markers on it, a
+// walk's force plates and analog channels before the 23 markers), in file order within a kind.
+export const PLOT_ORDER = ['body', 'plate', 'channel', 'segment', 'marker'];
+
+// Items in PLOT_ORDER, in file order within a kind; a kind not listed after them, never-tracked
+// items last.
+export function plotOrder(items) {
+  const rank = (it) => (it.never ? PLOT_ORDER.length + 1 : PLOT_ORDER.includes(it.type) ? PLOT_ORDER.indexOf(it.type) : PLOT_ORDER.length);
+  return [...items].sort((a, b) => rank(a) - rank(b)); // a stable sort: file order within a rank
+}
+
 // Whether a model item can be the 3D view's reference frame (a pose per frame): a 6D body or a
 // skeleton segment.
 export const isFrameItem = (it) => it.type === 'body' || it.type === 'segment';
@@ -218,7 +230,8 @@ export function measurementModel(measurement, source) {
     frequency: rateOf(capture),
     duration: frames > 1 ? times[frames - 1] - times[0] : 0,
     items,
-    groups: items.flatMap((it) => it.groups.map((g) => ({ ...g, item: it }))),
+    // Every item's plot groups, in plotOrder (the plots' order: the bodies' first).
+    groups: plotOrder(items).flatMap((it) => it.groups.map((g) => ({ ...g, item: it }))),
     files,
     base,
     // Whether any file has something to draw in 3D (else the plots take the whole page).

@@ -2,10 +2,16 @@
 // show, the derived series shown (state/derived.js), the view settings (trails, labels, follow)
 // and the camera pose; views listen to its events.
 import { createHub } from './hub.js';
+import { plotOrder } from './model.js';
 
-const DEFAULT_PLOTTED_ITEMS = 4; // items whose plots show on open; the rest wait in the list
+// Items whose plots show on open, in plotOrder (bodies, force plates, analog channels, segments,
+// then markers); the rest wait in Channels, and the plots say how many are plotted.
+export const MAX_PLOTTED_ITEMS = 8;
 // Captures with more markers than this open with names off: dozens of names hide the points.
 const MAX_NAMED_MARKERS = 12;
+
+// The items a model opens with plotted: the first MAX_PLOTTED_ITEMS in plotOrder.
+export const defaultPlotted = (model) => plotOrder(model.items).slice(0, MAX_PLOTTED_ITEMS);
 
 // Events, with their arguments:
 //   'capture'  (model)            a new capture replaced the old one
@@ -41,10 +47,8 @@ export function createStore() {
     setModel(next) {
       model = next;
       visible = new Map();
-      // Open with the first few items plotted; channel-only files plot more of theirs.
-      const channelsOnly = model.items.length > 0 && model.items.every((i) => i.type === 'channel');
-      const limit = channelsOnly ? 8 : DEFAULT_PLOTTED_ITEMS;
-      model.items.forEach((item, k) => item.groups.forEach((g) => visible.set(g.id, k < limit)));
+      const plotted = new Set(defaultPlotted(model));
+      for (const item of model.items) for (const g of item.groups) visible.set(g.id, plotted.has(item));
       settings.follow = '';
       const markerCount = model.files.reduce((n, f) => n + (f.capture.markers?.length ?? 0), 0);
       settings.labels = namesWanted && markerCount <= MAX_NAMED_MARKERS;
