@@ -124,6 +124,7 @@ export function createPlots(container, { store, playhead, angleConvention = null
         plot = make(g);
         angleConvention?.attach(g, plot.card.el); // a body's angles: the convention select (ui/angle-convention.js)
         plots.set(g.id, plot);
+        plot.show({ frame: playhead.index }, false); // its header's values now, mounted or not (a hidden tab)
       }
       list.appendChild(plot.card.el);
       mount(plot);
@@ -158,7 +159,14 @@ export function createPlots(container, { store, playhead, angleConvention = null
     clear();
     sync();
   });
-  comparison?.on('offset', () => plots.forEach((plot) => plot.refresh()));
+  // A new offset: the dashed series and the header values at the playhead, refilled (the
+  // playhead has not moved, so no readout would show them).
+  comparison?.on('offset', () => {
+    for (const plot of plots.values()) {
+      plot.refresh();
+      if (hover.plot === null) plot.show({ frame: playhead.index }, false);
+    }
+  });
   store.on('derived', sync);
   custom?.on(sync);
   // After the Plots tab is shown (ui/tabs.js switches to it on the same event), the card mounted
