@@ -1,6 +1,8 @@
 // Two trials compared (issue 13): reach_01 open, reach_02 compared (tests/data/compare, written by
 // make_compare.py), aligned by an event. The ghosts' screen positions, the dashed series' values
-// and the Info differences are checked against the two files' own rows, read here.
+// and the Info differences are checked against the two files' own rows, read here; which trial is
+// which (the tags, labels and the ghosts' look). And what a set opens with plotted (issue 31):
+// a drone's 3D and 6D files (tests/data/viewer/drone_01*.tsv) plot the body first.
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -12,11 +14,12 @@ const test = (name, fn) => tests.push({ name, fn });
 const DIR = 'tests/data/compare';
 const A = ['reach_01.tsv', 'reach_01_6D.tsv'];
 const B = ['reach_02.tsv', 'reach_02_6D.tsv'];
-const hosted = (names) => names.map((n) => `hosted/${n}`);
+// Fixtures as hosted URLs: names in tests/data/`dir`.
+const hosted = (names, dir = 'compare') => names.map((n) => `hosted/${dir}/${n}`);
 
-// A fixture's header, its data rows as numbers, and its events ({ name: time }).
-function table(ctx, name) {
-  const lines = readFileSync(join(ctx.root, DIR, name), 'latin1').split('\r\n');
+// A fixture's (of `dir`) header, its data rows as numbers, and its events ({ name: time }).
+function table(ctx, name, dir = DIR) {
+  const lines = readFileSync(join(ctx.root, dir, name), 'latin1').split('\r\n');
   const at = lines.findIndex((l) => l.startsWith('Frame\t'));
   const events = Object.fromEntries(lines.slice(0, at).filter((l) => l.startsWith('EVENT\t')).map((l) => l.split('\t')).map((p) => [p[1], Number(p[3])]));
   const fields = (l) => (l.endsWith('\t') ? l.slice(0, -1) : l).split('\t'); // 6D rows end in a tab
@@ -45,7 +48,7 @@ async function openPage(ctx, { url = ctx.baseUrl, context = null } = {}) {
   await page.route('**/hosted/**', (r) => {
     const name = decodeURIComponent(new URL(r.request().url()).pathname.split('/hosted/')[1]);
     try {
-      r.fulfill({ status: 200, body: readFileSync(join(ctx.root, DIR, name)), contentType: 'text/tab-separated-values' });
+      r.fulfill({ status: 200, body: readFileSync(join(ctx.root, 'tests/data', name)), contentType: 'text/tab-separated-values' });
     } catch {
       r.fulfill({ status: 404, body: 'not found' });
     }
@@ -54,6 +57,9 @@ async function openPage(ctx, { url = ctx.baseUrl, context = null } = {}) {
   await page.waitForFunction(() => ['ready', 'error'].includes(document.body.dataset.state), null, { timeout: 30_000 });
   return page;
 }
+
+// The legend's format: fewer decimals as the magnitude grows (3 below 100, 2 below 1000, else 1).
+const shown = (v) => v.toFixed(Math.abs(v) >= 1000 ? 1 : Math.abs(v) >= 100 ? 2 : 3);
 
 const seekTo = async (page, t) => {
   await page.evaluate((s) => window.viewer.seek(s), t);
@@ -130,7 +136,7 @@ test('compare: pointing at a matched ghost offers its match\'s plot and a click 
     return { p, text: await page.evaluate(() => document.querySelector('.scene-tip').textContent) };
   };
   const stray = await tipAt('cmp:m3');
-  assert.match(stray.text, /Stray \(compared\)/);
+  assert.match(stray.text, /Stray · reach_02 \(compared\)/, 'the tip names the compared trial');
   assert.match(stray.text, /not in the open capture/);
   const before = await page.evaluate(() => ({ plots: window.viewer.state().plots, visible: JSON.stringify(window.viewer.state().visible) }));
   await page.mouse.click(stray.p.x, stray.p.y);
@@ -141,7 +147,7 @@ test('compare: pointing at a matched ghost offers its match\'s plot and a click 
   await page.evaluate(() => window.viewer.setVisible('WandTip', 'position', false));
   assert.equal((await page.evaluate(() => window.viewer.state().visible)).WandTip.position, false);
   const tip = await tipAt('cmp:m0');
-  assert.match(tip.text, /WandTip \(compared\)/);
+  assert.match(tip.text, /WandTip · reach_02 \(compared\)/);
   assert.match(tip.text, /click to plot/);
   await page.mouse.click(tip.p.x, tip.p.y);
   await page.waitForFunction(() => window.viewer.state().visible.WandTip.position === true);
@@ -222,33 +228,34 @@ test('compare: a compared measurement\'s force plates get ghost arrows, at the c
   assert.deepEqual(page.problems, []);
 });
 
-test('compare: matching plots get the compared series dashed, shifted by the alignment; the offset control moves them', async (ctx) => {
+test('compare: matching plots get the compared series dashed, named by the compared trial, shifted by the alignment; the offset typed moves them and their header values at once', async (ctx) => {
   const { page } = await openPair(ctx);
   const b6 = table(ctx, B[1]);
   const a6 = table(ctx, A[1]);
   const offset = a6.events.Hit - b6.events.Hit;
   await page.waitForFunction(() => window.viewer.plotSeries()['f1.b0:position']);
   const series = await page.evaluate(() => window.viewer.plotSeries()['f1.b0:position']);
-  assert.deepEqual(series.map((x) => x.label), ['X', 'Y', 'Z', 'X cmp', 'Y cmp', 'Z cmp']);
+  assert.deepEqual(series.map((x) => x.label), ['X', 'Y', 'Z', 'X · reach_02', 'Y · reach_02', 'Z · reach_02']);
   assert.deepEqual(series.map((x) => !!x.dash), [false, false, false, true, true, true]);
+  // The legend: the compared series after a tag with the compared trial's name.
+  const tags = await page.$$eval('.plot-card[data-group="f1.b0:position"] .legend-compared', (ps) => ps.map((p) => [p.querySelector('.legend-trial').textContent, p.querySelectorAll('.legend-item').length]));
+  assert.deepEqual(tags, [['reach_02', 3]]);
   // The legend's compared values at the playhead: the compared file at time - offset.
   const legend = async () => page.evaluate(() => [...document.querySelectorAll('.plot-card[data-group="f1.b0:position"] .legend-item')].map((b) => [b.querySelector('.legend-label').textContent, b.querySelector('.legend-value').textContent]));
   const bx = b6.header.indexOf('Wand X');
   await seekTo(page, 0.5);
   let row = nearestRow(b6.rows, 0.5 - offset);
-  // The legend's format: fewer decimals as the magnitude grows (3 below 100, 2 below 1000, else 1).
-  const shown = (v) => v.toFixed(Math.abs(v) >= 1000 ? 1 : Math.abs(v) >= 100 ? 2 : 3);
-  const want = (r) => [['X cmp', shown(r[bx])], ['Y cmp', shown(r[bx + 1])], ['Z cmp', shown(r[bx + 2])]];
+  const want = (r) => [['X', shown(r[bx])], ['Y', shown(r[bx + 1])], ['Z', shown(r[bx + 2])]];
   assert.deepEqual((await legend()).slice(3), want(row));
-  // The offset typed in the bar: the dashed series and the ghost follow (compared time = t - 0.1).
+  // The bar is the legend: the open trial solid, the compared one dashed.
   assert.equal(await page.isVisible('.compare-bar'), true);
-  assert.equal(await page.textContent('.compare-name'), 'reach_02');
+  assert.deepEqual(await page.$$eval('.compare-legend > *', (es) => es.map((e) => e.className + ':' + e.textContent)), ['compare-sample solid:', 'compare-own:reach_01', 'compare-label:vs', 'compare-sample dashed:', 'compare-name:reach_02']);
+  // The offset typed in the bar: the dashed series, their header values and the ghost follow
+  // (compared time = t - 0.1), the playhead staying where it is.
   await page.fill('.compare-offset', '0.1');
   await page.waitForFunction(() => window.viewer.comparison().offset === 0.1);
-  await page.evaluate(() => window.viewer.seek(0.5)); // a seek redraws the legends
   row = nearestRow(b6.rows, 0.4);
-  await page.waitForFunction((w) => document.querySelector('.plot-card[data-group="f1.b0:position"] .legend-item:nth-child(4) .legend-value').textContent === w, shown(row[bx]));
-  assert.deepEqual((await legend()).slice(3), want(row));
+  assert.deepEqual((await legend()).slice(3), want(row), 'the header values at the new offset');
   near(await page.evaluate(() => window.viewer.screenPoint('cmp:f1.b0')), await projected(page, row.slice(bx, bx + 3)), 'ghost Wand at offset 0.1');
   // Screenshot for a look: ghosts beside the trial, dashed lines in the plots.
   await page.evaluate(() => window.viewer.setCompareOffset(0)); // half a cycle apart from the trial, to be seen
@@ -362,11 +369,135 @@ test('compare: a file dropped with Shift held is compared, not opened', async (c
   assert.equal(s.files[0].name, 'reach_01_6D.tsv', 'the open capture stays');
   assert.equal(s.comparison.name, 'reach_02_6D.tsv');
   // Bad input to compare: the message names the file, the comparison before stays.
-  const err = await page.evaluate(() => window.viewer.compare('hosted/nope.tsv').then(() => 'resolved', (e) => e.message));
+  const err = await page.evaluate(() => window.viewer.compare('hosted/compare/nope.tsv').then(() => 'resolved', (e) => e.message));
   assert.notEqual(err, 'resolved');
   assert.match(await page.textContent('#notice'), /Could not compare “nope\.tsv”/);
   assert.equal((await page.evaluate(() => window.viewer.summary())).comparison.name, 'reach_02_6D.tsv');
-  const noEvent = await page.evaluate(() => window.viewer.compare('hosted/reach_02_6D.tsv', { align: { event: 'Nope' } }).then(() => 'resolved', (e) => e.message));
+  const noEvent = await page.evaluate(() => window.viewer.compare('hosted/compare/reach_02_6D.tsv', { align: { event: 'Nope' } }).then(() => 'resolved', (e) => e.message));
   assert.match(noEvent, /no event “Nope” in the open capture/);
+  assert.deepEqual(page.problems, []);
+});
+
+// Two frames drawn (the 3D view renders on the next animation frame).
+const drawn = (page) => page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+
+// The page's pixels ([r, g, b]) in a square `half` px each way round point p.
+async function pixels(page, p, half = 8) {
+  const png = (await page.screenshot({ clip: { x: p.x - half, y: p.y - half, width: 2 * half, height: 2 * half } })).toString('base64');
+  return page.evaluate(async (data) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${data}`;
+    await img.decode();
+    const c = Object.assign(document.createElement('canvas'), { width: img.width, height: img.height });
+    const g = c.getContext('2d');
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    const out = [];
+    for (let i = 0; i < d.length; i += 4) out.push([d[i], d[i + 1], d[i + 2]]);
+    return out;
+  }, png);
+}
+const median = (px) => [0, 1, 2].map((k) => px.map((q) => q[k]).sort((a, b) => a - b)[px.length >> 1]);
+// Mean ink of pixels against the pixels `under` (one colour, or one per pixel): the largest
+// channel's |difference|, 0-255.
+const ink = (px, under) => px.reduce((s, q, i) => s + Math.max(...q.map((v, k) => Math.abs(v - (Array.isArray(under[0]) ? under[i] : under)[k]))), 0) / px.length;
+
+test('compare: the compared trial\'s body is drawn lighter than the open trial\'s (a faint fill in a dashed outline), in both themes', async (ctx) => {
+  const { page } = await openPair(ctx);
+  for (const theme of ['dark', 'light']) {
+    await page.evaluate((t) => window.viewer.setTheme(t), theme);
+    if (!(await page.evaluate(() => window.viewer.comparison()))) await page.evaluate((src) => window.viewer.compare(src, { align: { event: 'Hit' } }), hosted(B));
+    await page.evaluate(() => window.viewer.setCompareOffset(0)); // the ghost Wand half a cycle away from the open one
+    await seekTo(page, 0.6);
+    await drawn(page);
+    const ghostAt = await page.evaluate(() => window.viewer.screenPoint('cmp:f1.b0'));
+    const mainAt = await page.evaluate(() => window.viewer.screenPoint('f1.b0'));
+    assert.ok(ghostAt && mainAt && Math.hypot(ghostAt.x - mainAt.x, ghostAt.y - mainAt.y) > 60, `${theme}: the two Wands overlap on screen`);
+    const ghost = await pixels(page, ghostAt);
+    const main = await pixels(page, mainAt);
+    // The view where the ghost was, with no ghost: the ghost's ink is against it, pixel by pixel
+    // (the open Wand's trail passes there), the open Wand's against its background colour.
+    await page.evaluate(() => window.viewer.closeComparison());
+    await drawn(page);
+    const under = await pixels(page, ghostAt);
+    const [g, m] = [ink(ghost, under), ink(main, median(under))];
+    console.log(`      ${theme}: ink of the ghost Wand ${g.toFixed(1)}, of the open Wand ${m.toFixed(1)} (0-255)`);
+    assert.ok(g > 3, `${theme}: the ghost is not drawn (${g})`);
+    assert.ok(g < 0.5 * m, `${theme}: the ghost (${g.toFixed(1)}) is not lighter than the open trial's body (${m.toFixed(1)})`);
+  }
+  assert.deepEqual(page.problems, []);
+});
+
+// --- what a set opens with plotted, and the plots' headers --------------------------------------
+
+const DRONE = ['drone_01.tsv', 'drone_01_6D.tsv'];
+const DRONE_DIR = 'tests/data/viewer';
+const cardIds = (page) => page.$$eval('.plot-card', (cs) => cs.map((c) => c.dataset.group));
+
+test('opening a set: a drone\'s 3D and 6D files plot the body first and its five markers, Channels ticks them, and CSV writes both files', async (ctx) => {
+  const page = await openPage(ctx);
+  await page.evaluate((src) => window.viewer.load(src), hosted(DRONE, 'viewer'));
+  const { visible } = await page.evaluate(() => window.viewer.state());
+  assert.deepEqual(visible.Drone, { position: true, angles: true, residual: true }, 'the body is plotted');
+  for (let k = 1; k <= 5; k++) assert.deepEqual(visible[`Drone - ${k}`], { position: true }, `marker ${k} is plotted`);
+  assert.deepEqual((await cardIds(page)).slice(0, 4), ['f1.b0:position', 'f1.b0:angles', 'f1.b0:residual', 'm0:position'], 'the body\'s plots first');
+  assert.equal(await page.isVisible('.plot-more'), false, 'every item is plotted: no count');
+  await page.click('#tab-channels');
+  assert.equal(await page.isChecked('.channel-item[data-item-id="f1.b0"] .channel-name input'), true, 'the body is ticked');
+  // The CSV export, as it opens: one CSV per file, the body's and the markers' (tidy: a row per
+  // frame and item), their values the files' own.
+  const downloads = [];
+  page.on('download', (d) => downloads.push(d));
+  await page.evaluate(() => window.viewer.exportAs('csv'));
+  for (let n = 0; n < 100 && downloads.length < 2; n++) await page.waitForTimeout(100);
+  assert.deepEqual(downloads.map((d) => d.suggestedFilename()).sort(), ['drone_01.csv', 'drone_01_6D.csv']);
+  const csv = async (name) => readFileSync(await downloads.find((d) => d.suggestedFilename() === name).path(), 'utf8').trim().split(/\r?\n/).map((l) => l.split(','));
+  const [bodyHead, ...bodyRows] = await csv('drone_01_6D.csv');
+  const [markerHead, ...markerRows] = await csv('drone_01.csv');
+  const six = table(ctx, DRONE[1], DRONE_DIR);
+  const three = table(ctx, DRONE[0], DRONE_DIR);
+  assert.deepEqual(bodyHead.slice(0, 6), ['frame', 'time', 'body', 'x', 'y', 'z']);
+  assert.equal(bodyRows.filter((r) => r[2] === 'Drone').length, six.rows.length);
+  assert.deepEqual(bodyRows[10].slice(3, 6).map(Number), six.rows[10].slice(2, 5), 'frame 11 of the body');
+  assert.deepEqual(markerHead.slice(0, 6), ['frame', 'time', 'marker', 'x', 'y', 'z']);
+  assert.deepEqual([...new Set(markerRows.map((r) => r[2]))], ['Drone - 1', 'Drone - 2', 'Drone - 3', 'Drone - 4', 'Drone - 5']);
+  const m5 = markerRows.find((r) => r[0] === '11' && r[2] === 'Drone - 5');
+  const col = three.header.indexOf('Drone - 5 X');
+  assert.deepEqual(m5.slice(3, 6).map(Number), three.rows[10].slice(col, col + 3), 'frame 11 of marker 5');
+  assert.deepEqual(page.problems, []);
+});
+
+test('opening a set: a file of 53 markers plots the first 8 and the plots say "8 of 53 items plotted"', async (ctx) => {
+  const page = await openPage(ctx);
+  await page.evaluate((src) => window.viewer.load(src), hosted(['qtm-3d-2016-dynamic.tsv'], 'samples'));
+  assert.equal((await cardIds(page)).length, 8);
+  assert.equal(await page.textContent('.plot-more'), '8 of 53 items plotted: tick the others in the Channels tab.');
+  assert.equal(await page.isVisible('.plot-more'), true);
+  await page.evaluate(() => window.viewer.setVisible('L_TTC', 'position', true));
+  assert.equal(await page.textContent('.plot-more'), '9 of 53 items plotted: tick the others in the Channels tab.');
+  await page.click('#tab-channels');
+  await page.click('.channel-tools button:has-text("None")');
+  await page.click('#tab-plots');
+  assert.equal(await page.isVisible('.plot-more'), false, 'nothing plotted: the empty message alone');
+  assert.equal(await page.isVisible('.plot-empty'), true);
+  assert.deepEqual(page.problems, []);
+});
+
+test('series header: a plot shown after viewer.seek while the Plots tab is hidden shows its values at the playhead, not "—"', async (ctx) => {
+  const page = await openPage(ctx);
+  await page.evaluate((src) => window.viewer.load(src), hosted(DRONE, 'viewer'));
+  await page.click('#tab-channels');
+  await page.evaluate(() => window.viewer.setVisible('Drone - 5', 'position', false));
+  await seekTo(page, 0.25);
+  await page.evaluate(() => window.viewer.setVisible('Drone - 5', 'position', true));
+  const three = table(ctx, DRONE[0], DRONE_DIR);
+  const col = three.header.indexOf('Drone - 5 X');
+  const row = nearestRow(three.rows, 0.25);
+  const want = row.slice(col, col + 3).map(shown);
+  const values = () => page.$$eval('.plot-card[data-group="m4:position"] .legend-value', (vs) => vs.map((v) => v.textContent));
+  assert.deepEqual(await values(), want, 'while the Plots tab is hidden');
+  await page.click('#tab-plots');
+  await page.waitForSelector('.plot-card[data-group="m4:position"] canvas');
+  assert.deepEqual(await values(), want, 'once it is shown');
   assert.deepEqual(page.problems, []);
 });

@@ -1,6 +1,8 @@
 // A plot's card: a header with the item's swatch and name, the group's title and unit, and a
 // legend button per series (click: hide or show it) that shows the series' value at the playhead,
-// and a remove button where the plot can be removed (derived series).
+// and a remove button where the plot can be removed (derived series). A compared trial's series
+// (state/compare.js) follow a dashed tag with that trial's name, each button under its own
+// series' short label.
 import { el } from '../dom.js';
 import { reading } from '../format.js';
 import { lightInk } from '../theme.js';
@@ -10,6 +12,17 @@ export const cardTitle = (group) => (group.title ? group.title + (group.unit ? `
 
 // The heading of a plot of `group` whose card's title is `title`, as one line of text.
 export const cardHeading = (group, title = cardTitle(group), gap = ' · ') => [group.item.label, title].filter(Boolean).join(gap);
+
+// A compared trial's part of a legend, its series' buttons to be added: led by a tag of a dashed
+// line, as they are drawn, and the trial's name; it wraps as one.
+function trialTag(name) {
+  const part = el('span', 'legend-compared');
+  const tag = el('span', 'legend-trial');
+  tag.title = `Dashed: ${name}, the compared trial`;
+  tag.append(el('span', 'legend-dash'), el('span', 'legend-trial-name', name));
+  part.append(tag);
+  return part;
+}
 
 // onToggle(k): series k was clicked; returns whether it shows now. onRemove: the remove button's
 // action, or null for none. className: another class for the card; title: the title's text
@@ -25,7 +38,14 @@ export function createCard(group, onToggle, onRemove = null, { className = '', t
   const title = el('span', 'plot-title', titleText);
   title.hidden = !title.textContent;
   const legend = el('span', 'plot-legend');
+  let trial = null; // the compared trial whose series go into `box`, after its tag
+  let box = legend;
   const values = group.series.map((s, k) => {
+    if (s.trial != null && s.trial !== trial) {
+      trial = s.trial;
+      box = trialTag(trial);
+      legend.appendChild(box);
+    }
     const b = el('button', 'legend-item');
     b.type = 'button';
     b.style.setProperty('--c', s.color);
@@ -33,12 +53,12 @@ export function createCard(group, onToggle, onRemove = null, { className = '', t
     b.title = `Show or hide ${s.label}`;
     b.setAttribute('aria-pressed', 'true');
     const v = el('span', 'legend-value', '—');
-    b.append(el('span', 'legend-label', s.label), v);
+    b.append(el('span', 'legend-label', s.short ?? s.label), v);
     b.addEventListener('click', () => {
       const show = onToggle(k);
       if (show != null) b.setAttribute('aria-pressed', String(show));
     });
-    legend.appendChild(b);
+    box.appendChild(b);
     return v;
   });
   head.append(swatch, name, title, legend);

@@ -1,8 +1,11 @@
 // The compared capture's ghosts in the 3D view: its bodies, markers, skeleton segments and force
 // plates drawn by the same parts as the open capture's (bodies.js, markers.js, skeleton.js,
 // forceplates.js: the arrows at the open capture's scale), semi-transparent, with no names or
-// trails, at the compared time (main time - offset, state/compare.js). Every compared
-// item is drawn, matched or not; a matched one takes its match's colour. Ids are 'cmp:<id>'.
+// trails, at the compared time (main time - offset, state/compare.js). A body's glyph is a faint
+// fill inside a dashed outline, as the compared series are dashed in the plots, so it is told
+// from the open trial's solid one in either theme. Every compared item is drawn, matched or not;
+// a matched one takes its match's colour, and its label (the pointer's tip) names the compared
+// trial. Ids are 'cmp:<id>'.
 import * as THREE from 'three';
 import { createBodies } from './bodies.js';
 import { createMarkers } from './markers.js';
@@ -10,8 +13,12 @@ import { createSkeleton } from './skeleton.js';
 import { pickGroup } from './picking.js';
 import { createForcePlates, forceScale } from './forceplates.js';
 import { sampleWithin } from '../../lib/nearest.js';
+import { ink, onThemeChange } from '../theme.js';
 
 export const GHOST_OPACITY = 0.5;
+const GHOST_FILL_OPACITY = 0.15; // a body glyph's faces, inside its dashed outline
+const OUTLINE_ANGLE_DEG = 20; // faces meeting at more than this get an outline edge
+const DASH = 0.05; // the outline's dash and gap, in glyph sizes
 const GHOST_SETTINGS = { labels: false, trailSeconds: 0, selected: '', follow: '' };
 
 // The ghost items of one compared file: ids 'cmp:<id>', labels marked, the match's colour, and
@@ -22,25 +29,50 @@ function ghostItems(cmp, file) {
     .filter((it) => it.file === file && ['body', 'marker', 'segment', 'plate'].includes(it.type))
     .map((it) => {
       const main = matchOf.get(it);
-      return { ...it, id: `cmp:${it.id}`, label: `${it.label} (compared)`, color: main?.color ?? it.color, pickGroup: main ? pickGroup(main) : null };
+      return { ...it, id: `cmp:${it.id}`, label: `${it.label} · ${cmp.name} (compared)`, color: main?.color ?? it.color, pickGroup: main ? pickGroup(main) : null };
     });
 }
 
-// The materials under `root`, each made see-through and kept at GHOST_OPACITY by hold().
-function ghostMaterials(root) {
-  const mats = new Set();
-  root.traverse((o) => [].concat(o.material ?? []).forEach((m) => mats.add(m)));
+// The materials under `root`, each made see-through and kept at its opacity by hold() (a body
+// drawn tracked is made solid and unblended by bodies.js: blending is set back too).
+function ghostMaterials(root, opacityOf = () => GHOST_OPACITY) {
+  const mats = new Map();
+  root.traverse((o) => [].concat(o.material ?? []).forEach((m) => mats.set(m, opacityOf(m))));
   const hold = () => {
-    for (const m of mats) {
-      if (m.opacity !== GHOST_OPACITY || m.depthWrite) {
+    for (const [m, opacity] of mats) {
+      if (m.opacity !== opacity || m.depthWrite || m.blending !== THREE.NormalBlending) {
         m.transparent = true;
-        m.opacity = GHOST_OPACITY;
+        m.opacity = opacity;
         m.depthWrite = false;
+        m.blending = THREE.NormalBlending;
       }
     }
   };
   hold();
   return hold;
+}
+
+// A dashed outline on each body glyph (a lit mesh) under `root`, drawn with it (a child: its pose
+// and visibility), in the glyph's colour as the theme inks it (theme.js ink: dark enough on the
+// light background); returns the glyphs' materials, to be drawn faint.
+function outlineGlyphs(root, size, disposables) {
+  const fills = new Set();
+  const glyphs = [];
+  root.traverse((o) => o.isMesh && o.material?.isMeshLambertMaterial && glyphs.push(o));
+  const inked = [];
+  for (const mesh of glyphs) {
+    const edges = new THREE.EdgesGeometry(mesh.geometry, OUTLINE_ANGLE_DEG);
+    const color = `#${mesh.material.color.getHexString()}`;
+    const mat = new THREE.LineDashedMaterial({ color: ink(color), dashSize: DASH * size, gapSize: DASH * size, transparent: true });
+    const outline = new THREE.LineSegments(edges, mat);
+    outline.computeLineDistances();
+    mesh.add(outline);
+    inked.push({ mat, color, edges });
+    fills.add(mesh.material);
+  }
+  const offTheme = onThemeChange(() => inked.forEach(({ mat, color }) => mat.color.set(ink(color))));
+  disposables.push(...inked.flatMap((o) => [o.mat, o.edges]), { dispose: offTheme });
+  return fills;
 }
 
 // One compared file's parts in their own group (hidden when the compared time is outside it).
@@ -52,11 +84,15 @@ function fileGhost(cmp, file, ctx) {
   const common = { capture, root: group, labels: ctx.labels, disposables: ctx.disposables, trailCapacity: 2 };
   const of = (type) => items.filter((it) => it.type === type);
   const parts = [];
-  if (of('body').length) parts.push(createBodies({ ...common, items: of('body'), size: ctx.bodySize }));
+  let fills = new Set();
+  if (of('body').length) {
+    parts.push(createBodies({ ...common, items: of('body'), size: ctx.bodySize }));
+    fills = outlineGlyphs(group, ctx.bodySize, ctx.disposables);
+  }
   if (of('marker').length) parts.push(createMarkers({ ...common, items: of('marker'), pointSize: ctx.pointSize, dotTexture: ctx.dotTexture }));
   if (of('segment').length) parts.push(createSkeleton({ ...common, items: of('segment'), size: Math.max(40, ctx.bodySize * 0.12) }));
   if (of('plate').length) parts.push(createForcePlates({ ...common, items: of('plate'), overlay: null, nPerMm: ctx.nPerMm ?? forceScale(capture) }));
-  const hold = ghostMaterials(group);
+  const hold = ghostMaterials(group, (m) => (fills.has(m) ? GHOST_FILL_OPACITY : m.isLineDashedMaterial ? 1 : GHOST_OPACITY));
   let k = -1;
   return {
     // Poses at compared time t (s).

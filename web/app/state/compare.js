@@ -166,8 +166,9 @@ export function createComparison({ store }) {
     return m ? (m.cmp.groups.find((g) => g.quantity === group.quantity) ?? null) : null;
   }
 
-  // `group` with the compared series added (dashed, on `times`: the plot's own file's time),
-  // kept up to date on offset changes; `group` itself when nothing matches.
+  // `group` with the compared series added (dashed, on `times`: the plot's own file's time,
+  // labelled with the compared trial's name), kept up to date on offset changes; `group` itself
+  // when nothing matches.
   function withCompared(group, times) {
     const cg = groupFor(group);
     if (!cg) return group;
@@ -182,7 +183,9 @@ export function createComparison({ store }) {
       const f = { out: new Float64Array(times.length), times, values: c.values, cmpTimes, tracked };
       resampleInto(f.out, times, toCmp, f.values, cmpTimes, tracked);
       filled.set(`${group.id}\u0000${s.label}`, f);
-      extra.push({ label: `${s.label} cmp`, values: f.out, color: s.color, dash: [6, 4], compared: true });
+      // label: the series and the trial, as plotSeries and the plots PNG name it; the card shows
+      // `short` under the trial's tag (plots/card.js).
+      extra.push({ label: `${s.label} · ${current.name}`, short: s.label, trial: current.name, values: f.out, color: s.color, dash: [6, 4], compared: true });
     }
     return extra.length ? { ...group, series: [...group.series, ...extra] } : group;
   }

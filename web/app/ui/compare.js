@@ -1,6 +1,7 @@
 // Comparing two trials, the page's side: a Compare… button beside Open file (its own file
-// chooser), and while a comparison is open a bar over the 3D view with the compared file's name,
-// the alignment (start, an event both files have, a cycle between two events normalised 0-100 %,
+// chooser), and while a comparison is open a bar over the 3D view that is also the comparison's
+// legend (a solid line and the open trial's name, vs a dashed line and the compared one's: the
+// compared trial is dashed in the plots and outlined dashed in 3D), the alignment (start, an event both files have, a cycle between two events normalised 0-100 %,
 // or an offset), the offset in seconds as a number and a slider, the cycle's % at the playhead,
 // and a close button. open() is the one way in (button, Alt/Shift-drop, the API).
 import '../styles/compare.css';
@@ -41,7 +42,9 @@ function createBar(parent, { comparison, store, playhead, notice }) {
   bar.hidden = true;
   bar.setAttribute('role', 'group');
   bar.setAttribute('aria-label', 'Comparison');
+  const own = el('span', 'compare-own');
   const name = el('span', 'compare-name');
+  const sample = (kind) => el('span', `compare-sample ${kind}`);
   const align = el('select', 'compare-align');
   align.title = 'Align the compared trial: both starts together, one event of both at the same time, or an offset';
   align.setAttribute('aria-label', 'Align by');
@@ -60,7 +63,9 @@ function createBar(parent, { comparison, store, playhead, notice }) {
   offsetLabel.append(el('span', 'compare-label', 'Offset'), number, el('span', 'compare-unit', 's'), slider);
   const alignLabel = el('label', 'compare-field');
   alignLabel.append(el('span', 'compare-label', 'Align'), align);
-  bar.append(el('span', 'compare-label', 'vs'), name, alignLabel, offsetLabel, cycle, close);
+  const legend = el('span', 'compare-legend');
+  legend.append(sample('solid'), own, el('span', 'compare-label', 'vs'), sample('dashed'), name);
+  bar.append(legend, alignLabel, offsetLabel, cycle, close);
   parent.append(bar);
 
   const setOffset = (v) => {
@@ -95,8 +100,10 @@ function createBar(parent, { comparison, store, playhead, notice }) {
 
   return {
     show(cmp) {
+      own.textContent = store.model.name;
+      own.title = `Solid: ${store.model.files.map((f) => f.name).join(', ')}, the open trial`;
       name.textContent = cmp.name;
-      name.title = `Compared with ${cmp.model.files.map((f) => f.name).join(', ')}`;
+      name.title = `Dashed: ${cmp.model.files.map((f) => f.name).join(', ')}, the compared trial`;
       align.replaceChildren(...alignOptions(commonEvents(store.model, cmp.model)));
       align.value = alignValue(cmp.align);
       if (align.value === '') align.value = 'offset';
