@@ -55,7 +55,11 @@ function measurementEvents(model) {
 export function createPlots(container, { store, playhead, angleConvention = null, custom = null, comparison = null }) {
   const list = el('div', 'plot-list');
   const empty = el('p', 'plot-empty', 'No channels selected. Pick bodies, markers or channels in the Channels tab.');
-  container.append(empty, list);
+  // Under the plots when some items have none: how many do (a capture opens with the first few
+  // plotted, state/store.js), so a long list is not taken for the whole file.
+  const more = el('p', 'plot-more');
+  more.hidden = true;
+  container.append(empty, list, more);
 
   const plots = new Map(); // group id -> plot (plots/plot.js)
   let order = []; // the plots in page order
@@ -120,12 +124,16 @@ export function createPlots(container, { store, playhead, angleConvention = null
         plot = make(g);
         angleConvention?.attach(g, plot.card.el); // a body's angles: the convention select (ui/angle-convention.js)
         plots.set(g.id, plot);
+        plot.show({ frame: playhead.index }, false); // its header's values now, mounted or not (a hidden tab)
       }
       list.appendChild(plot.card.el);
       mount(plot);
       return plot;
     });
     empty.hidden = wanted.length > 0;
+    const plotted = model.items.filter((it) => it.groups.some((g) => store.isVisible(g.id))).length;
+    more.hidden = plotted === 0 || plotted === model.items.length;
+    more.textContent = `${plotted} of ${model.items.length} items plotted: tick the others in the Channels tab.`;
     if (removed || order.length) changed();
   }
 
@@ -151,7 +159,14 @@ export function createPlots(container, { store, playhead, angleConvention = null
     clear();
     sync();
   });
-  comparison?.on('offset', () => plots.forEach((plot) => plot.refresh()));
+  // A new offset: the dashed series and the header values at the playhead, refilled (the
+  // playhead has not moved, so no readout would show them).
+  comparison?.on('offset', () => {
+    for (const plot of plots.values()) {
+      plot.refresh();
+      if (hover.plot === null) plot.show({ frame: playhead.index }, false);
+    }
+  });
   store.on('derived', sync);
   custom?.on(sync);
   // After the Plots tab is shown (ui/tabs.js switches to it on the same event), the card mounted
