@@ -41,9 +41,10 @@ import { tests as framesTests } from './frames.test.mjs';
 import { tests as plotsTests } from './plots.test.mjs';
 import { tests as compareTests } from './compare.test.mjs';
 import { tests as lessonTests } from './lesson.test.mjs';
+import { tests as findingTests } from './finding.test.mjs';
 import { SOFTWARE_WEBGL_ARGS, launchChromium } from '../../scripts/chromium.mjs';
 
-const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...measurementTests, ...skeletonTests, ...honestTests, ...presentTests, ...sceneTests, ...framesTests, ...plotsTests, ...compareTests, ...lessonTests];
+const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...measurementTests, ...skeletonTests, ...honestTests, ...presentTests, ...sceneTests, ...framesTests, ...plotsTests, ...compareTests, ...lessonTests, ...findingTests];
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const configFile = join(root, 'vite.config.js');

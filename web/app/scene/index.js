@@ -37,7 +37,7 @@ export function createScene(container, { store, playhead, onNotice, comparison =
     onNotice?.('The 3D view needs WebGL2, which this browser does not provide; the plots still work.');
     return unavailableScene();
   }
-  labels = createLabelLayer(container, { overlays: () => container.querySelectorAll(OVERLAYS) });
+  labels = createLabelLayer(container, { overlays: () => container.querySelectorAll(OVERLAYS), onResize: () => view.requestRender() });
   const reference = createReference({ store, container }); // before build's capture listener
   namesCamera = reference.projecting(view.camera);
   const dotTexture = circleTexture();

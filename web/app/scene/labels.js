@@ -83,8 +83,10 @@ export function obstacleBoxes(obstacles, camera, width, height) {
   return out;
 }
 
-// overlays(): the elements drawn over the view that labels keep out from (default none).
-export function createLabelLayer(parent, { overlays = () => [] } = {}) {
+// overlays(): the elements drawn over the view that labels keep out from (default none);
+// onResize(): asks for a new frame once the layer or an overlay changed size, as the layout of
+// the last one is then stale (the view shown again after a capture without 3D data).
+export function createLabelLayer(parent, { overlays = () => [], onResize = () => {} } = {}) {
   const layer = document.createElement('div');
   layer.className = 'scene-labels';
   parent.appendChild(layer);
@@ -101,6 +103,7 @@ export function createLabelLayer(parent, { overlays = () => [] } = {}) {
     for (const e of entries) if (e.target === layer) drawn = e.contentRect.width > 0 && e.contentRect.height > 0;
     zones = null;
     for (const l of labels) l.sized = false;
+    if (drawn) onResize();
   }) : null;
   resized?.observe(layer);
   function measureZones() {

@@ -1,0 +1,82 @@
+// Finding things and small fixes (issue 31): the names laid out again when the 3D view comes
+// back, the trail length from a link; screenshots in tests/artifacts/finding-*.png.
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { afterOpen } from './open.mjs';
+
+export const tests = [];
+// A page on software WebGL opens in about 10 s, but in over 60 s on a loaded machine.
+const test = (name, fn) => tests.push({ name, fn, timeout: 240_000 });
+
+const waitReady = (page) => page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 60_000 });
+const frames = (page, n = 3) => page.evaluate((k) => new Promise((ok) => { const step = (i) => (i ? requestAnimationFrame(() => step(i - 1)) : ok()); step(k); }), n);
+
+// A page of `context` at the viewer's address + hash, once it is ready; page.problems collects
+// the page's errors.
+async function visit(ctx, context, hash = '') {
+  const page = await context.newPage();
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && problems.push(`console.error: ${m.text()}`));
+  page.problems = problems;
+  await page.goto(ctx.baseUrl + hash, { waitUntil: 'domcontentloaded', timeout: 60_000 });
+  await waitReady(page);
+  await frames(page, 2);
+  return page;
+}
+
+async function open(ctx, viewport, hash = '', options = {}) {
+  const context = await ctx.browser.newContext({ viewport, ...options });
+  ctx.cleanup = () => context.close();
+  return { page: await visit(ctx, context, hash), context };
+}
+
+const pick = (page, files) => afterOpen(page, () => page.setInputFiles('#file-input', files));
+
+// The shown names and ticks of the 3D view: pairs that overlap, and those under a control.
+const labelLayout = (page) =>
+  page.evaluate(() => {
+    const hit = (a, b) => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+    const shown = [...document.querySelectorAll('.scene-label')].filter((e) => e.style.display !== 'none' && e.getClientRects().length);
+    const boxes = shown.map((e) => [e.textContent, e.getBoundingClientRect()]);
+    const overlapping = [];
+    for (let i = 0; i < boxes.length; i++) for (let k = i + 1; k < boxes.length; k++) if (hit(boxes[i][1], boxes[k][1])) overlapping.push(`${boxes[i][0]} | ${boxes[k][0]}`);
+    const controls = [...document.querySelectorAll('.view-tools > :not(.tool-more-menu), .tool-more-menu > *, .scale-badge, .axes-legend')].map((e) => e.getBoundingClientRect()).filter((r) => r.width > 0);
+    const covered = boxes.filter(([, r]) => controls.some((c) => hit(r, c))).map(([t]) => t);
+    return { shown: boxes.length, overlapping, covered };
+  });
+
+test('finding: names and ticks laid out again after a file without a 3D view (1280x720)', async (ctx) => {
+  const { page } = await open(ctx, { width: 1280, height: 720 });
+  const data = join(ctx.root, 'tests/data/fixtures');
+  await pick(page, join(data, 'analog.tsv'));
+  assert.equal(await page.evaluate(() => document.body.classList.contains('no-3d')), true);
+  await pick(page, join(data, '3d-modern.tsv'));
+  await frames(page, 4);
+  const after = await labelLayout(page);
+  await page.screenshot({ path: join(ctx.artifacts, 'finding-names-after-no-3d.png') });
+  assert.ok(after.shown > 0, 'no name shown');
+  assert.deepEqual(after.overlapping, [], 'names or ticks lie over each other');
+  assert.deepEqual(after.covered, [], 'names or ticks under the toolbar or a legend');
+  assert.deepEqual(page.problems, []);
+});
+
+test('finding: the trail length comes back from a link (slider, text, next link); 0 is off', async (ctx) => {
+  const { page, context } = await open(ctx, { width: 1280, height: 720 }, '#t=2&trail=6.5');
+  const read = () => page.evaluate(() => ({ value: document.querySelector('#trail').value, text: document.querySelector('#trail-value').textContent, link: window.viewer.link() }));
+  let r = await read();
+  assert.equal(r.value, '6.5');
+  assert.equal(r.text, '6.5 s');
+  assert.match(r.link, /[#&]trail=6\.5(&|$)/);
+  await page.evaluate(() => {
+    const s = document.querySelector('#trail');
+    s.value = '0';
+    s.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  r = await read();
+  assert.equal(r.text, 'off');
+  assert.match(r.link, /[#&]trail=0(&|$)/);
+  const again = await visit(ctx, context, `#${r.link.split('#')[1]}`);
+  assert.equal(await again.evaluate(() => document.querySelector('#trail-value').textContent), 'off');
+  assert.deepEqual(page.problems, []);
+});
