@@ -110,8 +110,9 @@ describe('share link codec: every earlier form', () => {
     expect(parseLink('')).toEqual({});
     expect(parseLink('#')).toEqual({});
     expect(parseLink(undefined)).toEqual({});
-    expect(parseLink('#trail=3&foo=1&t=2')).toEqual({ t: 2 });
-    expect(parseLink('#t=abc&range=5,1&speed=-1&cam=1,2,3&loop=0&present=0&mesh=&ref=&src=&file=')).toEqual({});
+    expect(parseLink('#foo=1&t=2')).toEqual({ t: 2 });
+    expect(parseLink('#t=abc&range=5,1&speed=-1&cam=1,2,3&loop=0&present=0&mesh=&ref=&src=&file=&trail=&trail=-1')).toEqual({});
+    expect(parseLink('#trail=abc')).toEqual({});
     expect(parseLink('#derived=%E0%A4&plot=%E0%A4%A@0').derived).toBeUndefined();
     expect(parseLink('#cmp=https://x/a.tsv&align=event:%E0%A4').align).toBe('start');
   });
@@ -119,12 +120,12 @@ describe('share link codec: every earlier form', () => {
   it('every key of the state survives in one link, in the order the table documents', () => {
     const all = {
       ...EARLIER[0][2], ...EARLIER[4][2], ...EARLIER[5][2], ...EARLIER[6][2], ...EARLIER[8][2],
-      show: PLATE_GROUPS, t: 3.21,
+      show: PLATE_GROUPS, t: 3.21, trail: 6.5,
     };
     const text = formatLink(all);
     expect(parseLink(text)).toEqual(all);
     const keys = text.split('&').map((kv) => kv.split('=')[0]);
-    expect([...new Set(keys)]).toEqual(['src', 't', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'present', 'mesh', 'ref', 'plot', 'cmp', 'align', 'cmpoff']);
+    expect([...new Set(keys)]).toEqual(['src', 't', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'present', 'mesh', 'ref', 'trail', 'plot', 'cmp', 'align', 'cmpoff']);
     const local = formatLink({ ...EARLIER[3][2], t: 1 });
     expect(local.split('&').map((kv) => kv.split('=')[0])).toEqual(['file', 'size', 'hash', 'with', 'with', 't']);
   });
@@ -180,6 +181,19 @@ describe('share link on a real measurement (bodies, segments, plates, channels)'
     expect(shown(b.store)).toEqual(chosen);
     expect(shown(b.store).length).toBeGreaterThan(5);
     expect(currentState(b.store, b.playhead, { demoHref: '' })).toEqual(now); // the same view, key for key
+  });
+
+  it('the trail length goes into the link (only when not the default) and comes back from it, off too', () => {
+    const a = open();
+    expect(formatLink(currentState(a.store, a.playhead, { demoHref: '' }))).not.toMatch(/trail=/);
+    for (const seconds of [6.5, 0]) {
+      a.store.set('trailSeconds', seconds);
+      const text = formatLink(currentState(a.store, a.playhead, { demoHref: '' }));
+      expect(text).toMatch(new RegExp(`&trail=${seconds}(&|$)`));
+      const b = open();
+      applyState(parseLink(text), { store: b.store, playhead: b.playhead });
+      expect(b.store.settings.trailSeconds).toBe(seconds);
+    }
   });
 
   it("a link written before the plates had a letter opens their groups", () => {

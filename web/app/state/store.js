@@ -6,6 +6,8 @@ import { createHub } from './hub.js';
 const DEFAULT_PLOTTED_ITEMS = 4; // items whose plots show on open; the rest wait in the list
 // Captures with more markers than this open with names off: dozens of names hide the points.
 const MAX_NAMED_MARKERS = 12;
+// The 3D view's trail length (s) until one is chosen; a link writes trail= only for another.
+export const DEFAULT_TRAIL_SECONDS = 3;
 
 // Events, with their arguments:
 //   'capture'  (model)            a new capture replaced the old one
@@ -22,7 +24,7 @@ export function createStore() {
   let derived = []; // deriveSeries results shown, in the order added
   // `labels` is what the Names box shows and the scene draws; `namesWanted` is the user's last
   // choice, which a capture with many markers overrides (off) until the user asks again.
-  const settings = { trailSeconds: 3, labels: true, follow: '' };
+  const settings = { trailSeconds: DEFAULT_TRAIL_SECONDS, labels: true, follow: '' };
   let namesWanted = true;
 
   return {

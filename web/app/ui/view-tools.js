@@ -101,10 +101,16 @@ export function createViewTools({ store, scene, notice }) {
 
   const trail = $('#trail');
   const trailOut = $('#trail-value');
+  const showTrail = (v) => (trailOut.textContent = v ? `${v} s` : 'off');
   trail.addEventListener('input', () => {
-    const v = Number(trail.value);
-    trailOut.textContent = v ? `${v} s` : 'off';
-    store.set('trailSeconds', v);
+    showTrail(Number(trail.value));
+    store.set('trailSeconds', Number(trail.value));
+  });
+  // Set elsewhere too (a link's trail=): the slider and its text follow.
+  store.on('settings', (s, key) => {
+    if (key !== 'trailSeconds') return;
+    trail.value = String(s.trailSeconds);
+    showTrail(s.trailSeconds);
   });
 
   const labels = $('#labels');

@@ -15,6 +15,7 @@
 //   &present=1                   open in presentation mode
 //   &mesh=BODY:URL               a mesh drawn for body BODY (scene/mesh.js); may repeat
 //   &ref=BODY                    the 3D view seen from body (or segment) BODY's frame
+//   &trail=5                     the 3D view's trail length, s (absent: the default; 0: off)
 //   &plot=m0:x,b0:a2,speed%3Aaircraft@0   a custom plot's series (seriesToken); one plot= per plot
 //   &cmp=https://host/trial2.tsv the compared capture's URL; a measurement: one cmp= per file
 //   &cmpfile=trial2.tsv          or a local compared file's name (it cannot be fetched: the link asks for it)
@@ -25,7 +26,7 @@
 // The state, as parseLink returns it and formatLink takes it (every key optional):
 //   { src: [url...], file: { name, size, hash, with: [name...] }, t, range: [from, to], loop,
 //     speed, cam: { position: [x, y, z], target: [x, y, z] }, show: [{ item, quantity }...],
-//     derived: [spec...], present, mesh: ['BODY:URL'...], ref, plots: [[token...]...],
+//     derived: [spec...], present, mesh: ['BODY:URL'...], ref, trail, plots: [[token...]...],
 //     cmp: [url...] | cmpFile: [name...], align: 'start' | { event[, compareEvent] } |
 //     { events: [a, b][, compareEvents][, offset] } | { offset } }
 import { round } from '../../format.js';
@@ -168,6 +169,7 @@ export function formatLink(v) {
   if (v.present) p.push('present=1');
   for (const m of v.mesh ?? []) p.push(`mesh=${encValue(m)}`);
   if (v.ref) p.push(`ref=${encValue(v.ref)}`);
+  if (v.trail != null) p.push(`trail=${round(v.trail, 2)}`);
   for (const tokens of v.plots ?? []) p.push(`plot=${[].concat(tokens).join(',')}`); // tokens are link-safe
   p.push(...formatCompare(v));
   return p.join('&');
@@ -210,10 +212,12 @@ export function parseLink(hash) {
   const mesh = q.getAll('mesh').filter(Boolean);
   if (mesh.length) v.mesh = mesh;
   if (q.get('ref')) v.ref = q.get('ref');
+  const trail = Number(q.get('trail'));
+  if (q.get('trail') && trail >= 0 && Number.isFinite(trail)) v.trail = trail;
   const plots = plotParams(hash);
   if (plots.length) v.plots = plots;
   return Object.assign(v, parseCompare(hash, q));
 }
 
 // Whether a parsed link asks for anything of the view (beyond the capture it names).
-export const asksForView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'mesh', 'ref', 'plots', 'cmp', 'cmpFile'].some((k) => k in v);
+export const asksForView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'mesh', 'ref', 'trail', 'plots', 'cmp', 'cmpFile'].some((k) => k in v);

@@ -2,6 +2,7 @@
 // history.replaceState: never a new history entry, at most a few writes a second.
 import { isFrameItem } from '../model.js';
 import { isLocalFile, isUrl } from '../source.js';
+import { DEFAULT_TRAIL_SECONDS } from '../store.js';
 import { formatLink } from './codec.js';
 import { fileHash } from './file-hash.js';
 
@@ -52,6 +53,7 @@ export function currentState(store, playhead, { demoHref, fileId = null, derived
     present,
     mesh: store.settings.meshLinks,
     ref: m.items.find((it) => isFrameItem(it) && it.id === store.settings.referenceFrame)?.name,
+    ...(store.settings.trailSeconds !== DEFAULT_TRAIL_SECONDS ? { trail: store.settings.trailSeconds } : {}),
     plots,
     ...compareState(comparison),
   };
@@ -122,7 +124,7 @@ export function createAddress({ store, playhead, demoUrl, deriver, presenting = 
   store.on('visible', schedule);
   store.on('camera', schedule);
   store.on('derived', schedule);
-  store.on('settings', (s, key) => key === 'referenceFrame' && schedule());
+  store.on('settings', (s, key) => (key === 'referenceFrame' || key === 'trailSeconds') && schedule());
   custom?.on(schedule);
   comparison?.on('change', schedule);
   comparison?.on('offset', schedule);

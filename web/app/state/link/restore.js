@@ -51,6 +51,7 @@ export function applyState(v, deps) {
   if (v.cam) store.setCamera(v.cam, 'url');
   if (v.mesh) store.set('meshLinks', v.mesh);
   if (v.ref) store.set('referenceFrame', m.items.find((it) => isFrameItem(it) && it.name === v.ref)?.id ?? '');
+  if (v.trail != null) store.set('trailSeconds', v.trail);
   if (v.derived?.length) addDerived(v.derived, deps);
   if (v.plots) custom?.restore(v.plots);
   if (compare) applyCompare(v, deps);
