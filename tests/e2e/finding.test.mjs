@@ -80,3 +80,24 @@ test('finding: the trail length comes back from a link (slider, text, next link)
   assert.equal(await again.evaluate(() => document.querySelector('#trail-value').textContent), 'off');
   assert.deepEqual(page.problems, []);
 });
+
+test('finding: offline, a link to a file never fetched says the device is offline, not CORS', async (ctx) => {
+  if (!ctx.distDir) return console.log('      skipped: needs the built site (not --dev)');
+  const { page, context } = await open(ctx, { width: 1280, height: 720 });
+  // The viewer cached (the service worker), then the network off.
+  await page.evaluate(async () => {
+    await navigator.serviceWorker.ready;
+    for (let i = 0; i < 200 && !(await caches.keys()).some((k) => k.startsWith('sixdof-')); i++) await new Promise((ok) => setTimeout(ok, 100));
+  });
+  await context.setOffline(true);
+  const url = 'http://127.0.0.1:9/trials/walk.tsv';
+  for (const hash of [`?url=${encodeURIComponent(url)}`, `#src=${url}`]) {
+    await page.goto(ctx.baseUrl + hash, { waitUntil: 'domcontentloaded', timeout: 60_000 });
+    await page.waitForFunction(() => !document.querySelector('#notice').hidden && document.querySelector('#notice').dataset.kind === 'error', null, { timeout: 60_000 });
+    const text = await page.evaluate(() => document.querySelector('#notice').textContent);
+    assert.match(text, /this device is offline/, text);
+    assert.doesNotMatch(text, /CORS|cross-origin/i, text);
+  }
+  await page.screenshot({ path: join(ctx.artifacts, 'finding-offline.png') });
+  await context.setOffline(false);
+});

@@ -3,7 +3,7 @@
 // fetch() against a local server, the URL rules, HTTP and network failures, the size limit and
 // progress.
 import { join } from 'node:path';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 import { CaptureError, openCapture, parseCapture } from '../../web/lib/index.js';
 import { dataDir, digest, failure, readBytes } from './helpers.js';
 import { closedPort, serve, serveChunked, serveClaim, serveForever, serveGzip, startServer } from './server.js';
@@ -81,6 +81,19 @@ describe('openCapture(url)', () => {
     expect(e.code).toBe('NETWORK');
     expect(e.message).toContain(`127.0.0.1:${port}`);
     expect(e.message).toContain('cross-origin requests (CORS)');
+  });
+
+  it('rejects a failed connection while the device is offline with OFFLINE, not naming CORS', async () => {
+    const port = await closedPort();
+    vi.stubGlobal('navigator', { onLine: false });
+    try {
+      const e = await failure(openCapture(`http://127.0.0.1:${port}/a.tsv`));
+      expect(e).toBeInstanceOf(CaptureError);
+      expect(e.code).toBe('OFFLINE');
+      expect(e.message).toBe(`Could not fetch http://127.0.0.1:${port}/a.tsv: this device is offline.`);
+    } finally {
+      vi.unstubAllGlobals();
+    }
   });
 
   it('stops an endless response at maxBytes with TOO_LARGE and closes the connection', async () => {

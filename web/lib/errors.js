@@ -4,7 +4,8 @@
 // Codes besides the reader's (line, column and offset are 0 where they do not apply):
 //   BAD_URL    the URL is not http(s)
 //   HTTP       the server answered with a non-OK status (status has it)
-//   NETWORK    fetch() failed: offline, DNS, or a host that does not allow CORS
+//   OFFLINE    fetch() failed while the device is offline (navigator.onLine is false)
+//   NETWORK    fetch() failed otherwise: DNS, a refused connection, or a host that does not allow CORS
 //   TOO_LARGE  the file or response is over options.maxBytes
 //   CANCELLED  options.signal aborted (name is 'AbortError', as fetch() does)
 //   READ       reading the File/Blob or the response body failed

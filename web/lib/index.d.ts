@@ -194,7 +194,7 @@ export interface OpenOptions extends ParseOptions {
 
 export type CaptureErrorCode =
   | 'EMPTY_FILE' | 'BINARY' | 'UTF16' | 'LINE_TOO_LONG' | 'NO_DATA' | 'BAD_NUMBER' | 'BAD_HEADER'
-  | 'TOO_MANY_COLUMNS' | 'CANCELLED' | 'BAD_URL' | 'HTTP' | 'NETWORK' | 'TOO_LARGE' | 'READ'
+  | 'TOO_MANY_COLUMNS' | 'CANCELLED' | 'BAD_URL' | 'HTTP' | 'OFFLINE' | 'NETWORK' | 'TOO_LARGE' | 'READ'
   | 'LOAD' | 'WORKER' | 'OUT_OF_MEMORY' | 'INTERNAL' | 'NONE_OPENED' | 'WRONG_FORMAT' | 'BAD_SPEC';
 
 /** Every failure of the API. line, column (1-based field) and offset are 0 where they do not apply. */

@@ -129,6 +129,10 @@ async function urlSource(href, { maxBytes, signal }) {
     response = await fetch(href, { signal, credentials: 'same-origin' });
   } catch (e) {
     if (signal && signal.aborted) throw cancelledError(signal);
+    // Offline, every fetch fails as a CORS refusal does: say which it is.
+    if (typeof navigator !== 'undefined' && navigator.onLine === false) {
+      throw new CaptureError('OFFLINE', `Could not fetch ${shorten(href)}: this device is offline.`, { cause: e });
+    }
     throw new CaptureError(
       'NETWORK',
       `Could not fetch ${shorten(href)}: the network failed, or ${host} may not allow ` +

@@ -28,6 +28,7 @@ export function errorSentence(err) {
   if (err.code === 'NETWORK') {
     return `${msg} If the server did not allow this page to read the file (CORS), ask its owner to send Access-Control-Allow-Origin, or download the file and drop it here.`;
   }
+  if (err.code === 'OFFLINE') return `${msg} Connect to the network and open the link again, or download the file when online and drop it here.`;
   if (err.code === 'HTTP') {
     const what = err.status === 404 ? 'There is no file at that address: check the link.' : 'The server refused the file: try again later, or download it and drop it here.';
     return `${msg} ${what}`;
