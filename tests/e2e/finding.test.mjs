@@ -101,3 +101,50 @@ test('finding: offline, a link to a file never fetched says the device is offlin
   await page.screenshot({ path: join(ctx.artifacts, 'finding-offline.png') });
   await context.setOffline(false);
 });
+
+// The phone's bars: what shows of Follow, Compare and the total time, and whether anything is
+// off the screen or the page wider than it.
+const phoneBars = (page) =>
+  page.evaluate(() => {
+    const q = (s) => document.querySelector(s);
+    const onScreen = (e) => {
+      const r = e.getBoundingClientRect();
+      return e.getClientRects().length > 0 && r.width > 0 && r.left >= 0 && r.right <= innerWidth && r.top >= 0 && r.bottom <= innerHeight;
+    };
+    const top = [...document.querySelectorAll('.top-actions > .btn, .top-actions .menu-wrap > .btn')].filter((e) => e.getClientRects().length);
+    return {
+      scrollWidth: document.documentElement.scrollWidth,
+      innerWidth,
+      followLabel: onScreen(q('#follow').closest('label').querySelector('span')) ? q('#follow').closest('label').querySelector('span').textContent : null,
+      compare: onScreen(q('#compare-button')),
+      total: onScreen(q('#time-end')) ? q('#time-end').textContent : null,
+      topOff: top.filter((e) => !onScreen(e)).map((e) => e.id),
+      topRows: new Set(top.map((e) => Math.round(e.getBoundingClientRect().top))).size,
+      toolsOff: [...document.querySelectorAll('.view-tools > *')].filter((e) => e.getClientRects().length && !onScreen(e)).map((e) => e.id || e.className),
+      readoutBeside: ((a, b) => a.top < b.bottom && b.top < a.bottom)(q('.transport-buttons').getBoundingClientRect(), q('.readout').getBoundingClientRect()),
+    };
+  });
+
+test('finding: the phone toolbar (390x844) labels Follow, offers Compare, shows the total time; the page is never wider than the screen', async (ctx) => {
+  for (const [width, height] of [[390, 844], [360, 780]]) {
+    const { page, context } = await open(ctx, { width, height }, '#t=2&range=1.2,4.5&loop=1', { hasTouch: true, isMobile: true });
+    for (const t of [2, 15.9]) {
+      await page.evaluate((s) => window.viewer.seek(s), t);
+      await frames(page, 2);
+      const b = await phoneBars(page);
+      const at = `${width}x${height} at ${t} s`;
+      // A phone widens its layout viewport (innerWidth) to a page wider than the screen.
+      assert.ok(b.scrollWidth <= width && b.innerWidth === width, `${at}: the page is ${b.scrollWidth} px wide (layout ${b.innerWidth} px) on a ${width} px screen`);
+      assert.equal(b.followLabel, 'Follow', at);
+      assert.equal(b.compare, true, `${at}: no Compare button on screen`);
+      assert.equal(b.total, '15.997', `${at}: the total time`);
+      assert.deepEqual(b.topOff, [], `${at}: top bar buttons off the screen`);
+      assert.equal(b.topRows, 1, `${at}: the top bar's buttons in one row`);
+      assert.deepEqual(b.toolsOff, [], `${at}: 3D toolbar parts off the screen`);
+      assert.equal(b.readoutBeside, true, `${at}: the readout beside the buttons`);
+    }
+    await page.screenshot({ path: join(ctx.artifacts, `finding-phone-${width}.png`) });
+    assert.deepEqual(page.problems, []);
+    await context.close();
+  }
+});
