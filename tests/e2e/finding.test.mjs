@@ -1,6 +1,8 @@
 // Finding things and small fixes (issue 31): the names laid out again when the 3D view comes
-// back, the trail length from a link; screenshots in tests/artifacts/finding-*.png.
+// back, the trail length from a link, the offline message, the phone's bars, the Info tables and
+// the top bar's description at 1280 px; screenshots in tests/artifacts/finding-*.png.
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { afterOpen } from './open.mjs';
 
@@ -147,4 +149,69 @@ test('finding: the phone toolbar (390x844) labels Follow, offers Compare, shows 
     assert.deepEqual(page.problems, []);
     await context.close();
   }
+});
+
+// The Info tab's tables wider than the panel (or scrolling sideways), and the words and values
+// (a number with its unit, a time span) drawn over two lines; and the top bar's description:
+// whether it or the file's name is cut, and its parts each on one line.
+const layoutAt1280 = (page) =>
+  page.evaluate(() => {
+    const panel = document.querySelector('#panel-info');
+    const right = panel.getBoundingClientRect().right;
+    const wide = [...panel.querySelectorAll('table')]
+      .filter((t) => t.getBoundingClientRect().right > right + 0.5 || (t.parentElement.scrollWidth > t.parentElement.clientWidth + 0.5))
+      .map((t) => t.className);
+    const range = document.createRange();
+    const broken = [];
+    for (const cell of panel.querySelectorAll('td, th')) {
+      const walker = document.createTreeWalker(cell, NodeFilter.SHOW_TEXT);
+      for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+        const re = /-?[\d.]+ – -?[\d.]+ s|-?[\d.]+ (?:Hz|s|mm|fr|N|%)(?![\w])|[^\s–]+/g;
+        for (let m = re.exec(n.data); m; m = re.exec(n.data)) {
+          range.setStart(n, m.index);
+          range.setEnd(n, m.index + m[0].length);
+          if (new Set([...range.getClientRects()].filter((r) => r.width > 0).map((r) => Math.round(r.top))).size > 1) broken.push(m[0]);
+        }
+      }
+    }
+    const meta = document.querySelector('#file-meta');
+    const name = document.querySelector('#file-name');
+    return {
+      wide,
+      broken: [...new Set(broken)],
+      metaCut: meta.scrollWidth > meta.clientWidth + 0.5 || meta.getBoundingClientRect().right > document.querySelector('.top-actions').getBoundingClientRect().left,
+      partsBroken: [...meta.querySelectorAll('.meta-part')].filter((p) => p.getClientRects().length > 1).map((p) => p.textContent),
+      nameCut: name.scrollWidth > name.clientWidth + 0.5,
+      meta: meta.textContent,
+    };
+  });
+
+test('finding: the Info tables fit the panel at 1280x720 without breaking words or values; the top bar says all of its description', async (ctx) => {
+  const { page } = await open(ctx, { width: 1280, height: 720 });
+  const dir = join(ctx.root, 'tests/data/measurement');
+  // The walk measurement under the long names of a real lab's export.
+  const long = 'qtm-running-JDX_S999_run_0021';
+  const files = ['walk_01.tsv', 'walk_01_6D.tsv', 'walk_01_s_Walker.tsv', 'walk_01_a.tsv', 'walk_01_f_1.tsv', 'walk_01_f_2.tsv'].map((f) => ({
+    name: f.replace('walk_01', long),
+    mimeType: 'text/tab-separated-values',
+    buffer: readFileSync(join(dir, f)),
+  }));
+  await page.click('#tab-info');
+  for (const [what, open] of [['the demo', null], ['a measurement of six files', () => pick(page, files)]]) {
+    if (open) await open();
+    await page.waitForFunction(() => document.querySelector('[data-testid="info-stats"]')?.dataset.ready, null, { timeout: 30_000 });
+    await frames(page, 2);
+    for (const theme of ['dark', 'light']) {
+      if (theme === 'light') await page.click('#theme-button');
+      const r = await layoutAt1280(page);
+      assert.deepEqual(r.wide, [], `${what}, ${theme}: tables wider than the panel`);
+      assert.deepEqual(r.broken, [], `${what}, ${theme}: words or values broken over two lines`);
+      assert.equal(r.metaCut, false, `${what}, ${theme}: the description is cut: ${r.meta}`);
+      assert.deepEqual(r.partsBroken, [], `${what}, ${theme}`);
+      assert.equal(r.nameCut, false, `${what}, ${theme}: the name is cut`);
+      await page.screenshot({ path: join(ctx.artifacts, `finding-info-${open ? 'measurement' : 'demo'}-1280-${theme}.png`) });
+      if (theme === 'light') await page.click('#theme-button');
+    }
+  }
+  assert.deepEqual(page.problems, []);
 });

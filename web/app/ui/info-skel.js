@@ -2,6 +2,7 @@
 // (model, size, coordinates, share of samples loaded), as { title, headers, rows } for info.js's table.
 import { FORCE_MIN_N } from '../scene/forceplates.js';
 import { skeletonParents } from '../scene/skeleton.js';
+import { el } from '../dom.js';
 import { fixed } from '../format.js';
 
 // The share of samples with a force of FORCE_MIN_N or more: those drawn with an arrow.
@@ -36,12 +37,12 @@ export function kindSections(m, bar) {
   if (plates.length) {
     out.push({
       title: 'Force plates',
-      headers: ['Plate', 'Model', 'Size', 'Data in', `Loaded (≥ ${FORCE_MIN_N} N)`],
+      headers: ['Plate', 'Model', 'Size', 'Data in', `Loaded (≥\u00a0${FORCE_MIN_N}\u00a0N)`],
       rows: plates.map((p) => {
         const c = captureOf(p);
         const fp = c.forcePlates[p.index];
         const model = [fp.type, fp.model].filter(Boolean).join(' ') || '—';
-        const size = Number.isFinite(fp.length) && Number.isFinite(fp.width) ? `${fixed(fp.length, 0)} × ${fixed(fp.width, 0)} mm` : '—';
+        const size = Number.isFinite(fp.length) && Number.isFinite(fp.width) ? el('span', 'whole', `${fixed(fp.length, 0)} × ${fixed(fp.width, 0)} mm`) : '—';
         return [p.label, model, size, COORDINATES[fp.coordinates] ?? fp.coordinates, bar(loadedPct(c, fp))];
       }),
     });

@@ -7,6 +7,9 @@ import { kindSections } from './info-skel.js';
 import { gapsSection } from './info-gaps.js';
 import { modelWarnings } from './warnings.js';
 
+// A value with its unit ("0.412 mm", "1.234 s"), kept on one line in a table cell.
+const whole = (text) => el('span', 'whole', text);
+
 function table(headers, rows, className = '') {
   const t = el('table', `info-table ${className}`);
   if (headers) {
@@ -78,7 +81,7 @@ export function createInfo(container, { store, playhead }) {
         'Rigid bodies',
         table(
           ['Body', 'Tracked', 'Residual mean', 'Residual max'],
-          bodies.map((b) => [b.label, bar(b.trackedPct), fixed(b.residualMean, 3, ' mm'), fixed(b.residualMax, 3, ' mm')]),
+          bodies.map((b) => [b.label, bar(b.trackedPct), whole(fixed(b.residualMean, 3, ' mm')), whole(fixed(b.residualMax, 3, ' mm'))]),
         ),
       );
     }
@@ -88,7 +91,7 @@ export function createInfo(container, { store, playhead }) {
         'Markers',
         table(
           ['Marker', 'Tracked', 'Frames'],
-          markers.map((mk) => [mk.label, bar(mk.trackedPct), `${mk.tracked} / ${m.frames}`]),
+          markers.map((mk) => [mk.label, bar(mk.trackedPct), whole(`${mk.tracked} / ${m.frames}`)]),
         ),
       );
     }
@@ -103,7 +106,7 @@ export function createInfo(container, { store, playhead }) {
       );
     }
     if (c.events?.length) {
-      section('Events', table(['Event', 'Frame', 'Time'], c.events.map((e) => [e.name, String(e.frame), `${fixed(e.time, 3)} s`])));
+      section('Events', table(['Event', 'Frame', 'Time'], c.events.map((e) => [e.name, String(e.frame), whole(`${fixed(e.time, 3)} s`)])));
     }
     const warnings = modelWarnings(m); // of every file of a measurement, each named
     const named = warnings.some((w) => w.file);
