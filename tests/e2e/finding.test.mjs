@@ -186,6 +186,26 @@ const layoutAt1280 = (page) =>
     };
   });
 
+// The 3D view's badges (the scale, the force legend, the axes legend): the contrast of each one's
+// text on its background (over the view's own colour), and whether that background is light.
+const badgeInk = (page) =>
+  page.evaluate(() => {
+    const rgba = (c) => (c.match(/[\d.]+/g) ?? []).map(Number);
+    const lum = ([r, g, b]) => {
+      const f = (v) => ((v /= 255) <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4);
+      return 0.2126 * f(r) + 0.7152 * f(g) + 0.0722 * f(b);
+    };
+    const under = rgba(getComputedStyle(document.querySelector('.viewport')).backgroundColor);
+    return [...document.querySelectorAll('.scale-badge, .force-legend')].filter((e) => e.getClientRects().length && e.textContent).map((e) => {
+      const s = getComputedStyle(e);
+      const [r, g, b, a = 1] = rgba(s.backgroundColor);
+      const bg = [r, g, b].map((v, i) => v * a + under[i] * (1 - a));
+      const fg = lum(rgba(s.color));
+      const back = lum(bg);
+      return { what: e.className, contrast: (Math.max(fg, back) + 0.05) / (Math.min(fg, back) + 0.05), light: back > 0.5 };
+    });
+  });
+
 test('finding: the Info tables fit the panel at 1280x720 without breaking words or values; the top bar says all of its description', async (ctx) => {
   const { page } = await open(ctx, { width: 1280, height: 720 });
   const dir = join(ctx.root, 'tests/data/measurement');
@@ -209,6 +229,12 @@ test('finding: the Info tables fit the panel at 1280x720 without breaking words 
       assert.equal(r.metaCut, false, `${what}, ${theme}: the description is cut: ${r.meta}`);
       assert.deepEqual(r.partsBroken, [], `${what}, ${theme}`);
       assert.equal(r.nameCut, false, `${what}, ${theme}: the name is cut`);
+      const badges = await badgeInk(page);
+      for (const b of badges) {
+        assert.ok(b.contrast >= 4.5, `${what}, ${theme}: ${b.what} reads at ${b.contrast.toFixed(2)}:1`);
+        assert.equal(b.light, theme === 'light', `${what}, ${theme}: ${b.what} is ${b.light ? 'light' : 'dark'}`);
+      }
+      if (open) assert.ok(badges.some((b) => b.what.includes('force-legend')), `${what}: no force legend`);
       await page.screenshot({ path: join(ctx.artifacts, `finding-info-${open ? 'measurement' : 'demo'}-1280-${theme}.png`) });
       if (theme === 'light') await page.click('#theme-button');
     }
