@@ -241,3 +241,18 @@ test('finding: the Info tables fit the panel at 1280x720 without breaking words 
   }
   assert.deepEqual(page.problems, []);
 });
+
+test('finding: a mesh is attached with a body row\'s Mesh… button and a file chooser, on a phone (390x844, touch)', async (ctx) => {
+  const { page } = await open(ctx, { width: 390, height: 844 }, '', { hasTouch: true, isMobile: true });
+  await page.tap('#tab-channels');
+  const button = page.locator('[data-item-id="b0"] .mesh-btn');
+  assert.equal(await button.textContent(), 'Mesh…');
+  assert.equal(await page.locator('[data-item-id^="m"] .mesh-btn').count(), 0, 'a Mesh… button on a marker');
+  const [chooser] = await Promise.all([page.waitForEvent('filechooser'), button.tap()]);
+  await chooser.setFiles(join(ctx.root, 'tests/data/meshes/cube-600mm.stl'));
+  await page.waitForFunction(() => window.viewer.sceneStats()?.glyphs?.b0?.mesh === true, null, { timeout: 30_000 });
+  await page.waitForFunction(() => document.querySelector('[data-item-id="b0"] .mesh-btn').textContent === 'Change mesh…');
+  assert.equal(await page.evaluate(() => window.viewer.sceneStats().glyphs.b1?.mesh ?? false), false, 'the other body got it too');
+  await page.screenshot({ path: join(ctx.artifacts, 'finding-mesh-button-390.png') });
+  assert.deepEqual(page.problems, []);
+});

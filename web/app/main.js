@@ -59,7 +59,8 @@ const custom = createCustomPlots({ store, notice, deriver }); // plots the user 
 const compareLink = { state: comparison, open: (src, o) => compareUi.open(src, o) };
 const urlState = createShareLink({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on, custom, compare: compareLink });
 const plots = createPlots($('#panel-plots'), { store, playhead, comparison, angleConvention: createAngleConvention({ store, deriver }), custom });
-createChannelList($('#panel-channels'), { store, deriver, custom });
+const attachMesh = (id, file) => scene.attachMesh(id, file).catch((err) => (notice.show('No mesh attached', err.message, 'error'), Promise.reject(err)));
+createChannelList($('#panel-channels'), { store, deriver, custom, attachMesh: scene.available ? attachMesh : null });
 createInfo($('#panel-info'), { store, playhead });
 createInfoFiles($('#panel-info'), { store });
 createInfoCompare($('#panel-info'), { store, playhead, comparison });

@@ -1,17 +1,40 @@
 // The Channels tab: every body, marker and channel with its tracked share, a box per item and a
-// chip per plot group to show or hide its plots, a name filter, All and None, and the Add form
-// for derived series (ui/derive-form.js).
+// chip per plot group to show or hide its plots, a Mesh… button on a body's row (a file chooser:
+// a phone cannot drop one on the row), a name filter, All and None, and the Add form for derived
+// series (ui/derive-form.js).
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
+import { MESH_EXTENSIONS } from '../scene/mesh.js';
 import { createDeriveForm } from './derive-form.js';
 import { createPlotBuilder } from './plot-builder.js';
 
 const QUANTITY_LABELS = { position: 'Position', angles: 'Angles', residual: 'Residual', values: 'Values' };
 const TYPE_TITLES = { body: 'Rigid bodies', segment: 'Skeleton segments', plate: 'Force plates', marker: 'Markers', channel: 'Channels' };
 
-// One item's row: a box for all its plot groups, swatch, name, tracked share, and a chip per group
-// where it has several. Returns { item, row, box, chips: [{ group, input }] }.
-function itemRow(item, frames, store) {
+// A body's Mesh… button and its file chooser; attachMesh(itemId, file) resolves once drawn.
+function meshButton(item, attachMesh) {
+  const button = el('button', 'btn small mesh-btn', 'Mesh…');
+  button.type = 'button';
+  button.title = `Draw a mesh (glTF/GLB, OBJ or STL) at ${item.label}'s pose; or drop the file on this row`;
+  const input = el('input');
+  Object.assign(input, { type: 'file', accept: MESH_EXTENSIONS.map((x) => `.${x}`).join(','), hidden: true });
+  button.addEventListener('click', () => input.click());
+  input.addEventListener('change', () => {
+    const file = input.files?.[0];
+    input.value = '';
+    if (!file) return;
+    button.disabled = true;
+    attachMesh(item.id, file)
+      .then(() => (button.textContent = 'Change mesh…'), () => null) // a failure is said by attachMesh
+      .finally(() => (button.disabled = false));
+  });
+  return [button, input];
+}
+
+// One item's row: a box for all its plot groups, swatch, name, tracked share, a Mesh… button for a
+// body (with attachMesh), and a chip per group where it has several. Returns { item, row, box,
+// chips: [{ group, input }] }.
+function itemRow(item, frames, store, attachMesh) {
   const row = el('li', 'channel-item');
   row.dataset.itemId = item.id; // a mesh dropped on a body's row is attached to it (ui/view-tools.js)
   const label = el('label', 'channel-name');
@@ -27,6 +50,7 @@ function itemRow(item, frames, store) {
   label.append(box, swatch, name, pct);
   if (item.never) label.append(el('span', 'never', 'never tracked'));
   row.append(label);
+  if (attachMesh && item.type === 'body') row.append(...meshButton(item, attachMesh));
   const chips = [];
   if (item.groups.length > 1) {
     const chipBox = el('span', 'chips');
@@ -44,7 +68,9 @@ function itemRow(item, frames, store) {
   return { item, row, box, chips };
 }
 
-export function createChannelList(container, { store, deriver, custom = null }) {
+// attachMesh(itemId, file): draws a mesh at a body (the scene's, saying what failed), or null
+// without a 3D view.
+export function createChannelList(container, { store, deriver, custom = null, attachMesh = null }) {
   const tools = el('div', 'channel-tools');
   const filter = el('input', 'channel-filter');
   filter.type = 'search';
@@ -81,7 +107,7 @@ export function createChannelList(container, { store, deriver, custom = null }) 
       section.append(el('h3', null, `${TYPE_TITLES[type]} (${items.length})`));
       const ul = el('ul', 'channel-items');
       for (const item of items) {
-        const r = itemRow(item, m.frames, store);
+        const r = itemRow(item, m.frames, store, attachMesh);
         ul.append(r.row);
         rows.push(r);
       }
