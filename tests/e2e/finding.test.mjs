@@ -256,3 +256,37 @@ test('finding: a mesh is attached with a body row\'s Mesh… button and a file c
   await page.screenshot({ path: join(ctx.artifacts, 'finding-mesh-button-390.png') });
   assert.deepEqual(page.problems, []);
 });
+
+test('finding: the help says where each task is (derived series, statistics, compare, export, force plates, meshes, presentation), naming the page\'s own controls', async (ctx) => {
+  for (const [viewport, options] of [[{ width: 1280, height: 720 }, {}], [{ width: 390, height: 844 }, { hasTouch: true, isMobile: true }]]) {
+    const { page, context } = await open(ctx, viewport, '', options);
+    await page.click('#tab-channels'); // the Channels tab's controls, built on open
+    const body = await page.evaluate(() => document.querySelector('[data-item-id="b0"]') !== null);
+    assert.ok(body);
+    await page.click('#help-button');
+    const help = await page.evaluate(() => ({
+      tasks: [...document.querySelectorAll('#help-tasks tr')].map((tr) => [tr.cells[0].textContent, tr.cells[1].textContent]),
+      keys: document.querySelectorAll('#help-keys tr').length,
+      box: document.querySelector('#help-dialog').getBoundingClientRect().toJSON(),
+      page: [...document.querySelectorAll('button, summary, label, [role=tab]')].map((e) => `${e.textContent.trim()}|${e.getAttribute('aria-label') ?? ''}`).join('\n'),
+    }));
+    const names = help.tasks.map(([t]) => t);
+    for (const t of ['Derived series', 'Statistics over a range', 'Compare two trials', 'Export', 'Force plates', 'Meshes', 'Present']) assert.ok(names.includes(t), `no help on ${t}: ${names.join(', ')}`);
+    assert.ok(help.keys > 10, 'the keys and gestures are gone');
+    // Each control the help names is on the page under that name.
+    const text = help.tasks.map(([, how]) => how).join(' ');
+    for (const control of ['New plot…', 'Add a derived series', 'Compare…', 'Export', 'Mesh…', 'Present', 'Copy link', 'Frame', 'Show', 'Info', 'Channels']) {
+      assert.ok(text.includes(control), `the help does not name ${control}`);
+      assert.ok(help.page.includes(control), `the help names ${control}, which the page does not have`);
+    }
+    assert.ok(help.box.top >= 0 && help.box.bottom <= viewport.height && help.box.right <= viewport.width, `the help off the screen: ${JSON.stringify(help.box)}`);
+    for (const theme of ['dark', 'light']) {
+      if (theme === 'light') await page.evaluate(() => document.querySelector('#theme-button').click());
+      await frames(page, 2);
+      await page.waitForTimeout(400); // the theme's colour transition
+      await page.screenshot({ path: join(ctx.artifacts, `finding-help-${viewport.width}-${theme}.png`) });
+    }
+    assert.deepEqual(page.problems, []);
+    await context.close();
+  }
+});

@@ -105,7 +105,7 @@ installFilePicker($('#open-button'), $('#file-input'), open);
 const compareUi = createCompareUi({ after: $('#open-button'), viewport: $('#viewport'), comparison, store, playhead, notice });
 installDrop($('#drop-overlay'), (src, how) => (how?.compare ? compareUi.open(src).catch(() => null) : open(src)));
 
-const help = createHelp({ dialog: $('#help-dialog'), table: $('#help-keys'), button: $('#help-button'), close: $('#help-close') });
+const help = createHelp({ dialog: $('#help-dialog'), tasks: $('#help-tasks'), table: $('#help-keys'), button: $('#help-button'), close: $('#help-close') });
 installKeyboard({
   playhead,
   scene,
