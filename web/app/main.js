@@ -59,7 +59,8 @@ const custom = createCustomPlots({ store, notice, deriver }); // plots the user 
 const compareLink = { state: comparison, open: (src, o) => compareUi.open(src, o) };
 const urlState = createShareLink({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on, custom, compare: compareLink });
 const plots = createPlots($('#panel-plots'), { store, playhead, comparison, angleConvention: createAngleConvention({ store, deriver }), custom });
-createChannelList($('#panel-channels'), { store, deriver, custom });
+const attachMesh = (id, file) => scene.attachMesh(id, file).catch((err) => (notice.show('No mesh attached', err.message, 'error'), Promise.reject(err)));
+createChannelList($('#panel-channels'), { store, deriver, custom, attachMesh: scene.available ? attachMesh : null });
 createInfo($('#panel-info'), { store, playhead });
 createInfoFiles($('#panel-info'), { store });
 createInfoCompare($('#panel-info'), { store, playhead, comparison });
@@ -104,7 +105,7 @@ installFilePicker($('#open-button'), $('#file-input'), open);
 const compareUi = createCompareUi({ after: $('#open-button'), viewport: $('#viewport'), comparison, store, playhead, notice });
 installDrop($('#drop-overlay'), (src, how) => (how?.compare ? compareUi.open(src).catch(() => null) : open(src)));
 
-const help = createHelp({ dialog: $('#help-dialog'), table: $('#help-keys'), button: $('#help-button'), close: $('#help-close') });
+const help = createHelp({ dialog: $('#help-dialog'), tasks: $('#help-tasks'), table: $('#help-keys'), button: $('#help-button'), close: $('#help-close') });
 installKeyboard({
   playhead,
   scene,

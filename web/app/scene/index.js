@@ -45,7 +45,7 @@ export function createScene(container, { store, playhead, onNotice, comparison =
     return unavailableScene();
   }
   inset = createOriginInset();
-  labels = createLabelLayer(container, { overlays: () => container.querySelectorAll(OVERLAYS) });
+  labels = createLabelLayer(container, { overlays: () => container.querySelectorAll(OVERLAYS), onResize: () => view.requestRender() });
   const reference = createReference({ store, container }); // before build's capture listener
   namesCamera = reference.projecting(view.camera);
   const dotTexture = circleTexture();

@@ -15,6 +15,9 @@ const MANY_MARKERS_TRAIL = 0.5;
 // The items a model opens with plotted: the first MAX_PLOTTED_ITEMS in plotOrder.
 export const defaultPlotted = (model) => plotOrder(model.items).slice(0, MAX_PLOTTED_ITEMS);
 
+// The 3D view's trail length (s) until one is chosen; a link writes trail= only for another.
+export const DEFAULT_TRAIL_SECONDS = 3;
+
 // Events, with their arguments:
 //   'capture'  (model)            a new capture replaced the old one
 //   'visible'  (visibleMap)       plot groups were shown or hidden
@@ -30,7 +33,7 @@ export function createStore() {
   let derived = []; // deriveSeries results shown, in the order added
   // `labels` is what the Names box shows and the scene draws; `namesWanted` is the user's last
   // choice, which a capture with many markers overrides (off) until the user asks again.
-  const settings = { trailSeconds: 3, labels: true, follow: '' };
+  const settings = { trailSeconds: DEFAULT_TRAIL_SECONDS, labels: true, follow: '' };
   let namesWanted = true;
   let trailWanted = settings.trailSeconds; // the user's last trail length, as namesWanted
 

@@ -102,9 +102,14 @@ export function createViewTools({ store, scene, notice }) {
   const trailOut = $('#trail-value');
   const showTrail = (v) => (trailOut.textContent = v ? `${v} s` : 'off');
   trail.addEventListener('input', () => {
-    const v = Number(trail.value);
-    showTrail(v);
-    store.set('trailSeconds', v);
+    showTrail(Number(trail.value));
+    store.set('trailSeconds', Number(trail.value));
+  });
+  // Set elsewhere too (a link's trail=): the slider and its text follow.
+  store.on('settings', (s, key) => {
+    if (key !== 'trailSeconds') return;
+    trail.value = String(s.trailSeconds);
+    showTrail(s.trailSeconds);
   });
   store.on('capture', () => {
     trail.value = String(store.settings.trailSeconds); // short for a capture of many markers (state/store.js)
