@@ -1,8 +1,11 @@
-// CSV in the tidy long layout of `sixdof convert`: frame,time,body,x,y,z,<angles>,residual,rot0..8;
-// frame,time,marker,x,y,z[,type]; frame,time,<channels>. Each double as its shortest round-trip
-// text (-0 stays "-0"), empty for NaN; only the visible plot groups' columns and items. Derived
-// series follow as columns named as `sixdof derive` names them, their frame's values on each row
-// (one row per frame, with an empty item name, where no item is shown).
+// CSV of one file, in two layouts. Tidy (the default), the long layout of `sixdof convert`:
+// frame,time,body,x,y,z,<angles>,residual,rot0..8; frame,time,marker,x,y,z[,type];
+// frame,time,<channels>, a row per item and frame. Wide, for spreadsheets: the same values pivoted,
+// a row per frame and a column per item and coordinate (time,frame,"aircraft x (mm)",...). Each
+// double as its shortest round-trip text (-0 stays "-0"), empty for NaN; only the visible plot
+// groups' columns and items. Derived series follow as columns named as `sixdof derive` names them
+// (the wide layout adds their unit), their frame's values on each row; with no item shown, the
+// rows are the frames and the columns the time and the derived series alone.
 const num = (v) => (Number.isNaN(v) ? '' : Object.is(v, -0) ? '-0' : String(v));
 const field = (s) => (/[",\r\n]/.test(s) ? `"${String(s).replace(/"/g, '""')}"` : String(s));
 
@@ -27,85 +30,134 @@ function derivedColumns(derived) {
   };
 }
 
-function bodyRows(c, model, isVisible, shown, span, extra, out) {
-  const items = model.items.filter((it) => it.type === 'body');
-  const rows = items.filter((it) => it.groups.some((g) => isVisible(g.id)));
-  const cols = ['position', 'angles', 'residual'].filter((q) => rows.some((it) => shown(it, q)));
+// What one file's CSV holds, for both layouts: which kind of item makes its rows ('body',
+// 'marker', or 'channel': channel items and the file channels of shown segment and plate groups,
+// model-kinds.js), those items, and for bodies which quantities. A file with no item shown and a
+// derived series has no items: its rows are the frames alone.
+function contents(model, isVisible, derivedAny) {
+  const shown = (item, q) => item.groups.some((g) => g.quantity === q && isVisible(g.id));
+  const of = (type) => model.items.filter((it) => it.type === type);
+  const bodies = of('body').filter((it) => it.groups.some((g) => isVisible(g.id)));
+  const markers = of('marker').filter((it) => shown(it, 'position'));
+  if (of('body').length && (bodies.length || !derivedAny)) {
+    const quantities = ['position', 'angles', 'residual'].filter((q) => bodies.some((it) => shown(it, q)));
+    return { kind: 'body', items: bodies, shown, quantities };
+  }
+  if (of('marker').length && (markers.length || !derivedAny)) return { kind: 'marker', items: markers, shown };
+  const channels = model.items.flatMap((it) =>
+    it.type === 'channel' ? (shown(it, 'values') ? [it.index] : []) : it.groups.flatMap((g) => (g.channels && isVisible(g.id) ? g.channels : [])),
+  );
+  return { kind: 'channel', channels, shown };
+}
+
+function bodyRows(c, { items, shown, quantities: q }, span, extra, out) {
   const header = ['frame', 'time', 'body'];
-  if (cols.includes('position')) header.push('x', 'y', 'z');
-  if (cols.includes('angles')) header.push(...c.bodies[0].angles.names.map(field));
-  if (cols.includes('residual')) header.push('residual');
-  if (cols.includes('angles')) for (let k = 0; k < 9; k++) header.push(`rot${k}`);
+  if (q.includes('position')) header.push('x', 'y', 'z');
+  if (q.includes('angles')) header.push(...c.bodies[0].angles.names.map(field));
+  if (q.includes('residual')) header.push('residual');
+  if (q.includes('angles')) for (let k = 0; k < 9; k++) header.push(`rot${k}`);
   out.push([...header, ...extra.header].join(','));
-  const list = rows.length || !extra.any ? rows : [null];
   for (let i = span[0]; i < span[1]; i++) {
-    for (const it of list) {
-      if (!it) {
-        out.push(`${c.frame[i]},${num(c.time[i])},${extra.cells(i)}`);
-        continue;
-      }
+    for (const it of items) {
       const body = c.bodies[it.index];
       let r = `${c.frame[i]},${num(c.time[i])},${field(body.name)}`;
-      const cell = (q, v) => (r += `,${shown(it, q) ? num(v) : ''}`);
-      if (cols.includes('position')) [body.x, body.y, body.z].forEach((arr) => cell('position', arr[i]));
-      if (cols.includes('angles')) body.angles.values.forEach((arr) => cell('angles', arr[i]));
-      if (cols.includes('residual')) cell('residual', body.residual[i]);
-      if (cols.includes('angles')) for (let k = 0; k < 9; k++) cell('angles', body.rotation[i * 9 + k]);
+      const cell = (quantity, v) => (r += `,${shown(it, quantity) ? num(v) : ''}`);
+      if (q.includes('position')) [body.x, body.y, body.z].forEach((arr) => cell('position', arr[i]));
+      if (q.includes('angles')) body.angles.values.forEach((arr) => cell('angles', arr[i]));
+      if (q.includes('residual')) cell('residual', body.residual[i]);
+      if (q.includes('angles')) for (let k = 0; k < 9; k++) cell('angles', body.rotation[i * 9 + k]);
       out.push(r + extra.cells(i));
     }
   }
 }
 
-function markerRows(c, model, shown, span, extra, out) {
-  const rows = model.items.filter((it) => it.type === 'marker' && shown(it, 'position'));
+const markerType = (c, m, i) => (m.type && m.type[i] < c.typeNames.length ? field(c.typeNames[m.type[i]]) : '');
+
+function markerRows(c, { items }, span, extra, out) {
   const types = c.markers.some((m) => m.type);
   out.push(['frame', 'time', 'marker', 'x', 'y', 'z', ...(types ? ['type'] : []), ...extra.header].join(','));
-  const list = rows.length || !extra.any ? rows : [null];
   for (let i = span[0]; i < span[1]; i++) {
-    for (const it of list) {
-      if (!it) {
-        out.push(`${c.frame[i]},${num(c.time[i])},,,,${types ? ',' : ''}${extra.cells(i)}`);
-        continue;
-      }
+    for (const it of items) {
       const m = c.markers[it.index];
       let r = `${c.frame[i]},${num(c.time[i])},${field(m.name)},${num(m.x[i])},${num(m.y[i])},${num(m.z[i])}`;
-      if (types) r += `,${m.type && m.type[i] < c.typeNames.length ? field(c.typeNames[m.type[i]]) : ''}`;
+      if (types) r += `,${markerType(c, m, i)}`;
       out.push(r + extra.cells(i));
     }
   }
+}
+
+function tidyCsv(c, what, span, derived) {
+  const extra = derivedColumns(derived);
+  const out = [];
+  if (what.kind === 'body') bodyRows(c, what, span, extra, out);
+  else if (what.kind === 'marker') markerRows(c, what, span, extra, out);
+  else {
+    out.push(['frame', 'time', ...what.channels.map((k) => field(c.channels[k].name)), ...extra.header].join(','));
+    for (let i = span[0]; i < span[1]; i++) {
+      out.push([`${c.frame[i]},${num(c.time[i])}`, ...what.channels.map((k) => num(c.channels[k].values[i]))].join(',') + extra.cells(i));
+    }
+  }
+  return out;
+}
+
+// The wide layout's columns after time and frame: { name, cell(i) }, an item's coordinates named
+// by its label (unique, where the file's names repeat) and unit, "aircraft x (mm)"; a file
+// channel by its name in the file; a derived column by its name and unit.
+function wideColumns(c, what, derived) {
+  const cols = [];
+  const values = (name, arr) => cols.push({ name, cell: (i) => num(arr[i]) });
+  const xyz = (label, p) => ['x', 'y', 'z'].forEach((a) => values(`${label} ${a} (mm)`, p[a]));
+  if (what.kind === 'body') {
+    for (const it of what.items) {
+      const b = c.bodies[it.index];
+      const on = (quantity) => what.shown(it, quantity);
+      if (on('position')) xyz(it.label, b);
+      if (on('angles')) b.angles.names.forEach((n, k) => values(`${it.label} ${n} (deg)`, b.angles.values[k]));
+      if (on('residual')) values(`${it.label} residual (mm)`, b.residual);
+      if (on('angles')) for (let k = 0; k < 9; k++) cols.push({ name: `${it.label} rot${k}`, cell: (i) => num(b.rotation[i * 9 + k]) });
+    }
+  } else if (what.kind === 'marker') {
+    for (const it of what.items) {
+      const m = c.markers[it.index];
+      xyz(it.label, m);
+      if (m.type) cols.push({ name: `${it.label} type`, cell: (i) => markerType(c, m, i) });
+    }
+  } else for (const k of what.channels) values(c.channels[k].name, c.channels[k].values);
+  for (const d of derived) {
+    d.columns.forEach((name, k) => {
+      const unit = d.columnInfo?.[k]?.unit;
+      values(unit ? `${name} (${unit})` : name, d.values[k]);
+    });
+  }
+  return cols;
+}
+
+function wideCsv(c, what, span, derived) {
+  const cols = wideColumns(c, what, derived);
+  const out = [['time', 'frame', ...cols.map((col) => field(col.name))].join(',')];
+  for (let i = span[0]; i < span[1]; i++) out.push([num(c.time[i]), c.frame[i], ...cols.map((col) => col.cell(i))].join(','));
+  return out;
 }
 
 // One file's CSV. model: { capture, items } (a single file's model, or one file of a measurement:
-// measurementCsvs); derived: the store's derived series (deriveSeries results) on that file.
-export function captureCsv(model, isVisible, range, derived = []) {
+// measurementCsvs); derived: the store's derived series (deriveSeries results) on that file;
+// layout: 'tidy' or 'wide'.
+export function captureCsv(model, isVisible, range, derived = [], layout = 'tidy') {
   const c = model.capture;
+  const what = contents(model, isVisible, derived.some((d) => d.columns.length > 0));
   const span = frameSpan(c.time, range);
-  const out = [];
-  const shown = (item, q) => item.groups.some((g) => g.quantity === q && isVisible(g.id));
-  const extra = derivedColumns(derived);
-  if (model.items.some((it) => it.type === 'body')) bodyRows(c, model, isVisible, shown, span, extra, out);
-  else if (model.items.some((it) => it.type === 'marker')) markerRows(c, model, shown, span, extra, out);
-  else {
-    // Channel items, and the file channels of shown segment and plate groups (model-kinds.js).
-    const cols = model.items.flatMap((it) =>
-      it.type === 'channel' ? (shown(it, 'values') ? [it.index] : []) : it.groups.flatMap((g) => (g.channels && isVisible(g.id) ? g.channels : [])),
-    );
-    out.push(['frame', 'time', ...cols.map((k) => field(c.channels[k].name)), ...extra.header].join(','));
-    for (let i = span[0]; i < span[1]; i++) {
-      out.push([`${c.frame[i]},${num(c.time[i])}`, ...cols.map((k) => num(c.channels[k].values[i]))].join(',') + extra.cells(i));
-    }
-  }
+  const out = (layout === 'wide' ? wideCsv : tidyCsv)(c, what, span, derived);
   return out.join('\n') + '\n';
 }
 
 // A measurement's CSVs: one per file with a shown item or a derived series, each as that file
 // exported alone (its own rows, rate and frame numbers; the range on the shared time), its
 // derived series beside it. [{ file (model.files entry), text }]
-export function measurementCsvs(model, isVisible, range, derived = []) {
+export function measurementCsvs(model, isVisible, range, derived = [], layout = 'tidy') {
   return model.files.flatMap((f) => {
     const items = model.items.filter((it) => it.file === f.index);
     const own = derived.filter((d) => (d.file ?? model.base) === f.index);
     if (!own.length && !items.some((it) => it.groups.some((g) => isVisible(g.id)))) return [];
-    return [{ file: f, text: captureCsv({ capture: f.capture, items }, isVisible, range, own) }];
+    return [{ file: f, text: captureCsv({ capture: f.capture, items }, isVisible, range, own, layout) }];
   });
 }

@@ -1,6 +1,7 @@
-// The Export menu: CSV of the range and the visible channels (ui/csv.js), PNG of the 3D view and
-// of the plots (asked of the scene and the plots), video of the 3D view over the range: frame by
-// frame at capture time (ui/video-dialog.js), or recorded in real time where WebCodecs is absent.
+// The Export menu: CSV of the range and the visible channels (ui/csv.js; tidy, or wide for
+// spreadsheets), PNG of the 3D view and of the plots (asked of the scene and the plots), video of
+// the 3D view over the range: frame by frame at capture time (ui/video-dialog.js), or recorded in
+// real time where WebCodecs is absent.
 import { captureCsv, measurementCsvs } from './csv.js';
 import { canEncodeFrames, createVideoDialog } from './video-dialog.js';
 
@@ -82,20 +83,25 @@ export function createExport({ button, menu, store, playhead, scene, plots, toas
     title: () => store.model?.source.name ?? '',
     save: (blob, ext) => download(blob, `${base()}${rangeTag()}.${ext}`),
   });
+  // The CSV in either layout (ui/csv.js): tidy, as `sixdof convert` writes it, or wide, a row per
+  // frame for spreadsheets, named "_wide".
+  function csv(layout) {
+    const m = store.model;
+    const tag = `${rangeTag()}${layout === 'wide' ? '_wide' : ''}.csv`;
+    if (m.files.length > 1) {
+      // A measurement: a CSV per file with anything shown, named after the file.
+      const csvs = measurementCsvs(m, store.isVisible, playhead.range, store.derived, layout);
+      if (!csvs.length) throw new Error('Nothing is shown: show a channel or add a derived series, then export.');
+      for (const { file, text } of csvs) download(new Blob([text], { type: 'text/csv' }), `${file.name.replace(/\.[^.]+$/, '')}${tag}`);
+      toast.show(csvs.length === 1 ? '1 CSV file' : `${csvs.length} CSV files, one per file of the measurement`);
+      return;
+    }
+    const text = captureCsv(m, store.isVisible, playhead.range, store.derived, layout);
+    download(new Blob([text], { type: 'text/csv' }), `${base()}${tag}`);
+  }
   const actions = {
-    csv: async () => {
-      const m = store.model;
-      if (m.files.length > 1) {
-        // A measurement: a CSV per file with anything shown, named after the file.
-        const csvs = measurementCsvs(m, store.isVisible, playhead.range, store.derived);
-        if (!csvs.length) throw new Error('Nothing is shown: show a channel or add a derived series, then export.');
-        for (const { file, text } of csvs) download(new Blob([text], { type: 'text/csv' }), `${file.name.replace(/\.[^.]+$/, '')}${rangeTag()}.csv`);
-        toast.show(csvs.length === 1 ? '1 CSV file' : `${csvs.length} CSV files, one per file of the measurement`);
-        return;
-      }
-      const text = captureCsv(m, store.isVisible, playhead.range, store.derived);
-      download(new Blob([text], { type: 'text/csv' }), `${base()}${rangeTag()}.csv`);
-    },
+    csv: async () => csv('tidy'),
+    'csv-wide': async () => csv('wide'),
     'scene-png': async () => download(await scene.snapshot(1), `${base()}_3d.png`),
     'scene-png-2x': async () => download(await scene.snapshot(2), `${base()}_3d@2x.png`),
     'plots-png': async () => download(await plots.image(1), `${base()}_plots.png`),
