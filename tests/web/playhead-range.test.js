@@ -30,3 +30,26 @@ describe('playhead.setRange and the playhead', () => {
     expect(p.time).toBe(3.5);
   });
 });
+
+describe('playhead.setRange past the capture', () => {
+  const times = Float64Array.from({ length: 1001 }, (_, k) => k / 100);
+  test('a range that starts before the first frame or ends after the last ends at them', () => {
+    const p = createPlayhead();
+    p.setTimebase(times);
+    p.setRange([-5, 4]);
+    expect(p.range).toEqual([0, 4]);
+    expect(p.bounds()).toEqual([0, 4]);
+    p.setRange([6, 99]);
+    expect(p.range).toEqual([6, 10]);
+    expect(p.time).toBe(6);
+  });
+  test('one wholly outside, or over the whole capture, is no range', () => {
+    const p = createPlayhead();
+    p.setTimebase(times);
+    p.setRange([11, 12]);
+    expect(p.range).toBe(null);
+    expect(p.loop).toBe(false);
+    p.setRange([-1, 20]);
+    expect(p.range).toBe(null);
+  });
+});

@@ -172,8 +172,10 @@ export function createPlayhead() {
     // The range that playback loops over and the plots show; null for the whole capture. A range
     // turns the loop on; clearing it gives the loop back as it was before (or as the user set it).
     // keepLoop: a range that replaces a range leaves Loop as it is (a wheel's zoom or pan). A range
-    // chosen anew (a drag on a plot) holds the playhead: one outside it moves to its start.
+    // chosen anew (a drag on a plot, one typed in the transport) holds the playhead: one outside it
+    // moves to its start. A range past the capture's ends (typed, or from a link) ends at them.
     setRange(r, { keepLoop = false } = {}) {
+      if (r && times.length) r = [Math.max(r[0], first()), Math.min(r[1], lastTime())];
       if (r && !(r[1] > r[0])) r = null;
       const full = r && r[0] <= first() && r[1] >= lastTime();
       const next = r && !full ? [r[0], r[1]] : null;

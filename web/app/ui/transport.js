@@ -1,9 +1,10 @@
-// The transport bar: play/pause, step, speed, loop, time and frame readouts, and the timeline (a
-// scrubbable track with the loop/zoom range, the capture's events and the gaps the G key follows).
-// It drives the playhead and reads the open capture from the store.
-import { fixed, timeSpan } from '../format.js';
+// The transport bar: play/pause, step, speed, loop, the range typed in seconds, time and frame
+// readouts, and the timeline (a scrubbable track with the loop/zoom range, the capture's events
+// and the gaps the G key follows). It drives the playhead and reads the open capture from the store.
+import { el } from '../dom.js';
+import { fixed, plural, timeSpan } from '../format.js';
 import { gapItems, mergedGaps } from '../state/gaps.js';
-import { SPEEDS } from '../state/playhead.js';
+import { SPEEDS, indexAtTime } from '../state/playhead.js';
 import { onReadout } from '../state/readout.js';
 
 const fmtTime = (t) => fixed(t, 3);
@@ -78,6 +79,143 @@ function installScrub(track, playhead, span, active) {
   track.addEventListener('pointercancel', release);
 }
 
+// The Range button's icon, two bounds and the span between them (drawn here: the page's sprite
+// has no such icon).
+function rangeIcon() {
+  const ns = 'http://www.w3.org/2000/svg';
+  const svg = document.createElementNS(ns, 'svg');
+  svg.setAttribute('class', 'icon');
+  svg.setAttribute('viewBox', '0 0 24 24');
+  svg.setAttribute('aria-hidden', 'true');
+  const path = document.createElementNS(ns, 'path');
+  path.setAttribute('d', 'M4 5v14M20 5v14M8 12h8M10.5 9 7.5 12l3 3M13.5 9l3 3-3 3');
+  for (const [k, v] of [['fill', 'none'], ['stroke', 'currentColor'], ['stroke-width', '2'], ['stroke-linecap', 'round'], ['stroke-linejoin', 'round']]) path.setAttribute(k, v);
+  svg.append(path);
+  return svg;
+}
+
+// The range typed: a Range button opens a small form, From and To in seconds, whose Set gives the
+// playhead the range a drag on a plot gives it (so the loop, the plots, the statistics and the link
+// follow); Whole capture clears it. The form says the frames it covers, or why it cannot be set.
+// capture(): the open capture or null.
+function createRangeForm(playhead, capture) {
+  const button = el('button', 'btn icon-btn range-btn');
+  button.type = 'button';
+  button.setAttribute('aria-haspopup', 'dialog');
+  button.setAttribute('aria-expanded', 'false');
+  button.setAttribute('aria-label', 'Range');
+  button.append(rangeIcon());
+  const form = el('form', 'range-form');
+  form.hidden = true;
+  form.setAttribute('role', 'dialog');
+  form.setAttribute('aria-label', 'Range in seconds');
+  const input = (label) => {
+    const i = el('input');
+    Object.assign(i, { type: 'number', step: 'any', required: true });
+    i.inputMode = 'decimal';
+    i.setAttribute('aria-label', label);
+    return i;
+  };
+  const from = input('Range start, s');
+  const to = input('Range end, s');
+  const row = el('div', 'range-fields');
+  row.append(el('span', 'range-label', 'Range'), from, el('span', 'dim', 'to'), to, el('span', 'dim', 's'));
+  const note = el('output', 'range-note');
+  const whole = el('button', 'btn small', 'Whole capture');
+  whole.type = 'button';
+  const set = el('button', 'btn small primary', 'Set');
+  set.type = 'submit';
+  const actions = el('div', 'range-actions');
+  actions.append(note, whole, set);
+  form.append(row, actions);
+
+  // [a, b] as typed, or a sentence saying why it is not a range.
+  function typed() {
+    const c = capture();
+    const a = from.valueAsNumber;
+    const b = to.valueAsNumber;
+    if (!c?.time.length) return 'No capture is open.';
+    if (!Number.isFinite(a) || !Number.isFinite(b)) return 'Type a start and an end in seconds.';
+    if (!(b > a)) return 'The end must be after the start.';
+    const t = c.time;
+    if (b <= t[0] || a >= t[t.length - 1]) return `The capture runs from ${fixed(t[0], 3)} to ${fixed(t[t.length - 1], 3)} s.`;
+    return [a, b];
+  }
+  function check() {
+    const r = typed();
+    set.disabled = !Array.isArray(r);
+    note.classList.toggle('range-error', !Array.isArray(r));
+    if (!Array.isArray(r)) return (note.textContent = r);
+    // The frames the range holds (a range past the ends ends at them: state/playhead.js).
+    const c = capture();
+    const t = c.time;
+    let i0 = indexAtTime(t, r[0]);
+    if (t[i0] < r[0]) i0++;
+    const i1 = indexAtTime(t, r[1]);
+    const frame = (i) => c.frame?.[i] ?? i + 1;
+    note.textContent = i1 >= i0 ? `${plural(i1 - i0 + 1, 'frame')}: ${frame(i0)}–${frame(i1)}` : 'No frame in this range.';
+  }
+  const fill = () => {
+    const [a, b] = playhead.range ?? timeSpan(capture()?.time);
+    from.value = fixed(a, 3, '', '');
+    to.value = fixed(b, 3, '', '');
+    check();
+  };
+  const close = (focus = false) => {
+    if (form.hidden) return;
+    form.hidden = true;
+    button.setAttribute('aria-expanded', 'false');
+    if (focus) button.focus();
+  };
+  button.addEventListener('click', () => {
+    if (!form.hidden) return close();
+    fill();
+    form.hidden = false;
+    button.setAttribute('aria-expanded', 'true');
+    // At the button, inside the transport's width (on a phone the button is at the left).
+    const room = form.offsetParent?.clientWidth ?? window.innerWidth;
+    form.style.left = `${Math.max(12, Math.min(button.offsetLeft, room - form.offsetWidth - 12))}px`;
+    from.focus();
+    from.select();
+  });
+  form.addEventListener('input', check);
+  form.addEventListener('submit', (e) => {
+    e.preventDefault();
+    const r = typed();
+    if (!Array.isArray(r)) return;
+    playhead.setRange(r);
+    close(true);
+  });
+  whole.addEventListener('click', () => {
+    playhead.setRange(null);
+    close(true);
+  });
+  form.addEventListener('keydown', (e) => {
+    if (e.key !== 'Escape') return;
+    e.stopPropagation();
+    close(true);
+  });
+  document.addEventListener('pointerdown', (e) => {
+    if (!form.contains(e.target) && !button.contains(e.target)) close();
+  });
+
+  return {
+    button,
+    form,
+    // The button says the range it holds; an open form follows a range set elsewhere (a drag).
+    show(range) {
+      button.classList.toggle('on', !!range);
+      button.setAttribute('aria-pressed', String(!!range));
+      button.title = range ? `Range ${fixed(range[0], 3)}–${fixed(range[1], 3)} s: type another` : 'Type a range, in seconds';
+      if (!form.hidden && !form.contains(document.activeElement)) fill();
+    },
+    enable(on) {
+      button.disabled = !on;
+      if (!on) close();
+    },
+  };
+}
+
 // One closure: the buttons, the timeline and the time readout all follow the same playhead
 // state and capture; the timeline's scrubbing is the function above.
 export function createTransport(root, { store, playhead }) {
@@ -107,6 +245,10 @@ export function createTransport(root, { store, playhead }) {
   const gapBox = document.createElement('div');
   gapBox.className = 'timeline-gaps';
   fill.after(gapBox);
+
+  const range = createRangeForm(playhead, () => model?.capture ?? null);
+  track.before(range.button);
+  root.append(range.form);
 
   for (const s of SPEEDS) speedOption(speedSel, s);
   speedSel.value = '1';
@@ -161,6 +303,7 @@ export function createTransport(root, { store, playhead }) {
       band.style.width = `${(b - a) * 100}%`;
     } else band.hidden = true;
     loopBtn.title = s.range ? 'Loop the zoomed range' : 'Loop the whole capture';
+    range.show(s.range);
   }
 
   const refreshGaps = () => model && showGaps(gapBox, model, gapItems(model, store.settings.follow, store.isVisible), frac);
@@ -180,6 +323,7 @@ export function createTransport(root, { store, playhead }) {
     track.setAttribute('aria-valuemax', n ? t[n - 1].toFixed(3) : '0');
     showEvents(events, m.capture.events ?? [], frac);
     root.classList.toggle('single-frame', n < 2);
+    range.enable(n >= 2);
     showPosition(playhead.index, playhead.time);
     showTime(playhead.index);
     showState(playhead.state());
