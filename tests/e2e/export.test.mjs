@@ -1,6 +1,8 @@
-// Export: CSV against the native CLI, PNG pictures with legends, video at capture time (read back
-// with mediabunny in Node: duration, frame count, size; one frame decoded in the page), the view
-// behind the dialog while it encodes, Stop.
+// Export: CSV against the native CLI, the wide CSV against the file's own columns, PNG pictures
+// with legends, video at capture time (read back with mediabunny in Node: duration, frame count,
+// size; one frame decoded in the page), the view behind the dialog while it encodes, Stop. And what
+// an export is of: a range typed in the transport (the range a drag sets), derived series added
+// with the Add form, which stays open for the next.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -198,6 +200,129 @@ test('export: CSV of a whole 3D file equals `sixdof convert` value for value', a
   const times = part.slice(1).map((l) => Number(fields(l)[1]));
   assert.ok(times.length > 10 && times.every((t) => t >= 1 && t <= 2), 'rows outside the range');
   assert.equal(new Set(part.slice(1).map((l) => fields(l)[2])).size, 1, 'hidden markers were exported');
+  assert.deepEqual(page.problems, []);
+});
+
+const DEMO = 'public/demo/gimbal-aircraft_6D.tsv';
+
+// A TSV's column header and data rows as the file writes them.
+function tsvRows(ctx, file) {
+  const lines = readFileSync(join(ctx.root, file), 'latin1').split(/\r?\n/);
+  const at = lines.findIndex((l) => l.startsWith('Frame\t'));
+  return { header: lines[at].split('\t'), rows: lines.slice(at + 1).filter(Boolean).map((l) => l.split('\t')) };
+}
+
+test('export: a range typed in the transport is the range a drag sets: loop, statistics, link and the wide CSV follow', async (ctx) => {
+  const { page, dir } = await open(ctx);
+  await page.click('.range-btn');
+  await page.waitForSelector('.range-form:not([hidden])');
+  // Filled with the whole capture; a reversed range cannot be set, and the form says why.
+  assert.deepEqual(await page.$$eval('.range-form input', (e) => e.map((i) => i.value)), ['0.000', '15.997']);
+  await page.fill('.range-form input >> nth=0', '4');
+  await page.fill('.range-form input >> nth=1', '2');
+  assert.equal(await page.isDisabled('.range-form button[type=submit]'), true);
+  assert.equal(await page.textContent('.range-note'), 'The end must be after the start.');
+  await page.fill('.range-form input >> nth=0', '1.5');
+  await page.fill('.range-form input >> nth=1', '4');
+  assert.equal(await page.textContent('.range-note'), '751 frames: 451–1201');
+  await page.screenshot({ path: join(ctx.artifacts, 'export-range-typed-1280x720.png') });
+  await page.press('.range-form input >> nth=1', 'Enter');
+  await page.waitForSelector('.range-form', { state: 'hidden' });
+  const s = await page.evaluate(() => window.viewer.state());
+  assert.deepEqual(s.range, [1.5, 4]);
+  assert.equal(s.loop, true, 'a typed range turns the loop on, as a drag does');
+  assert.equal(s.time, 1.5, 'the playhead moves into the range');
+  assert.equal(await page.getAttribute('.range-btn', 'aria-pressed'), 'true');
+  assert.equal(await page.isVisible('#timeline-range'), true);
+  await page.waitForFunction(() => /[#&]range=1\.5,4(&|$)/.test(location.hash), null, { timeout: 5000 });
+  await page.click('#tab-info');
+  await page.waitForFunction(() => document.querySelector('[data-testid=info-stats] h3')?.textContent === 'Statistics (1.500 – 4.000 s)', null, { timeout: 10_000 });
+  const st = await page.evaluate(() => window.viewer.stats('aircraft', 'position'));
+  assert.deepEqual(st.range, [1.5, 4]);
+
+  // The wide CSV of the range: a row per frame 451..1201, each value the file's own.
+  assert.deepEqual(await page.$$eval('#export-menu [data-export^=csv]', (b) => b.map((x) => x.textContent)), ['CSV · range, visible channels', 'CSV · wide, a row per frame']);
+  const wide = await exportFile(page, dir, 'csv-wide');
+  assert.equal(wide.name, 'gimbal-aircraft_6D_1.50-4.00s_wide.csv');
+  const lines = wide.bytes.toString('utf8').trim().split('\n').map(fields);
+  const head = lines[0];
+  assert.deepEqual(head.slice(0, 5), ['time', 'frame', 'gimbal x (mm)', 'gimbal y (mm)', 'gimbal z (mm)']);
+  assert.ok(head.includes('aircraft Roll (deg)') && head.includes('aircraft rot8'), head.join(','));
+  assert.equal(lines.length - 1, 751);
+  const file = tsvRows(ctx, DEMO);
+  const col = (name) => file.header.indexOf(name);
+  const want = { 'gimbal x (mm)': col('gimbal X'), 'aircraft z (mm)': col('aircraft X') + 2, 'aircraft Roll (deg)': col('aircraft X') + 3, 'aircraft residual (mm)': col('aircraft X') + 6, 'aircraft rot8': col('aircraft X') + 15 };
+  let compared = 0;
+  for (const r of lines.slice(1)) {
+    const row = file.rows[Number(r[1]) - 1];
+    assert.equal(Number(r[0]), Number(row[1]));
+    for (const [name, k] of Object.entries(want)) {
+      const v = r[head.indexOf(name)];
+      if (v === '') assert.equal(Number(row[k]), 0, `${name}, frame ${r[1]}: empty, the file has ${row[k]}`);
+      else assert.ok(Math.abs(Number(v) - Number(row[k])) < 1e-9, `${name}, frame ${r[1]}: ${v} vs ${row[k]}`);
+      compared++;
+    }
+  }
+  console.log(`      ${compared} wide cells equal to the file's own columns`);
+
+  // Whole capture clears it, and the loop is as it was.
+  await page.click('.range-btn');
+  await page.click('.range-form button:text-is("Whole capture")');
+  const s2 = await page.evaluate(() => window.viewer.state());
+  assert.equal(s2.range, null);
+  assert.equal(s2.loop, false);
+  // A range set by a drag fills the form; Escape closes it.
+  await page.evaluate(() => window.viewer.setRange(2, 3));
+  await page.click('.range-btn');
+  assert.deepEqual(await page.$$eval('.range-form input', (e) => e.map((i) => i.value)), ['2.000', '3.000']);
+  await page.keyboard.press('Escape');
+  assert.equal(await page.isHidden('.range-form'), true);
+  assert.deepEqual(page.problems, []);
+});
+
+test('export: the Add form stays open after Add, its kind and fields kept, for the next item; a CSV of the derived series alone', async (ctx) => {
+  const { page, dir } = await open(ctx);
+  await page.click('#tab-channels');
+  await page.click('.derive-summary');
+  await page.selectOption('.derive-form select >> nth=0', 'speed');
+  const shown = page.locator('.derive-field:not([hidden])');
+  await shown.nth(1).locator('select').selectOption({ label: 'gimbal' });
+  await shown.nth(2).locator('input').fill('10');
+  await page.click('.derive-actions button[type=submit]');
+  await page.waitForSelector('.derive-added:not([hidden])', { timeout: 20_000 });
+  assert.equal(await page.getAttribute('#tab-channels', 'aria-selected'), 'true', 'the Add switched away from the form');
+  assert.equal(await page.evaluate(() => document.querySelector('.derive-add').open), true);
+  assert.equal(await page.textContent('.derive-added span'), 'Added gimbal speed, low-pass 10 Hz.');
+  // Kind and fields as they were; the same SPEC again is not offered; another item is.
+  assert.equal(await page.inputValue('.derive-form select >> nth=0'), 'speed');
+  assert.equal(await shown.nth(2).locator('input').inputValue(), '10');
+  assert.equal(await page.isDisabled('.derive-actions button[type=submit]'), true);
+  assert.equal(await page.textContent('.derive-spec'), 'speed:gimbal:10 is plotted already.');
+  await page.screenshot({ path: join(ctx.artifacts, 'export-add-form-kept-1280x720.png') });
+  await shown.nth(1).locator('select').selectOption({ label: 'aircraft' });
+  assert.equal(await page.isHidden('.derive-added'), true);
+  assert.equal(await page.textContent('.derive-spec'), 'speed:aircraft:10');
+  await page.click('.derive-actions button[type=submit]');
+  await page.waitForFunction(() => window.viewer.state().derived.length === 2, null, { timeout: 20_000 });
+  assert.deepEqual((await page.evaluate(() => window.viewer.state())).derived, ['speed:gimbal:10', 'speed:aircraft:10']);
+  assert.equal(await page.getAttribute('#tab-channels', 'aria-selected'), 'true');
+  // Show plot brings the Plots tab forward with the card.
+  await page.waitForSelector('.derive-added:not([hidden])');
+  await page.click('.derive-added button');
+  assert.equal(await page.getAttribute('#tab-plots', 'aria-selected'), 'true');
+  await page.waitForSelector('.plot-card[data-group="derived:speed:aircraft:10"]', { state: 'visible' });
+
+  // With no body shown, the CSV holds the time and the two speeds alone, in both layouts.
+  await page.click('#tab-channels');
+  await page.click('#panel-channels .channel-tools button:text-is("None")');
+  const tidy = (await exportFile(page, dir, 'csv')).bytes.toString('utf8').trim().split('\n').map(fields);
+  assert.deepEqual(tidy[0], ['frame', 'time', 'speed:gimbal:10', 'speed:aircraft:10']);
+  const wide = (await exportFile(page, dir, 'csv-wide')).bytes.toString('utf8').trim().split('\n').map(fields);
+  assert.deepEqual(wide[0], ['time', 'frame', 'speed:gimbal:10 (mm/s)', 'speed:aircraft:10 (mm/s)']);
+  for (const rows of [tidy, wide]) {
+    assert.equal(rows.length, 1 + 4800);
+    assert.ok(rows.every((r) => r.length === 4), 'a row with more columns than the time and the speeds');
+  }
   assert.deepEqual(page.problems, []);
 });
 

@@ -1,16 +1,43 @@
 // The Channels tab's Add control: a small form built from the C++'s table of SPEC kinds
 // (specGrammar: each kind's roles, options and defaults) that makes a derived series' SPEC from
 // the kind, the open capture's items by name and the options (the C++ writes the SPEC) and adds
-// it through the deriver, the same path as window.viewer.derive. Names are file text: options get
-// them as textContent.
+// it through the deriver, the same path as window.viewer.derive. After an Add the form stays as
+// it was, in the Channels tab, for the next series; a line says what was added, with a button to
+// its plot. Names are file text: options get them as textContent.
 import { specGrammar } from '../../lib/index.js';
 import { el } from '../dom.js';
+import { derivedGroupId } from '../state/derived.js';
 
 // What the form says of an option value that is not valid, by the option's type.
 const INVALID = {
   cutoff: 'The cutoff is a number of Hz, 0 or more (0: unfiltered).',
   seconds: 'The longest gap is a number of seconds, 0 or more.',
 };
+
+// What an Add made, beside the form that stays open for the next one: its name and Show plot,
+// which brings the Plots tab forward and the card into sight (store.reveal), as the Add itself
+// did before; scrolled into sight (on a phone the form ends below the fold).
+function addedNote(store) {
+  const note = el('p', 'derive-added');
+  note.setAttribute('role', 'status');
+  note.hidden = true;
+  const text = el('span');
+  const show = el('button', 'btn small', 'Show plot');
+  show.type = 'button';
+  let id = null;
+  show.addEventListener('click', () => id && store.reveal(id));
+  note.append(text, show);
+  return {
+    el: note,
+    say(message, groupId) {
+      text.textContent = message;
+      id = groupId;
+      note.hidden = false;
+      note.scrollIntoView({ block: 'nearest' });
+    },
+    clear: () => (note.hidden = true),
+  };
+}
 
 function field(labelText, control) {
   const label = el('label', 'derive-field');
@@ -79,6 +106,7 @@ export function createDeriveForm({ store, deriver }) {
   const failure = el('p', 'derive-error');
   failure.setAttribute('role', 'alert');
   failure.hidden = true;
+  const added = addedNote(store);
   root.append(summary, form);
 
   let grammar = null;
@@ -98,7 +126,7 @@ export function createDeriveForm({ store, deriver }) {
     for (const k of g.kinds) {
       for (const o of k.options) if (!options.has(o.name)) options.set(o.name, field(o.text, optionControl(o)));
     }
-    form.append(kind.label, ...items.map((f) => f.label), ...[...options.values()].map((f) => f.label), row, failure);
+    form.append(kind.label, ...items.map((f) => f.label), ...[...options.values()].map((f) => f.label), row, failure, added.el);
   }
 
   function update() {
@@ -130,20 +158,26 @@ export function createDeriveForm({ store, deriver }) {
     const hint = repeated ? `Choose ${ids.length === 2 ? 'two' : 'three'} different items.` : bad;
     add.disabled = chosen().some((n) => !n) || !!hint;
     let text = hint;
+    let plotted = false;
     if (!add.disabled) {
       try {
         text = specNow();
+        // The form stays as it was after an Add: the same SPEC again would add nothing.
+        plotted = store.derived.some((d) => d.spec === text);
+        if (plotted) text = `${text} is plotted already.`;
       } catch (e) {
         text = e.message;
         add.disabled = true;
       }
     }
+    add.disabled ||= plotted;
     spec.textContent = text;
-    spec.classList.toggle('derive-hint', !!hint);
+    spec.classList.toggle('derive-hint', !!hint || plotted);
   }
 
   const changed = () => {
     failure.hidden = true;
+    added.clear();
     update();
   };
   form.addEventListener('input', changed);
@@ -152,14 +186,19 @@ export function createDeriveForm({ store, deriver }) {
     e.preventDefault();
     if (add.disabled) return;
     failure.hidden = true;
-    deriver.add(specNow(), { notify: false }).catch((err) => {
-      failure.textContent = err?.message ?? String(err);
-      failure.hidden = false;
-      failure.scrollIntoView({ block: 'nearest' }); // on a phone the form ends below the fold
-    });
+    added.clear();
+    deriver.add(specNow(), { notify: false, reveal: false }).then(
+      (r) => added.say(`Added ${r.heading}.`, derivedGroupId(r.spec)),
+      (err) => {
+        failure.textContent = err?.message ?? String(err);
+        failure.hidden = false;
+        failure.scrollIntoView({ block: 'nearest' }); // on a phone the form ends below the fold
+      },
+    );
   });
 
   function onCapture(m) {
+    added.clear();
     if (!m) return;
     // Items named in the file only: a SPEC names its items as the file does. Of a measurement,
     // every file's (state/derived.js derives on the file holding them; items of two files refused).
@@ -172,6 +211,7 @@ export function createDeriveForm({ store, deriver }) {
     update();
   }
   store.on('capture', onCapture);
+  store.on('derived', () => grammar && update()); // a series removed can be added again
   specGrammar().then((g) => {
     build(g);
     onCapture(store.model);
