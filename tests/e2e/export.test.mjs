@@ -232,7 +232,8 @@ test('export: a range typed in the transport is the range a drag sets: loop, sta
   assert.deepEqual(s.range, [1.5, 4]);
   assert.equal(s.loop, true, 'a typed range turns the loop on, as a drag does');
   assert.equal(s.time, 1.5, 'the playhead moves into the range');
-  assert.equal(await page.getAttribute('.range-btn', 'aria-pressed'), 'true');
+  assert.equal(await page.getAttribute('.range-btn', 'aria-label'), 'Range 1.500–4.000 s');
+  assert.equal(await page.evaluate(() => document.querySelector('.range-btn').classList.contains('on')), true);
   assert.equal(await page.isVisible('#timeline-range'), true);
   await page.waitForFunction(() => /[#&]range=1\.5,4(&|$)/.test(location.hash), null, { timeout: 5000 });
   await page.click('#tab-info');

@@ -188,7 +188,7 @@ export function createDeriveForm({ store, deriver }) {
     failure.hidden = true;
     added.clear();
     deriver.add(specNow(), { notify: false, reveal: false }).then(
-      (r) => added.say(`Added ${r.heading}.`, derivedGroupId(r.spec)),
+      (r) => store.derived.includes(r) && added.say(`Added ${r.heading}.`, derivedGroupId(r.spec)), // not of a capture opened since
       (err) => {
         failure.textContent = err?.message ?? String(err);
         failure.hidden = false;

@@ -204,9 +204,10 @@ function createRangeForm(playhead, capture) {
     form,
     // The button says the range it holds; an open form follows a range set elsewhere (a drag).
     show(range) {
+      const text = range && `Range ${fixed(range[0], 3)}–${fixed(range[1], 3)} s`;
       button.classList.toggle('on', !!range);
-      button.setAttribute('aria-pressed', String(!!range));
-      button.title = range ? `Range ${fixed(range[0], 3)}–${fixed(range[1], 3)} s: type another` : 'Type a range, in seconds';
+      button.setAttribute('aria-label', text || 'Range');
+      button.title = range ? `${text}: type another` : 'Type a range, in seconds';
       if (!form.hidden && !form.contains(document.activeElement)) fill();
     },
     enable(on) {
