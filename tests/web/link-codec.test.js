@@ -116,6 +116,17 @@ describe('share link codec: every earlier form', () => {
     expect(parseLink('#cmp=https://x/a.tsv&align=event:%E0%A4').align).toBe('start');
   });
 
+  it("keeps presentation's Show choice: the 3D view (present=1, as before), both, or a plot group", () => {
+    expect(parseLink('#present=both')).toEqual({ present: 'both' });
+    expect(parseLink('#present=f1.b0a')).toEqual({ present: { item: 'f1.b0', quantity: 'angles' } });
+    expect(parseLink('#present=p0f')).toEqual({ present: { item: 'p0', quantity: 'force' } });
+    for (const hash of ['#present=1', '#present=both', '#present=b1a', '#present=f1.p0c']) {
+      expect(`#${formatLink(parseLink(hash))}`).toBe(hash);
+    }
+    expect(formatLink({ present: { item: 'b1', quantity: 'residual' } })).toBe('present=b1r');
+    for (const junk of ['#present=0', '#present=yes', '#present=', '#present=<b>1</b>', '#present=b0']) expect(parseLink(junk), junk).toEqual({});
+  });
+
   it('every key of the state survives in one link, in the order the table documents', () => {
     const all = {
       ...EARLIER[0][2], ...EARLIER[4][2], ...EARLIER[5][2], ...EARLIER[6][2], ...EARLIER[8][2],
@@ -180,6 +191,21 @@ describe('share link on a real measurement (bodies, segments, plates, channels)'
     expect(shown(b.store)).toEqual(chosen);
     expect(shown(b.store).length).toBeGreaterThan(5);
     expect(currentState(b.store, b.playhead, { demoHref: '' })).toEqual(now); // the same view, key for key
+  });
+
+  it("presentation's Show choice goes into the link and back to the presentation, a plot by its group", () => {
+    const a = open();
+    const group = a.store.model.groups.find((g) => g.quantity === 'angles');
+    const link = (present) => formatLink(currentState(a.store, a.playhead, { demoHref: '', present }));
+    expect(link(false)).not.toMatch(/present=/);
+    expect(link('scene')).toMatch(/&present=1(&|$)/);
+    expect(link('both')).toMatch(/&present=both(&|$)/);
+    const text = link({ item: group.item.id, quantity: 'angles' });
+    expect(text).toMatch(new RegExp(`&present=${group.item.id.replace('.', '\\.')}a(&|$)`));
+    const b = open();
+    const asked = [];
+    applyState(parseLink(text), { store: b.store, playhead: b.playhead, presentShow: (show) => asked.push(show) });
+    expect(asked).toEqual([{ item: group.item.id, quantity: 'angles' }]);
   });
 
   it("a link written before the plates had a letter opens their groups", () => {

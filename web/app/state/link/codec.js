@@ -12,7 +12,8 @@
 //   &cam=x,y,z,tx,ty,tz          camera position and orbit target, mm (1 decimal)
 //   &show=b0p,b0a,p0f            visible plot groups: item id + quantity code (QUANTITY_CODES)
 //   &derived=velocity%3Aaircraft,distance%3Ap%3Aq   derived series' SPECs in order, each URI-encoded
-//   &present=1                   open in presentation mode
+//   &present=1                   open in presentation mode, the 3D view large; present=both: the
+//                                3D view and the plots; present=b0a: that plot group large (a show= code)
 //   &mesh=BODY:URL               a mesh drawn for body BODY (scene/mesh.js); may repeat
 //   &ref=BODY                    the 3D view seen from body (or segment) BODY's frame
 //   &plot=m0:x,b0:a2,speed%3Aaircraft@0   a custom plot's series (seriesToken); one plot= per plot
@@ -25,7 +26,8 @@
 // The state, as parseLink returns it and formatLink takes it (every key optional):
 //   { src: [url...], file: { name, size, hash, with: [name...] }, t, range: [from, to], loop,
 //     speed, cam: { position: [x, y, z], target: [x, y, z] }, show: [{ item, quantity }...],
-//     derived: [spec...], present, mesh: ['BODY:URL'...], ref, plots: [[token...]...],
+//     derived: [spec...], present: true (the 3D view) | 'both' | { item, quantity },
+//     mesh: ['BODY:URL'...], ref, plots: [[token...]...],
 //     cmp: [url...] | cmpFile: [name...], align: 'start' | { event[, compareEvent] } |
 //     { events: [a, b][, compareEvents][, offset] } | { offset } }
 import { round } from '../../format.js';
@@ -152,6 +154,9 @@ function parseCompare(hash, q) {
 // A value in a link: URI-encoded, but ',' ':' '/' kept readable.
 const encValue = (s) => encodeURIComponent(s).replace(/%2C/gi, ',').replace(/%3A/gi, ':').replace(/%2F/gi, '/');
 
+// The present= value: 1 (the 3D view large), both, or a plot group's show= code.
+const presentCode = (present) => (present === 'both' ? 'both' : present.item ? groupCode(present.item, present.quantity) : '1');
+
 // The link text of a state (without the '#'), its parameters in the order of the table above.
 export function formatLink(v) {
   const p = [];
@@ -165,7 +170,7 @@ export function formatLink(v) {
   if (v.cam) p.push(`cam=${[...v.cam.position, ...v.cam.target].map((x) => round(x, 1)).join(',')}`);
   if (v.show) p.push(`show=${v.show.map((g) => groupCode(g.item, g.quantity)).join(',')}`);
   if (v.derived?.length) p.push(`derived=${v.derived.map(encodeURIComponent).join(',')}`);
-  if (v.present) p.push('present=1');
+  if (v.present) p.push(`present=${presentCode(v.present)}`);
   for (const m of v.mesh ?? []) p.push(`mesh=${encValue(m)}`);
   if (v.ref) p.push(`ref=${encValue(v.ref)}`);
   for (const tokens of v.plots ?? []) p.push(`plot=${[].concat(tokens).join(',')}`); // tokens are link-safe
@@ -206,7 +211,10 @@ export function parseLink(hash) {
   if (q.has('show')) v.show = q.get('show').split(',').map(parseGroupCode).filter(Boolean);
   const derived = derivedSpecs(hash);
   if (derived.length) v.derived = derived;
-  if (q.get('present') === '1') v.present = true;
+  const present = q.get('present');
+  if (present === '1') v.present = true;
+  else if (present === 'both') v.present = 'both';
+  else if (present && parseGroupCode(present)) v.present = parseGroupCode(present);
   const mesh = q.getAll('mesh').filter(Boolean);
   if (mesh.length) v.mesh = mesh;
   if (q.get('ref')) v.ref = q.get('ref');
@@ -216,4 +224,4 @@ export function parseLink(hash) {
 }
 
 // Whether a parsed link asks for anything of the view (beyond the capture it names).
-export const asksForView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'mesh', 'ref', 'plots', 'cmp', 'cmpFile'].some((k) => k in v);
+export const asksForView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'present', 'mesh', 'ref', 'plots', 'cmp', 'cmpFile'].some((k) => k in v);

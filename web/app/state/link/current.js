@@ -36,7 +36,8 @@ function sourceState(model, { demoHref, fileId }) {
 }
 
 // The view now, as formatLink takes it; null with nothing open. derived: the derived series'
-// SPECs; plots: the custom plots' plot= token lists; present: presentation mode on.
+// SPECs; plots: the custom plots' plot= token lists; present: false, or presentation mode on with
+// Show's choice ('scene', 'both' or a plot group { item, quantity }).
 export function currentState(store, playhead, { demoHref, fileId = null, derived = [], present = false, plots = [], comparison = null }) {
   const m = store.model;
   if (!m) return null;
@@ -49,7 +50,7 @@ export function currentState(store, playhead, { demoHref, fileId = null, derived
     ...(store.camera ? { cam: store.camera } : {}),
     show: m.groups.filter((g) => store.isVisible(g.id)).map((g) => ({ item: g.item.id, quantity: g.quantity })),
     derived,
-    present,
+    present: present === 'scene' ? true : present, // the link's word for the 3D view large
     mesh: store.settings.meshLinks,
     ref: m.items.find((it) => isFrameItem(it) && it.id === store.settings.referenceFrame)?.name,
     plots,
@@ -65,6 +66,7 @@ export function currentState(store, playhead, { demoHref, fileId = null, derived
 // from a timer, after the event that caused it has reached every listener, and reads the whole
 // view anew. So a view that reacts to the same event, registered before or after these listeners,
 // has reacted by the time its state is written.
+// presenting(): false, or Show's choice in presentation (currentState's present).
 export function createAddress({ store, playhead, demoUrl, deriver, presenting = () => false, custom = null, comparison = null, held = false }) {
   const demoHref = new URL(demoUrl, location.href).href;
   let identity = null; // { model, id: Promise of { name, size, hash }, known: its value once hashed }

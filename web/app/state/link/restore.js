@@ -28,9 +28,10 @@ function applyCompare(v, { compare, notice }) {
 }
 
 // Sets the open capture's view to state `v`. deps: { store, playhead, deriver, notice, custom
-// (plots/custom.js: restore(token lists)) or null, compare ({ open }) or null }.
+// (plots/custom.js: restore(token lists)) or null, compare ({ open }) or null, presentShow (what
+// presentation shows large: ui/present.js setShow) or null }.
 export function applyState(v, deps) {
-  const { store, playhead, custom, compare } = deps;
+  const { store, playhead, custom, compare, presentShow } = deps;
   const m = store.model;
   if (v.speed) playhead.setSpeed(v.speed);
   playhead.setRange(v.range ?? null); // a range turns the loop on: the link's loop after it
@@ -53,6 +54,7 @@ export function applyState(v, deps) {
   if (v.ref) store.set('referenceFrame', m.items.find((it) => isFrameItem(it) && it.name === v.ref)?.id ?? '');
   if (v.derived?.length) addDerived(v.derived, deps);
   if (v.plots) custom?.restore(v.plots);
+  if (v.present) presentShow?.(v.present); // after show=: a plot group it names is shown
   if (compare) applyCompare(v, deps);
 }
 
