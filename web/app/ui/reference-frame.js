@@ -1,9 +1,12 @@
 // The 3D toolbar's "Frame" select: the view seen from the lab, from one of the capture's bodies or
-// from a skeleton segment (listed after the bodies; scene.setReferenceFrame, scene/reference.js).
-// Names are file text: options get them as textContent. Follows store.settings.referenceFrame, which a link may set.
+// from a skeleton segment (listed after the bodies; scene.setReferenceFrame, scene/reference.js),
+// and the view's caption that names it ("Seen from gimbal"; none in the lab's frame). Names are
+// file text: options and the caption get them as textContent. Both follow
+// store.settings.referenceFrame, which a link or a click in 3D (ui/pick-actions.js) may set.
 import { $, el, field } from '../dom.js';
+import { isFrameItem } from '../state/model.js';
 
-export function createReferenceFrameSelect({ store, scene }) {
+export function createReferenceFrameSelect({ store, scene, caption = $('#frame-caption') }) {
   if (!scene.available || !scene.setReferenceFrame) return null;
   const select = el('select');
   select.id = 'reference-frame';
@@ -21,7 +24,11 @@ export function createReferenceFrameSelect({ store, scene }) {
     frameField.hidden = frames.length === 0;
   });
   store.on('settings', (s, key) => {
-    if (key === 'referenceFrame' && select.value !== (s.referenceFrame || '')) select.value = s.referenceFrame || '';
+    if (key !== 'referenceFrame') return;
+    if (select.value !== (s.referenceFrame || '')) select.value = s.referenceFrame || '';
+    const item = s.referenceFrame ? store.model?.items.find((it) => isFrameItem(it) && it.id === s.referenceFrame) : null;
+    caption.textContent = item ? `Seen from ${item.label}` : '';
+    caption.hidden = !item;
   });
   return { el: frameField };
 }
