@@ -15,6 +15,10 @@ const tick = (v) => String(round(v, 3));
 const gridLines = { stroke: () => PLOT.grid, width: 1 };
 const ticks = { stroke: () => PLOT.grid, width: 1, size: 4 };
 
+// A series' line width (px) at text scale `scale`: thicker as the type grows past 4/3 (in
+// presentation: 2.9 px at 1920x1080); a dashed one (filled samples, a compared trial) thinner.
+const lineWidth = (dashed, scale) => (dashed ? 1.3 : 1.6) * Math.max(1, scale * 0.75);
+
 // The usual height of a plot at text scale `scale`: it grows with the type, up to 1.8 times.
 export const usualPlotHeight = (scale) => Math.round(PLOT_HEIGHT * Math.min(scale, 1.8));
 
@@ -44,13 +48,15 @@ function resizeFont(f, css) {
   f[0] = f[0].replace(/[0-9.]+px/, `${f[1]}px`);
 }
 
-// A live uPlot made by plotOptions takes type scale `scale` and height `height` (px).
+// A live uPlot made by plotOptions takes type scale `scale` (its fonts and line widths) and height
+// `height` (px).
 export function restyle(u, { scale, height }) {
   for (const axis of u.axes) {
     resizeFont(axis.font, TICK_PX * scale);
     resizeFont(axis.labelFont, TICK_PX * scale);
     if (axis.label) axis.labelSize = Math.round(18 * scale);
   }
+  for (const s of u.series.slice(1)) s.width = lineWidth(!!s.dash, scale);
   u.setSize({ width: u.width, height });
 }
 
@@ -113,11 +119,10 @@ export function plotOptions({ group, width, range, plugins, textScale = () => 1,
       ...group.series.map((s) => ({
         label: s.label,
         stroke: () => ink(s.color), // the light theme's darker ink there, redrawn on a switch
-        width: 1.6,
-        dash: s.dash, // filled samples (state/filled.js)
+        width: lineWidth(!!s.dash, scale),
+        dash: s.dash, // filled samples (state/filled.js), a compared trial's series (state/compare.js)
         spanGaps: false,
         points: { show: false },
-        ...(s.dash ? { dash: s.dash, width: 1.3 } : {}), // a compared trial's series (state/compare.js)
       })),
     ],
     plugins,
