@@ -2,6 +2,7 @@
 // #present=1 link, the scene's clear colour per theme, the phone toolbar, the help at 720 px; and
 // screenshots at projector, laptop, tablet and phone sizes in tests/artifacts/present-*.png.
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 
 export const tests = [];
@@ -401,5 +402,233 @@ test('present: screenshots at 1280x800 and tablet 820x1180', async (ctx) => {
   await frames2(page);
   await page.waitForTimeout(200);
   await shot(ctx, page, 'tablet-820x1180-on');
+  assert.deepEqual(page.problems, []);
+});
+
+// Whether an element is on screen: laid out, not hidden by visibility, and inside the viewport.
+const onScreen = (page, selector) =>
+  page.evaluate((s) => {
+    const e = document.querySelector(s);
+    if (!e || !e.offsetParent || getComputedStyle(e).visibility === 'hidden') return false;
+    const r = e.getBoundingClientRect();
+    return r.width > 0 && r.height > 0 && r.left >= 0 && r.top >= 0 && r.right <= innerWidth + 0.5 && r.bottom <= innerHeight + 0.5;
+  }, selector);
+
+const VIEW_SETTINGS = ['#follow', '#glyph', '#reference-frame', '#trail', '#labels'];
+
+for (const viewport of [{ width: 1920, height: 1080 }, { width: 390, height: 844 }]) {
+  const size = `${viewport.width}x${viewport.height}`;
+  test(`present: Follow, Frame, Shape, Trail and Names in one menu while presenting (${size}); Esc closes it, not the presentation`, async (ctx) => {
+    const page = await open(ctx, viewport);
+    await page.evaluate(() => window.viewer.setPresentation(true));
+    await frames2(page);
+    assert.equal(await onScreen(page, '#tool-more'), true, 'the menu button shows in presentation');
+    for (const s of VIEW_SETTINGS) assert.equal(await onScreen(page, s), false, `${s} waits in the closed menu`);
+    await page.click('#tool-more');
+    await frames2(page);
+    for (const s of VIEW_SETTINGS) assert.equal(await onScreen(page, s), true, `${s} in the open menu`);
+    assert.deepEqual(await outside(page), []);
+    await page.selectOption('#follow', { label: 'aircraft' });
+    await page.selectOption('#reference-frame', { label: 'gimbal' });
+    await frames2(page);
+    assert.equal((await state(page)).referenceFrame, 'gimbal');
+    await shot(ctx, page, `${size}-on-menu`);
+    await page.keyboard.press('Escape');
+    await frames2(page);
+    assert.equal(await onScreen(page, '#follow'), false, 'Esc closes the menu');
+    assert.equal((await state(page)).presentation, true, 'and leaves the presentation on');
+    await page.keyboard.press('Escape');
+    await frames2(page);
+    assert.equal((await state(page)).presentation, false, 'a second Esc leaves it');
+    // One control, one state: Follow is back in the toolbar with its choice.
+    const follow = await page.evaluate(() => ({ n: document.querySelectorAll('#follow').length, value: document.querySelector('#follow').selectedOptions[0].text, inMenu: !!document.querySelector('#follow').closest('#tool-more-menu') }));
+    assert.deepEqual(follow, { n: 1, value: 'aircraft', inMenu: false });
+    assert.deepEqual(page.problems, []);
+  });
+}
+
+test('present: the caption names the frame the view is seen from, in presentation too, as text; none in the lab (1280x720)', async (ctx) => {
+  const page = await open(ctx, { width: 1280, height: 720 });
+  assert.equal(await onScreen(page, '#frame-caption'), false, 'no caption in the lab frame');
+  await page.selectOption('#reference-frame', { label: 'gimbal' });
+  await frames2(page);
+  assert.equal(await page.textContent('#frame-caption'), 'Seen from gimbal');
+  assert.equal(await onScreen(page, '#frame-caption'), true);
+  const off = await page.evaluate(() => parseFloat(getComputedStyle(document.querySelector('#frame-caption')).fontSize));
+  await page.evaluate(() => window.viewer.setPresentation(true));
+  await frames2(page);
+  assert.equal(await onScreen(page, '#frame-caption'), true, 'in presentation');
+  const on = await page.evaluate(() => parseFloat(getComputedStyle(document.querySelector('#frame-caption')).fontSize));
+  assert.ok(on > off, `larger in presentation: ${off} -> ${on} px`);
+  // Clear of the corner legends and the 3D toolbar.
+  const overlaps = await page.evaluate(() => {
+    const c = document.querySelector('#frame-caption').getBoundingClientRect();
+    return [...document.querySelectorAll('.scale-badge, .axes-legend, .view-tools > *')]
+      .filter((e) => e.offsetParent)
+      .filter((e) => {
+        const r = e.getBoundingClientRect();
+        return r.left < c.right && r.right > c.left && r.top < c.bottom && r.bottom > c.top;
+      })
+      .map((e) => e.className);
+  });
+  assert.deepEqual(overlaps, []);
+  await shot(ctx, page, '1280x720-on-caption');
+  await page.evaluate(() => window.viewer.setReferenceFrame(null));
+  await frames2(page);
+  assert.equal(await onScreen(page, '#frame-caption'), false, 'back in the lab: none');
+
+  // A body's name with markup is shown as written.
+  const evil = '<img src=x onerror="window.__xss=1">';
+  const lines = readFileSync(join(ctx.root, 'public/demo/gimbal-aircraft_6D.tsv'), 'latin1').split('\r\n');
+  for (const i of [9, 11]) lines[i] = lines[i].replace('gimbal', evil); // BODY_NAMES, the columns' names
+  await page.setInputFiles('#file-input', { name: 'names_6D.tsv', mimeType: 'text/plain', buffer: Buffer.from(lines.join('\r\n'), 'latin1') });
+  await page.waitForFunction(() => document.querySelector('.file-name')?.textContent.includes('names_6D') && document.body.dataset.state === 'ready', null, { timeout: 60_000 });
+  await page.evaluate((name) => window.viewer.setReferenceFrame(name), evil);
+  await frames2(page);
+  assert.equal(await page.textContent('#frame-caption'), `Seen from ${evil}`);
+  assert.equal(await page.locator('img[src="x"]').count(), 0);
+  assert.equal(await page.evaluate(() => window.__xss), undefined);
+  assert.deepEqual(page.problems, []);
+});
+
+// Font sizes as shares of the window's height: the plots' ticks (drawn on the canvas), the plots'
+// values in their headers, the 3D grid's numbers.
+const typeShares = (page) =>
+  page.evaluate(() => {
+    const h = innerHeight;
+    const px = (s) => parseFloat(getComputedStyle(document.querySelector(s)).fontSize);
+    const ctx = document.querySelector('.plot-card .uplot canvas').getContext('2d');
+    const tick = parseFloat(/([0-9.]+)px/.exec(ctx.font)[1]) / (window.devicePixelRatio || 1);
+    return { tick: tick / h, value: px('.legend-value') / h, grid: px('.scene-label.tick') / h, playhead: document.querySelector('.plot-playhead').getBoundingClientRect().width };
+  });
+
+for (const viewport of [{ width: 1920, height: 1080 }, { width: 1280, height: 720 }]) {
+  const size = `${viewport.width}x${viewport.height}`;
+  test(`present: ticks and plot values at 2.8 % of the screen's height or more, the playhead line thicker (${size})`, async (ctx) => {
+    const page = await open(ctx, viewport);
+    const off = await typeShares(page);
+    await page.evaluate(() => window.viewer.setPresentation(true));
+    await page.selectOption('#present-focus', 'both');
+    await frames2(page);
+    await frames2(page);
+    const on = await typeShares(page);
+    const pct = (x) => `${(x * 100).toFixed(2)} %`;
+    console.log(`      ${size}: ticks ${pct(off.tick)} -> ${pct(on.tick)}, values ${pct(off.value)} -> ${pct(on.value)}, grid ${pct(off.grid)} -> ${pct(on.grid)}, playhead ${off.playhead} -> ${on.playhead} px`);
+    for (const k of ['tick', 'value', 'grid']) assert.ok(on[k] >= 0.028, `${k}: ${pct(on[k])} of the height`);
+    assert.ok(on.playhead > off.playhead, `the playhead line ${off.playhead} -> ${on.playhead} px`);
+    assert.deepEqual(page.problems, []);
+  });
+}
+
+test('present: a link written while presenting keeps the Show choice (both, a plot) and opens with it (1280x720)', async (ctx) => {
+  const page = await open(ctx, { width: 1280, height: 720 });
+  await page.evaluate(() => window.viewer.setPresentation(true));
+  await page.selectOption('#present-focus', 'both');
+  await page.waitForFunction(() => location.hash.includes('present=both'));
+  const both = await page.evaluate(() => window.viewer.link());
+  assert.match(both, /present=both/);
+  const id = await page.evaluate(() => [...document.querySelectorAll('.plot-card')][4].dataset.group); // aircraft's angles
+  await page.selectOption('#present-focus', id);
+  await page.waitForFunction(() => /present=b\d+a(&|$)/.test(location.hash));
+  const plot = await page.evaluate(() => window.viewer.link());
+
+  const reopen = async (link) => {
+    await page.goto('about:blank');
+    await page.goto(link, { waitUntil: 'domcontentloaded', timeout: 60_000 });
+    await waitReady(page);
+    await frames2(page);
+    await frames2(page);
+    return page.evaluate(() => ({ on: window.viewer.state().presentation, show: document.querySelector('#present-focus').value, focus: document.body.dataset.presentFocus }));
+  };
+  assert.deepEqual(await reopen(both), { on: true, show: 'both', focus: 'both' });
+  assert.equal(await page.locator('#viewport').isVisible(), true);
+  assert.equal(await page.locator('.side').isVisible(), true);
+  assert.deepEqual(await reopen(plot), { on: true, show: id, focus: 'plot' });
+  await page.waitForFunction((g) => document.querySelector(`.plot-card[data-group="${g}"].present-chosen canvas`)?.getBoundingClientRect().height > 400, id, { timeout: 10_000 });
+  // A plot not shown before: the link shows it (the presentation made it visible).
+  await page.evaluate(() => window.viewer.setPresentation(false));
+  await page.evaluate(() => window.viewer.setVisible('gimbal', 'residual', false));
+  await page.evaluate(() => window.viewer.setPresentation(true));
+  await page.selectOption('#present-focus', 'b0:residual');
+  await page.waitForFunction(() => location.hash.includes('present=b0r'));
+  assert.deepEqual(await reopen(await page.evaluate(() => window.viewer.link())), { on: true, show: 'b0:residual', focus: 'plot' });
+  // An old link: the 3D view.
+  assert.deepEqual(await reopen(`${ctx.baseUrl}#present=1`), { on: true, show: 'scene', focus: 'scene' });
+  assert.deepEqual(page.problems, []);
+});
+
+test('present: with the 3D view and plots, "N more plots below" says the plots out of sight and scrolls to them (1280x720)', async (ctx) => {
+  const page = await open(ctx, { width: 1280, height: 720 });
+  await page.evaluate(() => window.viewer.setPresentation(true));
+  assert.equal(await onScreen(page, '#more-below'), false, 'not with the 3D view alone');
+  await page.selectOption('#present-focus', 'both');
+  await frames2(page);
+  await frames2(page);
+  await page.waitForTimeout(200);
+  assert.equal(await onScreen(page, '#more-below'), true, 'six plots: some are below');
+  const text = await page.textContent('#more-below');
+  // The cards whose top is below the panel's bottom edge (or a few pixels above it: the plots are
+  // fitted to a fraction of a pixel), by index.
+  const below = () =>
+    page.evaluate(() => {
+      const bottom = document.querySelector('#panel-plots').getBoundingClientRect().bottom;
+      return [...document.querySelectorAll('#panel-plots .plot-card')].map((c, i) => [i, c.getBoundingClientRect().top]).filter(([, top]) => top > bottom - 4).map(([i]) => i);
+    });
+  const hiddenNow = await below();
+  assert.ok(hiddenNow.length > 0 && text === `${hiddenNow.length} more plots below`, `"${text}" for cards ${hiddenNow} below`);
+  assert.deepEqual(await cutCards(page), [], 'the cue does not cut a plot');
+  await shot(ctx, page, '1280x720-on-both-more');
+  await page.click('#more-below');
+  // The first card out of sight scrolls to the panel's top.
+  await page.waitForFunction(
+    (i) => Math.abs(document.querySelectorAll('#panel-plots .plot-card')[i].getBoundingClientRect().top - document.querySelector('#panel-plots').getBoundingClientRect().top) < 2,
+    hiddenNow[0],
+    { timeout: 5000 },
+  );
+  await page.waitForTimeout(300); // the smooth scroll ends
+  await page.evaluate(() => (document.querySelector('#panel-plots').scrollTop = 1e6));
+  await page.waitForTimeout(300);
+  assert.equal(await onScreen(page, '#more-below'), false, 'none below at the end');
+  // All plots fit: no cue.
+  await page.evaluate(() => ['position', 'angles', 'residual'].forEach((q) => window.viewer.setVisible('aircraft', q, false)));
+  await page.evaluate(() => window.viewer.setVisible('gimbal', 'residual', false));
+  await frames2(page);
+  await frames2(page);
+  await page.waitForTimeout(200);
+  assert.equal(await onScreen(page, '#more-below'), false, 'two plots fit: no cue');
+  assert.deepEqual(page.problems, []);
+});
+
+test('present: the speed list shows "0.25×" whole at 1280x720 and 390x844', async (ctx) => {
+  const page = await open(ctx, { width: 1280, height: 720 });
+  await page.evaluate(() => {
+    window.viewer.setSpeed(0.25);
+    window.viewer.setPresentation(true);
+  });
+  // The width the list needs for its chosen entry alone, against the width it has.
+  const fit = () =>
+    page.evaluate(() => {
+      const s = document.querySelector('#speed');
+      const probe = s.cloneNode(false);
+      probe.removeAttribute('id');
+      probe.append(new Option(s.selectedOptions[0].text));
+      probe.style.width = 'auto';
+      probe.style.minWidth = '0';
+      s.after(probe);
+      const need = probe.getBoundingClientRect().width;
+      probe.remove();
+      return { text: s.selectedOptions[0].text, need, has: s.getBoundingClientRect().width };
+    });
+  for (const viewport of [{ width: 1280, height: 720 }, { width: 390, height: 844 }]) {
+    await page.setViewportSize(viewport);
+    await frames2(page);
+    const f = await fit();
+    assert.equal(f.text, '0.25×');
+    assert.ok(f.has >= f.need - 0.5, `at ${viewport.width}x${viewport.height} the list is ${f.has} px wide, "0.25×" needs ${f.need}`);
+    assert.deepEqual(await outside(page), []);
+  }
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await frames2(page);
+  await page.locator('.transport').screenshot({ path: join(ctx.artifacts, 'present-1280x720-speed.png') });
   assert.deepEqual(page.problems, []);
 });

@@ -57,14 +57,14 @@ const custom = createCustomPlots({ store, notice, deriver }); // plots the user 
 // The share link, made before the views on purpose: it acts on a capture after every listener
 // (state/link/), so where it is made does not matter. compareUi and presentation: made below, called later.
 const compareLink = { state: comparison, open: (src, o) => compareUi.open(src, o) };
-const urlState = createShareLink({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on, custom, compare: compareLink });
+const urlState = createShareLink({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on && presentation.show, presentShow: (show) => presentation.setShow(show), custom, compare: compareLink });
 const plots = createPlots($('#panel-plots'), { store, playhead, comparison, angleConvention: createAngleConvention({ store, deriver }), custom });
 createChannelList($('#panel-channels'), { store, deriver, custom });
 createInfo($('#panel-info'), { store, playhead });
 createInfoFiles($('#panel-info'), { store });
 createInfoCompare($('#panel-info'), { store, playhead, comparison });
 createTransport($('#transport'), { store, playhead });
-createViewTools({ store, scene, notice });
+const viewTools = createViewTools({ store, scene, notice });
 createPickActions($('#viewport'), { store, scene, deriver }); // distance and reference frame from a click in 3D
 createFileInfo({ store });
 createWarnings({ store, notice, tab: $('#tab-info') });
@@ -75,6 +75,9 @@ const presentation = createPresentation({
   focus: $('#present-focus'),
   plots,
   store,
+  tools: { follow: $('#follow').closest('label'), more: $('#tool-more'), menu: $('#tool-more-menu') },
+  panel: $('#panel-plots'),
+  cue: $('#more-below'),
   onChange: () => urlState.update(),
 });
 if (urlState.presentRequested) presentation.set(true); // a link cannot go fullscreen: no gesture
@@ -111,6 +114,7 @@ installKeyboard({
   store,
   onEscape: () => {
     if (document.body.dataset.state === 'loading') opener.cancel();
+    else if (viewTools.closeMenu()) return; // an open ⋯ menu first: Esc then leaves presentation
     else if (!notice.text && presentation.on) presentation.set(false);
     else notice.hide();
   },

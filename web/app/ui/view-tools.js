@@ -48,8 +48,8 @@ function installMeshDrop(panel, { store, scene, notice }) {
   });
 }
 
-// The ⋯ button opens and closes #tool-more-menu (only shown on a narrow screen); a click
-// elsewhere or Esc closes it.
+// The ⋯ button opens and closes #tool-more-menu (only shown on a narrow screen or in
+// presentation); a click elsewhere or Esc closes it. Returns close(): whether it was open.
 function installMoreMenu(button, menu) {
   const set = (open) => {
     menu.classList.toggle('open', open);
@@ -60,10 +60,16 @@ function installMoreMenu(button, menu) {
     if (!menu.contains(e.target) && !button.contains(e.target)) set(false);
   });
   document.addEventListener('keydown', (e) => e.key === 'Escape' && set(false));
+  return () => {
+    const open = menu.classList.contains('open');
+    set(false);
+    return open;
+  };
 }
 
+// Returns { closeMenu(): whether the ⋯ menu was open (Esc closes it first: main.js) }.
 export function createViewTools({ store, scene, notice }) {
-  installMoreMenu($('#tool-more'), $('#tool-more-menu'));
+  const closeMenu = installMoreMenu($('#tool-more'), $('#tool-more-menu'));
   document.querySelectorAll('[data-view]').forEach((b) => b.addEventListener('click', () => scene.setView(b.dataset.view)));
 
   const follow = $('#follow');
@@ -120,4 +126,5 @@ export function createViewTools({ store, scene, notice }) {
     const markers = m.items.filter((it) => it.type === 'marker').length;
     if (field) field.title = !labels.checked && store.namesWanted ? `Off: ${markers} markers. Tick to show as many names as fit.` : title;
   });
+  return { closeMenu };
 }
