@@ -75,7 +75,7 @@ const presentation = createPresentation({
   focus: $('#present-focus'),
   plots,
   store,
-  tools: { follow: $('#follow').closest('label'), more: $('#tool-more'), menu: $('#tool-more-menu') },
+  tools: { follow: $('#follow').closest('label'), more: $('#tool-more'), menu: $('#tool-more-menu'), close: viewTools.closeMenu },
   panel: $('#panel-plots'),
   cue: $('#more-below'),
   onChange: () => urlState.update(),

@@ -106,8 +106,8 @@ export function plotOptions({ group, width, range, plugins, textScale = () => 1,
         labelGap: 0,
         size: () => Math.round(Y_AXIS_PX * Math.max(1, textScale() * 0.9)),
         // At least a quarter of the plot's height between ticks (uPlot's 30 px else): a short plot
-        // of -4..4 deg got a tick every 5, its one label "0".
-        space: (u, i, min, max, dim) => Math.max(16, Math.min(30, dim / 4)),
+        // of -4..4 deg got a tick every 5, its one label "0". Never closer than the labels' type.
+        space: (u, i, min, max, dim) => Math.max(16 * textScale(), Math.min(30 * textScale(), dim / 4)),
         values: (u, splits) => splits.map((v) => tick(v)),
         gap: 4,
         grid: gridLines,

@@ -40,10 +40,12 @@ function options(entries) {
 // The 3D toolbar's ⋯ menu (ui/view-tools.js) holds Shape, Frame, Trail and Names; in
 // presentation Follow joins them there (the same control, moved), and the menu is the toolbar's
 // only other entry at every width (styles/present.css). tools: { follow: Follow's field, more: the
-// ⋯ button, menu: the menu }.
-function toolsMenu({ follow, more, menu }) {
+// ⋯ button, menu: the menu, close(): closes it (ui/view-tools.js closeMenu) }. Each switch closes
+// it: a menu opened in one layout is not left open in the other.
+function toolsMenu({ follow, more, menu, close }) {
   const title = more.title;
   return (on) => {
+    close();
     if (on) menu.prepend(follow);
     else more.before(follow);
     more.title = on ? 'Follow, frame, shape, trail and names' : title;
