@@ -57,7 +57,7 @@ const custom = createCustomPlots({ store, notice, deriver }); // plots the user 
 // The share link, made before the views on purpose: it acts on a capture after every listener
 // (state/link/), so where it is made does not matter. compareUi and presentation: made below, called later.
 const compareLink = { state: comparison, open: (src, o) => compareUi.open(src, o) };
-const urlState = createShareLink({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on, custom, compare: compareLink });
+const urlState = createShareLink({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on && presentation.show, presentShow: (show) => presentation.setShow(show), custom, compare: compareLink });
 const plots = createPlots($('#panel-plots'), { store, playhead, comparison, angleConvention: createAngleConvention({ store, deriver }), custom });
 const attachMesh = (id, file) => scene.attachMesh(id, file).catch((err) => (notice.show('No mesh attached', err.message, 'error'), Promise.reject(err)));
 createChannelList($('#panel-channels'), { store, deriver, custom, attachMesh: scene.available ? attachMesh : null });
@@ -65,7 +65,7 @@ createInfo($('#panel-info'), { store, playhead });
 createInfoFiles($('#panel-info'), { store });
 createInfoCompare($('#panel-info'), { store, playhead, comparison });
 createTransport($('#transport'), { store, playhead });
-createViewTools({ store, scene, notice });
+const viewTools = createViewTools({ store, scene, notice });
 createPickActions($('#viewport'), { store, scene, deriver }); // distance and reference frame from a click in 3D
 createFileInfo({ store });
 createWarnings({ store, notice, tab: $('#tab-info') });
@@ -76,6 +76,9 @@ const presentation = createPresentation({
   focus: $('#present-focus'),
   plots,
   store,
+  tools: { follow: $('#follow').closest('label'), more: $('#tool-more'), menu: $('#tool-more-menu'), close: viewTools.closeMenu },
+  panel: $('#panel-plots'),
+  cue: $('#more-below'),
   onChange: () => urlState.update(),
 });
 if (urlState.presentRequested) presentation.set(true); // a link cannot go fullscreen: no gesture
@@ -112,6 +115,7 @@ installKeyboard({
   store,
   onEscape: () => {
     if (document.body.dataset.state === 'loading') opener.cancel();
+    else if (viewTools.closeMenu()) return; // an open ⋯ menu first: Esc then leaves presentation
     else if (!notice.text && presentation.on) presentation.set(false);
     else notice.hide();
   },
