@@ -197,7 +197,10 @@ describe('share link on a real measurement (bodies, segments, plates, channels)'
   it('the trail length goes into the link (only when not the default) and comes back from it, off too', () => {
     const a = open();
     expect(formatLink(currentState(a.store, a.playhead, { demoHref: '' }))).not.toMatch(/trail=/);
-    for (const seconds of [6.5, 0]) {
+    // The walk measurement has many markers: it opens with 0.5 s trails, and a link says nothing
+    // of that; 3 s there is another length, written.
+    expect(a.store.settings.trailSeconds).toBe(0.5);
+    for (const seconds of [6.5, 0, 3]) {
       a.store.set('trailSeconds', seconds);
       const text = formatLink(currentState(a.store, a.playhead, { demoHref: '' }));
       expect(text).toMatch(new RegExp(`&trail=${seconds}(&|$)`));

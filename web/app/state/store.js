@@ -15,8 +15,8 @@ const MANY_MARKERS_TRAIL = 0.5;
 // The items a model opens with plotted: the first MAX_PLOTTED_ITEMS in plotOrder.
 export const defaultPlotted = (model) => plotOrder(model.items).slice(0, MAX_PLOTTED_ITEMS);
 
-// The 3D view's trail length (s) until one is chosen; a link writes trail= only for another.
-export const DEFAULT_TRAIL_SECONDS = 3;
+// The 3D view's trail length (s) until one is chosen (a capture of many markers opens shorter).
+const DEFAULT_TRAIL_SECONDS = 3;
 
 // Events, with their arguments:
 //   'capture'  (model)            a new capture replaced the old one
@@ -36,6 +36,7 @@ export function createStore() {
   const settings = { trailSeconds: DEFAULT_TRAIL_SECONDS, labels: true, follow: '' };
   let namesWanted = true;
   let trailWanted = settings.trailSeconds; // the user's last trail length, as namesWanted
+  let linkTrail = DEFAULT_TRAIL_SECONDS; // what the open capture opens with on a new page
 
   return {
     on: hub.on,
@@ -49,6 +50,11 @@ export function createStore() {
     get namesWanted() {
       return namesWanted;
     },
+    // The trail length the open capture opens with on a new page (short for many markers): a
+    // link writes trail= only for another.
+    get defaultTrailSeconds() {
+      return linkTrail;
+    },
     // model: state/model.js's, of a capture or measurement opened (state/open-model.js).
     setModel(next) {
       model = next;
@@ -58,7 +64,9 @@ export function createStore() {
       settings.follow = '';
       const markerCount = model.files.reduce((n, f) => n + (f.capture.markers?.length ?? 0), 0);
       settings.labels = namesWanted && markerCount <= MAX_NAMED_MARKERS;
-      settings.trailSeconds = markerCount > MAX_NAMED_MARKERS ? Math.min(trailWanted, MANY_MARKERS_TRAIL) : trailWanted;
+      const many = markerCount > MAX_NAMED_MARKERS;
+      settings.trailSeconds = many ? Math.min(trailWanted, MANY_MARKERS_TRAIL) : trailWanted;
+      linkTrail = many ? Math.min(DEFAULT_TRAIL_SECONDS, MANY_MARKERS_TRAIL) : DEFAULT_TRAIL_SECONDS;
       derived = [];
       hub.emit('capture', model);
       hub.emit('visible', visible);

@@ -2,7 +2,6 @@
 // history.replaceState: never a new history entry, at most a few writes a second.
 import { isFrameItem } from '../model.js';
 import { isLocalFile, isUrl } from '../source.js';
-import { DEFAULT_TRAIL_SECONDS } from '../store.js';
 import { formatLink } from './codec.js';
 import { fileHash } from './file-hash.js';
 
@@ -54,7 +53,7 @@ export function currentState(store, playhead, { demoHref, fileId = null, derived
     present: present === 'scene' ? true : present, // the link's word for the 3D view large
     mesh: store.settings.meshLinks,
     ref: m.items.find((it) => isFrameItem(it) && it.id === store.settings.referenceFrame)?.name,
-    ...(store.settings.trailSeconds !== DEFAULT_TRAIL_SECONDS ? { trail: store.settings.trailSeconds } : {}),
+    ...(store.settings.trailSeconds !== store.defaultTrailSeconds ? { trail: store.settings.trailSeconds } : {}),
     plots,
     ...compareState(comparison),
   };
