@@ -213,8 +213,11 @@ test('derived: the Add form builds relative, speed, angular velocity and angle3 
   const specs = [];
   specs.push(await addWithForm(page, 'relative', ['gimbal', 'aircraft'], { seq: 'ZYX' }));
   specs.push(await addWithForm(page, 'speed', ['aircraft'], { cutoff: 10 }));
-  specs.push(await addWithForm(page, 'angvel', ['aircraft'], { frame: 'local' }));
-  assert.deepEqual(specs, ['relative:gimbal:aircraft:ZYX', 'speed:aircraft:10', 'angvel:aircraft:local']);
+  // The form keeps its fields after Add: speed's 10 Hz stands in angular velocity's Low-pass
+  // until cleared; then a low-pass of its own (issue 31).
+  specs.push(await addWithForm(page, 'angvel', ['aircraft'], { frame: 'local', cutoff: 0 }));
+  specs.push(await addWithForm(page, 'angvel', ['aircraft'], { frame: 'local', cutoff: 6 }));
+  assert.deepEqual(specs, ['relative:gimbal:aircraft:ZYX', 'speed:aircraft:10', 'angvel:aircraft:local', 'angvel:aircraft:local:6']);
   // Angles after Relative: its own default sequence, not the ZYX chosen for the relative pose.
   await page.click('#tab-channels');
   await page.selectOption('.derive-form select >> nth=0', 'relative');
@@ -224,7 +227,7 @@ test('derived: the Add form builds relative, speed, angular velocity and angle3 
   const cli = cliDerive(ctx, DEMO, specs);
   // The plotted series are the store's results: ask derive() for the same SPEC (answered from the store).
   for (const spec of specs) assertSameAsCli(await derive(page, spec), cli);
-  assert.equal((await page.$$('.plot-card[data-group^="derived:"]')).length, 4); // the relative pose's two
+  assert.equal((await page.$$('.plot-card[data-group^="derived:"]')).length, 5); // the relative pose's two
 
   // Markers: a 3D file's names in the lists (as text), the angle at Q of P-Q-R.
   const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.click('#open-button')]);
