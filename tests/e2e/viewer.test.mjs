@@ -666,7 +666,9 @@ test('names are text: <img onerror> in a body name and a file name runs nothing'
   assert.equal(await page.locator('svg[onload]').count(), 0);
   assert.equal(await page.locator('.scene-label.body', { hasText: evil }).count(), 1);
   assert.equal(await page.locator('.plot-item', { hasText: evil }).count(), 3);
-  // The 3D view's tip for that body, too.
+  // The 3D view's tip for that body, too (the excerpt's frame-count notice dismissed: Fit now
+  // frames what moves, and the gimbal lies at the view's foot, under the notice).
+  await page.click('#notice .notice-close');
   const at = await page.evaluate(() => window.viewer.screenPoint('b0'));
   assert.ok(at, 'the body is not drawn');
   await page.mouse.move(at.x, at.y);
