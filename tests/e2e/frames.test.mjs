@@ -507,6 +507,12 @@ test('frames: in a measurement, the Frame select lists the bodies then the skele
   assert.deepEqual(options, ['lab', 'Pelvis cluster', 'Headband', ...segNames]);
   assert.equal(await page.evaluate(() => window.viewer.setReferenceFrame('Hips')), true);
   assert.equal((await state(page)).referenceFrame, 'Hips');
+  // The walk's many markers open with 0.5 s trails; a 3 s trail holds every sample so far.
+  await page.evaluate(() => {
+    const t = document.querySelector('#trail');
+    t.value = '3';
+    t.dispatchEvent(new Event('input'));
+  });
   const hips = segmentPoseOf(skel.header, 'Hips');
   const x = markers.header.indexOf('HeadFront X');
   const byTime = new Map(skel.rows.map((r) => [r[1], r]));
