@@ -85,14 +85,9 @@ int cmd_cycles(const std::vector<std::string>& args) {
     }
   }
   std::ofstream file_out;
-  if (!out_path.empty()) {
-    file_out.open(out_path);
-    if (!file_out) {
-      std::cerr << "cannot write " << out_path << "\n";
-      return 1;
-    }
-  }
-  std::ostream& out = out_path.empty() ? std::cout : file_out;
+  std::ostream* to = output(out_path, &file_out);
+  if (!to) return 1;
+  std::ostream& out = *to;
   out << "trial,file,context,cycle,percent,series,value\n";
   const std::string file = base_name(paths[source]);
   const std::string trial = csv_field(stem(file)) + ',' + csv_field(file) + ',';

@@ -69,6 +69,14 @@ std::string base_name(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
+std::ostream* output(const std::string& path, std::ofstream* file) {
+  if (path.empty()) return &std::cout;
+  file->open(path);
+  if (*file) return file;
+  std::cerr << "sixdof: cannot write '" << path << "'\n";
+  return nullptr;
+}
+
 int cmd_events(const std::vector<std::string>& args) {
   std::vector<std::string> paths;
   std::string out_path;
@@ -87,14 +95,9 @@ int cmd_events(const std::vector<std::string>& args) {
   }
   const std::vector<EventRow> rows = collect_events(paths, captures, options);
   std::ofstream file_out;
-  if (!out_path.empty()) {
-    file_out.open(out_path);
-    if (!file_out) {
-      std::cerr << "cannot write " << out_path << "\n";
-      return 1;
-    }
-  }
-  std::ostream& out = out_path.empty() ? std::cout : file_out;
+  std::ostream* to = output(out_path, &file_out);
+  if (!to) return 1;
+  std::ostream& out = *to;
   out << "name,context,time,frame,source,file\n";
   for (const EventRow& r : rows) {
     out << csv_field(r.event.name) << ',' << an::context_name(r.event.context) << ',' << format_double(r.event.time) << ','

@@ -2,6 +2,8 @@
 // measurement's files, as CSV.
 #pragma once
 
+#include <fstream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,9 @@ std::vector<EventRow> collect_events(const std::vector<std::string>& paths, cons
 // --force-threshold N or --min-peak N at args[*i] into `options` (then *i at N); else false.
 bool contact_option(const std::vector<std::string>& args, size_t* i, analysis::ContactOptions* options);
 std::string base_name(const std::string& path);
+// Where a command writes: `path` opened into `file`, or stdout for "" (-o not given); null after
+// saying on stderr that it cannot be written.
+std::ostream* output(const std::string& path, std::ofstream* file);
 
 // Exit codes: 0 ok, 1 usage or I/O, 2 a file cannot be read.
 int cmd_events(const std::vector<std::string>& args);
