@@ -56,6 +56,7 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .function("_views", &JsCycles::views)
       .function("_run", &JsCycles::run);
   emscripten::function("_findCycles", &sixdof::wasm::find_cycles);
+  emscripten::function("_eventMeaning", &sixdof::wasm::event_meaning);
   emscripten::function("_heapBytes", &heap_bytes);
   emscripten::function("_specKinds", &sixdof::wasm::spec_kinds);
   emscripten::function("_formatSpec", &sixdof::wasm::format_spec);

@@ -1,6 +1,7 @@
 #include "convert.h"
 
 #include "sixdof/analysis.h"
+#include "sixdof/events.h"
 
 #include <array>
 #include <cstddef>
@@ -149,6 +150,11 @@ val skeleton(const Capture& c) {
     e.set("name", c.events[i].name);
     e.set("frame", number(c.events[i].frame));
     e.set("time", c.events[i].time);
+    // What the name says (analysis::event_meaning): the side, and a contact, an off or neither.
+    const analysis::EventMeaning meaning = analysis::event_meaning(c.events[i].name);
+    e.set("context", std::string(analysis::context_name(meaning.context)));
+    e.set("role", std::string(analysis::role_name(meaning.role)));
+    e.set("source", std::string(analysis::source_name(analysis::EventSource::kFile)));
     events.set(i, e);
   }
   val warnings = val::array();

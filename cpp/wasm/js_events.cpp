@@ -92,6 +92,14 @@ analysis::EventContext context_of(const std::string& s) {
 
 }  // namespace
 
+val event_meaning(const std::string& name) {
+  const analysis::EventMeaning m = analysis::event_meaning(name);
+  val out = val::object();
+  out.set("role", std::string(analysis::role_name(m.role)));
+  out.set("context", std::string(analysis::context_name(m.context)));
+  return out;
+}
+
 val find_cycles(val events, const std::string& by, const std::string& middle) {
   std::vector<analysis::GaitEvent> list;
   const unsigned n = events.isArray() ? events["length"].as<unsigned>() : 0;

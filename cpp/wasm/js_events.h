@@ -41,6 +41,10 @@ class JsPlateEvents {
   std::vector<Foot> feet_;
 };
 
+// { role: 'contact' | 'off' | 'other', context: 'Left' | 'Right' | 'General' }: what an event's
+// name says (analysis::event_meaning), for a name the user types.
+emscripten::val event_meaning(const std::string& name);
+
 // analysis::find_cycles of events [{ name, context, time }] (JS objects): { cycles: [{ start, end,
 // middle (null where none), context }], error: string | null }.
 emscripten::val find_cycles(emscripten::val events, const std::string& by, const std::string& middle);

@@ -62,6 +62,13 @@ export async function detectEvents(captures, given = {}) {
   });
 }
 
+// Resolves to { role: 'contact' | 'off' | 'other', context: 'Left' | 'Right' | 'General' }: what
+// an event's name says, as the C++ reads the file's EVENT lines (capture.events' context and role):
+// 'RHS' and 'Right Foot Strike' a Right contact, 'L_FO' a Left off, 'Hit' other and General.
+export async function eventMeaning(name) {
+  return withModule((module) => module._eventMeaning(String(name ?? '')));
+}
+
 // Resolves to { cycles: [{ start, end, middle, context }], error }: from each event named `by`
 // to the next of that name and side (context), `middle` (an event name, may be omitted) the
 // first of its side inside each, as analysis::find_cycles; error says why there is none (no

@@ -40,6 +40,12 @@ export interface CaptureEvent {
   name: string;
   frame: number;
   time: number;
+  /** The side the name says ('RHS', 'Left Foot Off', 'L_FO'), else 'General'. */
+  context: 'Left' | 'Right' | 'General';
+  /** A foot strike, a foot off, or another event, as the name says. */
+  role: 'contact' | 'off' | 'other';
+  /** The file's own EVENT line. */
+  source: 'file';
 }
 
 export interface CaptureWarning {
@@ -507,6 +513,9 @@ export function detectEvents(
   captures: Capture | Capture[],
   options?: ContactOptions,
 ): Promise<{ events: GaitEvent[]; warnings: string[] }>;
+
+/** What an event's name says, as the file's EVENT lines are read (CaptureEvent's context and role). */
+export function eventMeaning(name: string): Promise<{ role: 'contact' | 'off' | 'other'; context: 'Left' | 'Right' | 'General' }>;
 
 export interface GaitCycle {
   start: number;

@@ -12,7 +12,7 @@ import { DEFAULT_MAX_BYTES, checkBlobSize, normalizeSource, openSource } from '.
 export { CaptureError };
 export { baseName } from './measurement.js';
 export { deriveSeries, parseSpec, seriesStatistics, specGrammar } from './derive.js';
-export { detectEvents, findCycles, normaliseCycles } from './events.js';
+export { detectEvents, eventMeaning, findCycles, normaliseCycles } from './events.js';
 
 // Opens the files of a QTM measurement (name.tsv, name_6D.tsv, ...) with openCapture, one after
 // another, grouped and on one timeline: see measurement.js.

@@ -30,6 +30,7 @@ struct GaitEvent {
 
 const char* context_name(EventContext c);  // "General", "Left", "Right"
 const char* source_name(EventSource s);    // "file", "detected", "user"
+const char* role_name(EventRole r);        // "other", "contact", "off"
 
 // What QTM, Visual3D and C3D names say: "RHS", "LTO", "Right Foot Strike", "L_FO", "Left Foot
 // Off", "RFS", "L Heel Strike", "Foot Strike" (General). Case and separators (space, _, -) are

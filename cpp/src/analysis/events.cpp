@@ -62,6 +62,10 @@ const char* source_name(EventSource s) {
   return s == EventSource::kFile ? "file" : s == EventSource::kDetected ? "detected" : "user";
 }
 
+const char* role_name(EventRole r) {
+  return r == EventRole::kContact ? "contact" : r == EventRole::kOff ? "off" : "other";
+}
+
 EventMeaning event_meaning(std::string_view name) {
   const std::string s = squeezed(name);
   EventMeaning m;
