@@ -47,7 +47,7 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .function("_run", &JsStatistics::run);
   using sixdof::wasm::JsPlateEvents;
   emscripten::class_<JsPlateEvents>("_PlateEvents")
-      .constructor<std::string, double, emscripten::val, double>()
+      .constructor<emscripten::val, double, emscripten::val, double>()
       .function("_views", &JsPlateEvents::views)
       .function("_run", &JsPlateEvents::run);
   using sixdof::wasm::JsCycles;

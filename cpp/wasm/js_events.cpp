@@ -14,8 +14,30 @@ namespace sixdof::wasm {
 
 using emscripten::val;
 
-JsPlateEvents::JsPlateEvents(const std::string& plate_name, double samples, val marker_names, double frames)
-    : name_(plate_name) {
+namespace {
+
+// The ForcePlate fields the COP's frame is made of, from the JS object the reader gave.
+ForcePlate plate_of(const val& p) {
+  ForcePlate plate;
+  if (p["name"].isString()) plate.name = p["name"].as<std::string>();
+  const std::string coordinates = p["coordinates"].isString() ? p["coordinates"].as<std::string>() : "";
+  plate.coordinates = coordinates == "lab" ? PlateCoordinates::kLab : coordinates == "local" ? PlateCoordinates::kLocal : PlateCoordinates::kUnknown;
+  const val corners = p["corners"];
+  for (unsigned i = 0; i < 4 && corners.isArray() && i < corners["length"].as<unsigned>(); ++i) {
+    for (unsigned k = 0; k < 3; ++k) {
+      const val v = corners[i][k];
+      plate.corners[i][k] = v.isNumber() ? v.as<double>() : std::nan("");
+    }
+  }
+  return plate;
+}
+
+}  // namespace
+
+JsPlateEvents::JsPlateEvents(val plate_object, double samples, val marker_names, double frames) {
+  const ForcePlate plate = plate_of(plate_object);
+  name_ = plate.name;
+  cop_frame_ = analysis::cop_frame(plate);
   constexpr size_t kMost = std::numeric_limits<size_t>::max() / sizeof(double);
   const size_t n = count_of(samples, kMost), m = count_of(frames, kMost);
   for (Array<double>* a : {&vertical_, &cop_x_, &cop_y_, &time_}) allocate(a, n);
@@ -64,7 +86,7 @@ val JsPlateEvents::run(double threshold, double min_contact, double min_flight, 
   feet.time = marker_time_.data();
   feet.frames = marker_time_.size();
   for (const Foot& f : feet_) feet.markers.push_back({f.side, f.x.data(), f.y.data(), f.tracked.data()});
-  const analysis::PlateForce plate{name_, vertical_.data(), cop_x_.data(), cop_y_.data(), time_.data(), frame_.data(), time_.size()};
+  const analysis::PlateForce plate{name_, cop_frame_, vertical_.data(), cop_x_.data(), cop_y_.data(), time_.data(), frame_.data(), time_.size()};
   std::string warning;
   const std::vector<analysis::GaitEvent> events = analysis::plate_events(plate, &feet, o, &warning);
   val list = val::array();
@@ -73,6 +95,7 @@ val JsPlateEvents::run(double threshold, double min_contact, double min_flight, 
     val v = val::object();
     v.set("name", e.name);
     v.set("context", std::string(analysis::context_name(e.context)));
+    v.set("role", std::string(analysis::role_name(analysis::event_meaning(e.name).role)));
     v.set("time", e.time);
     v.set("frame", static_cast<double>(e.frame));
     v.set("source", std::string(analysis::source_name(e.source)));

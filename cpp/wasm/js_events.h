@@ -15,9 +15,10 @@ namespace sixdof::wasm {
 
 class JsPlateEvents {
  public:
-  // samples: the plate's; marker_names: every marker of the 3D capture (an array of strings,
-  // may be empty), frames its frame count.
-  JsPlateEvents(const std::string& plate_name, double samples, emscripten::val marker_names, double frames);
+  // plate: the capture's ForcePlate as JS holds it ({ name, corners: [[x, y, z] x4], coordinates:
+  // 'local' | 'lab' | 'unknown' }); samples: the plate's; marker_names: every marker of the 3D
+  // capture (an array of strings, may be empty), frames its frame count.
+  JsPlateEvents(emscripten::val plate, double samples, emscripten::val marker_names, double frames);
 
   // { vertical, copX, copY, time: Float64Array; frame: Int32Array; markerTime: Float64Array
   // (null without foot markers); markers: [{ index, x, y: Float64Array, tracked: Uint8Array }] }
@@ -30,6 +31,7 @@ class JsPlateEvents {
 
  private:
   std::string name_;
+  analysis::CopFrame cop_frame_;
   Array<double> vertical_, cop_x_, cop_y_, time_, marker_time_;
   Array<int32_t> frame_;
   struct Foot {

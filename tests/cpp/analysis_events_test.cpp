@@ -148,6 +148,43 @@ TEST(AnalysisEvents, TheRunningTrialsContactsAreItsForceColumns) {
   }
 }
 
+// The walk_01 measurement's plates write local coordinates: COP from the plate's centre in plate
+// axes, whose y is the lab's -Y. Compared with the lab's foot markers as they stand, the left foot
+// on plate 1 was taken for the right. In lab axes (the corners' frame) each plate's foot is the
+// one the file's own events name: LHS at 0.10 s on plate 1, RHS at 0.60 s on plate 2.
+TEST(AnalysisEvents, ALocalPlatesCentreOfPressureIsTakenToTheLabBeforeTheFeet) {
+  const auto measurement = [](const std::string& name) {
+    ParseResult r = test::parse_file("measurement/" + name);
+    EXPECT_FALSE(r.error) << name << ": " << r.error.message;
+    return std::move(r.capture);
+  };
+  const Capture markers = measurement("walk_01.tsv");
+  const Capture plate1 = measurement("walk_01_f_1.tsv"), plate2 = measurement("walk_01_f_2.tsv");
+  ASSERT_EQ(plate1.force_plates.size(), 1u);
+  ASSERT_EQ(plate1.force_plates[0].coordinates, PlateCoordinates::kLocal);
+  const CopFrame f = cop_frame(plate1.force_plates[0]);
+  ASSERT_TRUE(f.known);
+  EXPECT_NEAR(f.origin[0], 300, 1e-9);  // the plate's centre (300, 0, 0), its y the lab's -Y
+  EXPECT_NEAR(f.y[1], -1, 1e-12);
+  std::vector<std::string> warnings;
+  const std::vector<GaitEvent> one = plate_events(plate1, &markers, {}, &warnings);
+  const std::vector<GaitEvent> two = plate_events(plate2, &markers, {}, &warnings);
+  EXPECT_TRUE(warnings.empty());
+  ASSERT_FALSE(one.empty());
+  ASSERT_FALSE(two.empty());
+  EXPECT_EQ(one[0].name, "Left Foot Strike");
+  EXPECT_NEAR(one[0].time, 0.10, 0.01);
+  EXPECT_EQ(two[0].name, "Right Foot Strike");
+  EXPECT_NEAR(two[0].time, 0.60, 0.01);
+
+  // Local data whose corners give no axes: the side is not guessed from the markers.
+  ForcePlate bare = plate1.force_plates[0];
+  for (auto& c : bare.corners) c.fill(std::nan(""));
+  EXPECT_FALSE(cop_frame(bare).known);
+  bare.coordinates = PlateCoordinates::kLab;
+  EXPECT_TRUE(cop_frame(bare).known);  // lab data needs no corners
+}
+
 TEST(AnalysisEvents, CyclesSayWhyThereAreNone) {
   std::vector<GaitEvent> events;
   EXPECT_EQ(find_cycles(events, "Right Foot Strike").error, "No event is named 'Right Foot Strike': no cycles.");

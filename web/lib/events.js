@@ -8,7 +8,7 @@ const DEFAULTS = { threshold: 20, minContact: 0.05, minFlight: 0.05, minPeak: 10
 function plateEventsOn(module, force, plate, markers, options) {
   const names = markers ? markers.markers.map((m) => m.name) : [];
   const column = (i) => (i >= 0 ? force.channels[i]?.values : null);
-  const job = new module._PlateEvents(plate.name, force.time.length, names, markers ? markers.time.length : 0);
+  const job = new module._PlateEvents(plate, force.time.length, names, markers ? markers.time.length : 0);
   try {
     // The views are valid until the next call into the module: fill them all first.
     const v = job._views();

@@ -482,6 +482,8 @@ export interface GaitEvent {
   /** As the file names it, or what detection calls it: 'Right Foot Strike', 'Left Foot Off', 'Foot Strike'. */
   name: string;
   context: 'Left' | 'Right' | 'General';
+  /** A foot strike or a foot off (what the name says). */
+  role: 'contact' | 'off' | 'other';
   /** Seconds, on the time base of the capture it came from. */
   time: number;
   /** The frame (or, for a force file, the sample) number of that capture. */

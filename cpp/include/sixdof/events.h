@@ -5,6 +5,7 @@
 // interp), and the mean and SD of the cycles at each point.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -90,10 +91,23 @@ struct FootMarkers {
 EventContext foot_marker_side(std::string_view name);
 FootMarkers foot_markers(const Capture& capture);
 
+// Where a plate's centre of pressure lies in the lab: cop_lab = origin + x * COP_X + y * COP_Y
+// (mm). For data in lab coordinates the identity; in the plate's own (local) axes, the plate's
+// centre and its x and y axes from its corners, as the viewer draws it; `known` false where the
+// data is local but the corners do not give the axes (missing or degenerate).
+struct CopFrame {
+  bool known = true;
+  std::array<double, 3> origin{{0, 0, 0}}, x{{1, 0, 0}}, y{{0, 1, 0}};
+};
+// The frame of a plate's COP columns: from its corners unless its data is in lab coordinates
+// (PlateCoordinates kUnknown is taken as local, as QTM writes by default).
+CopFrame cop_frame(const ForcePlate& plate);
+
 // A plate's vertical force and centre of pressure on its time base; arrays borrowed, cop_x and
 // cop_y may be null.
 struct PlateForce {
   std::string name;
+  CopFrame cop_frame;  // the COP columns' axes in the lab
   const double* vertical = nullptr;
   const double* cop_x = nullptr;
   const double* cop_y = nullptr;

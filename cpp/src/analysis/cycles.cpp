@@ -76,6 +76,26 @@ EventContext foot_marker_side(std::string_view name) {
   return EventContext::kGeneral;
 }
 
+CopFrame cop_frame(const ForcePlate& plate) {
+  CopFrame f;
+  if (plate.coordinates == PlateCoordinates::kLab) return f;
+  // Corners +x+y, -x+y, -x-y, +x-y: x from the NEGX to the POSX pair, y from NEGY to POSY.
+  const auto& c = plate.corners;
+  std::array<double, 3> x{}, y{};
+  for (int k = 0; k < 3; ++k) {
+    f.origin[k] = (c[0][k] + c[1][k] + c[2][k] + c[3][k]) / 4;
+    x[k] = c[0][k] + c[3][k] - c[1][k] - c[2][k];
+    y[k] = c[0][k] + c[1][k] - c[2][k] - c[3][k];
+  }
+  const double nx = std::hypot(x[0], x[1], x[2]), ny = std::hypot(y[0], y[1], y[2]);
+  if (!(nx > 1e-6) || !(ny > 1e-6) || !std::isfinite(f.origin[0] + f.origin[1] + f.origin[2])) {
+    f.known = false;
+    return f;
+  }
+  for (int k = 0; k < 3; ++k) f.x[k] = x[k] / nx, f.y[k] = y[k] / ny;
+  return f;
+}
+
 FootMarkers foot_markers(const Capture& capture) {
   FootMarkers feet;
   feet.time = capture.time.data();
@@ -97,9 +117,13 @@ std::vector<GaitEvent> plate_events(const PlateForce& plate, const FootMarkers* 
     return out;
   }
   const auto cop = [&](const double* a, size_t k) { return a ? a[k] : kNaN; };
+  const CopFrame& f = plate.cop_frame;
   for (const Contact& contact : c.contacts) {
     const size_t mid = (contact.on + contact.off) / 2;
-    EventContext side = foot_over(feet, plate.time[mid], cop(plate.cop_x, mid), cop(plate.cop_y, mid));
+    const double u = cop(plate.cop_x, mid), v = cop(plate.cop_y, mid);
+    const double x = f.known ? f.origin[0] + f.x[0] * u + f.y[0] * v : kNaN;
+    const double y = f.known ? f.origin[1] + f.x[1] * u + f.y[1] * v : kNaN;
+    EventContext side = foot_over(feet, plate.time[mid], x, y);
     if (side == EventContext::kGeneral) side = plate_side(plate.name);
     out.push_back(detected(EventRole::kContact, side, plate, contact.on));
     if (contact.off < plate.samples) out.push_back(detected(EventRole::kOff, side, plate, contact.off));
@@ -118,7 +142,7 @@ std::vector<GaitEvent> plate_events(const Capture& force, const Capture* markers
                : nullptr;
   };
   for (const ForcePlate& fp : force.force_plates) {
-    const PlateForce plate{fp.name, column(fp.force[2]), column(fp.cop[0]), column(fp.cop[1]), force.time.data(), force.frame.data(), n};
+    const PlateForce plate{fp.name, cop_frame(fp), column(fp.force[2]), column(fp.cop[0]), column(fp.cop[1]), force.time.data(), force.frame.data(), n};
     if (!plate.vertical || force.time.size() != n) {
       if (warnings) warnings->push_back("The plate '" + fp.name + "' has no vertical force (Force_Z) column.");
       continue;
