@@ -23,7 +23,10 @@ describe('fixtures/expected.json', () => {
       // expected.json writes times with 5 decimals, as QTM does; computed times have more.
       expect(c.time[0]).toBeCloseTo(row.time_first, 5);
       expect(c.time[c.time.length - 1]).toBeCloseTo(row.time_last, 5);
-      expect(c.events).toEqual(row.events);
+      // The fixture's generator writes each EVENT line's name, frame and time; what the name
+      // means (context, role) is the C++'s, checked in events.test.js.
+      expect(c.events.map(({ name, frame, time }) => ({ name, frame, time }))).toEqual(row.events);
+      expect(c.events.every((e) => e.source === 'file')).toBe(true);
       if (row.bodies) {
         expect(c.bodies.map((b) => b.name)).toEqual(row.bodies.map((b) => b.name));
         row.bodies.forEach((want, i) => {

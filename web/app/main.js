@@ -6,6 +6,7 @@ import { createCustomPlots } from './plots/custom.js';
 import { createPlots } from './plots/index.js';
 import { createScene } from './scene/index.js';
 import { createDeriver } from './state/derived.js';
+import { createEvents } from './state/events.js';
 import { createPlayhead } from './state/playhead.js';
 import { createStore } from './state/store.js';
 import { createComparison } from './state/compare.js';
@@ -53,6 +54,7 @@ const scene = createScene($('#viewport'), {
   },
 });
 const deriver = createDeriver({ store, notice });
+const events = createEvents({ store }); // the open model's events: its files', detected, the user's (state/events.js)
 const custom = createCustomPlots({ store, notice, deriver }); // plots the user builds (Channels: New plot…)
 // The share link, made before the views on purpose: it acts on a capture after every listener
 // (state/link/), so where it is made does not matter. compareUi and presentation: made below, called later.

@@ -1,0 +1,132 @@
+// The viewer's events (web/app/state/events.js) on the real wasm: a measurement opens with its
+// files' EVENT lines (each name and time once, sides from the C++), its plates' contacts wait as a
+// pending group equal to detectEvents', and every edit (add, move, rename, side, delete, accept,
+// discard) is undone step by step back to the opened list; a link's list replaces it.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { detectEvents, openCaptures } from '../../web/lib/index.js';
+import { measurementModel } from '../../web/app/state/model.js';
+import { createStore } from '../../web/app/state/store.js';
+import { createEvents } from '../../web/app/state/events.js';
+import { dataDir } from './helpers.js';
+
+const file = (dir, name) => new File([readFileSync(join(dataDir, dir, name))], name);
+const WALK = ['walk_01.tsv', 'walk_01_6D.tsv', 'walk_01_f_1.tsv', 'walk_01_f_2.tsv'];
+
+// Resolves once the store's model has been through detection (a 'change' with pending set, or
+// none to find).
+async function open(names, dir = 'measurement') {
+  const set = await openCaptures(names.map((n) => file(dir, n)));
+  const model = measurementModel(set, { name: set.name, source: null, sources: [] });
+  const store = createStore();
+  const events = createEvents({ store });
+  const changes = [];
+  events.on('change', (list, pending) => changes.push({ list, pending }));
+  store.setModel(model);
+  const found = await events.detect(); // the same detection the model's opening began
+  return { model, events, changes, found };
+}
+
+describe('the events of an open measurement', () => {
+  let walk;
+  beforeAll(async () => {
+    walk = await open(WALK);
+  }, 60_000);
+
+  it("opens with the files' EVENT lines once each, their sides read from the names", () => {
+    // walk_01.tsv and walk_01_6D.tsv both hold LHS at 0.1 s and RHS at 0.6 s.
+    expect(walk.events.events.map((e) => [e.name, e.context, e.role, e.time, e.source])).toEqual([
+      ['LHS', 'Left', 'contact', 0.1, 'file'],
+      ['RHS', 'Right', 'contact', 0.6, 'file'],
+    ]);
+    expect(walk.events.edited).toBe(false);
+    expect(walk.events.canUndo).toBe(false);
+  });
+
+  it("offers the plates' contacts as a pending group, as detectEvents finds them", async () => {
+    const direct = await detectEvents(walk.model.files.map((f) => f.capture));
+    expect(direct.events.length).toBeGreaterThan(0);
+    expect(walk.events.pending.map((e) => [e.name, e.context, e.time, e.file])).toEqual(direct.events.map((e) => [e.name, e.context, e.time, e.file]));
+    // The left foot lands on plate 1 at 0.10 s (the generator's heel strike, LHS).
+    const left = walk.events.pending.find((e) => e.name === 'Left Foot Strike');
+    expect(left.time).toBeGreaterThan(0.09);
+    expect(left.time).toBeLessThan(0.12);
+    expect(left.role).toBe('contact');
+  });
+});
+
+describe('editing events', () => {
+  it('adds, moves, renames, sets the side, deletes, accepts and undoes each step', async () => {
+    const { events, model } = await open(WALK);
+    const opened = events.events;
+    const pendingCount = events.pending.length;
+    expect(pendingCount).toBeGreaterThan(0);
+
+    const a = await events.add({ name: 'RTO', time: 0.4 });
+    expect([a.name, a.context, a.role, a.source, a.file]).toEqual(['RTO', 'Right', 'off', 'user', model.base]);
+    expect(a.frame).toBe(model.capture.frame[20]); // 0.4 s at 50 Hz from 0 s
+    expect(events.events.map((e) => e.name)).toEqual(['LHS', 'RTO', 'RHS']);
+    expect(events.edited).toBe(true);
+
+    await events.update(a.id, { time: 0.7 });
+    expect(events.events.map((e) => e.name)).toEqual(['LHS', 'RHS', 'RTO']);
+    await events.update(a.id, { name: 'Left Foot Off' });
+    expect([events.get(a.id).context, events.get(a.id).role]).toEqual(['Left', 'off']);
+    await events.update(a.id, { context: 'General' });
+    expect(events.get(a.id).context).toBe('General');
+    expect(events.remove(a.id)).toBe(true);
+    expect(events.accept()).toBe(pendingCount);
+    expect(events.pending).toEqual([]);
+    expect(events.events.length).toBe(2 + pendingCount);
+
+    // Undo, one step each: accept, delete, side, name, move, add.
+    events.undo();
+    expect(events.pending.length).toBe(pendingCount);
+    events.undo();
+    expect(events.get(a.id).context).toBe('General');
+    events.undo();
+    expect(events.get(a.id).context).toBe('Left');
+    events.undo();
+    expect(events.get(a.id).name).toBe('RTO');
+    events.undo();
+    expect(events.get(a.id).time).toBe(0.4);
+    events.undo();
+    expect(events.events).toEqual(opened);
+    expect(events.canUndo).toBe(false);
+    expect(events.undo()).toBe(false);
+  });
+
+  it('discards the pending group, and refuses an event without a name or a time', async () => {
+    const { events } = await open(WALK);
+    expect(events.discard()).toBeGreaterThan(0);
+    expect(events.pending).toEqual([]);
+    await expect(events.add({ name: ' ', time: 0.2 })).rejects.toThrow('An event needs a name.');
+    await expect(events.add({ name: 'Hit', time: NaN })).rejects.toThrow('An event needs a time.');
+  });
+
+  it("a link's list replaces the opened one, not undoable, and the pending contacts it holds are not offered again", async () => {
+    const { events } = await open(WALK);
+    const first = events.pending[0];
+    await events.restore([
+      { name: first.name, context: first.context, time: Number(first.time.toFixed(4)), source: 'detected' },
+      { name: 'Hit', time: 0.5 },
+    ]);
+    expect(events.events.map((e) => [e.name, e.context, e.source])).toEqual([
+      [first.name, first.context, 'detected'],
+      ['Hit', 'General', 'user'],
+    ]);
+    expect(events.pending.some((e) => e.name === first.name && e.time === first.time)).toBe(false);
+    expect(events.canUndo).toBe(false);
+    expect(events.edited).toBe(true);
+  });
+});
+
+describe('a capture without plates', () => {
+  it('opens with no pending group and no warning', async () => {
+    const { events, found } = await open(['walk_01.tsv']);
+    expect(found.events).toEqual([]);
+    expect(events.pending).toEqual([]);
+    expect(events.warnings).toEqual([]);
+  });
+});
