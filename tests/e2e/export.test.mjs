@@ -200,6 +200,13 @@ test('export: CSV of a whole 3D file equals `sixdof convert` value for value', a
   const times = part.slice(1).map((l) => Number(fields(l)[1]));
   assert.ok(times.length > 10 && times.every((t) => t >= 1 && t <= 2), 'rows outside the range');
   assert.equal(new Set(part.slice(1).map((l) => fields(l)[2])).size, 1, 'hidden markers were exported');
+
+  // Esc closes the menu with the focus anywhere (here: nowhere, after a click elsewhere left it).
+  await page.click('#export-button');
+  await page.evaluate(() => document.activeElement?.blur());
+  await page.keyboard.press('Escape');
+  assert.equal(await page.locator('#export-menu').isVisible(), false, 'Esc closes the Export menu');
+  assert.equal(await page.locator('#export-button').getAttribute('aria-expanded'), 'false');
   assert.deepEqual(page.problems, []);
 });
 

@@ -72,7 +72,10 @@ test('present: larger type at 1920x1080 than off, restored by setPresentation(fa
   assert.ok(on.toolbar >= off.toolbar * 1.3, `toolbar font ${off.toolbar} -> ${on.toolbar}`);
   assert.ok(on.play >= off.play * 1.3, `transport font ${off.play} -> ${on.play}`);
   assert.ok(on.tick >= off.tick * 1.3, `plot tick font ${off.tick} -> ${on.tick}`);
-  assert.equal(await page.locator('#share-button').isVisible(), false, 'non-essential controls hide');
+  assert.equal(await page.locator('#export-button').isVisible(), false, 'non-essential controls hide');
+  // Copy link stays, as its icon: a teacher sends the class the view on the screen.
+  assert.equal(await page.locator('#share-button').isVisible(), true, 'Copy link shows while presenting');
+  assert.equal(await page.locator('#share-button .label').isVisible(), false, 'Copy link is its icon');
   assert.equal(await page.locator('#play').isVisible(), true);
   assert.equal(await page.locator('.view-tools [data-view="top"]').isVisible(), true);
   await page.waitForFunction(() => location.hash.includes('present=1'));
@@ -85,7 +88,8 @@ test('present: larger type at 1920x1080 than off, restored by setPresentation(fa
   assert.deepEqual(back, off, 'setPresentation(false) restores the sizes');
   assert.equal((await state(page)).presentation, false);
   await page.waitForFunction(() => !location.hash.includes('present=1'));
-  assert.equal(await page.locator('#share-button').isVisible(), true);
+  assert.equal(await page.locator('#share-button .label').isVisible(), true);
+  assert.equal(await page.locator('#export-button').isVisible(), true);
   assert.deepEqual(page.problems, []);
 });
 

@@ -117,7 +117,7 @@ installKeyboard({
   store,
   onEscape: () => {
     if (document.body.dataset.state === 'loading') opener.cancel();
-    else if (viewTools.closeMenu()) return; // an open ⋯ menu first: Esc then leaves presentation
+    else if (exporter.closeMenu() || viewTools.closeMenu()) return; // an open menu first: Esc then leaves presentation
     else if (!notice.text && presentation.on) presentation.set(false);
     else notice.hide();
   },

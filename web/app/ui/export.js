@@ -128,13 +128,6 @@ export function createExport({ button, menu, store, playhead, scene, plots, toas
   document.addEventListener('pointerdown', (e) => {
     if (!menu.hidden && !menu.contains(e.target) && !button.contains(e.target)) close();
   });
-  menu.addEventListener('keydown', (e) => {
-    if (e.key === 'Escape') {
-      close();
-      button.focus();
-      e.stopPropagation();
-    }
-  });
   menu.addEventListener('click', async (e) => {
     const b = e.target.closest('[data-export]');
     if (!b) return;
@@ -150,5 +143,14 @@ export function createExport({ button, menu, store, playhead, scene, plots, toas
   store.on('capture', () => {
     for (const b of menu.querySelectorAll('[data-needs=scene]')) b.disabled = !hasScene();
   });
-  return { run: (name) => actions[name]() };
+  // closeMenu(): closes the menu if open (the page's Esc, ui/keyboard.js, asks it first, with the
+  // focus anywhere), giving the focus back to its button from inside it; whether it was open.
+  const closeMenu = () => {
+    if (menu.hidden) return false;
+    const inside = menu.contains(document.activeElement);
+    close();
+    if (inside) button.focus();
+    return true;
+  };
+  return { run: (name) => actions[name](), closeMenu };
 }
