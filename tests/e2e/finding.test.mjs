@@ -206,7 +206,7 @@ const badgeInk = (page) =>
     });
   });
 
-test('finding: the Info tables fit the panel at 1280x720 without breaking words or values; the top bar says all of its description', async (ctx) => {
+test('finding: the Info tables fit the panel at 1280x720 without breaking words or values; the top bar says all of its description (and at 1024 px)', async (ctx) => {
   const { page } = await open(ctx, { width: 1280, height: 720 });
   const dir = join(ctx.root, 'tests/data/measurement');
   // The walk measurement under the long names of a real lab's export.
@@ -216,6 +216,13 @@ test('finding: the Info tables fit the panel at 1280x720 without breaking words 
     mimeType: 'text/tab-separated-values',
     buffer: readFileSync(join(dir, f)),
   }));
+  // At 1024 px the demo's description is whole too (the brand and two buttons give up their words).
+  await page.setViewportSize({ width: 1024, height: 768 });
+  await frames(page, 2);
+  const narrow = await layoutAt1280(page);
+  assert.equal(narrow.metaCut, false, `the demo at 1024 px: the description is cut: ${narrow.meta}`);
+  assert.equal(narrow.nameCut, false, 'the demo at 1024 px: the name is cut');
+  await page.setViewportSize({ width: 1280, height: 720 });
   await page.click('#tab-info');
   for (const [what, open] of [['the demo', null], ['a measurement of six files', () => pick(page, files)]]) {
     if (open) await open();
