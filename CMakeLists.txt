@@ -56,6 +56,7 @@ set(SIXDOF_ANALYSIS_SOURCES
   cpp/src/analysis/spec_kinds.cpp
   cpp/src/analysis/spec_parse.cpp
   cpp/src/analysis/segments.cpp
+  cpp/src/analysis/marker_segments.cpp
   cpp/src/analysis/spec_filled.cpp
   cpp/src/analysis/events.cpp
   cpp/src/analysis/cycles.cpp
@@ -147,6 +148,7 @@ if(SIXDOF_TESTS)
     tests/cpp/analysis_uses_test.cpp
     tests/cpp/analysis_filled_test.cpp
     tests/cpp/analysis_events_test.cpp
+    tests/cpp/analysis_joints_test.cpp
   )
   target_link_libraries(sixdof_tests PRIVATE sixdof_core sixdof_analysis GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json Eigen3::Eigen)

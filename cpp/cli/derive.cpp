@@ -16,6 +16,7 @@
 #include "read_file.h"
 #include "report.h"
 #include "sixdof/analysis.h"
+#include "sixdof/marker_segments.h"
 #include "sixdof/spec.h"
 
 namespace sixdof::cli {
@@ -49,7 +50,7 @@ std::string spec_form(const an::SpecKind& k) {
 }
 
 int derive_usage() {
-  std::cerr << "usage: sixdof derive FILE SPEC... [-o OUT.csv]\n"
+  std::cerr << "usage: sixdof derive FILE SPEC... [--segment NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO]... [-o OUT.csv]\n"
                "       sixdof derive --bench [--frames N] [--bodies B] [--runs R]\n"
                "SPEC:";
   size_t width = 5;
@@ -62,7 +63,11 @@ int derive_usage() {
     std::cerr << ' ' << form;
     width += 1 + form.size();
   }
-  std::cerr << "\n  filled: gaps of at most MAXGAP_S seconds (0.5) filled; a body's rotation by SLERP (as angles);\n"
+  std::cerr << "\n  --segment: a body from markers, e.g. RShank=RANK+RMED;y:RANK+RMED>RKNE+RKNM;z:RMED>RANK (origin, an\n"
+               "          exact axis, a second made perpendicular; points are markers or their mean, A+B)\n"
+               "  joint: the distal body in the proximal (frames X forward, Y up, Z right): flexion, adduction,\n"
+               "          internal rotation (ISB; knee flexion positive, the left side mirrored)\n"
+               "  filled: gaps of at most MAXGAP_S seconds (0.5) filled; a body's rotation by SLERP (as angles);\n"
                "          a 0/1 column '<SPEC> filled' flags the filled frames\n";
   return 1;
 }
@@ -189,15 +194,40 @@ int cmd_derive(const std::vector<std::string>& args) {
   if (!args.empty() && args[0] == "--bench") return derive_bench({args.begin() + 1, args.end()});
   std::string path, out_path;
   std::vector<std::string> specs;
+  std::vector<an::SegmentDef> segments;
   for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "-o" && i + 1 < args.size()) out_path = args[++i];
-    else if (path.empty()) path = args[i];
-    else specs.push_back(args[i]);
+    if (args[i] == "-o" && i + 1 < args.size()) {
+      out_path = args[++i];
+    } else if (args[i] == "--segment" && i + 1 < args.size()) {
+      an::SegmentDef def;
+      if (const std::string e = an::parse_segment_def(args[++i], &def); !e.empty()) {
+        std::cerr << "sixdof derive: " << e << "\n";
+        return 2;
+      }
+      segments.push_back(std::move(def));
+    } else if (path.empty()) {
+      path = args[i];
+    } else {
+      specs.push_back(args[i]);
+    }
   }
   if (path.empty() || specs.empty()) return derive_usage();
   Capture c;
   if (int rc = read_capture(path, &c)) return rc;
   an::append_segment_bodies(&c);  // a skeleton export's segments derive as bodies
+  // Segments from markers too, after them: a missing marker stops, collinear frames warn.
+  for (const an::SegmentDef& def : segments) {
+    an::MarkerSegment m = an::marker_segment(c, def);
+    if (!m.error.empty()) {
+      std::cerr << "sixdof derive: " << m.error << "\n";
+      return 2;
+    }
+    if (m.collinear) {
+      std::cerr << "sixdof derive: warning: the segment '" << def.name << "' has no pose on " << m.collinear
+                << " frames, where its two axes lie along one line (within 1 degree).\n";
+    }
+    c.bodies.push_back(std::move(m.body));
+  }
   // Each SPEC parsed once; the context told of them all before the first is derived.
   std::vector<an::ParsedSpec> parsed(specs.size());
   for (size_t i = 0; i < specs.size(); ++i) {

@@ -104,6 +104,39 @@ check(run('derive', demo).status === 1, 'no SPEC is a usage error');
   check(short.slice(1).every((r) => r[8] === '0') && short.slice(1).some((r) => r[2] === ''), 'a 0.3 s gap is not filled with 0.2 s');
 }
 
+// 5. Segments from markers (--segment) and joint angles: the walker made from known angles
+// (tests/data/joints/make_joints.py) gives them back within 0.01 degrees; the real running trial's
+// knees, from its thigh and shank clusters, flex as a runner's do; bad definitions say why.
+{
+  const joints = JSON.parse(readFileSync(join(root, 'tests/data/joints/expected.json'), 'utf8'));
+  const walker = join(root, 'tests/data/joints/walker.tsv');
+  const seg = joints.segments.flatMap((d) => ['--segment', d]);
+  const specs = Object.keys(joints.joints);
+  const r = run('derive', walker, ...specs, ...seg);
+  check(r.status === 0, `joint: exit ${r.status}: ${r.stderr}`);
+  const out = rows(r.stdout);
+  check(out[0][2] === 'joint:Pelvis:RThigh flexion' && out[0][4] === 'joint:Pelvis:RThigh rotation', `joint header: ${out[0].slice(2, 5)}`);
+  let worst = 0;
+  specs.forEach((spec, j) => joints.joints[spec].forEach((want, i) => want.forEach((v, k) => (worst = Math.max(worst, Math.abs(Number(out[i + 1][2 + 3 * j + k]) - v))))));
+  check(worst < 0.01, `joint angles ${worst} degrees from the walker's`);
+
+  const trial = join(root, 'tests/data/samples/qtm-running-JDX_S999_run_0021.tsv');
+  for (const s of ['R', 'L']) {
+    const cluster = (part) => `${s}_${part}_BA+${s}_${part}_BP>${s}_${part}_TA+${s}_${part}_TP;x:${s}_${part}_BP+${s}_${part}_TP>${s}_${part}_BA+${s}_${part}_TA`;
+    const k = run('derive', trial, `joint:${s}Thigh:${s}Shank`, '--segment', `${s}Thigh=${s}_kneejoint_LA;y:${cluster('thigh')}`, '--segment', `${s}Shank=${s}_ankle_LA;y:${cluster('shank')}`);
+    const flex = rows(k.stdout).slice(1).map((x) => x[2]).filter(Boolean).map(Number);
+    const lo = Math.min(...flex);
+    const hi = Math.max(...flex);
+    // Running: 10-20 degrees at contact, 90-120 in swing; without a static trial the clusters'
+    // placement shifts the whole curve by some degrees.
+    check(k.status === 0 && flex.length > 2000 && lo > -10 && lo < 25 && hi > 85 && hi < 130, `${s} running knee flexion ${lo}..${hi} (exit ${k.status}: ${k.stderr})`);
+  }
+  const bad = run('derive', walker, 'joint:RThigh:RShank', '--segment', 'RThigh=RHJC;y:RKNE>RHJC');
+  check(bad.status === 2 && bad.stderr.includes("The segment 'RThigh' must give an origin and two axes"), `a bad --segment: ${bad.status} ${bad.stderr}`);
+  const none = run('derive', walker, 'joint:RThigh:RShank', '--segment', 'RThigh=RHJC;y:RKNEE>RHJC;z:RKNM>RKNE');
+  check(none.status === 2 && none.stderr.includes("needs the marker 'RKNEE', which the file does not have"), `a missing marker: ${none.stderr}`);
+}
+
 for (const p of problems) console.log(`FAIL ${p}`);
 console.log(problems.length ? `${problems.length} failed` : 'derive: all passed');
 process.exit(problems.length ? 1 : 0);

@@ -27,7 +27,7 @@ std::string field(const std::vector<std::pair<std::string, std::string>>& fields
 TEST(SpecStructure, TheTableNamesEveryKindOnce) {
   std::vector<std::string> names;
   for (const SpecKind& k : spec_kinds()) names.push_back(k.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"angles", "relative", "velocity", "speed", "acceleration", "angvel", "distance",
+  EXPECT_EQ(names, (std::vector<std::string>{"angles", "relative", "joint", "velocity", "speed", "acceleration", "angvel", "distance",
                                              "angle3", "filled"}));
   const SpecKind* rel = find_kind("relative");
   ASSERT_NE(rel, nullptr);

@@ -29,6 +29,8 @@ function specs6d(c) {
     `angles:${b}:zyx`,
     `relative:${a}:${b}`,
     `relative:${a}:${b}:ZYX`,
+    `joint:${a}:${b}`,
+    `joint:${a}:${b}:XYZ`,
     `velocity:${b}`,
     `velocity:${b}:6`,
     `speed:${b}`,

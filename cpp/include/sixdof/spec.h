@@ -9,6 +9,12 @@
 //                              without the jumps of 360 degrees (each stretch from the first
 //                              frame's angle in [-180, 180])
 //   relative:A:B[:SEQ][:unwrap] x, y, z of B in A's frame, then 3 angles (default XYZ)
+//   joint:PROXIMAL:DISTAL[:SEQ][:unwrap]
+//                              3 angles of DISTAL in PROXIMAL: in ZXY (the default, the ISB's joint
+//                              coordinate system for frames X anterior, Y proximal, Z right)
+//                              flexion, adduction, internal rotation with the clinical signs
+//                              (marker_segments.h: knee flexion positive, a left limb mirrored);
+//                              in another sequence, relative's angles
 //   velocity:ITEM[:HZ]         vx, vy, vz (mm/s); HZ the low-pass cutoff, 0 or absent = none
 //   speed:ITEM[:HZ]            1 column (mm/s)
 //   acceleration:ITEM[:HZ]     ax, ay, az (mm/s^2)
@@ -67,7 +73,7 @@ struct SpecKind {
   std::vector<PartDef> parts;      // what the columns are, in order
   int subject;                     // the role the result is about (its colour), -1 for none
 };
-// The nine kinds, in the order the CLI's usage and the viewer's Add form list them.
+// The ten kinds, in the order the CLI's usage and the viewer's Add form list them.
 const std::vector<SpecKind>& spec_kinds();
 const SpecKind* find_kind(std::string_view name);
 

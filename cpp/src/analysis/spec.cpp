@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analysis_internal.h"
+#include "sixdof/marker_segments.h"
 #include "sixdof/spec.h"
 #include "spec_internal.h"
 
@@ -134,6 +135,39 @@ DeriveResult relative_result(const Run& run, const ParsedSpec& p) {
   add_angles(&d, rel.rotation, seq, b.name + " in " + a.name, p.unwrap ? "Angles, unwrapped" : "Angles", p.unwrap);
   const std::string name = b.name + " in " + a.name;
   return done(std::move(d), name + ", " + d.sequence + (p.unwrap ? ", unwrapped" : ""), name, ": position mm, angles deg");
+}
+
+// joint:PROXIMAL:DISTAL[:SEQ]: the distal body's rotation in the proximal one's, as relative's
+// angles; in the ISB's ZXY (the default) with the clinical signs and names (joint_meaning: "Right
+// knee flexion", "adduction", "rotation" internal positive), in another sequence as it comes.
+DeriveResult joint_result(const Run& run, const ParsedSpec& p) {
+  const Body& a = run.c.bodies[p.items[0].index];
+  const Body& b = run.c.bodies[p.items[1].index];
+  Derived d = begin_result(p);
+  d.sequence = p.sequence.empty() ? "ZXY" : p.sequence;
+  d.sequence_source = p.sequence.empty() ? "default" : "given";
+  const JointMeaning m = joint_meaning(a.name, b.name);
+  const std::string name = joint_name(m, a.name, b.name);
+  Sequence seq;
+  parse_sequence(d.sequence, &seq);
+  RelativePose rel = relative_pose(a, b);
+  add_angles(&d, rel.rotation, seq, name, p.unwrap ? "Joint angles, unwrapped" : "Joint angles", p.unwrap);
+  const bool clinical = d.sequence == "ZXY";
+  if (clinical) {
+    const std::array<double, 3> sign = joint_signs(m);
+    static const char* const kComponents[3] = {"flexion", "adduction", "rotation"};
+    for (int k = 0; k < 3; ++k) {
+      Column& col = d.columns[d.columns.size() - 3 + static_cast<size_t>(k)];
+      if (sign[k] < 0) {
+        for (size_t i = 0; i < col.values.size(); ++i) col.values[i] = -col.values[i];
+      }
+      col.component = kComponents[k];
+      col.name = d.spec + " " + kComponents[k];
+    }
+  }
+  d.of = name;
+  return done(std::move(d), name + (clinical ? " flexion, adduction, rotation (ISB)" : ", " + d.sequence) + (p.unwrap ? ", unwrapped" : ""),
+              name, ", deg");
 }
 
 // Index 0, 1, 2 of a point SPEC's kind (velocity, speed, acceleration) in DeriveContext::expected;
@@ -312,6 +346,7 @@ DeriveResult derive(const Capture& capture, const ParsedSpec& p, size_t frames, 
   const std::string_view kind = p.kind->name;
   if (kind == "angles") return angles_result(run, p);
   if (kind == "relative") return relative_result(run, p);
+  if (kind == "joint") return joint_result(run, p);
   if (kind == "angvel") return angvel_result(run, p);
   if (kind == "distance" || kind == "angle3") return geometry_result(run, p);
   if (kind == "filled") return filled_result(run, p);

@@ -12,6 +12,7 @@ namespace {
 
 const OptionDef kSequenceOwn{"sequence", OptionType::kSequence, "Sequence", "the file's own (else XYZ)", {}, nullptr};
 const OptionDef kSequenceXyz{"sequence", OptionType::kSequence, "Sequence", "XYZ (default)", {}, nullptr};
+const OptionDef kSequenceJcs{"sequence", OptionType::kSequence, "Sequence", "ZXY (the ISB's joint coordinate system)", {}, nullptr};
 const OptionDef kCutoff{"cutoff", OptionType::kCutoff, "Low-pass (Hz)", "none", {}, "0"};
 const OptionDef kFrame{"frame", OptionType::kFrame, "Frame", "global", {{"global", "global"}, {"local", "the body's own"}}, "global"};
 const OptionDef kMethod{"method", OptionType::kMethod, "Fill", "linear", {{"linear", "linear"}, {"cubic", "cubic"}}, nullptr};
@@ -30,6 +31,12 @@ std::vector<SpecKind> make_kinds() {
        {{"a", "A (reference)", Accepts::kBody}, {"b", "B", Accepts::kBody}},
        {kSequenceXyz, kWrap},
        {{"position", "mm", false}, {"angles", "deg", false}},
+       1},
+      {"joint",
+       "Joint angles (distal in proximal, ISB)",
+       {{"proximal", "Proximal", Accepts::kBody}, {"distal", "Distal", Accepts::kBody}},
+       {kSequenceJcs, kWrap},
+       {{"angles", "deg", false}},
        1},
       {"velocity", "Velocity", {kOf}, {kCutoff}, {{"velocity", "mm/s", false}}, 0},
       {"speed", "Speed", {kOf}, {kCutoff}, {{"speed", "mm/s", false}}, 0},

@@ -154,7 +154,11 @@ SpecError parse_angles(const Names& n, std::vector<std::string> f, ParsedSpec* p
   return {};
 }
 
-SpecError parse_relative(const Names& n, std::vector<std::string> f, ParsedSpec* p) {
+// relative:A:B[:SEQ] and joint:PROXIMAL:DISTAL[:SEQ]: two bodies, then a sequence, optionally.
+SpecError parse_pair(const Names& n, std::vector<std::string> f, ParsedSpec* p) {
+  const bool joint = std::string_view(p->kind->name) == "joint";
+  const char* first = joint ? "proximal" : "a";
+  const char* second = joint ? "distal" : "b";
   take_unwrap(n, &f, p);
   // Every split into A, B and an optional sequence; the first that names two bodies.
   for (int with_seq = 0; with_seq < 2; ++with_seq) {
@@ -168,7 +172,7 @@ SpecError parse_relative(const Names& n, std::vector<std::string> f, ParsedSpec*
         if (!parse_sequence(f.back(), &seq)) return n.bad_sequence(f.back());
         p->sequence = f.back();
       }
-      p->items = {n.item(a, "a"), n.item(b, "b")};
+      p->items = {n.item(a, first), n.item(b, second)};
       use(p, p->items[0], kUsePose);
       use(p, p->items[1], kUsePose);
       return {};
@@ -179,10 +183,13 @@ SpecError parse_relative(const Names& n, std::vector<std::string> f, ParsedSpec*
       if (!n.body(f[i])) return n.no_body(f[i]);
     }
   }
+  const std::string form = joint ? "joint:PROXIMAL:DISTAL[:SEQ]" : "relative:A:B[:SEQ]";
+  const std::string forms = joint ? "joint:PROXIMAL:DISTAL or joint:PROXIMAL:DISTAL:SEQ" : "relative:A:B or relative:A:B:SEQ";
+  const std::string which = joint ? "PROXIMAL and DISTAL" : "A and B";
   return error("BAD_FORM",
-               "The SPEC '" + p->spec + "' must be relative:A:B or relative:A:B:SEQ (then :unwrap, optionally), with A and B bodies of " + n.this_file +
+               "The SPEC '" + p->spec + "' must be " + forms + " (then :unwrap, optionally), with " + which + " bodies of " + n.this_file +
                    " (" + n.bodies_list() + ").",
-               {{"form", "relative:A:B[:SEQ]"}});
+               {{"form", form}});
 }
 
 // "" unless the SPEC's cutoff is at or above half the file's FREQUENCY (a rate found from Time
@@ -323,7 +330,7 @@ SpecError parse_spec(const Capture& capture, std::string_view spec, ParsedSpec* 
     return error("NO_ITEM", "The SPEC '" + out->spec + "' names nothing after '" + kind + ":'.", {{"kind", kind}});
   }
   if (kind == "angles") return parse_angles(n, f, out);
-  if (kind == "relative") return parse_relative(n, f, out);
+  if (kind == "relative" || kind == "joint") return parse_pair(n, f, out);
   if (kind == "angvel") return parse_angvel(n, f, out);
   if (kind == "distance" || kind == "angle3") return parse_geometry(n, f, out);
   if (kind == "filled") return parse_filled(n, f, out);

@@ -1,0 +1,79 @@
+// Segments from markers (issue 30): a frame per frame of the capture, built from an origin and two
+// axes through the markers, as a body (position and rotation, like a 6D body), so every SPEC that
+// takes a body takes it (angles, relative, angvel, velocity, joint); and the clinical joint angles
+// of one segment in another (joint:PROXIMAL:DISTAL), as the ISB recommends (Grood & Suntay 1983;
+// Wu et al. 2002): flexion about the proximal segment's medio-lateral axis, ab/adduction about
+// the floating axis, rotation about the distal segment's long axis, i.e. the Cardan sequence ZXY
+// of the distal frame in the proximal one for frames with X anterior, Y proximal, Z to the right.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sixdof/capture.h"
+
+namespace sixdof::analysis {
+
+// A point of a definition: the mean of one or more markers, by name ("RKNE", "RKNE+RKNM").
+struct SegmentPoint {
+  std::vector<std::string> markers;
+};
+// An axis of the segment (0 = x, 1 = y, 2 = z) pointing from one point towards another.
+struct SegmentAxis {
+  int axis = 1;
+  SegmentPoint from, to;
+};
+// NAME=ORIGIN;A:FROM>TO;B:FROM>TO. The first axis is exact; the second is made perpendicular to
+// it in the plane of the two (Gram-Schmidt); the third completes a right-handed frame. E.g. a
+// right shank, ISB: "RShank=RANK+RMED;y:RANK+RMED>RKNE+RKNM;z:RMED>RANK" (origin between the
+// malleoli, y up to the knee's centre, z to the right through the lateral malleolus).
+struct SegmentDef {
+  std::string name;
+  SegmentPoint origin;
+  SegmentAxis primary, secondary;
+};
+
+// "" and *out filled, or a sentence saying what in `text` does not read.
+std::string parse_segment_def(std::string_view text, SegmentDef* out);
+// The text parse_segment_def reads, for `def`.
+std::string format_segment_def(const SegmentDef& def);
+
+struct MarkerSegment {
+  Body body;               // name, x y z (the origin, mm), rotation (columns: the axes), tracked
+  std::string error;       // a marker not in the file, the two axes along one line
+  size_t undefined = 0;    // frames where a defining marker is untracked
+  size_t collinear = 0;    // frames, all markers there, where the two axes are within 1 degree of one line
+};
+// The segment over every frame of `capture` (its markers), or error (and no body) where a marker
+// is not in the file or the axes are one axis twice. Frames where a marker is untracked, or the
+// axes are (nearly) parallel, are untracked; the body's angles are NaN (no convention of its own).
+MarkerSegment marker_segment(const Capture& capture, const SegmentDef& def);
+
+// Appends each definition's segment to `capture`'s bodies; a sentence per definition that gave
+// none (and none appended for it), and one per segment with collinear frames.
+std::vector<std::string> append_marker_segments(Capture* capture, const std::vector<SegmentDef>& defs);
+
+// ---- Joint angles -----------------------------------------------------------------------------
+
+enum class JointType : unsigned char { kOther, kHip, kKnee, kAnkle };
+enum class JointSide : unsigned char { kNone, kLeft, kRight };
+struct JointMeaning {
+  JointType type = JointType::kOther;
+  JointSide side = JointSide::kNone;
+};
+// What the distal segment's name says: thigh, femur, upper leg -> hip; shank, tibia, leg, shin
+// -> knee; foot -> ankle; its side from a Left/Right (or L/R before a capital or a separator)
+// prefix, else the proximal's.
+JointMeaning joint_meaning(std::string_view proximal, std::string_view distal);
+// "Right knee", "Left hip", "RShank in RThigh" (other).
+std::string joint_name(const JointMeaning& m, std::string_view proximal, std::string_view distal);
+
+// The signs that turn the Cardan angles (ZXY) of the distal frame in the proximal one into the
+// clinical ones: flexion positive (the knee's is -Z), adduction and internal rotation positive,
+// the left side's X and Y negated so left and right read alike.
+std::array<double, 3> joint_signs(const JointMeaning& m);
+
+}  // namespace sixdof::analysis

@@ -1,0 +1,269 @@
+// Segments from markers as bodies, and what a joint's segments' names say (marker_segments.h).
+#include "sixdof/marker_segments.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace sixdof::analysis {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Axes within 1 degree of one line give no plane: sin(1 deg).
+const double kMinSine = std::sin(1.0 * 3.14159265358979323846 / 180);
+
+std::string trim(std::string_view s) {
+  size_t b = 0, e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  return std::string(s.substr(b, e - b));
+}
+
+// "A+B" as its marker names; false where a name is empty.
+bool parse_point(std::string_view text, SegmentPoint* out) {
+  out->markers.clear();
+  size_t start = 0;
+  while (true) {
+    const size_t plus = text.find('+', start);
+    const std::string name = trim(text.substr(start, plus == std::string_view::npos ? std::string_view::npos : plus - start));
+    if (name.empty()) return false;
+    out->markers.push_back(name);
+    if (plus == std::string_view::npos) return true;
+    start = plus + 1;
+  }
+}
+
+// "y:FROM>TO".
+std::string parse_axis(std::string_view text, const char* which, SegmentAxis* out) {
+  const std::string t = trim(text);
+  const std::string where = std::string("the ") + which + " axis '" + t + "'";
+  const size_t colon = t.find(':');
+  const std::string letter = colon == std::string::npos ? "" : trim(std::string_view(t).substr(0, colon));
+  if (letter.size() != 1 || (letter[0] != 'x' && letter[0] != 'y' && letter[0] != 'z')) {
+    return where + " must read AXIS:FROM>TO, the axis x, y or z (\"y:RANK+RMED>RKNE+RKNM\").";
+  }
+  out->axis = letter[0] - 'x';
+  const std::string_view rest = std::string_view(t).substr(colon + 1);
+  const size_t arrow = rest.find('>');
+  if (arrow == std::string_view::npos || !parse_point(rest.substr(0, arrow), &out->from) || !parse_point(rest.substr(arrow + 1), &out->to)) {
+    return where + " must name the markers it runs from and to: FROM>TO, each a marker or markers joined by '+'.";
+  }
+  return {};
+}
+
+std::string point_text(const SegmentPoint& p) {
+  std::string s;
+  for (const std::string& m : p.markers) s += (s.empty() ? "" : "+") + m;
+  return s;
+}
+
+struct Vec {
+  double v[3];
+};
+Vec sub(const Vec& a, const Vec& b) { return {{a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2]}}; }
+double dot(const Vec& a, const Vec& b) { return a.v[0] * b.v[0] + a.v[1] * b.v[1] + a.v[2] * b.v[2]; }
+Vec cross(const Vec& a, const Vec& b) {
+  return {{a.v[1] * b.v[2] - a.v[2] * b.v[1], a.v[2] * b.v[0] - a.v[0] * b.v[2], a.v[0] * b.v[1] - a.v[1] * b.v[0]}};
+}
+Vec scaled(const Vec& a, double s) { return {{a.v[0] * s, a.v[1] * s, a.v[2] * s}}; }
+
+// The markers of a point, by index into capture.markers; false (and `missing` named) where one is
+// not in the file.
+bool find_point(const Capture& c, const SegmentPoint& p, std::vector<size_t>* out, std::string* missing) {
+  out->clear();
+  for (const std::string& name : p.markers) {
+    const auto it = std::find_if(c.markers.begin(), c.markers.end(), [&](const Marker& m) { return m.name == name; });
+    if (it == c.markers.end()) {
+      *missing = name;
+      return false;
+    }
+    out->push_back(static_cast<size_t>(it - c.markers.begin()));
+  }
+  return true;
+}
+
+// The mean of the point's markers at frame i; false where one is untracked or not finite.
+bool point_at(const Capture& c, const std::vector<size_t>& markers, size_t i, Vec* out) {
+  Vec s{{0, 0, 0}};
+  for (size_t k : markers) {
+    const Marker& m = c.markers[k];
+    if ((!m.tracked.empty() && !m.tracked[i]) || !std::isfinite(m.x[i] + m.y[i] + m.z[i])) return false;
+    s.v[0] += m.x[i], s.v[1] += m.y[i], s.v[2] += m.z[i];
+  }
+  *out = scaled(s, 1.0 / static_cast<double>(markers.size()));
+  return true;
+}
+
+bool starts_word(std::string_view s, std::string_view word) {
+  if (s.size() < word.size()) return false;
+  for (size_t i = 0; i < word.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(s[i])) != word[i]) return false;
+  }
+  return true;
+}
+
+JointSide side_of(std::string_view name) {
+  if (starts_word(name, "left")) return JointSide::kLeft;
+  if (starts_word(name, "right")) return JointSide::kRight;
+  // "RThigh", "R_Thigh", "r.shank": a single L or R before a capital or a separator.
+  if (name.size() >= 2 && (name[0] == 'L' || name[0] == 'R' || name[0] == 'l' || name[0] == 'r')) {
+    const unsigned char next = static_cast<unsigned char>(name[1]);
+    if (std::isupper(next) || next == '_' || next == '.' || next == ' ' || next == '-') {
+      return (name[0] == 'L' || name[0] == 'l') ? JointSide::kLeft : JointSide::kRight;
+    }
+  }
+  return JointSide::kNone;
+}
+
+bool has(const std::string& lower, const char* part) { return lower.find(part) != std::string::npos; }
+
+}  // namespace
+
+std::string parse_segment_def(std::string_view text, SegmentDef* out) {
+  const std::string t = trim(text);
+  const size_t eq = t.find('=');
+  if (eq == std::string::npos || trim(std::string_view(t).substr(0, eq)).empty()) {
+    return "The segment '" + t + "' must read NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO.";
+  }
+  SegmentDef d;
+  d.name = trim(std::string_view(t).substr(0, eq));
+  const std::string_view body = std::string_view(t).substr(eq + 1);
+  std::vector<std::string_view> fields;
+  for (size_t start = 0;;) {
+    const size_t semi = body.find(';', start);
+    fields.push_back(body.substr(start, semi == std::string_view::npos ? std::string_view::npos : semi - start));
+    if (semi == std::string_view::npos) break;
+    start = semi + 1;
+  }
+  const std::string where = "The segment '" + d.name + "'";
+  if (fields.size() != 3) return where + " must give an origin and two axes, separated by ';': NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO.";
+  if (!parse_point(fields[0], &d.origin)) return where + ": its origin must be a marker, or markers joined by '+'.";
+  if (std::string e = parse_axis(fields[1], "first", &d.primary); !e.empty()) return where + ": " + e;
+  if (std::string e = parse_axis(fields[2], "second", &d.secondary); !e.empty()) return where + ": " + e;
+  if (d.primary.axis == d.secondary.axis) return where + " names the axis " + std::string(1, char('x' + d.primary.axis)) + " twice: the two axes must differ.";
+  *out = std::move(d);
+  return {};
+}
+
+std::string format_segment_def(const SegmentDef& d) {
+  const auto axis = [](const SegmentAxis& a) { return std::string(1, char('x' + a.axis)) + ":" + point_text(a.from) + ">" + point_text(a.to); };
+  return d.name + "=" + point_text(d.origin) + ";" + axis(d.primary) + ";" + axis(d.secondary);
+}
+
+MarkerSegment marker_segment(const Capture& c, const SegmentDef& def) {
+  MarkerSegment out;
+  if (def.primary.axis == def.secondary.axis) {
+    out.error = "The segment '" + def.name + "' names one axis twice.";
+    return out;
+  }
+  std::vector<size_t> origin, pf, pt, sf, st;
+  std::string missing;
+  if (!find_point(c, def.origin, &origin, &missing) || !find_point(c, def.primary.from, &pf, &missing) ||
+      !find_point(c, def.primary.to, &pt, &missing) || !find_point(c, def.secondary.from, &sf, &missing) ||
+      !find_point(c, def.secondary.to, &st, &missing)) {
+    out.error = "The segment '" + def.name + "' needs the marker '" + missing + "', which the file does not have.";
+    return out;
+  }
+  const size_t n = c.frame_count();
+  Body& b = out.body;
+  b.name = def.name;
+  for (Array<double>* a : {&b.x, &b.y, &b.z}) a->resize(n);
+  for (Array<double>& a : b.angles) a.resize(n);  // no angles of its own: no convention
+  b.rotation.resize(9 * n);
+  b.tracked.resize(n);
+  // The third axis completes x y z: z = x × y, x = y × z, y = z × x.
+  const int a = def.primary.axis, s = def.secondary.axis, third = 3 - a - s;
+  const bool cyclic = (a + 1) % 3 == s;  // (x, y), (y, z), (z, x): third = a × s; else s × a
+  for (size_t i = 0; i < n; ++i) {
+    Vec o, p0, p1, s0, s1;
+    double* r = b.rotation.data() + 9 * i;
+    bool ok = point_at(c, origin, i, &o) && point_at(c, pf, i, &p0) && point_at(c, pt, i, &p1) && point_at(c, sf, i, &s0) &&
+              point_at(c, st, i, &s1);
+    if (!ok) ++out.undefined;
+    Vec e[3];
+    if (ok) {
+      const Vec u = sub(p1, p0), w = sub(s1, s0);
+      const double nu = std::sqrt(dot(u, u)), nw = std::sqrt(dot(w, w));
+      ok = nu > 0 && nw > 0;
+      if (ok) {
+        e[a] = scaled(u, 1 / nu);
+        const Vec perp = sub(w, scaled(e[a], dot(w, e[a])));
+        const double np = std::sqrt(dot(perp, perp));
+        ok = np > kMinSine * nw;
+        if (!ok) ++out.collinear;
+        if (ok) {
+          e[s] = scaled(perp, 1 / np);
+          e[third] = cyclic ? cross(e[a], e[s]) : cross(e[s], e[a]);
+        }
+      } else {
+        ++out.collinear;
+      }
+    }
+    b.tracked[i] = ok ? 1 : 0;
+    b.x[i] = ok ? o.v[0] : kNaN;
+    b.y[i] = ok ? o.v[1] : kNaN;
+    b.z[i] = ok ? o.v[2] : kNaN;
+    for (int k = 0; k < 3; ++k) b.angles[k][i] = kNaN;
+    for (int col = 0; col < 3; ++col) {
+      for (int row = 0; row < 3; ++row) r[3 * col + row] = ok ? e[col].v[row] : kNaN;  // column-major: column = axis
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> append_marker_segments(Capture* capture, const std::vector<SegmentDef>& defs) {
+  std::vector<std::string> sentences;
+  for (const SegmentDef& d : defs) {
+    MarkerSegment m = marker_segment(*capture, d);
+    if (!m.error.empty()) {
+      sentences.push_back(m.error);
+      continue;
+    }
+    if (m.collinear) {
+      sentences.push_back("The segment '" + d.name + "': on " + std::to_string(m.collinear) + " frame" + (m.collinear == 1 ? "" : "s") +
+                          " its two axes lie along one line (within 1 degree), so it has no pose there.");
+    }
+    capture->bodies.push_back(std::move(m.body));
+  }
+  return sentences;
+}
+
+JointMeaning joint_meaning(std::string_view proximal, std::string_view distal) {
+  std::string d(distal);
+  for (char& ch : d) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  JointMeaning m;
+  if (has(d, "thigh") || has(d, "femur") || has(d, "upleg") || has(d, "upperleg") || has(d, "upper leg")) {
+    m.type = JointType::kHip;
+  } else if (has(d, "shank") || has(d, "tibia") || has(d, "shin") || has(d, "leg")) {
+    m.type = JointType::kKnee;
+  } else if (has(d, "foot")) {
+    m.type = JointType::kAnkle;
+  }
+  m.side = side_of(distal);
+  if (m.side == JointSide::kNone) m.side = side_of(proximal);
+  return m;
+}
+
+std::string joint_name(const JointMeaning& m, std::string_view proximal, std::string_view distal) {
+  if (m.type == JointType::kOther) return std::string(distal) + " in " + std::string(proximal);
+  const char* side = m.side == JointSide::kLeft ? "Left " : m.side == JointSide::kRight ? "Right " : "";
+  const char* joint = m.type == JointType::kHip ? "hip" : m.type == JointType::kKnee ? "knee" : "ankle";
+  std::string out = std::string(side) + joint;
+  out[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(out[0])));
+  return out;
+}
+
+std::array<double, 3> joint_signs(const JointMeaning& m) {
+  // ZXY of the distal frame in the proximal one, frames X anterior, Y proximal, Z right:
+  // +Z tilts the distal long axis backwards (hip flexion; the knee flexes the other way);
+  // +X tilts it to the right (adduction of a right limb); +Y turns X towards the left (internal
+  // rotation of a right limb). A left limb mirrors the last two.
+  const double flex = m.type == JointType::kKnee ? -1 : 1;
+  const double mirror = m.side == JointSide::kLeft ? -1 : 1;
+  return {flex, mirror, mirror};
+}
+
+}  // namespace sixdof::analysis

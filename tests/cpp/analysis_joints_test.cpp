@@ -1,0 +1,125 @@
+// Segments from markers and joint angles (marker_segments.h, the `joint` SPEC) against a walker
+// made from known joint angles (tests/data/joints/make_joints.py: the frames and the clinical
+// angles, round-tripped through SciPy's Rotation there), read from its 3D export as QTM writes it
+// (3 decimals); the definitions' text, their sentences for bad input, and what names say.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "sixdof/marker_segments.h"
+#include "sixdof/spec.h"
+#include "test_util.h"
+
+namespace sixdof::analysis {
+namespace {
+
+nlohmann::json expected() { return nlohmann::json::parse(test::read_file(test::data_path("joints/expected.json"))); }
+
+Capture walker() {
+  ParseResult r = test::parse_file("joints/walker.tsv");
+  EXPECT_FALSE(r.error) << r.error.message;
+  return std::move(r.capture);
+}
+
+std::vector<SegmentDef> definitions(const nlohmann::json& want) {
+  std::vector<SegmentDef> defs;
+  for (const auto& text : want["segments"]) {
+    SegmentDef d;
+    EXPECT_EQ(parse_segment_def(text.get<std::string>(), &d), "") << text;
+    EXPECT_EQ(format_segment_def(d), text.get<std::string>());
+    defs.push_back(d);
+  }
+  return defs;
+}
+
+TEST(AnalysisJoints, SegmentsFromMarkersAreTheWalkersFrames) {
+  const nlohmann::json want = expected();
+  Capture c = walker();
+  const size_t before = c.bodies.size();
+  EXPECT_TRUE(append_marker_segments(&c, definitions(want)).empty());
+  ASSERT_EQ(c.bodies.size(), before + want["segments"].size());
+  double worst = 0;
+  for (const Body& b : c.bodies) {
+    const auto& rot = want["rotations"][b.name];
+    ASSERT_EQ(rot.size(), b.tracked.size()) << b.name;
+    for (size_t i = 0; i < b.tracked.size(); ++i) {
+      ASSERT_TRUE(b.tracked[i]) << b.name << " frame " << i;
+      for (int k = 0; k < 9; ++k) worst = std::max(worst, std::abs(b.rotation[9 * i + k] - rot[i][k].get<double>()));
+    }
+  }
+  // Markers to 0.0005 mm, 76-420 mm apart: the axes within 1e-5 of the truth.
+  EXPECT_LT(worst, 2e-5);
+}
+
+TEST(AnalysisJoints, JointAnglesAreTheGivenClinicalAnglesWithin1e2Degrees) {
+  const nlohmann::json want = expected();
+  Capture c = walker();
+  append_marker_segments(&c, definitions(want));
+  for (const auto& [spec, rows] : want["joints"].items()) {
+    const DeriveResult r = derive(c, spec);
+    ASSERT_TRUE(r) << spec << ": " << r.error;
+    ASSERT_EQ(r.derived.columns.size(), 3u);
+    EXPECT_EQ(r.derived.columns[0].component, "flexion");
+    EXPECT_EQ(r.derived.columns[1].component, "adduction");
+    EXPECT_EQ(r.derived.columns[2].component, "rotation");
+    EXPECT_EQ(r.derived.sequence, "ZXY");
+    double worst = 0;
+    for (size_t i = 0; i < rows.size(); ++i) {
+      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(r.derived.columns[k].values[i] - rows[i][k].get<double>()));
+    }
+    EXPECT_LT(worst, 0.01) << spec;
+  }
+  // The names a lab reads.
+  EXPECT_EQ(derive(c, "joint:RThigh:RShank").derived.name, "Right knee");
+  EXPECT_EQ(derive(c, "joint:Pelvis:LThigh").derived.name, "Left hip");
+  EXPECT_EQ(derive(c, "joint:LShank:LFoot").derived.name, "Left ankle");
+  // Another sequence: relative's angles, as they come, no clinical signs.
+  const DeriveResult xyz = derive(c, "joint:RThigh:RShank:XYZ");
+  ASSERT_TRUE(xyz) << xyz.error;
+  EXPECT_EQ(xyz.derived.columns[0].component, "X");
+  const DeriveResult rel = derive(c, "relative:RThigh:RShank:XYZ");
+  for (size_t i = 0; i < c.frame_count(); ++i) EXPECT_EQ(xyz.derived.columns[0].values[i], rel.derived.columns[3].values[i]);
+}
+
+TEST(AnalysisJoints, DefinitionsSayWhatDoesNotRead) {
+  SegmentDef d;
+  EXPECT_NE(parse_segment_def("RShank", &d).find("must read NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO"), std::string::npos);
+  EXPECT_NE(parse_segment_def("RShank=A;y:A>B", &d).find("an origin and two axes"), std::string::npos);
+  EXPECT_NE(parse_segment_def("RShank=A;w:A>B;z:C>D", &d).find("the axis x, y or z"), std::string::npos);
+  EXPECT_NE(parse_segment_def("RShank=A;y:A;z:C>D", &d).find("FROM>TO"), std::string::npos);
+  EXPECT_NE(parse_segment_def("RShank=A;y:A>B;y:C>D", &d).find("names the axis y twice"), std::string::npos);
+  EXPECT_NE(parse_segment_def("RShank=A+;y:A>B;z:C>D", &d).find("its origin must be a marker"), std::string::npos);
+  ASSERT_EQ(parse_segment_def(" RShank = RANK + RMED ; y : RANK>RKNE ; z:RMED>RANK", &d), "");
+  EXPECT_EQ(format_segment_def(d), "RShank=RANK+RMED;y:RANK>RKNE;z:RMED>RANK");  // spaces around names go
+
+  const Capture c = walker();
+  ASSERT_EQ(parse_segment_def("RShank=RANK;y:RANK>RKNEE;z:RMED>RANK", &d), "");
+  const MarkerSegment missing = marker_segment(c, d);
+  EXPECT_EQ(missing.error, "The segment 'RShank' needs the marker 'RKNEE', which the file does not have.");
+  // Both axes along the shank: no pose on any frame, said once.
+  ASSERT_EQ(parse_segment_def("RShank=RANK;y:RANK>RKNE;z:RANK+RMED>RKNE+RMED", &d), "");
+  Capture copy = walker();
+  const std::vector<std::string> said = append_marker_segments(&copy, {d});
+  ASSERT_EQ(said.size(), 1u);
+  EXPECT_NE(said[0].find("on 200 frames its two axes lie along one line"), std::string::npos) << said[0];
+}
+
+TEST(AnalysisJoints, NamesSayTheJointAndTheSide) {
+  EXPECT_EQ(joint_name(joint_meaning("RThigh", "RShank"), "RThigh", "RShank"), "Right knee");
+  EXPECT_EQ(joint_name(joint_meaning("Pelvis", "L_Femur"), "Pelvis", "L_Femur"), "Left hip");
+  EXPECT_EQ(joint_name(joint_meaning("LeftLeg", "LeftFoot"), "LeftLeg", "LeftFoot"), "Left ankle");
+  EXPECT_EQ(joint_name(joint_meaning("RightUpLeg", "RightLeg"), "RightUpLeg", "RightLeg"), "Right knee");
+  EXPECT_EQ(joint_name(joint_meaning("aircraft", "gimbal"), "aircraft", "gimbal"), "gimbal in aircraft");
+  // "Rotor" is not a side: R before a lower-case letter.
+  EXPECT_EQ(joint_meaning("Rotor", "Rotor blade").side, JointSide::kNone);
+  const std::array<double, 3> knee = joint_signs(joint_meaning("LThigh", "LShank"));
+  EXPECT_EQ(knee, (std::array<double, 3>{-1, -1, -1}));
+  const std::array<double, 3> hip = joint_signs(joint_meaning("Pelvis", "RThigh"));
+  EXPECT_EQ(hip, (std::array<double, 3>{1, 1, 1}));
+}
+
+}  // namespace
+}  // namespace sixdof::analysis
