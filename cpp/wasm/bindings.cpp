@@ -8,6 +8,7 @@
 
 #include "js_analysis.h"
 #include "js_events.h"
+#include "js_segments.h"
 #include "js_reader.h"
 
 namespace {
@@ -55,6 +56,11 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .constructor<double, double, double>()
       .function("_views", &JsCycles::views)
       .function("_run", &JsCycles::run);
+  using sixdof::wasm::JsMarkerSegments;
+  emscripten::class_<JsMarkerSegments>("_MarkerSegments")
+      .constructor<emscripten::val, emscripten::val, double>()
+      .function("_views", &JsMarkerSegments::views)
+      .function("_run", &JsMarkerSegments::run);
   emscripten::function("_findCycles", &sixdof::wasm::find_cycles);
   emscripten::function("_eventMeaning", &sixdof::wasm::event_meaning);
   emscripten::function("_heapBytes", &heap_bytes);

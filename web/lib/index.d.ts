@@ -516,6 +516,18 @@ export function detectEvents(
   options?: ContactOptions,
 ): Promise<{ events: GaitEvent[]; warnings: string[] }>;
 
+/**
+ * Segments from markers: each definition `NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO` (points are
+ * markers or their mean, `A+B`; the first axis exact, the second made perpendicular, the third
+ * completing a right-handed frame) built over the capture's frames, as bodies to append to
+ * `capture.bodies` (then `joint:PROXIMAL:DISTAL` and every body SPEC take them). `errors`: a
+ * sentence per definition that gave no body; `warnings`: frames whose axes lie along one line.
+ */
+export function segmentsFromMarkers(
+  capture: Capture,
+  definitions: string | string[],
+): Promise<{ bodies: (Body & { definition: string })[]; errors: string[]; warnings: string[] }>;
+
 /** What an event's name says, as the file's EVENT lines are read (CaptureEvent's context and role). */
 export function eventMeaning(name: string): Promise<{ role: 'contact' | 'off' | 'other'; context: 'Left' | 'Right' | 'General' }>;
 

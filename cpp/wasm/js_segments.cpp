@@ -1,0 +1,105 @@
+// JsMarkerSegments (js_segments.h): the named markers copied in by JS, the segments built by C++.
+#include "js_segments.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "buffers.h"
+
+namespace sixdof::wasm {
+
+using emscripten::val;
+
+JsMarkerSegments::JsMarkerSegments(val definitions, val marker_names, double frames) {
+  const size_t n = count_of(frames, std::numeric_limits<size_t>::max() / sizeof(double) / 9);
+  std::vector<std::string> names;
+  const unsigned count = marker_names.isArray() ? marker_names["length"].as<unsigned>() : 0;
+  for (unsigned i = 0; i < count; ++i) names.push_back(marker_names[i].as<std::string>());
+  const unsigned defs = definitions.isArray() ? definitions["length"].as<unsigned>() : 0;
+  for (unsigned i = 0; i < defs; ++i) {
+    analysis::SegmentDef d;
+    const std::string text = definitions[i].isString() ? definitions[i].as<std::string>() : "";
+    if (std::string e = analysis::parse_segment_def(text, &d); !e.empty()) {
+      errors_.push_back(e);
+      continue;
+    }
+    defs_.push_back(std::move(d));
+  }
+  // Each marker a definition names, once, in the capture's order: the capture marker_segment reads.
+  std::vector<bool> used(names.size(), false);
+  for (const analysis::SegmentDef& d : defs_) {
+    for (const analysis::SegmentPoint* p : {&d.origin, &d.primary.from, &d.primary.to, &d.secondary.from, &d.secondary.to}) {
+      for (const std::string& m : p->markers) {
+        const auto it = std::find(names.begin(), names.end(), m);
+        if (it != names.end()) used[static_cast<size_t>(it - names.begin())] = true;
+      }
+    }
+  }
+  allocate(&capture_.frame, n);
+  for (size_t i = 0; i < n; ++i) capture_.frame[i] = static_cast<int32_t>(i + 1);
+  for (unsigned i = 0; i < names.size(); ++i) {
+    if (!used[i]) continue;
+    Marker m;
+    m.name = names[i];
+    allocate(&m.x, n);
+    allocate(&m.y, n);
+    allocate(&m.z, n);
+    allocate(&m.tracked, n);
+    capture_.markers.push_back(std::move(m));
+    indices_.push_back(i);
+  }
+}
+
+val JsMarkerSegments::views() {
+  val markers = val::array();
+  for (unsigned i = 0; i < capture_.markers.size(); ++i) {
+    const Marker& m = capture_.markers[i];
+    val v = val::object();
+    v.set("index", indices_[i]);
+    v.set("x", view(m.x));
+    v.set("y", view(m.y));
+    v.set("z", view(m.z));
+    v.set("tracked", view(m.tracked));
+    markers.set(i, v);
+  }
+  val out = val::object();
+  out.set("markers", markers);
+  return out;
+}
+
+val JsMarkerSegments::run() {
+  built_.clear();
+  built_.reserve(defs_.size());  // the views given out stay where they are
+  val bodies = val::array(), errors = val::array(), warnings = val::array();
+  for (unsigned i = 0; i < errors_.size(); ++i) errors.set(i, errors_[i]);
+  unsigned nb = 0, ne = static_cast<unsigned>(errors_.size()), nw = 0;
+  for (const analysis::SegmentDef& d : defs_) {
+    analysis::MarkerSegment m = analysis::marker_segment(capture_, d);
+    if (!m.error.empty()) {
+      errors.set(ne++, m.error);
+      continue;
+    }
+    if (m.collinear) {
+      warnings.set(nw++, "The segment '" + d.name + "': on " + std::to_string(m.collinear) + " frame" + (m.collinear == 1 ? "" : "s") +
+                             " its two axes lie along one line (within 1 degree), so it has no pose there.");
+    }
+    built_.push_back(std::move(m));
+    const Body& b = built_.back().body;
+    val v = val::object();
+    v.set("name", b.name);
+    v.set("definition", analysis::format_segment_def(d));
+    v.set("x", view(b.x));
+    v.set("y", view(b.y));
+    v.set("z", view(b.z));
+    v.set("rotation", view(b.rotation));
+    v.set("tracked", view(b.tracked));
+    bodies.set(nb++, v);
+  }
+  val out = val::object();
+  out.set("bodies", bodies);
+  out.set("errors", errors);
+  out.set("warnings", warnings);
+  return out;
+}
+
+}  // namespace sixdof::wasm

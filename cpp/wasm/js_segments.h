@@ -1,0 +1,39 @@
+// analysis::marker_segment() for markers whose arrays live in JS (web/lib/segments.js): the
+// definitions are parsed here, the markers they name are found among the capture's names, JS
+// fills views of those markers, and run() builds each segment as a body.
+#pragma once
+
+#include <emscripten/val.h>
+
+#include <string>
+#include <vector>
+
+#include "sixdof/capture.h"
+#include "sixdof/marker_segments.h"
+
+namespace sixdof::wasm {
+
+class JsMarkerSegments {
+ public:
+  // definitions: an array of NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO strings; marker_names: every
+  // marker of the capture, in order; frames: its frame count.
+  JsMarkerSegments(emscripten::val definitions, emscripten::val marker_names, double frames);
+
+  // { markers: [{ index, x, y, z: Float64Array, tracked: Uint8Array }] }: views of the markers
+  // the definitions name (index: into the capture's markers), to fill before any other call.
+  emscripten::val views();
+
+  // { bodies: [{ name, x, y, z, rotation (9 per frame, column-major), tracked, definition }],
+  // errors: [sentence per definition that gave no segment], warnings: [sentence] }. The arrays
+  // are views into this object: copy them before it is deleted.
+  emscripten::val run();
+
+ private:
+  std::vector<analysis::SegmentDef> defs_;
+  std::vector<std::string> errors_;  // a definition that does not read, or names no such marker
+  std::vector<unsigned> indices_;    // of capture.markers_ in the capture's list
+  Capture capture_;                  // the named markers only, on `frames` frames
+  std::vector<analysis::MarkerSegment> built_;
+};
+
+}  // namespace sixdof::wasm

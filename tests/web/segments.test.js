@@ -1,0 +1,72 @@
+// segmentsFromMarkers and joint:PROXIMAL:DISTAL on the real wasm: the walker made from known joint
+// angles (tests/data/joints/make_joints.py, through SciPy's Rotation) comes back within 0.01
+// degrees, and as `sixdof derive --segment` gives it (to libm's last bits); bad definitions say why.
+import { execFileSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { deriveSeries, parseCapture, segmentsFromMarkers } from '../../web/lib/index.js';
+import { cliPath, dataDir, readBytes } from './helpers.js';
+
+const walkerPath = join(dataDir, 'joints/walker.tsv');
+const want = JSON.parse(readFileSync(join(dataDir, 'joints/expected.json'), 'utf8'));
+let capture;
+beforeAll(async () => {
+  capture = await parseCapture(readBytes(walkerPath));
+}, 60_000);
+
+describe('segmentsFromMarkers', () => {
+  it("builds the walker's segments as bodies, their frames the generator's", async () => {
+    const { bodies, errors, warnings } = await segmentsFromMarkers(capture, want.segments);
+    expect(errors).toEqual([]);
+    expect(warnings).toEqual([]);
+    expect(bodies.map((b) => b.name)).toEqual(['Pelvis', 'RThigh', 'RShank', 'RFoot', 'LThigh', 'LShank', 'LFoot']);
+    expect(bodies.map((b) => b.definition)).toEqual(want.segments);
+    let worst = 0;
+    for (const b of bodies) {
+      expect(b.tracked.every((t) => t === 1)).toBe(true);
+      want.rotations[b.name].forEach((r, i) => r.forEach((v, k) => (worst = Math.max(worst, Math.abs(b.rotation[9 * i + k] - v)))));
+    }
+    expect(worst).toBeLessThan(2e-5);
+  });
+
+  it("gives the joint angles the walker was made from, and the CLI's (to 1e-11: libm)", async () => {
+    const { bodies } = await segmentsFromMarkers(capture, want.segments);
+    const withSegments = { ...capture, bodies: [...capture.bodies, ...bodies] };
+    const specs = Object.keys(want.joints);
+    const results = await deriveSeries(withSegments, specs);
+    const csv = execFileSync(cliPath, ['derive', walkerPath, ...specs, ...want.segments.flatMap((d) => ['--segment', d])], { encoding: 'utf8' })
+      .trim()
+      .split('\n')
+      .slice(1)
+      .map((l) => l.split(','));
+    results.forEach((r, j) => {
+      const [, prox, dist] = specs[j].split(':');
+      const side = dist.startsWith('R') ? 'Right' : 'Left';
+      expect(r.name).toBe(`${side} ${prox === 'Pelvis' ? 'hip' : prox.endsWith('Thigh') ? 'knee' : 'ankle'}`);
+      expect(r.columnInfo.map((c) => c.component)).toEqual(['flexion', 'adduction', 'rotation']);
+      expect(r.columns).toEqual(['flexion', 'adduction', 'rotation'].map((c) => `${specs[j]} ${c}`));
+      let worst = 0;
+      let cliWorst = 0;
+      want.joints[specs[j]].forEach((row, i) =>
+        row.forEach((v, k) => {
+          worst = Math.max(worst, Math.abs(r.values[k][i] - v));
+          // Through trigonometry the wasm's and the native build's libm may differ in the last bits.
+          const cli = Number(csv[i][2 + 3 * j + k]);
+          cliWorst = Math.max(cliWorst, Math.abs(r.values[k][i] - cli) / Math.max(1, Math.abs(cli)));
+        }),
+      );
+      expect(worst).toBeLessThan(0.01);
+      expect(cliWorst).toBeLessThan(1e-11);
+    });
+  });
+
+  it('says which definition does not read or names a marker the file lacks, and builds the others', async () => {
+    const { bodies, errors } = await segmentsFromMarkers(capture, ['RThigh=RHJC;y:RKNE>RHJC', 'RShank=RANK;y:RANK>RKNEE;z:RMED>RANK', want.segments[0]]);
+    expect(bodies.map((b) => b.name)).toEqual(['Pelvis']);
+    expect(errors).toEqual([
+      "The segment 'RThigh' must give an origin and two axes, separated by ';': NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO.",
+      "The segment 'RShank' needs the marker 'RKNEE', which the file does not have.",
+    ]);
+  });
+});

@@ -1,0 +1,46 @@
+// Segments from markers (cpp/include/sixdof/marker_segments.h) for captures the JS holds: each
+// definition (NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO) built by the C++ over the markers it names,
+// copied into this thread's wasm module, as a body a capture can hold: every SPEC that takes a
+// body (angles, relative, joint, angvel, velocity) then takes it.
+import { withModule } from './derive.js';
+
+const nans = (n) => new Float64Array(n).fill(NaN);
+
+// Resolves to { bodies, errors, warnings }: a body per definition that gave one ({ name, x, y, z,
+// rotation (9 per frame, column-major as a 6D file's Rot[]), tracked, angles: NaN (no convention
+// of its own), residual: NaN, definition: the text as the C++ writes it }), a
+// sentence per definition that gave none (a form that does not read, a marker not in the file)
+// and per segment with frames where its axes lie along one line. The bodies are the capture's to
+// append: `capture.bodies.push(...bodies)`, as `sixdof derive --segment` does.
+export async function segmentsFromMarkers(capture, definitions) {
+  const list = (Array.isArray(definitions) ? definitions : [definitions]).map(String);
+  const n = capture.time.length;
+  return withModule((module) => {
+    const job = new module._MarkerSegments(list, capture.markers.map((m) => m.name), n);
+    try {
+      // The views are valid until the next call into the module: fill them all first.
+      for (const v of job._views().markers) {
+        const m = capture.markers[v.index];
+        v.x.set(m.x);
+        v.y.set(m.y);
+        v.z.set(m.z);
+        v.tracked.set(m.tracked);
+      }
+      const r = job._run();
+      const bodies = r.bodies.map((b) => ({
+        name: b.name,
+        definition: b.definition,
+        x: b.x.slice(),
+        y: b.y.slice(),
+        z: b.z.slice(),
+        rotation: b.rotation.slice(),
+        tracked: b.tracked.slice(),
+        angles: { names: ['', '', ''], values: [nans(n), nans(n), nans(n)] },
+        residual: nans(n),
+      }));
+      return { bodies, errors: r.errors, warnings: r.warnings };
+    } finally {
+      job.delete();
+    }
+  });
+}
