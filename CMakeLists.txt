@@ -57,6 +57,7 @@ set(SIXDOF_ANALYSIS_SOURCES
   cpp/src/analysis/spec_parse.cpp
   cpp/src/analysis/segments.cpp
   cpp/src/analysis/marker_segments.cpp
+  cpp/src/analysis/lower_body.cpp
   cpp/src/analysis/spec_filled.cpp
   cpp/src/analysis/events.cpp
   cpp/src/analysis/cycles.cpp

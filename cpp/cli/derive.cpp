@@ -50,7 +50,7 @@ std::string spec_form(const an::SpecKind& k) {
 }
 
 int derive_usage() {
-  std::cerr << "usage: sixdof derive FILE SPEC... [--segment NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO]... [-o OUT.csv]\n"
+  std::cerr << "usage: sixdof derive FILE SPEC... [--segments lower-body] [--segment DEF]... [-o OUT.csv]\n"
                "       sixdof derive --bench [--frames N] [--bodies B] [--runs R]\n"
                "SPEC:";
   size_t width = 5;
@@ -64,7 +64,10 @@ int derive_usage() {
     width += 1 + form.size();
   }
   std::cerr << "\n  --segment: a body from markers, e.g. RShank=RANK+RMED;y:RANK+RMED>RKNE+RKNM;z:RMED>RANK (origin, an\n"
-               "          exact axis, a second made perpendicular; points are markers or their mean, A+B)\n"
+               "          exact axis, a second made perpendicular; points are markers or their mean, A+B); or a\n"
+               "          point fixed in a segment: RHJC=Pelvis@-31,-87,90 (mm in its frame)\n"
+               "  --segments lower-body: pelvis, hip joint centres (Harrington 2007), thighs, shanks, feet\n"
+               "          from the usual marker names (LASI, L_ASIS, LKNE, LKNM, LANK, LMED, LHEE, LTOE, ...)\n"
                "  joint: the distal body in the proximal (frames X forward, Y up, Z right): flexion, adduction,\n"
                "          internal rotation (ISB; knee flexion positive, the left side mirrored)\n"
                "  filled: gaps of at most MAXGAP_S seconds (0.5) filled; a body's rotation by SLERP (as angles);\n"
@@ -188,6 +191,31 @@ int derive_bench(const std::vector<std::string>& args) {
   return 0;
 }
 
+// Segments from markers and points on them, in order, after the skeleton's: a missing marker
+// or segment stops (2), collinear frames warn.
+int add_segments(Capture* c, const std::vector<an::SegmentDef>& defs) {
+  for (const an::SegmentDef& def : defs) {
+    std::string error;
+    if (def.is_point()) {
+      Marker m = an::segment_point(*c, def, &error);
+      if (error.empty()) c->markers.push_back(std::move(m));
+    } else {
+      an::MarkerSegment m = an::marker_segment(*c, def);
+      error = m.error;
+      if (error.empty() && m.collinear) {
+        std::cerr << "sixdof derive: warning: the segment '" << def.name << "' has no pose on " << m.collinear
+                  << " frames, where its two axes lie along one line (within 1 degree).\n";
+      }
+      if (error.empty()) c->bodies.push_back(std::move(m.body));
+    }
+    if (!error.empty()) {
+      std::cerr << "sixdof derive: " << error << "\n";
+      return 2;
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int cmd_derive(const std::vector<std::string>& args) {
@@ -195,9 +223,16 @@ int cmd_derive(const std::vector<std::string>& args) {
   std::string path, out_path;
   std::vector<std::string> specs;
   std::vector<an::SegmentDef> segments;
+  bool lower_body = false;
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "-o" && i + 1 < args.size()) {
       out_path = args[++i];
+    } else if (args[i] == "--segments" && i + 1 < args.size()) {
+      if (args[++i] != "lower-body") {
+        std::cerr << "sixdof derive: --segments takes a template's name: lower-body.\n";
+        return 2;
+      }
+      lower_body = true;
     } else if (args[i] == "--segment" && i + 1 < args.size()) {
       an::SegmentDef def;
       if (const std::string e = an::parse_segment_def(args[++i], &def); !e.empty()) {
@@ -215,19 +250,15 @@ int cmd_derive(const std::vector<std::string>& args) {
   Capture c;
   if (int rc = read_capture(path, &c)) return rc;
   an::append_segment_bodies(&c);  // a skeleton export's segments derive as bodies
-  // Segments from markers too, after them: a missing marker stops, collinear frames warn.
-  for (const an::SegmentDef& def : segments) {
-    an::MarkerSegment m = an::marker_segment(c, def);
-    if (!m.error.empty()) {
-      std::cerr << "sixdof derive: " << m.error << "\n";
-      return 2;
-    }
-    if (m.collinear) {
-      std::cerr << "sixdof derive: warning: the segment '" << def.name << "' has no pose on " << m.collinear
-                << " frames, where its two axes lie along one line (within 1 degree).\n";
-    }
-    c.bodies.push_back(std::move(m.body));
+  // The template's definitions first (what it could not define said), then those given.
+  if (lower_body) {
+    const an::LowerBody t = an::lower_body_template(c);
+    for (const std::string& m : t.missing) std::cerr << "sixdof derive: lower-body: not defined: " << m << "\n";
+    std::vector<an::SegmentDef> defs(t.definitions.size());
+    for (size_t i = 0; i < defs.size(); ++i) an::parse_segment_def(t.definitions[i], &defs[i]);
+    segments.insert(segments.begin(), defs.begin(), defs.end());
   }
+  if (int rc = add_segments(&c, segments)) return rc;
   // Each SPEC parsed once; the context told of them all before the first is derived.
   std::vector<an::ParsedSpec> parsed(specs.size());
   for (size_t i = 0; i < specs.size(); ++i) {

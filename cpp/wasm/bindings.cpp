@@ -61,6 +61,11 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .constructor<emscripten::val, emscripten::val, double>()
       .function("_views", &JsMarkerSegments::views)
       .function("_run", &JsMarkerSegments::run);
+  using sixdof::wasm::JsLowerBody;
+  emscripten::class_<JsLowerBody>("_LowerBody")
+      .constructor<emscripten::val, double>()
+      .function("_views", &JsLowerBody::views)
+      .function("_run", &JsLowerBody::run);
   emscripten::function("_findCycles", &sixdof::wasm::find_cycles);
   emscripten::function("_eventMeaning", &sixdof::wasm::event_meaning);
   emscripten::function("_heapBytes", &heap_bytes);

@@ -70,10 +70,30 @@ val JsMarkerSegments::views() {
 val JsMarkerSegments::run() {
   built_.clear();
   built_.reserve(defs_.size());  // the views given out stay where they are
-  val bodies = val::array(), errors = val::array(), warnings = val::array();
+  val bodies = val::array(), points = val::array(), errors = val::array(), warnings = val::array();
   for (unsigned i = 0; i < errors_.size(); ++i) errors.set(i, errors_[i]);
-  unsigned nb = 0, ne = static_cast<unsigned>(errors_.size()), nw = 0;
+  unsigned nb = 0, np = 0, ne = static_cast<unsigned>(errors_.size()), nw = 0;
+  capture_.markers.reserve(capture_.markers.size() + defs_.size());
   for (const analysis::SegmentDef& d : defs_) {
+    if (d.is_point()) {  // a virtual marker, for the definitions after it
+      std::string error;
+      Marker m = analysis::segment_point(capture_, d, &error);
+      if (!error.empty()) {
+        errors.set(ne++, error);
+        continue;
+      }
+      capture_.markers.push_back(std::move(m));
+      const Marker& p = capture_.markers.back();
+      val v = val::object();
+      v.set("name", p.name);
+      v.set("definition", analysis::format_segment_def(d));
+      v.set("x", view(p.x));
+      v.set("y", view(p.y));
+      v.set("z", view(p.z));
+      v.set("tracked", view(p.tracked));
+      points.set(np++, v);
+      continue;
+    }
     analysis::MarkerSegment m = analysis::marker_segment(capture_, d);
     if (!m.error.empty()) {
       errors.set(ne++, m.error);
@@ -84,6 +104,7 @@ val JsMarkerSegments::run() {
                              " its two axes lie along one line (within 1 degree), so it has no pose there.");
     }
     built_.push_back(std::move(m));
+    capture_.bodies.push_back(built_.back().body);  // for the points after it (a copy: the views are built_'s)
     const Body& b = built_.back().body;
     val v = val::object();
     v.set("name", b.name);
@@ -97,8 +118,62 @@ val JsMarkerSegments::run() {
   }
   val out = val::object();
   out.set("bodies", bodies);
+  out.set("points", points);
   out.set("errors", errors);
   out.set("warnings", warnings);
+  return out;
+}
+
+JsLowerBody::JsLowerBody(val marker_names, double frames) {
+  const size_t n = count_of(frames, std::numeric_limits<size_t>::max() / sizeof(double));
+  const unsigned count = marker_names.isArray() ? marker_names["length"].as<unsigned>() : 0;
+  for (unsigned i = 0; i < count; ++i) {
+    Marker m;
+    m.name = marker_names[i].as<std::string>();
+    capture_.markers.push_back(std::move(m));
+  }
+  allocate(&capture_.frame, n);
+  // Only the markers whose arrays the template reads (the pelvis's, for its size) are filled.
+  for (const std::string& name : analysis::lower_body_reads(capture_)) {
+    for (unsigned i = 0; i < capture_.markers.size(); ++i) {
+      Marker& m = capture_.markers[i];
+      if (m.name != name || !m.x.empty()) continue;
+      allocate(&m.x, n);
+      allocate(&m.y, n);
+      allocate(&m.z, n);
+      allocate(&m.tracked, n);
+      read_.push_back(i);
+    }
+  }
+}
+
+val JsLowerBody::views() {
+  val markers = val::array();
+  for (unsigned k = 0; k < read_.size(); ++k) {
+    const Marker& m = capture_.markers[read_[k]];
+    val v = val::object();
+    v.set("index", read_[k]);
+    v.set("x", view(m.x));
+    v.set("y", view(m.y));
+    v.set("z", view(m.z));
+    v.set("tracked", view(m.tracked));
+    markers.set(k, v);
+  }
+  val out = val::object();
+  out.set("markers", markers);
+  return out;
+}
+
+val JsLowerBody::run() {
+  const analysis::LowerBody t = analysis::lower_body_template(capture_);
+  val defs = val::array(), missing = val::array();
+  for (unsigned i = 0; i < t.definitions.size(); ++i) defs.set(i, t.definitions[i]);
+  for (unsigned i = 0; i < t.missing.size(); ++i) missing.set(i, t.missing[i]);
+  val out = val::object();
+  out.set("definitions", defs);
+  out.set("missing", missing);
+  out.set("pelvisWidth", t.pelvis_width);
+  out.set("pelvisDepth", t.pelvis_depth);
   return out;
 }
 

@@ -24,8 +24,9 @@ class JsMarkerSegments {
   emscripten::val views();
 
   // { bodies: [{ name, x, y, z, rotation (9 per frame, column-major), tracked, definition }],
-  // errors: [sentence per definition that gave no segment], warnings: [sentence] }. The arrays
-  // are views into this object: copy them before it is deleted.
+  // points: [{ name, x, y, z, tracked, definition }] (NAME=SEGMENT@X,Y,Z: virtual markers),
+  // errors: [sentence per definition that gave nothing], warnings: [sentence] }, each definition
+  // in order. The arrays are views into this object: copy them before it is deleted.
   emscripten::val run();
 
  private:
@@ -34,6 +35,21 @@ class JsMarkerSegments {
   std::vector<unsigned> indices_;    // of capture.markers_ in the capture's list
   Capture capture_;                  // the named markers only, on `frames` frames
   std::vector<analysis::MarkerSegment> built_;
+};
+
+// analysis::lower_body_template() on the capture's marker names, with the arrays of the markers
+// it reads (lower_body_reads: the pelvis's) filled by JS.
+class JsLowerBody {
+ public:
+  JsLowerBody(emscripten::val marker_names, double frames);
+  // { markers: [{ index, x, y, z, tracked }] }: views to fill before any other call.
+  emscripten::val views();
+  // { definitions: [text], missing: [sentence], pelvisWidth, pelvisDepth (mm) }.
+  emscripten::val run();
+
+ private:
+  Capture capture_;
+  std::vector<unsigned> read_;
 };
 
 }  // namespace sixdof::wasm

@@ -120,7 +120,16 @@ check(run('derive', demo).status === 1, 'no SPEC is a usage error');
   specs.forEach((spec, j) => joints.joints[spec].forEach((want, i) => want.forEach((v, k) => (worst = Math.max(worst, Math.abs(Number(out[i + 1][2 + 3 * j + k]) - v))))));
   check(worst < 0.01, `joint angles ${worst} degrees from the walker's`);
 
+  // The lower-body template finds the same segments from the walker's marker names.
+  const t = run('derive', walker, ...specs, '--segments', 'lower-body');
+  const tout = rows(t.stdout);
+  let tworst = 0;
+  specs.forEach((spec, j) => joints.joints[spec].forEach((want, i) => want.forEach((v, k) => (tworst = Math.max(tworst, Math.abs(Number(tout[i + 1][2 + 3 * j + k]) - v))))));
+  check(t.status === 0 && t.stderr === '' && tworst < 0.01, `--segments lower-body: exit ${t.status}, ${tworst} degrees off: ${t.stderr}`);
+
   const trial = join(root, 'tests/data/samples/qtm-running-JDX_S999_run_0021.tsv');
+  const lacking = run('derive', trial, 'angles:Pelvis', '--segments', 'lower-body');
+  check(lacking.status === 0 && lacking.stderr.includes('lower-body: not defined: RThigh, RShank: medial knee marker'), `the running trial's template: ${lacking.stderr}`);
   for (const s of ['R', 'L']) {
     const cluster = (part) => `${s}_${part}_BA+${s}_${part}_BP>${s}_${part}_TA+${s}_${part}_TP;x:${s}_${part}_BP+${s}_${part}_TP>${s}_${part}_BA+${s}_${part}_TA`;
     const k = run('derive', trial, `joint:${s}Thigh:${s}Shank`, '--segment', `${s}Thigh=${s}_kneejoint_LA;y:${cluster('thigh')}`, '--segment', `${s}Shank=${s}_ankle_LA;y:${cluster('shank')}`);

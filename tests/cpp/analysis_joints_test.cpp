@@ -4,6 +4,7 @@
 // (3 decimals); the definitions' text, their sentences for bad input, and what names say.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -119,6 +120,98 @@ TEST(AnalysisJoints, NamesSayTheJointAndTheSide) {
   EXPECT_EQ(knee, (std::array<double, 3>{-1, -1, -1}));
   const std::array<double, 3> hip = joint_signs(joint_meaning("Pelvis", "RThigh"));
   EXPECT_EQ(hip, (std::array<double, 3>{1, 1, 1}));
+}
+
+}  // namespace
+}  // namespace sixdof::analysis
+
+namespace sixdof::analysis {
+namespace {
+
+std::vector<SegmentDef> parsed(const std::vector<std::string>& texts) {
+  std::vector<SegmentDef> defs(texts.size());
+  for (size_t i = 0; i < texts.size(); ++i) EXPECT_EQ(parse_segment_def(texts[i], &defs[i]), "") << texts[i];
+  return defs;
+}
+
+// The walker's joint angles through the template's definitions, within 0.01 degrees.
+void expect_walker_angles(Capture c, const std::vector<std::string>& definitions) {
+  const nlohmann::json want = expected();
+  EXPECT_TRUE(append_marker_segments(&c, parsed(definitions)).empty());
+  for (const auto& [spec, rows] : want["joints"].items()) {
+    const DeriveResult r = derive(c, spec);
+    ASSERT_TRUE(r) << spec << ": " << r.error;
+    double worst = 0;
+    for (size_t i = 0; i < rows.size(); ++i) {
+      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(r.derived.columns[k].values[i] - rows[i][k].get<double>()));
+    }
+    EXPECT_LT(worst, 0.01) << spec;
+  }
+}
+
+TEST(AnalysisJoints, TheLowerBodyTemplateFindsTheWalkersMarkersAndItsAngles) {
+  const LowerBody t = lower_body_template(walker());
+  EXPECT_TRUE(t.missing.empty());
+  // The file's own hip joint centres are used.
+  EXPECT_EQ(t.definitions, (std::vector<std::string>{
+                               "Pelvis=LASI+RASI;z:LASI>RASI;x:LPSI+RPSI>LASI+RASI",
+                               "RThigh=RHJC;y:RKNE+RKNM>RHJC;z:RKNM>RKNE",
+                               "RShank=RANK+RMED;y:RANK+RMED>RKNE+RKNM;z:RMED>RANK",
+                               "RFoot=RANK+RMED;x:RHEE>RTOE;z:RMT1>RMT5",
+                               "LThigh=LHJC;y:LKNE+LKNM>LHJC;z:LKNE>LKNM",
+                               "LShank=LANK+LMED;y:LANK+LMED>LKNE+LKNM;z:LANK>LMED",
+                               "LFoot=LANK+LMED;x:LHEE>LTOE;z:LMT5>LMT1",
+                           }));
+  expect_walker_angles(walker(), t.definitions);
+}
+
+TEST(AnalysisJoints, WithoutHipJointCentresTheTemplatePutsThemWhereHarringtonDoes) {
+  Capture c = walker();
+  c.markers.erase(std::remove_if(c.markers.begin(), c.markers.end(), [](const Marker& m) { return m.name.find("HJC") != std::string::npos; }),
+                  c.markers.end());
+  const LowerBody t = lower_body_template(c);
+  EXPECT_TRUE(t.missing.empty());
+  EXPECT_NEAR(t.pelvis_width, 240, 1e-3);
+  EXPECT_NEAR(t.pelvis_depth, 170, 1e-3);
+  // x = -0.24 * 170 - 9.9, y = -0.30 * 240 - 10.9, z = 0.33 * 240 + 7.3 (mm from the ASIS' midpoint).
+  ASSERT_GE(t.definitions.size(), 3u);
+  EXPECT_EQ(t.definitions[1], "RHJC=Pelvis@-50.7,-82.9,86.5");
+  EXPECT_EQ(t.definitions[1 + 4], "LHJC=Pelvis@-50.7,-82.9,-86.5");  // after the right thigh, shank and foot
+  // The generator put its centres there too: the same angles, as rounded to 0.1 mm.
+  expect_walker_angles(c, t.definitions);
+}
+
+TEST(AnalysisJoints, TheTemplateSaysWhichLandmarksAMarkerSetLacks) {
+  // The real running trial: ASIS and PSIS (R_asis, L_psis, ...) but only lateral knee and ankle
+  // markers (R_kneejoint_LA, R_ankle_LA): the pelvis only, and why not the rest.
+  ParseResult r = test::parse_file("samples/qtm-running-JDX_S999_run_0021.tsv");
+  ASSERT_FALSE(r.error) << r.error.message;
+  const LowerBody t = lower_body_template(r.capture);
+  ASSERT_EQ(t.definitions.size(), 3u);
+  EXPECT_EQ(t.definitions[0], "Pelvis=L_asis+R_asis;z:L_asis>R_asis;x:L_psis+R_psis>L_asis+R_asis");
+  ASSERT_EQ(t.missing.size(), 2u);
+  EXPECT_NE(t.missing[0].find("RThigh, RShank: medial knee marker (RKNM, ...)"), std::string::npos) << t.missing[0];
+  EXPECT_GT(t.pelvis_width, 150);  // an adult's ASIS are 200-280 mm apart
+  EXPECT_LT(t.pelvis_width, 320);
+  // No pelvis: nothing, said.
+  const LowerBody none = lower_body_template(test::parse_file("fixtures/3d-cr-only.tsv").capture);
+  EXPECT_TRUE(none.definitions.empty());
+  ASSERT_EQ(none.missing.size(), 2u);
+  EXPECT_NE(none.missing[0].find("Pelvis: ASIS marker (LASI, ...)"), std::string::npos) << none.missing[0];
+}
+
+TEST(AnalysisJoints, APointIsFixedInASegmentBuiltBeforeIt) {
+  SegmentDef d;
+  ASSERT_EQ(parse_segment_def("RHJC = Pelvis @ -50.7, -82.9, 86.5", &d), "");
+  EXPECT_TRUE(d.is_point());
+  EXPECT_EQ(format_segment_def(d), "RHJC=Pelvis@-50.7,-82.9,86.5");
+  EXPECT_NE(parse_segment_def("RHJC=Pelvis@1,2", &d).find("three numbers"), std::string::npos);
+  EXPECT_NE(parse_segment_def("RHJC=Pelvis@1,2,x", &d).find("'x' is not a number of mm"), std::string::npos);
+  EXPECT_NE(parse_segment_def("RHJC=@1,2,3", &d).find("must name the segment"), std::string::npos);
+  Capture c = walker();
+  const std::vector<std::string> said = append_marker_segments(&c, parsed({"RHJC2=Pelvis@0,0,0"}));
+  ASSERT_EQ(said.size(), 1u);
+  EXPECT_EQ(said[0], "The point 'RHJC2' is fixed in the segment 'Pelvis', which is not defined before it.");
 }
 
 }  // namespace

@@ -5,7 +5,7 @@ import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { deriveSeries, parseCapture, segmentsFromMarkers } from '../../web/lib/index.js';
+import { deriveSeries, lowerBodyTemplate, parseCapture, segmentsFromMarkers } from '../../web/lib/index.js';
 import { cliPath, dataDir, readBytes } from './helpers.js';
 
 const walkerPath = join(dataDir, 'joints/walker.tsv');
@@ -68,5 +68,33 @@ describe('segmentsFromMarkers', () => {
       "The segment 'RThigh' must give an origin and two axes, separated by ';': NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO.",
       "The segment 'RShank' needs the marker 'RKNEE', which the file does not have.",
     ]);
+  });
+});
+
+describe('lowerBodyTemplate', () => {
+  it("without the file's hip joint centres, defines them where Harrington puts them, and the walker's angles follow", async () => {
+    const noHjc = { ...capture, markers: capture.markers.filter((m) => !m.name.endsWith('HJC')) };
+    const t = await lowerBodyTemplate(noHjc);
+    expect(t.missing).toEqual([]);
+    expect(t.pelvisWidth).toBeCloseTo(240, 3);
+    expect(t.pelvisDepth).toBeCloseTo(170, 3);
+    expect(t.definitions[1]).toBe('RHJC=Pelvis@-50.7,-82.9,86.5');
+    const { bodies, points, errors } = await segmentsFromMarkers(noHjc, t.definitions);
+    expect(errors).toEqual([]);
+    expect(points.map((p) => p.name)).toEqual(['RHJC', 'LHJC']);
+    // The points lie where the file's own centres were (to the definitions' 0.1 mm).
+    const own = capture.markers.find((m) => m.name === 'RHJC');
+    for (let i = 0; i < own.x.length; i += 37) expect(Math.abs(points[0].x[i] - own.x[i])).toBeLessThan(0.2);
+    const knee = await deriveSeries({ ...noHjc, bodies: [...noHjc.bodies, ...bodies] }, 'joint:RThigh:RShank');
+    let worst = 0;
+    want.joints['joint:RThigh:RShank'].forEach((row, i) => row.forEach((v, k) => (worst = Math.max(worst, Math.abs(knee.values[k][i] - v)))));
+    expect(worst).toBeLessThan(0.01);
+  });
+
+  it("names what the running trial's markers lack for the thighs and shanks", async () => {
+    const run = await parseCapture(readBytes(join(dataDir, 'samples/qtm-running-JDX_S999_run_0021.tsv')));
+    const t = await lowerBodyTemplate(run);
+    expect(t.definitions[0]).toBe('Pelvis=L_asis+R_asis;z:L_asis>R_asis;x:L_psis+R_psis>L_asis+R_asis');
+    expect(t.missing[0]).toMatch(/^RThigh, RShank: medial knee marker \(RKNM, \.\.\.\)/);
   });
 });

@@ -526,7 +526,20 @@ export function detectEvents(
 export function segmentsFromMarkers(
   capture: Capture,
   definitions: string | string[],
-): Promise<{ bodies: (Body & { definition: string })[]; errors: string[]; warnings: string[] }>;
+): Promise<{
+  bodies: (Body & { definition: string })[];
+  /** Points fixed in a segment (NAME=SEGMENT@X,Y,Z, mm in its frame): virtual markers, e.g. a hip joint centre. */
+  points: (Marker & { definition: string })[];
+  errors: string[];
+  warnings: string[];
+}>;
+
+/**
+ * The lower body's definitions from the capture's marker names (pelvis, hip joint centres by
+ * Harrington et al. 2007 unless the file has its own, thighs, shanks, feet; ISB axes), for
+ * segmentsFromMarkers; `missing`: per segment left out, the markers looked for.
+ */
+export function lowerBodyTemplate(capture: Capture): Promise<{ definitions: string[]; missing: string[]; pelvisWidth: number; pelvisDepth: number }>;
 
 /** What an event's name says, as the file's EVENT lines are read (CaptureEvent's context and role). */
 export function eventMeaning(name: string): Promise<{ role: 'contact' | 'off' | 'other'; context: 'Left' | 'Right' | 'General' }>;

@@ -6,9 +6,11 @@ import { withModule } from './derive.js';
 
 const nans = (n) => new Float64Array(n).fill(NaN);
 
-// Resolves to { bodies, errors, warnings }: a body per definition that gave one ({ name, x, y, z,
+// Resolves to { bodies, points, errors, warnings }, each definition in order: a body per segment
+// definition that gave one ({ name, x, y, z,
 // rotation (9 per frame, column-major as a 6D file's Rot[]), tracked, angles: NaN (no convention
-// of its own), residual: NaN, definition: the text as the C++ writes it }), a
+// of its own), residual: NaN, definition: the text as the C++ writes it }), a marker per point
+// definition (NAME=SEGMENT@X,Y,Z: { name, x, y, z, tracked, definition }; a hip joint centre), a
 // sentence per definition that gave none (a form that does not read, a marker not in the file)
 // and per segment with frames where its axes lie along one line. The bodies are the capture's to
 // append: `capture.bodies.push(...bodies)`, as `sixdof derive --segment` does.
@@ -38,7 +40,31 @@ export async function segmentsFromMarkers(capture, definitions) {
         angles: { names: ['', '', ''], values: [nans(n), nans(n), nans(n)] },
         residual: nans(n),
       }));
-      return { bodies, errors: r.errors, warnings: r.warnings };
+      const points = r.points.map((p) => ({ name: p.name, definition: p.definition, x: p.x.slice(), y: p.y.slice(), z: p.z.slice(), tracked: p.tracked.slice() }));
+      return { bodies, points, errors: r.errors, warnings: r.warnings };
+    } finally {
+      job.delete();
+    }
+  });
+}
+
+// Resolves to { definitions, missing, pelvisWidth, pelvisDepth }: the lower body's definitions
+// (pelvis, hip joint centres by Harrington et al. 2007 unless the file has its own, thighs,
+// shanks, feet; ISB axes) from the capture's marker names (LASI, L_ASIS, LKNE, LKNM, LANK, LMED,
+// LHEE, LTOE, ...), and per segment left out a sentence naming the markers looked for; the
+// C++'s lower_body_template, as `sixdof derive --segments lower-body` uses it.
+export async function lowerBodyTemplate(capture) {
+  return withModule((module) => {
+    const job = new module._LowerBody(capture.markers.map((m) => m.name), capture.time.length);
+    try {
+      for (const v of job._views().markers) {
+        const m = capture.markers[v.index];
+        v.x.set(m.x);
+        v.y.set(m.y);
+        v.z.set(m.z);
+        v.tracked.set(m.tracked);
+      }
+      return job._run();
     } finally {
       job.delete();
     }

@@ -30,10 +30,17 @@ struct SegmentAxis {
 // it in the plane of the two (Gram-Schmidt); the third completes a right-handed frame. E.g. a
 // right shank, ISB: "RShank=RANK+RMED;y:RANK+RMED>RKNE+RKNM;z:RMED>RANK" (origin between the
 // malleoli, y up to the knee's centre, z to the right through the lateral malleolus).
+//
+// Or a point fixed in a segment built before it: NAME=SEGMENT@X,Y,Z (mm in the segment's frame),
+// a virtual marker the definitions after it may name: a hip joint centre in the pelvis's frame,
+// "RHJC=Pelvis@-30.6,-86.8,90.2" (lower_body_template writes Harrington's).
 struct SegmentDef {
   std::string name;
   SegmentPoint origin;
   SegmentAxis primary, secondary;
+  std::string segment;                  // a point's segment; "" for a segment
+  std::array<double, 3> local{{0, 0, 0}};  // a point's place in that segment's frame, mm
+  bool is_point() const { return !segment.empty(); }
 };
 
 // "" and *out filled, or a sentence saying what in `text` does not read.
@@ -52,9 +59,35 @@ struct MarkerSegment {
 // axes are (nearly) parallel, are untracked; the body's angles are NaN (no convention of its own).
 MarkerSegment marker_segment(const Capture& capture, const SegmentDef& def);
 
-// Appends each definition's segment to `capture`'s bodies; a sentence per definition that gave
-// none (and none appended for it), and one per segment with collinear frames.
+// A point definition's virtual marker over every frame (untracked where its segment has no pose),
+// or *error where the segment is not a body of `capture`.
+Marker segment_point(const Capture& capture, const SegmentDef& def, std::string* error);
+
+// Each definition in order: a segment appended to `capture`'s bodies, a point to its markers
+// (so later definitions can name it); a sentence per definition that gave none (and none appended
+// for it), and one per segment with collinear frames.
 std::vector<std::string> append_marker_segments(Capture* capture, const std::vector<SegmentDef>& defs);
+
+// ---- A template: the lower body from the usual marker names ------------------------------------
+
+// The definitions of the pelvis, thighs, shanks and feet (ISB axes: X anterior, Y proximal, Z
+// right, on both sides) from the markers a lab's set has, matched by the usual spellings (LASI,
+// L_ASIS, L_asis, LeftASIS; LKNE, L_knee, L_kneejoint_LA, L_FLE; LANK, L_ankle_LA, L_LM; LHEE,
+// L_heel_B; LTOE, L_toe; medial knee and ankle markers where there are): the pelvis from both
+// ASIS and both PSIS (or the sacrum), the hip joint centres by Harrington et al. (2007) from the
+// pelvis's width and depth (their means over the tracked frames), the thigh from the hip joint
+// centre to the knee's centre (the epicondyles' midpoint, or the lateral marker alone), the
+// shank from the knee's centre to the ankle's, the foot from the heel to the toe. `missing`
+// lists, per segment left out, the markers looked for.
+struct LowerBody {
+  std::vector<std::string> definitions;  // parse_segment_def's text, in the order to build
+  std::vector<std::string> missing;      // "RShank: no lateral ankle marker (RANK, R_ankle, ...)"
+  double pelvis_width = 0, pelvis_depth = 0;  // mm: inter-ASIS, mid-ASIS to mid-PSIS
+};
+LowerBody lower_body_template(const Capture& capture);
+// The markers whose arrays lower_body_template reads (the pelvis's, for its width and depth); of
+// the others it reads only the names.
+std::vector<std::string> lower_body_reads(const Capture& capture);
 
 // ---- Joint angles -----------------------------------------------------------------------------
 

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <string>
 
@@ -120,6 +122,34 @@ JointSide side_of(std::string_view name) {
 
 bool has(const std::string& lower, const char* part) { return lower.find(part) != std::string::npos; }
 
+// NAME=SEGMENT@X,Y,Z: the text after '=' is `body`, its '@' at `at`.
+std::string parse_point_def(SegmentDef d, std::string_view body, size_t at, SegmentDef* out) {
+  const std::string where = "The point '" + d.name + "'";
+  d.segment = trim(body.substr(0, at));
+  if (d.segment.empty()) return where + " must name the segment it is fixed in: NAME=SEGMENT@X,Y,Z.";
+  std::string_view rest = body.substr(at + 1);
+  for (int k = 0; k < 3; ++k) {
+    const size_t comma = rest.find(',');
+    if ((k < 2) != (comma != std::string_view::npos)) return where + " must give three numbers, mm in the segment's frame: NAME=SEGMENT@X,Y,Z.";
+    const std::string number = trim(rest.substr(0, comma));
+    char* end = nullptr;
+    d.local[k] = std::strtod(number.c_str(), &end);
+    if (number.empty() || end != number.c_str() + number.size() || !std::isfinite(d.local[k])) {
+      return where + ": '" + number + "' is not a number of mm.";
+    }
+    rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
+  }
+  *out = std::move(d);
+  return {};
+}
+
+// A number as format_segment_def writes it: shortest of up to 6 significant decimals.
+std::string mm(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
+
 }  // namespace
 
 std::string parse_segment_def(std::string_view text, SegmentDef* out) {
@@ -131,6 +161,7 @@ std::string parse_segment_def(std::string_view text, SegmentDef* out) {
   SegmentDef d;
   d.name = trim(std::string_view(t).substr(0, eq));
   const std::string_view body = std::string_view(t).substr(eq + 1);
+  if (const size_t at = body.find('@'); at != std::string_view::npos) return parse_point_def(std::move(d), body, at, out);
   std::vector<std::string_view> fields;
   for (size_t start = 0;;) {
     const size_t semi = body.find(';', start);
@@ -149,12 +180,17 @@ std::string parse_segment_def(std::string_view text, SegmentDef* out) {
 }
 
 std::string format_segment_def(const SegmentDef& d) {
+  if (d.is_point()) return d.name + "=" + d.segment + "@" + mm(d.local[0]) + "," + mm(d.local[1]) + "," + mm(d.local[2]);
   const auto axis = [](const SegmentAxis& a) { return std::string(1, char('x' + a.axis)) + ":" + point_text(a.from) + ">" + point_text(a.to); };
   return d.name + "=" + point_text(d.origin) + ";" + axis(d.primary) + ";" + axis(d.secondary);
 }
 
 MarkerSegment marker_segment(const Capture& c, const SegmentDef& def) {
   MarkerSegment out;
+  if (def.is_point()) {
+    out.error = "'" + def.name + "' is a point (NAME=SEGMENT@X,Y,Z), not a segment.";
+    return out;
+  }
   if (def.primary.axis == def.secondary.axis) {
     out.error = "The segment '" + def.name + "' names one axis twice.";
     return out;
@@ -214,9 +250,40 @@ MarkerSegment marker_segment(const Capture& c, const SegmentDef& def) {
   return out;
 }
 
+Marker segment_point(const Capture& c, const SegmentDef& def, std::string* error) {
+  Marker m;
+  const auto it = std::find_if(c.bodies.begin(), c.bodies.end(), [&](const Body& b) { return b.name == def.segment; });
+  if (it == c.bodies.end()) {
+    *error = "The point '" + def.name + "' is fixed in the segment '" + def.segment + "', which is not defined before it.";
+    return m;
+  }
+  const Body& b = *it;
+  const size_t n = c.frame_count();
+  m.name = def.name;
+  for (Array<double>* a : {&m.x, &m.y, &m.z}) a->resize(n);
+  m.tracked.resize(n);
+  const double* l = def.local.data();
+  for (size_t i = 0; i < n; ++i) {
+    const bool ok = i < b.tracked.size() && b.tracked[i];
+    const double* r = b.rotation.data() + 9 * i;  // column-major: p = R l + t
+    m.tracked[i] = ok ? 1 : 0;
+    m.x[i] = ok ? b.x[i] + r[0] * l[0] + r[3] * l[1] + r[6] * l[2] : kNaN;
+    m.y[i] = ok ? b.y[i] + r[1] * l[0] + r[4] * l[1] + r[7] * l[2] : kNaN;
+    m.z[i] = ok ? b.z[i] + r[2] * l[0] + r[5] * l[1] + r[8] * l[2] : kNaN;
+  }
+  return m;
+}
+
 std::vector<std::string> append_marker_segments(Capture* capture, const std::vector<SegmentDef>& defs) {
   std::vector<std::string> sentences;
   for (const SegmentDef& d : defs) {
+    if (d.is_point()) {
+      std::string error;
+      Marker m = segment_point(*capture, d, &error);
+      if (!error.empty()) sentences.push_back(error);
+      else capture->markers.push_back(std::move(m));
+      continue;
+    }
     MarkerSegment m = marker_segment(*capture, d);
     if (!m.error.empty()) {
       sentences.push_back(m.error);

@@ -9,7 +9,9 @@ Y proximal, Z to the subject's right) are made from clinical joint angles given 
 time, and markers placed on them so that each segment's definition (expected.json "segments",
 the text `sixdof derive --segment` reads) gives that frame back: origins and axes run through
 marker midpoints exactly; positions written with 3 decimals, as QTM does. The hip joint centres
-are exported as virtual markers (RHJC, LHJC), as a lab's pipeline writes them.
+are exported as virtual markers (RHJC, LHJC), as a lab's pipeline writes them; they lie where
+Harrington et al. (2007) predict from the pelvis's width and depth, so the lower-body template
+(which computes them so where the file has none) gives the same frames.
 
 expected.json: the segment definitions, and per frame the truth: each joint's flexion, adduction
 and internal rotation (deg) as given, which SciPy's Rotation gives back from the segments'
@@ -31,6 +33,17 @@ SPEED = 1300.0  # mm/s
 
 # The pelvis's frame in the lab: X forward, Y up, Z right (lab -Y), turning a little about up.
 PELVIS0 = np.column_stack([[1, 0, 0], [0, 0, 1], [0, -1, 0]]).astype(float)
+
+
+# The pelvis's markers (below) in its frame: ASIS 240 mm apart, the PSIS 170 mm behind them; the
+# hip joint centres where Harrington et al. (2007) put them for that width and depth, from the
+# ASIS' midpoint: x = -0.24 PD - 9.9, y = -0.30 PW - 10.9, z = +-(0.33 PW + 7.3) mm.
+MID_ASIS = np.array([60.0, 0.0, 0.0])
+PELVIS_WIDTH, PELVIS_DEPTH = 240.0, 170.0
+
+
+def harrington(z_side):
+    return np.array([-0.24 * PELVIS_DEPTH - 9.9, -0.30 * PELVIS_WIDTH - 10.9, z_side * (0.33 * PELVIS_WIDTH + 7.3)])
 
 
 def clinical(t, side):
@@ -65,7 +78,7 @@ def pose(t):
     for side in ("R", "L"):
         a = clinical(t, side)
         z_side = 1 if side == "R" else -1  # the right hip lies along the pelvis's +Z
-        hjc = centre + pelvis @ np.array([-20.0, -80.0, 85.0 * z_side])
+        hjc = centre + pelvis @ (MID_ASIS + harrington(z_side))
         thigh = pelvis @ zxy(*cardan(a["hip"], "hip", side))
         knee = hjc + thigh @ np.array([0.0, -420.0, 0.0])
         shank = thigh @ zxy(*cardan(a["knee"], "knee", side))
