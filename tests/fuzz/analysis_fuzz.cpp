@@ -9,6 +9,7 @@
 #include <string>
 
 #include "sixdof/analysis.h"
+#include "sixdof/marker_segments.h"
 #include "sixdof/spec.h"
 
 namespace {
@@ -225,6 +226,55 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         else if (unit_quaternion(seg, k)) require(std::isfinite(ang[i][k]) && std::abs(ang[i][k]) <= 360);
       }
     }
+  }
+  // Segments from markers: two more markers where the bodies are, a segment, a point on it and
+  // a segment through that point; where tracked, each rotation is orthonormal and right-handed.
+  Capture ms = c;
+  for (size_t k = 0; k < 2 && k < c.bodies.size(); ++k) {
+    Marker extra;
+    extra.name = "m" + std::to_string(k + 2);
+    extra.x = c.bodies[k].x;
+    extra.y = c.bodies[k].y;
+    extra.z = c.bodies[k].z;
+    extra.tracked = c.bodies[k].tracked;
+    ms.markers.push_back(std::move(extra));
+  }
+  std::vector<an::SegmentDef> defs;
+  for (const char* text : {"S=m;y:m>m2;z:m>m3", "P=S@1.5,-2,3e2", "T=m+P;x:P>m3;y:m2>m", "U=m;y:m>m;z:m2>m3"}) {
+    an::SegmentDef d;
+    if (an::parse_segment_def(text, &d).empty()) defs.push_back(d);
+  }
+  an::append_marker_segments(&ms, defs);
+  for (const Body& body : ms.bodies) {
+    if (body.name.size() != 1) continue;  // the segments from markers: S, T, U
+    for (size_t k = 0; k < frames; ++k) {
+      const double* r = body.rotation.data() + 9 * k;
+      if (!body.tracked[k]) {
+        require(std::isnan(r[0]) && std::isnan(body.x[k]));
+        continue;
+      }
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          const double dot = r[3 * i] * r[3 * j] + r[3 * i + 1] * r[3 * j + 1] + r[3 * i + 2] * r[3 * j + 2];
+          require(std::abs(dot - (i == j ? 1.0 : 0.0)) < 1e-9);
+        }
+      }
+      const double det = r[0] * (r[4] * r[8] - r[7] * r[5]) - r[3] * (r[1] * r[8] - r[7] * r[2]) + r[6] * (r[1] * r[5] - r[4] * r[2]);
+      require(std::abs(det - 1) < 1e-9);
+    }
+  }
+  for (const char* spec : {"joint:S:T", "joint:S:b0", "joint:T:S:XYZ", "joint:U:S"}) {
+    const an::DeriveResult r = an::derive(ms, spec);
+    for (const an::Column& col : r.derived.columns) {
+      for (double x : col.values) require(finite_or_nan(x));
+    }
+  }
+  // A definition's text from the input: read or refused, never a crash.
+  {
+    std::string text;
+    for (int i = 0; i < 40 && b.n; ++i) text += static_cast<char>(b.u8());
+    an::SegmentDef d;
+    an::parse_segment_def(text, &d);
   }
   for (const char* spec : {"angles:s", "angles:s:zyx", "relative:s:b0", "angvel:s", "speed:s", "angles:b0", "angles:b1:zxz", "relative:b0:b1", "velocity:m:5", "speed:b0", "acceleration:m",
                            "angvel:b0:local", "distance:m:b0", "angle3:m:b0:b1", "angles:nope", "velocity:m:x",

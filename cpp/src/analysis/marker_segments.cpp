@@ -96,7 +96,7 @@ bool point_at(const Capture& c, const std::vector<size_t>& markers, size_t i, Ve
     s.v[0] += m.x[i], s.v[1] += m.y[i], s.v[2] += m.z[i];
   }
   *out = scaled(s, 1.0 / static_cast<double>(markers.size()));
-  return true;
+  return std::isfinite(out->v[0] + out->v[1] + out->v[2]);  // a sum past the largest double is no point
 }
 
 bool starts_word(std::string_view s, std::string_view word) {
@@ -223,12 +223,12 @@ MarkerSegment marker_segment(const Capture& c, const SegmentDef& def) {
     if (ok) {
       const Vec u = sub(p1, p0), w = sub(s1, s0);
       const double nu = std::sqrt(dot(u, u)), nw = std::sqrt(dot(w, w));
-      ok = nu > 0 && nw > 0;
+      ok = nu > 0 && nw > 0 && std::isfinite(nu) && std::isfinite(nw);
       if (ok) {
         e[a] = scaled(u, 1 / nu);
         const Vec perp = sub(w, scaled(e[a], dot(w, e[a])));
         const double np = std::sqrt(dot(perp, perp));
-        ok = np > kMinSine * nw;
+        ok = np > kMinSine * nw && std::isfinite(np);
         if (!ok) ++out.collinear;
         if (ok) {
           e[s] = scaled(perp, 1 / np);
