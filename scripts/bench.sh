@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `npm run bench`: the reader natively against strtod, then in headless Chromium against
-# PapaParse and d3-dsv; derived series against plain JS (Node and Chromium); events and cycles
+# PapaParse and d3-dsv; derived series against plain JS (Node and Chromium); events and cycles; joints
 # against plain JS (Node); playback of the viewer
 # against a plain three.js scene (bench/playback/). Prints medians and
 # ratios measured in the same run; never pass/fail.
@@ -24,6 +24,9 @@ node bench/derive/chromium.mjs
 printf '\n=== Events and cycles: detectEvents, findCycles, normaliseCycles against plain JS (bench/events/)\n'
 node bench/events/node.mjs
 node bench/events/chromium.mjs
+printf '\n=== Joints: segmentsFromMarkers and joint: SPECs (C++ in wasm) against plain JS (bench/joints/)\n'
+node bench/joints/node.mjs
+node bench/joints/chromium.mjs
 printf '\n=== Playback: the viewer against a plain three.js scene (bench/playback/)\n'
 node bench/playback/run.mjs
 if [[ -f bench/web/run.mjs ]]; then

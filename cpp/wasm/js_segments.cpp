@@ -69,58 +69,69 @@ val JsMarkerSegments::views() {
 
 val JsMarkerSegments::run() {
   built_.clear();
-  built_.reserve(defs_.size());  // the views given out stay where they are
-  val bodies = val::array(), points = val::array(), errors = val::array(), warnings = val::array();
-  for (unsigned i = 0; i < errors_.size(); ++i) errors.set(i, errors_[i]);
-  unsigned nb = 0, np = 0, ne = static_cast<unsigned>(errors_.size()), nw = 0;
+  built_.reserve(defs_.size());
+  // Everything is built first, then viewed: an allocation may grow the heap, which detaches every
+  // view made before it.
+  std::vector<std::string> errors = errors_, warnings;
+  std::vector<std::pair<const analysis::SegmentDef*, size_t>> points;  // into capture_.markers
+  std::vector<const analysis::SegmentDef*> segments;                   // in built_'s order
   capture_.markers.reserve(capture_.markers.size() + defs_.size());
   for (const analysis::SegmentDef& d : defs_) {
     if (d.is_point()) {  // a virtual marker, for the definitions after it
       std::string error;
       Marker m = analysis::segment_point(capture_, d, &error);
       if (!error.empty()) {
-        errors.set(ne++, error);
+        errors.push_back(error);
         continue;
       }
       capture_.markers.push_back(std::move(m));
-      const Marker& p = capture_.markers.back();
-      val v = val::object();
-      v.set("name", p.name);
-      v.set("definition", analysis::format_segment_def(d));
-      v.set("x", view(p.x));
-      v.set("y", view(p.y));
-      v.set("z", view(p.z));
-      v.set("tracked", view(p.tracked));
-      points.set(np++, v);
+      points.emplace_back(&d, capture_.markers.size() - 1);
       continue;
     }
     analysis::MarkerSegment m = analysis::marker_segment(capture_, d);
     if (!m.error.empty()) {
-      errors.set(ne++, m.error);
+      errors.push_back(m.error);
       continue;
     }
     if (m.collinear) {
-      warnings.set(nw++, "The segment '" + d.name + "': on " + std::to_string(m.collinear) + " frame" + (m.collinear == 1 ? "" : "s") +
-                             " its two axes lie along one line (within 1 degree), so it has no pose there.");
+      warnings.push_back("The segment '" + d.name + "': on " + std::to_string(m.collinear) + " frame" + (m.collinear == 1 ? "" : "s") +
+                         " its two axes lie along one line (within 1 degree), so it has no pose there.");
     }
     built_.push_back(std::move(m));
-    capture_.bodies.push_back(built_.back().body);  // for the points after it (a copy: the views are built_'s)
-    const Body& b = built_.back().body;
+    capture_.bodies.push_back(built_.back().body);  // for the points after it
+    segments.push_back(&d);
+  }
+  val bodies = val::array(), out_points = val::array(), out_errors = val::array(), out_warnings = val::array();
+  for (unsigned i = 0; i < errors.size(); ++i) out_errors.set(i, errors[i]);
+  for (unsigned i = 0; i < warnings.size(); ++i) out_warnings.set(i, warnings[i]);
+  for (unsigned i = 0; i < points.size(); ++i) {
+    const Marker& p = capture_.markers[points[i].second];
+    val v = val::object();
+    v.set("name", p.name);
+    v.set("definition", analysis::format_segment_def(*points[i].first));
+    v.set("x", view(p.x));
+    v.set("y", view(p.y));
+    v.set("z", view(p.z));
+    v.set("tracked", view(p.tracked));
+    out_points.set(i, v);
+  }
+  for (unsigned i = 0; i < built_.size(); ++i) {
+    const Body& b = built_[i].body;
     val v = val::object();
     v.set("name", b.name);
-    v.set("definition", analysis::format_segment_def(d));
+    v.set("definition", analysis::format_segment_def(*segments[i]));
     v.set("x", view(b.x));
     v.set("y", view(b.y));
     v.set("z", view(b.z));
     v.set("rotation", view(b.rotation));
     v.set("tracked", view(b.tracked));
-    bodies.set(nb++, v);
+    bodies.set(i, v);
   }
   val out = val::object();
   out.set("bodies", bodies);
-  out.set("points", points);
-  out.set("errors", errors);
-  out.set("warnings", warnings);
+  out.set("points", out_points);
+  out.set("errors", out_errors);
+  out.set("warnings", out_warnings);
   return out;
 }
 
