@@ -98,3 +98,32 @@ describe('lowerBodyTemplate', () => {
     expect(t.missing[0]).toMatch(/^RThigh, RShank: medial knee marker \(RKNM, \.\.\.\)/);
   });
 });
+
+describe('segmentsFromMarkers on a long capture', () => {
+  it('gives every segment whole when building the later ones grows the heap (the views are made last)', async () => {
+    // The walker 300 times over: 60,000 frames, 7 segments of 60,000 x 12 doubles each.
+    const times = 300;
+    const tile = (a) => {
+      const out = new a.constructor(a.length * times);
+      for (let i = 0; i < times; i++) out.set(a, i * a.length);
+      return out;
+    };
+    const n = capture.time.length * times;
+    const long = {
+      ...capture,
+      time: Float64Array.from({ length: n }, (_, k) => k / 100),
+      frame: Int32Array.from({ length: n }, (_, k) => k + 1),
+      markers: capture.markers.map((m) => ({ ...m, x: tile(m.x), y: tile(m.y), z: tile(m.z), tracked: tile(m.tracked) })),
+    };
+    const { bodies, errors } = await segmentsFromMarkers(long, want.segments);
+    expect(errors).toEqual([]);
+    expect(bodies).toHaveLength(7);
+    const short = (await segmentsFromMarkers(capture, want.segments)).bodies;
+    bodies.forEach((b, j) => {
+      expect(b.rotation.length).toBe(9 * n);
+      // The last tile is the walker's own frames, to the bit.
+      expect(b.rotation.subarray(9 * (n - 200))).toEqual(short[j].rotation);
+      expect(b.x.subarray(n - 200)).toEqual(short[j].x);
+    });
+  }, 60_000);
+});
