@@ -138,8 +138,9 @@ DeriveResult relative_result(const Run& run, const ParsedSpec& p) {
 }
 
 // joint:PROXIMAL:DISTAL[:SEQ]: the distal body's rotation in the proximal one's, as relative's
-// angles; in the ISB's ZXY (the default) with the clinical signs and names (joint_meaning: "Right
-// knee flexion", "adduction", "rotation" internal positive), in another sequence as it comes.
+// angles; in the ISB's ZXY (the default) for a joint the names say (joint_meaning: "Right knee")
+// with the clinical signs and names (flexion, adduction, rotation: internal positive); in another
+// sequence, or between segments whose names say no joint, as it comes.
 DeriveResult joint_result(const Run& run, const ParsedSpec& p) {
   const Body& a = run.c.bodies[p.items[0].index];
   const Body& b = run.c.bodies[p.items[1].index];
@@ -152,7 +153,9 @@ DeriveResult joint_result(const Run& run, const ParsedSpec& p) {
   parse_sequence(d.sequence, &seq);
   RelativePose rel = relative_pose(a, b);
   add_angles(&d, rel.rotation, seq, name, p.unwrap ? "Joint angles, unwrapped" : "Joint angles", p.unwrap);
-  const bool clinical = d.sequence == "ZXY";
+  // Clinical names and signs where the segments' names say which joint it is; else the Cardan
+  // angles as they come, named by their axes (a gimbal in an aircraft has no flexion).
+  const bool clinical = d.sequence == "ZXY" && m.type != JointType::kOther;
   if (clinical) {
     const std::array<double, 3> sign = joint_signs(m);
     static const char* const kComponents[3] = {"flexion", "adduction", "rotation"};
@@ -166,7 +169,7 @@ DeriveResult joint_result(const Run& run, const ParsedSpec& p) {
     }
   }
   d.of = name;
-  return done(std::move(d), name + (clinical ? " flexion, adduction, rotation (ISB)" : ", " + d.sequence) + (p.unwrap ? ", unwrapped" : ""),
+  return done(std::move(d), name + (clinical ? " flexion, adduction, rotation (ISB)" : ", " + d.sequence + (p.sequence.empty() ? " (the ISB's order)" : "")) + (p.unwrap ? ", unwrapped" : ""),
               name, ", deg");
 }
 
