@@ -1,5 +1,5 @@
-// Events (events.h): what a name says, the file's EVENT lines, and foot contacts found in a
-// plate's vertical force.
+// Events (events.h): what a name says, the file's EVENT lines, the stretches every detector
+// finds its events in (events_internal.h), and foot contacts found in a plate's vertical force.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sixdof/events.h"
+#include "events_internal.h"
 
 namespace sixdof::analysis {
 
@@ -138,6 +139,34 @@ int load_sign(const double* v, size_t n, double level, double threshold) {
 
 }  // namespace
 
+std::vector<Stretch> stretches(const std::vector<SampleState>& state, const double* time, double min_contact,
+                               double min_flight) {
+  const size_t n = state.size();
+  const auto out_at = [&](size_t k) { return k < n && state[k] == SampleState::kOut; };
+  std::vector<Stretch> merged;
+  for (size_t k = 0; k < n;) {
+    if (state[k] != SampleState::kIn) {
+      ++k;
+      continue;
+    }
+    size_t end = k + 1;
+    while (end < n && state[end] == SampleState::kIn) ++end;
+    // A short spell outside between two stretches does not end the first.
+    if (!merged.empty() && time[k] - time[merged.back().off] < min_flight) {
+      merged.back().off = end;
+      merged.back().clean_off = out_at(end);
+    } else {
+      merged.push_back({k, end, k > 0 && out_at(k - 1), out_at(end)});
+    }
+    k = end;
+  }
+  const auto last = [&](const Stretch& s) { return time[s.off < n ? s.off : n - 1]; };
+  merged.erase(std::remove_if(merged.begin(), merged.end(),
+                              [&](const Stretch& s) { return last(s) - time[s.on] < min_contact; }),
+               merged.end());
+  return merged;
+}
+
 Contacts detect_contacts(const double* vertical, const double* time, size_t n, const ContactOptions& options) {
   Contacts out;
   out.unloaded = resting_level(vertical, n, options.threshold);
@@ -146,37 +175,19 @@ Contacts detect_contacts(const double* vertical, const double* time, size_t n, c
     return out;
   }
   out.sign = load_sign(vertical, n, out.unloaded, options.threshold);
-  const auto loaded = [&](size_t k) { return out.sign * (vertical[k] - out.unloaded) > options.threshold; };
-  std::vector<Contact> raw;
-  for (size_t k = 0; k < n;) {
-    if (!loaded(k)) {
-      ++k;
-      continue;
-    }
-    size_t end = k + 1;
-    while (end < n && loaded(end)) ++end;
-    raw.push_back({k, end});
-    k = end;
+  // NaN is not loaded: it ends a contact, and counts as a spell of flight.
+  std::vector<SampleState> state(n);
+  for (size_t k = 0; k < n; ++k) {
+    state[k] = out.sign * (vertical[k] - out.unloaded) > options.threshold ? SampleState::kIn : SampleState::kOut;
   }
-  // A short unloaded spell between two loads does not end the contact; then a short load is noise.
-  for (const Contact& c : raw) {
-    if (!out.contacts.empty() && time[c.on] - time[out.contacts.back().off] < options.min_flight) {
-      out.contacts.back().off = c.off;
-    } else {
-      out.contacts.push_back(c);
-    }
-  }
-  const auto last = [&](const Contact& c) { return time[c.off < n ? c.off : n - 1]; };
-  const auto peak = [&](const Contact& c) {
+  const auto peak = [&](const Stretch& c) {
     double most = 0;
     for (size_t k = c.on; k < c.off; ++k) most = std::max(most, out.sign * (vertical[k] - out.unloaded));
     return most;
   };
-  out.contacts.erase(std::remove_if(out.contacts.begin(), out.contacts.end(),
-                                    [&](const Contact& c) {
-                                      return last(c) - time[c.on] < options.min_contact || peak(c) < options.min_peak;
-                                    }),
-                     out.contacts.end());
+  for (const Stretch& s : stretches(state, time, options.min_contact, options.min_flight)) {
+    if (peak(s) >= options.min_peak) out.contacts.push_back({s.on, s.off});
+  }
   if (out.contacts.empty()) {
     char buf[200];
     std::snprintf(buf, sizeof buf,

@@ -1,0 +1,28 @@
+// The stretch machinery shared by the event detectors (events.cpp, crossings.cpp,
+// marker_events.cpp): not part of the public contract.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace sixdof::analysis {
+
+// What one sample says: inside a stretch (a plate loaded, a series above a value, a marker
+// moving back), outside it, or undefined (NaN, a gap).
+enum class SampleState : int8_t { kOut = 0, kIn = 1, kUndefined = -1 };
+
+// Samples [on, off) inside; clean_on where the sample before `on` is a defined kOut (the stretch
+// starts at a real edge, not at the first sample or after a gap), clean_off where `off` is.
+struct Stretch {
+  size_t on = 0, off = 0;
+  bool clean_on = false, clean_off = false;
+};
+
+// The stretches of `state` on `time` (increasing): a spell outside (or undefined) shorter than
+// min_flight s does not end a stretch; then stretches shorter than min_contact s are dropped
+// (a stretch that runs to the end lasts until the last sample).
+std::vector<Stretch> stretches(const std::vector<SampleState>& state, const double* time, double min_contact,
+                               double min_flight);
+
+}  // namespace sixdof::analysis
