@@ -1,6 +1,7 @@
 // Events and cycles (issue 27): one event model for the file's EVENT lines, events detected from
 // force plates, and events a user adds; foot contacts found where a plate's vertical force rises
-// through a threshold above its unloaded level; cycles from one event to the next of the same name
+// through a threshold above its unloaded level, or from heel and toe markers (Zeni et al. 2008);
+// any series through a value; cycles from one event to the next of the same name
 // and context; any series over 0-100 % of each cycle (linear interpolation on time, as numpy's
 // interp), and the mean and SD of the cycles at each point.
 #pragma once
@@ -126,6 +127,97 @@ std::vector<GaitEvent> plate_events(const PlateForce& plate, const FootMarkers* 
 // clock; may be null); a warning per plate without a vertical force column or a contact.
 std::vector<GaitEvent> plate_events(const Capture& force, const Capture* markers, const ContactOptions& options,
                                     std::vector<std::string>* warnings);
+
+// ---- A series through a value ----------------------------------------------------------------
+
+// Where a series goes above `value` (rising) and back to or below it (falling), with the plates'
+// minimum durations: a spell below shorter than min_flight does not end a stretch above, a
+// stretch above shorter than min_contact is noise. A crossing needs a defined sample on the other
+// side: the first sample, and the edges of a gap (NaN), are none.
+struct CrossingOptions {
+  double value = 0;
+  bool rising = true, falling = true;
+  double min_contact = 0.05;  // s
+  double min_flight = 0.05;   // s
+};
+struct Crossing {
+  size_t index = 0;  // the first sample above (rising) or back at or below (falling)
+  bool rising = true;
+};
+struct Crossings {
+  std::vector<Crossing> crossings;  // in time order
+  std::string error;                // a sentence where there is none
+};
+Crossings detect_crossings(const double* values, const double* time, size_t n, const CrossingOptions& options);
+// The crossings as events named `rising_name` and `falling_name` (source kDetected, the context
+// each name says); `frame` may be null (then the sample number, from 1).
+std::vector<GaitEvent> crossing_events(const double* values, const double* time, const int32_t* frame, size_t n,
+                                       const CrossingOptions& options, const std::string& rising_name,
+                                       const std::string& falling_name, std::string* error);
+
+// ---- Contacts from markers (Zeni et al. 2008) -------------------------------------------------
+
+// Heel strike where the heel's position relative to the pelvis along the direction of
+// progression is at a maximum, toe off where the toe's is at a minimum: found as the stretches
+// where each moves back relative to the pelvis (stance), with the plates' minimum durations
+// (`ContactOptions` min_contact and min_flight; the force threshold and peak do not apply). The
+// lab's vertical is Z. Index 0 of each pair is the left foot, 1 the right.
+
+enum class FootPart : uint8_t { kNone, kHeel, kToe, kOther };
+// What a foot marker's name says it marks: "LHEE", "L_heel_B", "RCAL" a heel; "RTOE", "RToeTip",
+// "RMT2", "L_met_5" a toe; "R_ankle_LA", "L_latfoot" another part; kNone where it is no foot marker.
+FootPart foot_marker_part(std::string_view name);
+// Whether a name says pelvis: "SACR", "LASI", "R_psis", "WaistLBack", "L_ilium".
+bool pelvis_marker(std::string_view name);
+
+// The markers to use, by name; an empty name is guessed.
+struct GaitMarkerNames {
+  std::string heel[2], toe[2];
+  std::vector<std::string> pelvis;  // empty: every marker whose name says pelvis, else every marker
+};
+// Indices into `names` (-1 where a foot has no such marker): given names looked up, the others
+// guessed (the heel marker at the back of the heel, the toe marker nearest the toe tip; pelvis:
+// every pelvis marker, else every marker). `error` names what was given and is not there.
+struct GaitMarkerPick {
+  int heel[2] = {-1, -1}, toe[2] = {-1, -1};
+  std::vector<int> pelvis;
+  std::string error;
+};
+GaitMarkerPick pick_gait_markers(const std::vector<std::string>& names, const GaitMarkerNames& given);
+
+// One marker's path on the capture's time base; arrays borrowed, `tracked` may be null.
+struct MarkerPath {
+  const double* x = nullptr;
+  const double* y = nullptr;
+  const double* z = nullptr;
+  const uint8_t* tracked = nullptr;
+};
+struct GaitMarkers {
+  const double* time = nullptr;    // increasing
+  const int32_t* frame = nullptr;  // may be null: the frame number from 1
+  size_t frames = 0;
+  MarkerPath heel[2], toe[2];      // x null where a foot has none
+  std::vector<MarkerPath> pelvis;  // at least one
+};
+
+// The horizontal direction of progression: the pelvis's path from its first to its last tracked
+// frame where it travels further than the heels move about it; on a treadmill (it does not) the
+// horizontal axis along which the heels move most about it, signed so that they move forward
+// while raised (in swing). `name` the lab axis nearest it ("+X", "-Y").
+struct Progression {
+  double x = 0, y = 0;  // a unit vector in the lab's horizontal plane
+  std::string name;
+  bool treadmill = false;
+};
+struct MarkerEvents {
+  std::vector<GaitEvent> events;      // in time order, source kDetected
+  Progression progression;
+  std::vector<std::string> warnings;  // a foot without markers or without contacts
+  std::string error;                  // a sentence where there is no event
+};
+MarkerEvents marker_events(const GaitMarkers& markers, const ContactOptions& options = {});
+// The same on a 3D capture's markers, picked by pick_gait_markers.
+MarkerEvents marker_events(const Capture& capture, const GaitMarkerNames& names, const ContactOptions& options = {});
 
 // ---- Cycles and time normalisation ------------------------------------------------------------
 

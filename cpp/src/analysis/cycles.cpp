@@ -66,16 +66,6 @@ GaitEvent detected(EventRole role, EventContext context, const PlateForce& plate
 
 }  // namespace
 
-EventContext foot_marker_side(std::string_view name) {
-  const std::string s = lower(name);
-  bool foot = false;
-  for (const char* part : {"hee", "toe", "ank", "foot", "mt", "met"}) foot = foot || s.find(part) != std::string::npos;
-  if (!foot || s.empty()) return EventContext::kGeneral;
-  if (s.rfind("left", 0) == 0 || s[0] == 'l') return EventContext::kLeft;
-  if (s.rfind("right", 0) == 0 || s[0] == 'r') return EventContext::kRight;
-  return EventContext::kGeneral;
-}
-
 CopFrame cop_frame(const ForcePlate& plate) {
   CopFrame f;
   if (plate.coordinates == PlateCoordinates::kLab) return f;

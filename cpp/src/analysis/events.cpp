@@ -12,9 +12,6 @@
 
 namespace sixdof::analysis {
 
-namespace {
-
-// Lower case with spaces, '_' and '-' taken out: "Right Foot Strike" -> "rightfootstrike".
 std::string squeezed(std::string_view s) {
   std::string out;
   for (char c : s) {
@@ -26,8 +23,6 @@ std::string squeezed(std::string_view s) {
 
 bool starts(const std::string& s, std::string_view p) { return s.compare(0, p.size(), p) == 0; }
 
-// The side a name starts with ("left...", "right...", or one letter l/r before the rest), and
-// the rest of the name.
 EventContext side_of(const std::string& s, std::string* rest) {
   for (auto [word, c] : {std::pair{"left", EventContext::kLeft}, std::pair{"right", EventContext::kRight}}) {
     if (starts(s, word)) {
@@ -42,6 +37,8 @@ EventContext side_of(const std::string& s, std::string* rest) {
   *rest = s;
   return EventContext::kGeneral;
 }
+
+namespace {
 
 EventRole role_of(const std::string& rest) {
   for (const char* c : {"hs", "fs", "ic", "footstrike", "heelstrike", "footcontact", "initialcontact", "strike", "contact"}) {

@@ -4,9 +4,20 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <string_view>
 #include <vector>
 
+#include "sixdof/events.h"
+
 namespace sixdof::analysis {
+
+// Lower case with spaces, '_', '-' and '.' taken out: "Right Foot Strike" -> "rightfootstrike".
+std::string squeezed(std::string_view s);
+bool starts(const std::string& s, std::string_view prefix);
+// The side a squeezed name starts with ("left...", "right...", or one letter l/r before the
+// rest), and the rest of the name; kGeneral (and all of it) where none.
+EventContext side_of(const std::string& s, std::string* rest);
 
 // What one sample says: inside a stretch (a plate loaded, a series above a value, a marker
 // moving back), outside it, or undefined (NaN, a gap).
