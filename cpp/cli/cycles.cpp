@@ -22,7 +22,7 @@ constexpr size_t kPoints = 101;
 
 int cycles_usage() {
   std::cerr << "usage: sixdof cycles FILE... --by NAME [--middle NAME] --series SPEC... [--force-threshold N]\n"
-               "                     [--min-peak N] [-o cycles.csv]\n"
+               "                     [--min-peak N] [--from plates|markers|auto] [--markers [LIST]] [-o cycles.csv]\n"
                "  NAME: an event of the files or a detected one ('Right Foot Strike'); SPEC: as sixdof derive's\n";
   return 1;
 }
@@ -44,7 +44,7 @@ void write_rows(std::ostream& out, const std::string& lead, const std::string& c
 int cmd_cycles(const std::vector<std::string>& args) {
   std::vector<std::string> paths, specs;
   std::string out_path, by, middle;
-  an::ContactOptions options;
+  EventOptions options;
   bool in_series = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -53,7 +53,7 @@ int cmd_cycles(const std::vector<std::string>& args) {
     else if (a == "--by" && value) by = args[++i], in_series = false;
     else if (a == "--middle" && value) middle = args[++i], in_series = false;
     else if (a == "--series") in_series = true;
-    else if (a.rfind("--", 0) == 0 && contact_option(args, &i, &options)) in_series = false;
+    else if (a.rfind("--", 0) == 0 && event_option(args, &i, &options)) in_series = false;
     else if (!a.empty() && a[0] == '-' && a != "-") return cycles_usage();
     else (in_series ? specs : paths).push_back(a);
   }

@@ -1,5 +1,5 @@
-// `sixdof events FILE... [--force-threshold N] [--min-peak N] [-o events.csv]`: the events of a
-// measurement's files, as CSV.
+// `sixdof events FILE... [--force-threshold N] [--min-peak N] [--from plates|markers|auto]
+// [--markers [LIST]] [-o events.csv]`: the events of a measurement's files, as CSV.
 #pragma once
 
 #include <fstream>
@@ -16,12 +16,23 @@ struct EventRow {
   analysis::GaitEvent event;
   std::string file;  // the base name of the file it came from
 };
-// The captures' own EVENT lines and the contacts in their force plates (sides from the first
-// capture with markers), in time order; what each plate lacks on stderr.
+// Where contacts come from: force plates, markers (Zeni et al. 2008), or the plates where they
+// give a contact and else the markers (detectEvents' `from`).
+enum class EventFrom { kPlates, kMarkers, kAuto };
+struct EventOptions {
+  analysis::ContactOptions contact;
+  EventFrom from = EventFrom::kPlates;
+  bool from_given = false;           // --from given: --markers does not change it
+  analysis::GaitMarkerNames markers;  // --markers LHEE,RHEE,LTOE,RTOE[,PELVIS...]; empty: guessed
+};
+// The captures' own EVENT lines and the contacts options.from finds (plates: sides from the
+// first capture with markers), in time order; what each plate or capture lacks, and the direction
+// of progression markers give, on stderr.
 std::vector<EventRow> collect_events(const std::vector<std::string>& paths, const std::vector<Capture>& captures,
-                                     const analysis::ContactOptions& options);
-// --force-threshold N or --min-peak N at args[*i] into `options` (then *i at N); else false.
-bool contact_option(const std::vector<std::string>& args, size_t* i, analysis::ContactOptions* options);
+                                     const EventOptions& options);
+// --force-threshold N, --min-peak N, --from plates|markers|auto or --markers [LIST] at args[*i]
+// into `options` (then *i at the value); else false.
+bool event_option(const std::vector<std::string>& args, size_t* i, EventOptions* options);
 std::string base_name(const std::string& path);
 // Where a command writes: `path` opened into `file`, or stdout for "" (-o not given); null after
 // saying on stderr that it cannot be written.

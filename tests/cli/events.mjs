@@ -1,6 +1,7 @@
 // `sixdof events` through the command line, on the real running trial (3D and two force
 // plates): the CSV's header, contacts alternating left and right from the force plate the runner
-// is on, the empty plate's sentence on stderr, the file's own EVENT lines, and bad arguments.
+// is on, the empty plate's sentence on stderr, the file's own EVENT lines, contacts from markers
+// (the walking fixture), and bad arguments.
 // Run by ctest (CMakeLists.txt) with the path of the built CLI.
 import { spawnSync } from 'node:child_process';
 import { dirname, join } from 'node:path';
@@ -35,6 +36,23 @@ check(run('events', `${trial}.tsv`, '--force-threshold', 'x').status === 1, 'a b
 check(run('events', '/nonexistent.tsv').status === 1, 'a missing file: I/O');
 const binary = run('events', join(root, 'tests/data/malformed/binary.bin'));
 check(binary.status === 2 && /Line 1, column 1/.test(binary.stderr), `not a TSV export: exit ${binary.status}, ${binary.stderr}`);
+
+// From markers: the walking fixture along +Y (names guessed), a list of names, auto without
+// plates, a marker not in the file, a bad --from.
+const walk = join(root, 'tests/data/gait/walk_y.tsv');
+const m = run('events', walk, '--markers');
+const mrows = m.stdout.trim().split('\n').slice(1).map((l) => l.split(','));
+check(m.status === 0 && /walk_y\.tsv: progression \+Y\n/.test(m.stderr), `markers: exit ${m.status}, ${m.stderr}`);
+check(mrows.length === 14 && mrows.every((x) => x[4] === 'detected' && x[5] === 'walk_y.tsv'), `14 detected contacts: ${m.stdout}`);
+const mstrikes = mrows.filter((x) => x[0].endsWith('Foot Strike'));
+check(mstrikes.length === 7 && mstrikes.every((x, i) => i === 0 || x[1] !== mstrikes[i - 1][1]), 'marker strikes alternate');
+const named = run('events', walk, '--markers', 'L_heel_B,R_heel_B,L_toe,R_toe,WaistLFront,WaistRFront,WaistLBack,WaistRBack');
+check(named.stdout === m.stdout, 'the names given are the names guessed');
+check(run('events', walk, '--from', 'auto').stdout === m.stdout, 'auto without plates: the markers');
+const missing = run('events', walk, '--markers', 'LHEE,R_heel_B,L_toe,R_toe');
+check(/walk_y\.tsv: The marker 'LHEE' is not in the file\./.test(missing.stderr) && missing.stdout === 'name,context,time,frame,source,file\n',
+  `a marker not in the file: ${missing.stderr}`);
+check(run('events', walk, '--from', 'feet').status === 1, 'a bad --from: usage');
 
 if (problems.length) {
   console.error(problems.join('\n'));
