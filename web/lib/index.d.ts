@@ -504,17 +504,78 @@ export interface ContactOptions {
   minPeak?: number;
 }
 
+/** The markers marker-based detection uses; any not given is guessed from the names. */
+export interface GaitMarkerNames {
+  leftHeel?: string;
+  rightHeel?: string;
+  leftToe?: string;
+  rightToe?: string;
+  /** Their mean is the pelvis; default: every marker whose name says pelvis (SACR, LASI, R_psis, WaistLBack), else every marker. */
+  pelvis?: string[];
+}
+
+export interface EventOptions extends ContactOptions {
+  /** 'plates' (default), 'markers' (Zeni et al. 2008), or 'auto': the plates where they give a contact, else the markers. */
+  from?: 'plates' | 'markers' | 'auto';
+  markers?: GaitMarkerNames;
+}
+
+/** The horizontal direction of progression marker-based detection found. */
+export interface Progression {
+  /** A unit vector in the lab's horizontal plane (Z is up). */
+  x: number;
+  y: number;
+  /** The lab axis nearest it: '+X', '-X', '+Y', '-Y'. */
+  name: string;
+  /** The pelvis stays put: the direction is the axis the heels move along, forward in swing. */
+  treadmill: boolean;
+  /** Its capture's index in the list given to detectEvents. */
+  file: number;
+}
+
 /**
- * Foot contacts in every force plate of `captures` (one capture or a measurement's files), in
- * time order, as `sixdof events` finds them: a strike and an off per contact, the side from the
- * foot markers (heel, toe, ankle, metatarsal names with L/R) of the first capture with markers,
- * nearest the centre of pressure at mid contact, else the plate's name, else General; a warning
- * per plate without a contact.
+ * Foot contacts in time order, as `sixdof events` finds them: from every force plate of
+ * `captures` (one capture or a measurement's files; a strike and an off per contact, the side
+ * from the foot markers of the first capture with markers nearest the centre of pressure at mid
+ * contact, else the plate's name, else General), or with `from: 'markers'` from every capture's
+ * heel, toe and pelvis markers (heel strike where the heel is most forward about the pelvis
+ * along the direction of progression, toe off where the toe is most backward); a sentence per
+ * plate or capture that gives none, or per marker named and not in the file. `progression` is
+ * the first marker-detected capture's, else null.
  */
 export function detectEvents(
   captures: Capture | Capture[],
-  options?: ContactOptions,
-): Promise<{ events: GaitEvent[]; warnings: string[] }>;
+  options?: EventOptions,
+): Promise<{ events: GaitEvent[]; warnings: string[]; progression: Progression | null }>;
+
+export interface CrossingOptions {
+  /** The value crossed; default 0. */
+  value?: number;
+  /** Give the crossings upwards (default true) and downwards (default true). */
+  rising?: boolean;
+  falling?: boolean;
+  /** s; shorter stretches above are noise; default 0.05. */
+  minContact?: number;
+  /** s; shorter spells below do not end a stretch; default 0.05. */
+  minFlight?: number;
+  /** The events' names: risingName (default `name`, else 'Rising'), fallingName (default `${name} end`, else 'Falling'). */
+  name?: string;
+  risingName?: string;
+  fallingName?: string;
+  /** The frame number of each sample; default the sample number from 1. */
+  frame?: Int32Array;
+}
+
+/**
+ * Where `values` (on `time`, s) goes above `value` and back to or below it, with the minimum
+ * durations of plate contacts; no crossing at the first sample or at a gap's (NaN) edges. Each
+ * event's context is what its name says; `error` says why there is none.
+ */
+export function detectCrossings(
+  values: Float64Array,
+  time: Float64Array,
+  options?: CrossingOptions,
+): Promise<{ events: Omit<GaitEvent, 'file'>[]; error: string | null }>;
 
 /**
  * Segments from markers: each definition `NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO` (points are
