@@ -51,6 +51,16 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .constructor<emscripten::val, double, emscripten::val, double>()
       .function("_views", &JsPlateEvents::views)
       .function("_run", &JsPlateEvents::run);
+  using sixdof::wasm::JsMarkerEvents;
+  emscripten::class_<JsMarkerEvents>("_MarkerEvents")
+      .constructor<emscripten::val, emscripten::val, double>()
+      .function("_views", &JsMarkerEvents::views)
+      .function("_run", &JsMarkerEvents::run);
+  using sixdof::wasm::JsCrossings;
+  emscripten::class_<JsCrossings>("_Crossings")
+      .constructor<double>()
+      .function("_views", &JsCrossings::views)
+      .function("_run", &JsCrossings::run);
   using sixdof::wasm::JsCycles;
   emscripten::class_<JsCycles>("_Cycles")
       .constructor<double, double, double>()

@@ -1,4 +1,5 @@
-// JsPlateEvents (js_events.h): buffers for JS to fill, and analysis::plate_events() on them.
+// JsPlateEvents, JsMarkerEvents, JsCrossings (js_events.h): buffers for JS to fill, and
+// analysis::plate_events(), marker_events() and crossing_events() on them.
 #include "js_events.h"
 
 #include <emscripten/val.h>
@@ -30,6 +31,23 @@ ForcePlate plate_of(const val& p) {
     }
   }
   return plate;
+}
+
+// [{ name, context, role, time, frame, source }]: the one shape every detector's events cross in.
+val events_val(const std::vector<analysis::GaitEvent>& events) {
+  val list = val::array();
+  for (unsigned i = 0; i < events.size(); ++i) {
+    const analysis::GaitEvent& e = events[i];
+    val v = val::object();
+    v.set("name", e.name);
+    v.set("context", std::string(analysis::context_name(e.context)));
+    v.set("role", std::string(analysis::role_name(analysis::event_meaning(e.name).role)));
+    v.set("time", e.time);
+    v.set("frame", static_cast<double>(e.frame));
+    v.set("source", std::string(analysis::source_name(e.source)));
+    list.set(i, v);
+  }
+  return list;
 }
 
 }  // namespace
@@ -88,22 +106,137 @@ val JsPlateEvents::run(double threshold, double min_contact, double min_flight, 
   for (const Foot& f : feet_) feet.markers.push_back({f.side, f.x.data(), f.y.data(), f.tracked.data()});
   const analysis::PlateForce plate{name_, cop_frame_, vertical_.data(), cop_x_.data(), cop_y_.data(), time_.data(), frame_.data(), time_.size()};
   std::string warning;
-  const std::vector<analysis::GaitEvent> events = analysis::plate_events(plate, &feet, o, &warning);
-  val list = val::array();
-  for (unsigned i = 0; i < events.size(); ++i) {
-    const analysis::GaitEvent& e = events[i];
-    val v = val::object();
-    v.set("name", e.name);
-    v.set("context", std::string(analysis::context_name(e.context)));
-    v.set("role", std::string(analysis::role_name(analysis::event_meaning(e.name).role)));
-    v.set("time", e.time);
-    v.set("frame", static_cast<double>(e.frame));
-    v.set("source", std::string(analysis::source_name(e.source)));
-    list.set(i, v);
+  val out = val::object();
+  out.set("events", events_val(analysis::plate_events(plate, &feet, o, &warning)));
+  out.set("warning", warning.empty() ? val::null() : val(warning));
+  return out;
+}
+
+namespace {
+
+std::string string_of(const val& v) { return v.isString() ? v.as<std::string>() : std::string(); }
+
+analysis::GaitMarkerNames names_of(const val& given) {
+  analysis::GaitMarkerNames names;
+  if (given.isUndefined() || given.isNull()) return names;
+  names.heel[0] = string_of(given["leftHeel"]);
+  names.heel[1] = string_of(given["rightHeel"]);
+  names.toe[0] = string_of(given["leftToe"]);
+  names.toe[1] = string_of(given["rightToe"]);
+  const val pelvis = given["pelvis"];
+  const unsigned n = pelvis.isArray() ? pelvis["length"].as<unsigned>() : 0;
+  for (unsigned i = 0; i < n; ++i) names.pelvis.push_back(string_of(pelvis[i]));
+  return names;
+}
+
+}  // namespace
+
+JsMarkerEvents::JsMarkerEvents(val marker_names, val given, double frames) {
+  constexpr size_t kMost = std::numeric_limits<size_t>::max() / sizeof(double);
+  const size_t n = count_of(frames, kMost);
+  std::vector<std::string> names;
+  const unsigned count = marker_names.isArray() ? marker_names["length"].as<unsigned>() : 0;
+  for (unsigned i = 0; i < count; ++i) names.push_back(string_of(marker_names[i]));
+  pick_ = analysis::pick_gait_markers(names, names_of(given));
+  if (!pick_.error.empty()) return;
+  allocate(&time_, n);
+  allocate(&frame_, n);
+  std::vector<int> used(pick_.pelvis);
+  for (int s = 0; s < 2; ++s) used.insert(used.end(), {pick_.heel[s], pick_.toe[s]});
+  for (int i : used) {
+    if (i < 0 || std::any_of(paths_.begin(), paths_.end(), [&](const Path& p) { return p.index == i; })) continue;
+    Path p{i, {}, {}, {}, {}};
+    for (Array<double>* a : {&p.x, &p.y, &p.z}) allocate(a, n);
+    allocate(&p.tracked, n);
+    paths_.push_back(std::move(p));
+  }
+}
+
+val JsMarkerEvents::views() {
+  val out = val::object();
+  out.set("error", pick_.error.empty() ? val::null() : val(pick_.error));
+  out.set("time", view(time_));
+  out.set("frame", view(frame_));
+  val markers = val::array();
+  for (unsigned i = 0; i < paths_.size(); ++i) {
+    val m = val::object();
+    m.set("index", paths_[i].index);
+    m.set("x", view(paths_[i].x));
+    m.set("y", view(paths_[i].y));
+    m.set("z", view(paths_[i].z));
+    m.set("tracked", view(paths_[i].tracked));
+    markers.set(i, m);
+  }
+  out.set("markers", markers);
+  return out;
+}
+
+analysis::MarkerPath JsMarkerEvents::path(int index) const {
+  for (const Path& p : paths_) {
+    if (p.index == index) return {p.x.data(), p.y.data(), p.z.data(), p.tracked.data()};
+  }
+  return {};
+}
+
+val JsMarkerEvents::run(double min_contact, double min_flight) {
+  analysis::MarkerEvents m;
+  if (pick_.error.empty()) {
+    analysis::ContactOptions o;
+    o.min_contact = min_contact;
+    o.min_flight = min_flight;
+    analysis::GaitMarkers g;
+    g.time = time_.data();
+    g.frame = frame_.data();
+    g.frames = time_.size();
+    for (int s = 0; s < 2; ++s) g.heel[s] = path(pick_.heel[s]), g.toe[s] = path(pick_.toe[s]);
+    for (int i : pick_.pelvis) g.pelvis.push_back(path(i));
+    m = analysis::marker_events(g, o);
+  } else {
+    m.error = pick_.error;
   }
   val out = val::object();
-  out.set("events", list);
-  out.set("warning", warning.empty() ? val::null() : val(warning));
+  out.set("events", events_val(m.events));
+  val warnings = val::array();
+  for (unsigned i = 0; i < m.warnings.size(); ++i) warnings.set(i, m.warnings[i]);
+  out.set("warnings", warnings);
+  out.set("error", m.error.empty() ? val::null() : val(m.error));
+  if (m.progression.name.empty()) {
+    out.set("progression", val::null());
+  } else {
+    val p = val::object();
+    p.set("x", m.progression.x);
+    p.set("y", m.progression.y);
+    p.set("name", m.progression.name);
+    p.set("treadmill", m.progression.treadmill);
+    out.set("progression", p);
+  }
+  return out;
+}
+
+JsCrossings::JsCrossings(double samples) {
+  const size_t n = count_of(samples, std::numeric_limits<size_t>::max() / sizeof(double));
+  allocate(&values_, n);
+  allocate(&time_, n);
+  allocate(&frame_, n);
+}
+
+val JsCrossings::views() {
+  val out = val::object();
+  out.set("values", view(values_));
+  out.set("time", view(time_));
+  out.set("frame", view(frame_));
+  return out;
+}
+
+val JsCrossings::run(double value, bool rising, bool falling, double min_contact, double min_flight,
+                     const std::string& rising_name, const std::string& falling_name, bool has_frame) {
+  const analysis::CrossingOptions o{value, rising, falling, min_contact, min_flight};
+  std::string error;
+  const std::vector<analysis::GaitEvent> events = analysis::crossing_events(
+      values_.data(), time_.data(), has_frame ? frame_.data() : nullptr, time_.size(), o, rising_name, falling_name, &error);
+  val out = val::object();
+  out.set("events", events_val(events));
+  out.set("error", error.empty() ? val::null() : val(error));
   return out;
 }
 

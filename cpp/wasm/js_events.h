@@ -43,6 +43,53 @@ class JsPlateEvents {
   std::vector<Foot> feet_;
 };
 
+// analysis::marker_events() on markers whose arrays live in JS (web/lib/events.js): C++ picks the
+// heel, toe and pelvis markers by name (given, else guessed), JS fills the views of those, then
+// run() finds the contacts.
+class JsMarkerEvents {
+ public:
+  // marker_names: every marker of the 3D capture (an array of strings); given: { leftHeel,
+  // rightHeel, leftToe, rightToe: string, pelvis: string[] } (any may be absent: guessed);
+  // frames: the capture's frame count.
+  JsMarkerEvents(emscripten::val marker_names, emscripten::val given, double frames);
+
+  // { error: string | null (a given marker not in the file: nothing to fill), time: Float64Array,
+  // frame: Int32Array, markers: [{ index, x, y, z: Float64Array, tracked: Uint8Array }] } (index:
+  // into the capture's markers): views to fill before any other call into the module.
+  emscripten::val views();
+
+  // { events: [{ name, context, time, frame, source }], warnings: string[], error: string | null,
+  // progression: { x, y, name, treadmill } | null }.
+  emscripten::val run(double min_contact, double min_flight);
+
+ private:
+  analysis::GaitMarkerPick pick_;
+  Array<double> time_;
+  Array<int32_t> frame_;
+  struct Path {
+    int index;
+    Array<double> x, y, z;
+    Array<uint8_t> tracked;
+  };
+  std::vector<Path> paths_;  // each marker the pick uses, once
+  analysis::MarkerPath path(int index) const;
+};
+
+// analysis::crossing_events() on a series JS fills: { values, time: Float64Array, frame:
+// Int32Array } views, then run() gives { events: [...], error: string | null }.
+class JsCrossings {
+ public:
+  explicit JsCrossings(double samples);
+  emscripten::val views();
+  // has_frame false: the frame is the sample number, from 1.
+  emscripten::val run(double value, bool rising, bool falling, double min_contact, double min_flight,
+                      const std::string& rising_name, const std::string& falling_name, bool has_frame);
+
+ private:
+  Array<double> values_, time_;
+  Array<int32_t> frame_;
+};
+
 // { role: 'contact' | 'off' | 'other', context: 'Left' | 'Right' | 'General' }: what an event's
 // name says (analysis::event_meaning), for a name the user types.
 emscripten::val event_meaning(const std::string& name);

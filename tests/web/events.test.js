@@ -1,11 +1,13 @@
 // detectEvents on the real wasm, against the native CLI (`sixdof events`) on the real running
-// trial: the same events, to the bit; the empty plate's sentence; options reach the C++. Cycles
+// trial: the same events, to the bit; the empty plate's sentence; options reach the C++. From
+// markers: the walking fixture's truth within 2 frames and the CLI's events to the bit, the
+// direction of progression, auto, a missing marker's sentence; crossings of a value. Cycles
 // and curves over 0-100 % against numpy's interp (golden data) and `sixdof cycles`, to the bit.
 import { execFileSync } from 'node:child_process';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { deriveSeries, detectEvents, findCycles, normaliseCycles, parseCapture } from '../../web/lib/index.js';
+import { deriveSeries, detectCrossings, detectEvents, findCycles, normaliseCycles, parseCapture } from '../../web/lib/index.js';
 import { cliPath, dataDir, readBytes } from './helpers.js';
 
 const base = join(dataDir, 'samples/qtm-running-JDX_S999_run_0021');
@@ -46,7 +48,7 @@ describe('detectEvents', () => {
   });
 
   it('finds nothing without plates, and a force file alone gives its plate as the side', async () => {
-    expect(await detectEvents(captures[0])).toEqual({ events: [], warnings: [] });
+    expect(await detectEvents(captures[0])).toEqual({ events: [], warnings: [], progression: null });
     const alone = await detectEvents(captures[2]);
     expect(alone.events.length).toBeGreaterThan(40);
     expect(new Set(alone.events.map((e) => e.context))).toEqual(new Set(['Right'])); // no markers: the plate's name
@@ -89,5 +91,76 @@ describe('findCycles and normaliseCycles', () => {
     expect(both).toHaveLength(2);
     expect([...both[0].mean]).toEqual([...r.mean]);
     expect(both[1].curves.map((c) => [...c])).toEqual(alone.curves.map((c) => [...c]));
+  });
+});
+
+const gaitDir = join(dataDir, 'gait');
+const gait = JSON.parse(readFileSync(join(gaitDir, 'expected.json'), 'utf8'));
+const rows = (out) => out.trim().split('\n').slice(1).map((l) => l.split(','));
+const cliRun = (args) => execFileSync(cliPath, ['events', ...args], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+const asRow = (e, name) => [e.name, e.context, e.time, e.frame, e.source, name];
+const fromRow = ([name, context, time, frame, source, file]) => [name, context, Number(time), Number(frame), source, file];
+
+describe('detectEvents from markers', () => {
+  it("finds the walking fixture's heel strikes and toe offs within 2 frames, as the CLI does, to the bit", async () => {
+    for (const t of gait.trials) {
+      const path = join(gaitDir, t.file);
+      const capture = await parseCapture(readBytes(path));
+      const { events, warnings, progression } = await detectEvents(capture, { from: 'markers' });
+      expect(warnings, t.file).toEqual([]);
+      expect([progression.name, progression.treadmill, progression.file], t.file).toEqual([t.progression, t.treadmill, 0]);
+      expect(Math.hypot(progression.x, progression.y)).toBeCloseTo(1, 12);
+      expect(events.length, t.file).toBe(t.events.length);
+      for (const want of t.events) {
+        const got = events.filter((e) => e.name === want.name).sort((a, b) => Math.abs(a.time - want.time) - Math.abs(b.time - want.time))[0];
+        expect(Math.abs(got.frame - want.frame), `${t.file} ${want.name} at ${want.time}`).toBeLessThanOrEqual(gait.tolerance_frames);
+        expect(got.context).toBe(want.context);
+      }
+      expect(events.map((e) => asRow(e, t.file))).toEqual(rows(cliRun([path, '--markers'])).map(fromRow));
+    }
+  });
+
+  it("gives the running trial's marker contacts as the CLI does, on a treadmill along +Y, and auto takes the plates", async () => {
+    const r = await detectEvents(captures, { from: 'markers' });
+    expect(r.progression).toMatchObject({ name: '+Y', treadmill: true, file: 0 });
+    expect(r.events.length).toBeGreaterThan(50);
+    expect(r.events.map((e) => asRow(e, files[e.file].split('/').pop()))).toEqual(rows(cliRun([...files, '--markers'])).map(fromRow));
+    const auto = await detectEvents(captures, { from: 'auto' });
+    expect(auto.events).toEqual((await detectEvents(captures)).events);
+    expect(auto.progression).toBe(null);
+    const named = await detectEvents(captures[0], { from: 'auto', markers: { leftHeel: 'L_heel_B', rightHeel: 'R_heel_B', leftToe: 'L_toe', rightToe: 'R_toe' } });
+    expect(named.events).toEqual(r.events); // the names it guesses
+  });
+
+  it('says which markers are not in the file, and takes no unknown source', async () => {
+    const capture = await parseCapture(readBytes(join(gaitDir, 'walk_x.tsv')));
+    const r = await detectEvents(capture, { from: 'markers', markers: { leftHeel: 'L_Heel', pelvis: ['SACR', 'PELV'] } });
+    expect(r).toEqual({ events: [], warnings: ["The markers 'L_Heel' and 'PELV' are not in the file."], progression: null });
+    await expect(detectEvents(capture, { from: 'feet' })).rejects.toThrow(/from: 'plates', 'markers' or 'auto'/);
+  });
+});
+
+describe('detectCrossings', () => {
+  it('finds a series through a value with the minimum durations, names and frames', async () => {
+    const n = 200;
+    const time = Float64Array.from({ length: n }, (_, k) => k / 100);
+    const values = new Float64Array(n);
+    values.fill(5, 20, 60);
+    values.fill(0, 40, 43); // a 30 ms dip: one stretch
+    values.fill(5, 80, 83); // a 30 ms spike: noise
+    values.fill(5, 100, 150);
+    values.fill(NaN, 150, 160); // its fall is at a gap: none
+    const frame = Int32Array.from({ length: n }, (_, k) => 1001 + k);
+    const r = await detectCrossings(values, time, { value: 1, risingName: 'Right Foot Strike', fallingName: 'Right Foot Off', frame });
+    expect(r.error).toBe(null);
+    expect(r.events.map((e) => [e.name, e.context, e.time, e.frame, e.source])).toEqual([
+      ['Right Foot Strike', 'Right', 0.2, 1021, 'detected'],
+      ['Right Foot Off', 'Right', 0.6, 1061, 'detected'],
+      ['Right Foot Strike', 'Right', 1, 1101, 'detected'],
+    ]);
+    const loose = await detectCrossings(values, time, { value: 1, minContact: 0, minFlight: 0, falling: false, name: 'Up' });
+    expect(loose.events.map((e) => [e.name, e.frame])).toEqual([['Up', 21], ['Up', 44], ['Up', 81], ['Up', 101]]);
+    expect((await detectCrossings(values, time, { value: 10 })).error).toBe('The series is never above 10: it does not cross it.');
+    await expect(detectCrossings([1, 2], time)).rejects.toThrow(TypeError);
   });
 });

@@ -12,7 +12,7 @@ import { DEFAULT_MAX_BYTES, checkBlobSize, normalizeSource, openSource } from '.
 export { CaptureError };
 export { baseName } from './measurement.js';
 export { deriveSeries, parseSpec, seriesStatistics, specGrammar } from './derive.js';
-export { detectEvents, eventMeaning, findCycles, normaliseCycles } from './events.js';
+export { detectCrossings, detectEvents, eventMeaning, findCycles, normaliseCycles } from './events.js';
 export { lowerBodyTemplate, segmentsFromMarkers } from './segments.js';
 
 // Opens the files of a QTM measurement (name.tsv, name_6D.tsv, ...) with openCapture, one after
