@@ -9,6 +9,7 @@
 #include <string>
 
 #include "sixdof/analysis.h"
+#include "sixdof/events.h"
 #include "sixdof/marker_segments.h"
 #include "sixdof/spec.h"
 
@@ -267,6 +268,35 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const an::DeriveResult r = an::derive(ms, spec);
     for (const an::Column& col : r.derived.columns) {
       for (double x : col.values) require(finite_or_nan(x));
+    }
+  }
+  // Foot contacts from the fuzzed markers (Zeni: heels and toes where the bodies are, the pelvis
+  // the marker), and crossings of a body's x: events in time order, at the capture's times.
+  {
+    an::GaitMarkers g;
+    g.time = t;
+    g.frames = frames;
+    const auto path = [](const Body& body) { return an::MarkerPath{body.x.data(), body.y.data(), body.z.data(), body.tracked.data()}; };
+    for (int f = 0; f < 2; ++f) {
+      g.heel[f] = path(c.bodies[f % c.bodies.size()]);
+      g.toe[f] = path(c.bodies.back());
+    }
+    const Marker& pm = c.markers.front();
+    g.pelvis.push_back({pm.x.data(), pm.y.data(), pm.z.data(), pm.tracked.data()});
+    an::ContactOptions co;
+    co.min_contact = b.value(0.2);
+    co.min_flight = b.value(0.2);
+    const an::MarkerEvents me = an::marker_events(g, co);
+    for (size_t k = 1; k < me.events.size(); ++k) require(me.events[k - 1].time <= me.events[k].time || std::isnan(me.events[k].time));
+    require(std::isfinite(me.progression.x) && std::isfinite(me.progression.y));
+    an::CrossingOptions xo;
+    xo.value = b.value(1000);
+    xo.min_contact = b.value(0.1);
+    xo.min_flight = b.value(0.1);
+    const an::Crossings cr = an::detect_crossings(c.bodies[0].x.data(), t, frames, xo);
+    for (size_t k = 0; k < cr.crossings.size(); ++k) {
+      require(cr.crossings[k].index < frames);
+      if (k) require(cr.crossings[k - 1].index < cr.crossings[k].index);
     }
   }
   // A definition's text from the input: read or refused, never a crash.
