@@ -50,12 +50,17 @@ JsMarkerSegments::JsMarkerSegments(val definitions, val marker_names, double fra
   }
 }
 
-val JsMarkerSegments::views() {
+namespace {
+
+// { markers: [{ index, x, y, z, tracked }] }: views of c.markers[k] for each k of `which`, each
+// named by its index in the caller's list (`index_of(k)`).
+template <typename IndexOf>
+val marker_views(const Capture& c, const std::vector<unsigned>& which, IndexOf index_of) {
   val markers = val::array();
-  for (unsigned i = 0; i < capture_.markers.size(); ++i) {
-    const Marker& m = capture_.markers[i];
+  for (unsigned i = 0; i < which.size(); ++i) {
+    const Marker& m = c.markers[which[i]];
     val v = val::object();
-    v.set("index", indices_[i]);
+    v.set("index", index_of(which[i]));
     v.set("x", view(m.x));
     v.set("y", view(m.y));
     v.set("z", view(m.z));
@@ -65,6 +70,14 @@ val JsMarkerSegments::views() {
   val out = val::object();
   out.set("markers", markers);
   return out;
+}
+
+}  // namespace
+
+val JsMarkerSegments::views() {
+  std::vector<unsigned> all(capture_.markers.size());
+  for (unsigned i = 0; i < all.size(); ++i) all[i] = i;
+  return marker_views(capture_, all, [&](unsigned k) { return indices_[k]; });
 }
 
 val JsMarkerSegments::run() {
@@ -159,20 +172,7 @@ JsLowerBody::JsLowerBody(val marker_names, double frames) {
 }
 
 val JsLowerBody::views() {
-  val markers = val::array();
-  for (unsigned k = 0; k < read_.size(); ++k) {
-    const Marker& m = capture_.markers[read_[k]];
-    val v = val::object();
-    v.set("index", read_[k]);
-    v.set("x", view(m.x));
-    v.set("y", view(m.y));
-    v.set("z", view(m.z));
-    v.set("tracked", view(m.tracked));
-    markers.set(k, v);
-  }
-  val out = val::object();
-  out.set("markers", markers);
-  return out;
+  return marker_views(capture_, read_, [](unsigned k) { return k; });
 }
 
 val JsLowerBody::run() {

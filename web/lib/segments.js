@@ -6,6 +6,18 @@ import { withModule } from './derive.js';
 
 const nans = (n) => new Float64Array(n).fill(NaN);
 
+// The views a job gives of the markers it reads, filled from the capture's (they are valid until
+// the next call into the module: all filled first).
+function fillMarkers(job, capture) {
+  for (const v of job._views().markers) {
+    const m = capture.markers[v.index];
+    v.x.set(m.x);
+    v.y.set(m.y);
+    v.z.set(m.z);
+    v.tracked.set(m.tracked);
+  }
+}
+
 // Resolves to { bodies, points, errors, warnings }, each definition in order: a body per segment
 // definition that gave one ({ name, x, y, z,
 // rotation (9 per frame, column-major as a 6D file's Rot[]), tracked, angles: NaN (no convention
@@ -20,14 +32,7 @@ export async function segmentsFromMarkers(capture, definitions) {
   return withModule((module) => {
     const job = new module._MarkerSegments(list, capture.markers.map((m) => m.name), n);
     try {
-      // The views are valid until the next call into the module: fill them all first.
-      for (const v of job._views().markers) {
-        const m = capture.markers[v.index];
-        v.x.set(m.x);
-        v.y.set(m.y);
-        v.z.set(m.z);
-        v.tracked.set(m.tracked);
-      }
+      fillMarkers(job, capture);
       const r = job._run();
       const bodies = r.bodies.map((b) => ({
         name: b.name,
@@ -57,13 +62,7 @@ export async function lowerBodyTemplate(capture) {
   return withModule((module) => {
     const job = new module._LowerBody(capture.markers.map((m) => m.name), capture.time.length);
     try {
-      for (const v of job._views().markers) {
-        const m = capture.markers[v.index];
-        v.x.set(m.x);
-        v.y.set(m.y);
-        v.z.set(m.z);
-        v.tracked.set(m.tracked);
-      }
+      fillMarkers(job, capture);
       return job._run();
     } finally {
       job.delete();
