@@ -316,6 +316,11 @@ val JsCycles::run(double points_given) {
       analysis::normalise_cycle(values_[s].data(), time_.data(), time_.size(), starts_[i], ends_[i], points,
                                 o.curves.data() + i * points);
     }
+    for (Array<double>* a : {&o.min, &o.max, &o.min_at, &o.max_at}) allocate(a, cycles);
+    for (size_t i = 0; i < cycles; ++i) {
+      const analysis::CycleExtremes x = analysis::cycle_extremes(values_[s].data(), time_.data(), time_.size(), starts_[i], ends_[i]);
+      o.min[i] = x.min, o.max[i] = x.max, o.min_at[i] = x.min_at, o.max_at[i] = x.max_at;
+    }
     allocate(&o.mean, points);
     allocate(&o.sd, points);
     allocate(&o.count, points);
@@ -325,6 +330,10 @@ val JsCycles::run(double points_given) {
     v.set("mean", view(o.mean));
     v.set("sd", view(o.sd));
     v.set("count", view(o.count));
+    v.set("min", view(o.min));
+    v.set("max", view(o.max));
+    v.set("minAt", view(o.min_at));
+    v.set("maxAt", view(o.max_at));
     list.set(static_cast<unsigned>(s), v);
   }
   return list;

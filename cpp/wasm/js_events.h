@@ -107,7 +107,9 @@ class JsCycles {
   // Float64Array (s, a cycle each) }: views to fill before any other call into the module.
   emscripten::val views();
   // Per series { curves: Float64Array (cycles x points, cycle by cycle), mean, sd: Float64Array
-  // (points), count: Uint32Array (size_t is 32 bits in wasm32) }: views, valid until the next
+  // (points), count: Uint32Array (size_t is 32 bits in wasm32), min, max, minAt, maxAt:
+  // Float64Array (cycles: analysis::cycle_extremes of the series' own samples, at in % of the
+  // cycle) }: views, valid until the next
   // call into the module (JS slices them).
   emscripten::val run(double points);
 
@@ -115,7 +117,7 @@ class JsCycles {
   std::vector<Array<double>> values_;
   Array<double> time_, starts_, ends_;
   struct Out {
-    Array<double> curves, mean, sd;
+    Array<double> curves, mean, sd, min, max, min_at, max_at;
     Array<size_t> count;
   };
   std::vector<Out> out_;

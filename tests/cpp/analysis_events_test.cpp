@@ -236,5 +236,27 @@ TEST(AnalysisEvents, CyclesAtAHundredAndOnePointsAreNumpysInterp) {
   EXPECT_GT(undefined, 0u);
 }
 
+TEST(AnalysisEvents, CycleExtremesAreTheSamplesInsideTheCycle) {
+  // Samples at 0, 0.1, ... 1.0 s; the cycle [0.15, 0.85] holds the samples at 0.2 ... 0.8.
+  std::vector<double> t, v;
+  for (int k = 0; k <= 10; ++k) t.push_back(k / 10.0), v.push_back(k == 0 || k == 10 ? 100 : (k - 5) * (k - 5));
+  v[3] = std::nan("");  // skipped, not a minimum
+  const CycleExtremes x = cycle_extremes(v.data(), t.data(), t.size(), 0.15, 0.85);
+  EXPECT_EQ(x.samples, 6u);
+  EXPECT_EQ(x.min, 0);
+  EXPECT_NEAR(x.min_at, (0.5 - 0.15) / 0.7 * 100, 1e-12);
+  EXPECT_EQ(x.max, 9);  // at 0.2 s (k = 2) first, before k = 8's 9
+  EXPECT_NEAR(x.max_at, (0.2 - 0.15) / 0.7 * 100, 1e-12);
+  // The ends are inside: a cycle from sample to sample takes both.
+  const CycleExtremes whole = cycle_extremes(v.data(), t.data(), t.size(), 0, 1);
+  EXPECT_EQ(whole.max, 100);
+  EXPECT_EQ(whole.max_at, 0);
+  EXPECT_EQ(whole.samples, 10u);
+  // No finite sample in the cycle: NaN, not 0.
+  const CycleExtremes none = cycle_extremes(v.data(), t.data(), t.size(), 0.28, 0.32);
+  EXPECT_EQ(none.samples, 0u);
+  EXPECT_TRUE(std::isnan(none.min) && std::isnan(none.max) && std::isnan(none.max_at));
+}
+
 }  // namespace
 }  // namespace sixdof::analysis

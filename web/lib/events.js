@@ -167,7 +167,10 @@ export async function findCycles(events, by, { middle = '' } = {}) {
 // Resolves to { curves: [Float64Array(points) per cycle], mean, sd: Float64Array(points), count }:
 // `values` (on `time`, s) over 0-100 % of each cycle ({ start, end }) at `points` points (101), by
 // linear interpolation in time (NaN where a gap lies between the samples either side), and the
-// mean and sample SD of the cycles defined at each point, in the wasm module of this thread.
+// mean and sample SD of the cycles defined at each point, in the wasm module of this thread; and
+// per cycle (Float64Array(cycles)) min, max, minAt, maxAt: the least and greatest finite value of
+// the series' own samples inside the cycle (start <= time <= end, not the 101 points) and where
+// each first occurs, in % of the cycle (analysis::cycle_extremes; NaN with no sample there).
 // `values` may be a list of series on that time base: then a list of such results, the time
 // base copied in once.
 export async function normaliseCycles(values, time, cycles, { points = 101 } = {}) {
@@ -188,7 +191,7 @@ export async function normaliseCycles(values, time, cycles, { points = 101 } = {
       return job._run(points).map((r) => {
         const all = r.curves.slice(); // one copy out; each cycle's curve a view of it
         const curves = cycles.map((_, i) => all.subarray(i * points, (i + 1) * points));
-        return { curves, mean: r.mean.slice(), sd: r.sd.slice(), count: r.count.slice() };
+        return { curves, mean: r.mean.slice(), sd: r.sd.slice(), count: r.count.slice(), min: r.min.slice(), max: r.max.slice(), minAt: r.minAt.slice(), maxAt: r.maxAt.slice() };
       });
     } finally {
       job.delete();

@@ -629,15 +629,26 @@ export function findCycles(
  * at each point and how many cycles are defined there. A list of series on one time base gives
  * a list of results (the time base copied in once).
  */
+export interface NormalisedCycles {
+  curves: Float64Array[];
+  mean: Float64Array;
+  sd: Float64Array;
+  count: Uint32Array;
+  /** Per cycle: the least and greatest finite sample inside it, and where each first occurs (% of the cycle). */
+  min: Float64Array;
+  max: Float64Array;
+  minAt: Float64Array;
+  maxAt: Float64Array;
+}
 export function normaliseCycles(
   values: Float64Array[],
   time: Float64Array,
   cycles: { start: number; end: number }[],
   options?: { points?: number },
-): Promise<{ curves: Float64Array[]; mean: Float64Array; sd: Float64Array; count: Uint32Array }[]>;
+): Promise<NormalisedCycles[]>;
 export function normaliseCycles(
   values: Float64Array,
   time: Float64Array,
   cycles: { start: number; end: number }[],
   options?: { points?: number },
-): Promise<{ curves: Float64Array[]; mean: Float64Array; sd: Float64Array; count: Uint32Array }>;
+): Promise<NormalisedCycles>;

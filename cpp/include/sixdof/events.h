@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -241,6 +242,16 @@ Cycles find_cycles(const std::vector<GaitEvent>& events, std::string_view by, st
 // lies outside the samples. `out` gets `points` values.
 void normalise_cycle(const double* values, const double* time, size_t n, double start, double end, size_t points,
                      double* out);
+
+// A series' extremes over one cycle, from its own samples (not the normalised curve): the least
+// and greatest finite value of the samples with start <= time <= end, and where each first
+// occurs as % of the cycle ((t - start) / (end - start) * 100); NaN with no finite sample there.
+struct CycleExtremes {
+  double min = std::numeric_limits<double>::quiet_NaN(), max = std::numeric_limits<double>::quiet_NaN();
+  double min_at = std::numeric_limits<double>::quiet_NaN(), max_at = std::numeric_limits<double>::quiet_NaN();
+  size_t samples = 0;  // finite samples in the cycle
+};
+CycleExtremes cycle_extremes(const double* values, const double* time, size_t n, double start, double end);
 
 // Mean and sample SD (n - 1) across cycles at each point, over the cycles defined there.
 struct Ensemble {

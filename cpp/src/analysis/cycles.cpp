@@ -197,6 +197,20 @@ void normalise_cycle(const double* values, const double* time, size_t n, double 
   }
 }
 
+CycleExtremes cycle_extremes(const double* values, const double* time, size_t n, double start, double end) {
+  CycleExtremes out;
+  const double span = end - start;
+  for (size_t j = static_cast<size_t>(std::lower_bound(time, time + n, start) - time); j < n && time[j] <= end; ++j) {
+    const double v = values[j];
+    if (!std::isfinite(v)) continue;
+    const double at = span > 0 ? (time[j] - start) / span * 100 : 0;
+    if (!out.samples || v < out.min) out.min = v, out.min_at = at;
+    if (!out.samples || v > out.max) out.max = v, out.max_at = at;
+    ++out.samples;
+  }
+  return out;
+}
+
 void ensemble(const double* curves, size_t cycles, size_t points, double* mean, double* sd, size_t* count) {
   for (size_t i = 0; i < points; ++i) {
     double sum = 0;
