@@ -6,8 +6,8 @@
 // groups' columns and items. Derived series follow as columns named as `sixdof derive` names them
 // (the wide layout adds their unit), their frame's values on each row; with no item shown, the
 // rows are the frames and the columns the time and the derived series alone.
-const num = (v) => (Number.isNaN(v) ? '' : Object.is(v, -0) ? '-0' : String(v));
-const field = (s) => (/[",\r\n]/.test(s) ? `"${String(s).replace(/"/g, '""')}"` : String(s));
+export const num = (v) => (Number.isNaN(v) ? '' : Object.is(v, -0) ? '-0' : String(v));
+export const field = (s) => (/[",\r\n]/.test(s) ? `"${String(s).replace(/"/g, '""')}"` : String(s));
 
 // Frame indices inside [t0, t1] (all frames without a range).
 function frameSpan(times, range) {

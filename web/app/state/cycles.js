@@ -1,0 +1,219 @@
+// The cycles of the open model (issue 27): from the events the timeline shows (the accepted ones
+// and the pending contacts, state/events.js), each cycle from an event to the next of its name and
+// side, found by the C++ (findCycles); every plotted series over 0-100 % of each cycle, per side,
+// with the mean and SD at each point and each cycle's extremes from the series' own samples
+// (normaliseCycles, analysis::normalise_cycle / ensemble / cycle_extremes); and the cycle table.
+// Which plots show % of cycle instead of time is kept here too (the link reads and sets it).
+//
+// The default cycle is the stride: Left and Right each from a foot strike (an event whose role is
+// 'contact', whatever the file calls it: RHS, Right Foot Strike) to the next strike of that side,
+// the first foot off of that side inside it the middle event (stance, then swing). setBy(name)
+// takes cycles from one event named `name` to the next of its side instead (a file's own 'Hit').
+//
+// Events, with their arguments:
+//   'change'  (current)          new cycles (an edit of the events, another `by`, a new model)
+//   'mode'    (groupId, percent) a plot switched between time and % of cycle
+import { findCycles, normaliseCycles } from '../../lib/index.js';
+import { createHub } from './hub.js';
+
+export const STRIDES = ''; // setBy's value for the default: foot strike to foot strike
+export const POINTS = 101;
+export const CONTEXTS = ['Left', 'Right', 'General'];
+
+// The names the C++ pairs for strides: every contact event under one name and every foot off
+// under another, so 'RHS' and 'Right Foot Strike' both start Right cycles. Not shown to anyone.
+const CONTACT = '\u0000contact';
+const OFF = '\u0000off';
+
+// The file whose time base series k of `group` is on (plots/plot.js's fileOf, without the import
+// of uPlot a state module should not need).
+const fileOfSeries = (model, group, s) => s.file ?? group.item?.file ?? model.base;
+
+// The series of a plot group that are its own (a compared trial's are another model's), each with
+// its time base: [{ k, label, values: Float64Array, time, file }].
+function ownSeries(model, group) {
+  const out = [];
+  group.series.forEach((s, k) => {
+    if (s.trial != null) return;
+    const file = fileOfSeries(model, group, s);
+    const time = model.files[file]?.time;
+    if (!time || !s.values || s.values.length !== time.length) return;
+    const values = s.values instanceof Float64Array ? s.values : Float64Array.from(s.values);
+    out.push({ k, label: s.label, color: s.color, values, time, file });
+  });
+  return out;
+}
+
+// Timing of a cycle from the C++'s fields: duration (s), stance and swing (% of the cycle, from
+// the middle event; null without one) and the rate: cycles a minute, and for a stride the
+// cadence, steps a minute (a stride is two steps: 120 / duration).
+export function cycleTiming(c, strides) {
+  const duration = c.end - c.start;
+  const stance = c.middle == null ? null : ((c.middle - c.start) / duration) * 100;
+  return { duration, stance, swing: stance == null ? null : 100 - stance, perMinute: 60 / duration, cadence: strides ? 120 / duration : null };
+}
+
+// createCycles({ store, events }): events is state/events.js's (its events and pending contacts).
+export function createCycles({ store, events }) {
+  const hub = createHub();
+  let model = null;
+  let by = STRIDES;
+  let current = { by, cycles: [], error: null, ready: false };
+  let generation = 0;
+  let computing = Promise.resolve(current);
+  const normalised = new Map(); // group id -> { group, promise } for the current cycles
+  const percent = new Set(); // group ids shown over % of cycle
+
+  const shownEvents = () => [...events.events, ...events.pending];
+
+  // The cycles of the events now: resolves to { by, cycles: [{ start, end, middle, context,
+  // number (1, 2, ... per side), index }], error, ready: true }.
+  async function find() {
+    const list = shownEvents();
+    if (by === STRIDES) {
+      const named = list
+        .filter((e) => e.role === 'contact' || e.role === 'off')
+        .map((e) => ({ name: e.role === 'contact' ? CONTACT : OFF, time: e.time, context: e.context }));
+      const r = await findCycles(named, CONTACT, { middle: OFF });
+      const contacts = named.filter((e) => e.name === CONTACT).length;
+      const error = r.cycles.length
+        ? null
+        : contacts === 0
+          ? 'No foot strikes: the files have no foot-contact events (RHS, Left Foot Strike, ...) and none were found in force plates.'
+          : 'Only one foot strike of each side: a stride is from one strike to the next of the same foot.';
+      return { cycles: r.cycles, error };
+    }
+    const r = await findCycles(list.map((e) => ({ name: e.name, time: e.time, context: e.context })), by);
+    return { cycles: r.cycles, error: r.error };
+  }
+
+  function refresh() {
+    const g = ++generation;
+    normalised.clear();
+    if (!model) return computing;
+    computing = find().then(
+      ({ cycles, error }) => {
+        const seen = {};
+        const numbered = [...cycles]
+          .sort((a, b) => a.start - b.start || CONTEXTS.indexOf(a.context) - CONTEXTS.indexOf(b.context))
+          .map((c, index) => ({ ...c, index, number: (seen[c.context] = (seen[c.context] ?? 0) + 1) }));
+        if (g === generation) {
+          current = { by, cycles: numbered, error, ready: true };
+          hub.emit('change', current);
+        }
+        return current;
+      },
+      (err) => {
+        if (g === generation) {
+          current = { by, cycles: [], error: `The cycles could not be found: ${err.message}`, ready: true };
+          hub.emit('change', current);
+        }
+        return current;
+      },
+    );
+    return computing;
+  }
+
+  // The cycles' sides, in order, each with its cycles.
+  const sidesOf = (cycles) => CONTEXTS.map((context) => ({ context, cycles: cycles.filter((c) => c.context === context) })).filter((s) => s.cycles.length);
+
+  // Resolves to { group, series: [{ k, label, file, sides: [{ context, cycles, curves, mean, sd,
+  // count, min, max, minAt, maxAt }] }], cycles, error } for `group` (a plot group), on the cycles
+  // now: the C++'s results, one call per file and side.
+  async function compute(group) {
+    const { cycles, error } = await computing;
+    const m = model;
+    const series = ownSeries(m, group).map((s) => ({ ...s, sides: [] }));
+    const sides = sidesOf(cycles);
+    const byFile = new Map();
+    for (const s of series) byFile.set(s.file, [...(byFile.get(s.file) ?? []), s]);
+    for (const list of byFile.values()) {
+      for (const side of sides) {
+        const results = await normaliseCycles(list.map((s) => s.values), list[0].time, side.cycles, { points: POINTS });
+        list.forEach((s, i) => s.sides.push({ context: side.context, cycles: side.cycles, ...results[i] }));
+      }
+    }
+    for (const s of series) s.sides.sort((a, b) => CONTEXTS.indexOf(a.context) - CONTEXTS.indexOf(b.context));
+    return { group, series, cycles, error };
+  }
+
+  store.on('capture', (m) => {
+    model = m;
+    by = STRIDES;
+    percent.clear();
+    current = { by, cycles: [], error: null, ready: false };
+    refresh();
+  });
+  events.on('change', () => {
+    if (model) refresh();
+  });
+
+  return {
+    on: hub.on,
+    // { by, cycles, error, ready }: the cycles now (ready false until the first are found).
+    get current() {
+      return current;
+    },
+    // Resolves to current once the cycles of the events now are found.
+    ready: () => computing,
+    get by() {
+      return by;
+    },
+    // The choices of what a cycle is: [{ value, label }]: the strides, then every event name shown
+    // on the timeline twice or more, in order of first appearance.
+    choices() {
+      const counts = new Map();
+      for (const e of shownEvents()) counts.set(e.name, (counts.get(e.name) ?? 0) + 1);
+      const names = [...counts].filter(([, n]) => n > 1).map(([name]) => ({ value: name, label: `${name} to ${name}` }));
+      return [{ value: STRIDES, label: 'Foot strike to foot strike (Left, Right)' }, ...names];
+    },
+    // Cycles from one event named `name` to the next of its side ('' or STRIDES: strides).
+    setBy(name) {
+      const next = String(name ?? '');
+      if (next === by) return computing;
+      by = next;
+      return refresh();
+    },
+    // Resolves to compute(group) for the cycles now, computed once per group and cycles.
+    normalised(group) {
+      const had = normalised.get(group.id);
+      if (had && had.group === group) return had.promise;
+      const promise = compute(group);
+      normalised.set(group.id, { group, promise });
+      return promise;
+    },
+    // Resolves to the cycle table over `groups` (the plotted groups): { by, strides, error,
+    // cycles: [{ number, context, start, end, middle, duration, stance, swing, perMinute,
+    // cadence, series: [{ group, label, heading, unit, min, max, range, minAt, maxAt }] }] }.
+    async table(groups) {
+      const { cycles, error, by: was } = await computing;
+      const strides = was === STRIDES;
+      const rows = cycles.map((c) => ({ ...c, ...cycleTiming(c, strides), series: [] }));
+      for (const group of groups) {
+        const r = await this.normalised(group);
+        if (r.cycles !== cycles) continue; // the cycles changed meanwhile: a new table follows
+        for (const s of r.series) {
+          for (const side of s.sides) {
+            side.cycles.forEach((c, i) => {
+              const min = side.min[i];
+              const max = side.max[i];
+              rows[c.index].series.push({ group: group.id, label: s.label, item: group.item?.label ?? '', title: group.title ?? '', unit: group.unit ?? '', min, max, range: max - min, minAt: side.minAt[i], maxAt: side.maxAt[i] });
+            });
+          }
+        }
+      }
+      return { by: was, strides, error, cycles: rows };
+    },
+    // Whether plot group `id` shows % of cycle; setPercent switches it.
+    isPercent: (id) => percent.has(id),
+    get percent() {
+      return [...percent];
+    },
+    setPercent(id, on) {
+      if (on === percent.has(id)) return;
+      if (on) percent.add(id);
+      else percent.delete(id);
+      hub.emit('mode', id, on);
+    },
+  };
+}

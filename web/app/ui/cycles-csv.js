@@ -1,0 +1,58 @@
+// The cycles as CSV (issue 27), both tidy and each number as its shortest round-trip text (empty
+// for NaN), as ui/csv.js writes the frames:
+//   cycleTableCsv: the cycle table, a row per cycle and plotted series (a row per cycle when none
+//     is plotted): trial,cycle,context,start,end,duration,stance_percent,swing_percent,
+//     cycles_per_min,cadence_steps_per_min,series,unit,min,max,range,min_at_percent,max_at_percent
+//   cycleCurvesCsv: every plotted series over 0-100 % of each cycle, as `sixdof cycles` writes it:
+//     trial,file,context,cycle,percent,series,value, 101 points a cycle, each side's cycles 1..n
+//     then its "mean" and "sd".
+import { field, num } from './csv.js';
+
+// A series' name in the CSVs: its item, its plot's title and its own label ("Force plate 1
+// Force Z"), each part once.
+export function seriesName(group, label) {
+  const parts = [group.item?.label, group.title, label].filter(Boolean);
+  return parts.filter((p, i) => parts.indexOf(p) === i).join(' ');
+}
+
+const TABLE_HEADER = 'trial,cycle,context,start,end,duration,stance_percent,swing_percent,cycles_per_min,cadence_steps_per_min,series,unit,min,max,range,min_at_percent,max_at_percent';
+
+// table: state/cycles.js table()'s; groups: the plot groups it was made over (for the names).
+export function cycleTableCsv(table, trial, groups = []) {
+  const byId = new Map(groups.map((g) => [g.id, g]));
+  const out = [TABLE_HEADER];
+  const opt = (v) => (v == null ? '' : num(v));
+  for (const c of table.cycles) {
+    const lead = [field(trial), c.number, c.context, num(c.start), num(c.end), num(c.duration), opt(c.stance), opt(c.swing), num(c.perMinute), opt(c.cadence)].join(',');
+    if (!c.series.length) out.push(`${lead},,,,,,,`);
+    for (const s of c.series) {
+      const name = seriesName(byId.get(s.group) ?? { item: { label: s.item }, title: s.title }, s.label);
+      out.push([lead, field(name), field(s.unit), num(s.min), num(s.max), num(s.range), num(s.minAt), num(s.maxAt)].join(','));
+    }
+  }
+  return out.join('\n') + '\n';
+}
+
+const SIDES = ['Left', 'Right', 'General'];
+
+// results: state/cycles.js normalised() of each plotted group; fileName(k): model file k's name.
+export function cycleCurvesCsv(results, trial, fileName) {
+  const out = ['trial,file,context,cycle,percent,series,value'];
+  const rows = (lead, cycle, name, values) => {
+    for (let p = 0; p < values.length; p++) out.push(`${lead},${cycle},${p},${name},${num(values[p])}`);
+  };
+  for (const context of SIDES) {
+    for (const r of results) {
+      for (const s of r.series) {
+        const side = s.sides.find((x) => x.context === context);
+        if (!side) continue;
+        const lead = `${field(trial)},${field(fileName(s.file))},${context}`;
+        const name = field(seriesName(r.group, s.label));
+        side.curves.forEach((c, i) => rows(lead, i + 1, name, c));
+        rows(lead, 'mean', name, side.mean);
+        rows(lead, 'sd', name, side.sd);
+      }
+    }
+  }
+  return out.join('\n') + '\n';
+}
