@@ -10,6 +10,10 @@ export const ANGLE_COLORS = ['#ffa94d', '#da77f2', '#3bc9db'];
 // 3.4:1 against the light theme's backgrounds (#fff, #f4f6f9), where ink() darkens it to 4.5:1,
 // and 4.9:1 against the dark one's.
 export const RESIDUAL_COLOR = '#b07d00';
+// A cycle's side (plots/cycle-plot.js, the cycle table): Left and Right cycles in two colours on
+// one % of cycle plot, red and blue (told apart without red-green vision), General a third; each
+// through ink() on the light theme.
+export const CYCLE_COLORS = { Left: '#ff6b6b', Right: '#4dabf7', General: '#b197fc' };
 // What the 3D view draws as lines besides the series colours (skeleton bones, force plate
 // outlines, force arrows); in the light theme, as every line there, in their ink().
 export const SCENE_LINES = { bone: '#dfe6ee', plateOutline: '#8aa0b6', force: '#ffd43b' };

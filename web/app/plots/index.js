@@ -14,6 +14,7 @@ import { cardHeading } from './card.js';
 import { plotsImage } from './image.js';
 import { fitHeight, usualPlotHeight } from './options.js';
 import { createPlot, fileOf } from './plot.js';
+import { attachCycles } from './cycle-plot.js';
 import { onReadout } from '../state/readout.js';
 import { ink } from '../theme.js';
 
@@ -52,7 +53,7 @@ function measurementEvents(model) {
   });
 }
 
-export function createPlots(container, { store, playhead, angleConvention = null, custom = null, comparison = null }) {
+export function createPlots(container, { store, playhead, angleConvention = null, custom = null, comparison = null, cycles = null }) {
   const list = el('div', 'plot-list');
   const empty = el('p', 'plot-empty', 'No channels selected. Pick bodies, markers or channels in the Channels tab.');
   // Under the plots when some items have none: how many do (a capture opens with the first few
@@ -95,7 +96,14 @@ export function createPlots(container, { store, playhead, angleConvention = null
     if (!plot.u && list.clientWidth >= MIN_LIST_PX) plot.mount(plotWidth());
   };
 
+  // A plot with its time / % of cycle toggle (plots/cycle-plot.js), where the cycles are known.
   function make(g) {
+    const plot = makePlot(g);
+    if (cycles) plot.cycles = attachCycles(plot, { cycles, playhead, style: () => styleOf(g.id) });
+    return plot;
+  }
+
+  function makePlot(g) {
     if (g.custom) {
       const card = { className: 'custom-plot', title: customTitle(g) };
       return createPlot(g, { model, playhead, range, hover, events: () => events, style: () => styleOf(g.id), onRemove: () => custom.remove(g.id), card }); // plots/custom.js
@@ -241,11 +249,16 @@ export function createPlots(container, { store, playhead, angleConvention = null
     },
     // For tests: each drawn plot's series ({ label, dash }: dash set on a compared series), by group id.
     series: () => Object.fromEntries(order.filter((p) => p.u).map((p) => [p.group.id, p.u.series.slice(1).map((s) => ({ label: s.label, dash: s.dash ?? null }))])),
+    // The plot groups shown now, in page order (the cycle table's series).
+    groups: () => order.map((p) => p.group),
+    // What each plot over % of cycle draws ({ group, series, sides }: plots/cycle-plot.js drawn()).
+    cycleDrawn: () => order.map((p) => p.cycles?.drawn()).filter(Boolean),
     // The drawn plots as one PNG (plots/image.js), at `scale` times the screen's pixels.
     image(scale) {
       const drawn = order.filter((p) => p.u);
       const series = (p) => p.group.series.map((s, k) => ({ label: s.label, color: ink(s.color), shown: p.u.series[k + 1].show }));
-      return plotsImage(drawn.map((p) => ({ card: p.card.el, canvas: p.u.ctx.canvas, heading: p.card.heading, series: series(p) })), scale);
+      const cycle = (p) => p.cycles?.exportView() ?? null; // a plot over % of cycle: its own canvas and legend
+      return plotsImage(drawn.map((p) => ({ card: p.card.el, canvas: p.u.ctx.canvas, heading: p.card.heading, series: series(p), ...cycle(p) })), scale);
     },
   };
 }
