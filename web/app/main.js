@@ -7,6 +7,7 @@ import { createPlots } from './plots/index.js';
 import { createScene } from './scene/index.js';
 import { createDeriver } from './state/derived.js';
 import { createEvents } from './state/events.js';
+import { createCycles } from './state/cycles.js';
 import { createPlayhead } from './state/playhead.js';
 import { createStore } from './state/store.js';
 import { createComparison } from './state/compare.js';
@@ -21,6 +22,7 @@ import { createHelp } from './ui/help.js';
 import { createAngleConvention } from './ui/angle-convention.js';
 import { createInfo } from './ui/info.js';
 import { createInfoFiles } from './ui/info-files.js';
+import { createInfoCycles } from './ui/info-cycles.js';
 import { installKeyboard } from './ui/keyboard.js';
 import { createNotice } from './ui/notice.js';
 import { createOpener, isCancel } from './ui/open.js';
@@ -55,17 +57,19 @@ const scene = createScene($('#viewport'), {
 });
 const deriver = createDeriver({ store, notice });
 const events = createEvents({ store }); // the open model's events: its files', detected, the user's (state/events.js)
+const cycles = createCycles({ store, events }); // cycles between those events, series over % of cycle (state/cycles.js)
 const custom = createCustomPlots({ store, notice, deriver }); // plots the user builds (Channels: New plot…)
 // The share link, made before the views on purpose: it acts on a capture after every listener
 // (state/link/), so where it is made does not matter. compareUi and presentation: made below, called later.
 const compareLink = { state: comparison, open: (src, o) => compareUi.open(src, o) };
-const urlState = createShareLink({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on && presentation.show, presentShow: (show) => presentation.setShow(show), custom, compare: compareLink });
-const plots = createPlots($('#panel-plots'), { store, playhead, comparison, angleConvention: createAngleConvention({ store, deriver }), custom });
+const urlState = createShareLink({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on && presentation.show, presentShow: (show) => presentation.setShow(show), custom, compare: compareLink, cycles });
+const plots = createPlots($('#panel-plots'), { store, playhead, comparison, angleConvention: createAngleConvention({ store, deriver }), custom, cycles });
 const attachMesh = (id, file) => scene.attachMesh(id, file).catch((err) => (notice.show('No mesh attached', err.message, 'error'), Promise.reject(err)));
 createChannelList($('#panel-channels'), { store, deriver, custom, attachMesh: scene.available ? attachMesh : null });
 createInfo($('#panel-info'), { store, playhead });
 createInfoFiles($('#panel-info'), { store });
 createInfoCompare($('#panel-info'), { store, playhead, comparison });
+createInfoCycles($('#panel-info'), { store, cycles, plots });
 createTransport($('#transport'), { store, playhead });
 const viewTools = createViewTools({ store, scene, notice });
 createPickActions($('#viewport'), { store, scene, deriver }); // distance and reference frame from a click in 3D
@@ -84,7 +88,7 @@ const presentation = createPresentation({
   onChange: () => urlState.update(),
 });
 if (urlState.presentRequested) presentation.set(true); // a link cannot go fullscreen: no gesture
-const exporter = createExport({ button: $('#export-button'), menu: $('#export-menu'), store, playhead, scene, plots, toast, notice });
+const exporter = createExport({ button: $('#export-button'), menu: $('#export-menu'), store, playhead, scene, plots, toast, notice, cycles });
 installShare($('#share-button'), { urlState, toast });
 
 // ?maxBytes=N lowers the size limit (never raises it past web/lib's default): for tests, and
@@ -125,7 +129,7 @@ installKeyboard({
   onPresent: presentation.toggle,
 });
 
-window.viewer = createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation, custom });
+window.viewer = createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation, custom, cycles });
 
 const first = urlState.initialSource();
 opener.open(first).catch((err) => {

@@ -3,6 +3,7 @@
 // the 3D view over the range: frame by frame at capture time (ui/video-dialog.js), or recorded in
 // real time where WebCodecs is absent.
 import { captureCsv, measurementCsvs } from './csv.js';
+import { cycleCurvesCsv, cycleTableCsv } from './cycles-csv.js';
 import { canEncodeFrames, createVideoDialog } from './video-dialog.js';
 
 export function download(blob, name) {
@@ -69,7 +70,7 @@ export function recordWebm(scene, playhead, { fps = 30 } = {}) {
   });
 }
 
-export function createExport({ button, menu, store, playhead, scene, plots, toast, notice }) {
+export function createExport({ button, menu, store, playhead, scene, plots, toast, notice, cycles = null }) {
   const base = () => (store.model?.source.name ?? 'capture').replace(/\.[^.]+$/, '');
   const rangeTag = () => {
     const r = playhead.range;
@@ -99,7 +100,22 @@ export function createExport({ button, menu, store, playhead, scene, plots, toas
     const text = captureCsv(m, store.isVisible, playhead.range, store.derived, layout);
     download(new Blob([text], { type: 'text/csv' }), `${base()}${tag}`);
   }
+  // The cycle table and the curves over % of cycle (ui/cycles-csv.js), of the plotted series.
+  const trial = () => store.model?.name ?? base();
+  async function cyclesCsv(curves) {
+    if (!cycles) throw new Error('There are no cycles in this page.');
+    const groups = plots.groups();
+    const table = await cycles.table(groups);
+    if (table.error || !table.cycles.length) throw new Error(table.error ?? 'No cycles.');
+    if (!curves) return download(new Blob([cycleTableCsv(table, trial(), groups)], { type: 'text/csv' }), `${base()}_cycles.csv`);
+    if (!groups.length) throw new Error('Nothing is plotted: show a series in the Channels tab, then export its curves.');
+    const results = await Promise.all(groups.map((g) => cycles.normalised(g)));
+    const text = cycleCurvesCsv(results, trial(), (k) => store.model.files[k]?.name ?? '');
+    download(new Blob([text], { type: 'text/csv' }), `${base()}_cycle_curves.csv`);
+  }
   const actions = {
+    'cycles-csv': () => cyclesCsv(false),
+    'cycle-curves-csv': () => cyclesCsv(true),
     csv: async () => csv('tidy'),
     'csv-wide': async () => csv('wide'),
     'scene-png': async () => download(await scene.snapshot(1), `${base()}_3d.png`),
