@@ -3,7 +3,7 @@
 import { round } from './format.js';
 import { statsFor } from './ui/info-stats.js';
 
-export function createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation, custom }) {
+export function createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation, custom, cycles = null }) {
   // One file's kind, frames, rate and items ({ name, tracked }).
   function fileSummary(m, f) {
     return {
@@ -64,6 +64,27 @@ export function createViewerApi({ store, playhead, scene, plots, opener, compari
     // drawn now, in client pixels, or null.
     projectPoint: (p) => scene.projectPoint?.(p) ?? null,
     summary,
+    // The cycles (state/cycles.js) of the events on the timeline (detected contacts not yet accepted
+    // included): resolves to { by ('' : strides), error (why there are none, or null), choices,
+    // percent (the plot groups shown over % of cycle), cycles: the cycle table's rows [{ number,
+    // context, start, end, middle, duration, stance, swing, perMinute, cadence, series: [{ group,
+    // label, unit, min, max, range, minAt, maxAt }] }], drawn: what each % plot draws [{ group,
+    // series, sides: [{ context, cycles, mean, sd, curves }] }] (arrays as plain arrays) }.
+    async cycles() {
+      if (!cycles || !store.model) return null;
+      const table = await cycles.table(plots.groups());
+      const plain = (a) => Array.from(a);
+      const drawn = plots.cycleDrawn().map((d) => ({
+        ...d,
+        sides: d.sides.map((s) => ({ context: s.context, cycles: s.cycles.map(({ start, end, middle }) => ({ start, end, middle })), mean: plain(s.mean), sd: plain(s.sd), curves: s.curves.map(plain) })),
+      }));
+      return { by: table.by, error: table.error, choices: cycles.choices(), percent: cycles.percent, cycles: table.cycles, drawn };
+    },
+    // Cycles from one event named `name` to the next of its side ('': strides, the default);
+    // resolves as cycles().
+    setCycleBy: (name) => cycles?.setBy(name).then(() => null),
+    // Shows plot group `id` (viewer.plotSeries()'s keys) over % of cycle (on) or time.
+    setCyclePlot: (id, on) => cycles?.setPercent(id, !!on),
     seek: (seconds) => playhead.seek(seconds),
     play: () => playhead.play(),
     pause: () => playhead.pause(),

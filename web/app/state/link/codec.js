@@ -23,6 +23,10 @@
 //   &align=event:Hit[:Hit2]      aligned by an event (the compared file's own name after a second ':')
 //   &align=cycle:Start,Hit[:A,B] a cycle between two events (each file's own pair after ':')
 //   &cmpoff=0.39                 the offset, s (alone: a given offset; with a cycle: its shift)
+//   &pct=p0%3Aforce,f2.p0%3Aforce  plots shown over % of cycle (state/cycles.js), by plot group id,
+//                                each URI-encoded; absent: every plot over time (as links before it)
+//   &cycby=Hit                   cycles from one event of that name to the next (absent: strides,
+//                                foot strike to foot strike)
 //
 // The state, as parseLink returns it and formatLink takes it (every key optional):
 //   { src: [url...], file: { name, size, hash, with: [name...] }, t, range: [from, to], loop,
@@ -30,7 +34,7 @@
 //     derived: [spec...], present: true (the 3D view) | 'both' | { item, quantity },
 //     mesh: ['BODY:URL'...], ref, trail, plots: [[token...]...],
 //     cmp: [url...] | cmpFile: [name...], align: 'start' | { event[, compareEvent] } |
-//     { events: [a, b][, compareEvents][, offset] } | { offset } }
+//     { events: [a, b][, compareEvents][, offset] } | { offset }, pct: [group id...], cycby }
 import { round } from '../../format.js';
 
 // The one table of quantity codes: a plot group's quantity as a letter. A show= group is the
@@ -177,6 +181,8 @@ export function formatLink(v) {
   if (v.trail != null) p.push(`trail=${round(v.trail, 2)}`);
   for (const tokens of v.plots ?? []) p.push(`plot=${[].concat(tokens).join(',')}`); // tokens are link-safe
   p.push(...formatCompare(v));
+  if (v.pct?.length) p.push(`pct=${v.pct.map(encodeURIComponent).join(',')}`);
+  if (v.cycby) p.push(`cycby=${encodeURIComponent(v.cycby)}`);
   return p.join('&');
 }
 
@@ -224,8 +230,23 @@ export function parseLink(hash) {
   if (q.get('trail') && trail >= 0 && Number.isFinite(trail)) v.trail = trail;
   const plots = plotParams(hash);
   if (plots.length) v.plots = plots;
+  const pct = decodedList(hash, 'pct');
+  if (pct.length) v.pct = pct;
+  if (q.get('cycby')) v.cycby = q.get('cycby');
   return Object.assign(v, parseCompare(hash, q));
 }
 
+// A list of URI-encoded values (pct=), split before decoding; a malformed one left out.
+function decodedList(hash, key) {
+  const [raw] = rawParams(hash, key);
+  return (raw ?? '').split(',').filter(Boolean).flatMap((x) => {
+    try {
+      return [decodeURIComponent(x)];
+    } catch {
+      return [];
+    }
+  });
+}
+
 // Whether a parsed link asks for anything of the view (beyond the capture it names).
-export const asksForView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'present', 'mesh', 'ref', 'trail', 'plots', 'cmp', 'cmpFile'].some((k) => k in v);
+export const asksForView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'present', 'mesh', 'ref', 'trail', 'plots', 'cmp', 'cmpFile', 'pct', 'cycby'].some((k) => k in v);

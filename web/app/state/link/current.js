@@ -38,7 +38,8 @@ function sourceState(model, { demoHref, fileId }) {
 // The view now, as formatLink takes it; null with nothing open. derived: the derived series'
 // SPECs; plots: the custom plots' plot= token lists; present: false, or presentation mode on with
 // Show's choice ('scene', 'both' or a plot group { item, quantity }).
-export function currentState(store, playhead, { demoHref, fileId = null, derived = [], present = false, plots = [], comparison = null }) {
+// cycles: state/cycles.js (its plots over % of cycle and what a cycle is), or null.
+export function currentState(store, playhead, { demoHref, fileId = null, derived = [], present = false, plots = [], comparison = null, cycles = null }) {
   const m = store.model;
   if (!m) return null;
   return {
@@ -56,6 +57,8 @@ export function currentState(store, playhead, { demoHref, fileId = null, derived
     ...(store.settings.trailSeconds !== store.defaultTrailSeconds ? { trail: store.settings.trailSeconds } : {}),
     plots,
     ...compareState(comparison),
+    ...(cycles?.percent.length ? { pct: cycles.percent } : {}),
+    ...(cycles?.by ? { cycby: cycles.by } : {}),
   };
 }
 
@@ -68,7 +71,7 @@ export function currentState(store, playhead, { demoHref, fileId = null, derived
 // view anew. So a view that reacts to the same event, registered before or after these listeners,
 // has reacted by the time its state is written.
 // presenting(): false, or Show's choice in presentation (currentState's present).
-export function createAddress({ store, playhead, demoUrl, deriver, presenting = () => false, custom = null, comparison = null, held = false }) {
+export function createAddress({ store, playhead, demoUrl, deriver, presenting = () => false, custom = null, comparison = null, cycles = null, held = false }) {
   const demoHref = new URL(demoUrl, location.href).href;
   let identity = null; // { model, id: Promise of { name, size, hash }, known: its value once hashed }
   let timer = 0;
@@ -97,6 +100,7 @@ export function createAddress({ store, playhead, demoUrl, deriver, presenting = 
       present: presenting(),
       plots: custom?.params ?? [],
       comparison,
+      cycles,
     });
 
   function write() {
@@ -129,6 +133,8 @@ export function createAddress({ store, playhead, demoUrl, deriver, presenting = 
   custom?.on(schedule);
   comparison?.on('change', schedule);
   comparison?.on('offset', schedule);
+  cycles?.on('mode', schedule);
+  cycles?.on('change', schedule);
   playhead.on('time', schedule);
   playhead.on('state', schedule);
 
