@@ -42,9 +42,10 @@ import { tests as plotsTests } from './plots.test.mjs';
 import { tests as compareTests } from './compare.test.mjs';
 import { tests as lessonTests } from './lesson.test.mjs';
 import { tests as findingTests } from './finding.test.mjs';
+import { tests as cyclesTests } from './cycles.test.mjs';
 import { SOFTWARE_WEBGL_ARGS, launchChromium } from '../../scripts/chromium.mjs';
 
-const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...measurementTests, ...skeletonTests, ...honestTests, ...presentTests, ...sceneTests, ...framesTests, ...plotsTests, ...compareTests, ...lessonTests, ...findingTests];
+const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...measurementTests, ...skeletonTests, ...honestTests, ...presentTests, ...sceneTests, ...framesTests, ...plotsTests, ...compareTests, ...lessonTests, ...findingTests, ...cyclesTests];
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const configFile = join(root, 'vite.config.js');
