@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `npm run bench`: the reader natively against strtod, then in headless Chromium against
 # PapaParse and d3-dsv; derived series against plain JS (Node and Chromium); events and cycles; joints
-# against plain JS (Node); playback of the viewer
+# against plain JS (Node); the % of cycle plot of 1,000 cycles against plain polylines; playback of the viewer
 # against a plain three.js scene (bench/playback/). Prints medians and
 # ratios measured in the same run; never pass/fail.
 # SIXDOF_BASELINE=REV also measures revision REV's reader against this tree's (bench/ab.mjs).
@@ -27,6 +27,8 @@ node bench/events/chromium.mjs
 printf '\n=== Joints: segmentsFromMarkers and joint: SPECs (C++ in wasm) against plain JS (bench/joints/)\n'
 node bench/joints/node.mjs
 node bench/joints/chromium.mjs
+printf '\n=== The %% of cycle plot: 1,000 cycles drawn, against plain polylines (bench/cycles/)\n'
+node bench/cycles/chromium.mjs
 printf '\n=== Playback: the viewer against a plain three.js scene (bench/playback/)\n'
 node bench/playback/run.mjs
 if [[ -f bench/web/run.mjs ]]; then
