@@ -19,6 +19,17 @@ const BASE = 'qtm-running-JDX_S999_run_0021';
 const NAMES = [`${BASE}.tsv`, `${BASE}_f_1.tsv`, `${BASE}_f_2.tsv`];
 const COLORS = { Left: '#ff6b6b', Right: '#4dabf7' }; // web/app/theme.js CYCLE_COLORS
 
+// Waits until `fn` (run in the page, may be async) returns something truthy: waitForFunction
+// takes a Promise for true at once.
+async function until(page, fn, arg, what, timeout = 60_000) {
+  const end = Date.now() + timeout;
+  for (;;) {
+    if (await page.evaluate(fn, arg)) return;
+    if (Date.now() > end) throw new Error(`timed out waiting for ${what}`);
+    await new Promise((ok) => setTimeout(ok, 250));
+  }
+}
+
 const frames2 = (page) => page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
 
 async function exportFile(page, dir, what) {
@@ -73,7 +84,7 @@ test('cycles: the running trial over % of cycle, Left and Right, its cycle table
   const paths = NAMES.map((n) => join(ctx.root, 'tests/data/samples', n));
   await afterOpen(page, () => page.setInputFiles('#file-input', paths));
   // The plates' contacts are found after the open: cycles follow.
-  await page.waitForFunction(async () => (await window.viewer.cycles())?.cycles.length > 0, null, { timeout: 60_000, polling: 250 });
+  await until(page, async () => (await window.viewer.cycles())?.cycles.length > 0, null, 'the cycles');
 
   // The loaded plate's force plot (the other reads its neighbour's vibration) to % of cycle, by its
   // card's toggle; the table has every plotted series' extremes.
@@ -220,6 +231,25 @@ test('cycles: the running trial over % of cycle, Left and Right, its cycle table
   await page.click('#tab-info');
   await page.evaluate(() => document.querySelector('[data-testid="info-cycles"]').scrollIntoView({ block: 'start' }));
   await page.screenshot({ path: join(ctx.artifacts, 'cycles-table-390.png') });
+
+  // The same trial compared (Compare…): its own cycles as a dashed ensemble, equal to this one's.
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await page.click('#tab-plots');
+  await page.setInputFiles('#compare-input', paths);
+  await until(page, async () => (await window.viewer.cycles())?.drawn[0]?.compared?.sides.length > 0, null, 'the compared ensemble');
+  const afterCmp = await page.evaluate(() => window.viewer.cycles());
+  const withCmp = afterCmp.drawn.find((d) => d.group === group);
+  assert.ok(withCmp?.compared, `no compared ensemble: ${JSON.stringify(afterCmp.drawn.map((d) => [d.group, d.series, !!d.compared, d.compared?.error]))} percent ${afterCmp.percent}`);
+  assert.deepEqual(withCmp.compared.sides.map((s) => s.mean), withCmp.sides.map((s) => s.mean), 'the same trial compared: other means');
+  assert.ok((await page.textContent(`${card} .cycle-legend`)).includes(`Left · ${withCmp.compared.name}`));
+  await page.waitForFunction((sel) => document.querySelector(`${sel} .cycle-area canvas`), card);
+  await frames2(page);
+  await page.locator(card).screenshot({ path: join(ctx.artifacts, 'cycles-plot-card-compared-1280.png') });
+  // Each side's name in its colour: the dark theme's own, not the light one's ink.
+  const inks = await page.evaluate((sel) => [...document.querySelectorAll(`${sel} .cycle-side-name`)].map((e) => getComputedStyle(e).color), card);
+  assert.deepEqual(inks, ['rgb(255, 107, 107)', 'rgb(77, 171, 247)', 'rgb(255, 107, 107)', 'rgb(77, 171, 247)']);
+  await page.evaluate(() => window.viewer.closeComparison());
+  await until(page, async () => { const d = (await window.viewer.cycles())?.drawn[0]; return d && !d.compared; }, null, 'the comparison closed');
 
   // Back to time: the time plot again.
   await page.click('#tab-plots');

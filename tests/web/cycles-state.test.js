@@ -12,6 +12,7 @@ import { measurementModel } from '../../web/app/state/model.js';
 import { createStore } from '../../web/app/state/store.js';
 import { createEvents } from '../../web/app/state/events.js';
 import { createCycles } from '../../web/app/state/cycles.js';
+import { createComparison } from '../../web/app/state/compare.js';
 import { cycleCurvesCsv, cycleTableCsv } from '../../web/app/ui/cycles-csv.js';
 import { dataDir } from './helpers.js';
 
@@ -29,16 +30,19 @@ function forceRows(name) {
   return { time: col('TIME'), col };
 }
 
+const runningFiles = () => NAMES.map((n) => new File([readFileSync(path(n))], n));
+
 async function openRunning() {
-  const set = await openCaptures(NAMES.map((n) => new File([readFileSync(path(n))], n)));
+  const set = await openCaptures(runningFiles());
   const model = measurementModel(set, { name: set.name, source: null, sources: [] });
   const store = createStore();
   const events = createEvents({ store });
-  const cycles = createCycles({ store, events });
+  const comparison = createComparison({ store });
+  const cycles = createCycles({ store, events, comparison });
   store.setModel(model);
   await events.detect();
   await cycles.ready();
-  return { model, store, events, cycles };
+  return { model, store, events, cycles, comparison };
 }
 
 describe('the cycles of the running trial', () => {
@@ -161,5 +165,28 @@ describe('no cycles', () => {
     await events.add({ name: 'RHS', time: 1.8 });
     await cycles.ready();
     expect(cycles.current.cycles.map((c) => [c.start, c.end, c.context])).toEqual([[1, 1.8, 'Right']]);
+  }, 90_000);
+});
+
+describe('a compared trial', () => {
+  it("has its own cycles from its own events, its series' ensemble beside this trial's", async () => {
+    const { cycles, model, comparison } = await openRunning();
+    const group = model.groups.find((g) => g.item.type === 'plate' && g.quantity === 'force');
+    expect((await cycles.normalised(group)).compared).toBe(null);
+    await comparison.open(runningFiles()); // the same trial: the same contacts, the same curves
+    await cycles.ready();
+    const r = await cycles.normalised(group);
+    expect(r.compared.name).toBe(comparison.current.name);
+    expect(r.compared.error).toBe(null);
+    expect(r.compared.files).toEqual(comparison.model.files.map((f) => f.name));
+    const z = r.series[2];
+    const cz = r.compared.series.find((s) => s.label === 'Z');
+    expect(cz.sides.map((s) => [s.context, s.cycles.map((c) => [c.start, c.end])])).toEqual(z.sides.map((s) => [s.context, s.cycles.map((c) => [c.start, c.end])]));
+    expect(cz.sides.map((s) => [...s.mean])).toEqual(z.sides.map((s) => [...s.mean]));
+    const csv = cycleCurvesCsv([r], 'run', (k) => model.files[k].name).trim().split('\n');
+    expect(csv.filter((l) => l.startsWith(`${r.compared.name},`)).length).toBe(csv.filter((l) => l.startsWith('run,')).length);
+    comparison.close();
+    await cycles.ready();
+    expect((await cycles.normalised(group)).compared).toBe(null);
   }, 90_000);
 });

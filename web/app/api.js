@@ -69,14 +69,17 @@ export function createViewerApi({ store, playhead, scene, plots, opener, compari
     // percent (the plot groups shown over % of cycle), cycles: the cycle table's rows [{ number,
     // context, start, end, middle, duration, stance, swing, perMinute, cadence, series: [{ group,
     // label, unit, min, max, range, minAt, maxAt }] }], drawn: what each % plot draws [{ group,
-    // series, sides: [{ context, cycles, mean, sd, curves }] }] (arrays as plain arrays) }.
+    // series, sides: [{ context, cycles, mean, sd, curves }], compared: a compared trial's { name,
+    // error, sides } }] (arrays as plain arrays) }.
     async cycles() {
       if (!cycles || !store.model) return null;
       const table = await cycles.table(plots.groups());
       const plain = (a) => Array.from(a);
+      const plainSide = (s) => ({ context: s.context, cycles: s.cycles.map(({ start, end, middle }) => ({ start, end, middle })), mean: plain(s.mean), sd: plain(s.sd), curves: s.curves.map(plain) });
       const drawn = plots.cycleDrawn().map((d) => ({
         ...d,
-        sides: d.sides.map((s) => ({ context: s.context, cycles: s.cycles.map(({ start, end, middle }) => ({ start, end, middle })), mean: plain(s.mean), sd: plain(s.sd), curves: s.curves.map(plain) })),
+        sides: d.sides.map(plainSide),
+        ...(d.compared ? { compared: { ...d.compared, sides: d.compared.sides.map(plainSide) } } : {}),
       }));
       return { by: table.by, error: table.error, choices: cycles.choices(), percent: cycles.percent, cycles: table.cycles, drawn };
     },

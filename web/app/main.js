@@ -57,7 +57,7 @@ const scene = createScene($('#viewport'), {
 });
 const deriver = createDeriver({ store, notice });
 const events = createEvents({ store }); // the open model's events: its files', detected, the user's (state/events.js)
-const cycles = createCycles({ store, events }); // cycles between those events, series over % of cycle (state/cycles.js)
+const cycles = createCycles({ store, events, comparison }); // cycles between those events, series over % of cycle (state/cycles.js)
 const custom = createCustomPlots({ store, notice, deriver }); // plots the user builds (Channels: New plot…)
 // The share link, made before the views on purpose: it acts on a capture after every listener
 // (state/link/), so where it is made does not matter. compareUi and presentation: made below, called later.

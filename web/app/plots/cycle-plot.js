@@ -4,7 +4,8 @@
 // uPlot draws the axes and the means; the band and the thin lines are drawn on its canvas before
 // the means, each side's cycles as one path (a uPlot series per cycle costs far more at 1,000
 // cycles: bench/cycles/). The playhead shows, in its side's colour, where the current time lies in
-// the cycle of each side holding it.
+// the cycle of each side holding it. A compared trial's ensemble (its own cycles, state/cycles.js)
+// is drawn dashed: its means and a fainter band, no thin lines.
 //
 // attachCycles(plot, ...) gives a plot card (plots/plot.js) its time / % of cycle toggle and
 // this view, switched by the cycles state (state/cycles.js setPercent), so a link keeps it.
@@ -16,6 +17,8 @@ import { plotOptions, restyle, usualPlotHeight } from './options.js';
 
 const MEAN_WIDTH = 2.4; // px at the usual type size
 const BAND_ALPHA = 0.2;
+const COMPARED_BAND_ALPHA = 0.1;
+const COMPARED_DASH = [7, 4];
 
 // How strongly each thin line shows among n: a dozen read as lines, a thousand as a haze.
 export const cycleAlpha = (n) => Math.min(0.45, Math.max(0.08, 1.5 / Math.sqrt(Math.max(1, n))));
@@ -81,11 +84,13 @@ function extent(sides) {
 
 const sideColor = (context) => ink(CYCLE_COLORS[context] ?? CYCLE_COLORS.General);
 
-// The view in `container`: setData({ unit, sides: [{ context, curves, mean, sd }] }) draws it;
+// The view in `container`: setData({ sides: [{ context, curves, mean, sd }], compared: the same
+// of a compared trial (its curves not drawn), or [] }) draws it;
 // place(t) the playhead at time t (s) in each side's cycle ({ context, cycles: [{ start, end }] }
 // of the data); resize(width), restyle(style), redraw(), destroy().
 export function createCycleView(container, { unit = '', width, style = () => ({ scale: 1, height: usualPlotHeight(1) }) }) {
   let sides = [];
+  let compared = [];
   let range = null;
   let u = null;
   let lines = [];
@@ -101,6 +106,11 @@ export function createCycleView(container, { unit = '', width, style = () => ({ 
     ctx.beginPath();
     ctx.rect(left, top, w, h);
     ctx.clip();
+    for (const s of compared) {
+      ctx.fillStyle = sideColor(s.context);
+      ctx.globalAlpha = COMPARED_BAND_ALPHA;
+      fillBand(ctx, s.mean, s.sd, { left, width: w, yPos });
+    }
     for (const s of sides) {
       ctx.fillStyle = sideColor(s.context);
       ctx.globalAlpha = BAND_ALPHA;
@@ -134,6 +144,7 @@ export function createCycleView(container, { unit = '', width, style = () => ({ 
     o.series = [
       { label: '% of cycle' },
       ...sides.map((s) => ({ label: `${s.context} mean`, stroke: () => sideColor(s.context), width: MEAN_WIDTH * Math.max(1, scale * 0.75), points: { show: false }, spanGaps: false })),
+      ...compared.map((s) => ({ label: `${s.context} mean, compared`, stroke: () => sideColor(s.context), width: MEAN_WIDTH * Math.max(1, scale * 0.75), dash: COMPARED_DASH, points: { show: false }, spanGaps: false })),
     ];
     o.hooks = { drawAxes: [drawUnder] };
     return o;
@@ -141,7 +152,7 @@ export function createCycleView(container, { unit = '', width, style = () => ({ 
   const data = () => {
     const n = points();
     const x = Float64Array.from({ length: n }, (_, i) => (i * 100) / (n - 1));
-    return [x, ...sides.map((s) => s.mean)];
+    return [x, ...sides.map((s) => s.mean), ...compared.map((s) => s.mean)];
   };
 
   function build(w) {
@@ -166,7 +177,8 @@ export function createCycleView(container, { unit = '', width, style = () => ({ 
     },
     setData(next) {
       sides = next.sides;
-      range = extent(sides);
+      compared = next.compared ?? [];
+      range = extent([...sides, ...compared.map((s) => ({ ...s, curves: [] }))]);
       build(width);
     },
     // The playhead at time t: in each side's cycle that holds it, as % of that cycle.
@@ -269,14 +281,27 @@ export function attachCycles(plot, { cycles, playhead, style }) {
       entry.append(el('span', 'cycle-swatch'), el('span', 'cycle-side-name', side.context), el('span', 'cycle-count', `${side.cycles.length} cycle${side.cycles.length === 1 ? '' : 's'}`));
       legend.append(entry);
     }
+    const cmp = comparedSides(r, s);
+    for (const side of cmp) {
+      const entry = el('span', 'cycle-side cycle-compared');
+      entry.style.setProperty('--c', CYCLE_COLORS[side.context]);
+      entry.style.setProperty('--c-light', lightInk(CYCLE_COLORS[side.context]));
+      entry.title = `Dashed: ${r.compared.name}, the compared trial, its own cycles`;
+      entry.append(el('span', 'cycle-swatch dashed'), el('span', 'cycle-side-name', `${side.context} · ${r.compared.name}`), el('span', 'cycle-count', `${side.cycles.length} cycle${side.cycles.length === 1 ? '' : 's'}`));
+      legend.append(entry);
+    }
+    if (r.compared && !cmp.length) legend.append(el('span', 'cycle-count', `${r.compared.name}: ${r.compared.error ?? 'no cycles of this series'}`));
     legend.append(el('span', 'cycle-key', 'thin: each cycle · thick: mean · band: ± 1 SD'));
   }
+
+  // The compared trial's sides of series s (its match by label), or [].
+  const comparedSides = (r, s) => (s && r?.compared?.series.find((x) => x.label === s.label)?.sides) ?? [];
 
   function draw() {
     const s = result?.series[chosen];
     if (!s || !s.sides.length) return;
     if (!view) view = createCycleView(area, { unit: group.unit ?? '', width: width(), style });
-    view.setData({ sides: s.sides });
+    view.setData({ sides: s.sides, compared: comparedSides(result, s) });
     view.place(playhead.time);
   }
 
@@ -367,15 +392,20 @@ export function attachCycles(plot, { cycles, playhead, style }) {
       return {
         canvas: view.canvas,
         heading: `${card.heading}  % of cycle${s && result.series.length > 1 ? ` · ${s.label}` : ''}`,
-        series: (s?.sides ?? []).map((side) => ({ label: `${side.context} (${side.cycles.length} cycles): mean ± 1 SD`, color: ink(CYCLE_COLORS[side.context]), shown: true })),
+        series: [
+          ...(s?.sides ?? []).map((side) => ({ label: `${side.context} (${side.cycles.length} cycles): mean ± 1 SD`, color: ink(CYCLE_COLORS[side.context]), shown: true })),
+          ...comparedSides(result, s).map((side) => ({ label: `${side.context} · ${result.compared.name} (${side.cycles.length} cycles), dashed`, color: ink(CYCLE_COLORS[side.context]), shown: true })),
+        ],
       };
     },
     // What the % plot draws now, for tests and viewer.cycles(): { group, series (its label), file
-    // (the model file it is of), sides: [{ context, cycles, mean, sd, curves }] } or null.
+    // (the model file it is of), sides: [{ context, cycles, mean, sd, curves }], compared: { name,
+    // error, sides } with a comparison } or null.
     drawn() {
       const s = result?.series[chosen];
       if (!on() || !s) return null;
-      return { group: id, series: s.label, file: s.file, sides: s.sides };
+      const compared = comparedSides(result, s);
+      return { group: id, series: s.label, file: s.file, sides: s.sides, ...(result.compared ? { compared: { name: result.compared.name, error: result.compared.error, sides: compared } } : {}) };
     },
   };
 }

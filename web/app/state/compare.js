@@ -238,6 +238,12 @@ export function createComparison({ store }) {
     setOffset,
     setAlign,
     withCompared,
+    // The compared trial's plot group matching `group` (same item name and type, same quantity),
+    // with the file it is of: { group, file } or null (state/cycles.js: its own cycles).
+    comparedGroup(group) {
+      const cg = current && groupFor(group);
+      return cg ? { group: cg, file: matchOf(group.item).cmp.file } : null;
+    },
     differences,
     // For the API: { name, align, offset, matched (labels here), unmatched (compared labels),
     // differences(range) } or null.

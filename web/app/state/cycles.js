@@ -3,7 +3,10 @@
 // side, found by the C++ (findCycles); every plotted series over 0-100 % of each cycle, per side,
 // with the mean and SD at each point and each cycle's extremes from the series' own samples
 // (normaliseCycles, analysis::normalise_cycle / ensemble / cycle_extremes); and the cycle table.
-// Which plots show % of cycle instead of time is kept here too (the link reads and sets it).
+// Which plots show % of cycle instead of time is kept here too (the link reads and sets it). A
+// trial open in Compare (state/compare.js) has its cycles found the same way from its own events
+// (its files' EVENT lines and its plates' contacts), and each plotted series' match in it
+// normalised over them: a second ensemble, on its own clock (no offset or alignment applies).
 //
 // The default cycle is the stride: Left and Right each from a foot strike (an event whose role is
 // 'contact', whatever the file calls it: RHS, Right Foot Strike) to the next strike of that side,
@@ -13,7 +16,8 @@
 // Events, with their arguments:
 //   'change'  (current)          new cycles (an edit of the events, another `by`, a new model)
 //   'mode'    (groupId, percent) a plot switched between time and % of cycle
-import { findCycles, normaliseCycles } from '../../lib/index.js';
+import { detectEvents, findCycles, normaliseCycles } from '../../lib/index.js';
+import { fileEvents } from './events.js';
 import { createHub } from './hub.js';
 
 export const STRIDES = ''; // setBy's value for the default: foot strike to foot strike
@@ -53,8 +57,9 @@ export function cycleTiming(c, strides) {
   return { duration, stance, swing: stance == null ? null : 100 - stance, perMinute: 60 / duration, cadence: strides ? 120 / duration : null };
 }
 
-// createCycles({ store, events }): events is state/events.js's (its events and pending contacts).
-export function createCycles({ store, events }) {
+// createCycles({ store, events, comparison }): events is state/events.js's (its events and pending
+// contacts); comparison state/compare.js's, or null.
+export function createCycles({ store, events, comparison = null }) {
   const hub = createHub();
   let model = null;
   let by = STRIDES;
@@ -66,10 +71,8 @@ export function createCycles({ store, events }) {
 
   const shownEvents = () => [...events.events, ...events.pending];
 
-  // The cycles of the events now: resolves to { by, cycles: [{ start, end, middle, context,
-  // number (1, 2, ... per side), index }], error, ready: true }.
-  async function find() {
-    const list = shownEvents();
+  // The cycles of events `list` ({ name, role, time, context }): resolves to { cycles, error }.
+  async function find(list = shownEvents()) {
     if (by === STRIDES) {
       const named = list
         .filter((e) => e.role === 'contact' || e.role === 'off')
@@ -87,18 +90,40 @@ export function createCycles({ store, events }) {
     return { cycles: r.cycles, error: r.error };
   }
 
+  // Every cycle of `cycles` in time order, with its index and its number among its side's.
+  function numbered(cycles) {
+    const seen = {};
+    return [...cycles]
+      .sort((a, b) => a.start - b.start || CONTEXTS.indexOf(a.context) - CONTEXTS.indexOf(b.context))
+      .map((c, index) => ({ ...c, index, number: (seen[c.context] = (seen[c.context] ?? 0) + 1) }));
+  }
+
+  // The compared trial's cycles, by the same rule from its own events: resolves to { name, model,
+  // cycles, error } or null with no comparison; found once per comparison and rule.
+  let comparedCycles = null; // { key, promise }
+  function compared() {
+    const c = comparison?.current;
+    if (!c) return Promise.resolve(null);
+    if (comparedCycles?.key === c && comparedCycles.by === by) return comparedCycles.promise;
+    const promise = (async () => {
+      const own = fileEvents(c.model);
+      const hasPlates = c.model.files.some((f) => f.capture.forcePlates?.length);
+      const found = hasPlates ? (await detectEvents(c.model.files.map((f) => f.capture))).events : [];
+      const r = await find([...own, ...found]);
+      return { name: c.name, model: c.model, cycles: numbered(r.cycles), error: r.error };
+    })();
+    comparedCycles = { key: c, by, promise };
+    return promise;
+  }
+
   function refresh() {
     const g = ++generation;
     normalised.clear();
     if (!model) return computing;
     computing = find().then(
       ({ cycles, error }) => {
-        const seen = {};
-        const numbered = [...cycles]
-          .sort((a, b) => a.start - b.start || CONTEXTS.indexOf(a.context) - CONTEXTS.indexOf(b.context))
-          .map((c, index) => ({ ...c, index, number: (seen[c.context] = (seen[c.context] ?? 0) + 1) }));
         if (g === generation) {
-          current = { by, cycles: numbered, error, ready: true };
+          current = { by, cycles: numbered(cycles), error, ready: true };
           hub.emit('change', current);
         }
         return current;
@@ -117,13 +142,9 @@ export function createCycles({ store, events }) {
   // The cycles' sides, in order, each with its cycles.
   const sidesOf = (cycles) => CONTEXTS.map((context) => ({ context, cycles: cycles.filter((c) => c.context === context) })).filter((s) => s.cycles.length);
 
-  // Resolves to { group, series: [{ k, label, file, sides: [{ context, cycles, curves, mean, sd,
-  // count, min, max, minAt, maxAt }] }], cycles, error } for `group` (a plot group), on the cycles
-  // now: the C++'s results, one call per file and side.
-  async function compute(group) {
-    const { cycles, error } = await computing;
-    const m = model;
-    const series = ownSeries(m, group).map((s) => ({ ...s, sides: [] }));
+  // Each of `series` ({ values, time, file }) over each side of `cycles`: its `sides`, the C++'s
+  // results, one call per file and side.
+  async function normaliseAll(series, cycles) {
     const sides = sidesOf(cycles);
     const byFile = new Map();
     for (const s of series) byFile.set(s.file, [...(byFile.get(s.file) ?? []), s]);
@@ -134,7 +155,25 @@ export function createCycles({ store, events }) {
       }
     }
     for (const s of series) s.sides.sort((a, b) => CONTEXTS.indexOf(a.context) - CONTEXTS.indexOf(b.context));
-    return { group, series, cycles, error };
+    return series;
+  }
+
+  // Resolves to { group, series: [{ k, label, file, sides: [{ context, cycles, curves, mean, sd,
+  // count, min, max, minAt, maxAt }] }], cycles, error, compared } for `group` (a plot group), on
+  // the cycles now; compared: the compared trial's { name, error, files (its files' names), series
+  // (as series, its match of each by label) } or null.
+  async function compute(group) {
+    const { cycles, error } = await computing;
+    const series = await normaliseAll(ownSeries(model, group).map((s) => ({ ...s, sides: [] })), cycles);
+    return { group, series, cycles, error, compared: await comparedOf(group) };
+  }
+
+  async function comparedOf(group) {
+    const c = await compared();
+    const match = c && comparison.comparedGroup(group);
+    if (!match) return null;
+    const own = ownSeries(c.model, { ...match.group, item: { file: match.file } }).map((s) => ({ ...s, sides: [] }));
+    return { name: c.name, error: c.error, files: c.model.files.map((f) => f.name), series: await normaliseAll(own, c.cycles) };
   }
 
   store.on('capture', (m) => {
@@ -145,6 +184,10 @@ export function createCycles({ store, events }) {
     refresh();
   });
   events.on('change', () => {
+    if (model) refresh();
+  });
+  // A comparison opened or closed: the plots' compared ensembles anew.
+  comparison?.on('change', () => {
     if (model) refresh();
   });
 

@@ -26,7 +26,7 @@ const holds = (list, e) => list.some((x) => x.name === e.name && Math.abs(x.time
 
 // The events of every file of `model`, each name and time once: QTM writes a measurement's events
 // into each of its files (the 3D, 6D and skeleton exports carry the same EVENT lines).
-function fileEvents(model) {
+export function fileEvents(model) {
   const seen = new Set();
   const out = [];
   for (const f of model.files) {

@@ -5,7 +5,7 @@
 //     cycles_per_min,cadence_steps_per_min,series,unit,min,max,range,min_at_percent,max_at_percent
 //   cycleCurvesCsv: every plotted series over 0-100 % of each cycle, as `sixdof cycles` writes it:
 //     trial,file,context,cycle,percent,series,value, 101 points a cycle, each side's cycles 1..n
-//     then its "mean" and "sd".
+//     then its "mean" and "sd"; a compared trial's after, as its own trial.
 import { field, num } from './csv.js';
 
 // A series' name in the CSVs: its item, its plot's title and its own label ("Force plate 1
@@ -36,23 +36,29 @@ export function cycleTableCsv(table, trial, groups = []) {
 const SIDES = ['Left', 'Right', 'General'];
 
 // results: state/cycles.js normalised() of each plotted group; fileName(k): model file k's name.
+// A compared trial's curves (each result's `compared`) follow, under its own name and files.
 export function cycleCurvesCsv(results, trial, fileName) {
   const out = ['trial,file,context,cycle,percent,series,value'];
   const rows = (lead, cycle, name, values) => {
     for (let p = 0; p < values.length; p++) out.push(`${lead},${cycle},${p},${name},${num(values[p])}`);
   };
-  for (const context of SIDES) {
-    for (const r of results) {
-      for (const s of r.series) {
-        const side = s.sides.find((x) => x.context === context);
-        if (!side) continue;
-        const lead = `${field(trial)},${field(fileName(s.file))},${context}`;
-        const name = field(seriesName(r.group, s.label));
-        side.curves.forEach((c, i) => rows(lead, i + 1, name, c));
-        rows(lead, 'mean', name, side.mean);
-        rows(lead, 'sd', name, side.sd);
+  const trialRows = (list, name, fileOf) => {
+    for (const context of SIDES) {
+      for (const { group, series } of list) {
+        for (const s of series) {
+          const side = s.sides.find((x) => x.context === context);
+          if (!side) continue;
+          const lead = `${field(name)},${field(fileOf(s.file))},${context}`;
+          const label = field(seriesName(group, s.label));
+          side.curves.forEach((c, i) => rows(lead, i + 1, label, c));
+          rows(lead, 'mean', label, side.mean);
+          rows(lead, 'sd', label, side.sd);
+        }
       }
     }
-  }
+  };
+  trialRows(results, trial, fileName);
+  const compared = results.filter((r) => r.compared);
+  if (compared.length) trialRows(compared.map((r) => ({ group: r.group, series: r.compared.series })), compared[0].compared.name, (k) => compared[0].compared.files[k] ?? '');
   return out.join('\n') + '\n';
 }
