@@ -349,6 +349,7 @@ export function attachCycles(plot, { cycles, playhead, style }) {
 
   function apply() {
     const percent = on();
+    button.hidden = !percent && !cycles.current.events; // a capture without events has no cycles to offer
     button.setAttribute('aria-pressed', String(percent));
     button.classList.toggle('on', percent);
     card.el.classList.toggle('cycle-mode', percent);
@@ -360,6 +361,7 @@ export function attachCycles(plot, { cycles, playhead, style }) {
   const offMode = cycles.on('mode', (which) => which === id && apply());
   const offChange = cycles.on('change', () => {
     result = null;
+    button.hidden = !on() && !cycles.current.events;
     if (on()) update();
   });
 

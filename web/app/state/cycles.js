@@ -63,7 +63,7 @@ export function createCycles({ store, events, comparison = null }) {
   const hub = createHub();
   let model = null;
   let by = STRIDES;
-  let current = { by, cycles: [], error: null, ready: false };
+  let current = { by, cycles: [], error: null, ready: false, events: 0 };
   let generation = 0;
   let computing = Promise.resolve(current);
   const normalised = new Map(); // group id -> { group, promise } for the current cycles
@@ -120,17 +120,18 @@ export function createCycles({ store, events, comparison = null }) {
     const g = ++generation;
     normalised.clear();
     if (!model) return computing;
+    const count = shownEvents().length;
     computing = find().then(
       ({ cycles, error }) => {
         if (g === generation) {
-          current = { by, cycles: numbered(cycles), error, ready: true };
+          current = { by, cycles: numbered(cycles), error, ready: true, events: count };
           hub.emit('change', current);
         }
         return current;
       },
       (err) => {
         if (g === generation) {
-          current = { by, cycles: [], error: `The cycles could not be found: ${err.message}`, ready: true };
+          current = { by, cycles: [], error: `The cycles could not be found: ${err.message}`, ready: true, events: count };
           hub.emit('change', current);
         }
         return current;
@@ -180,7 +181,7 @@ export function createCycles({ store, events, comparison = null }) {
     model = m;
     by = STRIDES;
     percent.clear();
-    current = { by, cycles: [], error: null, ready: false };
+    current = { by, cycles: [], error: null, ready: false, events: 0 };
     refresh();
   });
   events.on('change', () => {
@@ -193,7 +194,9 @@ export function createCycles({ store, events, comparison = null }) {
 
   return {
     on: hub.on,
-    // { by, cycles, error, ready }: the cycles now (ready false until the first are found).
+    // { by, cycles, error, ready, events }: the cycles now (ready false until the first are found;
+    // events: how many events the timeline showed, 0 for a capture with none, where the page
+    // offers no cycles).
     get current() {
       return current;
     },
@@ -225,11 +228,11 @@ export function createCycles({ store, events, comparison = null }) {
       normalised.set(group.id, { group, promise });
       return promise;
     },
-    // Resolves to the cycle table over `groups` (the plotted groups): { by, strides, error,
+    // Resolves to the cycle table over `groups` (the plotted groups): { by, strides, error, events,
     // cycles: [{ number, context, start, end, middle, duration, stance, swing, perMinute,
     // cadence, series: [{ group, label, heading, unit, min, max, range, minAt, maxAt }] }] }.
     async table(groups) {
-      const { cycles, error, by: was } = await computing;
+      const { cycles, error, by: was, events: count } = await computing;
       const strides = was === STRIDES;
       const rows = cycles.map((c) => ({ ...c, ...cycleTiming(c, strides), series: [] }));
       for (const group of groups) {
@@ -245,7 +248,7 @@ export function createCycles({ store, events, comparison = null }) {
           }
         }
       }
-      return { by: was, strides, error, cycles: rows };
+      return { by: was, strides, error, events: count, cycles: rows };
     },
     // Whether plot group `id` shows % of cycle; setPercent switches it.
     isPercent: (id) => percent.has(id),

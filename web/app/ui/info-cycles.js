@@ -5,7 +5,7 @@
 // min and max in each cycle and where each lies, in % of the cycle, and its range: the C++'s
 // extremes of the series' own samples in the cycle (analysis::cycle_extremes), not of the 101
 // normalised points (a load read negative peaks at its min: both are shown). With no cycles, the
-// sentence saying why.
+// sentence saying why; a capture with no events at all has no section.
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
 import { CYCLE_COLORS } from '../theme.js';
@@ -147,6 +147,7 @@ export function createInfoCycles(container, { store, cycles, plots }) {
     if (mine !== asked) return;
     fillBy();
     last = { table, groups };
+    section.hidden = !table.events; // a capture without events (a drone's): no section of cycles
     draw(table, groups);
     section.dataset.ready = '1';
   }
@@ -158,6 +159,7 @@ export function createInfoCycles(container, { store, cycles, plots }) {
 
   store.on('capture', () => {
     delete section.dataset.ready;
+    section.hidden = true;
     timing.replaceChildren();
     values.replaceChildren();
     summary.textContent = 'Finding the cycles…';
