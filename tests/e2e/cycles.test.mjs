@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { normaliseCycles, openCaptures } from '../../web/lib/index.js';
+import { deriveSeries, normaliseCycles, openCaptures } from '../../web/lib/index.js';
 import { afterOpen } from './open.mjs';
 
 export const tests = [];
@@ -250,6 +250,25 @@ test('cycles: the running trial over % of cycle, Left and Right, its cycle table
   assert.deepEqual(inks, ['rgb(255, 107, 107)', 'rgb(77, 171, 247)', 'rgb(255, 107, 107)', 'rgb(77, 171, 247)']);
   await page.evaluate(() => window.viewer.closeComparison());
   await until(page, async () => { const d = (await window.viewer.cycles())?.drawn[0]; return d && !d.compared; }, null, 'the comparison closed');
+
+  // A derived series over % of cycle: the heels' distance, as deriveSeries gives it in Node.
+  const SPEC = 'distance:R_heel_B:L_heel_B';
+  const before = new Set(await page.evaluate(() => Object.keys(window.viewer.plotSeries())));
+  await page.evaluate((spec) => window.viewer.derive(spec), SPEC);
+  await frames2(page);
+  const derivedId = (await page.evaluate(() => Object.keys(window.viewer.plotSeries()))).find((id) => !before.has(id));
+  assert.ok(derivedId, 'no plot of the derived series');
+  await page.evaluate((id) => window.viewer.setCyclePlot(id, true), derivedId);
+  await until(page, async (id) => (await window.viewer.cycles()).drawn.some((d) => d.group === id), derivedId, 'the derived series over % of cycle');
+  const dd = (await page.evaluate(() => window.viewer.cycles())).drawn.find((d) => d.group === derivedId);
+  const base = set.files.find((f) => f.name === summary.files[dd.file].name).capture;
+  const heels = await deriveSeries(base, SPEC);
+  for (const s of dd.sides) {
+    const r = await normaliseCycles(heels.values[0], base.time, s.cycles);
+    assert.deepEqual(s.mean, [...r.mean], `the derived series, ${s.context}: the mean`);
+    assert.deepEqual(s.curves, r.curves.map((x) => [...x]), `the derived series, ${s.context}: the cycles`);
+  }
+  await page.evaluate((id) => window.viewer.setCyclePlot(id, false), derivedId);
 
   // Back to time: the time plot again.
   await page.click('#tab-plots');
