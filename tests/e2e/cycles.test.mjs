@@ -223,7 +223,7 @@ test('cycles: the running trial over % of cycle, Left and Right, its cycle table
   await page.setViewportSize({ width: 390, height: 844 });
   await page.waitForTimeout(300);
   await frames2(page);
-  await page.locator(card).scrollIntoViewIfNeeded();
+  await page.evaluate((sel) => document.querySelector(sel).scrollIntoView({ block: 'start' }), card);
   await page.screenshot({ path: join(ctx.artifacts, 'cycles-plot-390.png') });
   await page.locator(card).screenshot({ path: join(ctx.artifacts, 'cycles-plot-card-390.png') });
   const box = await page.locator(`${card} .cycle-area canvas`).boundingBox();

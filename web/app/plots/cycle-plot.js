@@ -343,7 +343,12 @@ export function attachCycles(plot, { cycles, playhead, style }) {
       note.textContent = 'Finding the cycles…';
       note.hidden = false;
     }
-    const r = await cycles.normalised(group);
+    let r;
+    try {
+      r = await cycles.normalised(group);
+    } catch (err) {
+      r = { error: `This plot could not be shown over the cycle: ${err?.message ?? err}`, cycles: [], series: [] };
+    }
     if (mine === asked && on()) show(r);
   }
 

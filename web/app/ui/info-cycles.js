@@ -143,7 +143,12 @@ export function createInfoCycles(container, { store, cycles, plots }) {
     place();
     const mine = ++asked;
     const groups = plots.groups();
-    const table = await cycles.table(groups);
+    let table;
+    try {
+      table = await cycles.table(groups);
+    } catch (err) {
+      table = { by: cycles.by, strides: false, events: 1, cycles: [], error: `The cycle table could not be made: ${err?.message ?? err}` };
+    }
     if (mine !== asked) return;
     fillBy();
     last = { table, groups };
