@@ -117,7 +117,6 @@ export function createCycleView(container, { unit = '', width, style = () => ({ 
       fillBand(ctx, s.mean, s.sd, { left, width: w, yPos });
     }
     ctx.lineWidth = Math.max(1, devicePixelRatio * 0.8);
-    ctx.lineJoin = 'round';
     for (const s of sides) {
       ctx.strokeStyle = sideColor(s.context);
       ctx.globalAlpha = cycleAlpha(s.curves.length);
