@@ -122,6 +122,62 @@ describe('editing events', () => {
   });
 });
 
+describe('selecting and naming', () => {
+  it('one event is selected at a time; deleting it, or undoing its adding, lets it go; a new model too', async () => {
+    const { events, model } = await open(WALK);
+    const said = [];
+    events.on('select', (id) => said.push(id));
+    const [lhs] = events.events;
+    events.select(lhs.id);
+    events.select(lhs.id); // already: no second 'select'
+    expect([events.selected, said]).toEqual([lhs.id, [lhs.id]]);
+    events.select(12345); // no such event: none
+    expect(events.selected).toBeNull();
+    const a = await events.add({ name: 'Hit', time: 0.3 });
+    events.select(a.id);
+    events.undo(); // the add undone: the event is gone, and so is the selection
+    expect(events.selected).toBeNull();
+    const p = events.pending[0];
+    events.select(p.id); // a pending one can be selected (and moved, deleted) too
+    expect(events.remove(p.id)).toBe(true);
+    expect(events.selected).toBeNull();
+    events.select(lhs.id);
+    events.undo(); // the delete undone: the list changes, the selected event is still there
+    expect(events.selected).toBe(lhs.id);
+    const store = createStore();
+    const other = createEvents({ store });
+    other.on('select', (id) => said.push(['other', id]));
+    store.setModel(model);
+    other.select(other.events[0].id);
+    store.setModel(measurementModel(await openCaptures(['walk_01.tsv'].map((n) => file('measurement', n))), { name: 'w', source: null, sources: [] }));
+    expect(other.selected).toBeNull();
+    expect(said.at(-1)).toEqual(['other', null]);
+  });
+
+  it('a new event is named as the last one named (added or renamed), else "Event"', async () => {
+    const { events } = await open(['walk_01.tsv']);
+    expect(events.nextName).toBe('Event');
+    const a = await events.add({ name: events.nextName, time: 0.2 });
+    expect(a.name).toBe('Event');
+    await events.update(a.id, { name: 'Right Foot Off' });
+    expect(events.nextName).toBe('Right Foot Off');
+    const b = await events.add({ name: events.nextName, time: 0.3 });
+    expect([b.name, b.context, b.role]).toEqual(['Right Foot Off', 'Right', 'off']);
+    await events.update(b.id, { time: 0.35 }); // a move says nothing of the name
+    expect(events.nextName).toBe('Right Foot Off');
+  });
+
+  it("a link's event of a force file gets that file's sample number back", async () => {
+    const { events, model } = await open(WALK);
+    const p = events.pending.find((e) => e.file !== model.base);
+    expect(p).toBeTruthy();
+    await events.restore([{ name: p.name, context: p.context, time: p.time, source: 'detected', file: p.file }, { name: 'Hit', time: 0.5, file: 99 }]);
+    const [kept, hit] = events.events;
+    expect([kept.frame, kept.file]).toEqual([p.frame, p.file]);
+    expect([hit.file, hit.frame]).toEqual([model.base, model.capture.frame[25]]); // no such file: the time base's, 0.5 s at 50 Hz
+  });
+});
+
 describe('a capture without plates', () => {
   it('opens with no pending group and no warning', async () => {
     const { events, found } = await open(['walk_01.tsv']);

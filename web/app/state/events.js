@@ -10,8 +10,11 @@
 // accepts or discards them. Every edit (add, move, rename, set the side, delete, accept, discard,
 // restore) can be undone, back to the list the model opened with.
 //
+// One event may be selected (the timeline's and Info's editor act on it): select(id), 'select'.
+//
 // Events, with their arguments:
 //   'change'  (events, pending)  the list or the pending group changed (a new model, an edit, an undo)
+//   'select'  (id | null)        another event was selected, or none (it was deleted, a new model)
 import { detectEvents, eventMeaning } from '../../lib/index.js';
 import { nearestSample } from '../../lib/nearest.js';
 import { createHub } from './hub.js';
@@ -47,6 +50,14 @@ function baseFrame(model, time) {
   return i >= 0 ? c.frame[i] : 0;
 }
 
+// The frame (or sample) number of file `file` of `model` nearest `time`, in that file's numbering:
+// a detected contact's time is one of its force file's samples, so its own number comes back.
+function fileFrame(model, file, time) {
+  const c = model.files[file].capture;
+  const i = nearestSample(c.time, time);
+  return i >= 0 ? (c.frame?.[i] ?? i + 1) : 0;
+}
+
 // createEvents({ store }): the list, kept for the store's model. detect: detectEvents (a test may
 // give other options through detectOptions).
 export function createEvents({ store, detectOptions = {} }) {
@@ -58,16 +69,27 @@ export function createEvents({ store, detectOptions = {} }) {
   let undo = []; // [{ list, pending }] before each edit
   let nextId = 1;
   let generation = 0; // a model opened since detection began: its result is dropped
+  let selected = null; // the selected event's id
+  let lastName = ''; // the name last given to an event (added or renamed): a new one's default
 
   const stamp = (e) => ({ ...e, id: nextId++ });
-  const emit = () => hub.emit('change', list, pending);
+  const find = (id) => list.find((e) => e.id === id) ?? pending.find((e) => e.id === id);
+  const select = (id) => {
+    const next = id != null && find(id) ? id : null;
+    if (next === selected) return;
+    selected = next;
+    hub.emit('select', selected);
+  };
+  const emit = () => {
+    hub.emit('change', list, pending);
+    if (selected !== null && !find(selected)) select(null); // deleted, undone or a new model
+  };
   const edit = (fn) => {
     undo.push({ list, pending });
     fn();
     list = [...list].sort(byTime);
     emit();
   };
-  const find = (id) => list.find((e) => e.id === id) ?? pending.find((e) => e.id === id);
 
   async function detect() {
     const m = model;
@@ -114,6 +136,15 @@ export function createEvents({ store, detectOptions = {} }) {
     get canUndo() {
       return undo.length > 0;
     },
+    // The selected event's id, or null; select(id) (null: none) tells 'select' listeners.
+    get selected() {
+      return selected;
+    },
+    select,
+    // What a new event is called: the name last given to one, else "Event".
+    get nextName() {
+      return lastName || 'Event';
+    },
     // Whether the list is other than the model's files give (a link then carries it).
     get edited() {
       const own = fileEvents(model ?? { files: [] });
@@ -133,6 +164,7 @@ export function createEvents({ store, detectOptions = {} }) {
       const side = CONTEXTS.includes(context) ? context : meaning.context;
       const e = stamp({ name: text, context: side, role: meaning.role, time, frame: baseFrame(model, time), source: 'user', file: model.base });
       edit(() => (list = [...list, e]));
+      lastName = text;
       return e;
     },
     // Changes an event's time (s), name or context; a new name's meaning is read again (its side
@@ -154,6 +186,7 @@ export function createEvents({ store, detectOptions = {} }) {
       }
       if (CONTEXTS.includes(context)) next.context = context;
       if (find(id) !== e) return find(id) ?? null; // edited meanwhile
+      if (next.name !== e.name) lastName = next.name;
       edit(() => {
         list = list.map((x) => (x.id === id ? next : x));
         pending = pending.map((x) => (x.id === id ? next : x));
@@ -193,8 +226,9 @@ export function createEvents({ store, detectOptions = {} }) {
     },
     // Detection again (after a threshold change): resolves to detectEvents' { events, warnings }.
     detect,
-    // Replaces the list with `events` ([{ name, context, time, source }], a link's): sides and
-    // sources not known are read from the name and taken as the user's. Not an edit: no undo.
+    // Replaces the list with `events` ([{ name, context, time, source, file? }], a link's): sides
+    // and sources not known are read from the name and taken as the user's; each frame is its
+    // file's (the time base without a file of the model's). Not an edit: no undo.
     async restore(events) {
       if (!model) return;
       const m = model;
@@ -203,7 +237,8 @@ export function createEvents({ store, detectOptions = {} }) {
         const meaning = await eventMeaning(e.name);
         const context = CONTEXTS.includes(e.context) ? e.context : meaning.context;
         const source = SOURCES.includes(e.source) ? e.source : 'user';
-        out.push({ name: e.name, context, role: meaning.role, time: e.time, frame: baseFrame(m, e.time), source, file: m.base });
+        const file = Number.isInteger(e.file) && e.file >= 0 && e.file < m.files.length ? e.file : m.base;
+        out.push({ name: e.name, context, role: meaning.role, time: e.time, frame: fileFrame(m, file, e.time), source, file });
       }
       if (m !== model) return;
       // What the link holds is where the page starts: not an edit to undo.
