@@ -23,6 +23,9 @@ import { createAngleConvention } from './ui/angle-convention.js';
 import { createInfo } from './ui/info.js';
 import { createInfoFiles } from './ui/info-files.js';
 import { createInfoCycles } from './ui/info-cycles.js';
+import { createInfoEvents } from './ui/info-events.js';
+import { createEventBar } from './ui/event-bar.js';
+import { createTimelineEvents } from './ui/timeline-events.js';
 import { installKeyboard } from './ui/keyboard.js';
 import { createNotice } from './ui/notice.js';
 import { createOpener, isCancel } from './ui/open.js';
@@ -63,7 +66,7 @@ const custom = createCustomPlots({ store, notice, deriver }); // plots the user 
 // (state/link/), so where it is made does not matter. compareUi and presentation: made below, called later.
 const compareLink = { state: comparison, open: (src, o) => compareUi.open(src, o) };
 const urlState = createShareLink({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on && presentation.show, presentShow: (show) => presentation.setShow(show), custom, compare: compareLink, cycles });
-const plots = createPlots($('#panel-plots'), { store, playhead, comparison, angleConvention: createAngleConvention({ store, deriver }), custom, cycles });
+const plots = createPlots($('#panel-plots'), { store, playhead, events, comparison, angleConvention: createAngleConvention({ store, deriver }), custom, cycles });
 const attachMesh = (id, file) => scene.attachMesh(id, file).catch((err) => (notice.show('No mesh attached', err.message, 'error'), Promise.reject(err)));
 createChannelList($('#panel-channels'), { store, deriver, custom, attachMesh: scene.available ? attachMesh : null });
 createInfo($('#panel-info'), { store, playhead });
@@ -71,6 +74,9 @@ createInfoFiles($('#panel-info'), { store });
 createInfoCompare($('#panel-info'), { store, playhead, comparison });
 createInfoCycles($('#panel-info'), { store, cycles, plots });
 createTransport($('#transport'), { store, playhead });
+createTimelineEvents($('#timeline-events'), { store, playhead, events });
+const eventBar = createEventBar($('#transport'), { after: $('#timeline'), store, playhead, events }); // Add event, the pending group, the selected event
+createInfoEvents($('#panel-info'), { store, playhead, events, actions: eventBar });
 const viewTools = createViewTools({ store, scene, notice });
 createPickActions($('#viewport'), { store, scene, deriver }); // distance and reference frame from a click in 3D
 createFileInfo({ store });
@@ -122,11 +128,13 @@ installKeyboard({
   onEscape: () => {
     if (document.body.dataset.state === 'loading') opener.cancel();
     else if (exporter.closeMenu() || viewTools.closeMenu()) return; // an open menu first: Esc then leaves presentation
+    else if (events.selected !== null) events.select(null); // a selected event: Esc lets it go
     else if (!notice.text && presentation.on) presentation.set(false);
     else notice.hide();
   },
   onHelp: help.toggle,
   onPresent: presentation.toggle,
+  events: eventBar,
 });
 
 window.viewer = createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation, custom, cycles });

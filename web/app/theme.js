@@ -14,6 +14,9 @@ export const RESIDUAL_COLOR = '#b07d00';
 // one % of cycle plot, red and blue (told apart without red-green vision), General a third; each
 // through ink() on the light theme.
 export const CYCLE_COLORS = { Left: '#ff6b6b', Right: '#4dabf7', General: '#b197fc' };
+// A gait event's side (state/events.js context: the timeline's marks, the plots' lines, Info):
+// the cycles' colours, so a Left strike and a Left cycle are drawn alike; through ink().
+export const sideColor = (context) => ink(CYCLE_COLORS[context] ?? CYCLE_COLORS.General);
 // What the 3D view draws as lines besides the series colours (skeleton bones, force plate
 // outlines, force arrows); in the light theme, as every line there, in their ink().
 export const SCENE_LINES = { bone: '#dfe6ee', plateOutline: '#8aa0b6', force: '#ffd43b' };
@@ -110,8 +113,6 @@ const THEMES = {
     plot: {
       axis: '#aab6c3',
       grid: 'rgba(140,160,180,0.14)',
-      eventStroke: 'rgba(255, 212, 59, 0.75)',
-      eventFill: 'rgba(255, 212, 59, 0.95)',
     },
     image: { background: '#111820', title: '#eef3f8', rule: '#2a3644' },
   },
@@ -120,8 +121,6 @@ const THEMES = {
     plot: {
       axis: '#2f3b48',
       grid: 'rgba(60,80,100,0.18)',
-      eventStroke: 'rgba(200, 130, 0, 0.8)',
-      eventFill: 'rgba(200, 130, 0, 0.95)',
     },
     image: { background: '#ffffff', title: '#14202b', rule: '#cfd8e2' },
   },

@@ -43,17 +43,17 @@ function onSettledResize(element, fn) {
   }).observe(element);
 }
 
-// The events of every file of `model` ([{ name, time }]), each name and time once: QTM writes a
-// measurement's events into its 3D file, and every plot, of any file or of several, draws them all.
-function measurementEvents(model) {
-  const seen = new Set();
-  return (model?.files ?? [{ capture: model?.capture }]).flatMap((f) => f.capture?.events ?? []).filter((e) => {
-    const key = `${e.name}\t${e.time}`;
-    return !seen.has(key) && seen.add(key);
-  });
+// What the plots draw of the events (state/events.js): the accepted ones, then the pending group
+// marked pending, the selected one marked selected. One timeline: every plot, of any file of a
+// measurement or of several, draws them all.
+function drawnEvents(events) {
+  const sel = events.selected;
+  const mark = (pending) => (e) => ({ ...e, pending, selected: e.id === sel });
+  return [...events.events.map(mark(false)), ...events.pending.map(mark(true))];
 }
 
-export function createPlots(container, { store, playhead, angleConvention = null, custom = null, comparison = null, cycles = null }) {
+// events: state/events.js, whose list every plot draws (redrawn when it changes, never per frame).
+export function createPlots(container, { store, playhead, events: eventState, angleConvention = null, custom = null, comparison = null, cycles = null }) {
   const list = el('div', 'plot-list');
   const empty = el('p', 'plot-empty', 'No channels selected. Pick bodies, markers or channels in the Channels tab.');
   // Under the plots when some items have none: how many do (a capture opens with the first few
@@ -153,13 +153,19 @@ export function createPlots(container, { store, playhead, angleConvention = null
   }
 
   let lastRange = null;
-  let events = []; // every file's events: one timeline, so each plot of a measurement draws them all
+  let events = []; // drawnEvents: what every plot draws
   store.on('capture', (m) => {
     clear();
     model = m;
-    events = measurementEvents(m);
+    events = drawnEvents(eventState);
     lastRange = null;
   });
+  const eventsChanged = () => {
+    events = drawnEvents(eventState);
+    for (const plot of plots.values()) plot.redraw();
+  };
+  eventState.on('change', eventsChanged);
+  eventState.on('select', eventsChanged);
   store.on('visible', sync);
   // A comparison opened or closed: every plot again (their series change); a new offset: new data.
   comparison?.on('change', () => {

@@ -1,12 +1,18 @@
-// uPlot plugins: events as dashed lines, the playhead line, drag-to-select a time
+// uPlot plugins: events as lines, the playhead line, drag-to-select a time
 // range, and the values under the pointer. Each is { hooks } plus what its plot calls on it.
-import { PLOT, PLOTS_IMAGE, plotFont } from '../theme.js';
+import { PLOTS_IMAGE, plotFont, sideColor } from '../theme.js';
 
 const EVENT_FONT_PX = 12; // an event's name at the page's usual size
+const PENDING_ALPHA = 0.5; // a detected event not yet accepted: drawn lighter
+// A strike solid, an off dashed, any other event dotted (in device pixels per page pixel).
+const ROLE_DASH = { contact: [], off: [6, 4], other: [2, 3] };
 
-// events(): [{ name, time }] to draw; textScale(): the type's size against the page's usual now.
-// Each name sits just right of its line (left of it near the plot's right edge) on the page's
-// background, so neither its own line nor another event's line or a series runs through it.
+// events(): [{ name, time, context, role, pending?, selected? }] to draw (state/events.js);
+// textScale(): the type's size against the page's usual now. Each line is its side's colour
+// (theme.js sideColor), lighter while pending, thicker when selected. Each name sits just right
+// of its line (left of it near the plot's right edge) on the page's background, in the first of
+// two rows where it overlaps no name already written, else it is left out (dense contacts: the
+// lines stay, their names are in Info).
 export function eventsPlugin(events, textScale) {
   function draw(u) {
     const list = events();
@@ -21,10 +27,11 @@ export function eventsPlugin(events, textScale) {
     ctx.beginPath();
     ctx.rect(left, top, width, height);
     ctx.clip();
-    ctx.strokeStyle = PLOT.eventStroke;
-    ctx.lineWidth = Math.max(1, px);
-    ctx.setLineDash([4 * px, 4 * px]);
-    for (const [, x] of shown) {
+    for (const [ev, x] of shown) {
+      ctx.globalAlpha = ev.pending ? PENDING_ALPHA : 1;
+      ctx.strokeStyle = sideColor(ev.context);
+      ctx.lineWidth = Math.max(1, px) * (ev.selected ? 2.5 : 1.25);
+      ctx.setLineDash((ROLE_DASH[ev.role] ?? ROLE_DASH.other).map((d) => d * px));
       ctx.beginPath();
       ctx.moveTo(x, top);
       ctx.lineTo(x, top + height);
@@ -33,17 +40,24 @@ export function eventsPlugin(events, textScale) {
     ctx.font = plotFont(size);
     ctx.textBaseline = 'top';
     ctx.textAlign = 'left'; // uPlot leaves the y axis' alignment on the context
+    const rows = [[], []]; // the [from, to] each row's names already cover
+    const rowHeight = size + 2 * pad;
     for (const [ev, x] of shown) {
       const text = String(ev.name);
       const w = ctx.measureText(text).width;
       const gap = Math.max(2, px) + pad; // clear of the line's width
       const at = x + gap + w + pad <= left + width ? x + gap : x - gap - w;
+      const box = [at - pad, at + w + pad];
+      const row = rows.findIndex((r) => r.every(([a, b]) => box[1] < a || box[0] > b));
+      if (row < 0 || (row > 0 && 2 * rowHeight > height)) continue;
+      rows[row].push(box);
+      const y = top + row * rowHeight;
       ctx.globalAlpha = 0.85; // a series under the name still shows faintly
       ctx.fillStyle = PLOTS_IMAGE.background;
-      ctx.fillRect(at - pad, top, w + 2 * pad, size + 2 * pad);
-      ctx.globalAlpha = 1;
-      ctx.fillStyle = PLOT.eventFill;
-      ctx.fillText(text, at, top + pad);
+      ctx.fillRect(box[0], y, box[1] - box[0], rowHeight);
+      ctx.globalAlpha = ev.pending ? PENDING_ALPHA + 0.2 : 1;
+      ctx.fillStyle = sideColor(ev.context);
+      ctx.fillText(text, at, y + pad);
     }
     ctx.restore();
   }

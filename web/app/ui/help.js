@@ -11,6 +11,7 @@ export const TASKS = [
   ['Statistics over a range', 'Drag across a plot to select a time range (Loop plays it); Info lists min, max, mean, SD, RMS, the times of min and max and the gaps of the plots shown over it. Double-click a plot for the whole capture again.'],
   ['Compare two trials', 'Compare… beside Open file, or drop the second file with Alt or Shift held: ghosts in 3D, dashed lines in the plots; the bar aligns them by start, an event, a cycle or an offset, and Info gives the differences.'],
   ['Export', 'Export: the range as CSV, the plots or the 3D view as PNG, or a video of the 3D view over the range.'],
+  ['Events', 'The flag beside the timeline (E) adds an event at the playhead; click a mark to rename it, set its side or delete it, drag it to move it; Ctrl+Z undoes. The force plates\' foot contacts wait, drawn lighter, for Accept. Info lists every event; Export: CSV · events.'],
   ['Force plates', 'Open the force files with the 3D file (drop or choose them together): the plates are drawn with the ground reaction at the centre of pressure; Channels: Force plates plots force, moment and centre of pressure.'],
   ['Meshes', 'Channels: Mesh… on a body\'s row, or drop a glTF/GLB, OBJ or STL file on the row: it is drawn at the body\'s pose.'],
   ['View from a body', 'Frame in the 3D toolbar, or click a body and Use as reference frame: the rest moves relative to it.'],

@@ -1,5 +1,5 @@
-// The Info tab: the capture's overview, tracking and residual per item, events, parser warnings
-// and every metadata key of the file.
+// The Info tab: the capture's overview, tracking and residual per item, parser warnings and every
+// metadata key of the file (the events' section, before the warnings, is ui/info-events.js's).
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
 import { createInfoStats } from './info-stats.js';
@@ -55,6 +55,7 @@ export function createInfo(container, { store, playhead }) {
     if (note) s.append(el('p', 'info-note', note));
     s.append(content);
     container.append(s);
+    return s;
   }
 
   store.on('capture', (m) => {
@@ -105,18 +106,16 @@ export function createInfo(container, { store, playhead }) {
         table(['Channel', 'With values'], channels.map((ch) => [ch.label, bar(ch.trackedPct)])),
       );
     }
-    if (c.events?.length) {
-      section('Events', table(['Event', 'Frame', 'Time'], c.events.map((e) => [e.name, String(e.frame), whole(`${fixed(e.time, 3)} s`)])));
-    }
     const warnings = modelWarnings(m); // of every file of a measurement, each named
     const named = warnings.some((w) => w.file);
     const row = (w) => [w.code, w.line ? String(w.line) : '—', w.message];
+    // The events' section (ui/info-events.js) goes before this one.
     section(
       `Parser warnings (${warnings.length})`,
       warnings.length
         ? table(named ? ['File', 'Code', 'Line', 'Message'] : ['Code', 'Line', 'Message'], warnings.map((w) => (named ? [w.file, ...row(w)] : row(w))), 'warnings')
         : el('p', 'info-ok', m.files?.length > 1 ? 'None: every file read cleanly.' : 'None: the file read cleanly.'),
-    );
+    ).dataset.section = 'warnings';
     const keys = md.keys ?? [];
     section(
       `Metadata keys (${keys.length})`,

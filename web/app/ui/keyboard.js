@@ -10,6 +10,9 @@ export const SHORTCUTS = [
   ['[ ]', 'Slower / faster'],
   ['L', 'Loop on / off'],
   ['G', 'Next gap (Shift: previous) of the followed item, else of the plotted ones'],
+  ['E', 'Add an event at the playhead (named as the last one)'],
+  ['Delete Backspace', 'Delete the selected event'],
+  ['Ctrl+Z ⌘Z', 'Undo the last edit of the events'],
   ['F', 'Frame the data in the 3D view'],
   ['P', 'Presentation mode on / off (large type, fullscreen)'],
   ['Esc', 'Cancel an open in progress, dismiss a message, leave presentation'],
@@ -23,6 +26,7 @@ export const GESTURES = [
   ['Plot', 'Point at it for the time of the values in the headers'],
   ['Plot', 'Shift-drag, or drag with a finger, to scrub'],
   ['Timeline', 'Click or drag to scrub; the red marks are gaps (frames without tracking)'],
+  ['Timeline', 'Click an event\'s mark to select it (rename it, set its side, delete it in the bar above); drag it to move it'],
   ['Legend', 'Click a channel name to hide or show it'],
 ];
 
@@ -70,11 +74,20 @@ function releaseChosenLists() {
   );
 }
 
-export function installKeyboard({ playhead, scene, store, onEscape, onHelp, onPresent }) {
+// events: ui/event-bar.js's { add, removeSelected, undo } (E, Delete, Ctrl/Cmd+Z), or null.
+export function installKeyboard({ playhead, scene, store, onEscape, onHelp, onPresent, events = null }) {
   releaseChosenLists();
   window.addEventListener(
     'keydown',
     (e) => {
+      // Ctrl+Z (Cmd+Z) undoes an edit of the events, but never a text field's own typing.
+      if (events && (e.ctrlKey || e.metaKey) && !e.altKey && !e.shiftKey && (e.key === 'z' || e.key === 'Z') && !typing(e.target, e.key)) {
+        if (events.undo()) {
+          e.preventDefault();
+          e.stopPropagation();
+        }
+        return;
+      }
       if (e.ctrlKey || e.metaKey || e.altKey || typing(e.target, e.key)) return;
       // A dialog (the help) takes the keys while it is open; Escape closes it natively.
       if (e.target instanceof Element && e.target.closest('dialog') && e.key !== '?') return;
@@ -128,6 +141,15 @@ export function installKeyboard({ playhead, scene, store, onEscape, onHelp, onPr
         case 'p':
         case 'P':
           onPresent?.();
+          break;
+        case 'e':
+        case 'E':
+          if (!events || e.repeat) handled = false;
+          else events.add().catch((err) => console.error('[viewer] no event added:', err));
+          break;
+        case 'Delete':
+        case 'Backspace':
+          handled = !!events?.removeSelected(); // nothing selected: the key is the page's
           break;
         case '?':
           onHelp?.();

@@ -1,6 +1,7 @@
 // The transport bar: play/pause, step, speed, loop, the range typed in seconds, time and frame
-// readouts, and the timeline (a scrubbable track with the loop/zoom range, the capture's events
-// and the gaps the G key follows). It drives the playhead and reads the open capture from the store.
+// readouts, and the timeline (a scrubbable track with the loop/zoom range and the gaps the G key
+// follows; the events on it are ui/timeline-events.js's). It drives the playhead and reads the
+// open capture from the store.
 import { el } from '../dom.js';
 import { fixed, plural, timeSpan } from '../format.js';
 import { gapItems, mergedGaps } from '../state/gaps.js';
@@ -14,18 +15,6 @@ function speedOption(select, s) {
   o.value = String(s);
   o.textContent = `${s}×`;
   select.appendChild(o);
-}
-
-// A tick on the timeline per event of the capture, its name and time in the tooltip.
-function showEvents(box, events, frac) {
-  box.replaceChildren();
-  for (const ev of events) {
-    const tick = document.createElement('span');
-    tick.className = 'timeline-event';
-    tick.style.left = `${frac(ev.time) * 100}%`;
-    tick.title = `${ev.name} — ${fmtTime(ev.time)} s, frame ${ev.frame}`;
-    box.appendChild(tick);
-  }
 }
 
 // A mark on the timeline per gap (merged where gaps of several items overlap) of the items the
@@ -240,7 +229,6 @@ export function createTransport(root, { store, playhead }) {
   const fill = $('#timeline-fill');
   const rail = $('#timeline-rail'); // the knob's: moved by its share of the track's width
   const band = $('#timeline-range');
-  const events = $('#timeline-events');
   const gapBox = document.createElement('div');
   gapBox.className = 'timeline-gaps';
   fill.after(gapBox);
@@ -320,7 +308,6 @@ export function createTransport(root, { store, playhead }) {
     frameCount.textContent = String(n);
     track.setAttribute('aria-valuemin', n ? t[0].toFixed(3) : '0');
     track.setAttribute('aria-valuemax', n ? t[n - 1].toFixed(3) : '0');
-    showEvents(events, m.capture.events ?? [], frac);
     root.classList.toggle('single-frame', n < 2);
     range.enable(n >= 2);
     showPosition(playhead.index, playhead.time);
