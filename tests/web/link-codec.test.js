@@ -10,7 +10,8 @@ import { openCaptures } from '../../web/lib/index.js';
 import { measurementModel } from '../../web/app/state/model.js';
 import { createStore } from '../../web/app/state/store.js';
 import { createPlayhead } from '../../web/app/state/playhead.js';
-import { QUANTITY_CODES, formatLink, parseGroupCode, parseLink } from '../../web/app/state/link/codec.js';
+import { QUANTITY_CODES, asksForView, eventToken, formatLink, parseEventToken, parseGroupCode, parseLink } from '../../web/app/state/link/codec.js';
+import { createEvents } from '../../web/app/state/events.js';
 import { currentState } from '../../web/app/state/link/current.js';
 import { applyState } from '../../web/app/state/link/restore.js';
 import { componentCode } from '../../web/app/plots/custom-series.js';
@@ -131,14 +132,50 @@ describe('share link codec: every earlier form', () => {
   it('every key of the state survives in one link, in the order the table documents', () => {
     const all = {
       ...EARLIER[0][2], ...EARLIER[4][2], ...EARLIER[5][2], ...EARLIER[6][2], ...EARLIER[8][2],
-      show: PLATE_GROUPS, t: 3.21, trail: 6.5,
+      show: PLATE_GROUPS, t: 3.21, trail: 6.5, events: [{ name: 'RHS', context: 'Right', source: 'user', time: 1.25 }],
     };
     const text = formatLink(all);
     expect(parseLink(text)).toEqual(all);
     const keys = text.split('&').map((kv) => kv.split('=')[0]);
-    expect([...new Set(keys)]).toEqual(['src', 't', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'present', 'mesh', 'ref', 'trail', 'plot', 'cmp', 'align', 'cmpoff']);
+    expect([...new Set(keys)]).toEqual(['src', 't', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'present', 'mesh', 'ref', 'trail', 'plot', 'cmp', 'align', 'cmpoff', 'events']);
     const local = formatLink({ ...EARLIER[3][2], t: 1 });
     expect(local.split('&').map((kv) => kv.split('=')[0])).toEqual(['file', 'size', 'hash', 'with', 'with', 't']);
+  });
+});
+
+describe('share link codec: events', () => {
+  // Names a user types (',' ':' '%' '&' '#', other scripts, spaces), times that are no short
+  // decimal, a force file's event by its file index, every side and source.
+  const LIST = [
+    { name: 'Left Foot Strike', context: 'Left', source: 'detected', time: 0.03292, file: 2 },
+    { name: 'a,b:c%d&e#f', context: 'General', source: 'user', time: 0.1 + 0.2 },
+    { name: 'Fersenkontakt rechts ü', context: 'Right', source: 'file', time: 12.345678901234567 },
+    { name: 'x', context: 'Left', source: 'user', time: -0.5 },
+    { name: 'tiny', context: 'General', source: 'user', time: 1e-7 },
+  ];
+
+  it('round-trips every event to the bit: name, side, source, time, file', () => {
+    const text = formatLink({ events: LIST });
+    expect(text).toMatch(/^events=[^&#]+$/); // one parameter, nothing that ends it early
+    expect(text.split('=')[1].split(',')).toHaveLength(LIST.length);
+    expect(parseLink(text)).toEqual({ events: LIST });
+    expect(parseLink(text).events.map((e) => e.time)).toEqual(LIST.map((e) => e.time));
+    expect(eventToken(LIST[0])).toBe('Left%20Foot%20Strike:L:d:0.03292:2');
+    expect(asksForView(parseLink(text))).toBe(true);
+  });
+
+  it('an empty events= is an empty list (every event deleted); no events= is none asked for', () => {
+    expect(formatLink({ events: [] })).toBe('events=');
+    expect(parseLink('#events=')).toEqual({ events: [] });
+    expect(parseLink('#t=1')).toEqual({ t: 1 });
+    expect(asksForView(parseLink('#events='))).toBe(true);
+  });
+
+  it('leaves out a token that does not read, and keeps the others', () => {
+    const good = eventToken({ name: 'Hit', context: 'General', source: 'user', time: 2 });
+    const bad = ['', 'Hit', 'Hit:X:u:1', 'Hit:L:z:1', 'Hit:L:u:abc', 'Hit:L:u:1:x', '%E0%A4:L:u:1', '%20:L:u:1', 'Hit:L:u:1e999'];
+    for (const t of bad) expect(parseEventToken(t), t).toBeNull();
+    expect(parseLink(`#events=${[...bad, good].join(',')}`).events).toEqual([{ name: 'Hit', context: 'General', source: 'user', time: 2 }]);
   });
 });
 
@@ -223,6 +260,30 @@ describe('share link on a real measurement (bodies, segments, plates, channels)'
     const asked = [];
     applyState(parseLink(text), { store: b.store, playhead: b.playhead, presentShow: (show) => asked.push(show) });
     expect(asked).toEqual([{ item: group.item.id, quantity: 'angles' }]);
+  });
+
+  it('the events go into the link once edited, and a new page restores the same list, frames and files included', async () => {
+    const a = open();
+    const events = createEvents({ store: a.store });
+    a.store.setModel(a.store.model); // the events' listener sees the model open
+    await events.detect();
+    expect(formatLink(currentState(a.store, a.playhead, { demoHref: '', events }))).not.toMatch(/events=/); // the files' own
+    expect(events.pending.length).toBeGreaterThan(0);
+    events.accept();
+    await events.add({ name: 'Hit, then: stop', time: 0.42, context: 'Left' });
+    const text = formatLink(currentState(a.store, a.playhead, { demoHref: '', events }));
+    expect(text).toMatch(/&events=[^&]+$/);
+
+    const b = open();
+    const again = createEvents({ store: b.store });
+    b.store.setModel(b.store.model);
+    await again.detect();
+    applyState(parseLink(text), { store: b.store, playhead: b.playhead, events: again });
+    await new Promise((ok) => again.on('change', ok)); // restore reads each name's meaning first
+    const kept = (e) => [e.name, e.context, e.role, e.time, e.frame, e.source, e.file];
+    expect(again.events.map(kept)).toEqual(events.events.map(kept));
+    expect(again.events.some((e) => e.source === 'detected' && e.file !== b.store.model.base)).toBe(true); // a plate's, its sample number back
+    expect(again.pending).toEqual([]); // the contacts the link holds are not offered again
   });
 
   it("a link written before the plates had a letter opens their groups", () => {

@@ -65,7 +65,7 @@ const custom = createCustomPlots({ store, notice, deriver }); // plots the user 
 // The share link, made before the views on purpose: it acts on a capture after every listener
 // (state/link/), so where it is made does not matter. compareUi and presentation: made below, called later.
 const compareLink = { state: comparison, open: (src, o) => compareUi.open(src, o) };
-const urlState = createShareLink({ store, playhead, notice, deriver, demoUrl: DEMO_URL, presenting: () => presentation.on && presentation.show, presentShow: (show) => presentation.setShow(show), custom, compare: compareLink, cycles });
+const urlState = createShareLink({ store, playhead, notice, deriver, events, demoUrl: DEMO_URL, presenting: () => presentation.on && presentation.show, presentShow: (show) => presentation.setShow(show), custom, compare: compareLink, cycles });
 const plots = createPlots($('#panel-plots'), { store, playhead, events, comparison, angleConvention: createAngleConvention({ store, deriver }), custom, cycles });
 const attachMesh = (id, file) => scene.attachMesh(id, file).catch((err) => (notice.show('No mesh attached', err.message, 'error'), Promise.reject(err)));
 createChannelList($('#panel-channels'), { store, deriver, custom, attachMesh: scene.available ? attachMesh : null });

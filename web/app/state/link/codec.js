@@ -27,6 +27,11 @@
 //                                each URI-encoded; absent: every plot over time (as links before it)
 //   &cycby=Hit                   cycles from one event of that name to the next (absent: strides,
 //                                foot strike to foot strike)
+//   &events=RHS:R:u:1.25,Left%20Foot%20Strike:L:d:0.03292:2   the events, once edited (eventToken):
+//                                name (URI-encoded), side (L, R, G), source (f file, d detected,
+//                                u the user's), time in s (exact), and the file index where not
+//                                the time base's; absent: the files' own events (the force plates'
+//                                contacts are found again and wait to be accepted)
 //
 // The state, as parseLink returns it and formatLink takes it (every key optional):
 //   { src: [url...], file: { name, size, hash, with: [name...] }, t, range: [from, to], loop,
@@ -34,7 +39,8 @@
 //     derived: [spec...], present: true (the 3D view) | 'both' | { item, quantity },
 //     mesh: ['BODY:URL'...], ref, trail, plots: [[token...]...],
 //     cmp: [url...] | cmpFile: [name...], align: 'start' | { event[, compareEvent] } |
-//     { events: [a, b][, compareEvents][, offset] } | { offset }, pct: [group id...], cycby }
+//     { events: [a, b][, compareEvents][, offset] } | { offset }, pct: [group id...], cycby,
+//     events: [{ name, context, source, time[, file] }...] }
 import { round } from '../../format.js';
 
 // The one table of quantity codes: a plot group's quantity as a letter. A show= group is the
@@ -154,6 +160,49 @@ function parseCompare(hash, q) {
   return {};
 }
 
+// ---- the events: events=TOKEN,TOKEN,... ----
+// A token is NAME:SIDE:SOURCE:TIME[:FILE], the name URI-encoded (a ',' or ':' in it stays
+// encoded), the time as its shortest exact text (a detected contact's time is a force sample's:
+// it must come back to the bit, and with it its frame), FILE the index of the event's file in the
+// measurement, left out for the time base (an event without a file).
+
+const SIDE_CODES = Object.freeze({ Left: 'L', Right: 'R', General: 'G' });
+const SOURCE_CODES = Object.freeze({ file: 'f', detected: 'd', user: 'u' });
+const SIDE_OF = new Map(Object.entries(SIDE_CODES).map(([k, v]) => [v, k]));
+const SOURCE_OF = new Map(Object.entries(SOURCE_CODES).map(([k, v]) => [v, k]));
+
+// An event ({ name, context, source, time[, file] }) as a link token.
+export function eventToken(e) {
+  const file = Number.isInteger(e.file) ? `:${e.file}` : '';
+  return `${encodeSpec(e.name)}:${SIDE_CODES[e.context] ?? 'G'}:${SOURCE_CODES[e.source] ?? 'u'}:${String(e.time)}${file}`;
+}
+
+// A token as { name, context, source, time[, file] }, or null when it is not one.
+export function parseEventToken(token) {
+  const m = /^([^:]+):([LRG]):([fdu]):(-?[0-9.]+(?:e[-+]?\d+)?)(?::(\d+))?$/.exec(String(token));
+  if (!m) return null;
+  const time = Number(m[4]);
+  if (!Number.isFinite(time)) return null;
+  let name;
+  try {
+    name = decodeURIComponent(m[1]).trim();
+  } catch {
+    return null; // a malformed %-sequence
+  }
+  if (!name) return null;
+  const e = { name, context: SIDE_OF.get(m[2]), source: SOURCE_OF.get(m[3]), time };
+  if (m[5] != null) e.file = Number(m[5]);
+  return e;
+}
+
+// The events= list of a hash, split before decoding; null when there is none. An events= that
+// holds no token is an empty list (every event deleted).
+function linkEvents(hash) {
+  const [raw] = rawParams(hash, 'events');
+  if (raw == null) return null;
+  return raw.split(',').filter(Boolean).map(parseEventToken).filter(Boolean);
+}
+
 // ---- the whole link ----
 
 // A value in a link: URI-encoded, but ',' ':' '/' kept readable.
@@ -183,6 +232,7 @@ export function formatLink(v) {
   p.push(...formatCompare(v));
   if (v.pct?.length) p.push(`pct=${v.pct.map(encodeURIComponent).join(',')}`);
   if (v.cycby) p.push(`cycby=${encodeURIComponent(v.cycby)}`);
+  if (v.events) p.push(`events=${v.events.map((e) => eventToken(e)).join(',')}`);
   return p.join('&');
 }
 
@@ -233,6 +283,8 @@ export function parseLink(hash) {
   const pct = decodedList(hash, 'pct');
   if (pct.length) v.pct = pct;
   if (q.get('cycby')) v.cycby = q.get('cycby');
+  const events = linkEvents(hash);
+  if (events) v.events = events;
   return Object.assign(v, parseCompare(hash, q));
 }
 
@@ -249,4 +301,4 @@ function decodedList(hash, key) {
 }
 
 // Whether a parsed link asks for anything of the view (beyond the capture it names).
-export const asksForView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'present', 'mesh', 'ref', 'trail', 'plots', 'cmp', 'cmpFile', 'pct', 'cycby'].some((k) => k in v);
+export const asksForView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'present', 'mesh', 'ref', 'trail', 'plots', 'cmp', 'cmpFile', 'pct', 'cycby', 'events'].some((k) => k in v);

@@ -35,11 +35,19 @@ function sourceState(model, { demoHref, fileId }) {
   return isLocalFile(src) ? { file: { name: model.source.name, size: src.size, hash: '' } } : {};
 }
 
+// The events a link carries (state/events.js), or null while they are the files' own: each
+// { name, context, source, time[, file] }, its file left out for the time base's.
+export function eventsState(events, model) {
+  if (!events?.edited) return null;
+  return events.events.map((e) => ({ name: e.name, context: e.context, source: e.source, time: e.time, ...(e.file !== model.base ? { file: e.file } : {}) }));
+}
+
 // The view now, as formatLink takes it; null with nothing open. derived: the derived series'
 // SPECs; plots: the custom plots' plot= token lists; present: false, or presentation mode on with
 // Show's choice ('scene', 'both' or a plot group { item, quantity }).
-// cycles: state/cycles.js (its plots over % of cycle and what a cycle is), or null.
-export function currentState(store, playhead, { demoHref, fileId = null, derived = [], present = false, plots = [], comparison = null, cycles = null }) {
+// cycles: state/cycles.js (its plots over % of cycle and what a cycle is), or null; events:
+// state/events.js.
+export function currentState(store, playhead, { demoHref, fileId = null, derived = [], present = false, plots = [], comparison = null, cycles = null, events = null }) {
   const m = store.model;
   if (!m) return null;
   return {
@@ -59,6 +67,7 @@ export function currentState(store, playhead, { demoHref, fileId = null, derived
     ...compareState(comparison),
     ...(cycles?.percent.length ? { pct: cycles.percent } : {}),
     ...(cycles?.by ? { cycby: cycles.by } : {}),
+    ...(eventsState(events, m) ? { events: eventsState(events, m) } : {}),
   };
 }
 
@@ -70,8 +79,9 @@ export function currentState(store, playhead, { demoHref, fileId = null, derived
 // from a timer, after the event that caused it has reached every listener, and reads the whole
 // view anew. So a view that reacts to the same event, registered before or after these listeners,
 // has reacted by the time its state is written.
-// presenting(): false, or Show's choice in presentation (currentState's present).
-export function createAddress({ store, playhead, demoUrl, deriver, presenting = () => false, custom = null, comparison = null, cycles = null, held = false }) {
+// presenting(): false, or Show's choice in presentation (currentState's present); events:
+// state/events.js (its list, once edited).
+export function createAddress({ store, playhead, demoUrl, deriver, presenting = () => false, custom = null, comparison = null, cycles = null, events = null, held = false }) {
   const demoHref = new URL(demoUrl, location.href).href;
   let identity = null; // { model, id: Promise of { name, size, hash }, known: its value once hashed }
   let timer = 0;
@@ -101,6 +111,7 @@ export function createAddress({ store, playhead, demoUrl, deriver, presenting = 
       plots: custom?.params ?? [],
       comparison,
       cycles,
+      events,
     });
 
   function write() {
@@ -135,6 +146,7 @@ export function createAddress({ store, playhead, demoUrl, deriver, presenting = 
   comparison?.on('offset', schedule);
   cycles?.on('mode', schedule);
   cycles?.on('change', schedule);
+  events?.on('change', schedule);
   playhead.on('time', schedule);
   playhead.on('state', schedule);
 

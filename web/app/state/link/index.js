@@ -8,11 +8,12 @@ import { applyState, createRestore } from './restore.js';
 // deps: { store, playhead, notice, deriver (state/derived.js), demoUrl, presenting () => false or
 // Show's choice in presentation ('scene', 'both', { item, quantity }), presentShow(choice) (sets
 // it) or null, custom (plots/custom.js: params, on, restore) or null, compare ({ state:
-// state/compare.js, open: ui/compare.js open }) or null, cycles (state/cycles.js) or null }.
-export function createShareLink({ store, playhead, notice, deriver, demoUrl, presenting = () => false, presentShow = null, custom = null, compare = null, cycles = null }) {
+// state/compare.js, open: ui/compare.js open }) or null, cycles (state/cycles.js) or null,
+// events (state/events.js) or null }.
+export function createShareLink({ store, playhead, notice, deriver, demoUrl, presenting = () => false, presentShow = null, custom = null, compare = null, cycles = null, events = null }) {
   const initial = parseLink(location.hash);
-  const address = createAddress({ store, playhead, demoUrl, deriver, presenting, custom, comparison: compare?.state, cycles, held: !!initial.file });
-  const parts = { store, playhead, deriver, notice, custom, compare: compare && { open: compare.open }, presentShow, cycles };
+  const address = createAddress({ store, playhead, demoUrl, deriver, presenting, custom, comparison: compare?.state, cycles, events, held: !!initial.file });
+  const parts = { store, playhead, deriver, notice, custom, compare: compare && { open: compare.open }, presentShow, cycles, events };
   const apply = (v) => applyState(v, parts);
   const restore = createRestore({ store, notice, initial: asksForView(initial) || initial.file ? initial : null, apply, address });
 

@@ -29,7 +29,8 @@ function applyCompare(v, { compare, notice }) {
 
 // Sets the open capture's view to state `v`. deps: { store, playhead, deriver, notice, custom
 // (plots/custom.js: restore(token lists)) or null, compare ({ open }) or null, presentShow (what
-// presentation shows large: ui/present.js setShow) or null, cycles (state/cycles.js) or null }.
+// presentation shows large: ui/present.js setShow) or null, cycles (state/cycles.js) or null,
+// events (state/events.js) or null }.
 export function applyState(v, deps) {
   const { store, playhead, custom, compare, presentShow } = deps;
   const m = store.model;
@@ -57,6 +58,7 @@ export function applyState(v, deps) {
   if (v.plots) custom?.restore(v.plots);
   if (v.present) presentShow?.(v.present); // after show=: a plot group it names is shown
   if (compare) applyCompare(v, deps);
+  if (v.events) deps.events?.restore(v.events).catch((err) => console.error('[viewer] the link\'s events could not be restored:', err));
   if (deps.cycles && ('pct' in v || 'cycby' in v)) {
     // Plot groups not made yet (a derived series still deriving) take % of cycle when they are.
     deps.cycles.setBy(v.cycby ?? '');
