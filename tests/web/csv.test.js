@@ -1,12 +1,13 @@
 // The CSV export (web/app/ui/csv.js) through the real wasm: the wide layout against the TSV's own
-// columns, cell for cell (a 6D file's X..Rot[8], a 3D file's X Y Z and Type), and a CSV of
-// derived series alone without the empty item columns of the tidy layout.
+// columns, cell for cell (a 6D file's X..Rot[8], a 3D file's X Y Z and Type), a CSV of derived
+// series alone without the empty item columns of the tidy layout, the wide layout's events column
+// and the events' own CSV (`sixdof events`' columns; its rows against the CLI's are e2e's).
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { deriveSeries, parseCapture } from '../../web/lib/index.js';
 import { buildModel } from '../../web/app/state/model.js';
-import { captureCsv } from '../../web/app/ui/csv.js';
+import { captureCsv, eventsCsv } from '../../web/app/ui/csv.js';
 import { dataDir, parseCsv, root } from './helpers.js';
 
 const DEMO = join(root, 'public/demo/gimbal-aircraft_6D.tsv');
@@ -136,5 +137,45 @@ describe('a CSV of derived series alone', () => {
     expect(tidy[0]).toEqual(['frame', 'time', 'body', 'x', 'y', 'z', 'speed:aircraft']);
     expect(tidy.length).toBe(1 + 4800);
     expect(tidy[1][2]).toBe('gimbal');
+  });
+});
+
+describe('events in the CSV', () => {
+  it("the wide layout ends in the names of the events at each frame, ';'-joined in time order", async () => {
+    const model = await open(DEMO);
+    const t = model.capture.time;
+    const dt = t[1] - t[0];
+    const events = [
+      { name: 'Hit', time: t[10] + 0.4 * dt }, // nearest frame 10
+      { name: 'Land, "hard"', time: t[10] - 0.3 * dt }, // frame 10 too, before Hit
+      { name: 'Start', time: t[0] - 0.4 * dt }, // half a frame before the first: the first
+      { name: 'Later', time: t[t.length - 1] + 2 * dt }, // past the end: at no frame
+    ];
+    const wide = parseCsv(captureCsv(model, all, null, [], 'wide', events));
+    const col = wide[0].length - 1;
+    expect(wide[0][col]).toBe('events');
+    expect(wide[11][col]).toBe('Land, "hard";Hit'); // row 11: frame 10 (the header is row 0)
+    expect(wide[1][col]).toBe('Start');
+    expect(wide.slice(1).filter((r) => r[col] !== '').length).toBe(2);
+    // Without events, and in the tidy layout (`sixdof convert`'s columns), no such column.
+    expect(parseCsv(captureCsv(model, all, null, [], 'wide'))[0]).not.toContain('events');
+    expect(parseCsv(captureCsv(model, all, null, [], 'tidy', events))[0]).not.toContain('events');
+  });
+
+  it("the events' CSV: `sixdof events`' columns, by time (ties in the order given), shortest exact times, names quoted", async () => {
+    const model = await open(DEMO);
+    const name = model.files[0].name;
+    const list = [
+      { name: 'b', context: 'Right', time: 0.1 + 0.2, frame: 31, source: 'user', file: 0 },
+      { name: 'a "quoted", name', context: 'Left', time: 0.25, frame: 26, source: 'file', file: 0 },
+      { name: 'c', context: 'General', time: 0.1 + 0.2, frame: 31, source: 'detected', file: 0 },
+    ];
+    expect(eventsCsv(model, list)).toBe(
+      'name,context,time,frame,source,file\n' +
+        `"a ""quoted"", name",Left,0.25,26,file,${name}\n` +
+        `b,Right,0.30000000000000004,31,user,${name}\n` +
+        `c,General,0.30000000000000004,31,detected,${name}\n`,
+    );
+    expect(eventsCsv(model, [])).toBe('name,context,time,frame,source,file\n');
   });
 });

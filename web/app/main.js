@@ -94,7 +94,7 @@ const presentation = createPresentation({
   onChange: () => urlState.update(),
 });
 if (urlState.presentRequested) presentation.set(true); // a link cannot go fullscreen: no gesture
-const exporter = createExport({ button: $('#export-button'), menu: $('#export-menu'), store, playhead, scene, plots, toast, notice, cycles });
+const exporter = createExport({ button: $('#export-button'), menu: $('#export-menu'), store, playhead, scene, plots, toast, notice, cycles, events });
 installShare($('#share-button'), { urlState, toast });
 
 // ?maxBytes=N lowers the size limit (never raises it past web/lib's default): for tests, and

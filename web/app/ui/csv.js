@@ -5,7 +5,11 @@
 // double as its shortest round-trip text (-0 stays "-0"), empty for NaN; only the visible plot
 // groups' columns and items. Derived series follow as columns named as `sixdof derive` names them
 // (the wide layout adds their unit), their frame's values on each row; with no item shown, the
-// rows are the frames and the columns the time and the derived series alone.
+// rows are the frames and the columns the time and the derived series alone. With events, the wide
+// layout ends in an `events` column: the names of the events at each frame, ';'-joined.
+// eventsCsv is the events' own tidy CSV, as `sixdof events` writes it.
+import { sampleWithin } from '../../lib/nearest.js';
+
 export const num = (v) => (Number.isNaN(v) ? '' : Object.is(v, -0) ? '-0' : String(v));
 export const field = (s) => (/[",\r\n]/.test(s) ? `"${String(s).replace(/"/g, '""')}"` : String(s));
 
@@ -132,8 +136,22 @@ function wideColumns(c, what, derived) {
   return cols;
 }
 
-function wideCsv(c, what, span, derived) {
+// The events column of the wide layout: { name, cell(i) } whose cell holds the names of the
+// events nearest frame i (an event past the capture's ends by more than half a frame is at none),
+// ';'-joined in time order; null without events.
+function eventsColumn(c, events) {
+  const at = new Map();
+  for (const e of [...events].sort((a, b) => a.time - b.time)) {
+    const i = sampleWithin(c.time, e.time);
+    if (i >= 0) at.set(i, [...(at.get(i) ?? []), e.name]);
+  }
+  return events.length ? { name: 'events', cell: (i) => field((at.get(i) ?? []).join(';')) } : null;
+}
+
+function wideCsv(c, what, span, derived, events) {
   const cols = wideColumns(c, what, derived);
+  const ev = eventsColumn(c, events);
+  if (ev) cols.push(ev);
   const out = [['time', 'frame', ...cols.map((col) => field(col.name))].join(',')];
   for (let i = span[0]; i < span[1]; i++) out.push([num(c.time[i]), c.frame[i], ...cols.map((col) => col.cell(i))].join(','));
   return out;
@@ -141,23 +159,36 @@ function wideCsv(c, what, span, derived) {
 
 // One file's CSV. model: { capture, items } (a single file's model, or one file of a measurement:
 // measurementCsvs); derived: the store's derived series (deriveSeries results) on that file;
-// layout: 'tidy' or 'wide'.
-export function captureCsv(model, isVisible, range, derived = [], layout = 'tidy') {
+// layout: 'tidy' or 'wide'; events: [{ name, time }] (state/events.js), the wide layout's last
+// column (the tidy one stays the columns `sixdof convert` writes).
+export function captureCsv(model, isVisible, range, derived = [], layout = 'tidy', events = []) {
   const c = model.capture;
   const what = contents(model, isVisible, derived.some((d) => d.columns.length > 0));
   const span = frameSpan(c.time, range);
-  const out = (layout === 'wide' ? wideCsv : tidyCsv)(c, what, span, derived);
+  const out = layout === 'wide' ? wideCsv(c, what, span, derived, events) : tidyCsv(c, what, span, derived);
   return out.join('\n') + '\n';
 }
 
 // A measurement's CSVs: one per file with a shown item or a derived series, each as that file
 // exported alone (its own rows, rate and frame numbers; the range on the shared time), its
 // derived series beside it. [{ file (model.files entry), text }]
-export function measurementCsvs(model, isVisible, range, derived = [], layout = 'tidy') {
+export function measurementCsvs(model, isVisible, range, derived = [], layout = 'tidy', events = []) {
   return model.files.flatMap((f) => {
     const items = model.items.filter((it) => it.file === f.index);
     const own = derived.filter((d) => (d.file ?? model.base) === f.index);
     if (!own.length && !items.some((it) => it.groups.some((g) => isVisible(g.id)))) return [];
-    return [{ file: f, text: captureCsv({ capture: f.capture, items }, isVisible, range, own, layout) }];
+    return [{ file: f, text: captureCsv({ capture: f.capture, items }, isVisible, range, own, layout, events) }];
   });
+}
+
+// The events' tidy CSV, the columns and rows of `sixdof events`: name,context,time,frame,source,
+// file, in time order (of equal times, the order given), each time as its shortest round-trip text
+// and file as its file's name. model: its files name each event's `file` index.
+export function eventsCsv(model, events) {
+  const out = ['name,context,time,frame,source,file'];
+  const rows = events.map((e, k) => [e, k]).sort(([a, i], [b, j]) => a.time - b.time || i - j);
+  for (const [e] of rows) {
+    out.push([field(e.name), e.context, num(e.time), e.frame, e.source, field(model.files[e.file]?.name ?? '')].join(','));
+  }
+  return out.join('\n') + '\n';
 }

@@ -1,8 +1,9 @@
 // The Export menu: CSV of the range and the visible channels (ui/csv.js; tidy, or wide for
-// spreadsheets), PNG of the 3D view and of the plots (asked of the scene and the plots), video of
+// spreadsheets, with the events at each frame), the events' own CSV (as `sixdof events` writes it), PNG of the 3D view and of the plots (asked of the scene and the plots), video of
 // the 3D view over the range: frame by frame at capture time (ui/video-dialog.js), or recorded in
 // real time where WebCodecs is absent.
-import { captureCsv, measurementCsvs } from './csv.js';
+import { plural } from '../format.js';
+import { captureCsv, eventsCsv, measurementCsvs } from './csv.js';
 import { cycleCurvesCsv, cycleTableCsv } from './cycles-csv.js';
 import { canEncodeFrames, createVideoDialog } from './video-dialog.js';
 
@@ -70,7 +71,8 @@ export function recordWebm(scene, playhead, { fps = 30 } = {}) {
   });
 }
 
-export function createExport({ button, menu, store, playhead, scene, plots, toast, notice, cycles = null }) {
+// events: state/events.js (its accepted list: the pending group is not yet the user's).
+export function createExport({ button, menu, store, playhead, scene, plots, toast, notice, cycles = null, events = null }) {
   const base = () => (store.model?.source.name ?? 'capture').replace(/\.[^.]+$/, '');
   const rangeTag = () => {
     const r = playhead.range;
@@ -88,16 +90,17 @@ export function createExport({ button, menu, store, playhead, scene, plots, toas
   // frame for spreadsheets, named "_wide".
   function csv(layout) {
     const m = store.model;
+    const marks = layout === 'wide' ? (events?.events ?? []) : [];
     const tag = `${rangeTag()}${layout === 'wide' ? '_wide' : ''}.csv`;
     if (m.files.length > 1) {
       // A measurement: a CSV per file with anything shown, named after the file.
-      const csvs = measurementCsvs(m, store.isVisible, playhead.range, store.derived, layout);
+      const csvs = measurementCsvs(m, store.isVisible, playhead.range, store.derived, layout, marks);
       if (!csvs.length) throw new Error('Nothing is shown: show a channel or add a derived series, then export.');
       for (const { file, text } of csvs) download(new Blob([text], { type: 'text/csv' }), `${file.name.replace(/\.[^.]+$/, '')}${tag}`);
       toast.show(csvs.length === 1 ? '1 CSV file' : `${csvs.length} CSV files, one per file of the measurement`);
       return;
     }
-    const text = captureCsv(m, store.isVisible, playhead.range, store.derived, layout);
+    const text = captureCsv(m, store.isVisible, playhead.range, store.derived, layout, marks);
     download(new Blob([text], { type: 'text/csv' }), `${base()}${tag}`);
   }
   // The cycle table and the curves over % of cycle (ui/cycles-csv.js), of the plotted series.
@@ -113,10 +116,19 @@ export function createExport({ button, menu, store, playhead, scene, plots, toas
     const text = cycleCurvesCsv(results, trial(), (k) => store.model.files[k]?.name ?? '');
     download(new Blob([text], { type: 'text/csv' }), `${base()}_cycle_curves.csv`);
   }
+  // Every accepted event of the capture (not only the range's: a list of events is small).
+  function eventsFile() {
+    const list = events?.events ?? [];
+    const waiting = events?.pending.length ?? 0;
+    if (!list.length) throw new Error(waiting ? `No events accepted yet: accept the ${plural(waiting, 'detected event')} (Info, or the bar above the timeline), or add one at the playhead (E).` : 'No events: add one at the playhead (E), or open the force plates\' files with the capture.');
+    download(new Blob([eventsCsv(store.model, list)], { type: 'text/csv' }), `${base()}_events.csv`);
+    toast.show(waiting ? `${plural(list.length, 'event')}; the ${plural(waiting, 'detected event')} not accepted are left out` : plural(list.length, 'event'), waiting ? 4000 : 1800);
+  }
   const actions = {
     'cycles-csv': () => cyclesCsv(false),
     'cycle-curves-csv': () => cyclesCsv(true),
     csv: async () => csv('tidy'),
+    'events-csv': async () => eventsFile(),
     'csv-wide': async () => csv('wide'),
     'scene-png': async () => download(await scene.snapshot(1), `${base()}_3d.png`),
     'scene-png-2x': async () => download(await scene.snapshot(2), `${base()}_3d@2x.png`),
