@@ -3,7 +3,10 @@
 import { round } from './format.js';
 import { statsFor } from './ui/info-stats.js';
 
-export function createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation, custom, cycles = null }) {
+// An event as the API gives it (state/events.js): its file by name, the pending group marked.
+const eventOut = (m, pending) => (e) => ({ id: e.id, name: e.name, context: e.context, role: e.role, time: e.time, frame: e.frame, source: e.source, file: m?.files[e.file]?.name ?? null, pending });
+
+export function createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation, custom, cycles = null, events, eventBar }) {
   // One file's kind, frames, rate and items ({ name, tracked }).
   function fileSummary(m, f) {
     return {
@@ -118,6 +121,29 @@ export function createViewerApi({ store, playhead, scene, plots, opener, compari
     link: () => urlState.link,
     // Runs an Export menu entry ('csv', 'scene-png', 'plots-png', 'webm', ...): a download.
     exportAs: (name) => exporter.run(name),
+    // The events (state/events.js): { events: the accepted ones by time, pending: the force plates'
+    // contacts waiting as a group, warnings: what detection could not find, edited, selected },
+    // each event { id, name, context, role, time, frame, source, file (its file's name), pending }.
+    events: () => ({
+      events: events.events.map(eventOut(store.model, false)),
+      pending: events.pending.map(eventOut(store.model, true)),
+      warnings: [...events.warnings],
+      edited: events.edited,
+      selected: events.selected,
+    }),
+    // Adds an event ({ name, time (s), context? }: Left, Right, General; else what the name says);
+    // resolves to it, rejects with the sentence ("An event needs a name.").
+    addEvent: async ({ name, time, context } = {}) => eventOut(store.model, false)(await events.add({ name, time: Number(time), context })),
+    // Changes an event's { time, name, context }; resolves to it, or null for no such event.
+    updateEvent: async (id, changes) => {
+      const e = await events.update(id, changes ?? {});
+      return e && eventOut(store.model, events.pending.includes(e))(e);
+    },
+    removeEvent: (id) => events.remove(id),
+    // The pending group accepted into the list, or discarded; each returns how many events.
+    acceptEvents: () => eventBar.accept(),
+    discardEvents: () => eventBar.discard(),
+    undoEvent: () => eventBar.undo(),
     // Presentation mode on or off (no fullscreen: that needs a click or key); returns it.
     setPresentation: (on) => presentation.set(on),
     // 'dark' or 'light'; false for another name.
@@ -140,6 +166,9 @@ export function createViewerApi({ store, playhead, scene, plots, opener, compari
         derived: store.derived.map((d) => d.spec),
         referenceFrame: scene.referenceFrame ?? null,
         customPlots: custom.list,
+        // The accepted events ({ name, context, time, frame, source }) and how many wait.
+        events: events.events.map((e) => ({ name: e.name, context: e.context, time: e.time, frame: e.frame, source: e.source })),
+        pendingEvents: events.pending.length,
         error: notice.error,
         presentation: presentation.on,
         theme: presentation.theme,

@@ -137,7 +137,7 @@ installKeyboard({
   events: eventBar,
 });
 
-window.viewer = createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation, custom, cycles });
+window.viewer = createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation, custom, cycles, events, eventBar });
 
 const first = urlState.initialSource();
 opener.open(first).catch((err) => {
