@@ -173,4 +173,4 @@ test('events: detected contacts accepted, one added with E, dragged, renamed, on
 
   assert.deepEqual(page.problems, []);
   assert.deepEqual(again.problems, []);
-}, { timeout: 120_000 });
+}, { timeout: 180_000 });

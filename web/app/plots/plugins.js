@@ -10,9 +10,10 @@ const ROLE_DASH = { contact: [], off: [6, 4], other: [2, 3] };
 // events(): [{ name, time, context, role, pending?, selected? }] to draw (state/events.js);
 // textScale(): the type's size against the page's usual now. Each line is its side's colour
 // (theme.js sideColor), lighter while pending, thicker when selected. Each name sits just right
-// of its line (left of it near the plot's right edge) on the page's background, in the first of
-// two rows where it overlaps no name already written, else it is left out (dense contacts: the
-// lines stay, their names are in Info).
+// of its line (left of it near the plot's right edge) on the page's background, in the first row
+// where it overlaps no name already written (two rows on a tall plot, one on a short one, whose
+// data the names would hide), else it is left out (dense contacts: the lines stay, their names
+// are in the tooltips and in Info).
 export function eventsPlugin(events, textScale) {
   function draw(u) {
     const list = events();
@@ -40,8 +41,8 @@ export function eventsPlugin(events, textScale) {
     ctx.font = plotFont(size);
     ctx.textBaseline = 'top';
     ctx.textAlign = 'left'; // uPlot leaves the y axis' alignment on the context
-    const rows = [[], []]; // the [from, to] each row's names already cover
     const rowHeight = size + 2 * pad;
+    const rows = height >= 8 * rowHeight ? [[], []] : [[]]; // the [from, to] each row's names cover
     for (const [ev, x] of shown) {
       const text = String(ev.name);
       const w = ctx.measureText(text).width;
@@ -49,7 +50,7 @@ export function eventsPlugin(events, textScale) {
       const at = x + gap + w + pad <= left + width ? x + gap : x - gap - w;
       const box = [at - pad, at + w + pad];
       const row = rows.findIndex((r) => r.every(([a, b]) => box[1] < a || box[0] > b));
-      if (row < 0 || (row > 0 && 2 * rowHeight > height)) continue;
+      if (row < 0) continue;
       rows[row].push(box);
       const y = top + row * rowHeight;
       ctx.globalAlpha = 0.85; // a series under the name still shows faintly

@@ -95,8 +95,10 @@ export function createEventBar(root, { after, store, playhead, events }) {
       when.textContent = `${fixed(e.time, 3)} s · frame ${e.frame}${waiting ? ' · pending' : ''}`;
     }
     status.textContent = said;
-    undoBtn.disabled = !events.canUndo;
-    // Undo and Close end the last row shown: what was said, else the event's, else the group's.
+    // Undo (when there is an edit to undo) and Close (when there is something to close: the group
+    // waits for Accept or Discard) end the last row shown: what was said, the event's, the group's.
+    undoBtn.hidden = !events.canUndo;
+    close.hidden = !said && !e;
     const last = said ? statusRow : e ? edit : pending ? pendingRow : statusRow;
     if (undoBtn.parentElement !== last) last.append(undoBtn, close);
     statusRow.hidden = !said;

@@ -99,7 +99,7 @@ export function createInfoEvents(container, { store, playhead, events, actions }
       sideCell,
       el('td', 'num', `${fixed(e.time, 3)} s`),
       frameCell(e),
-      el('td', null, `${SOURCE_NAMES[e.source] ?? e.source}${pending ? ' · pending' : ''}`),
+      el('td', null, pending ? 'pending' : (SOURCE_NAMES[e.source] ?? e.source)), // a pending one is detected
       delCell,
     );
     return tr;
@@ -133,7 +133,8 @@ export function createInfoEvents(container, { store, playhead, events, actions }
     const active = document.activeElement;
     const focus = section.contains(active) ? { id: active.closest('tr')?.dataset.id, field: active.dataset.field } : null;
     const n = events.events.length;
-    const parts = [el('h3', null, `Events (${n})`)];
+    const waiting = events.pending.length;
+    const parts = [el('h3', null, waiting ? `Events (${n}, ${waiting} pending)` : `Events (${n})`)];
     if (events.pending.length) {
       const bar = el('div', 'info-events-pending');
       const accept = button('Accept', 'btn small primary');
