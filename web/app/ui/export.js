@@ -1,7 +1,8 @@
 // The Export menu: CSV of the range and the visible channels (ui/csv.js; tidy, or wide for
-// spreadsheets, with the events at each frame), the events' own CSV (as `sixdof events` writes it), PNG of the 3D view and of the plots (asked of the scene and the plots), video of
-// the 3D view over the range: frame by frame at capture time (ui/video-dialog.js), or recorded in
-// real time where WebCodecs is absent.
+// spreadsheets, with the events at each frame), the events' own CSV (as `sixdof events` writes
+// it), PNG of the 3D view and of the plots (asked of the scene and the plots), video of the 3D
+// view over the range: frame by frame at capture time (ui/video-dialog.js), or recorded in real
+// time where WebCodecs is absent.
 import { plural } from '../format.js';
 import { captureCsv, eventsCsv, measurementCsvs } from './csv.js';
 import { cycleCurvesCsv, cycleTableCsv } from './cycles-csv.js';
