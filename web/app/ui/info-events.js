@@ -52,15 +52,12 @@ export function createInfoEvents(container, { store, playhead, events, actions }
   }
 
   // Its frame in its own file's numbering (as the CSV and `sixdof events` give it): a force
-  // file's sample number says so, and its file is named in the tooltip.
+  // file's sample number names its file in the tooltip.
   function frameCell(e) {
     const m = store.model;
     const td = el('td', 'num', String(e.frame));
     const f = m.files[e.file];
-    if (f && e.file !== m.base) {
-      td.append(el('span', 'dim', ` ${String(f.kind).toLowerCase()}`));
-      td.title = `Sample ${e.frame} of ${f.name}`;
-    }
+    if (f && e.file !== m.base) td.title = `Sample ${e.frame} of ${f.name}`;
     return td;
   }
 
