@@ -174,3 +174,47 @@ test('events: detected contacts accepted, one added with E, dragged, renamed, on
   assert.deepEqual(page.problems, []);
   assert.deepEqual(again.problems, []);
 }, { timeout: 180_000 });
+
+test('events: a walk without plates gets its contacts from the heel and toe markers; Side and Front look at it walking along +Y', async (ctx) => {
+  const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 }, serviceWorkers: 'block' });
+  ctx.cleanup = () => context.close();
+  const page = await context.newPage();
+  page.problems = [];
+  page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+  await page.route('**/gait/**', (r) => r.fulfill({ status: 200, body: readFileSync(join(ctx.root, 'tests/data/gait/walk_y.tsv')), contentType: 'text/tab-separated-values' }));
+  await page.goto(`${ctx.baseUrl}?url=${encodeURIComponent('./gait/walk_y.tsv')}`);
+  await page.waitForFunction(() => document.body.dataset.state === 'ready' && window.viewer.state().progression, null, { timeout: 30_000 });
+  const s = await page.evaluate(() => window.viewer.state());
+  assert.equal(s.progression.name, '+Y');
+  assert.equal(s.progression.treadmill, false);
+  // The pending group is what `sixdof events --markers` finds in the same file.
+  const cli = execFileSync(join(ctx.root, 'build/native/sixdof'), ['events', join(ctx.root, 'tests/data/gait/walk_y.tsv'), '--markers'], { stdio: ['ignore', 'pipe', 'ignore'] })
+    .toString()
+    .trim()
+    .split('\n')
+    .slice(1)
+    .filter((l) => l.split(',')[4] === 'detected');
+  const { pending } = await events(page);
+  assert.ok(cli.length > 4, `the CLI found ${cli.length} contacts`);
+  assert.deepEqual(
+    pending.map((e) => `${e.name},${e.context},${e.time}`),
+    cli.map((l) => l.split(',').slice(0, 3).join(',')),
+  );
+  assert.match(await page.textContent('.event-bar .event-pending'), /foot contacts found from the heel and toe markers/);
+  assert.match(await page.getAttribute('.timeline-event.pending >> nth=0', 'title'), /detected from the heel and toe markers \(not yet accepted\)$/);
+  // Side from the subject's right (+X for a walk along +Y), Front facing the subject (+Y).
+  assert.match(await page.getAttribute('[data-view="side"]', 'title'), /sagittal plane, from the subject's right \(walking \+Y/);
+  const look = async (view) => {
+    await page.click(`[data-view="${view}"]`);
+    await frames2(page);
+    const { position, target } = (await page.evaluate(() => window.viewer.state())).camera;
+    const d = position.map((v, i) => v - target[i]);
+    const n = Math.hypot(...d);
+    return d.map((v) => v / n);
+  };
+  const side = await look('side');
+  assert.ok(side[0] > 0.99, `Side looks from ${side.map((v) => v.toFixed(3))}, not +X`);
+  const front = await look('front');
+  assert.ok(front[1] > 0.99, `Front looks from ${front.map((v) => v.toFixed(3))}, not +Y`);
+  assert.deepEqual(page.problems, []);
+});

@@ -179,10 +179,25 @@ describe('selecting and naming', () => {
 });
 
 describe('a capture without plates', () => {
-  it('opens with no pending group and no warning', async () => {
-    const { events, found } = await open(['walk_01.tsv']);
-    expect(found.events).toEqual([]);
-    expect(events.pending).toEqual([]);
+  it("offers its heel and toe markers' contacts (Zeni) and finds the direction of progression", async () => {
+    // walk_01 walks along +X; its own EVENT lines put the heel strikes at 0.10 s (left) and 0.60 s (right).
+    const { events } = await open(['walk_01.tsv']);
+    const strike = (side) => events.pending.find((e) => e.name === `${side} Foot Strike`);
+    expect(strike('Left').time).toBeCloseTo(0.1, 1);
+    expect(Math.abs(strike('Left').time - 0.1)).toBeLessThanOrEqual(0.04); // 2 frames at 50 Hz
+    expect(Math.abs(strike('Right').time - 0.6)).toBeLessThanOrEqual(0.04);
+    expect(events.pending.every((e) => e.source === 'detected')).toBe(true);
+    expect(events.progression.name).toBe('+X');
     expect(events.warnings).toEqual([]);
+  });
+
+  it('walking along +Y says so; a drone\'s markers give no contacts and no sentence about feet', async () => {
+    const walkY = await open(['walk_y.tsv'], 'gait');
+    expect(walkY.events.progression.name).toBe('+Y');
+    expect(walkY.events.pending.length).toBeGreaterThan(4);
+    const drone = await open(['drone_01.tsv'], 'viewer');
+    expect(drone.events.pending).toEqual([]);
+    expect(drone.events.warnings).toEqual([]);
+    expect(drone.events.progression).toBe(null);
   });
 });

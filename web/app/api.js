@@ -169,6 +169,8 @@ export function createViewerApi({ store, playhead, scene, plots, opener, compari
         // The accepted events ({ name, context, time, frame, source }) and how many wait.
         events: events.events.map((e) => ({ name: e.name, context: e.context, time: e.time, frame: e.frame, source: e.source })),
         pendingEvents: events.pending.length,
+        // The direction of progression the markers give ({ x, y, name, treadmill }), or null.
+        progression: events.progression && { x: events.progression.x, y: events.progression.y, name: events.progression.name, treadmill: events.progression.treadmill },
         error: notice.error,
         presentation: presentation.on,
         theme: presentation.theme,

@@ -78,6 +78,7 @@ createTimelineEvents($('#timeline-events'), { store, playhead, events });
 const eventBar = createEventBar($('#transport'), { after: $('#timeline'), store, playhead, events }); // Add event, the pending group, the selected event
 createInfoEvents($('#panel-info'), { store, playhead, events, actions: eventBar });
 const viewTools = createViewTools({ store, scene, notice });
+events.on('progression', (p) => viewTools.setProgression(p)); // Side and Front follow the walk
 createPickActions($('#viewport'), { store, scene, deriver }); // distance and reference frame from a click in 3D
 createFileInfo({ store });
 createWarnings({ store, notice, tab: $('#tab-info') });

@@ -22,6 +22,15 @@ const VIEWS = {
   front: new THREE.Vector3(1, 0, 0.0001), // facing the nose (+X)
 };
 
+// Side and Front see the sagittal and frontal planes whichever way the subject walks: Side from
+// the subject's right (progression x up: (y, -x)), the walk going left to right on the screen;
+// Front facing the subject. Without a progression, the lab's +X is forward.
+function viewDirection(name, progression) {
+  if (!progression || (name !== 'side' && name !== 'front')) return VIEWS[name] ?? VIEWS.home;
+  const { x, y } = progression;
+  return name === 'front' ? new THREE.Vector3(x, y, 0.0001) : new THREE.Vector3(y, -x, 0.0001);
+}
+
 // How far from its centre the camera sees a sphere of `radius` (mm) whole, with a margin.
 function fitDistance(camera, radius) {
   const vfov = (camera.fov * Math.PI) / 180;
@@ -82,6 +91,7 @@ export function createFraming(view, { store, followed, extent }) {
   controls.maxPolarAngle = Math.PI - MIN_POLAR;
   let frameBox = DEFAULT_BOUNDS.clone(); // what the camera frames: what moves
   let followPrev = null; // where the followed item was at the last follow(), or null: centre on it
+  let progression = null; // the subject's direction of walking ({ x, y }), or null: +X
   let zoom = false; // the next follow() that centres also sets the distance (followRadius)
   const target = new THREE.Vector3();
 
@@ -158,7 +168,12 @@ export function createFraming(view, { store, followed, extent }) {
       frameBox = framed;
       followPrev = null;
     },
-    setView: (name) => place(VIEWS[name] ?? VIEWS.home),
+    setView: (name) => place(viewDirection(name, progression)),
+    // The subject's direction of progression ({ x, y }: a horizontal unit vector in the lab, as
+    // detectEvents finds it from the markers), or null for +X: Side and Front follow it.
+    setProgression(p) {
+      progression = p && Number.isFinite(p.x) && Number.isFinite(p.y) && Math.hypot(p.x, p.y) > 0.5 ? { x: p.x, y: p.y } : null;
+    },
     // The screen's up direction in world coordinates ([x, y, z], unit length).
     up() {
       camera.updateMatrixWorld();

@@ -178,6 +178,7 @@ export function createScene(container, { store, playhead, onNotice, comparison =
     canvas: view.canvas,
     fit,
     setView: framing.setView,
+    setProgression: framing.setProgression,
     requestRender: view.requestRender,
     render: view.render,
     camera: framing.pose,

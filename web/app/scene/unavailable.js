@@ -10,6 +10,7 @@ export function unavailableScene() {
     canvas: null,
     fit() {},
     setView() {},
+    setProgression() {},
     requestRender() {},
     render() {},
     camera: () => null,

@@ -2,7 +2,7 @@
 // the CSV all read. Each event is { id, name, context ('Left' | 'Right' | 'General'), role
 // ('contact' | 'off' | 'other'), time (s, on the model's time line), frame (the frame or sample
 // number in its own file), source ('file' | 'detected' | 'user'), file (its file's index in the
-// model) }. What a name means (its side, a strike or an off) is the C++'s answer
+// model), via (a detected one's: 'plates' | 'markers') }. What a name means (its side, a strike or an off) is the C++'s answer
 // (capture.events' context and role; eventMeaning for a name typed here).
 //
 // A model opens with its files' own EVENT lines; the foot contacts its force plates give are
@@ -14,6 +14,7 @@
 //
 // Events, with their arguments:
 //   'change'  (events, pending)  the list or the pending group changed (a new model, an edit, an undo)
+//   'progression' (p)            the direction of progression found (or null for a new model)
 //   'select'  (id | null)        another event was selected, or none (it was deleted, a new model)
 import { detectEvents, eventMeaning } from '../../lib/index.js';
 import { nearestSample } from '../../lib/nearest.js';
@@ -66,6 +67,7 @@ export function createEvents({ store, detectOptions = {} }) {
   let list = []; // accepted: the file's, the user's and detected ones accepted; by time
   let pending = []; // detected, not yet accepted or discarded
   let warnings = []; // detection's sentences (a plate without a contact)
+  let progression = null; // the direction of progression the markers give, or null
   let undo = []; // [{ list, pending }] before each edit
   let nextId = 1;
   let generation = 0; // a model opened since detection began: its result is dropped
@@ -91,16 +93,29 @@ export function createEvents({ store, detectOptions = {} }) {
     emit();
   };
 
+  // The plates' contacts; without plates, the heel and toe markers' (Zeni et al.), offered only
+  // where they give some (a drone's markers give none, and no sentence about feet). The markers
+  // also give the direction of progression, plates or not.
   async function detect() {
     const m = model;
     const g = ++generation;
-    const hasPlates = m.files.some((f) => f.capture.forcePlates?.length);
-    if (!hasPlates) return { events: [], warnings: [] };
-    const found = await detectEvents(m.files.map((f) => f.capture), detectOptions);
+    const captures = m.files.map((f) => f.capture);
+    const hasPlates = captures.some((c) => c.forcePlates?.length);
+    const hasMarkers = captures.some((c) => c.markers?.length);
+    let found = hasPlates ? await detectEvents(captures, detectOptions) : { events: [], warnings: [], progression: null };
+    let via = 'plates';
+    let walk = null;
+    if (hasMarkers && g === generation) {
+      const byMarkers = await detectEvents(captures, { ...detectOptions, from: 'markers' });
+      walk = byMarkers.progression;
+      if (!hasPlates && byMarkers.events.length) (found = byMarkers), (via = 'markers');
+    }
     if (g !== generation || m !== model) return found;
     // A contact already in the list (a link restored it, or it was accepted) is not offered again.
-    pending = found.events.filter((e) => !holds(list, e)).map(stamp);
+    pending = found.events.filter((e) => !holds(list, e)).map((e) => stamp({ ...e, via }));
     warnings = found.warnings;
+    progression = walk;
+    hub.emit('progression', progression);
     emit();
     return found;
   }
@@ -108,6 +123,8 @@ export function createEvents({ store, detectOptions = {} }) {
   store.on('capture', (m) => {
     model = m;
     generation++;
+    progression = null;
+    hub.emit('progression', null);
     list = fileEvents(m).map(stamp).sort(byTime);
     pending = [];
     warnings = [];
@@ -115,7 +132,7 @@ export function createEvents({ store, detectOptions = {} }) {
     emit();
     // Detection runs after the model is shown; a failure is a warning, never a lost capture.
     detect().catch((err) => {
-      warnings = [`Foot contacts could not be found in the force plates: ${err.message}`];
+      warnings = [`Foot contacts could not be found: ${err.message}`];
       emit();
     });
   });
@@ -132,6 +149,11 @@ export function createEvents({ store, detectOptions = {} }) {
     },
     get warnings() {
       return warnings;
+    },
+    // The subject's direction of progression from the markers ({ x, y, name: '+X', treadmill,
+    // file }), or null: where Side and Front look from.
+    get progression() {
+      return progression;
     },
     get canUndo() {
       return undo.length > 0;

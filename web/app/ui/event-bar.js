@@ -27,10 +27,12 @@ const button = (text, className = 'btn small') => {
 };
 
 // What the pending group is, as the bar and Info say it: "24 foot contacts found in the force
-// plates", a contact counted with its foot off (pending: the group's events).
+// plates" (or "from the heel and toe markers"), a contact counted with its foot off (pending: the
+// group's events).
 export function pendingText(pending) {
   const contacts = pending.filter((e) => e.role === 'contact').length;
-  return `${plural(contacts || pending.length, 'foot contact')} found in the force plates`;
+  const where = pending.some((e) => e.via === 'markers') ? 'from the heel and toe markers' : 'in the force plates';
+  return `${plural(contacts || pending.length, 'foot contact')} found ${where}`;
 }
 
 // root: the transport (the bar opens above it); after: the element the Add button follows.

@@ -18,7 +18,8 @@ const SOURCE_WORDS = { file: 'from the file', detected: 'detected in the force p
 // One line saying what an event is: "Left Foot Strike · Left · 1.234 s, frame 296 · detected in
 // the force plates (not yet accepted)". The timeline's tooltips and Info's rows use it.
 export function eventTitle(e, pending = false) {
-  const source = `${SOURCE_WORDS[e.source] ?? e.source}${pending ? ' (not yet accepted)' : ''}`;
+  const words = e.source === 'detected' && e.via === 'markers' ? 'detected from the heel and toe markers' : SOURCE_WORDS[e.source] ?? e.source;
+  const source = `${words}${pending ? ' (not yet accepted)' : ''}`;
   return `${e.name} · ${e.context} · ${fixed(e.time, 3)} s, frame ${e.frame} · ${source}`;
 }
 

@@ -66,7 +66,24 @@ function installMoreMenu(button, menu) {
   };
 }
 
-// Returns { closeMenu(): whether the ⋯ menu was open (Esc closes it first: main.js) }.
+// Side and Front as they look at a subject walking along `p` (a progression, or null: the lab's
+// +X forward): their titles name it.
+function viewTitles(p) {
+  const side = document.querySelector('[data-view="side"]');
+  const front = document.querySelector('[data-view="front"]');
+  if (!side || !front) return;
+  if (!p) {
+    side.title = 'Side view (from −Y)';
+    front.title = 'Front view (from +X)';
+    return;
+  }
+  const walk = p.treadmill ? `running or walking ${p.name} on a treadmill` : `walking ${p.name}`;
+  side.title = `Side view: the sagittal plane, from the subject's right (${walk}, found from the markers)`;
+  front.title = `Front view: the frontal plane, facing the subject (${walk})`;
+}
+
+// Returns { closeMenu(): whether the ⋯ menu was open (Esc closes it first: main.js),
+// setProgression(p): Side and Front look at a subject walking along p (state/events.js) }.
 export function createViewTools({ store, scene, notice }) {
   const closeMenu = installMoreMenu($('#tool-more'), $('#tool-more-menu'));
   document.querySelectorAll('[data-view]').forEach((b) => b.addEventListener('click', () => scene.setView(b.dataset.view)));
@@ -135,5 +152,11 @@ export function createViewTools({ store, scene, notice }) {
     const markers = m.items.filter((it) => it.type === 'marker').length;
     if (field) field.title = !labels.checked && store.namesWanted ? `Off: ${markers} markers. Tick to show as many names as fit.` : title;
   });
-  return { closeMenu };
+  return {
+    closeMenu,
+    setProgression(p) {
+      scene.setProgression(p);
+      viewTitles(p);
+    },
+  };
 }
