@@ -19,7 +19,7 @@
 //
 // No mocks: the page runs the real web/lib API and the real wasm parser.
 import { AsyncLocalStorage } from 'node:async_hooks';
-import { mkdirSync, mkdtempSync, rmSync, existsSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, rmSync, existsSync, readFileSync, readdirSync } from 'node:fs';
 import { createServer as netServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
@@ -68,6 +68,40 @@ function freePort() {
       s.close(() => ok(port));
     });
   });
+}
+
+// The CPU seconds (user + system) of this process and every process under it so far (Chromium's
+// browser, GPU, renderers, utilities), from /proc (Linux; null elsewhere). A live process counts its
+// own time and that of the children it has reaped (cutime, cstime), so a renderer of a closed context
+// is counted by the zygote that reaped it, and a dead process is never counted twice. Read while the
+// browser still runs; what a busy machine changes least, unlike wall time.
+function treeCpuSeconds() {
+  try {
+    const tick = 100; // USER_HZ: 100 on every Linux this runs on
+    const parent = new Map();
+    const times = new Map();
+    for (const pid of readdirSync('/proc')) {
+      if (!/^\d+$/.test(pid)) continue;
+      try {
+        const stat = readFileSync(`/proc/${pid}/stat`, 'utf8');
+        const f = stat.slice(stat.lastIndexOf(')') + 2).split(' '); // from field 3, state
+        parent.set(Number(pid), Number(f[1]));
+        times.set(Number(pid), (Number(f[11]) + Number(f[12]) + Number(f[13]) + Number(f[14])) / tick);
+      } catch {
+        // gone meanwhile
+      }
+    }
+    const under = (pid) => {
+      for (let p = parent.get(pid); p > 1; p = parent.get(p)) if (p === process.pid) return true;
+      return false;
+    };
+    const { user, system } = process.cpuUsage();
+    let s = (user + system) / 1e6;
+    for (const [pid, t] of times) if (under(pid)) s += t;
+    return s;
+  } catch {
+    return null;
+  }
 }
 
 function withTimeout(promise, ms, what) {
@@ -169,6 +203,7 @@ async function main() {
   };
   // `jobs` workers take the next test in order; a test marked alone waits until the others are
   // done and holds the rest back until it is.
+  let cpu = null;
   const worker = async () => {
     for (;;) {
       while (aloneRunning || (queue[0]?.alone && running > 0)) await new Promise((ok) => setTimeout(ok, 50));
@@ -187,11 +222,13 @@ async function main() {
   try {
     await Promise.all(Array.from({ length: jobs }, worker));
   } finally {
+    cpu = treeCpuSeconds();
     await browser.close().catch(() => {});
     await server.close().catch(() => {});
   }
   const slowest = times.sort((a, b) => b[0] - a[0]).slice(0, 10);
   if (slowest.length > 1) print(`\nslowest (of ${times.length}, ${jobs} at a time, ${((Date.now() - started) / 1000).toFixed(1)} s in all):\n${slowest.map(([s, n]) => `  ${s.toFixed(1).padStart(6)} s  ${n}`).join('\n')}`);
+  if (cpu !== null) print(`cpu: ${cpu.toFixed(1)} s (this process and Chromium's, user + system, build and server included), ${((Date.now() - started) / 1000).toFixed(1)} s wall`);
   print(`${passed} passed, ${failed} failed`);
   process.exit(failed ? 1 : 0);
 }
