@@ -8,6 +8,12 @@ export const QUIET_ARGS = ['--no-sandbox', '--disable-background-networking', '-
 // WebGL on the CPU (SwiftShader), for machines without a GPU.
 export const SOFTWARE_WEBGL_ARGS = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader'];
 
+// The page composited on the CPU (the WebGL canvas still drawn by SwiftShader), for the e2e tests:
+// with GPU compositing every page composited through SwiftShader, about 1.5 CPU s more per page
+// load, and an open page cost 0.2 CPU s a second doing nothing (0.03 without). The benchmarks
+// keep the default, to stay comparable with their earlier figures.
+export const SOFTWARE_COMPOSITING_ARGS = ['--disable-gpu-compositing'];
+
 // A headless Chromium with QUIET_ARGS and `args`; other options go to playwright's launch().
 export async function launchChromium({ args = [], ...options } = {}) {
   const { chromium } = await import('playwright-core');

@@ -1,13 +1,13 @@
 // Without WebGL: a Chromium started with WebGL disabled opens the demo, says the 3D view needs
 // WebGL2, plots and plays the capture, and nothing the page offers throws (no TypeError).
 import assert from 'node:assert/strict';
-import { launchChromium } from '../../scripts/chromium.mjs';
+import { SOFTWARE_COMPOSITING_ARGS, launchChromium } from '../../scripts/chromium.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
 
 test('no WebGL: the plots, transport, tools, keys and export work; 3D pictures say why they cannot', async (ctx) => {
-  const browser = await launchChromium({ args: ['--disable-webgl', '--disable-webgl2'] });
+  const browser = await launchChromium({ args: ['--disable-webgl', '--disable-webgl2', ...SOFTWARE_COMPOSITING_ARGS] });
   ctx.cleanup = () => browser.close();
   for (const viewport of [{ width: 1280, height: 720 }, { width: 390, height: 844 }]) {
     const page = await browser.newPage({ viewport, acceptDownloads: true });

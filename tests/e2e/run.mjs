@@ -43,7 +43,7 @@ import { tests as compareTests } from './compare.test.mjs';
 import { tests as lessonTests } from './lesson.test.mjs';
 import { tests as findingTests } from './finding.test.mjs';
 import { tests as cyclesTests } from './cycles.test.mjs';
-import { SOFTWARE_WEBGL_ARGS, launchChromium } from '../../scripts/chromium.mjs';
+import { SOFTWARE_COMPOSITING_ARGS, SOFTWARE_WEBGL_ARGS, launchChromium } from '../../scripts/chromium.mjs';
 
 const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...measurementTests, ...skeletonTests, ...honestTests, ...presentTests, ...sceneTests, ...framesTests, ...plotsTests, ...compareTests, ...lessonTests, ...findingTests, ...cyclesTests];
 
@@ -91,13 +91,13 @@ function treeCpuSeconds() {
         // gone meanwhile
       }
     }
-    const under = (pid) => {
-      for (let p = parent.get(pid); p > 1; p = parent.get(p)) if (p === process.pid) return true;
+    // This process counts too, with the children it reaped (a test's own browser, the CLI).
+    const mine = (pid) => {
+      for (let p = pid; p > 1; p = parent.get(p)) if (p === process.pid) return true;
       return false;
     };
-    const { user, system } = process.cpuUsage();
-    let s = (user + system) / 1e6;
-    for (const [pid, t] of times) if (under(pid)) s += t;
+    let s = 0;
+    for (const [pid, t] of times) if (mine(pid)) s += t;
     return s;
   } catch {
     return null;
@@ -181,7 +181,7 @@ async function main() {
   mkdirSync(artifacts, { recursive: true });
   const started = Date.now();
   const server = await startServer();
-  const browser = await launchChromium({ args: SOFTWARE_WEBGL_ARGS });
+  const browser = await launchChromium({ args: [...SOFTWARE_WEBGL_ARGS, ...SOFTWARE_COMPOSITING_ARGS] });
   // distDir: the built site (null with --dev), for tests that serve it themselves.
   const shared = { browser, baseUrl: server.url, root, artifacts, distDir: server.outDir ?? null };
   const queue = tests.filter((t) => !grep || t.name.includes(grep));
