@@ -6,10 +6,10 @@
 #   bash scripts/test.sh           everything (npm test)
 #   bash scripts/test.sh --quick   the native C++ tests and Vitest only (npm run test:quick)
 #
-# The fuzzer runs on one core for a fixed time, so it runs beside Vitest and the browser tests
-# (which leave a core idle much of the time while they wait on workers, servers and the
-# browser); its output is printed at the end and its failure fails the run. Every step's wall and
-# CPU seconds are printed at the end.
+# The fuzzer runs on one core for a fixed time, so it runs beside the ASan tests, Vitest and the
+# browser tests (which leave a core idle much of the time: one long test, waits on workers,
+# servers and the browser); its output is printed at the end and its failure fails the run.
+# Every step's wall and CPU seconds are printed at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib.sh
@@ -77,16 +77,21 @@ asan_build() {
 }
 step "C++ tests under AddressSanitizer + UBSan"
 timed "ASan+UBSan build" asan_build
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  timed "ASan+UBSan tests" ctest --test-dir build/asan --output-on-failure --parallel 2
 
-step "Fuzzing the reader (${SIXDOF_FUZZ_SECONDS:-60} s, beside Vitest and the browser tests; its output comes last)"
+# The fuzzer starts here, beside the ASan tests: one test is most of their CPU and their tail on
+# one core (Chunks.RowsTakenInBlocksJoinToTheWholeCapture: natively 23 of the suite's 31 CPU s),
+# so the fuzzer's build and run fill the other core instead of competing with Vitest and the
+# browser tests.
+step "Fuzzing the reader (${SIXDOF_FUZZ_SECONDS:-60} s, beside the ASan tests, Vitest and the browser tests; its output comes last)"
 fuzz_log=$(mktemp)
 fuzz_started=$(date +%s.%N)
 bash scripts/fuzz.sh "${SIXDOF_FUZZ_SECONDS:-60}" >"$fuzz_log" 2>&1 &
 fuzz_pid=$!
 # The fuzzer is stopped if this script ends before it (a failure, Ctrl-C).
 trap 'kill "$fuzz_pid" 2>/dev/null || true; finish' EXIT
+
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  timed "ASan+UBSan tests" ctest --test-dir build/asan --output-on-failure --parallel 2
 
 step "JS API against the real wasm (Vitest)"
 vitest_status=0
@@ -101,7 +106,7 @@ cpu_now
 fuzz_cpu=$cpu
 wait "$fuzz_pid" || fuzz_status=$?
 trap finish EXIT
-add_time "fuzz build + run" "$fuzz_started" "$fuzz_cpu" "(beside the two above; wall from their start)"
+add_time "fuzz build + run" "$fuzz_started" "$fuzz_cpu" "(beside the three above; wall from their start)"
 step "Fuzzing: the fuzzer's output"
 cat "$fuzz_log"
 rm -f "$fuzz_log"
