@@ -467,10 +467,14 @@ async function sceneBehindDialog(page) {
 
 test('export: while a video is encoded the 3D view behind the dialog shows the frame being encoded, not a blank view', async (ctx) => {
   const { page } = await open(ctx);
-  await page.evaluate(() => window.viewer.setRange(1, 3));
+  // 8 s, 200 frames: the encoder must still be at work when the test has looked and clicks Stop.
+  // With 2 s (50 frames) the wait for "Stopped" timed out in two full runs of two tests at a time
+  // (an encode that ended first says "Done", and Stop is then Close); alone the click came at
+  // frame 9 of 50.
+  await page.evaluate(() => window.viewer.setRange(1, 9));
   await videoDialog(page, { size: '1280x720', fps: 25, format: 'webm' });
   await page.click('#video-dialog .video-start');
-  await page.waitForFunction(() => /Frame ([3-9]|\d\d+) of 50/.test(document.querySelector('#video-dialog .video-status').textContent), null, { timeout: 60_000 });
+  await page.waitForFunction(() => /Frame ([3-9]|\d\d+) of 200/.test(document.querySelector('#video-dialog .video-status').textContent), null, { timeout: 60_000 });
   const shown = await page.evaluate(() => {
     const c = document.querySelector('.viewport > canvas.video-shown');
     return c && { width: c.width, height: c.height, visible: getComputedStyle(c).visibility === 'visible' && c.clientWidth > 0 };
