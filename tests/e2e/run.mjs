@@ -19,7 +19,7 @@
 //
 // No mocks: the page runs the real web/lib API and the real wasm parser.
 import { AsyncLocalStorage } from 'node:async_hooks';
-import { mkdirSync, mkdtempSync, rmSync, existsSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, rmSync, existsSync, readFileSync, readdirSync } from 'node:fs';
 import { createServer as netServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
@@ -44,7 +44,7 @@ import { tests as lessonTests } from './lesson.test.mjs';
 import { tests as findingTests } from './finding.test.mjs';
 import { tests as cyclesTests } from './cycles.test.mjs';
 import { tests as eventsTests } from './events.test.mjs';
-import { SOFTWARE_WEBGL_ARGS, launchChromium } from '../../scripts/chromium.mjs';
+import { SOFTWARE_COMPOSITING_ARGS, SOFTWARE_WEBGL_ARGS, launchChromium } from '../../scripts/chromium.mjs';
 
 const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...measurementTests, ...skeletonTests, ...honestTests, ...presentTests, ...sceneTests, ...framesTests, ...plotsTests, ...compareTests, ...lessonTests, ...findingTests, ...cyclesTests, ...eventsTests];
 
@@ -69,6 +69,40 @@ function freePort() {
       s.close(() => ok(port));
     });
   });
+}
+
+// The CPU seconds (user + system) of this process and every process under it so far (Chromium's
+// browser, GPU, renderers, utilities), from /proc (Linux; null elsewhere). A live process counts its
+// own time and that of the children it has reaped (cutime, cstime), so a renderer of a closed context
+// is counted by the zygote that reaped it, and a dead process is never counted twice. Read while the
+// browser still runs; what a busy machine changes least, unlike wall time.
+function treeCpuSeconds() {
+  try {
+    const tick = 100; // USER_HZ: 100 on every Linux this runs on
+    const parent = new Map();
+    const times = new Map();
+    for (const pid of readdirSync('/proc')) {
+      if (!/^\d+$/.test(pid)) continue;
+      try {
+        const stat = readFileSync(`/proc/${pid}/stat`, 'utf8');
+        const f = stat.slice(stat.lastIndexOf(')') + 2).split(' '); // from field 3, state
+        parent.set(Number(pid), Number(f[1]));
+        times.set(Number(pid), (Number(f[11]) + Number(f[12]) + Number(f[13]) + Number(f[14])) / tick);
+      } catch {
+        // gone meanwhile
+      }
+    }
+    // This process counts too, with the children it reaped (a test's own browser, the CLI).
+    const mine = (pid) => {
+      for (let p = pid; p > 1; p = parent.get(p)) if (p === process.pid) return true;
+      return false;
+    };
+    let s = 0;
+    for (const [pid, t] of times) if (mine(pid)) s += t;
+    return s;
+  } catch {
+    return null;
+  }
 }
 
 function withTimeout(promise, ms, what) {
@@ -148,7 +182,7 @@ async function main() {
   mkdirSync(artifacts, { recursive: true });
   const started = Date.now();
   const server = await startServer();
-  const browser = await launchChromium({ args: SOFTWARE_WEBGL_ARGS });
+  const browser = await launchChromium({ args: [...SOFTWARE_WEBGL_ARGS, ...SOFTWARE_COMPOSITING_ARGS] });
   // distDir: the built site (null with --dev), for tests that serve it themselves.
   const shared = { browser, baseUrl: server.url, root, artifacts, distDir: server.outDir ?? null };
   const queue = tests.filter((t) => !grep || t.name.includes(grep));
@@ -170,6 +204,7 @@ async function main() {
   };
   // `jobs` workers take the next test in order; a test marked alone waits until the others are
   // done and holds the rest back until it is.
+  let cpu = null;
   const worker = async () => {
     for (;;) {
       while (aloneRunning || (queue[0]?.alone && running > 0)) await new Promise((ok) => setTimeout(ok, 50));
@@ -188,11 +223,13 @@ async function main() {
   try {
     await Promise.all(Array.from({ length: jobs }, worker));
   } finally {
+    cpu = treeCpuSeconds();
     await browser.close().catch(() => {});
     await server.close().catch(() => {});
   }
   const slowest = times.sort((a, b) => b[0] - a[0]).slice(0, 10);
   if (slowest.length > 1) print(`\nslowest (of ${times.length}, ${jobs} at a time, ${((Date.now() - started) / 1000).toFixed(1)} s in all):\n${slowest.map(([s, n]) => `  ${s.toFixed(1).padStart(6)} s  ${n}`).join('\n')}`);
+  if (cpu !== null) print(`cpu: ${cpu.toFixed(1)} s (this process and Chromium's, user + system, build and server included), ${((Date.now() - started) / 1000).toFixed(1)} s wall`);
   print(`${passed} passed, ${failed} failed`);
   process.exit(failed ? 1 : 0);
 }
