@@ -183,16 +183,30 @@ test('measurement: one seek moves a marker, a body and an analog reading from th
     assert.equal(Number(shown), Number(analog.rows[m.analog.index][fz].toFixed(3)), `t=${probe}: FP1 Fz reading`);
   }
   // The events (in the 3D file) are drawn on every file's plots, one timeline: on the 6D body's
-  // and the analog channel's too (their dashed lines, in the events' yellow).
-  const yellow = (group) =>
+  // and the analog channel's too, as lines in their side's colour (LHS Left, RHS Right). The
+  // series may share those colours, so the pixels are counted with the events and without them.
+  const sided = (group) =>
     page.evaluate((g) => {
       const c = document.querySelector(`.plot-card[data-group="${g}"] .plot-body canvas`);
       const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      const near = (i, [r, gr, b]) => Math.abs(d[i] - r) + Math.abs(d[i + 1] - gr) + Math.abs(d[i + 2] - b) < 60;
       let n = 0;
-      for (let i = 0; i < d.length; i += 4) n += d[i] > 200 && d[i + 1] > 160 && d[i + 2] < 110 ? 1 : 0;
+      for (let i = 0; i < d.length; i += 4) n += near(i, [255, 107, 107]) || near(i, [77, 171, 247]) ? 1 : 0;
       return n;
     }, group);
-  for (const g of ['f1.b0:position', 'f3.c0:values']) assert.ok((await yellow(g)) > 20, `no event lines on ${g}`);
+  const groups = ['f1.b0:position', 'f3.c0:values'];
+  const drawn = [];
+  for (const g of groups) drawn.push(await sided(g));
+  const own = (await page.evaluate(() => window.viewer.events())).events;
+  assert.deepEqual(own.map((e) => [e.name, e.context]), [['LHS', 'Left'], ['RHS', 'Right']]);
+  for (const e of own) await page.evaluate((id) => window.viewer.removeEvent(id), e.id);
+  await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+  for (const [k, g] of groups.entries()) {
+    const without = await sided(g);
+    assert.ok(drawn[k] - without > 20, `no event lines on ${g}: ${drawn[k]} pixels of the sides' colours with the events, ${without} without`);
+  }
+  for (const _ of own) await page.evaluate(() => window.viewer.undoEvent());
+  assert.equal((await page.evaluate(() => window.viewer.events())).events.length, 2);
   // A plot shown after the seek reads its own file's sample at the time too (it read the 500 Hz
   // file's sample numbered as the camera frame: 0.04 s at frame 21 of 50 Hz, near 0 N).
   const m = mapping.find((x) => x.time === 0.5);
