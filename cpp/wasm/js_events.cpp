@@ -308,7 +308,8 @@ val JsCycles::views() {
 val JsCycles::run(double points_given) {
   const size_t points = count_of(points_given, 100000), cycles = starts_.size();
   out_.resize(values_.size());
-  val list = val::array();
+  // Every series' results first, then the views: an allocation may grow the heap, which detaches
+  // every view made before it (many series of many cycles did).
   for (size_t s = 0; s < values_.size(); ++s) {
     Out& o = out_[s];
     allocate(&o.curves, cycles * points);
@@ -325,6 +326,10 @@ val JsCycles::run(double points_given) {
     allocate(&o.sd, points);
     allocate(&o.count, points);
     analysis::ensemble(o.curves.data(), cycles, points, o.mean.data(), o.sd.data(), o.count.data());
+  }
+  val list = val::array();
+  for (size_t s = 0; s < out_.size(); ++s) {
+    const Out& o = out_[s];
     val v = val::object();
     v.set("curves", view(o.curves));
     v.set("mean", view(o.mean));

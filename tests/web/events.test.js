@@ -164,3 +164,21 @@ describe('detectCrossings', () => {
     await expect(detectCrossings([1, 2], time)).rejects.toThrow(TypeError);
   });
 });
+
+describe('normaliseCycles on many series of many cycles', () => {
+  it('gives each series whole when the later ones grow the heap (the views are made last)', async () => {
+    // 4 series x 2,000 cycles x 1,001 points: 64 MB of curves, more than the heap holds at first.
+    const n = 20_000;
+    const time = Float64Array.from({ length: n }, (_, k) => k / 100);
+    const series = Array.from({ length: 4 }, (_, j) => Float64Array.from(time, (t) => Math.sin(t * (j + 1))));
+    const cycles = Array.from({ length: 2000 }, (_, i) => ({ start: i * 0.1, end: i * 0.1 + 0.1 }));
+    const all = await normaliseCycles(series, time, cycles, { points: 1001 });
+    expect(all).toHaveLength(4);
+    for (const [j, r] of all.entries()) {
+      const alone = await normaliseCycles(series[j], time, cycles.slice(-3), { points: 1001 });
+      expect(r.curves[1999]).toEqual(alone.curves[2]);
+      expect(r.mean.length).toBe(1001);
+      expect(r.max[1999]).toBe(alone.max[2]);
+    }
+  }, 60_000);
+});
