@@ -59,13 +59,8 @@ std::vector<GaitEvent> crossing_events(const double* values, const double* time,
   if (error) *error = c.error;
   std::vector<GaitEvent> out;
   for (const Crossing& x : c.crossings) {
-    GaitEvent e;
-    e.name = x.rising ? rising_name : falling_name;
-    e.context = event_meaning(e.name).context;
-    e.time = time[x.index];
-    e.frame = frame ? frame[x.index] : static_cast<int64_t>(x.index + 1);
-    e.source = EventSource::kDetected;
-    out.push_back(std::move(e));
+    const std::string& name = x.rising ? rising_name : falling_name;
+    out.push_back(detected_event(name, event_meaning(name).context, time, frame, x.index));
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "events_internal.h"
 #include "sixdof/events.h"
 
 namespace sixdof::analysis {
@@ -55,13 +56,7 @@ EventContext plate_side(const std::string& name) {
 }
 
 GaitEvent detected(EventRole role, EventContext context, const PlateForce& plate, size_t k) {
-  GaitEvent e;
-  e.name = event_name(role, context);
-  e.context = context;
-  e.time = plate.time[k];
-  e.frame = plate.frame ? plate.frame[k] : static_cast<int64_t>(k + 1);
-  e.source = EventSource::kDetected;
-  return e;
+  return detected_event(event_name(role, context), context, plate.time, plate.frame, k);
 }
 
 }  // namespace

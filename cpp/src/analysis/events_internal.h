@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "sixdof/events.h"
@@ -18,6 +19,18 @@ bool starts(const std::string& s, std::string_view prefix);
 // The side a squeezed name starts with ("left...", "right...", or one letter l/r before the
 // rest), and the rest of the name; kGeneral (and all of it) where none.
 EventContext side_of(const std::string& s, std::string* rest);
+
+// A detected event (source kDetected) named `name` with `context`, at sample k of a time base
+// whose frame numbers are `frame` (null: k + 1): what plates, markers and crossings give.
+inline GaitEvent detected_event(std::string name, EventContext context, const double* time, const int32_t* frame, size_t k) {
+  GaitEvent e;
+  e.name = std::move(name);
+  e.context = context;
+  e.time = time[k];
+  e.frame = frame ? frame[k] : static_cast<int64_t>(k + 1);
+  e.source = EventSource::kDetected;
+  return e;
+}
 
 // What one sample says: inside a stretch (a plate loaded, a series above a value, a marker
 // moving back), outside it, or undefined (NaN, a gap).

@@ -6,20 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "events_internal.h"
 #include "sixdof/marker_segments.h"
 
 namespace sixdof::analysis {
 
 namespace {
-
-// A name without case and separators: "L_Heel.B" -> "lheelb".
-std::string squeezed(std::string_view s) {
-  std::string out;
-  for (char ch : s) {
-    if (std::isalnum(static_cast<unsigned char>(ch))) out += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  }
-  return out;
-}
 
 // The spellings of a landmark, side left out: a side ("l", "left") goes before or after each, or
 // where a '*' stands ("waist*front": WaistLFront).
@@ -54,7 +46,7 @@ std::string find(const Capture& c, const Landmark& l, char side) {
       forms = {std::string(1, side) + sp, word + sp, sp + std::string(1, side), sp + word};
     }
     for (const Marker& m : c.markers) {
-      const std::string name = squeezed(m.name);
+      const std::string name = squeezed(m.name);  // events_internal.h: "L_Heel.B" -> "lheelb"
       for (const std::string& f : forms) {
         if (name == f) return m.name;
       }

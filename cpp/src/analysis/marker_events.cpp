@@ -180,13 +180,7 @@ size_t extreme(const std::vector<double>& a, size_t from, size_t to, int sign) {
 }
 
 GaitEvent detected(EventRole role, EventContext side, const GaitMarkers& g, size_t k) {
-  GaitEvent e;
-  e.name = event_name(role, side);
-  e.context = side;
-  e.time = g.time[k];
-  e.frame = g.frame ? g.frame[k] : static_cast<int64_t>(k + 1);
-  e.source = EventSource::kDetected;
-  return e;
+  return detected_event(event_name(role, side), side, g.time, g.frame, k);
 }
 
 // One foot's strikes (the heel's stretches moving back start at its maxima) and offs (the toe's
