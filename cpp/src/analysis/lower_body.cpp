@@ -93,12 +93,6 @@ double mean_distance(const Capture& c, const std::vector<std::string>& a, const 
   return count ? sum / static_cast<double>(count) : std::nan("");
 }
 
-std::string mm(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  return buf;
-}
-
 }  // namespace
 
 std::vector<std::string> lower_body_reads(const Capture& c) {
@@ -136,7 +130,11 @@ LowerBody lower_body_template(const Capture& c) {
     std::string hjc = own_hjc ? file_hjc[side == 'l'] : S + "HJC";
     if (!own_hjc) {
       for (int k = 2; find(c, {"", {hjc.c_str()}}, 0) == hjc; ++k) hjc = S + "HJC" + std::to_string(k);  // a name the file does not use
-      out.definitions.push_back(hjc + "=Pelvis@" + mm(hx) + "," + mm(hy) + "," + mm(side == 'r' ? hz : -hz));
+      SegmentDef point;  // written as every definition is (format_segment_def: 0.1 mm)
+      point.name = hjc;
+      point.segment = "Pelvis";
+      point.local = {hx, hy, side == 'r' ? hz : -hz};
+      out.definitions.push_back(format_segment_def(point));
     }
     const std::string kl = find(c, kKneeLateral, side), km = find(c, kKneeMedial, side);
     const std::string al = find(c, kAnkleLateral, side), am = find(c, kAnkleMedial, side);

@@ -143,7 +143,7 @@ std::string parse_point_def(SegmentDef d, std::string_view body, size_t at, Segm
   return {};
 }
 
-// A number as format_segment_def writes it: shortest of up to 6 significant decimals.
+// A number as format_segment_def writes it: mm to 0.1.
 std::string mm(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f", v);
