@@ -78,10 +78,9 @@ asan_build() {
 step "C++ tests under AddressSanitizer + UBSan"
 timed "ASan+UBSan build" asan_build
 
-# The fuzzer starts here, beside the ASan tests: one test is most of their CPU and their tail on
-# one core (Chunks.RowsTakenInBlocksJoinToTheWholeCapture: natively 23 of the suite's 31 CPU s),
-# so the fuzzer's build and run fill the other core instead of competing with Vitest and the
-# browser tests.
+# The fuzzer starts here and runs beside the ASan tests, Vitest and the browser tests: it needs one
+# core for a fixed time, and the browser tests leave one idle at times (waits on the browser, the
+# server, a worker).
 step "Fuzzing the reader (${SIXDOF_FUZZ_SECONDS:-60} s, beside the ASan tests, Vitest and the browser tests; its output comes last)"
 fuzz_log=$(mktemp)
 fuzz_started=$(date +%s.%N)

@@ -113,7 +113,12 @@ TEST(Chunks, RowsTakenInBlocksJoinToTheWholeCapture) {
       std::vector<Capture> blocks;
       bool ok = true;
       for (size_t at = 0; at < text.size() && ok;) {
-        const size_t n = std::min<size_t>(text.size() - at, 1 + rng() % (round == 0 ? 40 : 3000));
+        // Round 0 feeds chunks of 1-40 bytes over the header and the first rows (64 KiB), where
+        // a line or a field split anywhere must read the same; past them, as rounds 1 and 2
+        // do, chunks of up to 3,000 (tiny chunks over a 2.8 MB sample took 100 s under ASan and
+        // split nothing the first 64 KiB do not).
+        const size_t most = round == 0 && at < 65536 ? 40 : 3000;
+        const size_t n = std::min<size_t>(text.size() - at, 1 + rng() % most);
         ok = reader.feed(text.data() + at, n);
         at += n;
         if (rng() % 2) blocks.push_back(reader.take_rows());
