@@ -172,6 +172,30 @@ test('cycles: the running trial over % of cycle, Left and Right, its cycle table
   assert.equal(row[0], 'Right');
   assert.equal(row[maxCol + 1], max.toFixed(2), `the table's max ${row[maxCol + 1]}, the file's ${max}`);
   assert.equal(timing[c.cycles.indexOf(first)][timingHead.indexOf('Cadence (steps/min)') + 1], (120 / (first.end - first.start)).toFixed(1));
+  // Under each table, a row per side of its mean ± SD (sample SD): the durations of the C++'s
+  // cycles, the Right maxima from the file's rows.
+  const footOf = (sel) => page.evaluate((s) => [...document.querySelectorAll(`${s} tfoot tr`)].map((tr) => [tr.dataset.context, ...[...tr.cells].map((td) => td.textContent)]), sel);
+  const meanSd = (v) => {
+    const m = v.reduce((a, b) => a + b, 0) / v.length;
+    return [m, Math.sqrt(v.reduce((a, b) => a + (b - m) ** 2, 0) / (v.length - 1))];
+  };
+  const timingFoot = await footOf('.cycle-timing');
+  assert.deepEqual(timingFoot.map((r) => r[0]), ['Left', 'Right']);
+  const rightCycles = c.cycles.filter((x) => x.context === 'Right');
+  const [dm, ds] = meanSd(rightCycles.map((x) => x.end - x.start));
+  const rightFoot = timingFoot[1];
+  assert.equal(rightFoot[1], `Right mean \u00b1 SD (n = ${rightCycles.length})`);
+  // The label spans # and Side: the columns after it are the header's from Start on.
+  assert.equal(rightFoot[1 + timingHead.indexOf('Duration (s)') - 1], `${dm.toFixed(3)} \u00b1 ${ds.toFixed(3)}`);
+  assert.equal(rightFoot[1 + timingHead.indexOf('Start (s)') - 1], '', 'a mean of start times is shown');
+  const maxima = rightCycles.map((cy) => {
+    let m = -Infinity;
+    for (let i = 0; i < rowsOf.time.length; i++) if (rowsOf.time[i] >= cy.start && rowsOf.time[i] <= cy.end && z[i] > m) m = z[i];
+    return m;
+  });
+  const [mm, ms] = meanSd(maxima);
+  const valuesFoot = (await footOf('.cycle-values')).find((r) => r[0] === 'Right');
+  assert.equal(valuesFoot[1 + maxCol - 1], `${mm.toFixed(2)} \u00b1 ${ms.toFixed(2)}`);
   // Every table of the section fits the panel at 1280 px: no sideways scrolling.
   const wide = await page.evaluate(() => [...document.querySelectorAll('.cycle-table-scroll')].filter((b) => b.scrollWidth > b.clientWidth + 1).length);
   assert.equal(wide, 0, 'a cycle table is wider than the Info panel');

@@ -11,7 +11,7 @@ import { normaliseCycles, openCaptures } from '../../web/lib/index.js';
 import { measurementModel } from '../../web/app/state/model.js';
 import { createStore } from '../../web/app/state/store.js';
 import { createEvents } from '../../web/app/state/events.js';
-import { createCycles } from '../../web/app/state/cycles.js';
+import { createCycles, meanSd, sideSummary } from '../../web/app/state/cycles.js';
 import { createComparison } from '../../web/app/state/compare.js';
 import { cycleCurvesCsv, cycleTableCsv } from '../../web/app/ui/cycles-csv.js';
 import { dataDir } from './helpers.js';
@@ -189,4 +189,27 @@ describe('a compared trial', () => {
     await cycles.ready();
     expect((await cycles.normalised(group)).compared).toBe(null);
   }, 90_000);
+});
+
+// The cycle table's rows of mean ± SD per side (sample SD), against numpy (np.mean, np.std(ddof=1)
+// of the same values, written here); a missing value is skipped, a side of one cycle has no SD.
+describe('the mean ± SD of the cycle table per side', () => {
+  it('skips missing values and gives sample SDs as numpy does', () => {
+    const rows = [
+      { context: 'Left', d: 1.02, s: 60.5 },
+      { context: 'Right', d: 0.7, s: null },
+      { context: 'Left', d: 1.05, s: 58.25 },
+      { context: 'Left', d: 0.98, s: NaN },
+      { context: 'Left', d: 1.1, s: undefined },
+    ];
+    const out = sideSummary(rows, (r) => [r.d, r.s]);
+    expect(out.map((x) => [x.context, x.n])).toEqual([['Left', 4], ['Right', 1]]);
+    expect(out[0].columns[0].mean).toBeCloseTo(1.0375, 14);
+    expect(out[0].columns[0].sd).toBeCloseTo(0.05057996968497844, 14);
+    expect(out[0].columns[1]).toMatchObject({ n: 2, mean: 59.375 });
+    expect(out[0].columns[1].sd).toBeCloseTo(1.590990257669732, 14);
+    expect(out[1].columns[0]).toEqual({ n: 1, mean: 0.7, sd: null });
+    expect(out[1].columns[1]).toEqual({ n: 0, mean: null, sd: null });
+    expect(meanSd([])).toEqual({ n: 0, mean: null, sd: null });
+  });
 });

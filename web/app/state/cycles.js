@@ -57,6 +57,28 @@ export function cycleTiming(c, strides) {
   return { duration, stance, swing: stance == null ? null : 100 - stance, perMinute: 60 / duration, cadence: strides ? 120 / duration : null };
 }
 
+// The mean and sample SD (n - 1) of `values`, skipping null and NaN: { n, mean, sd } (sd null below
+// two values, mean null with none), as the ensemble's band has them at each point (ensemble in
+// cpp/src/analysis/cycles.cpp).
+export function meanSd(values) {
+  const v = values.filter((x) => x != null && Number.isFinite(x));
+  if (!v.length) return { n: 0, mean: null, sd: null };
+  const mean = v.reduce((a, b) => a + b, 0) / v.length;
+  const sd = v.length > 1 ? Math.sqrt(v.reduce((a, b) => a + (b - mean) ** 2, 0) / (v.length - 1)) : null;
+  return { n: v.length, mean, sd };
+}
+
+// Per side of `rows` (cycles with a context), in CONTEXTS order, the mean and SD of each column
+// cells(row) gives (an array of numbers): [{ context, n, columns: [{ n, mean, sd }] }].
+export function sideSummary(rows, cells) {
+  return CONTEXTS.map((context) => {
+    const mine = rows.filter((r) => r.context === context).map(cells);
+    if (!mine.length) return null;
+    const columns = mine[0].map((_, j) => meanSd(mine.map((c) => c[j])));
+    return { context, n: mine.length, columns };
+  }).filter(Boolean);
+}
+
 // createCycles({ store, events, comparison }): events is state/events.js's (its events and pending
 // contacts); comparison state/compare.js's, or null.
 export function createCycles({ store, events, comparison = null }) {

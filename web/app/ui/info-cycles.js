@@ -4,12 +4,14 @@
 // swing % (from the middle event, a foot off); and below it, for one plotted series (a select), its
 // min and max in each cycle and where each lies, in % of the cycle, and its range: the C++'s
 // extremes of the series' own samples in the cycle (analysis::cycle_extremes), not of the 101
-// normalised points (a load read negative peaks at its min: both are shown). With no cycles, the
+// normalised points (a load read negative peaks at its min: both are shown). Each table ends with
+// a row per side of its mean ± SD (sample SD) of every column. With no cycles, the
 // sentence saying why; a capture with no events at all has no section.
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
 import { CYCLE_COLORS } from '../theme.js';
 import { seriesName } from './cycles-csv.js';
+import { sideSummary } from '../state/cycles.js';
 
 const RENDER_DELAY_MS = 80; // the plots come and go in bursts (a new capture): one table for them
 
@@ -79,16 +81,35 @@ export function createInfoCycles(container, { store, cycles, plots }) {
     return [el('td', 'num', String(c.number)), side];
   }
 
+  // A table of one row per cycle, cells(c) its columns as [number, digits, summed?]; below them,
+  // per side of two cycles or more, the mean ± SD of each summed column (not of start and end
+  // times; one cycle's row is its own summary).
   function tableOf(className, headers, cycles, cells) {
     const t = el('table', `info-table cycle-table ${className}`);
     const body = el('tbody');
     for (const c of cycles) {
       const tr = el('tr');
       tr.dataset.context = c.context;
-      tr.append(...lead(c), ...cells(c).map((v) => el('td', 'num', v)));
+      tr.append(...lead(c), ...cells(c).map(([v, digits]) => el('td', 'num', fixed(v, digits))));
       body.append(tr);
     }
-    t.append(headerRow(['#', 'Side', ...headers]), body);
+    const foot = el('tfoot');
+    const first = cycles.length ? cells(cycles[0]) : [];
+    for (const side of sideSummary(cycles, (c) => cells(c).map(([v]) => v))) {
+      if (side.n < 2) continue;
+      const tr = el('tr', 'cycle-summary-row');
+      tr.dataset.context = side.context;
+      const label = el('th', 'cycle-side-cell');
+      label.colSpan = 2;
+      label.scope = 'row';
+      const sw = el('span', 'cycle-swatch');
+      sw.style.setProperty('--c', CYCLE_COLORS[side.context]);
+      label.append(sw, document.createTextNode(`${side.context} mean \u00b1 SD (n = ${side.n})`));
+      const cell = (m, [, d, summed = true]) => (!summed ? '' : m.mean == null ? '\u2014' : `${fixed(m.mean, d)} \u00b1 ${fixed(m.sd, d)}`);
+      tr.append(label, ...side.columns.map((m, j) => el('td', 'num', cell(m, first[j]))));
+      foot.append(tr);
+    }
+    t.append(headerRow(['#', 'Side', ...headers]), body, foot);
     const box = el('div', 'cycle-table-scroll');
     box.append(t);
     return box;
@@ -114,12 +135,12 @@ export function createInfoCycles(container, { store, cycles, plots }) {
     const rate = table.strides ? 'Cadence (steps/min)' : 'Rate (/min)';
     timing.append(
       tableOf('cycle-timing', ['Start (s)', 'End (s)', 'Duration (s)', rate, 'Stance %', 'Swing %'], table.cycles, (c) => [
-        fixed(c.start, 3),
-        fixed(c.end, 3),
-        fixed(c.duration, 3),
-        fixed(table.strides ? c.cadence : c.perMinute, 1),
-        fixed(c.stance, 1),
-        fixed(c.swing, 1),
+        [c.start, 3, false],
+        [c.end, 3, false],
+        [c.duration, 3],
+        [table.strides ? c.cadence : c.perMinute, 1],
+        [c.stance, 1],
+        [c.swing, 1],
       ]),
     );
     seriesLabel.hidden = !choices.length;
@@ -132,7 +153,7 @@ export function createInfoCycles(container, { store, cycles, plots }) {
       el('p', 'info-note', `Of ${chosen.name}'s own samples in each cycle (not its 101 points over the cycle): the least and greatest value, and where each lies, in % of the cycle.`),
       tableOf('cycle-values', [`Min${unit}`, 'Min at %', `Max${unit}`, 'Max at %', `Range${unit}`], table.cycles, (c) => {
         const v = c.series.find((x) => x.group === chosen.group && x.label === chosen.label);
-        return [fixed(v?.min, 2), fixed(v?.minAt, 1), fixed(v?.max, 2), fixed(v?.maxAt, 1), fixed(v?.range, 2)];
+        return [[v?.min, 2], [v?.minAt, 1], [v?.max, 2], [v?.maxAt, 1], [v?.range, 2]];
       }),
     );
   }
