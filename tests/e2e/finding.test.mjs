@@ -85,7 +85,7 @@ test('finding: the trail length comes back from a link (slider, text, next link)
 
 test('finding: offline, a link to a file never fetched says the device is offline, not CORS', async (ctx) => {
   if (!ctx.distDir) return console.log('      skipped: needs the built site (not --dev)');
-  const { page, context } = await open(ctx, { width: 1280, height: 720 });
+  const { page, context } = await open(ctx, { width: 1280, height: 720 }, '', { serviceWorkers: 'allow' });
   // The viewer cached (the service worker), then the network off.
   await page.evaluate(async () => {
     await navigator.serviceWorker.ready;

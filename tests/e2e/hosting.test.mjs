@@ -32,7 +32,7 @@ function staticServer(dist, samples, prefix) {
 
 test('offline: after one visit the viewer opens with the demo with the network off', async (ctx) => {
   if (!ctx.distDir) return console.log('      skipped: needs the built site (not --dev)');
-  const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 }, serviceWorkers: 'allow' });
   ctx.cleanup = () => context.close();
   const page = await context.newPage();
   await page.goto(ctx.baseUrl);
@@ -104,7 +104,7 @@ test('offline: a new deploy replaces the cached viewer on the next visits and it
   const site = mkdtempSync(join(tmpdir(), 'sixdof-deploy-'));
   cpSync(ctx.distDir, site, { recursive: true });
   const { server, url } = await staticServer(site, join(ctx.root, 'tests/data/samples'), '/v/');
-  const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 }, serviceWorkers: 'allow' });
   ctx.cleanup = async () => {
     await context.close();
     await new Promise((ok) => server.close(ok));

@@ -1,8 +1,9 @@
 #!/usr/bin/env node
 // The real-browser tests: builds the viewer (vite build into a temporary folder), serves it with
 // vite preview on a free port, drives Debian's Chromium through playwright-core, and stops it
-// all again. One browser and one built site serve every test; each test gets its own browser
-// context (its own storage, service workers and cookies) and its own ctx, so tests are
+// all again. One browser and one built site serve every test; each test gets a browser context
+// of its own while it runs (storage, routes, permissions and service workers; a context is reused
+// by a later test only once cleaned, tests/e2e/pool.mjs) and its own ctx, so tests are
 // independent of each other and of their order, and two run at once by default. Exits non-zero
 // when a test fails; the last line is "N passed, N failed".
 //
@@ -11,6 +12,7 @@
 //   node tests/e2e/run.mjs -g plots   only tests whose name contains "plots"
 //   node tests/e2e/run.mjs -j 1       one test at a time (default 2, or SIXDOF_E2E_JOBS)
 //   node tests/e2e/run.mjs --dist DIR serve DIR, a site already built by vite build, as is
+//   node tests/e2e/run.mjs --fresh    a new browser context for every test (no reuse, see pool.mjs)
 //
 // A test is { name, fn(ctx), timeout?, alone? }: fn gets ctx = { browser, baseUrl, root,
 // artifacts, distDir, cleanup }, sets ctx.cleanup to close what it opened, and throws to fail;
@@ -45,6 +47,7 @@ import { tests as findingTests } from './finding.test.mjs';
 import { tests as cyclesTests } from './cycles.test.mjs';
 import { tests as eventsTests } from './events.test.mjs';
 import { SOFTWARE_COMPOSITING_ARGS, SOFTWARE_WEBGL_ARGS, launchChromium } from '../../scripts/chromium.mjs';
+import { contextPool } from './pool.mjs';
 
 const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...measurementTests, ...skeletonTests, ...honestTests, ...presentTests, ...sceneTests, ...framesTests, ...plotsTests, ...compareTests, ...lessonTests, ...findingTests, ...cyclesTests, ...eventsTests];
 
@@ -183,8 +186,10 @@ async function main() {
   const started = Date.now();
   const server = await startServer();
   const browser = await launchChromium({ args: [...SOFTWARE_WEBGL_ARGS, ...SOFTWARE_COMPOSITING_ARGS] });
+  // Contexts are reused between tests, cleaned (tests/e2e/pool.mjs); --fresh gives each test a new one.
+  const pool = args.includes('--fresh') ? null : contextPool(browser);
   // distDir: the built site (null with --dev), for tests that serve it themselves.
-  const shared = { browser, baseUrl: server.url, root, artifacts, distDir: server.outDir ?? null };
+  const shared = { browser: pool?.browser ?? browser, baseUrl: server.url, root, artifacts, distDir: server.outDir ?? null };
   const queue = tests.filter((t) => !grep || t.name.includes(grep));
   const times = [];
   let passed = 0;
@@ -224,12 +229,14 @@ async function main() {
     await Promise.all(Array.from({ length: jobs }, worker));
   } finally {
     cpu = treeCpuSeconds();
+    await pool?.close().catch(() => {});
     await browser.close().catch(() => {});
     await server.close().catch(() => {});
   }
   const slowest = times.sort((a, b) => b[0] - a[0]).slice(0, 10);
   if (slowest.length > 1) print(`\nslowest (of ${times.length}, ${jobs} at a time, ${((Date.now() - started) / 1000).toFixed(1)} s in all):\n${slowest.map(([s, n]) => `  ${s.toFixed(1).padStart(6)} s  ${n}`).join('\n')}`);
   if (cpu !== null) print(`cpu: ${cpu.toFixed(1)} s (this process and Chromium's, user + system, build and server included), ${((Date.now() - started) / 1000).toFixed(1)} s wall`);
+  if (pool) print(`contexts: ${pool.stats().made} made, ${pool.stats().reused} reused`);
   print(`${passed} passed, ${failed} failed`);
   process.exit(failed ? 1 : 0);
 }
