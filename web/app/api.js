@@ -6,7 +6,7 @@ import { statsFor } from './ui/info-stats.js';
 // An event as the API gives it (state/events.js): its file by name, the pending group marked.
 const eventOut = (m, pending) => (e) => ({ id: e.id, name: e.name, context: e.context, role: e.role, time: e.time, frame: e.frame, source: e.source, file: m?.files[e.file]?.name ?? null, pending });
 
-export function createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation, custom, cycles = null, events, eventBar }) {
+export function createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation, custom, cycles = null, events, eventBar, segments = null }) {
   // One file's kind, frames, rate and items ({ name, tracked }).
   function fileSummary(m, f) {
     return {
@@ -148,6 +148,12 @@ export function createViewerApi({ store, playhead, scene, plots, opener, compari
     setPresentation: (on) => presentation.set(on),
     // 'dark' or 'light'; false for another name.
     setTheme: (name) => presentation.setTheme(name),
+    // Segments from markers (state/segments.js): setSegments(definitions) resolves to segments()
+    // once they are bodies of the model: { definitions, bodies, points (the names built), errors,
+    // warnings }; segmentTemplate() to the lower-body template's { definitions, missing, ... }.
+    segments: () => segments?.state() ?? null,
+    setSegments: (definitions) => segments.apply(definitions),
+    segmentTemplate: () => segments.template(),
     state() {
       const m = store.model;
       const i = playhead.index;

@@ -8,6 +8,7 @@ import { createScene } from './scene/index.js';
 import { createDeriver } from './state/derived.js';
 import { createEvents } from './state/events.js';
 import { createCycles } from './state/cycles.js';
+import { createSegments } from './state/segments.js';
 import { createPlayhead } from './state/playhead.js';
 import { createStore } from './state/store.js';
 import { createComparison } from './state/compare.js';
@@ -61,14 +62,17 @@ const scene = createScene($('#viewport'), {
 const deriver = createDeriver({ store, notice });
 const events = createEvents({ store }); // the open model's events: its files', detected, the user's (state/events.js)
 const cycles = createCycles({ store, events, comparison }); // cycles between those events, series over % of cycle (state/cycles.js)
+// Segments from markers as bodies of the model (state/segments.js): the view before a rebuild given
+// back after it through the share link's (made below).
+const segments = createSegments({ store, playhead, view: { save: () => urlState.saveView(), restore: (v) => urlState.restoreView(v) } });
 const custom = createCustomPlots({ store, notice, deriver }); // plots the user builds (Channels: New plot…)
 // The share link, made before the views on purpose: it acts on a capture after every listener
 // (state/link/), so where it is made does not matter. compareUi and presentation: made below, called later.
 const compareLink = { state: comparison, open: (src, o) => compareUi.open(src, o) };
-const urlState = createShareLink({ store, playhead, notice, deriver, events, demoUrl: DEMO_URL, presenting: () => presentation.on && presentation.show, presentShow: (show) => presentation.setShow(show), custom, compare: compareLink, cycles });
+const urlState = createShareLink({ store, playhead, notice, deriver, events, demoUrl: DEMO_URL, presenting: () => presentation.on && presentation.show, presentShow: (show) => presentation.setShow(show), custom, compare: compareLink, cycles, segments });
 const plots = createPlots($('#panel-plots'), { store, playhead, events, comparison, angleConvention: createAngleConvention({ store, deriver }), custom, cycles });
 const attachMesh = (id, file) => scene.attachMesh(id, file).catch((err) => (notice.show('No mesh attached', err.message, 'error'), Promise.reject(err)));
-createChannelList($('#panel-channels'), { store, deriver, custom, attachMesh: scene.available ? attachMesh : null });
+createChannelList($('#panel-channels'), { store, deriver, custom, segments, attachMesh: scene.available ? attachMesh : null });
 createInfo($('#panel-info'), { store, playhead });
 createInfoFiles($('#panel-info'), { store });
 createInfoCompare($('#panel-info'), { store, playhead, comparison });
@@ -138,7 +142,7 @@ installKeyboard({
   events: eventBar,
 });
 
-window.viewer = createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation, custom, cycles, events, eventBar });
+window.viewer = createViewerApi({ store, playhead, scene, plots, opener, comparison, compareUi, urlState, exporter, notice, deriver, presentation, custom, cycles, events, eventBar, segments });
 
 const first = urlState.initialSource();
 opener.open(first).catch((err) => {

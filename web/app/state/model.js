@@ -87,9 +87,13 @@ function bodyItem(b, i, label, frames) {
     },
   ];
   const name = b.name;
+  // A segment from markers (state/segments.js) has no angles or residual of its own: its position
+  // only (its angles are a SPEC's: angles:RThigh:ZXY, joint:RThigh:RShank).
+  const fromMarkers = b.definition !== undefined;
   return item({
     id, type: 'body', index: i, name, label: label(name, `Body ${i + 1}`), color: paletteColor(i),
-    tracked: countTracked(b.tracked), frames, groups, stats: { residualMean: res.mean, residualMax: res.max },
+    tracked: countTracked(b.tracked), frames, groups: fromMarkers ? groups.slice(0, 1) : groups,
+    stats: { residualMean: res.mean, residualMax: res.max, ...(fromMarkers ? { definition: b.definition } : {}) },
   });
 }
 

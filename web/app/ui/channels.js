@@ -1,11 +1,12 @@
 // The Channels tab: every body, marker and channel with its tracked share, a box per item and a
 // chip per plot group to show or hide its plots, a Mesh… button on a body's row (a file chooser:
-// a phone cannot drop one on the row), a name filter, All and None, and the Add form for derived
-// series (ui/derive-form.js).
+// a phone cannot drop one on the row), a name filter, All and None, Segments from markers
+// (ui/segments-form.js) and the Add form for derived series (ui/derive-form.js).
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
 import { MESH_EXTENSIONS } from '../scene/mesh.js';
 import { createDeriveForm } from './derive-form.js';
+import { createSegmentsForm } from './segments-form.js';
 import { createPlotBuilder } from './plot-builder.js';
 
 const QUANTITY_LABELS = { position: 'Position', angles: 'Angles', residual: 'Residual', values: 'Values' };
@@ -69,8 +70,8 @@ function itemRow(item, frames, store, attachMesh) {
 }
 
 // attachMesh(itemId, file): draws a mesh at a body (the scene's, saying what failed), or null
-// without a 3D view.
-export function createChannelList(container, { store, deriver, custom = null, attachMesh = null }) {
+// without a 3D view. segments: state/segments.js (its form before the Add form), or null.
+export function createChannelList(container, { store, deriver, custom = null, segments = null, attachMesh = null }) {
   const tools = el('div', 'channel-tools');
   const filter = el('input', 'channel-filter');
   filter.type = 'search';
@@ -81,7 +82,8 @@ export function createChannelList(container, { store, deriver, custom = null, at
   all.type = none.type = 'button';
   tools.append(filter, all, none);
   const body = el('div', 'channel-groups');
-  container.append(tools, createDeriveForm({ store, deriver }).el, ...(custom ? [createPlotBuilder({ store, custom }).el] : []), body);
+  const segmentsForm = segments ? [createSegmentsForm({ store, segments }).el] : [];
+  container.append(tools, ...segmentsForm, createDeriveForm({ store, deriver, segments }).el, ...(custom ? [createPlotBuilder({ store, custom }).el] : []), body);
 
   let model = null;
   let rows = []; // { item, row, box, chips: [{group, input}] }

@@ -11,6 +11,9 @@
 //   &loop=1&speed=2              loop on, playback speed (absent: off, 1)
 //   &cam=x,y,z,tx,ty,tz          camera position and orbit target, mm (1 decimal)
 //   &show=b0p,b0a,p0f            visible plot groups: item id + quantity code (QUANTITY_CODES)
+//   &seg=Pelvis%3DLASI%2BRASI%3B…,RThigh%3D…   segments from markers (state/segments.js), their
+//                                definitions in order, each URI-encoded; before derived= (a SPEC
+//                                may name a segment)
 //   &derived=velocity%3Aaircraft,distance%3Ap%3Aq   derived series' SPECs in order, each URI-encoded
 //   &present=1                   open in presentation mode, the 3D view large; present=both: the
 //                                3D view and the plots; present=b0a: that plot group large (a show= code)
@@ -36,7 +39,7 @@
 // The state, as parseLink returns it and formatLink takes it (every key optional):
 //   { src: [url...], file: { name, size, hash, with: [name...] }, t, range: [from, to], loop,
 //     speed, cam: { position: [x, y, z], target: [x, y, z] }, show: [{ item, quantity }...],
-//     derived: [spec...], present: true (the 3D view) | 'both' | { item, quantity },
+//     seg: [definition...], derived: [spec...], present: true (the 3D view) | 'both' | { item, quantity },
 //     mesh: ['BODY:URL'...], ref, trail, plots: [[token...]...],
 //     cmp: [url...] | cmpFile: [name...], align: 'start' | { event[, compareEvent] } |
 //     { events: [a, b][, compareEvents][, offset] } | { offset }, pct: [group id...], cycby,
@@ -223,6 +226,7 @@ export function formatLink(v) {
   if (v.speed != null && v.speed !== 1) p.push(`speed=${v.speed}`);
   if (v.cam) p.push(`cam=${[...v.cam.position, ...v.cam.target].map((x) => round(x, 1)).join(',')}`);
   if (v.show) p.push(`show=${v.show.map((g) => groupCode(g.item, g.quantity)).join(',')}`);
+  if (v.seg?.length) p.push(`seg=${v.seg.map(encodeURIComponent).join(',')}`);
   if (v.derived?.length) p.push(`derived=${v.derived.map(encodeURIComponent).join(',')}`);
   if (v.present) p.push(`present=${presentCode(v.present)}`);
   for (const m of v.mesh ?? []) p.push(`mesh=${encValue(m)}`);
@@ -267,6 +271,8 @@ export function parseLink(hash) {
   const c = nums(q.get('cam'));
   if (allFinite(c, 6)) v.cam = { position: c.slice(0, 3), target: c.slice(3) };
   if (q.has('show')) v.show = q.get('show').split(',').map(parseGroupCode).filter(Boolean);
+  const seg = decodedList(hash, 'seg');
+  if (seg.length) v.seg = seg;
   const derived = derivedSpecs(hash);
   if (derived.length) v.derived = derived;
   const present = q.get('present');
@@ -301,4 +307,4 @@ function decodedList(hash, key) {
 }
 
 // Whether a parsed link asks for anything of the view (beyond the capture it names).
-export const asksForView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'derived', 'present', 'mesh', 'ref', 'trail', 'plots', 'cmp', 'cmpFile', 'pct', 'cycby', 'events'].some((k) => k in v);
+export const asksForView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'seg', 'derived', 'present', 'mesh', 'ref', 'trail', 'plots', 'cmp', 'cmpFile', 'pct', 'cycby', 'events'].some((k) => k in v);

@@ -46,8 +46,8 @@ export function eventsState(events, model) {
 // SPECs; plots: the custom plots' plot= token lists; present: false, or presentation mode on with
 // Show's choice ('scene', 'both' or a plot group { item, quantity }).
 // cycles: state/cycles.js (its plots over % of cycle and what a cycle is), or null; events:
-// state/events.js.
-export function currentState(store, playhead, { demoHref, fileId = null, derived = [], present = false, plots = [], comparison = null, cycles = null, events = null }) {
+// state/events.js; seg: the segments' definitions (state/segments.js).
+export function currentState(store, playhead, { demoHref, fileId = null, seg = [], derived = [], present = false, plots = [], comparison = null, cycles = null, events = null }) {
   const m = store.model;
   if (!m) return null;
   return {
@@ -58,6 +58,7 @@ export function currentState(store, playhead, { demoHref, fileId = null, derived
     speed: playhead.speed,
     ...(store.camera ? { cam: store.camera } : {}),
     show: m.groups.filter((g) => store.isVisible(g.id)).map((g) => ({ item: g.item.id, quantity: g.quantity })),
+    ...(seg.length ? { seg } : {}),
     derived,
     present: present === 'scene' ? true : present, // the link's word for the 3D view large
     mesh: store.settings.meshLinks,
@@ -80,8 +81,8 @@ export function currentState(store, playhead, { demoHref, fileId = null, derived
 // view anew. So a view that reacts to the same event, registered before or after these listeners,
 // has reacted by the time its state is written.
 // presenting(): false, or Show's choice in presentation (currentState's present); events:
-// state/events.js (its list, once edited).
-export function createAddress({ store, playhead, demoUrl, deriver, presenting = () => false, custom = null, comparison = null, cycles = null, events = null, held = false }) {
+// state/events.js (its list, once edited); segments: state/segments.js.
+export function createAddress({ store, playhead, demoUrl, deriver, presenting = () => false, custom = null, comparison = null, cycles = null, events = null, segments = null, held = false }) {
   const demoHref = new URL(demoUrl, location.href).href;
   let identity = null; // { model, id: Promise of { name, size, hash }, known: its value once hashed }
   let timer = 0;
@@ -106,6 +107,7 @@ export function createAddress({ store, playhead, demoUrl, deriver, presenting = 
     currentState(store, playhead, {
       demoHref,
       fileId: identity?.model === store.model ? identity.known : null,
+      seg: segments?.definitions ?? [],
       derived: deriver.specs,
       present: presenting(),
       plots: custom?.params ?? [],
@@ -147,6 +149,7 @@ export function createAddress({ store, playhead, demoUrl, deriver, presenting = 
   cycles?.on('mode', schedule);
   cycles?.on('change', schedule);
   events?.on('change', schedule);
+  segments?.on('change', schedule);
   playhead.on('time', schedule);
   playhead.on('state', schedule);
 

@@ -9,11 +9,11 @@ import { applyState, createRestore } from './restore.js';
 // Show's choice in presentation ('scene', 'both', { item, quantity }), presentShow(choice) (sets
 // it) or null, custom (plots/custom.js: params, on, restore) or null, compare ({ state:
 // state/compare.js, open: ui/compare.js open }) or null, cycles (state/cycles.js) or null,
-// events (state/events.js) or null }.
-export function createShareLink({ store, playhead, notice, deriver, demoUrl, presenting = () => false, presentShow = null, custom = null, compare = null, cycles = null, events = null }) {
+// events (state/events.js) or null, segments (state/segments.js) or null }.
+export function createShareLink({ store, playhead, notice, deriver, demoUrl, presenting = () => false, presentShow = null, custom = null, compare = null, cycles = null, events = null, segments = null }) {
   const initial = parseLink(location.hash);
-  const address = createAddress({ store, playhead, demoUrl, deriver, presenting, custom, comparison: compare?.state, cycles, events, held: !!initial.file });
-  const parts = { store, playhead, deriver, notice, custom, compare: compare && { open: compare.open }, presentShow, cycles, events };
+  const address = createAddress({ store, playhead, demoUrl, deriver, presenting, custom, comparison: compare?.state, cycles, events, segments, held: !!initial.file });
+  const parts = { store, playhead, deriver, notice, custom, compare: compare && { open: compare.open }, presentShow, cycles, events, segments };
   const apply = (v) => applyState(v, parts);
   const restore = createRestore({ store, notice, initial: asksForView(initial) || initial.file ? initial : null, apply, address });
 
@@ -42,6 +42,15 @@ export function createShareLink({ store, playhead, notice, deriver, demoUrl, pre
     presentRequested: !!initial.present,
     // Writes the address soon (a change the listeners here do not see, as presentation mode).
     update: () => address.schedule(),
+    // The view now, as a link keeps it, without what opens files (the capture, a comparison):
+    // what state/segments.js gives back to the model it rebuilds (restoreView).
+    saveView() {
+      const v = address.state();
+      if (!v) return null;
+      for (const k of ['src', 'file', 'cmp', 'cmpFile', 'align']) delete v[k];
+      return v;
+    },
+    restoreView: (v) => apply(v),
     // The address of the view now (written first).
     get link() {
       address.write();

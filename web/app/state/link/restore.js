@@ -30,9 +30,27 @@ function applyCompare(v, { compare, notice }) {
 // Sets the open capture's view to state `v`. deps: { store, playhead, deriver, notice, custom
 // (plots/custom.js: restore(token lists)) or null, compare ({ open }) or null, presentShow (what
 // presentation shows large: ui/present.js setShow) or null, cycles (state/cycles.js) or null,
-// events (state/events.js) or null }.
+// events (state/events.js) or null, segments (state/segments.js) or null }.
+//
+// A link's segments (seg=) first: they make a new model (state/segments.js), on which the rest
+// of the view (plots of the segments, a joint's SPEC) is then set.
 export function applyState(v, deps) {
-  const { store, playhead, custom, compare, presentShow } = deps;
+  const { store, playhead, custom, compare, presentShow, segments } = deps;
+  const wanted = v.seg ?? [];
+  if (segments && store.model && JSON.stringify(wanted) !== JSON.stringify(segments.definitions)) {
+    const model = store.model;
+    segments.apply(wanted).then(
+      (r) => {
+        if (r.errors.length) deps.notice.show('Some segments of the link could not be built', r.errors.join(' '), 'error');
+        const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
+        if (same(r.definitions, wanted) && same(r.definitions, segments.definitions)) applyState({ ...v, seg: r.definitions }, deps); // not if asked again since
+      },
+      (err) => {
+        if (store.model === model) deps.notice.show('The link\'s segments could not be built', err?.message ?? String(err), 'error');
+      },
+    );
+    return;
+  }
   const m = store.model;
   if (v.speed) playhead.setSpeed(v.speed);
   playhead.setRange(v.range ?? null); // a range turns the loop on: the link's loop after it
