@@ -6,6 +6,7 @@
 import * as THREE from 'three';
 import { ownMarkers } from './body-markers.js';
 import { createBodies } from './bodies.js';
+import { boneSizes, createBones } from './bones.js';
 import { createForcePlates, forceScale, plateBounds } from './forceplates.js';
 import { buildAxes, buildGrid } from './grid.js';
 import { createMarkers } from './markers.js';
@@ -110,6 +111,12 @@ function fileParts(model, file, ctx) {
     position: (id, i, out) => bodies.position(id, out),
     bodies,
   });
+  // Segments from markers: bones, and their bodies' triads alone (no cube over the joint).
+  const bones = createBones({ ...common, items: own('body') });
+  if (bones) {
+    for (const id of bones.boned) bodies.setGlyph(id, 'axes');
+    parts.push({ update: (i) => bones.update(i), pickables: () => {}, position: () => null, bones });
+  }
   const markerItems = own('marker');
   if (markerItems.length) {
     const markers = createMarkers({ ...common, items: markerItems, pointSize: ctx.viewWidth < 600 ? 8 : 11, dotTexture: ctx.dotTexture, trailCapacity });
@@ -161,13 +168,14 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth, over
   const size = new THREE.Vector3();
   bounds.getSize(size);
   const bodySize = Math.min(1500, Math.max(120, size.length() * 0.36)); // a glyph's size (scene/shapes.js)
-  const bodySizes = ownSizes(model, bodySize * 0.5);
+  const bodySizes = new Map([...ownSizes(model, bodySize * 0.5), ...boneSizes(model)]);
   const ctx = { root, labels, disposables, bodySize, bodySizes, viewWidth, dotTexture, nPerMm, overlay, legendFile: plateFiles[0]?.index };
   const parts = files.flatMap((f) => fileParts(model, f, ctx).map((part) => ({ part, file: f.index })));
   const at = (file, i) => model.indexIn(file, i);
   const ordered = [...parts].sort((a, b) => (b.file === model.base) - (a.file === model.base)); // the time base's first
   const allBodies = ordered.filter((p) => p.part.bodies).map((p) => p.part.bodies);
   const allMarkers = ordered.filter((p) => p.part.markers).map((p) => p.part.markers);
+  const allBones = ordered.filter((p) => p.part.bones).map((p) => p.part.bones);
 
   // What moves (bodies, markers, segments: not the floor, the plates or the origin), with room
   // for the largest glyph: what Fit frames. The data's bounds (plates) where nothing is tracked.
@@ -228,6 +236,7 @@ export function buildContent(model, { scene, labels, dotTexture, viewWidth, over
       ...allBodies[0].describe(),
       glyphs: Object.assign({}, ...allBodies.map((b) => b.describe().glyphs)),
       markers: allMarkers[0]?.describe() ?? null,
+      bones: allBones.reduce((n, b) => n + b.describe().bones, 0), // segments from markers drawn as bones now
     }),
     detach: () => scene.remove(root),
     dispose() {
