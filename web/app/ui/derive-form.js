@@ -4,6 +4,10 @@
 // it through the deriver, the same path as window.viewer.derive. After an Add the form stays as
 // it was, in the Channels tab, for the next series; a line says what was added, with a button to
 // its plot. Names are file text: options get them as textContent.
+//
+// With segments from markers built (state/segments.js), Joint angles offers the joints between
+// adjacent segments by the names the C++ gives them ("Right knee"): a choice sets Proximal and
+// Distal.
 import { specGrammar } from '../../lib/index.js';
 import { el } from '../dom.js';
 import { derivedGroupId } from '../state/derived.js';
@@ -89,11 +93,14 @@ function optionControl(o) {
   return select([...(o.type === 'sequence' ? [['', o.defaultText]] : []), ...o.choices.map((c) => [c.value, c.text])]);
 }
 
-export function createDeriveForm({ store, deriver }) {
+export function createDeriveForm({ store, deriver, segments = null }) {
   const root = el('details', 'derive-add');
   const summary = el('summary', 'btn small derive-summary', 'Add a derived series');
   const form = el('form', 'derive-form');
   const kind = field('Kind', el('select'));
+  const joint = field('Joint', el('select'));
+  joint.control.classList.add('derive-joint');
+  let joints = []; // [{ proximal, distal, name }] of the segments built
   const items = [0, 1, 2].map(() => field('', el('select')));
   const options = new Map(); // option name -> its field, one for every kind that has it
   const spec = el('output', 'derive-spec');
@@ -126,7 +133,7 @@ export function createDeriveForm({ store, deriver }) {
     for (const k of g.kinds) {
       for (const o of k.options) if (!options.has(o.name)) options.set(o.name, field(o.text, optionControl(o)));
     }
-    form.append(kind.label, ...items.map((f) => f.label), ...[...options.values()].map((f) => f.label), row, failure, added.el);
+    form.append(kind.label, joint.label, ...items.map((f) => f.label), ...[...options.values()].map((f) => f.label), row, failure, added.el);
   }
 
   function update() {
@@ -140,6 +147,9 @@ export function createDeriveForm({ store, deriver }) {
       if (!fillItems(f.control, usable, role?.accepts === 'body')) f.control.selectedIndex = Math.min(i, f.control.options.length - 1);
     });
     for (const [name, f] of options) f.label.hidden = !k.options.some((o) => o.name === name);
+    joint.label.hidden = k.name !== 'joint' || joints.length === 0;
+    const pick = joints.findIndex((j) => j.proximal === chosen()[0] && j.distal === chosen()[1]);
+    joint.control.value = pick < 0 ? '' : String(pick);
     const seq = k.options.find((o) => o.type === 'sequence');
     if (seq) {
       // Another kind starts at its own default: a sequence chosen for Angles carried over into
@@ -180,6 +190,16 @@ export function createDeriveForm({ store, deriver }) {
     added.clear();
     update();
   };
+  // A joint chosen: its two segments in Proximal and Distal.
+  joint.control.addEventListener('change', () => {
+    const j = joints[Number(joint.control.value)];
+    if (!j || joint.control.value === '') return;
+    items.forEach((f, i) => {
+      const name = [j.proximal, j.distal][i];
+      const it = name && usable.find((x) => x.type === 'body' && x.name === name);
+      if (it) f.control.value = it.id;
+    });
+  });
   form.addEventListener('input', changed);
   form.addEventListener('change', changed);
   form.addEventListener('submit', (e) => {
@@ -208,6 +228,24 @@ export function createDeriveForm({ store, deriver }) {
     const bodies = usable.some((it) => it.type !== 'marker'); // segments derive as bodies
     for (const o of kind.control.options) o.disabled = !bodies && grammar.kind(o.value).roles.some((r) => r.accepts === 'body');
     if (kind.control.selectedOptions[0]?.disabled) kind.control.value = 'velocity';
+    update();
+    fillJoints(m);
+  }
+
+  // The joints of the segments built, each named by the C++ (a joint SPEC's `name`): computed
+  // through the deriver's cache, which an Add then takes.
+  async function fillJoints(m) {
+    const pairs = segments?.joints() ?? [];
+    const named = await Promise.all(pairs.map((p) => deriver.result(`joint:${p.proximal}:${p.distal}`, m).then((r) => ({ ...p, name: r.name }), () => null)));
+    if (store.model !== m) return;
+    joints = named.filter(Boolean);
+    const none = el('option', null, 'Choose a joint…');
+    none.value = '';
+    joint.control.replaceChildren(none, ...joints.map((j, k) => {
+      const o = el('option', null, `${j.name} (${j.proximal} → ${j.distal})`);
+      o.value = String(k);
+      return o;
+    }));
     update();
   }
   store.on('capture', onCapture);
