@@ -190,8 +190,9 @@ export function createDeriveForm({ store, deriver, segments = null }) {
     added.clear();
     update();
   };
-  // A joint chosen: its two segments in Proximal and Distal.
-  joint.control.addEventListener('change', () => {
+  // A joint chosen: its two segments in Proximal and Distal, before the form's own listeners
+  // (they show the joint the two segments make).
+  const chooseJoint = () => {
     const j = joints[Number(joint.control.value)];
     if (!j || joint.control.value === '') return;
     items.forEach((f, i) => {
@@ -199,7 +200,9 @@ export function createDeriveForm({ store, deriver, segments = null }) {
       const it = name && usable.find((x) => x.type === 'body' && x.name === name);
       if (it) f.control.value = it.id;
     });
-  });
+  };
+  joint.control.addEventListener('input', chooseJoint);
+  joint.control.addEventListener('change', chooseJoint);
   form.addEventListener('input', changed);
   form.addEventListener('change', changed);
   form.addEventListener('submit', (e) => {
