@@ -166,9 +166,10 @@ test('joints: the lower-body template on walker.tsv builds its segments, drawn a
   assert.equal(await page2.inputValue('.segments-text'), template.definitions.join('\n'));
   await frames2(page2);
   assert.equal((await page2.evaluate(() => window.viewer.sceneStats())).bones, 7);
-  // Light theme and a phone: the figure still drawn, followed.
-  await page2.selectOption('#follow', 'b0');
-  await page2.waitForTimeout(500);
+  // Light theme and a phone: the figure still drawn, seen from the side, the notice out of the way.
+  await page2.click('.event-pending button:text-is("Discard")'); // the contacts found, waiting: their bar over the view
+  await page2.click('[data-view="side"]');
+  await page2.waitForTimeout(800);
   await page2.click('#theme-button');
   await frames2(page2);
   await page2.screenshot({ path: join(ctx.artifacts, 'joints-stick-figure-1280-light.png') });
