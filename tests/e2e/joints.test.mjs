@@ -137,7 +137,7 @@ test('joints: the lower-body template on walker.tsv builds its segments, drawn a
 
   // The Add form offers the knee by its name; its flexion in the page is the JS API's, to the bit.
   await page.click('#tab-channels');
-  await page.click('.derive-add:not(.segments-add) > summary');
+  await page.click('.derive-add > summary');
   await page.selectOption('.derive-form select >> nth=0', 'joint');
   await page.waitForFunction(() => [...document.querySelectorAll('.derive-joint option')].some((o) => o.textContent === 'Right knee (RThigh → RShank)'));
   const offered = await page.$$eval('.derive-joint option', (os) => os.map((o) => o.textContent).slice(1));

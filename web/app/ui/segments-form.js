@@ -24,9 +24,9 @@ function list(className, title) {
 }
 
 export function createSegmentsForm({ store, segments }) {
-  const root = el('details', 'derive-add segments-add');
+  const root = el('details', 'segments-add');
   root.dataset.testid = 'segments-form';
-  const summary = el('summary', 'btn small derive-summary', 'Segments from markers');
+  const summary = el('summary', 'btn small segments-summary', 'Segments from markers');
   const form = el('form', 'segments-form');
   const intro = el('p', 'segments-intro', 'A segment a line: NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO (markers joined by + are their midpoint), or a point NAME=SEGMENT@X,Y,Z in mm.');
   const template = el('button', 'btn small', 'Lower-body template');
@@ -39,7 +39,7 @@ export function createSegmentsForm({ store, segments }) {
   apply.type = 'submit';
   const clear = el('button', 'btn small', 'Remove segments');
   clear.type = 'button';
-  const actions = el('div', 'derive-actions');
+  const actions = el('div', 'segments-actions');
   actions.append(template, apply, clear);
   const status = el('p', 'segments-status');
   status.setAttribute('role', 'status');
