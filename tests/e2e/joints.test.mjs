@@ -177,6 +177,11 @@ test('joints: the lower-body template on walker.tsv builds its segments, drawn a
   await page2.waitForTimeout(300);
   await frames2(page2);
   await page2.screenshot({ path: join(ctx.artifacts, 'joints-stick-figure-390.png') });
+  await openSegmentsForm(page2);
+  await page2.evaluate(() => document.querySelector('[data-testid="segments-form"]').scrollIntoView({ block: 'start' }));
+  await page2.screenshot({ path: join(ctx.artifacts, 'joints-segments-form-390-light.png') });
+  const wide = await page2.evaluate(() => document.querySelector('[data-testid="segments-form"]').scrollWidth - document.querySelector('[data-testid="segments-form"]').clientWidth);
+  assert.ok(wide <= 1, `the segments form is ${wide} px wider than the panel on a phone`);
   assert.deepEqual([...page.problems, ...page2.problems], []);
 });
 
@@ -251,7 +256,21 @@ test('joints: the running trial\'s knee flexion over % of cycle, Left and Right,
   await page.waitForTimeout(300);
   await frames2(page);
   await page.evaluate((sel) => document.querySelector(sel).scrollIntoView({ block: 'start' }), card);
+  await page.waitForTimeout(500);
+  await frames2(page);
+  // Both sides drawn on the phone's canvas, in their colours (web/app/theme.js CYCLE_COLORS).
+  const inks = await page.evaluate((sel) => {
+    const c = document.querySelector(`${sel} .cycle-area canvas`);
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    const want = [[0xff, 0x6b, 0x6b], [0x4d, 0xab, 0xf7]];
+    const n = [0, 0];
+    for (let i = 0; i < d.length; i += 4) want.forEach((w, k) => d[i + 3] && w.every((v, j) => Math.abs(d[i + j] - v) < 40) && n[k]++);
+    return { n, width: c.getBoundingClientRect().width };
+  }, card);
+  assert.ok(inks.n[0] > 300 && inks.n[1] > 300 && inks.width > 250 && inks.width <= 390, `the % plot on a phone: ${JSON.stringify(inks)}`);
+  // The page's plots scroll under the 3D view and transport on a phone: the plot itself in sight.
+  await page.evaluate((sel) => document.querySelector(`${sel} .cycle-area canvas`).scrollIntoView({ block: 'end' }), card);
+  await frames2(page);
   await page.screenshot({ path: join(ctx.artifacts, 'joints-knee-cycle-390.png') });
-  await page.locator(card).screenshot({ path: join(ctx.artifacts, 'joints-knee-cycle-card-390.png') });
   assert.deepEqual(page.problems, []);
 });
