@@ -177,6 +177,7 @@ val JsAnalysis::run(double index) {
   out.set("subject", d.subject);
   out.set("sequence", d.sequence);
   out.set("sequenceSource", d.sequence_source);
+  out.set("context", d.context);
   out.set("items", items(d.items));
   val parts = val::array(), warnings = val::array(), columns = val::array(), info = val::array(), values = val::array();
   for (unsigned i = 0; i < d.parts.size(); ++i) {

@@ -77,11 +77,15 @@ TEST(AnalysisJoints, JointAnglesAreTheGivenClinicalAnglesWithin1e2Degrees) {
   EXPECT_EQ(derive(c, "joint:RThigh:RShank").derived.name, "Right knee");
   EXPECT_EQ(derive(c, "joint:Pelvis:LThigh").derived.name, "Left hip");
   EXPECT_EQ(derive(c, "joint:LShank:LFoot").derived.name, "Left ankle");
+  // And the side, as data: the cycles a joint is normalised over.
+  EXPECT_EQ(derive(c, "joint:RThigh:RShank").derived.context, "Right");
+  EXPECT_EQ(derive(c, "joint:Pelvis:LThigh").derived.context, "Left");
   // Segments whose names say no joint: the ZXY angles as they come, named by their axes.
   const DeriveResult other = derive(c, "joint:RShank:Pelvis");
   ASSERT_TRUE(other) << other.error;
   EXPECT_EQ(other.derived.columns[0].component, "Z");
   EXPECT_EQ(other.derived.name, "Pelvis in RShank");
+  EXPECT_EQ(other.derived.context, "");
   EXPECT_EQ(other.derived.heading, "Pelvis in RShank, ZXY (the ISB's order)");
   // Another sequence: relative's angles, as they come, no clinical signs.
   const DeriveResult xyz = derive(c, "joint:RThigh:RShank:XYZ");

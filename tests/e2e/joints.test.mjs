@@ -5,8 +5,8 @@
 // offers "Right knee" and its flexion in the page is what the JS API gives in Node, to the bit;
 // the link (seg=) restores the segments and the knee in a new page. On the running trial (its
 // force plates give the strides): the template's pelvis and hip centres, thighs, shanks and feet
-// typed beside them (it has no medial knee markers), and the knee's flexion over % of cycle, Left
-// and Right, as normaliseCycles gives it in Node. Screenshots (tests/artifacts/joints-*.png) at
+// typed beside them (it has no medial knee markers), and each knee's flexion over % of its own
+// side's strides (the right over Right, the left over Left), as normaliseCycles gives it in Node. Screenshots (tests/artifacts/joints-*.png) at
 // 1280x720 dark and light and 390x844.
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -22,6 +22,7 @@ const BASE = 'qtm-running-JDX_S999_run_0021';
 const RUNNING = [`${BASE}.tsv`, `${BASE}_f_1.tsv`, `${BASE}_f_2.tsv`];
 const SEGMENTS = ['Pelvis', 'RThigh', 'RShank', 'RFoot', 'LThigh', 'LShank', 'LFoot'];
 const KNEE = 'joint:RThigh:RShank';
+const KNEE_LEFT = 'joint:LThigh:LShank';
 const BONE = '#dfe6ee'; // web/app/theme.js SCENE_LINES.bone, the dark theme's ink
 
 const frames2 = (page) => page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
@@ -193,7 +194,7 @@ const typed = ['R', 'L'].flatMap((S) => [
   `${S}Foot=${S}_ankle_LA;x:${S}_heel_B>${S}_toe;y:${S}_heel_B>${S}_heel_T`,
 ]);
 
-test('joints: the running trial\'s knee flexion over % of cycle, Left and Right, as normaliseCycles gives it', async (ctx) => {
+test('joints: the running trial\'s knees over % of cycle, the right over Right strides and the left over Left, as normaliseCycles gives them', async (ctx) => {
   const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 }, serviceWorkers: 'block' });
   ctx.cleanup = () => context.close();
   const page = await newPage(ctx, context, ctx.baseUrl);
@@ -229,7 +230,8 @@ test('joints: the running trial\'s knee flexion over % of cycle, Left and Right,
   const drawn = c.drawn.find((d) => d.group === group);
   assert.ok(drawn, `no % plot of the knee: ${JSON.stringify(c.drawn.map((d) => d.group))}`);
   assert.equal(drawn.series, 'flexion');
-  assert.deepEqual(drawn.sides.map((x) => x.context), ['Left', 'Right']);
+  // The right knee over the Right strides alone: a joint's result names its side (context).
+  assert.deepEqual(drawn.sides.map((x) => x.context), ['Right']);
 
   // The same in Node: the file's arrays, the typed segments, the knee, normalised over the cycles.
   const set = await openCaptures(paths.map((p, i) => new File([readFileSync(p)], RUNNING[i])));
@@ -238,12 +240,24 @@ test('joints: the running trial\'s knee flexion over % of cycle, Left and Right,
   const r = await segmentsFromMarkers(capture, [...template.definitions, ...typed]);
   const knee = await deriveSeries({ ...capture, bodies: [...capture.bodies, ...r.bodies], markers: [...capture.markers, ...r.points] }, KNEE);
   let peak = 0;
+  assert.equal(knee.context, 'Right');
+  assert.deepEqual(drawn.sides[0].cycles.map((x) => [x.start, x.end]), c.cycles.filter((x) => x.context === 'Right').map((x) => [x.start, x.end]));
   for (const side of drawn.sides) {
     const want = await normaliseCycles(knee.values[0], capture.time, side.cycles);
     assert.deepEqual(side.mean, [...want.mean], `${side.context}: the mean`);
     assert.deepEqual(side.sd, [...want.sd], `${side.context}: the SD`);
     peak = Math.max(peak, ...side.mean);
   }
+  // The left knee's card: the Left strides alone.
+  await page.evaluate((spec) => window.viewer.derive(spec), KNEE_LEFT);
+  const leftCard = `.plot-card[data-group="derived:${KNEE_LEFT}"]`;
+  await page.waitForSelector(leftCard);
+  await page.locator(leftCard).scrollIntoViewIfNeeded();
+  await page.click(`${leftCard} .cycle-toggle`);
+  await page.waitForFunction((sel) => document.querySelector(`${sel} .cycle-area canvas`), leftCard, { timeout: 30_000 });
+  const left = (await page.evaluate(() => window.viewer.cycles())).drawn.find((d) => d.group === `derived:${KNEE_LEFT}`);
+  assert.deepEqual(left?.sides.map((x) => x.context), ['Left']);
+  await page.locator(card).scrollIntoViewIfNeeded();
   assert.ok(peak > 70 && peak < 130, `a running knee's peak flexion of ${peak}°`);
   assert.match(await page.textContent(`${card}`), /Right knee/);
   await page.locator(card).screenshot({ path: join(ctx.artifacts, 'joints-knee-cycle-card-1280.png') });
@@ -258,7 +272,7 @@ test('joints: the running trial\'s knee flexion over % of cycle, Left and Right,
   await page.evaluate((sel) => document.querySelector(sel).scrollIntoView({ block: 'start' }), card);
   await page.waitForTimeout(500);
   await frames2(page);
-  // Both sides drawn on the phone's canvas, in their colours (web/app/theme.js CYCLE_COLORS).
+  // The Right strides drawn on the phone's canvas, in their colour (web/app/theme.js CYCLE_COLORS).
   const inks = await page.evaluate((sel) => {
     const c = document.querySelector(`${sel} .cycle-area canvas`);
     const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
@@ -267,7 +281,7 @@ test('joints: the running trial\'s knee flexion over % of cycle, Left and Right,
     for (let i = 0; i < d.length; i += 4) want.forEach((w, k) => d[i + 3] && w.every((v, j) => Math.abs(d[i + j] - v) < 40) && n[k]++);
     return { n, width: c.getBoundingClientRect().width };
   }, card);
-  assert.ok(inks.n[0] > 300 && inks.n[1] > 300 && inks.width > 250 && inks.width <= 390, `the % plot on a phone: ${JSON.stringify(inks)}`);
+  assert.ok(inks.n[1] > 300 && inks.width > 250 && inks.width <= 390, `the % plot on a phone: ${JSON.stringify(inks)}`);
   // The page's plots scroll under the 3D view and transport on a phone: the plot itself in sight.
   await page.evaluate((sel) => document.querySelector(`${sel} .cycle-area canvas`).scrollIntoView({ block: 'end' }), card);
   await frames2(page);

@@ -102,8 +102,8 @@ export function formatSpecOn(module, request) {
 const toSpec = (module, s) => (typeof s === 'string' ? s : formatSpecOn(module, s));
 const isRequest = (s) => typeof s === 'string' || (s && typeof s === 'object' && typeof s.kind === 'string');
 
-// Resolves to { spec, kind, label, heading, name, of, subject, sequence, sequenceSource, items,
-// parts, columns, columnInfo, values, warnings } (web/lib/index.d.ts): values one Float64Array
+// Resolves to { spec, kind, label, heading, name, of, subject, sequence, sequenceSource, context,
+// items, parts, columns, columnInfo, values, warnings } (web/lib/index.d.ts): values one Float64Array
 // per column, NaN where undefined, the numbers `sixdof derive` writes. A SPEC is a string or its
 // parts ({ kind, items, options }). Given an array, resolves to an array of results, in order:
 // the same numbers, with what the SPECs share read and computed once (the time base; a point's

@@ -366,6 +366,8 @@ export interface DerivedSeries {
   /** The angles' sequence ('' where it has none) and where it came from. */
   sequence: string;
   sequenceSource: '' | 'given' | 'file' | 'default' | 'none found';
+  /** 'Left' or 'Right' where the result is of one side (a joint its segments' names place: "Right knee"), else ''. */
+  context: '' | 'Left' | 'Right';
   parts: DerivedPart[];
   /** Column names, "<spec> <component>" ("velocity:Drone vx"), or the SPEC for one column. */
   columns: string[];

@@ -184,6 +184,9 @@ struct Derived {
   std::string sequence;         // the angles' sequence; "" where the result has no angles
   std::string sequence_source;  // "given", "file" (the file's own convention), "default" (XYZ, none
                                 // asked), "none found" (XYZ: no convention found in the file)
+  std::string context;          // "Left" or "Right" where the result is of one side (a joint its
+                                // segments' names place: "Right knee"), else ""; cycles of that
+                                // side are the ones to normalise it over
   std::vector<DerivedPart> parts;
   std::vector<Column> columns;
   std::vector<std::string> warnings;  // full sentences (gimbal lock, short stretches, ...)

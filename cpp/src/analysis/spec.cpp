@@ -169,6 +169,8 @@ DeriveResult joint_result(const Run& run, const ParsedSpec& p) {
     }
   }
   d.of = name;
+  // The side of a joint the names place, so that it is normalised over its own side's cycles.
+  if (m.type != JointType::kOther) d.context = m.side == JointSide::kLeft ? "Left" : m.side == JointSide::kRight ? "Right" : "";
   return done(std::move(d), name + (clinical ? " flexion, adduction, rotation (ISB)" : ", " + d.sequence + (p.sequence.empty() ? " (the ISB's order)" : "")) + (p.unwrap ? ", unwrapped" : ""),
               name, ", deg");
 }

@@ -165,6 +165,14 @@ export function createCycles({ store, events, comparison = null }) {
   // The cycles' sides, in order, each with its cycles.
   const sidesOf = (cycles) => CONTEXTS.map((context) => ({ context, cycles: cycles.filter((c) => c.context === context) })).filter((s) => s.cycles.length);
 
+  // The cycles a group is normalised over: a series of one side (a derived joint's "Right knee",
+  // its item's context) over that side's cycles only, where there are any; else all of them.
+  const sideCycles = (group, cycles) => {
+    const side = group.item?.context;
+    const mine = side ? cycles.filter((c) => c.context === side) : [];
+    return mine.length ? mine : cycles;
+  };
+
   // Each of `series` ({ values, time, file }) over each side of `cycles`: its `sides`, the C++'s
   // results, one call per file and side.
   async function normaliseAll(series, cycles) {
@@ -187,7 +195,7 @@ export function createCycles({ store, events, comparison = null }) {
   // (as series, its match of each by label) } or null.
   async function compute(group) {
     const { cycles, error } = await computing;
-    const series = await normaliseAll(ownSeries(model, group).map((s) => ({ ...s, sides: [] })), cycles);
+    const series = await normaliseAll(ownSeries(model, group).map((s) => ({ ...s, sides: [] })), sideCycles(group, cycles));
     return { group, series, cycles, error, compared: await comparedOf(group) };
   }
 
@@ -196,7 +204,7 @@ export function createCycles({ store, events, comparison = null }) {
     const match = c && comparison.comparedGroup(group);
     if (!match) return null;
     const own = ownSeries(c.model, { ...match.group, item: { file: match.file } }).map((s) => ({ ...s, sides: [] }));
-    return { name: c.name, error: c.error, files: c.model.files.map((f) => f.name), series: await normaliseAll(own, c.cycles) };
+    return { name: c.name, error: c.error, files: c.model.files.map((f) => f.name), series: await normaliseAll(own, sideCycles(group, c.cycles)) };
   }
 
   store.on('capture', (m) => {

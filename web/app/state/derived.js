@@ -115,7 +115,8 @@ export function derivedGroup(result, index) {
     unit: [...new Set(plotted(result).map((p) => p.unit))].join(', '),
     spec: result.spec,
     result,
-    item: { id: `d${index}`, label: result.label, color: own, file: result.file }, // file: undefined = the time base
+    // file: undefined = the time base; context: the side it is of ('Left', 'Right'; a joint), else ''
+    item: { id: `d${index}`, label: result.label, color: own, file: result.file, context: result.context ?? '' },
     series: result.columns.map((_, k) => ({
       label: columnLabel(result, k),
       values: result.values[k],
