@@ -103,8 +103,6 @@ std::vector<GaitEvent> file_events(const Capture& capture) {
   return out;
 }
 
-namespace {
-
 // The median of the samples in the densest window `width` wide of the sorted finite samples.
 double resting_level(const double* v, size_t n, double width) {
   std::vector<double> s;
@@ -133,8 +131,6 @@ int load_sign(const double* v, size_t n, double level, double threshold) {
   }
   return below > above ? -1 : 1;
 }
-
-}  // namespace
 
 std::vector<Stretch> stretches(const std::vector<SampleState>& state, const double* time, double min_contact,
                                double min_flight) {

@@ -49,4 +49,10 @@ struct Stretch {
 std::vector<Stretch> stretches(const std::vector<SampleState>& state, const double* time, double min_contact,
                                double min_flight);
 
+// A plate's unloaded level: the median of the finite samples in the densest window `width` wide
+// (NaN with none); and +1 where the samples more than `threshold` from `level` lie above it more
+// than below (summed distance), else -1 (detect_contacts, plates.cpp).
+double resting_level(const double* v, size_t n, double width);
+int load_sign(const double* v, size_t n, double level, double threshold);
+
 }  // namespace sixdof::analysis
