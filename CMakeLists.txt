@@ -123,7 +123,7 @@ if(EMSCRIPTEN)
 endif()
 
 # The command-line tool.
-add_executable(sixdof cpp/cli/main.cpp cpp/cli/bench.cpp cpp/cli/derive.cpp cpp/cli/events.cpp cpp/cli/cycles.cpp cpp/cli/read_file.cpp cpp/cli/report.cpp
+add_executable(sixdof cpp/cli/main.cpp cpp/cli/bench.cpp cpp/cli/derive.cpp cpp/cli/events.cpp cpp/cli/contacts.cpp cpp/cli/cycles.cpp cpp/cli/read_file.cpp cpp/cli/report.cpp
   cpp/cli/synth.cpp cpp/cli/strtod_baseline.cpp)
 target_link_libraries(sixdof PRIVATE sixdof_core sixdof_analysis)
 target_include_directories(sixdof PRIVATE cpp/cli)
@@ -177,6 +177,8 @@ if(SIXDOF_TESTS)
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/events.mjs $<TARGET_FILE:sixdof>)
     add_test(NAME cli_cycles
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/cycles.mjs $<TARGET_FILE:sixdof>)
+    add_test(NAME cli_contacts
+      COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/contacts.mjs $<TARGET_FILE:sixdof>)
   endif()
 endif()
 

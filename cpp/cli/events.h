@@ -40,6 +40,9 @@ std::ostream* output(const std::string& path, std::ofstream* file);
 
 // Exit codes: 0 ok, 1 usage or I/O, 2 a file cannot be read.
 int cmd_events(const std::vector<std::string>& args);
+// `sixdof contacts FILE... [--force-threshold N] [--min-peak N] [--baseline FROM,TO] [--mass KG |
+// --standing FROM,TO] [-o contacts.csv]` (contacts.cpp): the per-contact figures of the plates.
+int cmd_contacts(const std::vector<std::string>& args);
 // `sixdof cycles FILE... --by NAME [--middle NAME] --series SPEC... [-o cycles.csv]`
 int cmd_cycles(const std::vector<std::string>& args);
 

@@ -7,6 +7,7 @@
 //   sixdof derive FILE SPEC... [-o OUT.csv]
 //   sixdof events FILE... [--force-threshold N] [--min-peak N] [-o events.csv]
 //   sixdof cycles FILE... --by NAME [--middle NAME] --series SPEC... [-o cycles.csv]
+//   sixdof contacts FILE... [--mass KG | --standing FROM,TO] [-o contacts.csv]
 //
 // Exit codes: 0 ok, 1 usage or I/O, 2 the file is not a readable QTM TSV export.
 
@@ -40,7 +41,8 @@ int usage() {
                "  sixdof synth -o FILE [--bodies N] [--mb M]   a synthetic 6D export\n"
                "  sixdof derive FILE SPEC... [-o OUT.csv]   derived series (angles:BODY, velocity:ITEM, ...) as CSV\n"
                "  sixdof events FILE... [-o events.csv]      the files' events and foot contacts from force plates\n"
-               "  sixdof cycles FILE... --by NAME --series SPEC... [-o cycles.csv]   SPECs over 0-100 % of each cycle\n";
+               "  sixdof cycles FILE... --by NAME --series SPEC... [-o cycles.csv]   SPECs over 0-100 % of each cycle\n"
+               "  sixdof contacts FILE... [--mass KG] [-o contacts.csv]   per-contact force-plate figures\n";
   return 1;
 }
 
@@ -122,5 +124,6 @@ int main(int argc, char** argv) {
   if (cmd == "derive") return sixdof::cli::cmd_derive(args);
   if (cmd == "events") return sixdof::cli::cmd_events(args);
   if (cmd == "cycles") return sixdof::cli::cmd_cycles(args);
+  if (cmd == "contacts") return sixdof::cli::cmd_contacts(args);
   return usage();
 }
