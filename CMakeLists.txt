@@ -65,6 +65,7 @@ set(SIXDOF_ANALYSIS_SOURCES
   cpp/src/analysis/gait_markers.cpp
   cpp/src/analysis/marker_events.cpp
   cpp/src/analysis/plates.cpp
+  cpp/src/analysis/spec_plates.cpp
 )
 if(SIXDOF_EIGEN_INCLUDE_DIR)
   add_library(sixdof_eigen INTERFACE)

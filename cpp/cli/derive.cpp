@@ -41,6 +41,7 @@ std::string spec_form(const an::SpecKind& k) {
       case an::OptionType::kCutoff: what = "HZ"; break;
       case an::OptionType::kSeconds: what = "MAXGAP_S"; break;
       case an::OptionType::kWrap: what = "unwrap"; break;
+      case an::OptionType::kMass: what = "KG"; break;
       default:
         for (const auto& [value, text] : o.choices) what += (what.empty() ? "" : "|") + std::string(value);
     }

@@ -4,12 +4,14 @@
 // path and free moment on the foot are known; the sentences for bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "sixdof/plates.h"
+#include "sixdof/spec.h"
 #include "test_util.h"
 
 namespace sixdof::analysis {
@@ -215,6 +217,56 @@ TEST(AnalysisPlates, AGivenBaselineWindowIsTheChannelsMeanThere) {
   }
   EXPECT_EQ(a.baseline.last - a.baseline.first, count);
   EXPECT_NEAR(a.baseline.force[2], sum / count, 1e-9);
+}
+
+// The SPECs grf:PLATE[:KG] and freemoment:PLATE (what `sixdof derive` and the viewer plot) are
+// the figures above: the resultant of the one plate, the free moment.
+TEST(AnalysisPlates, SpecsAreTheZeroedForceAndTheFreeMoment) {
+  const Capture right = open("samples/qtm-running-JDX_S999_run_0021_f_2.tsv");
+  const PlateColumns p = plate_columns(right);
+  const PlateAnalysis a = analyse_plate(p);
+  const FreeMoment fm = free_moment(p, a);
+  const Resultant r = resultant({p}, {a});
+  const DeriveResult tz = derive(right, "freemoment:Right");
+  ASSERT_TRUE(tz) << tz.error;
+  ASSERT_EQ(tz.derived.columns.size(), 1u);
+  EXPECT_EQ(tz.derived.columns[0].unit, "N\u00b7m");
+  EXPECT_EQ(tz.derived.items[0].plate, true);
+  EXPECT_EQ(tz.derived.label.rfind("Right free moment (Tz at the COP), zeroed over ", 0), 0u) << tz.derived.label;
+  size_t defined = 0;
+  for (size_t k = 0; k < fm.tz.size(); ++k) {
+    if (std::isnan(fm.tz[k])) {
+      EXPECT_TRUE(std::isnan(tz.derived.columns[0].values[k]));
+      continue;
+    }
+    ++defined;
+    EXPECT_EQ(tz.derived.columns[0].values[k], fm.tz[k]);
+  }
+  EXPECT_GT(defined, 10000u);
+  const DeriveResult f = derive(right, "grf:Right:70");
+  ASSERT_TRUE(f) << f.error;
+  ASSERT_EQ(f.derived.columns.size(), 3u);
+  EXPECT_EQ(f.derived.columns[2].name, "grf:Right:70 Fz");
+  EXPECT_EQ(f.derived.columns[2].unit, "BW");
+  for (size_t k = 0; k < r.force[2].size(); k += 97) EXPECT_DOUBLE_EQ(f.derived.columns[2].values[k], r.force[2][k] / (70 * kGravity));
+  const DeriveResult n = derive(right, "grf:Right");
+  ASSERT_TRUE(n);
+  EXPECT_EQ(n.derived.columns[2].unit, "N");
+  EXPECT_GT(*std::max_element(n.derived.columns[2].values.begin(), n.derived.columns[2].values.end()), 1900);  // up under a foot
+
+  const DeriveResult none = derive(right, "freemoment:Left");
+  EXPECT_EQ(none.code, "UNKNOWN_PLATE");
+  EXPECT_EQ(none.error, "The SPEC 'freemoment:Left' names the force plate 'Left', which this file does not have; its force plates are 'Right' (a force export has one).");
+  EXPECT_EQ(derive(right, "grf:Right:heavy").code, "BAD_MASS");
+  Capture no_moments = open("samples/qtm-running-JDX_S999_run_0021_f_2.tsv");
+  no_moments.force_plates[0].moment = {-1, -1, -1};
+  const DeriveResult missing = derive(no_moments, "freemoment:Right");
+  EXPECT_EQ(missing.code, "NO_COLUMNS");
+  EXPECT_NE(missing.error.find("has no Moment_X, Moment_Y, Moment_Z column"), std::string::npos) << missing.error;
+  ParsedSpec parsed;
+  ASSERT_FALSE(parse_spec(right, "grf:Right", &parsed));
+  EXPECT_EQ(parsed.uses.plates, std::vector<size_t>{0});
+  EXPECT_TRUE(parsed.uses.time);
 }
 
 }  // namespace

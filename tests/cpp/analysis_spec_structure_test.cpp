@@ -28,7 +28,8 @@ TEST(SpecStructure, TheTableNamesEveryKindOnce) {
   std::vector<std::string> names;
   for (const SpecKind& k : spec_kinds()) names.push_back(k.name);
   EXPECT_EQ(names, (std::vector<std::string>{"angles", "relative", "joint", "velocity", "speed", "acceleration", "angvel", "distance",
-                                             "angle3", "filled"}));
+                                             "angle3", "filled", "grf", "freemoment"}));
+  EXPECT_EQ(find_kind("freemoment")->roles[0].accepts, Accepts::kPlate);
   const SpecKind* rel = find_kind("relative");
   ASSERT_NE(rel, nullptr);
   ASSERT_EQ(rel->roles.size(), 2u);
@@ -65,6 +66,9 @@ TEST(SpecStructure, ASpecFromItsParts) {
   EXPECT_EQ(make({"angvel", {"P"}, {{"frame", "sideways"}}}), "error BAD_FRAME");
   EXPECT_EQ(make({"filled", {"P"}, {{"method", "slerp"}}}), "error BAD_METHOD");
   EXPECT_EQ(make({"filled", {"P"}, {{"max_gap", "-1"}}}), "error BAD_MAX_GAP");
+  EXPECT_EQ(make({"grf", {"Right"}, {{"mass", "70"}}}), "grf:Right:70");
+  EXPECT_EQ(make({"grf", {"Right"}, {{"mass", "0"}}}), "grf:Right");  // 0: in N, written as nothing
+  EXPECT_EQ(make({"grf", {"Right"}, {{"mass", "heavy"}}}), "error BAD_MASS");
 }
 
 TEST(SpecStructure, AParsedSpecSaysWhatItNames) {

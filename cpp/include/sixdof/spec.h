@@ -29,7 +29,14 @@
 //                              linear); a body also gets its rotation filled by SLERP, as 3 angles
 //                              in the file's convention (else XYZ); then "<spec> filled", 1 where
 //                              the frame was filled (position or rotation), else 0
+//   grf:PLATE[:KG]             Fx, Fy, Fz (N): the plate's reaction on the foot in the lab, each
+//                              force channel zeroed over the quiet window plates.h finds; with KG
+//                              (a body mass, kg) in body weights (BW)
+//   freemoment:PLATE           1 column (N·m): Tz, the free moment on the foot about the upward
+//                              vertical at the COP (plates.h), undefined where the vertical load is
+//                              20 N or less above the baseline
 // ITEM, P, Q, R: a body (its origin) or a marker, by its name as in the file (bodies first).
+// PLATE: a force plate of a force export, by its FORCE_PLATE_NAME (else "plate 1").
 // Names may hold ':' when unambiguous: the parser tries every split of the fields.
 #pragma once
 
@@ -45,13 +52,14 @@ namespace sixdof::analysis {
 
 // ---- The table of kinds -----------------------------------------------------------------------
 
-enum class Accepts : uint8_t { kBody, kPoint };  // a body (6D body or skeleton segment); a body or a marker
+// A body (6D body or skeleton segment); a body or a marker; a force plate (Capture::force_plates).
+enum class Accepts : uint8_t { kBody, kPoint, kPlate };
 struct RoleDef {
   const char* name;  // "body", "a", "b", "item", "p", "q", "r"
   const char* text;  // for a person: "Body", "A (reference)", "Of"
   Accepts accepts;
 };
-enum class OptionType : uint8_t { kSequence, kCutoff, kFrame, kMethod, kSeconds, kWrap };
+enum class OptionType : uint8_t { kSequence, kCutoff, kFrame, kMethod, kSeconds, kWrap, kMass };
 struct OptionDef {
   const char* name;          // "sequence", "cutoff", "frame", "method", "max_gap", "wrap"
   OptionType type;
@@ -73,7 +81,7 @@ struct SpecKind {
   std::vector<PartDef> parts;      // what the columns are, in order
   int subject;                     // the role the result is about (its colour), -1 for none
 };
-// The ten kinds, in the order the CLI's usage and the viewer's Add form list them.
+// The kinds, in the order the CLI's usage and the viewer's Add form list them.
 const std::vector<SpecKind>& spec_kinds();
 const SpecKind* find_kind(std::string_view name);
 
@@ -81,7 +89,7 @@ const SpecKind* find_kind(std::string_view name);
 
 // A SPEC that cannot be evaluated: a code (UNKNOWN_KIND, NO_ITEM, UNKNOWN_BODY, UNKNOWN_ITEM,
 // BAD_SEQUENCE, BAD_CUTOFF, CUTOFF_TOO_HIGH, BAD_FRAME, BAD_METHOD, BAD_MAX_GAP, BAD_FORM,
-// NO_RATE, BAD_SIZES, BAD_REQUEST), its fields ({"name", "plane"}, {"value", "fast"}, ...) and
+// NO_RATE, BAD_SIZES, BAD_REQUEST, UNKNOWN_PLATE, BAD_MASS, NO_COLUMNS), its fields ({"name", "plane"}, {"value", "fast"}, ...) and
 // one sentence naming what is wrong and what would be valid.
 struct SpecError {
   std::string code;  // "" when there is no error
@@ -121,6 +129,7 @@ struct SpecUses {
   std::vector<ItemUse> bodies;   // each index once, in the order first named
   std::vector<ItemUse> markers;
   bool time = false;             // capture.time
+  std::vector<size_t> plates;    // indices into capture.force_plates (their channels), each once
 };
 // What `more` reads added to *into (each item once, its arrays or-ed; time if either reads it).
 void merge_uses(SpecUses* into, const SpecUses& more);
@@ -129,7 +138,8 @@ struct SpecItem {
   std::string role;  // the RoleDef's name
   std::string name;  // as in the file
   bool body = false; // a body (or segment, appended as a body), else a marker
-  size_t index = 0;  // in capture.bodies or capture.markers
+  size_t index = 0;  // in capture.bodies or capture.markers (capture.force_plates where `plate`)
+  bool plate = false;  // a force plate (Accepts::kPlate)
 };
 struct ParsedSpec {
   std::string spec;
@@ -146,6 +156,8 @@ struct ParsedSpec {
   std::string max_gap_text = "0.5";
   SpecUses uses;                // what derive() reads (the time base aside from `uses.time`)
   std::string point_key;        // velocity, speed, acceleration: "ITEM[:HZ]", DeriveContext's key
+  double mass = 0;              // grf's body mass (kg), 0 = in N
+  std::string mass_text;        // as given; "" when absent
 };
 // Parses `spec` against the capture's names and metadata alone (no array is read). `file_name`,
 // when not empty, names the file in sentences ("which this file (walk.tsv) does not have"). A

@@ -216,9 +216,9 @@ PlateAnalysis analyse_plate(const PlateColumns& plate, const PlateOptions& o) {
     b.force[k] = mean(plate.force[k], b.first, b.last);
     b.moment[k] = mean(plate.moment[k], b.first, b.last);
   }
-  if (b.found && b.to - b.from < 0.1) {
-    a.warnings.push_back(which + "'s quietest stretch lasts only " + number(b.to - b.from, "%.3f") +
-                         " s: its baseline may hold part of a load; give a quiet window.");
+  if (b.found && b.to - b.from < 0.05) {
+    a.warnings.push_back(which + ": its quietest stretch lasts only " + number(b.to - b.from, "%.3f") +
+                         " s, so its baseline may hold part of a load; give a quiet window.");
   }
   a.sign = load_sign(fz, n, b.force[2], quiet);
   const std::vector<double> load = vertical_load(plate, a);

@@ -327,6 +327,16 @@ SpecError check_sizes(const Capture& c, const SpecUses& uses, size_t frames) {
     }
   }
   if (uses.time && c.time.size() != frames) return error("BAD_SIZES", "The capture's time base does not have one time per frame.");
+  for (size_t i : uses.plates) {
+    const ForcePlate& plate = c.force_plates[i];
+    for (const auto* group : {&plate.force, &plate.moment, &plate.cop}) {
+      for (int32_t k : *group) {
+        if (k >= 0 && (static_cast<size_t>(k) >= c.channels.size() || c.channels[k].values.size() != frames)) {
+          return error("BAD_SIZES", "The capture's force plate '" + plate.name + "' does not hold one value per sample.", {{"name", plate.name}});
+        }
+      }
+    }
+  }
   return {};
 }
 
@@ -353,6 +363,7 @@ DeriveResult derive(const Capture& capture, const ParsedSpec& p, size_t frames, 
   if (kind == "angvel") return angvel_result(run, p);
   if (kind == "distance" || kind == "angle3") return geometry_result(run, p);
   if (kind == "filled") return filled_result(run, p);
+  if (kind == "grf" || kind == "freemoment") return plate_result(run, p);
   return point_result(run, p);
 }
 

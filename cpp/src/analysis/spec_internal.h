@@ -66,4 +66,8 @@ struct Run {
 SpecError parse_filled(const Names& n, const std::vector<std::string>& f, ParsedSpec* p);
 DeriveResult filled_result(const Run& run, const ParsedSpec& p);
 
+// grf:PLATE[:KG] and freemoment:PLATE (spec_plates.cpp): the plate after the kind, and the result.
+SpecError parse_plate(const Names& n, const std::vector<std::string>& f, ParsedSpec* p);
+DeriveResult plate_result(const Run& run, const ParsedSpec& p);
+
 }  // namespace sixdof::analysis::spec_detail

@@ -20,8 +20,11 @@ const OptionDef kMaxGap{"max_gap", OptionType::kSeconds, "Longest gap (s)", "0.5
 const OptionDef kWrap{"wrap", OptionType::kWrap, "Angles", "\u00b1180\u00b0",
                       {{"wrapped", "\u00b1180\u00b0"}, {"unwrap", "unwrapped"}}, "wrapped"};
 
+const OptionDef kMass{"mass", OptionType::kMass, "Body mass (kg)", "none: in N", {}, "0"};
+
 const RoleDef kBody{"body", "Body", Accepts::kBody};
 const RoleDef kOf{"item", "Of", Accepts::kPoint};
+const RoleDef kPlate{"plate", "Plate", Accepts::kPlate};
 
 std::vector<SpecKind> make_kinds() {
   return {
@@ -55,6 +58,9 @@ std::vector<SpecKind> make_kinds() {
        {kMethod, kMaxGap},
        {{"position", "mm", false}, {"angles", "deg", true}, {"filled", "", false}},
        0},
+      // Force plates (plates.h; spec_plates.cpp).
+      {"grf", "Ground reaction force (zeroed)", {kPlate}, {kMass}, {{"force", "N", false}}, 0},
+      {"freemoment", "Free moment", {kPlate}, {}, {{"free moment", "N\u00b7m", false}}, 0},
   };
 }
 
@@ -74,6 +80,9 @@ SpecError check_option(const OptionDef& o, const std::string& value) {
     case OptionType::kSeconds:
       if (spec_detail::parse_hz(value, &v)) return {};
       return error("BAD_MAX_GAP", "The longest gap '" + value + "' must be a number of seconds, 0 or more.", {{"value", value}});
+    case OptionType::kMass:
+      if (spec_detail::parse_hz(value, &v)) return {};
+      return error("BAD_MASS", "The body mass '" + value + "' must be a number of kg (0 for forces in N).", {{"value", value}});
     case OptionType::kFrame:
     case OptionType::kMethod:
     case OptionType::kWrap:
@@ -88,7 +97,7 @@ SpecError check_option(const OptionDef& o, const std::string& value) {
 
 bool implicit(const OptionDef& o, const std::string& value) {
   if (!o.implicit) return false;
-  if (o.type == OptionType::kCutoff) {
+  if (o.type == OptionType::kCutoff || o.type == OptionType::kMass) {
     double v = 0;
     return spec_detail::parse_hz(value, &v) && v == 0;
   }

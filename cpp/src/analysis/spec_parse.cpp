@@ -1,5 +1,6 @@
 // parse_spec(): a SPEC string against a capture's names, once, into its kind, its items (names
 // may hold ':': every split of the fields is tried), its options and what it reads.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -311,7 +312,7 @@ SpecError parse_geometry(const Names& n, const std::vector<std::string>& f, Pars
   return {};
 }
 
-const char* const kKinds = "angles, relative, velocity, speed, acceleration, angvel, distance, angle3, filled";
+const char* const kKinds = "angles, relative, velocity, speed, acceleration, angvel, distance, angle3, filled, grf, freemoment";
 
 }  // namespace
 
@@ -334,6 +335,7 @@ SpecError parse_spec(const Capture& capture, std::string_view spec, ParsedSpec* 
   if (kind == "angvel") return parse_angvel(n, f, out);
   if (kind == "distance" || kind == "angle3") return parse_geometry(n, f, out);
   if (kind == "filled") return parse_filled(n, f, out);
+  if (kind == "grf" || kind == "freemoment") return parse_plate(n, f, out);
   return parse_point(n, f, out);
 }
 
@@ -348,6 +350,9 @@ void merge_uses(SpecUses* into, const SpecUses& more) {
   for (const ItemUse& b : more.bodies) add_use(&into->bodies, b.index, b.what);
   for (const ItemUse& m : more.markers) add_use(&into->markers, m.index, m.what);
   into->time = into->time || more.time;
+  for (size_t i : more.plates) {
+    if (std::find(into->plates.begin(), into->plates.end(), i) == into->plates.end()) into->plates.push_back(i);
+  }
 }
 
 }  // namespace sixdof::analysis
