@@ -8,6 +8,7 @@
 
 #include "js_analysis.h"
 #include "js_events.h"
+#include "js_plates.h"
 #include "js_segments.h"
 #include "js_reader.h"
 
@@ -37,6 +38,7 @@ EMSCRIPTEN_BINDINGS(sixdof) {
   using sixdof::wasm::JsAnalysis;
   emscripten::class_<JsAnalysis>("_Analysis")
       .constructor<emscripten::val, emscripten::val, emscripten::val, double, double, std::string>()
+      .function("_setPlates", &JsAnalysis::set_plates)
       .function("_parse", &JsAnalysis::parse)
       .function("_prepare", &JsAnalysis::prepare)
       .function("_run", &JsAnalysis::run)
@@ -51,6 +53,11 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .constructor<emscripten::val, double, emscripten::val, double>()
       .function("_views", &JsPlateEvents::views)
       .function("_run", &JsPlateEvents::run);
+  using sixdof::wasm::JsPlateContacts;
+  emscripten::class_<JsPlateContacts>("_PlateContacts")
+      .constructor<emscripten::val, emscripten::val>()
+      .function("_views", &JsPlateContacts::views)
+      .function("_run", &JsPlateContacts::run);
   using sixdof::wasm::JsMarkerEvents;
   emscripten::class_<JsMarkerEvents>("_MarkerEvents")
       .constructor<emscripten::val, emscripten::val, double>()

@@ -5,6 +5,7 @@
 #include <emscripten/val.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <new>
@@ -12,6 +13,7 @@
 
 #include "buffers.h"
 #include "convert.h"
+#include "js_events.h"
 
 namespace sixdof::wasm {
 
@@ -73,10 +75,32 @@ val JsAnalysis::items(const std::vector<analysis::SpecItem>& list) const {
     val o = val::object();
     o.set("role", it.role);
     o.set("name", it.name);
-    o.set("type", !it.body ? "marker" : it.index >= bodies_ ? "segment" : "body");
+    o.set("type", it.plate ? "plate" : !it.body ? "marker" : it.index >= bodies_ ? "segment" : "body");
     out.set(i, o);
   }
   return out;
+}
+
+void JsAnalysis::set_plates(val channel_names, val plates) {
+  const unsigned nc = channel_names["length"].as<unsigned>();
+  capture_.channels.resize(nc);
+  for (unsigned i = 0; i < nc; ++i) capture_.channels[i].name = channel_names[i].as<std::string>();
+  const unsigned np = plates["length"].as<unsigned>();
+  capture_.force_plates.resize(np);
+  for (unsigned i = 0; i < np; ++i) {
+    ForcePlate& p = capture_.force_plates[i];
+    p = plate_of(plates[i]);
+    const char* groups[3] = {"force", "moment", "cop"};
+    std::array<int32_t, 3>* indices[3] = {&p.force, &p.moment, &p.cop};
+    for (int g = 0; g < 3; ++g) {
+      const val list = plates[i][groups[g]];
+      for (unsigned k = 0; k < 3; ++k) {
+        const val v = list.isArray() ? list[k] : val::undefined();
+        const double x = v.isNumber() ? v.as<double>() : -1;
+        (*indices[g])[k] = x >= 0 && x < nc ? static_cast<int32_t>(x) : -1;
+      }
+    }
+  }
 }
 
 val JsAnalysis::parse(const std::string& spec) {
@@ -131,6 +155,14 @@ val JsAnalysis::prepare(val indices) {
     allocate(&m.y, n);
     allocate(&m.z, n);
     allocate(&m.tracked, n);
+  }
+  for (size_t i : all.plates) {  // a plate's force, moment and COP channels
+    const ForcePlate& p = capture_.force_plates[i];
+    for (const auto* group : {&p.force, &p.moment, &p.cop}) {
+      for (int32_t k : *group) {
+        if (k >= 0 && static_cast<size_t>(k) < capture_.channels.size()) allocate(&capture_.channels[k].values, n);
+      }
+    }
   }
   const bool new_time = all.time && !time_held_;
   if (new_time) allocate(&capture_.time, n);
@@ -223,6 +255,7 @@ void JsAnalysis::free_items() {
     m.z = Array<double>();
     m.tracked = Array<uint8_t>();
   }
+  for (Channel& c : capture_.channels) c.values = Array<double>();
   for (Segment& s : capture_.segments) {
     s.x = Array<double>();
     s.y = Array<double>();
@@ -244,7 +277,7 @@ void JsAnalysis::release() {
 }
 
 val spec_kinds() {
-  static const char* const types[] = {"sequence", "cutoff", "frame", "method", "seconds", "wrap"};
+  static const char* const types[] = {"sequence", "cutoff", "frame", "method", "seconds", "wrap", "mass"};
   val out = val::array();
   const auto& kinds = analysis::spec_kinds();
   for (unsigned i = 0; i < kinds.size(); ++i) {
@@ -256,7 +289,8 @@ val spec_kinds() {
       val role = val::object();
       role.set("name", std::string(k.roles[r].name));
       role.set("text", std::string(k.roles[r].text));
-      role.set("accepts", k.roles[r].accepts == analysis::Accepts::kBody ? "body" : "point");
+      const analysis::Accepts a = k.roles[r].accepts;
+      role.set("accepts", a == analysis::Accepts::kBody ? "body" : a == analysis::Accepts::kPlate ? "plate" : "point");
       roles.set(r, role);
     }
     for (unsigned n = 0; n < k.options.size(); ++n) {

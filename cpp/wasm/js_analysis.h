@@ -24,10 +24,15 @@ class JsAnalysis {
   JsAnalysis(emscripten::val body_names, emscripten::val marker_names, emscripten::val segment_names, double frames,
              double frequency, const std::string& file_name);
 
+  // The capture's channel names (an array of strings) and force plates (capture.forcePlates: {
+  // name, coordinates, corners, force, moment, cop: channel indices }), for the plate SPECs (grf,
+  // freemoment), which read the plate's channels.
+  void set_plates(emscripten::val channel_names, emscripten::val plates);
+
   // Parses a SPEC, once: { error, index, key, kind, items }. error: { code, message, fields }
   // where it names no valid item, sequence or option, else null; index: the SPEC's number for
   // prepare() and run(); SPECs of one key read the same arrays (prepare them together); items:
-  // [{ role, name, type: 'body' | 'segment' | 'marker' }]. A valid SPEC is announced to the
+  // [{ role, name, type: 'body' | 'segment' | 'marker' | 'plate' }]. A valid SPEC is announced to the
   // context, which computes a point's differences once for the velocity, speed and acceleration
   // SPECs of one ITEM[:HZ].
   emscripten::val parse(const std::string& spec);

@@ -15,9 +15,6 @@ namespace sixdof::wasm {
 
 using emscripten::val;
 
-namespace {
-
-// The ForcePlate fields the COP's frame is made of, from the JS object the reader gave.
 ForcePlate plate_of(const val& p) {
   ForcePlate plate;
   if (p["name"].isString()) plate.name = p["name"].as<std::string>();
@@ -32,6 +29,8 @@ ForcePlate plate_of(const val& p) {
   }
   return plate;
 }
+
+namespace {
 
 // [{ name, context, role, time, frame, source }]: the one shape every detector's events cross in.
 val events_val(const std::vector<analysis::GaitEvent>& events) {

@@ -13,6 +13,10 @@
 
 namespace sixdof::wasm {
 
+// The ForcePlate fields the COP's frame is made of (name, coordinates, corners), from the JS
+// object the reader gave (js_plates.cpp reads them too).
+ForcePlate plate_of(const emscripten::val& plate);
+
 class JsPlateEvents {
  public:
   // plate: the capture's ForcePlate as JS holds it ({ name, corners: [[x, y, z] x4], coordinates:

@@ -15,7 +15,7 @@ function arrayAt(capture, path) {
 // The module's analysis for `capture` (its names, frame count and rate; no arrays yet).
 function analysisOf(module, capture, fileName = '') {
   const frequency = Number.isFinite(capture.metadata?.frequency) ? capture.metadata.frequency : NaN;
-  return new module._Analysis(
+  const analysis = new module._Analysis(
     capture.bodies.map((b) => b.name),
     capture.markers.map((m) => m.name),
     (capture.segments ?? []).map((s) => s.name), // bodies to a SPEC: the C++ makes their rotations
@@ -23,6 +23,9 @@ function analysisOf(module, capture, fileName = '') {
     frequency,
     String(fileName ?? ''),
   );
+  // A force export's plate (grf:PLATE, freemoment:PLATE read its channels).
+  if (capture.forcePlates?.length) analysis._setPlates((capture.channels ?? []).map((c) => c.name), capture.forcePlates);
+  return analysis;
 }
 
 // The C++'s { code, message, fields } as the API's error; `spec` the SPEC it is about.

@@ -330,7 +330,7 @@ export function baseName(name: string, kind?: Kind | null): string;
 export interface SpecItem {
   role: string;
   name: string;
-  type: 'body' | 'segment' | 'marker';
+  type: 'body' | 'segment' | 'marker' | 'plate';
 }
 
 /** A part of a result: columns [first, first + count) share its unit. */
@@ -420,11 +420,12 @@ export interface SpecKind {
   name: string;
   /** For a person: 'Velocity', 'Pose of B relative to A'. */
   text: string;
-  roles: { name: string; text: string; accepts: 'body' | 'point' }[];
+  /** accepts: a body or segment; a body or marker; a force plate (grf, freemoment). */
+  roles: { name: string; text: string; accepts: 'body' | 'point' | 'plate' }[];
   /** In the order a SPEC writes them; implicit: the value written as nothing ('global'; '0' for a cutoff). */
   options: {
     name: string;
-    type: 'sequence' | 'cutoff' | 'frame' | 'method' | 'seconds';
+    type: 'sequence' | 'cutoff' | 'frame' | 'method' | 'seconds' | 'wrap' | 'mass';
     text: string;
     defaultText: string;
     choices: { value: string; text: string }[];
@@ -576,6 +577,78 @@ export function detectCrossings(
   time: Float64Array,
   options?: CrossingOptions,
 ): Promise<{ events: Omit<GaitEvent, 'file'>[]; error: string | null }>;
+
+export interface PlateContactOptions extends ContactOptions {
+  /** The quiet window [from, to) s whose mean zeroes each force and moment channel; default: found (the longest stretch within the threshold of the level the plate sits at most, less a tenth at each end). */
+  baseline?: [number, number];
+  /** kg: figures in body weights too (mass × 9.80665 N). */
+  mass?: number;
+  /** A quiet-standing range [from, to) s: the body weight is the sum of the plates' mean vertical loads there. */
+  standing?: [number, number];
+}
+
+/** One contact's figures: the vertical load is the baseline-corrected Force_Z, positive under a foot. */
+export interface ContactFigures {
+  /** Samples [on, off) above the threshold. */
+  on: number;
+  off: number;
+  /** s: the first sample above, the first back below (the last sample if none). */
+  start: number;
+  end: number;
+  duration: number;
+  /** N, and in body weights (NaN without one). */
+  peak: number;
+  peakBW: number;
+  /** s from start. */
+  timeToPeak: number;
+  /** N·s: trapezoid of the load from start to end. */
+  impulse: number;
+  /** N: the first local maximum over 10 ms either side reaching a quarter of the peak; the peak where none comes before it. */
+  firstPeak: number;
+  firstPeakTime: number;
+  /** N/s between 20 % and 80 % of the first peak: average (0.6 firstPeak / (t80 - t20), crossings interpolated) and the steepest between samples; NaN where the rise is not sampled. */
+  loadingRate: number;
+  loadingRateMax: number;
+  /** The same in body weights per second (NaN without one). */
+  loadingRateBW: number;
+  loadingRateMaxBW: number;
+}
+
+export interface PlateContacts {
+  /** Its capture's index in the list given to plateContacts. */
+  file: number;
+  name: string;
+  /** Each channel's mean over the window (NaN where the file has no such column); null where none could be taken. */
+  baseline: { force: [number, number, number]; moment: [number, number, number]; from: number; to: number; found: boolean } | null;
+  /** +1 where a load reads above the baseline (local axes, z down), -1 where below (lab axes, z up). */
+  sign: 1 | -1;
+  /** N: the greatest vertical load anywhere. */
+  highest: number;
+  contacts: ContactFigures[];
+  warnings: string[];
+  /** A sentence where no contact was found: no Force_Z, a threshold above every load (naming the highest), ... */
+  error: string | null;
+  /** Tz (N·m), the plate's free moment on the foot about the upward vertical at the COP (anticlockwise seen from above positive), per sample, NaN where not loaded; `origin` (mm, in the columns' axes) the point the file's moments are taken about, fitted from the file; `error` names the columns it lacks. */
+  freeMoment: { values: Float64Array | null; origin: [number, number, number]; residual: number; warnings: string[]; error: string | null };
+}
+
+/**
+ * The force plates' analysis, as `sixdof contacts` gives it: per plate of `captures` (one
+ * capture or a measurement's files) its baseline, contacts and their figures, and its free
+ * moment; and the resultant of all the plates (the reaction on the subject, baseline-corrected,
+ * in the lab: force N, COP mm weighted by the loaded plates' vertical loads, NaN where none is
+ * loaded), which needs them on one time base (else `resultant.error`).
+ */
+export function plateContacts(
+  captures: Capture | Capture[],
+  options?: PlateContactOptions,
+): Promise<{
+  /** N: from mass or standing; null without. */
+  weight: number | null;
+  weightError: string | null;
+  plates: PlateContacts[];
+  resultant: { error: string | null; force: [Float64Array, Float64Array, Float64Array] | null; cop: [Float64Array, Float64Array] | null };
+}>;
 
 /**
  * Segments from markers: each definition `NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO` (points are

@@ -1,7 +1,8 @@
 // Sixdof Viewer's JS API: QTM TSV exports in, captures (plain JS data, typed arrays) out, with
 // parseCapture(bytes) in this thread, openCapture(file, blob or URL) in a Worker, openCaptures(files)
-// for a QTM export set, and deriveSeries(capture, spec) for derived series. Every failure rejects
-// with a CaptureError; the types are in index.d.ts.
+// for a QTM export set, deriveSeries(capture, spec) for derived series, and plateContacts(captures)
+// for the force plates' per-contact figures. Every failure rejects with a CaptureError; the types
+// are in index.d.ts.
 
 import { CaptureError, cancelledError } from './errors.js';
 import { compileWasm, isSimdModule, loadModule } from './loader.js';
@@ -14,6 +15,7 @@ export { baseName } from './measurement.js';
 export { deriveSeries, parseSpec, seriesStatistics, specGrammar } from './derive.js';
 export { detectCrossings, detectEvents, eventMeaning, findCycles, normaliseCycles } from './events.js';
 export { lowerBodyTemplate, segmentsFromMarkers } from './segments.js';
+export { plateContacts } from './plates.js';
 
 // Opens the files of a QTM measurement (name.tsv, name_6D.tsv, ...) with openCapture, one after
 // another, grouped and on one timeline: see measurement.js.
