@@ -7,6 +7,7 @@ import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { switchBack, switchConvention } from './convention.mjs';
+import { afterOpen } from './open.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -460,5 +461,43 @@ test('derived: a body angle card switches convention (the file\'s own marked) to
   await page.screenshot({ path: join(ctx.artifacts, 'derived-angle-convention-1280x800.png') });
   // Back to the file's columns: the derived card goes, the file's card returns.
   await switchBack(page, { group, ...r });
+  assert.deepEqual(page.problems, []);
+});
+
+test('derived: the Add form offers the plate SPECs where the files hold a force plate; freemoment and grf of the running trial equal `sixdof derive`', async (ctx) => {
+  const { page } = await open(ctx);
+  await page.click('#tab-channels');
+  await page.click('.derive-summary');
+  const offered = () =>
+    page.evaluate(() => Object.fromEntries([...document.querySelector('.derive-form select').options].map((o) => [o.value, !o.disabled])));
+  const demo = await offered();
+  assert.equal(demo.grf, false, 'the demo has no force plate: no grf');
+  assert.equal(demo.freemoment, false);
+  assert.equal(demo.velocity, true);
+  const base = 'tests/data/samples/qtm-running-JDX_S999_run_0021';
+  const files = [`${base}.tsv`, `${base}_f_1.tsv`, `${base}_f_2.tsv`].map((f) => join(ctx.root, f));
+  await afterOpen(page, () => page.setInputFiles('#file-input', files));
+  const running = await offered();
+  assert.equal(running.grf, true);
+  assert.equal(running.freemoment, true);
+  const spec = await addWithForm(page, 'freemoment', ['Right']);
+  assert.equal(spec, 'freemoment:Right');
+  // Forces in body weights: the mass field (kg) in the SPEC.
+  await page.selectOption('.derive-form select >> nth=0', 'grf');
+  await page.locator('.derive-field:not([hidden]) select').nth(1).selectOption({ label: 'Right' });
+  await page.fill('.derive-field:not([hidden]) input[type=number]', '70');
+  const grf = await page.textContent('.derive-spec');
+  await page.click('.derive-actions button[type=submit]');
+  await page.waitForFunction(() => window.viewer.state().derived.length === 2, null, { timeout: 20_000 });
+  assert.equal(grf, 'grf:Right:70');
+  const cli = cliDerive(ctx, `${base}_f_2.tsv`, [spec, grf]);
+  for (const s of [spec, grf]) assertSameAsCli(await derive(page, s), cli);
+  const card = `.plot-card[data-group="derived:${spec}"]`;
+  await page.waitForSelector(card);
+  const shown = await plotted(page, spec);
+  assert.match(shown.title, /Right free moment/, JSON.stringify(shown));
+  assert.match((await plotted(page, grf)).title, /Right ground reaction force/);
+  await page.$eval(card, (e) => e.scrollIntoView());
+  await page.screenshot({ path: join(ctx.artifacts, 'derived-free-moment-1280x800.png') });
   assert.deepEqual(page.problems, []);
 });

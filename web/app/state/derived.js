@@ -14,7 +14,7 @@ const AXIS_COLORS = [AXIS.x, AXIS.y, AXIS.z];
 export const derivedGroupId = (spec) => `derived:${spec}`;
 
 // An item a SPEC names, of a file of `model`, by the C++'s description of it ({ name, type }).
-const TYPES = { body: ['body', 'segment'], segment: ['body', 'segment'], marker: ['marker'] };
+const TYPES = { body: ['body', 'segment'], segment: ['body', 'segment'], marker: ['marker'], plate: ['plate'] };
 const holds = (model, file, it) => model.items.some((m) => m.file === file && m.name === it.name && TYPES[it.type]?.includes(m.type));
 
 // The index of the file of `model` whose items a SPEC names: the first, time base first, holding
@@ -25,7 +25,8 @@ export async function specFile(model, spec) {
   if (model.files.length < 2) return model.base;
   const grammar = await specGrammar();
   const named = (type) => [...new Set(model.items.filter((it) => it.type === type && it.name).map((it) => it.name))].map((name) => ({ name }));
-  const all = { bodies: named('body'), markers: named('marker'), segments: named('segment'), time: [], metadata: {} };
+  const plates = named('plate').map(({ name }) => ({ name, force: [-1, -1, -1], moment: [-1, -1, -1], cop: [-1, -1, -1] }));
+  const all = { bodies: named('body'), markers: named('marker'), segments: named('segment'), forcePlates: plates, channels: [], time: [], metadata: {} };
   let items;
   try {
     items = grammar.parse(all, String(spec)).items;

@@ -12,6 +12,7 @@ import { derivedGroupId } from '../state/derived.js';
 const INVALID = {
   cutoff: 'The cutoff is a number of Hz, 0 or more (0: unfiltered).',
   seconds: 'The longest gap is a number of seconds, 0 or more.',
+  mass: 'The body mass is a number of kg, 0 or more (0: forces in N).',
 };
 
 // What an Add made, beside the form that stays open for the next one: its name and Show plot,
@@ -58,11 +59,14 @@ function select(options) {
 
 // The item <select>s' options: bodies, then (unless bodiesOnly) markers, grouped, by label;
 // true when the choice made before is still there (and kept).
-function fillItems(s, items, bodiesOnly) {
+// The item types a role of the table accepts.
+const ACCEPTS = { body: ['body', 'segment'], point: ['body', 'segment', 'marker'], plate: ['plate'] };
+
+function fillItems(s, items, accepts) {
   const keep = s.value;
   s.replaceChildren();
-  for (const [type, title] of [['body', 'Rigid bodies'], ['segment', 'Skeleton segments'], ['marker', 'Markers']]) {
-    const list = items.filter((it) => it.type === type && (!bodiesOnly || type !== 'marker'));
+  for (const [type, title] of [['body', 'Rigid bodies'], ['segment', 'Skeleton segments'], ['marker', 'Markers'], ['plate', 'Force plates']]) {
+    const list = items.filter((it) => it.type === type && (ACCEPTS[accepts] ?? []).includes(type));
     if (!list.length) continue;
     const group = el('optgroup');
     group.label = title;
@@ -81,7 +85,7 @@ function fillItems(s, items, bodiesOnly) {
 // A control for an option of the table: a select of its choices (a sequence's first choice its
 // default, '' for "the kind's default"), or a number field.
 function optionControl(o) {
-  if (o.type === 'cutoff' || o.type === 'seconds') {
+  if (o.type === 'cutoff' || o.type === 'seconds' || o.type === 'mass') {
     const input = el('input');
     Object.assign(input, { type: 'number', min: '0', step: 'any', placeholder: o.defaultText });
     return input;
@@ -137,7 +141,7 @@ export function createDeriveForm({ store, deriver }) {
       const role = k.roles[i];
       f.label.hidden = !role;
       f.span.textContent = role?.text ?? '';
-      if (!fillItems(f.control, usable, role?.accepts === 'body')) f.control.selectedIndex = Math.min(i, f.control.options.length - 1);
+      if (!fillItems(f.control, usable, role?.accepts)) f.control.selectedIndex = Math.min(i, f.control.options.length - 1);
     });
     for (const [name, f] of options) f.label.hidden = !k.options.some((o) => o.name === name);
     const seq = k.options.find((o) => o.type === 'sequence');
@@ -202,12 +206,13 @@ export function createDeriveForm({ store, deriver }) {
     if (!m) return;
     // Items named in the file only: a SPEC names its items as the file does. Of a measurement,
     // every file's (state/derived.js derives on the file holding them; items of two files refused).
-    usable = m.items.filter((it) => ['body', 'segment', 'marker'].includes(it.type) && it.name && it.name.trim());
+    usable = m.items.filter((it) => ['body', 'segment', 'marker', 'plate'].includes(it.type) && it.name && it.name.trim());
     root.hidden = usable.length === 0;
     if (!grammar) return;
-    const bodies = usable.some((it) => it.type !== 'marker'); // segments derive as bodies
-    for (const o of kind.control.options) o.disabled = !bodies && grammar.kind(o.value).roles.some((r) => r.accepts === 'body');
-    if (kind.control.selectedOptions[0]?.disabled) kind.control.value = 'velocity';
+    // A kind is offered where the files hold an item for each of its roles (segments derive as bodies).
+    const offered = (k) => k.roles.every((r) => usable.some((it) => (ACCEPTS[r.accepts] ?? []).includes(it.type)));
+    for (const o of kind.control.options) o.disabled = !offered(grammar.kind(o.value));
+    if (kind.control.selectedOptions[0]?.disabled) kind.control.value = [...kind.control.options].find((o) => !o.disabled)?.value ?? 'velocity';
     update();
   }
   store.on('capture', onCapture);
