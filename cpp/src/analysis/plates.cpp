@@ -68,9 +68,17 @@ bool quiet_window(const double* fz, size_t n, double level, double band, size_t*
   return true;
 }
 
+// A plate's vertical load at a sample, sign * (Force_Z - its baseline), read off the column (an
+// hour of samples is not copied for it).
+struct Load {
+  const double* fz;
+  double sign, base;
+  double operator[](size_t k) const { return sign * (fz[k] - base); }
+};
+
 // The first sample at or after `from` (before `to`) whose load reaches `level`, and the time the
 // load crosses it, linear between that sample and the one before; false where none does.
-bool rise_through(const std::vector<double>& load, const double* time, size_t from, size_t to, double level, size_t* at,
+bool rise_through(const Load& load, const double* time, size_t from, size_t to, double level, size_t* at,
                   double* t) {
   for (size_t k = from; k < to; ++k) {
     if (!(load[k] >= level)) continue;
@@ -86,7 +94,7 @@ bool rise_through(const std::vector<double>& load, const double* time, size_t fr
   return false;
 }
 
-void figures(const std::vector<double>& load, const double* time, size_t n, double weight, ContactFigures* c) {
+void figures(const Load& load, const double* time, size_t n, double weight, ContactFigures* c) {
   const size_t end = c->off < n ? c->off : n - 1;
   c->start = time[c->on];
   c->end = time[end];
@@ -130,14 +138,6 @@ void figures(const std::vector<double>& load, const double* time, size_t n, doub
     c->loading_rate_bw = c->loading_rate / weight;
     c->loading_rate_max_bw = c->loading_rate_max / weight;
   }
-}
-
-// The vertical load of a plate: sign * (Force_Z - its baseline).
-std::vector<double> vertical_load(const PlateColumns& plate, const PlateAnalysis& a) {
-  std::vector<double> load(plate.samples);
-  const double* fz = plate.force[2];
-  for (size_t k = 0; k < plate.samples; ++k) load[k] = a.sign * (fz[k] - a.baseline.force[2]);
-  return load;
 }
 
 // +1 where the columns' z axis points up in the lab, -1 where down (QTM's local axes).
@@ -221,11 +221,13 @@ PlateAnalysis analyse_plate(const PlateColumns& plate, const PlateOptions& o) {
                          " s, so its baseline may hold part of a load; give a quiet window.");
   }
   a.sign = load_sign(fz, n, b.force[2], quiet);
-  const std::vector<double> load = vertical_load(plate, a);
-  std::vector<SampleState> state(n);
+  const Load load{fz, static_cast<double>(a.sign), b.force[2]};
+  std::vector<SampleState> state;
+  state.reserve(n);
   for (size_t k = 0; k < n; ++k) {
-    if (load[k] > a.highest) a.highest = load[k];
-    state[k] = load[k] > o.threshold ? SampleState::kIn : SampleState::kOut;
+    const double l = load[k];
+    if (l > a.highest) a.highest = l;
+    state.push_back(l > o.threshold ? SampleState::kIn : SampleState::kOut);
   }
   if (!(a.highest > o.threshold)) {
     a.error = which + ": no sample rises more than the threshold of " + number(o.threshold, "%g") + " N above its baseline (" +
