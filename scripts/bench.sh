@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # `npm run bench`: the reader natively against strtod, then in headless Chromium against
-# PapaParse and d3-dsv; derived series against plain JS (Node and Chromium); events and cycles; joints
-# against plain JS (Node); the % of cycle plot of 1,000 cycles against plain polylines; playback of the viewer
-# against a plain three.js scene (bench/playback/). Prints medians and
-# ratios measured in the same run; never pass/fail.
+# PapaParse and d3-dsv; derived series against plain JS (Node and Chromium); events and cycles;
+# force plates' per-contact figures beside their floor; joints against plain JS (Node); the % of
+# cycle plot of 1,000 cycles against plain polylines; playback of the viewer against a plain
+# three.js scene (bench/playback/). Prints medians and ratios measured in the same run; never
+# pass/fail.
 # SIXDOF_BASELINE=REV also measures revision REV's reader against this tree's (bench/ab.mjs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,6 +25,9 @@ node bench/derive/chromium.mjs
 printf '\n=== Events and cycles: detectEvents, findCycles, normaliseCycles against plain JS (bench/events/)\n'
 node bench/events/node.mjs
 node bench/events/chromium.mjs
+printf '\n=== Force plates: plateContacts for an hour of 4-plate data, beside its floor (bench/plates/)\n'
+node bench/plates/node.mjs
+node bench/plates/chromium.mjs
 printf '\n=== Joints: segmentsFromMarkers and joint: SPECs (C++ in wasm) against plain JS (bench/joints/)\n'
 node bench/joints/node.mjs
 node bench/joints/chromium.mjs
