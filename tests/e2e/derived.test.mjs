@@ -499,5 +499,16 @@ test('derived: the Add form offers the plate SPECs where the files hold a force 
   assert.match((await plotted(page, grf)).title, /Right ground reaction force/);
   await page.$eval(card, (e) => e.scrollIntoView());
   await page.screenshot({ path: join(ctx.artifacts, 'derived-free-moment-1280x800.png') });
+  // The Add form with grf chosen (its plate list and Body mass field), at three sizes in both themes.
+  await page.click('#tab-channels');
+  await page.selectOption('.derive-form select >> nth=0', 'grf');
+  for (const [width, height] of [[1280, 720], [1920, 1080], [390, 844]]) {
+    await page.setViewportSize({ width, height });
+    for (const theme of ['dark', 'light']) {
+      await page.evaluate((t) => window.viewer.setTheme(t), theme);
+      await page.$eval('.derive-form', (e) => e.scrollIntoView({ block: 'center' }));
+      await page.screenshot({ path: join(ctx.artifacts, `derived-plate-form-${width}x${height}-${theme}.png`) });
+    }
+  }
   assert.deepEqual(page.problems, []);
 });

@@ -59,7 +59,7 @@ std::vector<SpecKind> make_kinds() {
        {{"position", "mm", false}, {"angles", "deg", true}, {"filled", "", false}},
        0},
       // Force plates (plates.h; spec_plates.cpp).
-      {"grf", "Ground reaction force (zeroed)", {kPlate}, {kMass}, {{"force", "N", false}}, 0},
+      {"grf", "Ground reaction force", {kPlate}, {kMass}, {{"force", "N", false}}, 0},
       {"freemoment", "Free moment", {kPlate}, {}, {{"free moment", "N\u00b7m", false}}, 0},
   };
 }
