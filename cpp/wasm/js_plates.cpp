@@ -34,24 +34,12 @@ val triple(const std::array<double, 3>& v) {
   return out;
 }
 
-val contact_val(const analysis::ContactFigures& c) {
-  val o = val::object();
-  o.set("on", static_cast<double>(c.on));
-  o.set("off", static_cast<double>(c.off));
-  o.set("start", c.start);
-  o.set("end", c.end);
-  o.set("duration", c.duration);
-  o.set("peak", c.peak);
-  o.set("peakBW", c.peak_bw);
-  o.set("timeToPeak", c.time_to_peak);
-  o.set("impulse", c.impulse);
-  o.set("firstPeak", c.first_peak);
-  o.set("firstPeakTime", c.first_peak_time);
-  o.set("loadingRate", c.loading_rate);
-  o.set("loadingRateMax", c.loading_rate_max);
-  o.set("loadingRateBW", c.loading_rate_bw);
-  o.set("loadingRateMaxBW", c.loading_rate_max_bw);
-  return o;
+// A contact's figures, kFigures numbers in the order js_plates.h gives (JS makes the objects:
+// 20,000 contacts of an hour cross as one array, not 300,000 properties).
+void append_figures(const analysis::ContactFigures& c, std::vector<double>* out) {
+  out->insert(out->end(), {static_cast<double>(c.on), static_cast<double>(c.off), c.start, c.end, c.duration, c.peak, c.peak_bw,
+                           c.time_to_peak, c.impulse, c.first_peak, c.first_peak_time, c.loading_rate, c.loading_rate_max,
+                           c.loading_rate_bw, c.loading_rate_max_bw});
 }
 
 template <typename T>
@@ -138,6 +126,10 @@ val JsPlateContacts::run(val options) {
     o.weight = analysis::standing_weight(columns, analyses, standing_from, standing_to, &weight_error);
     for (size_t i = 0; i < columns.size(); ++i) analyses[i] = analysis::analyse_plate(columns[i], o);
   }
+  figures_.assign(analyses.size(), {});
+  for (size_t i = 0; i < analyses.size(); ++i) {
+    for (const analysis::ContactFigures& c : analyses[i].contacts) append_figures(c, &figures_[i]);
+  }
   moments_.clear();
   for (size_t i = 0; i < columns.size(); ++i) moments_.push_back(analysis::free_moment(columns[i], analyses[i], o));
   resultant_ = analysis::resultant(columns, analyses, o);
@@ -161,9 +153,6 @@ val JsPlateContacts::run(val options) {
     p.set("baseline", has_baseline ? b : val::null());
     p.set("sign", a.sign);
     p.set("highest", a.highest);
-    val contacts = val::array();
-    for (unsigned k = 0; k < a.contacts.size(); ++k) contacts.set(k, contact_val(a.contacts[k]));
-    p.set("contacts", contacts);
     p.set("warnings", strings(a.warnings));
     p.set("error", a.error.empty() ? val::null() : val(a.error));
     const analysis::FreeMoment& m = moments_[i];
@@ -179,12 +168,15 @@ val JsPlateContacts::run(val options) {
   out.set("resultantError", resultant_.error.empty() ? val::null() : val(resultant_.error));
   val series = val::object();
   val tz = val::array();
+  val contacts = val::array();
   val resultant = val::null();
   if (resultant_.error.empty()) resultant = val::array();
   series.set("freeMoment", tz);
+  series.set("contacts", contacts);
   series.set("resultant", resultant);
   out.set("series", series);
   for (unsigned i = 0; i < moments_.size(); ++i) tz.set(i, moments_[i].tz.empty() ? val::null() : view_of(moments_[i].tz));
+  for (unsigned i = 0; i < figures_.size(); ++i) contacts.set(i, view_of(figures_[i]));
   if (resultant_.error.empty()) {
     for (unsigned k = 0; k < 3; ++k) resultant.set(k, view_of(resultant_.force[k]));
     for (unsigned k = 0; k < 2; ++k) resultant.set(3 + k, view_of(resultant_.cop[k]));

@@ -28,10 +28,12 @@ class JsPlateContacts {
 
   // options: { threshold, minContact, minFlight, minPeak, baselineFrom, baselineTo, weight (N),
   // standingFrom, standingTo } (numbers; NaN or absent: not given). Returns { weight, plates:
-  // [{ name, baseline, sign, highest, contacts, warnings, error, freeMoment: { origin, residual,
-  // warnings, error } }], resultantError, series: { freeMoment: [Float64Array | null] per plate,
-  // resultant: [fx, fy, fz, copX, copY] | null } }: the series are views into this object, valid
-  // until the next call into the module (JS slices them at once).
+  // [{ name, baseline, sign, highest, warnings, error, freeMoment: { origin, residual, warnings,
+  // error } }], resultantError, series: { contacts: [Float64Array] per plate (kFigures numbers per
+  // contact: on, off, start, end, duration, peak, peakBW, timeToPeak, impulse, firstPeak,
+  // firstPeakTime, loadingRate, loadingRateMax, loadingRateBW, loadingRateMaxBW), freeMoment:
+  // [Float64Array | null] per plate, resultant: [fx, fy, fz, copX, copY] | null } }: the series
+  // are views into this object, valid until the next call into the module (JS slices them at once).
   emscripten::val run(emscripten::val options);
 
  private:
@@ -43,6 +45,7 @@ class JsPlateContacts {
     Array<double> time;
   };
   std::vector<Plate> plates_;
+  std::vector<std::vector<double>> figures_;  // per plate, 15 numbers per contact
   std::vector<analysis::FreeMoment> moments_;
   analysis::Resultant resultant_;
 };

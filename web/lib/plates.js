@@ -5,6 +5,19 @@
 import { withModule } from './derive.js';
 
 const DEFAULTS = { threshold: 20, minContact: 0.05, minFlight: 0.05, minPeak: 100 };
+// The numbers of a contact as the binding lays them out (cpp/wasm/js_plates.h).
+const FIGURES = ['on', 'off', 'start', 'end', 'duration', 'peak', 'peakBW', 'timeToPeak', 'impulse', 'firstPeak', 'firstPeakTime',
+  'loadingRate', 'loadingRateMax', 'loadingRateBW', 'loadingRateMaxBW'];
+
+function contactsOf(flat) {
+  const out = [];
+  for (let k = 0; k < flat.length; k += FIGURES.length) {
+    const c = {};
+    FIGURES.forEach((name, j) => (c[name] = flat[k + j]));
+    out.push(c);
+  }
+  return out;
+}
 const G = 9.80665;
 
 // NaN for a number not given, for the binding's options.
@@ -62,11 +75,12 @@ export async function plateContacts(captures, options = {}) {
       });
       // The series are views into the job: copied before anything else calls into the module.
       const tz = r.series.freeMoment.map((v) => (v ? v.slice() : null));
+      const figures = r.series.contacts.map((v) => v.slice());
       const res = r.series.resultant ? r.series.resultant.map((v) => v.slice()) : null;
       return {
         weight: Number.isFinite(r.weight) ? r.weight : null,
         weightError: r.weightError,
-        plates: r.plates.map((p, i) => ({ file: plates[i].file, ...p, freeMoment: { ...p.freeMoment, values: tz[i] } })),
+        plates: r.plates.map((p, i) => ({ file: plates[i].file, ...p, contacts: contactsOf(figures[i]), freeMoment: { ...p.freeMoment, values: tz[i] } })),
         resultant: { error: r.resultantError, force: res ? res.slice(0, 3) : null, cop: res ? res.slice(3) : null },
       };
     } finally {
