@@ -64,6 +64,8 @@ set(SIXDOF_ANALYSIS_SOURCES
   cpp/src/analysis/crossings.cpp
   cpp/src/analysis/gait_markers.cpp
   cpp/src/analysis/marker_events.cpp
+  cpp/src/analysis/plates.cpp
+  cpp/src/analysis/spec_plates.cpp
 )
 if(SIXDOF_EIGEN_INCLUDE_DIR)
   add_library(sixdof_eigen INTERFACE)
@@ -96,7 +98,7 @@ if(EMSCRIPTEN)
   target_link_libraries(sixdof_analysis_scalar PRIVATE sixdof_eigen)
   target_compile_options(sixdof_analysis PRIVATE -msimd128)
   function(sixdof_wasm_module target output core analysis)
-    add_executable(${target} cpp/wasm/bindings.cpp cpp/wasm/convert.cpp cpp/wasm/js_analysis.cpp cpp/wasm/js_events.cpp cpp/wasm/js_segments.cpp)
+    add_executable(${target} cpp/wasm/bindings.cpp cpp/wasm/convert.cpp cpp/wasm/js_analysis.cpp cpp/wasm/js_events.cpp cpp/wasm/js_plates.cpp cpp/wasm/js_segments.cpp)
     target_link_libraries(${target} PRIVATE ${core} ${analysis})
     set_target_properties(${target} PROPERTIES
       OUTPUT_NAME ${output}
@@ -122,7 +124,7 @@ if(EMSCRIPTEN)
 endif()
 
 # The command-line tool.
-add_executable(sixdof cpp/cli/main.cpp cpp/cli/bench.cpp cpp/cli/derive.cpp cpp/cli/events.cpp cpp/cli/cycles.cpp cpp/cli/read_file.cpp cpp/cli/report.cpp
+add_executable(sixdof cpp/cli/main.cpp cpp/cli/bench.cpp cpp/cli/derive.cpp cpp/cli/events.cpp cpp/cli/contacts.cpp cpp/cli/cycles.cpp cpp/cli/read_file.cpp cpp/cli/report.cpp
   cpp/cli/synth.cpp cpp/cli/strtod_baseline.cpp)
 target_link_libraries(sixdof PRIVATE sixdof_core sixdof_analysis)
 target_include_directories(sixdof PRIVATE cpp/cli)
@@ -154,6 +156,7 @@ if(SIXDOF_TESTS)
     tests/cpp/analysis_events_test.cpp
     tests/cpp/analysis_joints_test.cpp
     tests/cpp/analysis_marker_events_test.cpp
+    tests/cpp/analysis_plates_test.cpp
   )
   target_link_libraries(sixdof_tests PRIVATE sixdof_core sixdof_analysis GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json Eigen3::Eigen)
@@ -175,6 +178,8 @@ if(SIXDOF_TESTS)
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/events.mjs $<TARGET_FILE:sixdof>)
     add_test(NAME cli_cycles
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/cycles.mjs $<TARGET_FILE:sixdof>)
+    add_test(NAME cli_contacts
+      COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/contacts.mjs $<TARGET_FILE:sixdof>)
   endif()
 endif()
 
