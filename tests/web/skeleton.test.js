@@ -91,7 +91,7 @@ describe('segment and plate items', () => {
       const force = new THREE.Vector3();
       let drawn = 0;
       for (let i = 0; i < c.time.length; i++) {
-        if (!plateVectors(plate, frame, c.channels, i, cop, force)) continue;
+        if (!plateVectors(c, plate, frame, i, cop, force)) continue;
         drawn++;
         expect(Math.abs(cop.x - centreX)).toBeLessThanOrEqual(300);
         expect(Math.abs(cop.y)).toBeLessThanOrEqual(200);
@@ -122,7 +122,7 @@ describe('one measurement: the force files against the skeleton file', () => {
       const fx = [];
       for (let i = 0; i < skel.time.length; i++) {
         const j = c.time.findIndex((t) => Math.abs(t - skel.time[i]) < 1e-9); // the same instant, 10 samples a frame
-        if (!plateVectors(plate, frame, c.channels, j, cop, force)) continue;
+        if (!plateVectors(c, plate, frame, j, cop, force)) continue;
         expect(cop.x).toBeGreaterThan(ankle.x[i] - 100); // not behind the heel
         expect(cop.x).toBeLessThan(toe.x[i] + 60); // not past the toes
         expect(Math.abs(cop.y - ankle.y[i])).toBeLessThan(20);

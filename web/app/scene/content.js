@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import { ownMarkers } from './body-markers.js';
 import { createBodies } from './bodies.js';
-import { createForcePlates, forceScale, plateBounds } from './forceplates.js';
+import { createForcePlates, forceScale, plateExtent } from './forceplates.js';
 import { buildAxes, buildGrid } from './grid.js';
 import { createMarkers } from './markers.js';
 import { createSkeleton } from './skeleton.js';
@@ -72,8 +72,10 @@ function ownSizes(model, reach) {
   return sizes;
 }
 
-// Bounds of every tracked position (bodies, markers, segments) and of the force plates, sampled.
-function dataBounds(capture, nPerMm) {
+// Bounds of every tracked position (bodies, markers, segments) and of the force plates, sampled:
+// the plates' corners and their arrows' MOTION_QUANTILES (a stray centre of pressure left out).
+// What the floor is sized to, and what Fit frames where nothing moves (a force file alone).
+export function dataBounds(capture, nPerMm) {
   const box = new THREE.Box3();
   const point = new THREE.Vector3();
   const items = [...(capture.bodies ?? []), ...(capture.markers ?? []), ...(capture.segments ?? [])];
@@ -88,7 +90,9 @@ function dataBounds(capture, nPerMm) {
       if (Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z)) box.expandByPoint(point.set(x, y, z));
     }
   }
-  return plateBounds(capture, box, nPerMm);
+  const plates = plateExtent(capture, nPerMm);
+  for (const c of plates.corners) box.expandByPoint(c);
+  return box.union(motionBox([plates.drawn]));
 }
 
 // The parts one file draws (its bodies and markers), each with update(i, settings),

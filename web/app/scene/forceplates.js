@@ -1,14 +1,15 @@
 // Force plates in 3D: each plate's outline from its corners, and the ground reaction force as an
 // arrow from the centre of pressure, in the lab's frame, scaled by one N-per-mm for the capture
-// (a legend in the view says which). No arrow below FORCE_MIN_N or where a value is missing.
+// (a legend in the view says which). No arrow where the plate is not loaded (state/plate-load.js:
+// the vertical force LOAD_THRESHOLD_N beyond its unloaded level) or a value is missing: flight
+// draws no arrow and no wild centre of pressure, an empty plate's noise no small cone.
 import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
+import { plateLoad } from '../state/plate-load.js';
 import { SCENE_LINES, inked } from '../theme.js';
 
-// QTM writes the centre of pressure as 0 below its threshold (20 N by default): no arrow there.
-export const FORCE_MIN_N = 20;
 const ARROW_TARGET_MM = 1000; // the largest force of the capture is drawn about this long
 const SAMPLES_FOR_SCALE = 4000;
 
@@ -30,22 +31,29 @@ export function plateFrame(plate) {
 }
 
 // At sample i: the centre of pressure `cop` and the ground reaction on the body `force` (N) in
-// lab axes. Local (and unknown) data is the force on the plate in plate axes, COP from the plate's
-// centre; lab data is in lab axes, COP in lab mm. false where undefined or below FORCE_MIN_N.
-export function plateVectors(plate, frame, channels, i, cop, force) {
-  const v = (idx) => (idx >= 0 && channels[idx] ? channels[idx].values[i] : NaN);
-  const [fx, fy, fz] = plate.force.map(v);
+// lab axes. Local (and unknown) data is in plate axes, COP from the plate's centre; lab data is in
+// lab axes, COP in lab mm; either the force on the plate or the reaction, as its load's sign says
+// (plateLoad onPlate). The vertical force counts from the plate's unloaded level: an unzeroed
+// plate's -56 N would turn the first 56 N of a load into an arrow pointing down. false where a
+// value is undefined or the plate is not loaded.
+export function plateVectors(capture, plate, frame, i, cop, force) {
+  const load = plateLoad(capture, plate);
+  if (!load.loaded(i)) return false;
+  const v = (idx) => (idx >= 0 && capture.channels[idx] ? capture.channels[idx].values[i] : NaN);
+  const [fx, fy] = plate.force.map(v);
+  const fz = v(plate.force[2]) - load.unloaded;
   const [cx, cy, cz] = plate.cop.map(v);
-  if (!Number.isFinite(fx + fy + fz + cx + cy + cz) || Math.hypot(fx, fy, fz) < FORCE_MIN_N) return false;
+  if (!Number.isFinite(fx + fy + fz + cx + cy + cz)) return false;
+  const k = -load.onPlate; // the reaction on the body is minus the force on the plate
   if (plate.coordinates === 'lab') {
     cop.set(cx, cy, cz);
-    force.set(-fx, -fy, -fz);
+    force.set(k * fx, k * fy, k * fz);
     return true;
   }
   if (!frame) return false;
   const { centre, x, y, z } = frame;
   cop.copy(centre).addScaledVector(x, cx).addScaledVector(y, cy).addScaledVector(z, cz);
-  force.set(0, 0, 0).addScaledVector(x, -fx).addScaledVector(y, -fy).addScaledVector(z, -fz);
+  force.set(0, 0, 0).addScaledVector(x, k * fx).addScaledVector(y, k * fy).addScaledVector(z, k * fz);
   return true;
 }
 
@@ -67,22 +75,29 @@ export function forceScale(capture) {
   return Number([1, 2, 5, 10].map((m) => m * decade).find((s) => s >= raw * 0.999).toPrecision(3));
 }
 
-// Grows `box` by every plate's corners and the arrow tips at sampled frames (lab mm).
-export function plateBounds(capture, box, nPerMm = forceScale(capture)) {
+// What the capture's plates draw, sampled (lab mm): `corners`, every plate's outline corner
+// (THREE.Vector3s), and `drawn`, the centres of pressure and arrow tips of loaded samples as an
+// item of { x, y, z, tracked } for scene/content.js motionBox's robust bounds: near foot-on and
+// foot-off a small load may put a centre of pressure metres away, and framing must not go there.
+export function plateExtent(capture, nPerMm = forceScale(capture)) {
   const cop = new THREE.Vector3();
   const force = new THREE.Vector3();
+  const corners = [];
+  const points = [];
   for (const plate of capture.forcePlates ?? []) {
     const frame = plateFrame(plate);
-    if (frame) for (const c of frame.corners) box.expandByPoint(c);
+    if (frame) corners.push(...frame.corners);
     const n = capture.time.length;
     const stride = Math.max(1, Math.floor(n / SAMPLES_FOR_SCALE));
     for (let i = 0; i < n; i += stride) {
-      if (!plateVectors(plate, frame, capture.channels, i, cop, force)) continue;
-      box.expandByPoint(cop);
-      box.expandByPoint(cop.addScaledVector(force, 1 / nPerMm));
+      if (!plateVectors(capture, plate, frame, i, cop, force)) continue;
+      points.push(cop.x, cop.y, cop.z);
+      cop.addScaledVector(force, 1 / nPerMm);
+      points.push(cop.x, cop.y, cop.z);
     }
   }
-  return box;
+  const axis = (k) => Float64Array.from({ length: points.length / 3 }, (_, j) => points[3 * j + k]);
+  return { corners, drawn: { x: axis(0), y: axis(1), z: axis(2), tracked: new Uint8Array(points.length / 3).fill(1) } };
 }
 
 function outline(frame, disposables) {
@@ -153,7 +168,7 @@ export function createForcePlates({ items, capture, root, labels, disposables, o
 
   function update(i, settings) {
     for (const p of plates) {
-      const on = plateVectors(p.plate, p.frame, capture.channels, i, p.cop, p.force);
+      const on = plateVectors(capture, p.plate, p.frame, i, p.cop, p.force);
       p.arrow.group.visible = on;
       if (on) p.arrow.set(p.cop, p.force.clone().multiplyScalar(1 / nPerMm));
       p.label.visible = !!p.frame && settings.labels;

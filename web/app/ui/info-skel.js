@@ -1,18 +1,10 @@
 // The Info tab's sections of skeleton segments (parent from the naming, tracking) and force plates
-// (model, size, coordinates, share of samples loaded), as { title, headers, rows } for info.js's table.
-import { FORCE_MIN_N } from '../scene/forceplates.js';
+// (model, size, coordinates, unloaded level, share of samples loaded: state/plate-load.js, those drawn
+// with an arrow), as { title, headers, rows } for info.js's table.
 import { skeletonParents } from '../scene/skeleton.js';
+import { LOAD_THRESHOLD_N, plateLoad } from '../state/plate-load.js';
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
-
-// The share of samples with a force of FORCE_MIN_N or more: those drawn with an arrow.
-function loadedPct(c, fp) {
-  const [a, b, z] = fp.force.map((k) => c.channels[k]?.values);
-  if (!a || !b || !z || !a.length) return 0;
-  let n = 0;
-  for (let i = 0; i < a.length; i++) n += Math.hypot(a[i], b[i], z[i]) >= FORCE_MIN_N ? 1 : 0;
-  return (100 * n) / a.length;
-}
 
 const COORDINATES = { local: 'plate (local)', lab: 'lab', unknown: 'not said (drawn as local)' };
 
@@ -37,13 +29,15 @@ export function kindSections(m, bar) {
   if (plates.length) {
     out.push({
       title: 'Force plates',
-      headers: ['Plate', 'Model', 'Size', 'Data in', `Loaded (≥\u00a0${FORCE_MIN_N}\u00a0N)`],
+      headers: ['Plate', 'Model', 'Size', 'Data in', 'Unloaded', `Loaded (+${LOAD_THRESHOLD_N}\u00a0N)`],
       rows: plates.map((p) => {
         const c = captureOf(p);
         const fp = c.forcePlates[p.index];
         const model = [fp.type, fp.model].filter(Boolean).join(' ') || '—';
         const size = Number.isFinite(fp.length) && Number.isFinite(fp.width) ? el('span', 'whole', `${fixed(fp.length, 0)} × ${fixed(fp.width, 0)} mm`) : '—';
-        return [p.label, model, size, COORDINATES[fp.coordinates] ?? fp.coordinates, bar(loadedPct(c, fp))];
+        const load = plateLoad(c, fp);
+        const unloaded = Number.isFinite(load.unloaded) ? el('span', 'whole', `${fixed(load.unloaded, 1)} N`) : '—';
+        return [p.label, model, size, COORDINATES[fp.coordinates] ?? fp.coordinates, unloaded, bar(load.share)];
       }),
     });
   }
