@@ -1,11 +1,13 @@
 // What a capture or measurement opens with plotted (web/app/state/store.js defaultPlotted) and
 // the order its plots stack in (web/app/state/model.js plotOrder): the drone's set plots its body
 // before the markers it is made of, a walk its bodies, force plates and analog channels before 23
-// markers; at most MAX_PLOTTED_ITEMS items. Real wasm, real files, in the calling thread.
+// markers, a plate's force only; at most MAX_PLOTTED_ITEMS items; and what an analog channel's
+// axis says without a unit. Real wasm, real files, in the calling thread.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { openCaptures, parseCapture } from '../../web/lib/index.js';
+import { plotOptions } from '../../web/app/plots/options.js';
 import { buildModel, measurementModel } from '../../web/app/state/model.js';
 import { MAX_PLOTTED_ITEMS, createStore } from '../../web/app/state/store.js';
 import { dataDir } from './helpers.js';
@@ -62,5 +64,26 @@ describe('what a set opens with plotted', () => {
   it('plots a body never tracked after the tracked one, as its plots stack', async () => {
     const store = await opened('viewer', ['6d-never-tracked.tsv']);
     expect(plotted(store)).toEqual(['Drone', 'Ghost']);
+  });
+
+  it("plots the running trial's two plates' force beside its first six markers; their moment and centre of pressure wait in Channels", async () => {
+    const store = await opened('samples', ['qtm-running-JDX_S999_run_0021.tsv', 'qtm-running-JDX_S999_run_0021_f_1.tsv', 'qtm-running-JDX_S999_run_0021_f_2.tsv']);
+    const v = store.visibleSummary();
+    expect(v.Left).toEqual({ force: true, moment: false, cop: false });
+    expect(v.Right).toEqual({ force: true, moment: false, cop: false });
+    const shown = store.model.groups.filter((g) => store.isVisible(g.id)).map((g) => `${g.item.label}:${g.quantity}`);
+    const markers = store.model.files[0].capture.markers.slice(0, MAX_PLOTTED_ITEMS - 2).map((m) => `${m.name}:position`);
+    expect(shown).toEqual(['Left:force', 'Right:force', ...markers]);
+  });
+
+  it('says "no unit in file" on an analog channel\'s axis (the file gives none), a marker\'s unit on its own', async () => {
+    const store = await opened('measurement', ['walk_01_a.tsv']);
+    const channel = store.model.groups.find((g) => g.item.type === 'channel');
+    expect(channel.unit).toBe('');
+    const axis = (group) => plotOptions({ group, width: 400, range: () => [0, 1], plugins: [] }).axes[1];
+    expect(axis(channel).label).toBe('no unit in file');
+    expect(axis(channel).labelSize).toBeGreaterThan(0);
+    const marker = (await opened('samples', ['qtm-3d-2014-two-markers.tsv'])).model.groups[0];
+    expect(axis(marker).label).toBe('mm');
   });
 });

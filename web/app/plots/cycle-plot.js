@@ -13,7 +13,7 @@ import { el } from '../dom.js';
 import { round } from '../format.js';
 import { CYCLE_COLORS, ink, lightInk } from '../theme.js';
 import { createUPlot } from './uplot.js';
-import { plotOptions, restyle, usualPlotHeight } from './options.js';
+import { axisLabel, plotOptions, restyle, usualPlotHeight } from './options.js';
 
 const MEAN_WIDTH = 2.4; // px at the usual type size
 const BAND_ALPHA = 0.2;
@@ -299,7 +299,7 @@ export function attachCycles(plot, { cycles, playhead, style }) {
   function draw() {
     const s = result?.series[chosen];
     if (!s || !s.sides.length) return;
-    if (!view) view = createCycleView(area, { unit: group.unit ?? '', width: width(), style });
+    if (!view) view = createCycleView(area, { unit: axisLabel(group), width: width(), style });
     view.setData({ sides: s.sides, compared: comparedSides(result, s) });
     view.place(playhead.time);
   }

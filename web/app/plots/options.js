@@ -38,7 +38,10 @@ export function fitHeight(room, chrome, usual, least) {
   return height === usual ? null : height;
 }
 
-const labelSize = (group, scale) => (group.unit ? Math.round(18 * scale) : 0);
+// What a plot's value axis says: its unit, or the group's note where the file gives none (an
+// analog channel: "no unit in file", not a bare number that reads as volts or newtons).
+export const axisLabel = (group) => group.unit || group.unitNote || '';
+const labelSize = (group, scale) => (axisLabel(group) ? Math.round(18 * scale) : 0);
 
 // Sets an axis font ([font, device px, css px] once uPlot has it) to `css` pixels.
 function resizeFont(f, css) {
@@ -101,7 +104,7 @@ export function plotOptions({ group, width, range, plugins, textScale = () => 1,
         stroke: () => PLOT.axis,
         font: plotFont(TICK_PX * scale),
         labelFont: plotFont(TICK_PX * scale, 600),
-        label: group.unit || undefined,
+        label: axisLabel(group) || undefined,
         labelSize: labelSize(group, scale),
         labelGap: 0,
         size: () => Math.round(Y_AXIS_PX * Math.max(1, textScale() * 0.9)),

@@ -109,6 +109,7 @@ function channelItem(c, i, label, frames) {
     quantity: 'values',
     title: '',
     unit: '', // the file does not say (volts, newtons, degrees, ...)
+    unitNote: 'no unit in file', // what the plot's axis says instead
     series: [{ label: c.name || `Channel ${i + 1}`, values: c.values, color: paletteColor(i) }],
   };
   return item({

@@ -14,6 +14,10 @@ const MANY_MARKERS_TRAIL = 0.5;
 
 // The items a model opens with plotted: the first MAX_PLOTTED_ITEMS in plotOrder.
 export const defaultPlotted = (model) => plotOrder(model.items).slice(0, MAX_PLOTTED_ITEMS);
+// Of those, the groups shown: every group, but a force plate's force only (the vertical force a
+// user opens plates for, beside the first markers; its moment and centre of pressure wait in
+// Channels: three plots a plate pushed the markers off the page).
+const shownOnOpen = (item, group) => item.type !== 'plate' || group.quantity === 'force';
 
 // The 3D view's trail length (s) until one is chosen (a capture of many markers opens shorter).
 const DEFAULT_TRAIL_SECONDS = 3;
@@ -60,7 +64,7 @@ export function createStore() {
       model = next;
       visible = new Map();
       const plotted = new Set(defaultPlotted(model));
-      for (const item of model.items) for (const g of item.groups) visible.set(g.id, plotted.has(item));
+      for (const item of model.items) for (const g of item.groups) visible.set(g.id, plotted.has(item) && shownOnOpen(item, g));
       settings.follow = '';
       const markerCount = model.files.reduce((n, f) => n + (f.capture.markers?.length ?? 0), 0);
       settings.labels = namesWanted && markerCount <= MAX_NAMED_MARKERS;
