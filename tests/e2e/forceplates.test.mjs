@@ -1,0 +1,109 @@
+// Force plates as the page shows them (issue 28): the real running trial (a runner on an
+// instrumented treadmill, two plates in lab coordinates, unzeroed, the Left one empty but for its
+// noise and one brush) draws no arrow in flight or on the empty plate, plots the plates' force
+// beside the first markers, and Info reads each plate's unloaded level and loaded share; a force
+// file alone whose plate rests at -56 N and writes its centre of pressure 12 m away is framed on
+// the plate (Fit, F), not 12 m off, and reads as loaded only in its contact. Screenshots of both.
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { plateFile } from '../web/synthetic-plate.js';
+
+export const tests = [];
+const test = (name, fn) => tests.push({ name, fn });
+
+const DIR = 'tests/data/samples';
+const RUN = ['qtm-running-JDX_S999_run_0021.tsv', 'qtm-running-JDX_S999_run_0021_f_1.tsv', 'qtm-running-JDX_S999_run_0021_f_2.tsv'];
+const SYNTHETIC = 'unzeroed_f_1.tsv';
+
+// A page at `query` whose /hosted/NAME answers the sample NAME, or the synthetic plate.
+async function openHosted(ctx, query, { width = 1280, height = 720 } = {}) {
+  const context = await ctx.browser.newContext({ viewport: { width, height }, serviceWorkers: 'block' });
+  ctx.cleanup = () => context.close();
+  const page = await context.newPage();
+  page.problems = [];
+  page.on('pageerror', (e) => page.problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && page.problems.push(`console.error: ${m.text()}`));
+  await page.route('**/hosted/**', (r) => {
+    const name = decodeURIComponent(new URL(r.request().url()).pathname.split('/hosted/')[1]);
+    const body = name === SYNTHETIC ? Buffer.from(plateFile({ offset: -56 })) : readFileSync(join(ctx.root, DIR, name));
+    r.fulfill({ status: 200, body, contentType: 'text/tab-separated-values' });
+  });
+  await page.goto(`${ctx.baseUrl}?${query.map((n) => `url=${encodeURIComponent(`./hosted/${n}`)}`).join('&')}`);
+  await page.waitForFunction(() => ['ready', 'error'].includes(document.body.dataset.state), null, { timeout: 30_000 });
+  assert.equal(await page.evaluate(() => document.body.dataset.state), 'ready');
+  return page;
+}
+
+async function seek(page, seconds) {
+  await page.evaluate((t) => window.viewer.seek(t), seconds);
+  await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+}
+
+// The Info tab's Force plates rows, as cell texts; back to the plots after.
+async function plateRows(page) {
+  await page.click('#tab-info');
+  const rows = await page.$$eval('#panel-info .info-section', (sections) => {
+    const s = sections.find((x) => x.querySelector('h3')?.textContent === 'Force plates');
+    return s ? [...s.querySelectorAll('tr')].map((tr) => [...tr.children].map((td) => td.textContent)) : [];
+  });
+  await page.click('#tab-plots');
+  return rows;
+}
+
+const camera = (page) => page.evaluate(() => window.viewer.state().camera);
+const distance = (c) => Math.hypot(...c.position.map((v, k) => v - c.target[k]));
+
+test('force plates: the running trial draws no arrow in flight or on the empty plate, plots the plates\' force, Info reads each plate unloaded and loaded', async (ctx) => {
+  const page = await openHosted(ctx, RUN);
+  const visible = (await page.evaluate(() => window.viewer.state())).visible;
+  assert.deepEqual([visible.Left, visible.Right], [{ force: true, moment: false, cop: false }, { force: true, moment: false, cop: false }]);
+
+  // Flight at 0.29-0.35 s (the Right plate's Force_Z 7-23 N about its unloaded 15 N; the Left
+  // plate's noise -16 N at 0.315 s, 21 N below its unloaded 5 N, for 4 samples): no arrow.
+  for (const t of [0.3, 0.31, 0.315, 0.32, 0.33, 0.34]) {
+    await seek(page, t);
+    for (const id of ['f1.p0', 'f2.p0']) assert.equal(await page.evaluate((i) => window.viewer.screenPoint(i), id), null, `an arrow on ${id} at ${t} s`);
+  }
+  await page.screenshot({ path: join(ctx.artifacts, 'forceplates-running-flight.png') });
+  // Stance at 0.15 s (Right Force_Z about -2000 N): the arrow, under the markers.
+  await seek(page, 0.15);
+  assert.ok(await page.evaluate(() => window.viewer.screenPoint('f2.p0')), 'no arrow on the loaded Right plate');
+
+  // F frames the runner: the target within the markers' reach, the camera a few metres away.
+  await page.evaluate(() => document.activeElement?.blur());
+  await page.keyboard.press('f');
+  const cam = await camera(page);
+  assert.ok(cam.target[0] > 0 && cam.target[0] < 1500 && cam.target[1] > 0 && cam.target[1] < 1800, `F aimed at ${cam.target}`);
+  assert.ok(distance(cam) < 6000, `F put the camera ${distance(cam)} mm away`);
+  await page.screenshot({ path: join(ctx.artifacts, 'forceplates-running-stance.png') });
+
+  const [head, ...rows] = await plateRows(page);
+  assert.deepEqual(head, ['Plate', 'Model', 'Size', 'Data in', 'Unloaded', 'Loaded (+20\u00a0N)']);
+  assert.deepEqual(rows.map((r) => r.slice(0, 5)), [['Left', 'Bertec Unknown', '1638 × 483 mm', 'lab', '5.3 N'], ['Right', 'Bertec Unknown', '1638 × 483 mm', 'lab', '14.8 N']]);
+  // The Left plate: its one brush at 2.15-2.27 s (|F| >= 20 N in 20 % of its samples, noise).
+  const share = (r) => Number(r[5].replace('%', ''));
+  assert.ok(share(rows[0]) > 0.5 && share(rows[0]) < 1.5, `Left loaded ${rows[0][5]}`);
+  assert.ok(share(rows[1]) > 70 && share(rows[1]) < 76, `Right loaded ${rows[1][5]}`);
+  assert.deepEqual(page.problems, []);
+});
+
+test('force plates: a force file alone, unzeroed at -56 N with its COP 12 m away, frames the plate and reads loaded only in its contact', async (ctx) => {
+  const page = await openHosted(ctx, [SYNTHETIC]);
+  await seek(page, 0.1); // before the contact: the -56 N of the offset, the COP at -12 m
+  assert.equal(await page.evaluate(() => window.viewer.screenPoint('p0')), null, 'an arrow on the unloaded plate');
+  await seek(page, 0.4);
+  assert.ok(await page.evaluate(() => window.viewer.screenPoint('p0')), 'no arrow at the contact\'s peak');
+  for (const frame of [() => page.dblclick('.scene-canvas'), () => page.keyboard.press('f')]) {
+    await frame();
+    const cam = await camera(page);
+    // The plate lies at x 0-600, y -200-200; its arrows about 1 m high.
+    assert.ok(Math.abs(cam.target[0] - 300) < 400 && Math.abs(cam.target[1]) < 400, `framed about ${cam.target}`);
+    assert.ok(distance(cam) < 5000, `the camera ${distance(cam)} mm away`);
+  }
+  await page.screenshot({ path: join(ctx.artifacts, 'forceplates-unzeroed.png') });
+  const [, row] = await plateRows(page);
+  assert.match(row[4], /^-5\d\.\d N$/); // -56 N, noise of ±3 N
+  assert.match(row[5], /^3[89]\.\d%$/, 'the contact is 39 % of the file');
+  assert.deepEqual(page.problems, []);
+});
