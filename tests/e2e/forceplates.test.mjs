@@ -79,12 +79,27 @@ test('force plates: the running trial draws no arrow in flight or on the empty p
   await page.screenshot({ path: join(ctx.artifacts, 'forceplates-running-stance.png') });
 
   const [head, ...rows] = await plateRows(page);
-  assert.deepEqual(head, ['Plate', 'Model', 'Size', 'Data in', 'Unloaded', 'Loaded (+20\u00a0N)']);
-  assert.deepEqual(rows.map((r) => r.slice(0, 5)), [['Left', 'Bertec Unknown', '1638 × 483 mm', 'lab', '5.3 N'], ['Right', 'Bertec Unknown', '1638 × 483 mm', 'lab', '14.8 N']]);
+  assert.deepEqual(head, ['Plate', 'Model', 'Size', 'Data in', 'Loaded (+20\u00a0N)']);
+  assert.deepEqual(rows.map((r) => r.slice(0, 4)), [['Left', 'Bertec Unknown', '1638 × 483 mm', 'lab'], ['Right', 'Bertec Unknown', '1638 × 483 mm', 'lab']]);
+  // The Loaded cell: the share, then the level it counts from.
+  const [left, right] = rows.map((r) => /^([\d.]+)%unloaded (-?[\d.]+)\u00a0N$/.exec(r[4]));
+  assert.ok(left && right, `Loaded cells ${rows.map((r) => r[4])}`);
+  assert.deepEqual([left[2], right[2]], ['5.3', '14.8']);
   // The Left plate: its one brush at 2.15-2.27 s (|F| >= 20 N in 20 % of its samples, noise).
-  const share = (r) => Number(r[5].replace('%', ''));
-  assert.ok(share(rows[0]) > 0.5 && share(rows[0]) < 1.5, `Left loaded ${rows[0][5]}`);
-  assert.ok(share(rows[1]) > 70 && share(rows[1]) < 76, `Right loaded ${rows[1][5]}`);
+  const share = (m) => Number(m[1]);
+  assert.ok(share(left) > 0.5 && share(left) < 1.5, `Left loaded ${left[1]} %`);
+  assert.ok(share(right) > 70 && share(right) < 76, `Right loaded ${right[1]} %`);
+
+  // On a phone the table's last column (the Loaded share) stays on screen: the share wraps under its bar.
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.click('#tab-info');
+  const edges = await page.$$eval('#panel-info .info-section', (sections) => {
+    const s = sections.find((x) => x.querySelector('h3')?.textContent === 'Force plates');
+    return [...s.querySelectorAll('tr > :last-child')].map((c) => c.getBoundingClientRect().right);
+  });
+  assert.ok(edges.length === 3 && edges.every((r) => r <= 390), `the Loaded column ends at ${edges} px of 390`);
+  await page.evaluate(() => [...document.querySelectorAll('#panel-info h3')].find((h) => h.textContent === 'Force plates').scrollIntoView());
+  await page.screenshot({ path: join(ctx.artifacts, 'forceplates-info-390.png') });
   assert.deepEqual(page.problems, []);
 });
 
@@ -103,7 +118,7 @@ test('force plates: a force file alone, unzeroed at -56 N with its COP 12 m away
   }
   await page.screenshot({ path: join(ctx.artifacts, 'forceplates-unzeroed.png') });
   const [, row] = await plateRows(page);
-  assert.match(row[4], /^-5\d\.\d N$/); // -56 N, noise of ±3 N
-  assert.match(row[5], /^3[89]\.\d%$/, 'the contact is 39 % of the file');
+  // The contact is 39 % of the file; the plate rests at -56 N (noise of ±3 N).
+  assert.match(row[4], /^3[89]\.\d%unloaded -5\d\.\d\u00a0N$/);
   assert.deepEqual(page.problems, []);
 });

@@ -161,8 +161,7 @@ test('force plate: the arrow starts at the centre of pressure in the lab, none w
   const info = await infoRows(page, 'Force plates');
   assert.deepEqual(info.map((r) => r.slice(0, 4)), [['Force-plate 1', 'Kistler 9281E', '600 × 400 mm', 'plate (local)']]);
   // Unloaded at 0 N (noise of a few tenths); loaded from 0.10 s to 0.72 s of 1 s: 62 %.
-  assert.match(info[0][4], /^-?0\.\d N$/);
-  assert.match(info[0][5], /^6[12]\.\d%$/);
+  assert.match(info[0][4], /^6[12]\.\d%unloaded -?0\.\d\u00a0N$/);
   await page.click('#tab-plots');
   // A click on the arrow's foot plots the plate's force.
   await page.evaluate(() => window.viewer.setVisible('Force-plate 1', 'force', false));

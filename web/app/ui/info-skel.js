@@ -1,10 +1,19 @@
 // The Info tab's sections of skeleton segments (parent from the naming, tracking) and force plates
-// (model, size, coordinates, unloaded level, share of samples loaded: state/plate-load.js, those drawn
-// with an arrow), as { title, headers, rows } for info.js's table.
+// (model, size, coordinates, the share of samples loaded, those drawn with an arrow, and the
+// unloaded level it counts from: state/plate-load.js), as { title, headers, rows } for info.js's table.
 import { skeletonParents } from '../scene/skeleton.js';
 import { LOAD_THRESHOLD_N, plateLoad } from '../state/plate-load.js';
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
+
+// The Loaded cell: the share as a bar, and under it the level it counts from (a phone has no
+// room for a column of its own).
+function loaded(c, fp, bar) {
+  const load = plateLoad(c, fp);
+  const cell = el('span', 'plate-loaded');
+  cell.append(bar(load.share), el('span', 'plate-unloaded', `unloaded ${fixed(load.unloaded, 1, '\u00a0N')}`));
+  return cell;
+}
 
 const COORDINATES = { local: 'plate (local)', lab: 'lab', unknown: 'not said (drawn as local)' };
 
@@ -29,15 +38,13 @@ export function kindSections(m, bar) {
   if (plates.length) {
     out.push({
       title: 'Force plates',
-      headers: ['Plate', 'Model', 'Size', 'Data in', 'Unloaded', `Loaded (+${LOAD_THRESHOLD_N}\u00a0N)`],
+      headers: ['Plate', 'Model', 'Size', 'Data in', `Loaded (+${LOAD_THRESHOLD_N}\u00a0N)`],
       rows: plates.map((p) => {
         const c = captureOf(p);
         const fp = c.forcePlates[p.index];
         const model = [fp.type, fp.model].filter(Boolean).join(' ') || '—';
         const size = Number.isFinite(fp.length) && Number.isFinite(fp.width) ? el('span', 'whole', `${fixed(fp.length, 0)} × ${fixed(fp.width, 0)} mm`) : '—';
-        const load = plateLoad(c, fp);
-        const unloaded = Number.isFinite(load.unloaded) ? el('span', 'whole', `${fixed(load.unloaded, 1)} N`) : '—';
-        return [p.label, model, size, COORDINATES[fp.coordinates] ?? fp.coordinates, unloaded, bar(load.share)];
+        return [p.label, model, size, COORDINATES[fp.coordinates] ?? fp.coordinates, loaded(c, fp, bar)];
       }),
     });
   }
