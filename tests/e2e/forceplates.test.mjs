@@ -1,6 +1,7 @@
 // Force plates as the page shows them (issue 28): the real running trial (a runner on an
 // instrumented treadmill, two plates in lab coordinates, unzeroed, the Left one empty but for its
-// noise and one brush) draws no arrow in flight or on the empty plate, plots the plates' force
+// noise and one brush) draws no arrow and no centre-of-pressure path in flight or on the empty
+// plate, plots the plates' force
 // beside the first markers, and Info reads each plate's unloaded level and loaded share; a force
 // file alone whose plate rests at -56 N and writes its centre of pressure 12 m away is framed on
 // the plate (Fit, F), not 12 m off, and reads as loaded only in its contact. Screenshots of both.
@@ -54,7 +55,7 @@ async function plateRows(page) {
 const camera = (page) => page.evaluate(() => window.viewer.state().camera);
 const distance = (c) => Math.hypot(...c.position.map((v, k) => v - c.target[k]));
 
-test('force plates: the running trial draws no arrow in flight or on the empty plate, plots the plates\' force, Info reads each plate unloaded and loaded', async (ctx) => {
+test('force plates: the running trial draws no arrow or COP path in flight or on the empty plate, plots the plates\' force, Info reads each plate unloaded and loaded', async (ctx) => {
   const page = await openHosted(ctx, RUN);
   const visible = (await page.evaluate(() => window.viewer.state())).visible;
   assert.deepEqual([visible.Left, visible.Right], [{ force: true, moment: false, cop: false }, { force: true, moment: false, cop: false }]);
@@ -66,6 +67,16 @@ test('force plates: the running trial draws no arrow in flight or on the empty p
     for (const id of ['f1.p0', 'f2.p0']) assert.equal(await page.evaluate((i) => window.viewer.screenPoint(i), id), null, `an arrow on ${id} at ${t} s`);
   }
   await page.screenshot({ path: join(ctx.artifacts, 'forceplates-running-flight.png') });
+  // The centre of pressure's path over the trail (0.5 s): both contacts' (to 0.286 s, from 0.376
+  // s, on the file's Force_Z), nothing across the flight between them, on the floor; none on the
+  // empty plate.
+  await seek(page, 0.45);
+  const path = await page.evaluate(() => window.viewer.trailPath('f2.p0'));
+  assert.ok(path && path.segments.some((g) => g.t1 < 0.29) && path.segments.some((g) => g.t0 > 0.37), 'no path in both contacts');
+  const across = path.segments.filter((g) => g.t1 > 0.287 && g.t0 < 0.375);
+  assert.deepEqual(across, [], 'a path drawn across the flight');
+  assert.ok(path.segments.every((g) => g.from[2] === 0 && g.to[2] === 0), 'a path off the floor');
+  assert.deepEqual((await page.evaluate(() => window.viewer.trailPath('f1.p0'))).segments, [], 'a path on the empty plate');
   // Stance at 0.15 s (Right Force_Z about -2000 N): the arrow, under the markers.
   await seek(page, 0.15);
   assert.ok(await page.evaluate(() => window.viewer.screenPoint('f2.p0')), 'no arrow on the loaded Right plate');

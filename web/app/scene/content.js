@@ -127,7 +127,7 @@ function fileParts(model, file, ctx) {
   // Skeleton segments and force plates: their position(id, out) is at the last update's sample.
   const kinds = [
     createSkeleton({ ...common, items: own('segment'), size: Math.max(40, ctx.bodySize * 0.12), trailCapacity }),
-    createForcePlates({ ...common, items: own('plate'), overlay: file.index === ctx.legendFile ? ctx.overlay : null, nPerMm: ctx.nPerMm }),
+    createForcePlates({ ...common, items: own('plate'), overlay: file.index === ctx.legendFile ? ctx.overlay : null, nPerMm: ctx.nPerMm, trailCapacity }),
   ];
   for (const k of kinds) {
     parts.push({

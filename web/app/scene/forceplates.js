@@ -1,14 +1,16 @@
 // Force plates in 3D: each plate's outline from its corners, and the ground reaction force as an
 // arrow from the centre of pressure, in the lab's frame, scaled by one N-per-mm for the capture
-// (a legend in the view says which). No arrow where the plate is not loaded (state/plate-load.js:
-// the vertical force LOAD_THRESHOLD_N beyond its unloaded level) or a value is missing: flight
-// draws no arrow and no wild centre of pressure, an empty plate's noise no small cone.
+// (a legend in the view says which), with the centre of pressure's path over the trail's seconds.
+// No arrow and no path where the plate is not loaded (state/plate-load.js: the vertical force
+// LOAD_THRESHOLD_N beyond its unloaded level) or a value is missing: flight draws no arrow and no
+// wild centre of pressure, an empty plate's noise no small cone.
 import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
 import { plateLoad } from '../state/plate-load.js';
 import { SCENE_LINES, inked } from '../theme.js';
+import { createTrails, trailColour } from './trails.js';
 
 const ARROW_TARGET_MM = 1000; // the largest force of the capture is drawn about this long
 const SAMPLES_FOR_SCALE = 4000;
@@ -151,9 +153,33 @@ function legend(overlay, nPerMm, disposables) {
   disposables.push({ dispose: () => el.remove() });
 }
 
+// The centre of pressure of every sample as an item's { x, y, z, tracked } (lab mm), tracked
+// where the plate draws an arrow: what the path's trail joins, gaps where it is not loaded.
+const paths = new WeakMap(); // plate -> its path, as drawn last (plateCopPath)
+function copPath(capture, plate, frame) {
+  const n = capture.time.length;
+  const path = { x: new Float64Array(n), y: new Float64Array(n), z: new Float64Array(n), tracked: new Uint8Array(n) };
+  const cop = new THREE.Vector3();
+  const force = new THREE.Vector3();
+  for (let i = 0; i < n; i++) {
+    if (!plateVectors(capture, plate, frame, i, cop, force)) continue;
+    path.x[i] = cop.x;
+    path.y[i] = cop.y;
+    path.z[i] = cop.z;
+    path.tracked[i] = 1;
+  }
+  paths.set(plate, path);
+  return path;
+}
+
+// The path data of plate `plate` (a capture's forcePlates entry) drawn in a view, or null: for
+// scene/trails.js trailPath (the API's viewer.trailPath of a plate).
+export const plateCopPath = (plate) => paths.get(plate) ?? null;
+
 // items: the model's plate items of this capture; overlay: the element the legend goes in;
-// nPerMm: the arrows' scale (forceScale of the capture unless given, so files can share one).
-export function createForcePlates({ items, capture, root, labels, disposables, overlay, nPerMm = forceScale(capture) }) {
+// nPerMm: the arrows' scale (forceScale of the capture unless given, so files can share one);
+// trailCapacity: segments a path may keep (content.js's for the file; 0: no paths, a ghost's).
+export function createForcePlates({ items, capture, root, labels, disposables, overlay, nPerMm = forceScale(capture), trailCapacity = 0 }) {
   const plates = items.map((item) => {
     const plate = capture.forcePlates[item.index];
     const frame = plateFrame(plate);
@@ -162,11 +188,18 @@ export function createForcePlates({ items, capture, root, labels, disposables, o
     root.add(a.group);
     const label = labels.add(item.label, 'plate', { declutter: true });
     if (frame) label.position.copy(frame.corners[0]);
-    return { item, plate, frame, arrow: a, label, cop: new THREE.Vector3(), force: new THREE.Vector3() };
+    return { item, plate, frame, arrow: a, label, cop: new THREE.Vector3(), force: new THREE.Vector3(), path: trailCapacity > 0 ? copPath(capture, plate, frame) : null };
   });
   if (plates.length) legend(overlay, nPerMm, disposables);
+  const trails = trailCapacity > 0 && plates.length ? createTrails({ capacity: trailCapacity * plates.length, perItem: trailCapacity, linewidth: 2.5, disposables }) : null;
+  if (trails) root.add(trails.line);
 
-  function update(i, settings) {
+  function update(i, settings, times) {
+    if (trails) {
+      trails.begin();
+      for (const p of plates) trails.add(p.path, times, i, settings.trailSeconds, trailColour(SCENE_LINES.force), settings.trailFrame);
+      trails.end();
+    }
     for (const p of plates) {
       const on = plateVectors(capture, p.plate, p.frame, i, p.cop, p.force);
       p.arrow.group.visible = on;

@@ -5,6 +5,7 @@
 // tracked frame nothing is drawn. Trails are drawn as paths in the reference's frame (trailFrame).
 import * as THREE from 'three';
 import '../styles/reference.css';
+import { plateCopPath } from './forceplates.js';
 import { trailPath } from './trails.js';
 import { isFrameItem } from '../state/model.js';
 
@@ -238,11 +239,12 @@ export function createReference({ store, container }) {
         return { ...q, x: v.x, y: v.y, z: v.z };
       });
     },
-    // The trail drawn now of the item with id or name `key` (scene/trails.js trailPath), or null.
+    // The trail drawn now of the item with id or name `key` (scene/trails.js trailPath; a plate's:
+    // its centre of pressure's path), or null.
     trailPath(key) {
       const it = store.model?.items.find((x) => x.id === key || x.name === key);
       const c = it && store.model.files[it.file].capture;
-      const data = c && { body: c.bodies, marker: c.markers, segment: c.segments }[it.type]?.[it.index];
+      const data = c && (it.type === 'plate' ? plateCopPath(c.forcePlates[it.index]) : { body: c.bodies, marker: c.markers, segment: c.segments }[it.type]?.[it.index]);
       return data ? trailPath(data) : null;
     },
     // Where a point [x, y, z] in the view's frame (mm) is drawn by `view`, or null.
