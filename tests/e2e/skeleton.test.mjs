@@ -171,6 +171,13 @@ test('force plate: the arrow starts at the centre of pressure in the lab, none w
   await seek(page, 0.02); // before heel strike: noise only
   assert.equal(await page.evaluate(() => window.viewer.screenPoint('p0')), null, 'an arrow while the plate is unloaded');
   await seek(page, 0.4);
+  // The centre of pressure's path since heel strike (0.10 s), placed in the lab from plate axes:
+  // on the plate, on the floor.
+  const path = await page.evaluate(() => window.viewer.trailPath('p0'));
+  assert.ok(path.segments.length > 5 && path.segments.every((g) => g.t0 >= 0.1), `path ${path.segments.length} segments`);
+  for (const p of path.segments.flatMap((g) => [g.from, g.to])) {
+    assert.ok(p[0] >= 0 && p[0] <= 600 && Math.abs(p[1]) <= 200 && Math.abs(p[2]) < 1e-6, `a path point ${p} off the plate`);
+  }
   await shoot(page, ctx, 'force-plate-1.png');
   assert.deepEqual(page.problems, []);
 });

@@ -154,19 +154,28 @@ function legend(overlay, nPerMm, disposables) {
 }
 
 // The centre of pressure of every sample as an item's { x, y, z, tracked } (lab mm), tracked
-// where the plate draws an arrow: what the path's trail joins, gaps where it is not loaded.
+// where the plate is loaded (plateLoad mask): what the path's trail joins, gaps where it is not.
+// Lab data is the file's own COP columns (no copy: an hour at 2 kHz is 58 MB a column); local
+// data is placed in the lab once, in single precision (a micrometre at 10 m). null without COP.
 const paths = new WeakMap(); // plate -> its path, as drawn last (plateCopPath)
 function copPath(capture, plate, frame) {
-  const n = capture.time.length;
-  const path = { x: new Float64Array(n), y: new Float64Array(n), z: new Float64Array(n), tracked: new Uint8Array(n) };
-  const cop = new THREE.Vector3();
-  const force = new THREE.Vector3();
-  for (let i = 0; i < n; i++) {
-    if (!plateVectors(capture, plate, frame, i, cop, force)) continue;
-    path.x[i] = cop.x;
-    path.y[i] = cop.y;
-    path.z[i] = cop.z;
-    path.tracked[i] = 1;
+  const [cx, cy, cz] = plate.cop.map((k) => (k >= 0 ? capture.channels[k]?.values : null));
+  if (!cx || !cy || !cz) return null;
+  const tracked = plateLoad(capture, plate).mask;
+  let path = { x: cx, y: cy, z: cz, tracked };
+  if (plate.coordinates !== 'lab') {
+    if (!frame) return null;
+    const n = capture.time.length;
+    path = { x: new Float32Array(n), y: new Float32Array(n), z: new Float32Array(n), tracked };
+    const { centre, x, y, z } = frame;
+    const p = new THREE.Vector3();
+    for (let i = 0; i < n; i++) {
+      if (!tracked[i]) continue;
+      p.copy(centre).addScaledVector(x, cx[i]).addScaledVector(y, cy[i]).addScaledVector(z, cz[i]);
+      path.x[i] = p.x;
+      path.y[i] = p.y;
+      path.z[i] = p.z;
+    }
   }
   paths.set(plate, path);
   return path;

@@ -65,7 +65,8 @@ const cache = new WeakMap(); // plate -> Map(threshold -> load)
 // (+1 or -1: the way a load moves Force_Z), onPlate (+1 where Force_Z is the force on the plate,
 // -1 where it is the reaction on the body: the sign a load has in that case, lab Z up or plate z
 // down, against the one found), threshold, loaded(i) (beyond the threshold, for MIN_LOADED_S or
-// longer), share (% of samples loaded) }. Without a vertical force column nothing is loaded.
+// longer), mask (a Uint8Array: 1 where loaded; empty without a level), share (% of samples
+// loaded) }. Without a vertical force column nothing is loaded.
 // Found once per plate and threshold.
 export function plateLoad(capture, plate, threshold = LOAD_THRESHOLD_N) {
   let byThreshold = cache.get(plate);
@@ -80,7 +81,7 @@ export function plateLoad(capture, plate, threshold = LOAD_THRESHOLD_N) {
   const mask = Number.isFinite(unloaded) ? loadedMask(v, capture.time, unloaded, sign, threshold, MIN_LOADED_S) : new Uint8Array(0);
   let n = 0;
   for (let i = 0; i < mask.length; i++) n += mask[i];
-  load = { unloaded, sign, onPlate: sign === onPlateSign ? 1 : -1, threshold, loaded: (i) => mask[i] === 1, share: mask.length ? (100 * n) / mask.length : 0 };
+  load = { unloaded, sign, onPlate: sign === onPlateSign ? 1 : -1, threshold, mask, loaded: (i) => mask[i] === 1, share: mask.length ? (100 * n) / mask.length : 0 };
   byThreshold.set(threshold, load);
   return load;
 }
