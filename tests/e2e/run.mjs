@@ -47,10 +47,11 @@ import { tests as findingTests } from './finding.test.mjs';
 import { tests as cyclesTests } from './cycles.test.mjs';
 import { tests as eventsTests } from './events.test.mjs';
 import { tests as jointsTests } from './joints.test.mjs';
+import { tests as forcePlatesTests } from './forceplates.test.mjs';
 import { SOFTWARE_COMPOSITING_ARGS, SOFTWARE_WEBGL_ARGS, launchChromium } from '../../scripts/chromium.mjs';
 import { contextPool } from './pool.mjs';
 
-const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...measurementTests, ...skeletonTests, ...honestTests, ...presentTests, ...sceneTests, ...framesTests, ...plotsTests, ...compareTests, ...lessonTests, ...findingTests, ...cyclesTests, ...eventsTests, ...jointsTests];
+const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...measurementTests, ...skeletonTests, ...honestTests, ...presentTests, ...sceneTests, ...framesTests, ...plotsTests, ...compareTests, ...lessonTests, ...findingTests, ...cyclesTests, ...eventsTests, ...jointsTests, ...forcePlatesTests];
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const configFile = join(root, 'vite.config.js');

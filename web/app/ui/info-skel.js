@@ -1,17 +1,18 @@
 // The Info tab's sections of skeleton segments (parent from the naming, tracking) and force plates
-// (model, size, coordinates, share of samples loaded), as { title, headers, rows } for info.js's table.
-import { FORCE_MIN_N } from '../scene/forceplates.js';
+// (model, size, coordinates, the share of samples loaded, those drawn with an arrow, and the
+// unloaded level it counts from: state/plate-load.js), as { title, headers, rows } for info.js's table.
 import { skeletonParents } from '../scene/skeleton.js';
+import { LOAD_THRESHOLD_N, plateLoad } from '../state/plate-load.js';
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
 
-// The share of samples with a force of FORCE_MIN_N or more: those drawn with an arrow.
-function loadedPct(c, fp) {
-  const [a, b, z] = fp.force.map((k) => c.channels[k]?.values);
-  if (!a || !b || !z || !a.length) return 0;
-  let n = 0;
-  for (let i = 0; i < a.length; i++) n += Math.hypot(a[i], b[i], z[i]) >= FORCE_MIN_N ? 1 : 0;
-  return (100 * n) / a.length;
+// The Loaded cell: the share as a bar, and under it the level it counts from (a phone has no
+// room for a column of its own).
+function loaded(c, fp, bar) {
+  const load = plateLoad(c, fp);
+  const cell = el('span', 'plate-loaded');
+  cell.append(bar(load.share), el('span', 'plate-unloaded', `unloaded ${fixed(load.unloaded, 1, '\u00a0N')}`));
+  return cell;
 }
 
 const COORDINATES = { local: 'plate (local)', lab: 'lab', unknown: 'not said (drawn as local)' };
@@ -37,13 +38,13 @@ export function kindSections(m, bar) {
   if (plates.length) {
     out.push({
       title: 'Force plates',
-      headers: ['Plate', 'Model', 'Size', 'Data in', `Loaded (≥\u00a0${FORCE_MIN_N}\u00a0N)`],
+      headers: ['Plate', 'Model', 'Size', 'Data in', `Loaded (+${LOAD_THRESHOLD_N}\u00a0N)`],
       rows: plates.map((p) => {
         const c = captureOf(p);
         const fp = c.forcePlates[p.index];
         const model = [fp.type, fp.model].filter(Boolean).join(' ') || '—';
         const size = Number.isFinite(fp.length) && Number.isFinite(fp.width) ? el('span', 'whole', `${fixed(fp.length, 0)} × ${fixed(fp.width, 0)} mm`) : '—';
-        return [p.label, model, size, COORDINATES[fp.coordinates] ?? fp.coordinates, bar(loadedPct(c, fp))];
+        return [p.label, model, size, COORDINATES[fp.coordinates] ?? fp.coordinates, loaded(c, fp, bar)];
       }),
     });
   }
