@@ -34,6 +34,10 @@ set(SIXDOF_CORE_SOURCES
   cpp/src/reader/layout.cpp
   cpp/src/reader/lines.cpp
   cpp/src/reader/rows.cpp
+  cpp/src/c3d/c3d.cpp
+  cpp/src/c3d/frames.cpp
+  cpp/src/c3d/parameters.cpp
+  cpp/src/c3d/plates.cpp
 )
 function(sixdof_core_library name)
   add_library(${name} STATIC ${SIXDOF_CORE_SOURCES})
@@ -154,6 +158,7 @@ if(SIXDOF_TESTS)
     tests/cpp/analysis_events_test.cpp
     tests/cpp/analysis_joints_test.cpp
     tests/cpp/analysis_marker_events_test.cpp
+    tests/cpp/c3d_samples_test.cpp
   )
   target_link_libraries(sixdof_tests PRIVATE sixdof_core sixdof_analysis GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json Eigen3::Eigen)

@@ -16,6 +16,8 @@ const char* to_string(ErrorCode code) {
     case ErrorCode::kOutOfMemory: return "OUT_OF_MEMORY";
     case ErrorCode::kCancelled: return "CANCELLED";
     case ErrorCode::kWrongFormat: return "WRONG_FORMAT";
+    case ErrorCode::kCorrupt: return "CORRUPT";
+    case ErrorCode::kTooLarge: return "TOO_LARGE";
   }
   return "UNKNOWN";
 }
@@ -33,6 +35,7 @@ const char* to_string(WarningCode code) {
     case WarningCode::kBlankLine: return "BLANK_LINE";
     case WarningCode::kEncoding: return "ENCODING";
     case WarningCode::kTimeNotIncreasing: return "TIME_NOT_INCREASING";
+    case WarningCode::kFormatQuirk: return "FORMAT_QUIRK";
   }
   return "UNKNOWN";
 }

@@ -22,7 +22,9 @@ enum class ErrorCode : uint8_t {
   kTooManyColumns, // more columns than ReaderOptions::max_columns
   kOutOfMemory,    // the arrays do not fit in the memory there is
   kCancelled,      // the caller stopped the parse
-  kWrongFormat,    // another kind of file: an image, a PDF, a spreadsheet, C3D, comma-separated text
+  kWrongFormat,    // another kind of file: an image, a PDF, a spreadsheet, comma-separated text
+  kCorrupt,        // a binary file (C3D) whose structure points outside itself or contradicts itself
+  kTooLarge,       // a file whose arrays would be larger than the reader is allowed to allocate
 };
 
 enum class WarningCode : uint8_t {
@@ -37,6 +39,7 @@ enum class WarningCode : uint8_t {
   kBlankLine,           // blank lines inside the data, skipped
   kEncoding,            // names that are not UTF-8 were read as Latin-1
   kTimeNotIncreasing,   // the Time column (else the frame numbers) goes back or stands still
+  kFormatQuirk,         // a C3D that departs from the format in a known way: read as the warning says
 };
 
 // Stable upper-case names ("BAD_NUMBER", "SHORT_ROW"), used by the CLI and the JS API.
