@@ -160,6 +160,7 @@ if(SIXDOF_TESTS)
     tests/cpp/analysis_marker_events_test.cpp
     tests/cpp/c3d_samples_test.cpp
     tests/cpp/c3d_fixtures_test.cpp
+    tests/cpp/c3d_malformed_test.cpp
   )
   target_link_libraries(sixdof_tests PRIVATE sixdof_core sixdof_analysis GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json Eigen3::Eigen)
