@@ -92,6 +92,16 @@ TEST(C3dMalformed, AFrameCountLargerThanTheFileIsCutToIt) {
   EXPECT_EQ(r.c3d.points.warnings.front().code, WarningCode::kTruncatedRow);
 }
 
+// Found by the fuzzer: a last frame before the first gave captures without frames.
+TEST(C3dMalformed, AFileWithoutFramesIsAnError) {
+  std::string b = sample();
+  b[8] = 0;  // last frame 0, before the first (1)
+  b[9] = 0;
+  const C3dResult r = parse_bytes(b);
+  EXPECT_EQ(r.error.code, ErrorCode::kNoData);
+  EXPECT_NE(r.error.message.find("holds no frames"), std::string::npos) << r.error.message;
+}
+
 TEST(C3dMalformed, ArraysLargerThanAllowedAreRefusedWithTheNumber) {
   C3dOptions o;
   o.max_bytes = 1000;

@@ -287,6 +287,12 @@ struct Reading {
       rotation_first = (first - 1) * static_cast<int64_t>(ratio) + 1;
     }
 
+    if (l.frames == 0 && r.frames == 0) {
+      return diag.fail(ErrorCode::kNoData, 0, 0, l.data_offset,
+                       "The file holds no frames: the header gives frames " + std::to_string(header.first_frame) +
+                           " to " + std::to_string(header.last_frame) + " of " + std::to_string(l.frame_bytes) +
+                           " bytes each, and the file's " + std::to_string(bytes.size) + " bytes hold none of them.");
+    }
     const std::vector<double> plates_used = params.numbers("FORCE_PLATFORM", "USED");
     const uint64_t plates = plates_used.empty() || !(plates_used[0] > 0) ? 0 : static_cast<uint64_t>(std::fmin(plates_used[0], 65535));
     const uint64_t samples = uint64_t{l.frames} * l.samples_per_frame;
