@@ -180,6 +180,8 @@ if(SIXDOF_TESTS)
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/derive.mjs $<TARGET_FILE:sixdof>)
     add_test(NAME cli_events
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/events.mjs $<TARGET_FILE:sixdof>)
+    add_test(NAME cli_c3d
+      COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/c3d.mjs $<TARGET_FILE:sixdof>)
     add_test(NAME cli_cycles
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/cycles.mjs $<TARGET_FILE:sixdof>)
   endif()

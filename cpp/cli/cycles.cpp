@@ -58,10 +58,9 @@ int cmd_cycles(const std::vector<std::string>& args) {
     else (in_series ? specs : paths).push_back(a);
   }
   if (paths.empty() || by.empty() || specs.empty()) return cycles_usage();
-  std::vector<Capture> captures(paths.size());
-  for (size_t i = 0; i < paths.size(); ++i) {
-    if (int rc = read_capture(paths[i], &captures[i])) return rc;
-  }
+  std::vector<std::string> names;
+  std::vector<Capture> captures;
+  if (int rc = read_files(paths, &names, &captures)) return rc;
   size_t source = 0;
   while (source < captures.size() && captures[source].bodies.empty() && captures[source].markers.empty()) ++source;
   if (source == captures.size()) {
@@ -69,7 +68,7 @@ int cmd_cycles(const std::vector<std::string>& args) {
     return 2;
   }
   std::vector<an::GaitEvent> events;
-  for (EventRow& r : collect_events(paths, captures, options)) events.push_back(std::move(r.event));
+  for (EventRow& r : collect_events(names, captures, options)) events.push_back(std::move(r.event));
   const an::Cycles cycles = an::find_cycles(events, by, middle);
   if (!cycles.error.empty()) {
     std::cerr << "sixdof cycles: " << cycles.error << "\n";
@@ -89,7 +88,7 @@ int cmd_cycles(const std::vector<std::string>& args) {
   if (!to) return 1;
   std::ostream& out = *to;
   out << "trial,file,context,cycle,percent,series,value\n";
-  const std::string file = base_name(paths[source]);
+  const std::string file = base_name(names[source]);
   const std::string trial = csv_field(stem(file)) + ',' + csv_field(file) + ',';
   for (an::EventContext side : {an::EventContext::kLeft, an::EventContext::kRight, an::EventContext::kGeneral}) {
     const std::string lead = trial + an::context_name(side);

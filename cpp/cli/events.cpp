@@ -148,11 +148,10 @@ int cmd_events(const std::vector<std::string>& args) {
     else paths.push_back(a);
   }
   if (paths.empty()) return events_usage();
-  std::vector<Capture> captures(paths.size());
-  for (size_t i = 0; i < paths.size(); ++i) {
-    if (int rc = read_capture(paths[i], &captures[i])) return rc;
-  }
-  const std::vector<EventRow> rows = collect_events(paths, captures, options);
+  std::vector<std::string> names;
+  std::vector<Capture> captures;
+  if (int rc = read_files(paths, &names, &captures)) return rc;
+  const std::vector<EventRow> rows = collect_events(names, captures, options);
   std::ofstream file_out;
   std::ostream* to = output(out_path, &file_out);
   if (!to) return 1;

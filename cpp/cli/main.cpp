@@ -1,14 +1,14 @@
-// sixdof: inspect, convert and benchmark QTM TSV exports from the command line.
+// sixdof: inspect, convert and benchmark QTM TSV exports (and C3D files) from the command line.
 //
 //   sixdof inspect FILE [--json]
-//   sixdof convert FILE -o OUT.csv
+//   sixdof convert FILE -o OUT.csv     a C3D: OUT.csv its markers, OUT_a.csv, OUT_f_1.csv, ... the rest
 //   sixdof bench FILE [--runs N]
 //   sixdof synth -o FILE [--bodies N] [--mb M]
 //   sixdof derive FILE SPEC... [-o OUT.csv]
 //   sixdof events FILE... [--force-threshold N] [--min-peak N] [-o events.csv]
 //   sixdof cycles FILE... --by NAME [--middle NAME] --series SPEC... [-o cycles.csv]
 //
-// Exit codes: 0 ok, 1 usage or I/O, 2 the file is not a readable QTM TSV export.
+// Exit codes: 0 ok, 1 usage or I/O, 2 the file is not a readable QTM TSV export or C3D.
 
 #include <malloc.h>
 
@@ -30,12 +30,15 @@
 namespace {
 
 using sixdof::Capture;
+using sixdof::cli::Part;
 using sixdof::cli::read_capture;
+using sixdof::cli::read_parts;
 
 int usage() {
   std::cerr << "usage:\n"
                "  sixdof inspect FILE [--json]     what the file holds\n"
-               "  sixdof convert FILE -o OUT.csv   tidy long CSV (one row per frame and body/marker)\n"
+               "  sixdof convert FILE -o OUT.csv   tidy long CSV (one row per frame and body/marker);\n"
+               "                                   a C3D's analog, plates, rotations to OUT_a.csv, OUT_f_1.csv, OUT_6D.csv\n"
                "  sixdof bench FILE [--runs N]     parse throughput and peak memory\n"
                "  sixdof synth -o FILE [--bodies N] [--mb M]   a synthetic 6D export\n"
                "  sixdof derive FILE SPEC... [-o OUT.csv]   derived series (angles:BODY, velocity:ITEM, ...) as CSV\n"
@@ -53,10 +56,28 @@ int cmd_inspect(const std::vector<std::string>& args) {
     else return usage();
   }
   if (path.empty()) return usage();
-  Capture c;
-  if (int rc = read_capture(path, &c)) return rc;
-  if (json) sixdof::cli::write_summary_json(c, std::cout);
-  else sixdof::cli::write_summary_text(c, std::cout);
+  std::vector<Part> parts;
+  bool c3d = false;
+  if (int rc = read_parts(path, &parts, &c3d)) return rc;
+  // A TSV export: its summary. A C3D: each part's, under its kind and suffix.
+  if (!c3d) {
+    if (json) sixdof::cli::write_summary_json(parts[0].capture, std::cout);
+    else sixdof::cli::write_summary_text(parts[0].capture, std::cout);
+    return 0;
+  }
+  if (json) std::cout << "{\"format\": \"c3d\", \"parts\": [\n";
+  for (size_t i = 0; i < parts.size(); ++i) {
+    if (json) {
+      std::cout << (i ? ",\n" : "") << "{\"suffix\": " << sixdof::cli::json_string(parts[i].suffix) << ", \"capture\":\n";
+      sixdof::cli::write_summary_json(parts[i].capture, std::cout);
+      std::cout << "}";
+    } else {
+      std::cout << (i ? "\n" : "") << "== " << to_string(parts[i].capture.kind)
+                << (parts[i].suffix.empty() ? "" : " (" + parts[i].suffix + ")") << "\n";
+      sixdof::cli::write_summary_text(parts[i].capture, std::cout);
+    }
+  }
+  if (json) std::cout << "\n]}\n";
   return 0;
 }
 
@@ -68,18 +89,22 @@ int cmd_convert(const std::vector<std::string>& args) {
     else return usage();
   }
   if (path.empty() || out_path.empty()) return usage();
-  Capture c;
-  if (int rc = read_capture(path, &c)) return rc;
-  std::ofstream out(out_path, std::ios::binary);
-  if (!out) {
-    std::cerr << "sixdof: cannot write '" << out_path << "'\n";
-    return 1;
-  }
-  sixdof::cli::write_csv(c, out);
-  out.close();
-  if (!out) {
-    std::cerr << "sixdof: cannot write '" << out_path << "'\n";
-    return 1;
+  std::vector<Part> parts;
+  if (int rc = read_parts(path, &parts)) return rc;
+  // The first part to OUT.csv, the others (a C3D's) beside it with their suffix: OUT_a.csv, ...
+  const size_t dot = out_path.rfind('.');
+  const bool has_ext = dot != std::string::npos && out_path.find('/', dot) == std::string::npos;
+  for (const Part& part : parts) {
+    const std::string name = part.suffix.empty() ? out_path
+                             : has_ext ? out_path.substr(0, dot) + part.suffix + out_path.substr(dot)
+                                       : out_path + part.suffix;
+    std::ofstream out(name, std::ios::binary);
+    if (out) sixdof::cli::write_csv(part.capture, out);
+    out.close();
+    if (!out) {
+      std::cerr << "sixdof: cannot write '" << name << "'\n";
+      return 1;
+    }
   }
   return 0;
 }

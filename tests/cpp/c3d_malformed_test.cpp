@@ -39,6 +39,9 @@ TEST(C3dMalformed, IsC3dLooksAtTheContent) {
   moved[0] = 100;  // the parameter block past the end of the file
   EXPECT_FALSE(is_c3d(moved.data(), moved.size()));
   EXPECT_FALSE(is_c3d(c3d.data(), 511));
+  EXPECT_TRUE(starts_like_c3d(moved.data(), moved.size()));
+  EXPECT_FALSE(starts_like_c3d(tsv.data(), tsv.size()));
+  EXPECT_FALSE(starts_like_c3d("AP\tB\n", 5));
 }
 
 TEST(C3dMalformed, ShortAndForeignFilesAreErrors) {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <new>
 #include <string>
 #include <utility>
@@ -349,10 +350,6 @@ struct Reading {
       bc.metadata.frequency = rotation_rate > 0 ? rotation_rate : std::nan("");
       bc.metadata.body_names = names;
       bc.metadata.data_included = "6D";
-      bc.events = pc.events;
-      for (Event& e : bc.events) {
-        e.frame = rotation_rate > 0 ? static_cast<int64_t>(std::llround(e.time * rotation_rate)) + 1 : 0;
-      }
     }
 
     const std::vector<KeyValue> keys = parameter_keys(
@@ -369,6 +366,11 @@ struct Reading {
 
 bool is_c3d(const char* data, size_t size) {
   return c3d::processor_byte(reinterpret_cast<const uint8_t*>(data), size) > 0;
+}
+
+bool starts_like_c3d(const char* data, size_t size) {
+  if (is_c3d(data, size)) return true;
+  return size >= 2 && static_cast<uint8_t>(data[1]) == 0x50 && std::memchr(data, 0, size < 512 ? size : 512);
 }
 
 std::vector<C3dPart> C3d::parts() {
