@@ -17,6 +17,36 @@ inline const char* processor_name(Processor p) {
   return p == Processor::kIntel ? "Intel" : p == Processor::kDec ? "DEC" : "MIPS";
 }
 
+// One value of a data section, for the loops that read millions: the processor and the storage as
+// template arguments, so each loop is a plain conversion with no branch on them.
+template <Processor P>
+inline uint32_t bits32(const uint8_t* p) {
+  if (P == Processor::kMips) return uint32_t{p[0]} << 24 | uint32_t{p[1]} << 16 | uint32_t{p[2]} << 8 | p[3];
+  // Intel and DEC: little-endian (DEC's two 16-bit words each little-endian); one load on x86 and wasm.
+  return p[0] | uint32_t{p[1]} << 8 | uint32_t{p[2]} << 16 | uint32_t{p[3]} << 24;
+}
+
+template <Processor P>
+inline double float_at(const uint8_t* p) {
+  const uint32_t bits = bits32<P>(p);
+  if (P == Processor::kDec) {
+    // VAX F (see Bytes::vax): the words swapped, then (1.m) x 2^(e-129).
+    const uint32_t v = bits << 16 | bits >> 16;
+    const int exponent = static_cast<int>((v >> 23) & 0xFF);
+    if (exponent == 0) return v >> 31 ? std::nan("") : 0.0;
+    const double m = std::ldexp(1.0 + static_cast<double>(v & 0x7FFFFF) / 8388608.0, exponent - 129);
+    return v >> 31 ? -m : m;
+  }
+  float f;
+  std::memcpy(&f, &bits, 4);
+  return f;
+}
+
+template <Processor P>
+inline int16_t int16_at(const uint8_t* p) {
+  return static_cast<int16_t>(P == Processor::kMips ? (p[0] << 8) | p[1] : p[0] | (p[1] << 8));
+}
+
 struct Bytes {
   const uint8_t* data = nullptr;
   size_t size = 0;

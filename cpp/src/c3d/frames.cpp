@@ -1,6 +1,7 @@
 #include "c3d/frames.h"
 
 #include <cmath>
+#include <new>
 
 namespace sixdof::c3d {
 
@@ -10,33 +11,49 @@ constexpr double kRadToDeg = 57.29577951308232;
 
 }  // namespace
 
+namespace {
+
+// The points of every frame, for one processor type and storage.
+template <Processor P, bool Float>
+void points_as(const Bytes& b, const FrameLayout& l, std::vector<Marker>* markers) {
+  const double nan = std::nan("");
+  const size_t word = Float ? 4 : 2;
+  const double unit = Float ? l.to_mm : l.point_scale * l.to_mm;
+  const auto value = [](const uint8_t* p) { return Float ? float_at<P>(p) : int16_at<P>(p); };
+  for (size_t f = 0; f < l.frames; ++f) {
+    const uint8_t* at = b.data + l.data_offset + f * l.frame_bytes;
+    for (size_t p = 0; p < l.points; ++p, at += 4 * word) {
+      Marker& m = (*markers)[p];
+      const bool valid = value(at + 3 * word) >= 0;
+      m.tracked[f] = valid;
+      m.x[f] = valid ? value(at) * unit : nan;
+      m.y[f] = valid ? value(at + word) * unit : nan;
+      m.z[f] = valid ? value(at + 2 * word) * unit : nan;
+    }
+  }
+}
+
+// n elements, not zeroed: every one is written.
+template <typename T>
+void uninitialized(Array<T>* a, size_t n) {
+  if (!a->try_reserve(n)) throw std::bad_alloc();
+  a->set_size(n);
+}
+
+}  // namespace
+
 std::vector<Marker> read_points(const Bytes& b, const FrameLayout& l) {
   std::vector<Marker> markers(l.points);
   for (Marker& m : markers) {
-    m.x.resize(l.frames);
-    m.y.resize(l.frames);
-    m.z.resize(l.frames);
-    m.tracked.resize(l.frames);
+    uninitialized(&m.x, l.frames);
+    uninitialized(&m.y, l.frames);
+    uninitialized(&m.z, l.frames);
+    uninitialized(&m.tracked, l.frames);
   }
-  const double nan = std::nan("");
-  const size_t word = l.floats ? 4 : 2;
-  const double unit = l.floats ? l.to_mm : l.point_scale * l.to_mm;
-  for (size_t f = 0; f < l.frames; ++f) {
-    size_t at = static_cast<size_t>(l.data_offset + f * l.frame_bytes);
-    for (size_t p = 0; p < l.points; ++p, at += 4 * word) {
-      Marker& m = markers[p];
-      double x, y, z, residual;
-      if (l.floats) {
-        x = b.f32(at), y = b.f32(at + 4), z = b.f32(at + 8), residual = b.f32(at + 12);
-      } else {
-        x = b.i16(at), y = b.i16(at + 2), z = b.i16(at + 4), residual = b.i16(at + 6);
-      }
-      const bool valid = residual >= 0;
-      m.tracked[f] = valid;
-      m.x[f] = valid ? x * unit : nan;
-      m.y[f] = valid ? y * unit : nan;
-      m.z[f] = valid ? z * unit : nan;
-    }
+  switch (b.processor) {
+    case Processor::kIntel: l.floats ? points_as<Processor::kIntel, true>(b, l, &markers) : points_as<Processor::kIntel, false>(b, l, &markers); break;
+    case Processor::kDec: l.floats ? points_as<Processor::kDec, true>(b, l, &markers) : points_as<Processor::kDec, false>(b, l, &markers); break;
+    case Processor::kMips: l.floats ? points_as<Processor::kMips, true>(b, l, &markers) : points_as<Processor::kMips, false>(b, l, &markers); break;
   }
   return markers;
 }

@@ -1,7 +1,7 @@
 #include "c3d/parameters.h"
 
-#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <utility>
 
@@ -29,11 +29,13 @@ std::string upper(std::string s) {
 // 0.083333335816860199), the number its writer meant.
 double decimal(double f) {
   if (!std::isfinite(f)) return f;
+  const float want = static_cast<float>(f);
   char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<float>(f));
-  double d = f;
-  std::from_chars(buf, r.ptr, d);
-  return d;
+  for (int digits = 6; digits < 9; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, f);
+    if (std::strtof(buf, nullptr) == want) return std::strtod(buf, nullptr);
+  }
+  return f;  // nine digits: the float itself
 }
 
 std::string at(uint64_t offset) { return "At byte " + std::to_string(offset) + ": "; }

@@ -19,7 +19,7 @@ const char* other_format(const char* b, const char* e) {
   if (starts(std::string_view("PK\x03\x04", 4))) return "a ZIP archive (an Excel workbook, .xlsx, is one)";
   if (starts("\xD0\xCF\x11\xE0")) return "an Office document (an Excel .xls workbook, perhaps)";
   if (starts("\x1F\x8B")) return "a gzip-compressed file: decompress it first";
-  if (starts(std::string_view("\x02\x50", 2))) return "a C3D file; this viewer reads QTM's TSV exports";
+  if (starts(std::string_view("\x02\x50", 2))) return "a C3D file, which the C3D reader reads (sixdof/c3d.h), not the TSV reader";
   if (starts("MATLAB 5.0 MAT-file")) return "a MATLAB .mat file";
   if (starts("ftyp", 4)) return "a video (MP4 or MOV)";
   if (starts("\x1A\x45\xDF\xA3")) return "a video (WebM or MKV)";
