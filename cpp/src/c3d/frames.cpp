@@ -58,21 +58,36 @@ std::vector<Marker> read_points(const Bytes& b, const FrameLayout& l) {
   return markers;
 }
 
-std::vector<Channel> read_analog(const Bytes& b, const FrameLayout& l) {
-  std::vector<Channel> channels(l.channels);
-  const size_t samples = l.frames * l.samples_per_frame;
-  for (Channel& c : channels) c.values.resize(samples);
-  const size_t word = l.floats ? 4 : 2;
+namespace {
+
+// The analog samples of every frame, for one processor type and storage.
+template <Processor P, bool Float>
+void analog_as(const Bytes& b, const FrameLayout& l, std::vector<Channel>* channels) {
+  const size_t word = Float ? 4 : 2;
   const size_t point_bytes = l.points * 4 * word;
   for (size_t f = 0; f < l.frames; ++f) {
-    size_t at = static_cast<size_t>(l.data_offset + f * l.frame_bytes + point_bytes);
+    const uint8_t* at = b.data + l.data_offset + f * l.frame_bytes + point_bytes;
     for (size_t s = 0; s < l.samples_per_frame; ++s) {
       const size_t i = f * l.samples_per_frame + s;
       for (size_t c = 0; c < l.channels; ++c, at += word) {
-        const double raw = l.floats ? b.f32(at) : l.analog_unsigned ? b.u16(at) : b.i16(at);
-        channels[c].values[i] = (raw - l.analog_offset[c]) * l.analog_scale[c];
+        const double raw = Float ? float_at<P>(at)
+                           : l.analog_unsigned ? static_cast<uint16_t>(int16_at<P>(at))
+                                               : int16_at<P>(at);
+        (*channels)[c].values[i] = (raw - l.analog_offset[c]) * l.analog_scale[c];
       }
     }
+  }
+}
+
+}  // namespace
+
+std::vector<Channel> read_analog(const Bytes& b, const FrameLayout& l) {
+  std::vector<Channel> channels(l.channels);
+  for (Channel& c : channels) uninitialized(&c.values, l.frames * l.samples_per_frame);
+  switch (b.processor) {
+    case Processor::kIntel: l.floats ? analog_as<Processor::kIntel, true>(b, l, &channels) : analog_as<Processor::kIntel, false>(b, l, &channels); break;
+    case Processor::kDec: l.floats ? analog_as<Processor::kDec, true>(b, l, &channels) : analog_as<Processor::kDec, false>(b, l, &channels); break;
+    case Processor::kMips: l.floats ? analog_as<Processor::kMips, true>(b, l, &channels) : analog_as<Processor::kMips, false>(b, l, &channels); break;
   }
   return channels;
 }
