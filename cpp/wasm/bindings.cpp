@@ -1,4 +1,5 @@
-// The one Embind file: registrations only (conversions in convert.h, the reader in js_reader.h).
+// The one Embind file: registrations only (conversions in convert.h, the readers in js_reader.h
+// and js_c3d.h).
 // Bound for the JS API in web/lib/, the only public surface. No exception crosses into JS: the
 // reader reports failures as values; running out of memory can still throw, and JS then drops the
 // module instance.
@@ -7,6 +8,7 @@
 #include <emscripten/heap.h>
 
 #include "js_analysis.h"
+#include "js_c3d.h"
 #include "js_events.h"
 #include "js_segments.h"
 #include "js_reader.h"
@@ -34,6 +36,17 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .function("_blockArrays", &JsReader::block_arrays)
       .function("_blockPaths", &JsReader::block_paths)
       .function("_take", &JsReader::take);
+  using sixdof::wasm::JsC3d;
+  emscripten::class_<JsC3d>("_C3d")
+      .constructor<double>()
+      .function("_buffer", &JsC3d::buffer)
+      .function("_parse", &JsC3d::parse)
+      .function("_error", &JsC3d::error)
+      .function("_suffixes", &JsC3d::suffixes)
+      .function("_take", &JsC3d::take)
+      .function("_blockArrays", &JsC3d::block_arrays)
+      .function("_blockPaths", &JsC3d::block_paths);
+  emscripten::function("_startsLikeC3d", &sixdof::wasm::starts_like_c3d);
   using sixdof::wasm::JsAnalysis;
   emscripten::class_<JsAnalysis>("_Analysis")
       .constructor<emscripten::val, emscripten::val, emscripten::val, double, double, std::string>()

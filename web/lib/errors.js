@@ -14,6 +14,8 @@
 //   OUT_OF_MEMORY  the capture does not fit in WebAssembly memory
 //   BAD_SPEC   deriveSeries: the SPEC names no item, sequence or option of the capture
 //   INTERNAL   the parser stopped unexpectedly (a bug: please report it)
+// The C3D reader's own: CORRUPT (its structure points outside the file) and TOO_LARGE (its arrays
+// over the reader's limit), with the byte offset.
 export class CaptureError extends Error {
   constructor(code, message, { line = 0, column = 0, offset = 0, status = 0, reason, fields, cause } = {}) {
     super(message, cause === undefined ? undefined : { cause });

@@ -162,6 +162,13 @@ export interface Capture {
   forcePlates: ForcePlate[];
   /** The words of marker Type columns ("Measured", "Gap-filled", ...). */
   typeNames: string[];
+  /**
+   * A C3D only: this capture is its markers (kind '3D'); its other parts are the captures QTM's TSV
+   * exports of those kinds would give: ROTATION segments as bodies ('_6D'), analog channels at
+   * their rate ('_a'), one force plate each ('_f_1', ...). Every C3D parameter is a metadata key
+   * 'GROUP:NAME'.
+   */
+  parts?: { suffix: string; capture: Capture }[];
 }
 
 export interface Progress {
@@ -201,7 +208,8 @@ export interface OpenOptions extends ParseOptions {
 export type CaptureErrorCode =
   | 'EMPTY_FILE' | 'BINARY' | 'UTF16' | 'LINE_TOO_LONG' | 'NO_DATA' | 'BAD_NUMBER' | 'BAD_HEADER'
   | 'TOO_MANY_COLUMNS' | 'CANCELLED' | 'BAD_URL' | 'HTTP' | 'OFFLINE' | 'NETWORK' | 'TOO_LARGE' | 'READ'
-  | 'LOAD' | 'WORKER' | 'OUT_OF_MEMORY' | 'INTERNAL' | 'NONE_OPENED' | 'WRONG_FORMAT' | 'BAD_SPEC';
+  | 'LOAD' | 'WORKER' | 'OUT_OF_MEMORY' | 'INTERNAL' | 'NONE_OPENED' | 'WRONG_FORMAT' | 'BAD_SPEC'
+  | 'CORRUPT';
 
 /** Every failure of the API. line, column (1-based field) and offset are 0 where they do not apply. */
 export class CaptureError extends Error {
@@ -260,6 +268,8 @@ export interface MeasurementFile {
   /** The first and last value of capture.time (s); null where there are none. */
   start: number | null;
   end: number | null;
+  /** The index of the file in the list given (a C3D's parts share theirs). */
+  input: number;
 }
 
 export interface MeasurementNotice {
@@ -322,6 +332,9 @@ export interface MeasurementError extends CaptureError {
  * CaptureError 'CANCELLED' when options.signal aborts, with a TypeError for a file without a name.
  */
 export function openCaptures(files: MeasurementSource[], options?: OpenCapturesOptions): Promise<Measurement>;
+
+/** The measurement of one capture openCapture gave: a C3D's parts as its files ('trial.c3d', 'trial_f_1.c3d', ...). */
+export function measurementOf(name: string, capture: Capture): Measurement;
 
 /** A file's base name: 'walk_01_s_Walker.tsv' with kind 'skeleton' -> 'walk_01'. Any suffix where kind is null. */
 export function baseName(name: string, kind?: Kind | null): string;

@@ -1,4 +1,4 @@
-// Sixdof Viewer's JS API: QTM TSV exports in, captures (plain JS data, typed arrays) out, with
+// Sixdof Viewer's JS API: QTM TSV exports and C3D files in, captures (plain JS data, typed arrays) out, with
 // parseCapture(bytes) in this thread, openCapture(file, blob or URL) in a Worker, openCaptures(files)
 // for a QTM export set, and deriveSeries(capture, spec) for derived series. Every failure rejects
 // with a CaptureError; the types are in index.d.ts.
@@ -6,7 +6,7 @@
 import { CaptureError, cancelledError } from './errors.js';
 import { compileWasm, isSimdModule, loadModule } from './loader.js';
 import { bufferChunks, parseChunks } from './parse.js';
-import { openSet } from './measurement.js';
+import { captureSet, openSet } from './measurement.js';
 import { DEFAULT_MAX_BYTES, checkBlobSize, normalizeSource, openSource } from './source.js';
 
 export { CaptureError };
@@ -16,9 +16,14 @@ export { detectCrossings, detectEvents, eventMeaning, findCycles, normaliseCycle
 export { lowerBodyTemplate, segmentsFromMarkers } from './segments.js';
 
 // Opens the files of a QTM measurement (name.tsv, name_6D.tsv, ...) with openCapture, one after
-// another, grouped and on one timeline: see measurement.js.
+// another, grouped and on one timeline: see measurement.js. A C3D among them is several files.
 export function openCaptures(files, options) {
   return openSet(files, options, openCapture);
+}
+
+// The measurement of one capture openCapture gave: a C3D's parts as its files (measurement.js).
+export function measurementOf(name, capture) {
+  return captureSet(name, capture);
 }
 
 function asBytes(input) {

@@ -1,6 +1,9 @@
 // A QTM measurement is several exports of one capture (name.tsv, name_6D.tsv, name_s_<skeleton>.tsv,
 // name_a.tsv, name_f_<n>.tsv, name_e.tsv): openSet opens each file with openCapture, groups them
 // by base name or TIME_STAMP, and maps a capture time to each file's nearest sample (nearest.js).
+// A C3D holds several of them (its capture's `parts`, parse.js): each part is an entry of its own,
+// named as QTM names that export with the C3D's extension (trial.c3d, trial_6D.c3d, trial_a.c3d,
+// trial_f_1.c3d), so a C3D and the TSV exports of the same trial group by their base name.
 //
 // Contract: resolves when at least one file opened (the others carry their error and a notice);
 // rejects with a CaptureError of code 'NONE_OPENED' (errors: one per file) when none did, with
@@ -97,6 +100,18 @@ function entryFor(name, capture) {
   };
 }
 
+// The entries of one opened file: itself, and a C3D's parts after it (the capture loses `parts`).
+// input: the file's index in the list given, kept on each entry.
+function entriesOf(name, capture, input) {
+  const { parts, ...own } = capture;
+  const list = [{ ...entryFor(name, parts ? own : capture), input }];
+  for (const part of parts || []) {
+    const named = name.replace(/(\.[^./\\]*)?$/, (ext) => `${part.suffix}${ext}`);
+    list.push({ ...entryFor(named, part.capture), input });
+  }
+  return list;
+}
+
 function failedEntry(name, error) {
   return {
     name, kind: null, frames: 0, frequency: null, capture: null, error,
@@ -177,13 +192,22 @@ export async function openSet(files, options, openCapture) {
     if (signal && signal.aborted) throw cancelledError(signal);
     const progress = onProgress ? (p) => onProgress({ index, name, ...p }) : undefined;
     try {
-      entries.push(entryFor(name, await openCapture(source, { ...rest, signal, onProgress: progress })));
+      entries.push(...entriesOf(name, await openCapture(source, { ...rest, signal, onProgress: progress }), index));
     } catch (e) {
       if (e instanceof CaptureError && e.code === 'CANCELLED') throw e;
       if (!(e instanceof CaptureError)) throw e; // a TypeError from a bad source, or a bug
-      entries.push(failedEntry(name, e));
+      entries.push({ ...failedEntry(name, e), input: index });
     }
   }
+  return setOf(entries);
+}
+
+// The measurement of one file already opened (a C3D's parts as its files; a TSV export alone).
+export function captureSet(name, capture) {
+  return setOf(entriesOf(name, capture, 0));
+}
+
+function setOf(entries) {
   const opened = entries.filter((f) => f.capture);
   if (opened.length === 0) {
     const list = entries.map((f) => `${quote(f.name)}: ${f.error.message}`).join(' ');

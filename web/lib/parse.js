@@ -1,6 +1,11 @@
 // Drives the wasm reader: chunks of bytes in, one capture out. Bytes go through one staging buffer in
 // the heap (FEED_BYTES; the file is never copied whole nor made a string), and every DRAIN_BYTES of
 // input the rows read so far leave the heap for the capture's arrays (assemble.js).
+// A C3D (found by its first bytes, sixdof::starts_like_c3d) is binary, and its parameters say where
+// its data is: it is copied whole into the heap and read by the C3D reader (cpp/wasm/js_c3d.h).
+// Its capture is its markers' (3D), with `parts`: [{ suffix, capture }] for its ROTATION bodies
+// ('_6D'), analog channels ('_a') and force plates ('_f_1', ...), the captures QTM's TSV exports of
+// those kinds would give.
 
 import { Assembler } from './assemble.js';
 import { CaptureError, cancelledError, fatalError } from './errors.js';
@@ -120,6 +125,85 @@ export function progressReporter(onProgress, bytesTotal) {
   };
 }
 
+// Whether a first chunk is a C3D's, by the C3D reader's own test (its first 512 bytes are put in
+// the staging buffer of the TSV reader, which is not fed them).
+function startsLikeC3d(module, feeder, chunk) {
+  const head = chunk.subarray(0, Math.min(512, chunk.length));
+  return feeder.call(() => {
+    module.HEAPU8.set(head, feeder.ptr);
+    return module._startsLikeC3d(feeder.ptr, head.length);
+  });
+}
+
+// A whole C3D in the heap, chunk by chunk: straight into the reader's buffer where the size is
+// certain, else collected (each chunk copied: a stream's chunk is valid until the next) first.
+class C3dCollector {
+  constructor(module, bytesTotal) {
+    this.module = module;
+    this.size = bytesTotal || 0;
+    this.reader = bytesTotal ? guarded(() => new module._C3d(bytesTotal)) : null;
+    this.pieces = [];
+    this.bytes = 0;
+  }
+
+  add(chunk) {
+    const end = this.bytes + chunk.byteLength;
+    if (this.reader && end <= this.size) {
+      guarded(() => this.module.HEAPU8.set(chunk, this.reader._buffer() + this.bytes));
+    } else {
+      if (this.reader) this.spill();
+      this.pieces.push(chunk.slice());
+    }
+    this.bytes = end;
+  }
+
+  // The bytes so far into collected pieces (the input is longer than its stated size).
+  spill() {
+    const { module, reader } = this;
+    this.pieces.push(guarded(() => module.HEAPU8.slice(reader._buffer(), reader._buffer() + this.bytes)));
+    reader.delete();
+    this.reader = null;
+  }
+
+  // Parses the bytes; the capture of the markers with the other parts in `parts`.
+  read() {
+    const { module } = this;
+    if (!this.reader) {
+      this.reader = guarded(() => new module._C3d(this.bytes));
+      let at = 0;
+      for (const piece of this.pieces) {
+        guarded(() => module.HEAPU8.set(piece, this.reader._buffer() + at));
+        at += piece.byteLength;
+      }
+      this.pieces = [];
+    } else if (this.bytes < this.size) {
+      this.spill();
+      return this.read();
+    }
+    const { reader } = this;
+    try {
+      if (!guarded(() => reader._parse())) throw readerError(guarded(() => reader._error()));
+      const parts = guarded(() => reader._suffixes()).map((suffix, i) => {
+        const capture = guarded(() => {
+          const skeleton = reader._take(i);
+          return new Assembler().finish(skeleton, reader._blockArrays(), reader._blockPaths());
+        });
+        return { suffix, capture };
+      });
+      const capture = parts[0].capture;
+      capture.parts = parts.slice(1);
+      return capture;
+    } finally {
+      this.close();
+    }
+  }
+
+  close() {
+    if (this.reader) this.reader.delete();
+    this.reader = null;
+  }
+}
+
 // Parses an (async) iterable of Uint8Array chunks. bytesTotal: the expected size, or null.
 // drainBytes: see Feeder. onStats(Feeder.stats) after a parse that succeeded.
 export async function parseChunks(module, chunks, options = {}) {
@@ -127,6 +211,7 @@ export async function parseChunks(module, chunks, options = {}) {
   if (signal && signal.aborted) throw cancelledError(signal);
   const report = progressReporter(onProgress, bytesTotal);
   const feeder = new Feeder(module, exactSize ? bytesTotal : 0, drainBytes);
+  let c3d = null;
   try {
     report(0, true);
     let bytesDone = 0;
@@ -136,20 +221,29 @@ export async function parseChunks(module, chunks, options = {}) {
       const read = performance.now();
       stats.readMs += read - t;
       if (signal && signal.aborted) throw cancelledError(signal);
+      if (bytesDone === 0 && chunk.byteLength > 0 && startsLikeC3d(module, feeder, chunk)) {
+        c3d = new C3dCollector(module, exactSize ? bytesTotal : 0);
+      }
       bytesDone += chunk.byteLength;
-      const ok = feeder.feed(chunk);
+      const ok = c3d ? (c3d.add(chunk), true) : feeder.feed(chunk);
       report(bytesDone);
       t = performance.now();
       stats.feedMs += t - read;
       if (!ok) break; // the source is cancelled by the loop's return()
     }
     if (signal && signal.aborted) throw cancelledError(signal);
-    feeder.finish();
-    const capture = feeder.take();
+    let capture;
+    if (c3d) {
+      capture = c3d.read();
+    } else {
+      feeder.finish();
+      capture = feeder.take();
+    }
     report(bytesDone, true);
     if (onStats) onStats(stats);
     return capture;
   } finally {
+    if (c3d) c3d.close();
     feeder.close();
   }
 }

@@ -135,9 +135,14 @@ struct Reading {
   double point_units(std::string* said) {
     const std::vector<std::string> u = params.strings("POINT", "UNITS");
     const std::string unit = u.empty() ? std::string() : lower(u[0]);
-    if (unit == "m") return *said = "m, converted to mm", 1000;
-    if (unit == "cm") return *said = "cm, converted to mm", 10;
-    if (unit == "mm") return *said = "mm", 1;
+    if (unit == "m" || unit == "cm") {
+      *said = unit + ", converted to mm";
+      return unit == "m" ? 1000 : 10;
+    }
+    if (unit == "mm") {
+      *said = "mm";
+      return 1;
+    }
     if (unit.empty()) {
       *said = "not given, read as mm";
     } else {

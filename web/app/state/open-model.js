@@ -4,7 +4,7 @@
 // model's notices name the rest); either way state/model.js builds the model and picks its time
 // base. Rejects with the reader's CaptureError (NONE_OPENED when no file of a list opened,
 // CANCELLED when `signal` aborts).
-import { openCapture, openCaptures } from '../../lib/index.js';
+import { measurementOf, openCapture, openCaptures } from '../../lib/index.js';
 import { measurementModel, oneFile } from './model.js';
 import { absolute, sourceName } from './source.js';
 
@@ -24,10 +24,15 @@ export async function openModel(source, { onProgress, signal, maxBytes } = {}) {
   if (Array.isArray(source)) {
     const list = members(source);
     const set = await openCaptures(list, options);
-    const files = set.files.map((f, k) => ({ ...f, source: list[k] }));
+    const files = set.files.map((f) => ({ ...f, source: list[f.input] }));
     return measurementModel({ ...set, files }, { name: set.name, source: list[0].source, sources: list });
   }
   const capture = await openCapture(absolute(source), options);
   const opened = { name: sourceName(source), source };
+  // A C3D is a measurement of its own: its markers, bodies, analog and plates (web/lib measurementOf).
+  if (capture.parts) {
+    const set = measurementOf(opened.name, capture);
+    return measurementModel({ ...set, files: set.files.map((f) => ({ ...f, source: opened })) }, opened);
+  }
   return measurementModel(oneFile(capture, opened), opened);
 }

@@ -1,8 +1,8 @@
 // Drag and drop anywhere on the page: the overlay shows while files are dragged over it. One
 // dropped file is handed to onFile as it is; several files, or a folder (read through
-// webkitGetAsEntry where the browser has it; its .tsv files, in name order), as an array.
+// webkitGetAsEntry where the browser has it; its .tsv and .c3d files, in name order), as an array.
 // onFile's second argument: { compare } (Alt or Shift held: open it to compare, ui/compare.js).
-const TSV = /\.tsv$/i;
+const TSV = /\.(tsv|c3d)$/i;
 
 // Every file under a FileSystemEntry (a folder read in batches, as readEntries gives them).
 async function entryFiles(entry) {

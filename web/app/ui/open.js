@@ -13,7 +13,7 @@ export function isCancel(err) {
 
 // What to do, for the reader's errors whose sentence says what is wrong but not that.
 const ADVICE = {
-  BINARY: 'Open the TSV file that QTM exports (File > Export > To TSV).',
+  BINARY: 'Open a TSV or C3D file that QTM exports (File > Export > To TSV, or To C3D).',
   EMPTY_FILE: 'Export the measurement from QTM again (File > Export > To TSV).',
   NO_DATA: 'Export the measurement from QTM again, with its frames (File > Export > To TSV).',
   BAD_NUMBER: 'Correct that field in a text editor, or export the measurement from QTM again.',
