@@ -44,9 +44,10 @@ import { tests as lessonTests } from './lesson.test.mjs';
 import { tests as findingTests } from './finding.test.mjs';
 import { tests as cyclesTests } from './cycles.test.mjs';
 import { tests as eventsTests } from './events.test.mjs';
+import { tests as c3dTests } from './c3d.test.mjs';
 import { SOFTWARE_COMPOSITING_ARGS, SOFTWARE_WEBGL_ARGS, launchChromium } from '../../scripts/chromium.mjs';
 
-const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...measurementTests, ...skeletonTests, ...honestTests, ...presentTests, ...sceneTests, ...framesTests, ...plotsTests, ...compareTests, ...lessonTests, ...findingTests, ...cyclesTests, ...eventsTests];
+const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...measurementTests, ...skeletonTests, ...honestTests, ...presentTests, ...sceneTests, ...framesTests, ...plotsTests, ...compareTests, ...lessonTests, ...findingTests, ...cyclesTests, ...eventsTests, ...c3dTests];
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const configFile = join(root, 'vite.config.js');
