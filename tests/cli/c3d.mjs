@@ -1,4 +1,4 @@
-// `sixdof inspect`, `convert` and `events` on C3D files through the command line: the parts of a
+// `sixdof inspect`, `convert`, `events` and `derive` on C3D files through the command line: the parts of a
 // C3D (markers, ROTATION bodies, analog, one force capture per plate) in inspect's JSON, the
 // tidy CSVs convert writes beside OUT.csv, the events of the file and of its plates, and a broken
 // C3D's sentence on stderr with exit code 2.
@@ -73,6 +73,10 @@ check(rows.some((r) => r[0] === 'RHS' && r[1] === 'Right' && r[4] === 'file' && 
 check(rows.some((r) => r[0] === 'Foot Strike' && r[4] === 'detected' && r[5] === 'pc_real.c3d:_f_2'), 'a contact on plate 2');
 const own = run('events', gen).stdout.trim().split('\n');
 check(own.length === 4, `each of the 3 events once: ${own.length - 1}`);
+
+// derive: on the markers of a C3D (LHEE moves 2.5 mm in x and 20 mm in y per 0.01 s frame).
+const derived = run('derive', gen, 'speed:LHEE').stdout.trim().split('\n');
+check(derived[0] === 'frame,time,speed:LHEE' && Math.abs(Number(derived[2].split(',')[2]) - Math.hypot(250, 2000, 250)) < 1e-6, `derive on a C3D: ${derived.slice(0, 3).join(' | ')}`);
 
 if (problems.length) {
   console.error(`cli c3d: ${problems.length} problem(s):\n  ${problems.join('\n  ')}`);
