@@ -34,6 +34,10 @@ set(SIXDOF_CORE_SOURCES
   cpp/src/reader/layout.cpp
   cpp/src/reader/lines.cpp
   cpp/src/reader/rows.cpp
+  cpp/src/c3d/c3d.cpp
+  cpp/src/c3d/frames.cpp
+  cpp/src/c3d/parameters.cpp
+  cpp/src/c3d/plates.cpp
 )
 function(sixdof_core_library name)
   add_library(${name} STATIC ${SIXDOF_CORE_SOURCES})
@@ -157,6 +161,9 @@ if(SIXDOF_TESTS)
     tests/cpp/analysis_joints_test.cpp
     tests/cpp/analysis_marker_events_test.cpp
     tests/cpp/analysis_plates_test.cpp
+    tests/cpp/c3d_samples_test.cpp
+    tests/cpp/c3d_fixtures_test.cpp
+    tests/cpp/c3d_malformed_test.cpp
   )
   target_link_libraries(sixdof_tests PRIVATE sixdof_core sixdof_analysis GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json Eigen3::Eigen)
@@ -176,6 +183,8 @@ if(SIXDOF_TESTS)
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/derive.mjs $<TARGET_FILE:sixdof>)
     add_test(NAME cli_events
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/events.mjs $<TARGET_FILE:sixdof>)
+    add_test(NAME cli_c3d
+      COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/c3d.mjs $<TARGET_FILE:sixdof>)
     add_test(NAME cli_cycles
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/cycles.mjs $<TARGET_FILE:sixdof>)
     add_test(NAME cli_contacts
@@ -189,6 +198,10 @@ if(SIXDOF_FUZZ)
   target_compile_options(sixdof_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
   target_compile_options(sixdof_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
   target_link_options(sixdof_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  add_executable(sixdof_c3d_fuzz tests/fuzz/c3d_fuzz.cpp)
+  target_link_libraries(sixdof_c3d_fuzz PRIVATE sixdof_core)
+  target_compile_options(sixdof_c3d_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(sixdof_c3d_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
   add_executable(sixdof_analysis_fuzz tests/fuzz/analysis_fuzz.cpp)
   target_link_libraries(sixdof_analysis_fuzz PRIVATE sixdof_analysis)
   target_compile_options(sixdof_analysis_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)

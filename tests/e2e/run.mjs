@@ -48,10 +48,11 @@ import { tests as cyclesTests } from './cycles.test.mjs';
 import { tests as eventsTests } from './events.test.mjs';
 import { tests as jointsTests } from './joints.test.mjs';
 import { tests as forcePlatesTests } from './forceplates.test.mjs';
+import { tests as c3dTests } from './c3d.test.mjs';
 import { SOFTWARE_COMPOSITING_ARGS, SOFTWARE_WEBGL_ARGS, launchChromium } from '../../scripts/chromium.mjs';
 import { contextPool } from './pool.mjs';
 
-const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...measurementTests, ...skeletonTests, ...honestTests, ...presentTests, ...sceneTests, ...framesTests, ...plotsTests, ...compareTests, ...lessonTests, ...findingTests, ...cyclesTests, ...eventsTests, ...jointsTests, ...forcePlatesTests];
+const tests = [...viewerTests, ...shareTests, ...exportTests, ...hostingTests, ...safetyTests, ...fallbackTests, ...derivedTests, ...measurementTests, ...skeletonTests, ...honestTests, ...presentTests, ...sceneTests, ...framesTests, ...plotsTests, ...compareTests, ...lessonTests, ...findingTests, ...cyclesTests, ...eventsTests, ...jointsTests, ...forcePlatesTests, ...c3dTests];
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const configFile = join(root, 'vite.config.js');
