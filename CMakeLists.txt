@@ -64,6 +64,7 @@ set(SIXDOF_ANALYSIS_SOURCES
   cpp/src/analysis/crossings.cpp
   cpp/src/analysis/gait_markers.cpp
   cpp/src/analysis/marker_events.cpp
+  cpp/src/analysis/emg.cpp
 )
 if(SIXDOF_EIGEN_INCLUDE_DIR)
   add_library(sixdof_eigen INTERFACE)
@@ -154,6 +155,7 @@ if(SIXDOF_TESTS)
     tests/cpp/analysis_events_test.cpp
     tests/cpp/analysis_joints_test.cpp
     tests/cpp/analysis_marker_events_test.cpp
+    tests/cpp/analysis_emg_test.cpp
   )
   target_link_libraries(sixdof_tests PRIVATE sixdof_core sixdof_analysis GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json Eigen3::Eigen)

@@ -1,0 +1,225 @@
+// The EMG chain (emg.h) against SciPy and numpy (scripts/make-emg-golden.py wrote
+// golden/analysis/emg.json from the synthetic recording tests/data/emg/emg_01_a.tsv): band-pass,
+// envelope, RMS, Welch; onsets against the same rule in numpy and against the bursts' known
+// times; normalisation; the sentences for bad input.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "sixdof/emg.h"
+#include "test_util.h"
+
+namespace sixdof::analysis {
+namespace {
+
+const nlohmann::json& golden() {
+  static const nlohmann::json g = nlohmann::json::parse(test::read_file(test::data_path("golden/analysis/emg.json")));
+  return g;
+}
+
+const Capture& recording(const char* file = "emg/emg_01_a.tsv") {
+  static std::vector<std::pair<std::string, Capture>> held;
+  for (const auto& [f, c] : held) {
+    if (f == file) return c;
+  }
+  ParseResult r = test::parse_file(file);
+  EXPECT_FALSE(r.error) << r.error.message;
+  held.emplace_back(file, std::move(r.capture));
+  return held.back().second;
+}
+
+const Channel& channel(const Capture& c, const std::string& name) {
+  for (const Channel& ch : c.channels) {
+    if (ch.name == name) return ch;
+  }
+  ADD_FAILURE() << "no channel " << name;
+  return c.channels.at(0);
+}
+
+EmgResult process(const std::string& name, EmgSignal signal, const char* file = "emg/emg_01_a.tsv") {
+  const Capture& c = recording(file);
+  EmgOptions o;
+  o.signal = signal;
+  const Channel& ch = channel(c, name);
+  return emg_process(ch.values.data(), c.time.data(), ch.values.size(), c.metadata.frequency, o);
+}
+
+// Every sample, the ends included (the same odd padding and initial state), within 1e-9 of the
+// signal's peak: SciPy pairs the band-pass's poles and zeros into other sections (the same filter,
+// other rounding), and the golden data holds 12 significant digits.
+void expect_series(const Array<double>& got, const std::vector<double>& want, const std::string& what) {
+  ASSERT_EQ(got.size(), want.size()) << what;
+  double peak = 0;
+  for (double v : want) peak = std::max(peak, std::abs(v));
+  ASSERT_GT(peak, 0) << what;
+  size_t bad = 0;
+  for (size_t i = 0; i < want.size(); ++i) {
+    if (!(std::abs(got[i] - want[i]) <= 1e-9 * peak) && bad++ < 5) ADD_FAILURE() << what << " sample " << i << ": " << got[i] << " vs " << want[i];
+  }
+  EXPECT_EQ(bad, 0u) << what;
+}
+
+TEST(AnalysisEmg, TheChainMatchesScipy) {
+  const auto& g = golden()["channels"];
+  ASSERT_EQ(recording().metadata.frequency, 2000);
+  const auto& vl = g["EMG R VL"];
+  expect_series(process("EMG R VL", EmgSignal::kFiltered).values, vl["filtered"], "filtered");
+  expect_series(process("EMG R VL", EmgSignal::kEnvelope).values, vl["envelope"], "envelope");
+  expect_series(process("EMG R VL", EmgSignal::kRms).values, vl["rms"], "rms");
+  expect_series(process("EMG R BF", EmgSignal::kEnvelope).values, g["EMG R BF"]["envelope"], "BF envelope");
+  const EmgResult rect = process("EMG R VL", EmgSignal::kRectified);
+  const std::vector<double> filtered = vl["filtered"];
+  for (size_t i = 0; i < filtered.size(); i += 97) EXPECT_NEAR(rect.values[i], std::abs(filtered[i]), 1e-9);
+  EXPECT_TRUE(rect.warnings.empty());
+}
+
+TEST(AnalysisEmg, TheHighEdgeIsLoweredBelowNyquistWithAWarning) {
+  const auto& g = golden()["low_rate"];
+  const EmgResult r = process("EMG L TA", EmgSignal::kFiltered, "emg/emg_02_a.tsv");
+  ASSERT_TRUE(r) << r.error;
+  EXPECT_DOUBLE_EQ(r.high, g["high"].get<double>());
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.warnings[0], "The band-pass's high edge 450 Hz is not below half the sampling rate (250 Hz): it was lowered to 237.5 Hz.");
+  expect_series(r.values, g["filtered"], "500 Hz filtered");
+  // Given, the same edge is an error.
+  const Capture& c = recording("emg/emg_02_a.tsv");
+  EmgOptions o;
+  o.high_given = true;
+  const EmgResult e = emg_process(c.channels[0].values.data(), c.time.data(), c.time.size(), 500, o);
+  EXPECT_EQ(e.code, "CUTOFF_TOO_HIGH");
+  EXPECT_EQ(e.error, "The band-pass's high edge 450 Hz must be below half the sampling rate (250 Hz).");
+}
+
+TEST(AnalysisEmg, OnsetsMatchNumpyAndTheBursts) {
+  const Capture& c = recording();
+  for (const auto& [name, g] : golden()["channels"].items()) {
+    const EmgResult env = process(name, EmgSignal::kEnvelope);
+    const Onsets on = emg_onsets(env.values.data(), c.time.data(), c.frame.data(), c.time.size(), name);
+    ASSERT_TRUE(on.error.empty()) << on.error;
+    const auto& want = g["onsets"];
+    EXPECT_NEAR(on.threshold, want["threshold"].get<double>(), 1e-9 * on.threshold) << name;
+    EXPECT_NEAR(on.baseline_sd, want["sd"].get<double>(), 1e-8 * on.baseline_sd) << name;
+    EXPECT_DOUBLE_EQ(on.baseline_from, want["baseline"][0].get<double>()) << name;
+    ASSERT_EQ(on.events.size(), want["events"].size()) << name;
+    for (size_t i = 0; i < on.events.size(); ++i) {
+      const std::string kind = want["events"][i][0];
+      const size_t k = want["events"][i][1];
+      EXPECT_EQ(on.events[i].name, name + " " + kind);
+      EXPECT_EQ(on.events[i].frame, static_cast<int64_t>(k + 1)) << name << " " << kind;  // SAMPLE counts from 1
+      EXPECT_EQ(on.events[i].source, EventSource::kDetected);
+    }
+    // Against what the recording was made of: each burst's onset within 60 ms before it starts
+    // (the envelope's 6 Hz low-pass rises ahead of it, zero-lag) and its offset within 60 ms after.
+    const auto& bursts = g["bursts"];
+    ASSERT_EQ(on.events.size(), 2 * bursts.size());
+    for (size_t b = 0; b < bursts.size(); ++b) {
+      const double start = bursts[b][0], end = bursts[b][1];
+      EXPECT_GT(on.events[2 * b].time, start - 0.06) << name;
+      EXPECT_LT(on.events[2 * b].time, start + 0.01) << name;
+      EXPECT_GT(on.events[2 * b + 1].time, end - 0.01) << name;
+      EXPECT_LT(on.events[2 * b + 1].time, end + 0.06) << name;
+    }
+  }
+}
+
+TEST(AnalysisEmg, OnsetsNeedTheMinimumTimeAndABaseline) {
+  // 1 kHz: a 20 ms spell above the threshold is not an activation, a 30 ms one is.
+  std::vector<double> env(2000, 1.0), t(2000);
+  for (size_t i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i) / 1000, env[i] += (i % 2 ? 0.01 : -0.01);
+  std::fill(env.begin() + 800, env.begin() + 820, 5.0);
+  std::fill(env.begin() + 1200, env.begin() + 1230, 5.0);
+  OnsetOptions o;
+  o.from = 0;
+  o.to = 0.5;
+  const Onsets on = emg_onsets(env.data(), t.data(), nullptr, env.size(), "TA", o);
+  ASSERT_EQ(on.events.size(), 2u);
+  EXPECT_EQ(on.events[0].name, "TA onset");
+  EXPECT_EQ(on.events[0].frame, 1201);
+  EXPECT_EQ(on.events[1].frame, 1231);
+  o.from = 5;
+  o.to = 6;
+  EXPECT_EQ(emg_onsets(env.data(), t.data(), nullptr, env.size(), "TA", o).error,
+            "The baseline holds fewer than two samples of the envelope: give a window with samples at rest.");
+}
+
+TEST(AnalysisEmg, NormalisedToAPeakInPercent) {
+  const Capture& c = recording();
+  const Channel& ch = channel(c, "EMG R VL");
+  const std::vector<double> env = golden()["channels"]["EMG R VL"]["envelope"];
+  const double peak = *std::max_element(env.begin(), env.end());
+  EmgOptions o;
+  o.norm = EmgNorm::kPeak;
+  EmgResult r = emg_process(ch.values.data(), c.time.data(), c.time.size(), 2000, o);
+  ASSERT_TRUE(r) << r.error;
+  EXPECT_NEAR(r.peak, peak, 1e-9 * peak);
+  EXPECT_NEAR(*std::max_element(r.values.begin(), r.values.end()), 100, 1e-12);
+  // A range's peak: the second burst's (1.6-2.1 s) is what 100 % means.
+  o.norm_from = 1.6;
+  o.norm_to = 2.1;
+  r = emg_process(ch.values.data(), c.time.data(), c.time.size(), 2000, o);
+  const double second = *std::max_element(env.begin() + 3200, env.begin() + 4201);
+  EXPECT_NEAR(r.peak, second, 1e-9 * peak);
+  // A peak given (another file's, an MVC trial): divided by it.
+  o.norm = EmgNorm::kValue;
+  o.peak = 2 * peak;
+  r = emg_process(ch.values.data(), c.time.data(), c.time.size(), 2000, o);
+  EXPECT_NEAR(*std::max_element(r.values.begin(), r.values.end()), 50, 1e-7);
+  o.peak = 0;
+  EXPECT_EQ(emg_process(ch.values.data(), c.time.data(), c.time.size(), 2000, o).error,
+            "The peak to normalise to must be a number above 0, not 0.");
+  o.norm = EmgNorm::kPeak;
+  o.norm_from = 10;
+  o.norm_to = 11;
+  EXPECT_EQ(emg_process(ch.values.data(), c.time.data(), c.time.size(), 2000, o).error,
+            "The range 10-11 s holds no positive value to normalise to.");
+}
+
+TEST(AnalysisEmg, WelchMatchesScipy) {
+  const Capture& c = recording();
+  const Channel& ch = channel(c, "EMG R VL");
+  for (const char* key : {"welch", "welch_short"}) {
+    const auto& g = golden()[key];
+    const size_t b = g["range"][0], e = g["range"][1];
+    const Spectrum s = welch(ch.values.data() + b, e - b, 2000);
+    ASSERT_TRUE(s.error.empty()) << s.error;
+    const std::vector<double> f = g["frequency"], p = g["power"];
+    ASSERT_EQ(s.frequency.size(), f.size()) << key;
+    const double top = *std::max_element(p.begin(), p.end());
+    for (size_t k = 0; k < f.size(); ++k) {
+      EXPECT_NEAR(s.frequency[k], f[k], 1e-9) << key << " " << k;
+      EXPECT_NEAR(s.power[k], p[k], 1e-10 * top) << key << " " << k;  // FFT rounding
+    }
+    EXPECT_NEAR(s.mean_frequency, g["mean"].get<double>(), 1e-9) << key;
+    EXPECT_EQ(s.median_frequency, g["median"].get<double>()) << key;
+  }
+  EXPECT_EQ(welch(ch.values.data(), 1, 2000).error, "A spectrum needs at least 2 samples; the range holds 1.");
+  std::vector<double> gap(ch.values.begin(), ch.values.begin() + 600);
+  gap[300] = std::nan("");
+  EXPECT_EQ(welch(gap.data(), gap.size(), 2000).error,
+            "The range holds a gap (a sample with no value): choose a range without one for the spectrum.");
+}
+
+TEST(AnalysisEmg, BadOptionsGetASentence) {
+  const Capture& c = recording();
+  const Channel& ch = channel(c, "EMG R VL");
+  const auto run = [&](EmgOptions o) { return emg_process(ch.values.data(), c.time.data(), c.time.size(), 2000, o); };
+  EmgOptions o;
+  o.low = 500;
+  o.high = 400;
+  EXPECT_EQ(run(o).error, "The band-pass's low edge (500 Hz) must be above 0 and below its high edge (400 Hz).");
+  o = EmgOptions();
+  o.cutoff = 1500;
+  EXPECT_EQ(run(o).error, "The envelope's low-pass cutoff 1500 Hz must be below half the sampling rate (1000 Hz).");
+  o = EmgOptions();
+  o.signal = EmgSignal::kRms;
+  o.window = 0.0005;
+  EXPECT_EQ(run(o).error, "The RMS window 0.0005 s holds fewer than 3 samples at 2000 Hz.");
+  EXPECT_EQ(emg_process(ch.values.data(), c.time.data(), c.time.size(), std::nan(""), EmgOptions()).code, "NO_RATE");
+}
+
+}  // namespace
+}  // namespace sixdof::analysis
