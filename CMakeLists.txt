@@ -65,6 +65,7 @@ set(SIXDOF_ANALYSIS_SOURCES
   cpp/src/analysis/gait_markers.cpp
   cpp/src/analysis/marker_events.cpp
   cpp/src/analysis/emg.cpp
+  cpp/src/analysis/spec_emg.cpp
 )
 if(SIXDOF_EIGEN_INCLUDE_DIR)
   add_library(sixdof_eigen INTERFACE)
@@ -175,6 +176,8 @@ if(SIXDOF_TESTS)
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/derive.mjs $<TARGET_FILE:sixdof>)
     add_test(NAME cli_events
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/events.mjs $<TARGET_FILE:sixdof>)
+    add_test(NAME cli_emg
+      COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/emg.mjs $<TARGET_FILE:sixdof>)
     add_test(NAME cli_cycles
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/cycles.mjs $<TARGET_FILE:sixdof>)
   endif()

@@ -44,6 +44,14 @@ std::string spec_form(const an::SpecKind& k) {
       default:
         for (const auto& [value, text] : o.choices) what += (what.empty() ? "" : "|") + std::string(value);
     }
+    if (o.type == an::OptionType::kNumber) what = "N";
+    if (o.type == an::OptionType::kRange) {  // the numbers LO-HI, or a word of its choices
+      what = "LO-HI";
+      for (const auto& [value, text] : o.choices) {
+        if (!std::isdigit(static_cast<unsigned char>(value[0]))) what += "|" + std::string(value);
+      }
+    }
+    if (o.keyed) what = std::string(o.name) + "=" + what;
     s += "[:" + what + "]";
   }
   return s;

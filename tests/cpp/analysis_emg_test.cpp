@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sixdof/emg.h"
+#include "sixdof/spec.h"
 #include "test_util.h"
 
 namespace sixdof::analysis {
@@ -219,6 +220,80 @@ TEST(AnalysisEmg, BadOptionsGetASentence) {
   o.window = 0.0005;
   EXPECT_EQ(run(o).error, "The RMS window 0.0005 s holds fewer than 3 samples at 2000 Hz.");
   EXPECT_EQ(emg_process(ch.values.data(), c.time.data(), c.time.size(), std::nan(""), EmgOptions()).code, "NO_RATE");
+}
+
+// The SPEC: emg:CHANNEL[:signal][:KEY=VALUE...] gives emg_process's numbers, says what it is,
+// and is written from its parts with the options by name.
+TEST(AnalysisEmgSpec, DerivesTheChainByName) {
+  const Capture& c = recording();
+  const DeriveResult r = derive(c, "emg:EMG R VL");
+  ASSERT_TRUE(r) << r.error;
+  const Derived& d = r.derived;
+  EXPECT_EQ(d.kind, "emg");
+  ASSERT_EQ(d.items.size(), 1u);
+  EXPECT_TRUE(d.items[0].channel);
+  EXPECT_EQ(d.items[0].role, "channel");
+  EXPECT_EQ(d.items[0].index, 0u);
+  ASSERT_EQ(d.columns.size(), 1u);
+  EXPECT_EQ(d.columns[0].component, "envelope");
+  EXPECT_EQ(d.columns[0].part, "emg");
+  EXPECT_EQ(d.label, "EMG R VL EMG envelope, band-pass 20\u2013450 Hz, low-pass 6 Hz");
+  expect_series(d.columns[0].values, golden()["channels"]["EMG R VL"]["envelope"], "SPEC envelope");
+
+  const DeriveResult rms = derive(c, "emg:EMG R VL:rms:norm=peak");
+  ASSERT_TRUE(rms) << rms.error;
+  EXPECT_EQ(rms.derived.columns[0].unit, "%");
+  EXPECT_EQ(rms.derived.label, "EMG R VL EMG RMS, band-pass 20\u2013450 Hz, RMS 50 ms, % of its peak");
+  EXPECT_NEAR(*std::max_element(rms.derived.columns[0].values.begin(), rms.derived.columns[0].values.end()), 100, 1e-12);
+  const DeriveResult mvc = derive(c, "emg:EMG R BF:peak=0.5");
+  ASSERT_TRUE(mvc) << mvc.error;
+  EXPECT_EQ(mvc.derived.label, "EMG R BF EMG envelope, band-pass 20\u2013450 Hz, low-pass 6 Hz, % of 0.5 (MVC)");
+  const std::vector<double> env = golden()["channels"]["EMG R BF"]["envelope"];
+  EXPECT_NEAR(mvc.derived.columns[0].values[2400], env[2400] / 0.5 * 100, 1e-9);
+
+  // The 500 Hz file: the default edge lowered, said in the label and a warning.
+  const DeriveResult low = derive(recording("emg/emg_02_a.tsv"), "emg:EMG L TA:filtered");
+  ASSERT_TRUE(low) << low.error;
+  EXPECT_EQ(low.derived.heading, "EMG L TA EMG filtered, band-pass 20\u2013237.5 Hz");
+  ASSERT_EQ(low.derived.warnings.size(), 1u);
+  expect_series(low.derived.columns[0].values, golden()["low_rate"]["filtered"], "SPEC 500 Hz");
+
+  std::string spec;
+  ASSERT_FALSE(format_spec({"emg", {"EMG R VL"}, {{"signal", "rms"}, {"window", "0.1"}, {"band", "20-450"}, {"norm", "peak"}}}, &spec));
+  EXPECT_EQ(spec, "emg:EMG R VL:rms:window=0.1:norm=peak");
+  ASSERT_FALSE(format_spec({"emg", {"EMG R VL"}, {{"signal", "envelope"}, {"lowpass", "6"}, {"mean", "0-0.5"}}}, &spec));
+  EXPECT_EQ(spec, "emg:EMG R VL:mean=0-0.5");
+  EXPECT_EQ(format_spec({"emg", {"EMG R VL"}, {{"band", "450-20"}}}, &spec).code, "BAD_OPTION");
+}
+
+TEST(AnalysisEmgSpec, NamesWithColonsAndBadSpecsGetASentence) {
+  Capture c = recording();
+  c.channels[1].name = "EMG:R BF";
+  EXPECT_TRUE(derive(c, "emg:EMG:R BF:rms"));
+  const auto message = [&](const char* spec) {
+    ParsedSpec p;
+    const SpecError e = parse_spec(c, spec, &p, "emg_01_a.tsv");
+    return e.code + " " + e.message;
+  };
+  EXPECT_EQ(message("emg:EMG R TA:rms"),
+            "UNKNOWN_CHANNEL The SPEC 'emg:EMG R TA:rms' names the channel 'EMG R TA', which this file (emg_01_a.tsv) does not "
+            "have; its channels are 'EMG R VL', 'EMG:R BF', 'Sync'.");
+  EXPECT_EQ(message("emg:EMG R VL:band=20-1500"),
+            "CUTOFF_TOO_HIGH The SPEC 'emg:EMG R VL:band=20-1500' asks for a band-pass up to 1500 Hz, but it must be below half the "
+            "sampling rate (1000 Hz).");
+  EXPECT_EQ(message("emg:EMG R VL:lowpass=fast"),
+            "BAD_CUTOFF The SPEC 'emg:EMG R VL:lowpass=fast' gives 'lowpass=fast': the envelope's low-pass is a number of Hz (0 for none).");
+  EXPECT_EQ(message("emg:EMG R VL:band=450-20"),
+            "BAD_BAND The SPEC 'emg:EMG R VL:band=450-20' gives 'band=450-20': the band-pass is LO-HI in Hz (such as 20-450, LO above 0) or 'none'.");
+  EXPECT_EQ(message("emg:EMG R VL:rms:envelope").substr(0, 9), "BAD_FORM ");
+  EXPECT_EQ(message("emg:EMG R VL:norm=peak:peak=2"),
+            "BAD_FORM The SPEC 'emg:EMG R VL:norm=peak:peak=2' normalises twice: give norm= or peak=, once.");
+  EXPECT_EQ(message("emg:EMG R VL:speed=2").substr(0, 9), "BAD_FORM ");
+  Capture none = test::demo_capture();
+  ParsedSpec p;
+  EXPECT_EQ(parse_spec(none, "emg:EMG R VL", &p).message,
+            "The SPEC 'emg:EMG R VL' names the channel 'EMG R VL', which this file does not have; it has no channels (EMG is in a "
+            "measurement's analog file, *_a.tsv).");
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ TEST(SpecStructure, TheTableNamesEveryKindOnce) {
   std::vector<std::string> names;
   for (const SpecKind& k : spec_kinds()) names.push_back(k.name);
   EXPECT_EQ(names, (std::vector<std::string>{"angles", "relative", "joint", "velocity", "speed", "acceleration", "angvel", "distance",
-                                             "angle3", "filled"}));
+                                             "angle3", "filled", "emg"}));
   const SpecKind* rel = find_kind("relative");
   ASSERT_NE(rel, nullptr);
   ASSERT_EQ(rel->roles.size(), 2u);

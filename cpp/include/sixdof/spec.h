@@ -29,7 +29,15 @@
 //                              linear); a body also gets its rotation filled by SLERP, as 3 angles
 //                              in the file's convention (else XYZ); then "<spec> filled", 1 where
 //                              the frame was filled (position or rotation), else 0
+//   emg:CHANNEL[:envelope|rms|rectified|filtered][:band=LO-HI|none][:lowpass=HZ][:window=S]
+//        [:mean=all|none|T0-T1][:norm=none|peak|T0-T1][:peak=VALUE]
+//                              1 column: an analog channel's EMG chain (emg.h): the mean removed
+//                              (of every sample, or of T0-T1 s), band-passed (default 20-450 Hz),
+//                              rectified, then the linear envelope (low-pass default 6 Hz) or the
+//                              moving RMS (window default 0.05 s); norm: in % of its peak (or of
+//                              the peak within T0-T1 s), peak: in % of VALUE (an MVC trial's)
 // ITEM, P, Q, R: a body (its origin) or a marker, by its name as in the file (bodies first).
+// CHANNEL: a channel of an analog (or any) file, by its name as in the file.
 // Names may hold ':' when unambiguous: the parser tries every split of the fields.
 #pragma once
 
@@ -40,18 +48,22 @@
 #include <vector>
 
 #include "sixdof/analysis.h"
+#include "sixdof/emg.h"
 
 namespace sixdof::analysis {
 
 // ---- The table of kinds -----------------------------------------------------------------------
 
-enum class Accepts : uint8_t { kBody, kPoint };  // a body (6D body or skeleton segment); a body or a marker
+// A body (6D body or skeleton segment); a body or a marker; a channel (Capture::channels).
+enum class Accepts : uint8_t { kBody, kPoint, kChannel };
 struct RoleDef {
   const char* name;  // "body", "a", "b", "item", "p", "q", "r"
   const char* text;  // for a person: "Body", "A (reference)", "Of"
   Accepts accepts;
 };
-enum class OptionType : uint8_t { kSequence, kCutoff, kFrame, kMethod, kSeconds, kWrap };
+// kChoice: one of `choices`; kRange: "LO-HI" numbers or one of `choices` (words); kNumber: a
+// number, 0 or more.
+enum class OptionType : uint8_t { kSequence, kCutoff, kFrame, kMethod, kSeconds, kWrap, kChoice, kRange, kNumber };
 struct OptionDef {
   const char* name;          // "sequence", "cutoff", "frame", "method", "max_gap", "wrap"
   OptionType type;
@@ -59,6 +71,7 @@ struct OptionDef {
   const char* default_text;  // what leaving it out means: "the file's own (else XYZ)", "none", ...
   std::vector<std::pair<const char*, const char*>> choices;  // value, text; empty: a number (or the 24 sequences)
   const char* implicit;      // the value a SPEC writes as nothing ("global"; "0" for a cutoff); null: none
+  bool keyed = false;        // written NAME=VALUE (emg's options), not by place
 };
 struct PartDef {
   const char* name;      // "position", "angles", "velocity", ..., "filled" (the 0/1 flags)
@@ -73,7 +86,7 @@ struct SpecKind {
   std::vector<PartDef> parts;      // what the columns are, in order
   int subject;                     // the role the result is about (its colour), -1 for none
 };
-// The ten kinds, in the order the CLI's usage and the viewer's Add form list them.
+// The kinds, in the order the CLI's usage and the viewer's Add form list them.
 const std::vector<SpecKind>& spec_kinds();
 const SpecKind* find_kind(std::string_view name);
 
@@ -121,6 +134,7 @@ struct SpecUses {
   std::vector<ItemUse> bodies;   // each index once, in the order first named
   std::vector<ItemUse> markers;
   bool time = false;             // capture.time
+  std::vector<size_t> channels;  // indices into capture.channels (their values), each once
 };
 // What `more` reads added to *into (each item once, its arrays or-ed; time if either reads it).
 void merge_uses(SpecUses* into, const SpecUses& more);
@@ -129,7 +143,8 @@ struct SpecItem {
   std::string role;  // the RoleDef's name
   std::string name;  // as in the file
   bool body = false; // a body (or segment, appended as a body), else a marker
-  size_t index = 0;  // in capture.bodies or capture.markers
+  size_t index = 0;  // in capture.bodies or capture.markers (capture.channels where `channel`)
+  bool channel = false;  // a channel (Accepts::kChannel)
 };
 struct ParsedSpec {
   std::string spec;
@@ -146,6 +161,8 @@ struct ParsedSpec {
   std::string max_gap_text = "0.5";
   SpecUses uses;                // what derive() reads (the time base aside from `uses.time`)
   std::string point_key;        // velocity, speed, acceleration: "ITEM[:HZ]", DeriveContext's key
+  EmgOptions emg;               // emg's chain
+  std::string emg_text;         // what emg's options say, for the label: "band-pass 20-450 Hz, low-pass 6 Hz"
 };
 // Parses `spec` against the capture's names and metadata alone (no array is read). `file_name`,
 // when not empty, names the file in sentences ("which this file (walk.tsv) does not have"). A

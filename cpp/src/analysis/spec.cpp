@@ -327,6 +327,12 @@ SpecError check_sizes(const Capture& c, const SpecUses& uses, size_t frames) {
     }
   }
   if (uses.time && c.time.size() != frames) return error("BAD_SIZES", "The capture's time base does not have one time per frame.");
+  for (size_t i : uses.channels) {
+    const Channel& ch = c.channels[i];
+    if (ch.values.size() != frames) {
+      return error("BAD_SIZES", "The capture's channel '" + ch.name + "' does not hold one value per sample.", {{"name", ch.name}});
+    }
+  }
   return {};
 }
 
@@ -353,6 +359,7 @@ DeriveResult derive(const Capture& capture, const ParsedSpec& p, size_t frames, 
   if (kind == "angvel") return angvel_result(run, p);
   if (kind == "distance" || kind == "angle3") return geometry_result(run, p);
   if (kind == "filled") return filled_result(run, p);
+  if (kind == "emg") return emg_result(run, p);
   return point_result(run, p);
 }
 

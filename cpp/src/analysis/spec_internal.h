@@ -20,6 +20,8 @@ std::string quoted_list(const std::vector<const std::string*>& names);
 void add_use(std::vector<ItemUse>* list, size_t index, uint8_t what);
 // "6", "0", "12.5" -> true; anything else (negative, not finite, trailing text) false.
 bool parse_hz(const std::string& s, double* hz);
+// "20-450", "1.5-3" -> true (both numbers, 0 or more, lo < hi); anything else false.
+bool parse_range(const std::string& s, double* lo, double* hi);
 SpecError error(std::string code, std::string message, std::vector<std::pair<std::string, std::string>> fields = {});
 
 constexpr uint8_t kUsePoint = kUseX | kUseY | kUseZ | kUseTracked;
@@ -65,5 +67,9 @@ struct Run {
 // result.
 SpecError parse_filled(const Names& n, const std::vector<std::string>& f, ParsedSpec* p);
 DeriveResult filled_result(const Run& run, const ParsedSpec& p);
+
+// emg:CHANNEL[...] (spec_emg.cpp): its fields after the kind, and its result.
+SpecError parse_emg(const Names& n, const std::vector<std::string>& f, ParsedSpec* p);
+DeriveResult emg_result(const Run& run, const ParsedSpec& p);
 
 }  // namespace sixdof::analysis::spec_detail

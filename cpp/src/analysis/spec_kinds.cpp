@@ -55,6 +55,20 @@ std::vector<SpecKind> make_kinds() {
        {kMethod, kMaxGap},
        {{"position", "mm", false}, {"angles", "deg", true}, {"filled", "", false}},
        0},
+      {"emg",
+       "EMG (any analog channel)",
+       {{"channel", "Channel", Accepts::kChannel}},
+       {{"signal", OptionType::kChoice, "Signal", "envelope",
+         {{"envelope", "linear envelope"}, {"rms", "moving RMS"}, {"rectified", "rectified"}, {"filtered", "band-passed"}}, "envelope"},
+        {"band", OptionType::kRange, "Band-pass (Hz)", "20-450", {{"20-450", "20\u2013450 Hz"}, {"10-500", "10\u2013500 Hz"}, {"none", "none"}},
+         "20-450", true},
+        {"lowpass", OptionType::kNumber, "Envelope low-pass (Hz)", "6", {}, "6", true},
+        {"window", OptionType::kNumber, "RMS window (s)", "0.05", {}, "0.05", true},
+        {"mean", OptionType::kRange, "Mean removed", "of every sample", {{"all", "of every sample"}, {"none", "none"}}, "all", true},
+        {"norm", OptionType::kRange, "Normalised", "none", {{"none", "none"}, {"peak", "to its peak"}}, "none", true},
+        {"peak", OptionType::kNumber, "Peak (MVC)", "none", {}, nullptr, true}},
+       {{"emg", "", false}},
+       0},
   };
 }
 
@@ -74,13 +88,29 @@ SpecError check_option(const OptionDef& o, const std::string& value) {
     case OptionType::kSeconds:
       if (spec_detail::parse_hz(value, &v)) return {};
       return error("BAD_MAX_GAP", "The longest gap '" + value + "' must be a number of seconds, 0 or more.", {{"value", value}});
-    case OptionType::kFrame:
-    case OptionType::kMethod:
-    case OptionType::kWrap:
+    case OptionType::kNumber:
+      if (spec_detail::parse_hz(value, &v)) return {};
+      return error("BAD_OPTION", "The " + std::string(o.name) + " '" + value + "' must be a number, 0 or more.", {{"value", value}});
+    case OptionType::kRange: {
+      double lo = 0, hi = 0;
+      if (spec_detail::parse_range(value, &lo, &hi)) return {};
       for (const auto& [choice, text] : o.choices) {
         if (value == choice) return {};
       }
-      return error(o.type == OptionType::kFrame ? "BAD_FRAME" : o.type == OptionType::kMethod ? "BAD_METHOD" : "BAD_WRAP",
+      return error("BAD_OPTION", "The " + std::string(o.name) + " '" + value + "' must be LO-HI (two numbers, the first the smaller) or one of its choices.",
+                   {{"value", value}});
+    }
+    case OptionType::kFrame:
+    case OptionType::kMethod:
+    case OptionType::kWrap:
+    case OptionType::kChoice:
+      for (const auto& [choice, text] : o.choices) {
+        if (value == choice) return {};
+      }
+      return error(o.type == OptionType::kFrame    ? "BAD_FRAME"
+                   : o.type == OptionType::kMethod ? "BAD_METHOD"
+                   : o.type == OptionType::kWrap   ? "BAD_WRAP"
+                                                   : "BAD_OPTION",
                    "The " + std::string(o.name) + " '" + value + "' is not one of its choices.", {{"value", value}});
   }
   return {};
@@ -91,6 +121,10 @@ bool implicit(const OptionDef& o, const std::string& value) {
   if (o.type == OptionType::kCutoff) {
     double v = 0;
     return spec_detail::parse_hz(value, &v) && v == 0;
+  }
+  if (o.type == OptionType::kNumber) {
+    double v = 0, w = 0;
+    return spec_detail::parse_hz(value, &v) && spec_detail::parse_hz(o.implicit, &w) && v == w;
   }
   return value == o.implicit;
 }
@@ -134,7 +168,7 @@ SpecError format_spec(const SpecRequest& request, std::string* out) {
       while (!value.empty() && value.front() == ' ') value.erase(0, 1);
       if (value.empty() || implicit(o, value)) continue;
       if (SpecError e = check_option(o, value)) return e;
-      s += ":" + value;
+      s += ":" + (o.keyed ? std::string(o.name) + "=" : std::string()) + value;
     }
   }
   *out = std::move(s);

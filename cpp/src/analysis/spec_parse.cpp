@@ -1,5 +1,6 @@
 // parse_spec(): a SPEC string against a capture's names, once, into its kind, its items (names
 // may hold ':': every split of the fields is tried), its options and what it reads.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -56,6 +57,16 @@ bool parse_hz(const std::string& s, double* hz) {
   const double v = std::strtod(s.c_str(), &end);
   if (end != s.c_str() + s.size() || !std::isfinite(v) || v < 0) return false;
   *hz = v;
+  return true;
+}
+
+bool parse_range(const std::string& s, double* lo, double* hi) {
+  const size_t dash = s.find('-', 1);  // not a leading sign
+  if (dash == std::string::npos) return false;
+  double a = 0, b = 0;
+  if (!parse_hz(s.substr(0, dash), &a) || !parse_hz(s.substr(dash + 1), &b) || !(a < b)) return false;
+  *lo = a;
+  *hi = b;
   return true;
 }
 
@@ -311,7 +322,7 @@ SpecError parse_geometry(const Names& n, const std::vector<std::string>& f, Pars
   return {};
 }
 
-const char* const kKinds = "angles, relative, velocity, speed, acceleration, angvel, distance, angle3, filled";
+const char* const kKinds = "angles, relative, velocity, speed, acceleration, angvel, distance, angle3, filled, emg";
 
 }  // namespace
 
@@ -334,6 +345,7 @@ SpecError parse_spec(const Capture& capture, std::string_view spec, ParsedSpec* 
   if (kind == "angvel") return parse_angvel(n, f, out);
   if (kind == "distance" || kind == "angle3") return parse_geometry(n, f, out);
   if (kind == "filled") return parse_filled(n, f, out);
+  if (kind == "emg") return parse_emg(n, f, out);
   return parse_point(n, f, out);
 }
 
@@ -348,6 +360,9 @@ void merge_uses(SpecUses* into, const SpecUses& more) {
   for (const ItemUse& b : more.bodies) add_use(&into->bodies, b.index, b.what);
   for (const ItemUse& m : more.markers) add_use(&into->markers, m.index, m.what);
   into->time = into->time || more.time;
+  for (size_t c : more.channels) {
+    if (std::find(into->channels.begin(), into->channels.end(), c) == into->channels.end()) into->channels.push_back(c);
+  }
 }
 
 }  // namespace sixdof::analysis
