@@ -39,6 +39,26 @@ void run(const Section& f, double* x, size_t n, bool backward, double& z0, doubl
   }
 }
 
+// Two sections in cascade over x[0..n), sample by sample: the same operations on the same operands
+// as run() of one then the other (so the same numbers), but the second section's work on a
+// sample overlaps the first's on the next, where one after the other each waits on its own chain
+// of dependent operations. z: the two sections' states.
+void run2(const Section& f, const Section& g, double* x, size_t n, bool backward, double z[4]) {
+  double f0 = z[0], f1 = z[1], g0 = z[2], g1 = z[3];
+  for (size_t j = 0; j < n; ++j) {
+    double& v = x[backward ? n - 1 - j : j];
+    const double in = v;
+    const double y = f.b0 * in + f0;
+    f0 = f.b1 * in - f.a1 * y + f1;
+    f1 = f.b2 * in - f.a2 * y;
+    const double w = g.b0 * y + g0;
+    g0 = g.b1 * y - g.a1 * w + g1;
+    g1 = g.b2 * y - g.a2 * w;
+    v = w;
+  }
+  z[0] = f0, z[1] = f1, z[2] = g0, z[3] = g1;
+}
+
 // Each section's steady state for a unit step into the cascade (scipy's sosfilt_zi): the step's
 // steady state of the section (lfilter_zi) scaled by the DC gain of the sections before it.
 std::vector<std::array<double, 2>> steady_states(const Section* s, size_t count) {
@@ -157,6 +177,17 @@ bool filtfilt_sections(const Section* s, size_t count, double* x, size_t n, size
   // Forward: each section over the whole extended signal in turn (the same numbers as sosfilt's
   // sample by sample: each section's operations on the same operands).
   const double first = left[0];
+  if (count == 2) {  // the band-pass
+    double z[4] = {zi[0][0] * first, zi[0][1] * first, zi[1][0] * first, zi[1][1] * first};
+    run2(s[0], s[1], left, pad, false, z);
+    run2(s[0], s[1], x, n, false, z);
+    run2(s[0], s[1], right, pad, false, z);
+    const double last = right[pad - 1];
+    double w[4] = {zi[0][0] * last, zi[0][1] * last, zi[1][0] * last, zi[1][1] * last};
+    run2(s[0], s[1], right, pad, true, w);
+    run2(s[0], s[1], x, n, true, w);
+    return true;
+  }
   for (size_t i = 0; i < count; ++i) {
     double z0 = zi[i][0] * first, z1 = zi[i][1] * first;
     run(s[i], left, pad, false, z0, z1);
