@@ -98,7 +98,7 @@ if(EMSCRIPTEN)
   target_link_libraries(sixdof_analysis_scalar PRIVATE sixdof_eigen)
   target_compile_options(sixdof_analysis PRIVATE -msimd128)
   function(sixdof_wasm_module target output core analysis)
-    add_executable(${target} cpp/wasm/bindings.cpp cpp/wasm/convert.cpp cpp/wasm/js_analysis.cpp cpp/wasm/js_events.cpp cpp/wasm/js_segments.cpp)
+    add_executable(${target} cpp/wasm/bindings.cpp cpp/wasm/convert.cpp cpp/wasm/js_analysis.cpp cpp/wasm/js_events.cpp cpp/wasm/js_segments.cpp cpp/wasm/js_emg.cpp)
     target_link_libraries(${target} PRIVATE ${core} ${analysis})
     set_target_properties(${target} PROPERTIES
       OUTPUT_NAME ${output}

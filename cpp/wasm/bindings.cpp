@@ -7,6 +7,7 @@
 #include <emscripten/heap.h>
 
 #include "js_analysis.h"
+#include "js_emg.h"
 #include "js_events.h"
 #include "js_segments.h"
 #include "js_reader.h"
@@ -37,6 +38,7 @@ EMSCRIPTEN_BINDINGS(sixdof) {
   using sixdof::wasm::JsAnalysis;
   emscripten::class_<JsAnalysis>("_Analysis")
       .constructor<emscripten::val, emscripten::val, emscripten::val, double, double, std::string>()
+      .function("_setChannels", &JsAnalysis::set_channels)
       .function("_parse", &JsAnalysis::parse)
       .function("_prepare", &JsAnalysis::prepare)
       .function("_run", &JsAnalysis::run)
@@ -76,6 +78,12 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .constructor<emscripten::val, double>()
       .function("_views", &JsLowerBody::views)
       .function("_run", &JsLowerBody::run);
+  using sixdof::wasm::JsEmg;
+  emscripten::class_<JsEmg>("_Emg")
+      .constructor<double>()
+      .function("_views", &JsEmg::views)
+      .function("_onsets", &JsEmg::onsets)
+      .function("_spectrum", &JsEmg::spectrum);
   emscripten::function("_findCycles", &sixdof::wasm::find_cycles);
   emscripten::function("_eventMeaning", &sixdof::wasm::event_meaning);
   emscripten::function("_heapBytes", &heap_bytes);

@@ -44,6 +44,12 @@ JsAnalysis::JsAnalysis(val body_names, val marker_names, val segment_names, doub
   capture_.metadata.frequency = frequency;
 }
 
+void JsAnalysis::set_channels(val channel_names) {
+  const unsigned n = channel_names["length"].as<unsigned>();
+  capture_.channels.resize(n);
+  for (unsigned i = 0; i < n; ++i) capture_.channels[i].name = channel_names[i].as<std::string>();
+}
+
 namespace {
 
 // What a SPEC reads, as a key: SPECs with one key read the same arrays.
@@ -51,6 +57,7 @@ std::string uses_key(const analysis::SpecUses& u) {
   std::string key = u.time ? "t" : "";
   for (const analysis::ItemUse& b : u.bodies) key += " b" + std::to_string(b.index) + ":" + std::to_string(b.what);
   for (const analysis::ItemUse& m : u.markers) key += " m" + std::to_string(m.index) + ":" + std::to_string(m.what);
+  for (size_t c : u.channels) key += " c" + std::to_string(c);
   return key;
 }
 
@@ -73,7 +80,7 @@ val JsAnalysis::items(const std::vector<analysis::SpecItem>& list) const {
     val o = val::object();
     o.set("role", it.role);
     o.set("name", it.name);
-    o.set("type", !it.body ? "marker" : it.index >= bodies_ ? "segment" : "body");
+    o.set("type", it.channel ? "channel" : !it.body ? "marker" : it.index >= bodies_ ? "segment" : "body");
     out.set(i, o);
   }
   return out;
@@ -132,6 +139,7 @@ val JsAnalysis::prepare(val indices) {
     allocate(&m.z, n);
     allocate(&m.tracked, n);
   }
+  for (size_t c : all.channels) allocate(&capture_.channels[c].values, n);
   const bool new_time = all.time && !time_held_;
   if (new_time) allocate(&capture_.time, n);
   time_held_ = time_held_ || all.time;
@@ -223,6 +231,7 @@ void JsAnalysis::free_items() {
     m.z = Array<double>();
     m.tracked = Array<uint8_t>();
   }
+  for (Channel& c : capture_.channels) c.values = Array<double>();
   for (Segment& s : capture_.segments) {
     s.x = Array<double>();
     s.y = Array<double>();
@@ -244,7 +253,7 @@ void JsAnalysis::release() {
 }
 
 val spec_kinds() {
-  static const char* const types[] = {"sequence", "cutoff", "frame", "method", "seconds", "wrap"};
+  static const char* const types[] = {"sequence", "cutoff", "frame", "method", "seconds", "wrap", "choice", "range", "number"};
   val out = val::array();
   const auto& kinds = analysis::spec_kinds();
   for (unsigned i = 0; i < kinds.size(); ++i) {
@@ -256,7 +265,8 @@ val spec_kinds() {
       val role = val::object();
       role.set("name", std::string(k.roles[r].name));
       role.set("text", std::string(k.roles[r].text));
-      role.set("accepts", k.roles[r].accepts == analysis::Accepts::kBody ? "body" : "point");
+      const analysis::Accepts a = k.roles[r].accepts;
+      role.set("accepts", a == analysis::Accepts::kBody ? "body" : a == analysis::Accepts::kChannel ? "channel" : "point");
       roles.set(r, role);
     }
     for (unsigned n = 0; n < k.options.size(); ++n) {
@@ -267,6 +277,7 @@ val spec_kinds() {
       opt.set("text", std::string(d.text));
       opt.set("defaultText", std::string(d.default_text));
       opt.set("implicit", d.implicit ? val(std::string(d.implicit)) : val::null());
+      opt.set("keyed", d.keyed);
       unsigned c = 0;
       auto choice = [&](const std::string& value, const std::string& text) {
         val ch = val::object();

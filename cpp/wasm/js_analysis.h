@@ -24,10 +24,14 @@ class JsAnalysis {
   JsAnalysis(emscripten::val body_names, emscripten::val marker_names, emscripten::val segment_names, double frames,
              double frequency, const std::string& file_name);
 
+  // The capture's channels (an array of strings in capture order), which emg SPECs name: an
+  // analog file's. Before parse().
+  void set_channels(emscripten::val channel_names);
+
   // Parses a SPEC, once: { error, index, key, kind, items }. error: { code, message, fields }
   // where it names no valid item, sequence or option, else null; index: the SPEC's number for
   // prepare() and run(); SPECs of one key read the same arrays (prepare them together); items:
-  // [{ role, name, type: 'body' | 'segment' | 'marker' }]. A valid SPEC is announced to the
+  // [{ role, name, type: 'body' | 'segment' | 'marker' | 'channel' }]. A valid SPEC is announced to the
   // context, which computes a point's differences once for the velocity, speed and acceleration
   // SPECs of one ITEM[:HZ].
   emscripten::val parse(const std::string& spec);
@@ -65,8 +69,8 @@ class JsAnalysis {
 };
 
 // The table of SPEC kinds (analysis::spec_kinds) as JS data: [{ name, text, roles: [{ name,
-// text, accepts: 'body' | 'point' }], options: [{ name, type, text, defaultText, choices: [{
-// value, text }], implicit }], parts: [{ name, unit, bodiesOnly }], subject }]; a sequence
+// text, accepts: 'body' | 'point' | 'channel' }], options: [{ name, type, text, defaultText, choices: [{
+// value, text }], implicit, keyed }], parts: [{ name, unit, bodiesOnly }], subject }]; a sequence
 // option's choices are the 24 sequences.
 emscripten::val spec_kinds();
 // analysis::format_spec of { kind, items: [names], options: { name: value } }: { spec } or

@@ -33,6 +33,8 @@ ForcePlate plate_of(const val& p) {
   return plate;
 }
 
+}  // namespace
+
 // [{ name, context, role, time, frame, source }]: the one shape every detector's events cross in.
 val events_val(const std::vector<analysis::GaitEvent>& events) {
   val list = val::array();
@@ -49,8 +51,6 @@ val events_val(const std::vector<analysis::GaitEvent>& events) {
   }
   return list;
 }
-
-}  // namespace
 
 JsPlateEvents::JsPlateEvents(val plate_object, double samples, val marker_names, double frames) {
   const ForcePlate plate = plate_of(plate_object);

@@ -90,6 +90,10 @@ class JsCrossings {
   Array<int32_t> frame_;
 };
 
+// [{ name, context, role, time, frame, source }]: the one shape every detector's events cross in
+// (js_events.cpp, js_emg.cpp).
+emscripten::val events_val(const std::vector<analysis::GaitEvent>& events);
+
 // { role: 'contact' | 'off' | 'other', context: 'Left' | 'Right' | 'General' }: what an event's
 // name says (analysis::event_meaning), for a name the user types.
 emscripten::val event_meaning(const std::string& name);

@@ -13,9 +13,9 @@ beforeAll(async () => {
 });
 
 describe('specGrammar', () => {
-  it('lists the ten kinds with their roles, options and parts, as the C++ table has them', async () => {
+  it('lists the kinds with their roles, options and parts, as the C++ table has them', async () => {
     const g = await specGrammar();
-    expect(g.kinds.map((k) => k.name)).toEqual(['angles', 'relative', 'joint', 'velocity', 'speed', 'acceleration', 'angvel', 'distance', 'angle3', 'filled']);
+    expect(g.kinds.map((k) => k.name)).toEqual(['angles', 'relative', 'joint', 'velocity', 'speed', 'acceleration', 'angvel', 'distance', 'angle3', 'filled', 'emg']);
     const rel = g.kind('relative');
     expect(rel.roles.map((r) => [r.name, r.accepts])).toEqual([['a', 'body'], ['b', 'body']]);
     expect(rel.subject).toBe(1);

@@ -1,5 +1,5 @@
 // deriveSeries(capture, spec): a derived series (angles, relative pose, velocity, angular
-// velocity, distances; the SPECs of `sixdof derive`) computed by the C++ analysis in the wasm
+// velocity, distances, an analog channel's EMG envelope; the SPECs of `sixdof derive`) computed by the C++ analysis in the wasm
 // module of this thread, which gets a copy of just the arrays the SPEC reads. The SPEC grammar
 // (specGrammar, parseSpec) is the C++'s table: nothing here parses a SPEC, a label or a sentence.
 
@@ -15,7 +15,7 @@ function arrayAt(capture, path) {
 // The module's analysis for `capture` (its names, frame count and rate; no arrays yet).
 function analysisOf(module, capture, fileName = '') {
   const frequency = Number.isFinite(capture.metadata?.frequency) ? capture.metadata.frequency : NaN;
-  return new module._Analysis(
+  const analysis = new module._Analysis(
     capture.bodies.map((b) => b.name),
     capture.markers.map((m) => m.name),
     (capture.segments ?? []).map((s) => s.name), // bodies to a SPEC: the C++ makes their rotations
@@ -23,6 +23,8 @@ function analysisOf(module, capture, fileName = '') {
     frequency,
     String(fileName ?? ''),
   );
+  analysis._setChannels((capture.channels ?? []).map((c) => c.name)); // what emg SPECs name
+  return analysis;
 }
 
 // The C++'s { code, message, fields } as the API's error; `spec` the SPEC it is about.

@@ -326,11 +326,12 @@ export function openCaptures(files: MeasurementSource[], options?: OpenCapturesO
 /** A file's base name: 'walk_01_s_Walker.tsv' with kind 'skeleton' -> 'walk_01'. Any suffix where kind is null. */
 export function baseName(name: string, kind?: Kind | null): string;
 
-/** An item a SPEC names: its role in the kind ('body', 'a', 'b', 'item', 'p', 'q', 'r'), its name, what it is. */
+/** An item a SPEC names: its role in the kind ('body', 'a', 'b', 'item', 'p', 'q', 'r', 'channel'), its name, what it is. */
 export interface SpecItem {
   role: string;
   name: string;
-  type: 'body' | 'segment' | 'marker';
+  /** 'channel': one of Capture.channels (an analog file's), which emg SPECs name. */
+  type: 'body' | 'segment' | 'marker' | 'channel';
 }
 
 /** A part of a result: columns [first, first + count) share its unit. */
@@ -420,15 +421,20 @@ export interface SpecKind {
   name: string;
   /** For a person: 'Velocity', 'Pose of B relative to A'. */
   text: string;
-  roles: { name: string; text: string; accepts: 'body' | 'point' }[];
-  /** In the order a SPEC writes them; implicit: the value written as nothing ('global'; '0' for a cutoff). */
+  roles: { name: string; text: string; accepts: 'body' | 'point' | 'channel' }[];
+  /**
+   * In the order a SPEC writes them; implicit: the value written as nothing ('global'; '0' for a
+   * cutoff); keyed: written NAME=VALUE (emg's options) rather than by place. 'choice': one of
+   * `choices`; 'range': LO-HI (two numbers) or one of `choices`; 'number': 0 or more.
+   */
   options: {
     name: string;
-    type: 'sequence' | 'cutoff' | 'frame' | 'method' | 'seconds';
+    type: 'sequence' | 'cutoff' | 'frame' | 'method' | 'seconds' | 'wrap' | 'choice' | 'range' | 'number';
     text: string;
     defaultText: string;
     choices: { value: string; text: string }[];
     implicit: string | null;
+    keyed: boolean;
   }[];
   parts: { name: string; unit: string; bodiesOnly: boolean }[];
   /** The role the result is about, -1 for none. */
@@ -576,6 +582,65 @@ export function detectCrossings(
   time: Float64Array,
   options?: CrossingOptions,
 ): Promise<{ events: Omit<GaitEvent, 'file'>[]; error: string | null }>;
+
+/** emgOnsets' options: the threshold is the baseline's mean + k SD. */
+export interface EmgOnsetOptions {
+  /** SDs above the baseline's mean (sample SD); default 3. */
+  k?: number;
+  /** Seconds above the threshold, at least; default 0.025. */
+  minTime?: number;
+  /** The baseline window in s: [from, to] where both are given; else the quietest `baseline` s (default 0.5). */
+  from?: number;
+  to?: number;
+  baseline?: number;
+  /** The events' names: '<name> onset', '<name> offset'; default 'EMG'. */
+  name?: string;
+  /** The frame number of each sample; default the sample number from 1. */
+  frame?: Int32Array;
+}
+
+/**
+ * Onsets and offsets of an EMG envelope (an `emg:CHANNEL` SPEC's column, on `time` s): where it
+ * rises above the baseline's mean + k SD for at least minTime s; an onset at the first sample
+ * above, an offset at the first back at or below; `error` says why there is none.
+ */
+export function emgOnsets(
+  envelope: Float64Array,
+  time: Float64Array,
+  options?: EmgOnsetOptions,
+): Promise<{
+  events: Omit<GaitEvent, 'file'>[];
+  threshold: number;
+  baselineMean: number;
+  baselineSd: number;
+  /** The baseline used, s (the first and last sample's time). */
+  baselineFrom: number;
+  baselineTo: number;
+  error: string | null;
+}>;
+
+/**
+ * The Welch power spectral density of values [begin, end) at `rate` Hz, as scipy.signal.welch
+ * with its defaults (Hann window, nperseg 256 or the range's length if shorter, half overlap,
+ * each segment's mean removed, one-sided density), with its mean frequency (sum f P / sum P) and
+ * median frequency (the first f where the running sum of P reaches half). `error` (and empty
+ * arrays) for fewer than 2 samples or a gap (NaN) in the range.
+ */
+export function welchSpectrum(
+  values: Float64Array,
+  options: { rate: number; begin?: number; end?: number; nperseg?: number },
+): Promise<{
+  /** Hz, 0 to rate / 2 in steps of rate / nperseg. */
+  frequency: Float64Array;
+  /** The series' unit squared per Hz. */
+  power: Float64Array;
+  meanFrequency: number;
+  medianFrequency: number;
+  nperseg: number;
+  segments: number;
+  warnings: string[];
+  error: string | null;
+}>;
 
 /**
  * Segments from markers: each definition `NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO` (points are

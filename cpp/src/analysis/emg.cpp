@@ -42,8 +42,11 @@ void run(const Section& f, double* x, size_t n, bool backward, double& z0, doubl
 // Two sections in cascade over x[0..n), sample by sample: the same operations on the same operands
 // as run() of one then the other (so the same numbers), but the second section's work on a
 // sample overlaps the first's on the next, where one after the other each waits on its own chain
-// of dependent operations. z: the two sections' states.
-void run2(const Section& f, const Section& g, double* x, size_t n, bool backward, double z[4]) {
+// of dependent operations. z: the two sections' states. Not inlined: clang 14 with wasm SIMD128
+// (-O3, its SLP vectorizer) made a wrong band-pass of it inlined into filtfilt_sections (the SIMD
+// module's envelope off SciPy's by 0.6 V; the scalar build and -fno-slp-vectorize were right),
+// which tests/web/emg.test.js would show.
+__attribute__((noinline)) void run2(const Section& f, const Section& g, double* x, size_t n, bool backward, double z[4]) {
   double f0 = z[0], f1 = z[1], g0 = z[2], g1 = z[3];
   for (size_t j = 0; j < n; ++j) {
     double& v = x[backward ? n - 1 - j : j];
