@@ -237,24 +237,24 @@ TEST(AnalysisEmgSpec, DerivesTheChainByName) {
   ASSERT_EQ(d.columns.size(), 1u);
   EXPECT_EQ(d.columns[0].component, "envelope");
   EXPECT_EQ(d.columns[0].part, "emg");
-  EXPECT_EQ(d.label, "EMG R VL EMG envelope, band-pass 20\u2013450 Hz, low-pass 6 Hz");
+  EXPECT_EQ(d.label, "EMG R VL envelope, band-pass 20\u2013450 Hz, low-pass 6 Hz");
   expect_series(d.columns[0].values, golden()["channels"]["EMG R VL"]["envelope"], "SPEC envelope");
 
   const DeriveResult rms = derive(c, "emg:EMG R VL:rms:norm=peak");
   ASSERT_TRUE(rms) << rms.error;
   EXPECT_EQ(rms.derived.columns[0].unit, "%");
-  EXPECT_EQ(rms.derived.label, "EMG R VL EMG RMS, band-pass 20\u2013450 Hz, RMS 50 ms, % of its peak");
+  EXPECT_EQ(rms.derived.label, "EMG R VL RMS, band-pass 20\u2013450 Hz, RMS 50 ms, % of its peak");
   EXPECT_NEAR(*std::max_element(rms.derived.columns[0].values.begin(), rms.derived.columns[0].values.end()), 100, 1e-12);
   const DeriveResult mvc = derive(c, "emg:EMG R BF:peak=0.5");
   ASSERT_TRUE(mvc) << mvc.error;
-  EXPECT_EQ(mvc.derived.label, "EMG R BF EMG envelope, band-pass 20\u2013450 Hz, low-pass 6 Hz, % of 0.5 (MVC)");
+  EXPECT_EQ(mvc.derived.label, "EMG R BF envelope, band-pass 20\u2013450 Hz, low-pass 6 Hz, % of 0.5 (MVC)");
   const std::vector<double> env = golden()["channels"]["EMG R BF"]["envelope"];
   EXPECT_NEAR(mvc.derived.columns[0].values[2400], env[2400] / 0.5 * 100, 1e-9);
 
   // The 500 Hz file: the default edge lowered, said in the label and a warning.
   const DeriveResult low = derive(recording("emg/emg_02_a.tsv"), "emg:EMG L TA:filtered");
   ASSERT_TRUE(low) << low.error;
-  EXPECT_EQ(low.derived.heading, "EMG L TA EMG filtered, band-pass 20\u2013237.5 Hz");
+  EXPECT_EQ(low.derived.heading, "EMG L TA band-passed, band-pass 20\u2013237.5 Hz");
   ASSERT_EQ(low.derived.warnings.size(), 1u);
   expect_series(low.derived.columns[0].values, golden()["low_rate"]["filtered"], "SPEC 500 Hz");
 

@@ -462,3 +462,46 @@ test('derived: a body angle card switches convention (the file\'s own marked) to
   await switchBack(page, { group, ...r });
   assert.deepEqual(page.problems, []);
 });
+
+// Three viewports and two themes each: longer than one test's default on a loaded machine.
+tests.push({ name: 'derived: the Add form offers EMG for an analog file\'s channels; its envelope and RMS equal `sixdof derive`; screenshots in both themes', timeout: 300_000, fn: async (ctx) => {
+  const EMG = 'tests/data/emg/emg_01_a.tsv'; // 'EMG R VL', 'EMG R BF', 'Sync' at 2 kHz
+  for (const [w, h, mobile] of [[1280, 720, false], [1920, 1080, false], [390, 844, true]]) {
+    const { context, page } = await open(ctx, { width: w, height: h, mobile });
+    const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.click('#open-button')]);
+    await chooser.setFiles(join(ctx.root, EMG));
+    await page.waitForFunction(() => window.viewer.summary()?.kind === 'analog' && document.body.dataset.state === 'ready');
+    await page.click('#tab-channels');
+    if (!(await page.locator('.derive-add').evaluate((d) => d.open))) await page.click('.derive-summary');
+    // An analog file has no body or marker: only the kinds of a channel are offered.
+    const offered = await page.$$eval('.derive-form select >> nth=0', ([s]) => [...s.options].filter((o) => !o.disabled).map((o) => o.value));
+    assert.deepEqual(offered, ['emg']);
+    if (w === 1280) {
+      const envelope = await addWithForm(page, 'emg', ['EMG R VL']);
+      assert.equal(envelope, 'emg:EMG R VL');
+      await page.click('#tab-channels');
+      await page.locator('.derive-field:not([hidden]) select').nth(2).selectOption('rms');
+      const rms = await addWithForm(page, 'emg', ['EMG R BF']);
+      assert.equal(rms, 'emg:EMG R BF:rms');
+      const cli = cliDerive(ctx, EMG, [envelope, rms]);
+      for (const spec of [envelope, rms]) assertSameAsCli(await derive(page, spec), cli);
+      const card = await plotted(page, envelope);
+      assert.equal(card.title, 'EMG R VL envelope, band-pass 20\u2013450 Hz, low-pass 6 Hz');
+    } else {
+      await derive(page, 'emg:EMG R VL');
+    }
+    for (const theme of ['dark', 'light']) {
+      await page.evaluate((t) => window.viewer.setTheme(t), theme);
+      await page.click('#tab-plots');
+      await page.locator('.plot-card[data-group="derived:emg:EMG R VL"]').scrollIntoViewIfNeeded();
+      await page.waitForTimeout(300);
+      await page.screenshot({ path: join(ctx.artifacts, `derived-emg-plot-${w}x${h}-${theme}.png`) });
+      await page.click('#tab-channels');
+      await page.selectOption('.derive-form select >> nth=0', 'emg');
+      await page.waitForTimeout(200);
+      await page.screenshot({ path: join(ctx.artifacts, `derived-emg-form-${w}x${h}-${theme}.png`) });
+    }
+    assert.deepEqual(page.problems, []);
+    await context.close();
+  }
+} });

@@ -29,7 +29,7 @@ describe('emg SPEC', () => {
     const [env, rms] = await deriveSeries(capture, ['emg:EMG R VL', { kind: 'emg', items: ['EMG R VL'], options: { signal: 'rms', norm: 'peak' } }]);
     expect(env.kind).toBe('emg');
     expect(env.items).toEqual([{ role: 'channel', name: 'EMG R VL', type: 'channel' }]);
-    expect(env.label).toBe('EMG R VL EMG envelope, band-pass 20\u2013450 Hz, low-pass 6 Hz');
+    expect(env.label).toBe('EMG R VL envelope, band-pass 20\u2013450 Hz, low-pass 6 Hz');
     expect(env.columnInfo).toEqual([{ component: 'envelope', part: 'emg', unit: '' }]);
     expectClose(env.values[0], golden.channels['EMG R VL'].envelope, 'envelope');
     expect(rms.spec).toBe('emg:EMG R VL:rms:norm=peak');

@@ -78,6 +78,20 @@ describe('buildModel on a measurement', () => {
   });
 });
 
+describe('specFile: an emg SPEC of a measurement runs on its analog file', () => {
+  it("finds the channel's file, not the time base, and derives there (500 Hz: the 450 Hz edge lowered)", async () => {
+    const set = await openCaptures(ORDER.map(file));
+    const model = measurementModel(set, { name: set.name, source: null, sources: [] });
+    expect(model.base).toBe(1);
+    expect(await specFile(model, 'emg:EMG L TA')).toBe(0);
+    expect(await specFile(model, 'emg:EMG L GAS:rms:norm=peak')).toBe(0);
+    const { deriveSeries } = await import('../../web/lib/index.js');
+    const r = await deriveSeries(model.files[0].capture, 'emg:EMG L TA');
+    expect(r.values[0]).toHaveLength(expected.files['walk_01_a.tsv'].frames);
+    expect(r.warnings).toEqual(["EMG L TA: The band-pass's high edge 450 Hz is not below half the sampling rate (250 Hz): it was lowered to 237.5 Hz."]);
+  });
+});
+
 describe('specFile: the file of a measurement a derived SPEC runs on', () => {
   let model;
   beforeAll(async () => {

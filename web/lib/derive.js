@@ -1,7 +1,8 @@
 // deriveSeries(capture, spec): a derived series (angles, relative pose, velocity, angular
-// velocity, distances, an analog channel's EMG envelope; the SPECs of `sixdof derive`) computed by the C++ analysis in the wasm
-// module of this thread, which gets a copy of just the arrays the SPEC reads. The SPEC grammar
-// (specGrammar, parseSpec) is the C++'s table: nothing here parses a SPEC, a label or a sentence.
+// velocity, distances, an analog channel's EMG envelope; the SPECs of `sixdof derive`) computed
+// by the C++ analysis in the wasm module of this thread, which gets a copy of just the arrays the
+// SPEC reads. The SPEC grammar (specGrammar, parseSpec) is the C++'s table: nothing here parses a
+// SPEC, a label or a sentence.
 
 import { CaptureError, fatalError } from './errors.js';
 import { dropModule, loadModule } from './loader.js';

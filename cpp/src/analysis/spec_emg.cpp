@@ -209,10 +209,12 @@ DeriveResult emg_result(const Run& run, const ParsedSpec& p) {
   if (o.norm == EmgNorm::kValue) units = ", % of " + num(r.peak) + " (MVC)";
   else if (normalised && std::isfinite(o.norm_from)) units = ", % of the peak in " + num(o.norm_from) + "\u2013" + num(o.norm_to) + " s";
   else if (normalised) units = ", % of its peak";
-  const std::string what = o.signal == EmgSignal::kEnvelope ? "EMG envelope"
-                           : o.signal == EmgSignal::kRms    ? "EMG RMS"
-                           : o.signal == EmgSignal::kRectified ? "EMG rectified"
-                                                               : "EMG filtered";
+  // "EMG R VL envelope": the channel's name says what it is (an EMG channel is named so, or for
+  // its muscle).
+  const std::string what = o.signal == EmgSignal::kEnvelope    ? "envelope"
+                           : o.signal == EmgSignal::kRms       ? "RMS"
+                           : o.signal == EmgSignal::kRectified ? "rectified"
+                                                               : "band-passed";
   DeriveResult out;
   d.name = ch.name + " " + what;
   d.heading = d.name + ", " + text;

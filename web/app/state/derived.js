@@ -14,7 +14,7 @@ const AXIS_COLORS = [AXIS.x, AXIS.y, AXIS.z];
 export const derivedGroupId = (spec) => `derived:${spec}`;
 
 // An item a SPEC names, of a file of `model`, by the C++'s description of it ({ name, type }).
-const TYPES = { body: ['body', 'segment'], segment: ['body', 'segment'], marker: ['marker'] };
+const TYPES = { body: ['body', 'segment'], segment: ['body', 'segment'], marker: ['marker'], channel: ['channel'] };
 const holds = (model, file, it) => model.items.some((m) => m.file === file && m.name === it.name && TYPES[it.type]?.includes(m.type));
 
 // The index of the file of `model` whose items a SPEC names: the first, time base first, holding
@@ -25,7 +25,7 @@ export async function specFile(model, spec) {
   if (model.files.length < 2) return model.base;
   const grammar = await specGrammar();
   const named = (type) => [...new Set(model.items.filter((it) => it.type === type && it.name).map((it) => it.name))].map((name) => ({ name }));
-  const all = { bodies: named('body'), markers: named('marker'), segments: named('segment'), time: [], metadata: {} };
+  const all = { bodies: named('body'), markers: named('marker'), segments: named('segment'), channels: named('channel'), time: [], metadata: {} };
   let items;
   try {
     items = grammar.parse(all, String(spec)).items;
@@ -43,10 +43,10 @@ export async function specFile(model, spec) {
 // that file's items only: the sentence the C++ gives naming the file (err.spec parsed again with
 // the file's name), then what the other files hold, a few names each.
 const SHOWN_NAMES = 5;
-const UNKNOWN = new Set(['UNKNOWN_BODY', 'UNKNOWN_ITEM']);
+const UNKNOWN = new Set(['UNKNOWN_BODY', 'UNKNOWN_ITEM', 'UNKNOWN_CHANNEL']);
 export async function inMeasurement(model, file, err) {
   if (model.files.length < 2 || err?.code !== 'BAD_SPEC' || !UNKNOWN.has(err.reason) || err.spec === undefined) return err;
-  const WORDS = { body: 'bodies', segment: 'segments', marker: 'markers' };
+  const WORDS = { body: 'bodies', segment: 'segments', marker: 'markers', channel: 'channels' };
   const held = model.files.filter((f) => f.index !== file).flatMap((f) => {
     const parts = Object.entries(WORDS).flatMap(([type, word]) => {
       const names = model.items.filter((it) => it.file === f.index && it.type === type && it.name).map((it) => `'${it.name}'`);

@@ -12,7 +12,11 @@ import { derivedGroupId } from '../state/derived.js';
 const INVALID = {
   cutoff: 'The cutoff is a number of Hz, 0 or more (0: unfiltered).',
   seconds: 'The longest gap is a number of seconds, 0 or more.',
+  number: 'The value is a number, 0 or more.',
 };
+
+// The item types a role takes, by what the table says it accepts (segments derive as bodies).
+const ACCEPTS = { body: ['body', 'segment'], point: ['body', 'segment', 'marker'], channel: ['channel'] };
 
 // What an Add made, beside the form that stays open for the next one: its name and Show plot,
 // which brings the Plots tab forward and the card into sight (store.reveal), as the Add itself
@@ -56,13 +60,15 @@ function select(options) {
   return s;
 }
 
-// The item <select>s' options: bodies, then (unless bodiesOnly) markers, grouped, by label;
-// true when the choice made before is still there (and kept).
-function fillItems(s, items, bodiesOnly) {
+// The item <select>s' options: the items of the types the role accepts (bodies, segments,
+// markers; or channels), grouped, by label; true when the choice made before is still there (and
+// kept).
+function fillItems(s, items, accepts) {
   const keep = s.value;
   s.replaceChildren();
-  for (const [type, title] of [['body', 'Rigid bodies'], ['segment', 'Skeleton segments'], ['marker', 'Markers']]) {
-    const list = items.filter((it) => it.type === type && (!bodiesOnly || type !== 'marker'));
+  const types = ACCEPTS[accepts] ?? ACCEPTS.point;
+  for (const [type, title] of [['body', 'Rigid bodies'], ['segment', 'Skeleton segments'], ['marker', 'Markers'], ['channel', 'Channels']]) {
+    const list = items.filter((it) => it.type === type && types.includes(type));
     if (!list.length) continue;
     const group = el('optgroup');
     group.label = title;
@@ -81,7 +87,7 @@ function fillItems(s, items, bodiesOnly) {
 // A control for an option of the table: a select of its choices (a sequence's first choice its
 // default, '' for "the kind's default"), or a number field.
 function optionControl(o) {
-  if (o.type === 'cutoff' || o.type === 'seconds') {
+  if (o.type === 'cutoff' || o.type === 'seconds' || o.type === 'number') {
     const input = el('input');
     Object.assign(input, { type: 'number', min: '0', step: 'any', placeholder: o.defaultText });
     return input;
@@ -137,7 +143,7 @@ export function createDeriveForm({ store, deriver }) {
       const role = k.roles[i];
       f.label.hidden = !role;
       f.span.textContent = role?.text ?? '';
-      if (!fillItems(f.control, usable, role?.accepts === 'body')) f.control.selectedIndex = Math.min(i, f.control.options.length - 1);
+      if (!fillItems(f.control, usable, role?.accepts)) f.control.selectedIndex = Math.min(i, f.control.options.length - 1);
     });
     for (const [name, f] of options) f.label.hidden = !k.options.some((o) => o.name === name);
     const seq = k.options.find((o) => o.type === 'sequence');
@@ -202,12 +208,16 @@ export function createDeriveForm({ store, deriver }) {
     if (!m) return;
     // Items named in the file only: a SPEC names its items as the file does. Of a measurement,
     // every file's (state/derived.js derives on the file holding them; items of two files refused).
-    usable = m.items.filter((it) => ['body', 'segment', 'marker'].includes(it.type) && it.name && it.name.trim());
+    usable = m.items.filter((it) => ['body', 'segment', 'marker', 'channel'].includes(it.type) && it.name && it.name.trim());
     root.hidden = usable.length === 0;
     if (!grammar) return;
-    const bodies = usable.some((it) => it.type !== 'marker'); // segments derive as bodies
-    for (const o of kind.control.options) o.disabled = !bodies && grammar.kind(o.value).roles.some((r) => r.accepts === 'body');
-    if (kind.control.selectedOptions[0]?.disabled) kind.control.value = 'velocity';
+    // A kind is offered where the capture has an item for each of its roles.
+    const has = (accepts) => usable.some((it) => (ACCEPTS[accepts] ?? ACCEPTS.point).includes(it.type));
+    for (const o of kind.control.options) o.disabled = !grammar.kind(o.value).roles.every((r) => has(r.accepts));
+    if (kind.control.selectedOptions[0]?.disabled) {
+      const first = [...kind.control.options].find((o) => !o.disabled);
+      if (first) kind.control.value = first.value;
+    }
     update();
   }
   store.on('capture', onCapture);
