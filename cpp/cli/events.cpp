@@ -1,7 +1,8 @@
 // `sixdof events`: every file's own EVENT lines, and foot contacts detected in each force file's
 // plates (sides from the foot markers of the 3D file given with them) or in the 3D files' heel,
-// toe and pelvis markers, in time order as CSV: name,context,time,frame,source,file. What each
-// plate or capture lacks, and the direction of progression, are said on stderr.
+// toe and pelvis markers, and --emg SPEC's onsets and offsets (emg.h), in time order as CSV:
+// name,context,time,frame,source,file. What each plate or capture lacks, and the direction of
+// progression, are said on stderr.
 #include "events.h"
 
 #include <algorithm>
@@ -11,7 +12,9 @@
 
 #include "read_file.h"
 #include "report.h"
+#include "sixdof/emg.h"
 #include "sixdof/events.h"
+#include "sixdof/spec.h"
 
 namespace sixdof::cli {
 
@@ -27,7 +30,9 @@ int events_usage() {
                "  (default 100); the side from the 3D file's foot markers over the centre of pressure.\n"
                "  --markers: from the 3D files' heel, toe and pelvis markers instead (Zeni et al. 2008), named\n"
                "  left heel, right heel, left toe, right toe, then the pelvis's (any left empty: guessed).\n"
-               "  --from auto: the plates where they give a contact, else the markers.\n";
+               "  --from auto: the plates where they give a contact, else the markers.\n"
+               "  --emg SPEC (repeatable): onsets and offsets of an emg:CHANNEL envelope (or :rms), where it\n"
+               "  rises above its quietest 0.5 s's mean + 3 SD for 25 ms, in the file that has the channel.\n";
   return 1;
 }
 
@@ -69,6 +74,39 @@ void marker_rows(const std::vector<std::string>& paths, const std::vector<Captur
       std::cerr << file << ": progression " << m.progression.name << (m.progression.treadmill ? " (treadmill)" : "") << "\n";
     }
   }
+}
+
+// The onsets and offsets of each emg SPEC's result, on the first file that has its channel;
+// 2 (after the sentence) where none has it or it cannot be derived.
+int emg_rows(const std::vector<std::string>& paths, const std::vector<Capture>& captures, const std::vector<std::string>& specs,
+             std::vector<EventRow>* rows) {
+  for (const std::string& spec : specs) {
+    an::SpecError e;
+    size_t k = 0;
+    an::ParsedSpec p;
+    for (; k < captures.size(); ++k) {
+      e = an::parse_spec(captures[k], spec, &p, base_name(paths[k]));
+      if (!e && std::string_view(p.kind->name) == "emg") break;
+      if (!e) e = {"BAD_FORM", "--emg takes an emg SPEC (emg:CHANNEL...), not '" + spec + "'.", {}};
+    }
+    if (k == captures.size()) {
+      std::cerr << "sixdof events: " << e.message << "\n";
+      return 2;
+    }
+    const Capture& c = captures[k];
+    const an::DeriveResult r = an::derive(c, p, c.frame_count());
+    if (!r) {
+      std::cerr << "sixdof events: " << r.error << "\n";
+      return 2;
+    }
+    const std::string file = base_name(paths[k]);
+    for (const std::string& w : r.derived.warnings) std::cerr << file << ": " << w << "\n";
+    const an::Onsets on = an::emg_onsets(r.derived.columns[0].values.data(), c.time.data(), c.frame.data(), c.frame_count(),
+                                         p.items[0].name);
+    if (!on.error.empty()) std::cerr << file << ": " << p.items[0].name << ": " << on.error << "\n";
+    for (const an::GaitEvent& ev : on.events) rows->push_back({ev, file});
+  }
+  return 0;
 }
 
 }  // namespace
@@ -139,10 +177,12 @@ std::ostream* output(const std::string& path, std::ofstream* file) {
 int cmd_events(const std::vector<std::string>& args) {
   std::vector<std::string> paths;
   std::string out_path;
+  std::vector<std::string> emg;
   EventOptions options;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-o" && i + 1 < args.size()) out_path = args[++i];
+    else if (a == "--emg" && i + 1 < args.size()) emg.push_back(args[++i]);
     else if (a.rfind("--", 0) == 0 && event_option(args, &i, &options)) continue;
     else if (!a.empty() && a[0] == '-' && a != "-") return events_usage();
     else paths.push_back(a);
@@ -152,7 +192,11 @@ int cmd_events(const std::vector<std::string>& args) {
   for (size_t i = 0; i < paths.size(); ++i) {
     if (int rc = read_capture(paths[i], &captures[i])) return rc;
   }
-  const std::vector<EventRow> rows = collect_events(paths, captures, options);
+  std::vector<EventRow> rows = collect_events(paths, captures, options);
+  if (!emg.empty()) {
+    if (int rc = emg_rows(paths, captures, emg, &rows)) return rc;
+    std::stable_sort(rows.begin(), rows.end(), [](const EventRow& a, const EventRow& b) { return a.event.time < b.event.time; });
+  }
   std::ofstream file_out;
   std::ostream* to = output(out_path, &file_out);
   if (!to) return 1;

@@ -1,4 +1,4 @@
-// `sixdof derive` with emg SPECs through the command line, on the synthetic analog export
+// `sixdof derive` with emg SPECs, and `sixdof events --emg`, through the command line, on the synthetic analog export
 // tests/data/emg/emg_01_a.tsv: the envelope's column against SciPy's (golden/analysis/emg.json,
 // scripts/make-emg-golden.py), a normalised RMS peaking at 100, and bad SPECs exiting 2 with
 // their sentence. Run by ctest (CMakeLists.txt) with the path of the built CLI.
@@ -44,6 +44,19 @@ for (const [spec, sentence] of Object.entries(bad)) {
 const low = run('derive', join(root, 'tests/data/emg/emg_02_a.tsv'), 'emg:EMG L TA');
 check(low.status === 0 && low.stderr.includes('warning: EMG L TA: The band-pass\'s high edge 450 Hz is not below half the sampling rate (250 Hz): it was lowered to 237.5 Hz.'),
   `500 Hz: exit ${low.status}, ${low.stderr}`);
+
+// `sixdof events --emg SPEC`: each envelope's onsets and offsets, numpy's (the golden data's
+// sample indices), in time order.
+const ev = run('events', file, '--emg', 'emg:EMG R VL', '--emg', 'emg:EMG R BF');
+check(ev.status === 0, `events exit ${ev.status}: ${ev.stderr}`);
+const got = ev.stdout.trim().split('\n').slice(1).map((l) => l.split(',')).map(([name, , , frame]) => `${name} ${frame}`);
+const wanted = Object.entries(golden.channels)
+  .flatMap(([name, g]) => g.onsets.events.map(([kind, k]) => ({ text: `${name} ${kind} ${k + 1}`, k })))
+  .sort((a, b) => a.k - b.k)
+  .map((e) => e.text);
+check(JSON.stringify(got) === JSON.stringify(wanted), `events --emg: ${JSON.stringify(got)}, expected ${JSON.stringify(wanted)}`);
+const none = run('events', file, '--emg', 'velocity:EMG R VL');
+check(none.status === 2 && none.stderr.includes("neither a body nor a marker"), `events --emg velocity: ${none.status} ${none.stderr}`);
 
 if (problems.length) {
   console.error(problems.join('\n'));
