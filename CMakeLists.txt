@@ -70,6 +70,8 @@ set(SIXDOF_ANALYSIS_SOURCES
   cpp/src/analysis/marker_events.cpp
   cpp/src/analysis/plates.cpp
   cpp/src/analysis/spec_plates.cpp
+  cpp/src/analysis/emg.cpp
+  cpp/src/analysis/spec_emg.cpp
 )
 if(SIXDOF_EIGEN_INCLUDE_DIR)
   add_library(sixdof_eigen INTERFACE)
@@ -102,7 +104,7 @@ if(EMSCRIPTEN)
   target_link_libraries(sixdof_analysis_scalar PRIVATE sixdof_eigen)
   target_compile_options(sixdof_analysis PRIVATE -msimd128)
   function(sixdof_wasm_module target output core analysis)
-    add_executable(${target} cpp/wasm/bindings.cpp cpp/wasm/convert.cpp cpp/wasm/js_analysis.cpp cpp/wasm/js_events.cpp cpp/wasm/js_plates.cpp cpp/wasm/js_segments.cpp)
+    add_executable(${target} cpp/wasm/bindings.cpp cpp/wasm/convert.cpp cpp/wasm/js_analysis.cpp cpp/wasm/js_events.cpp cpp/wasm/js_plates.cpp cpp/wasm/js_segments.cpp cpp/wasm/js_emg.cpp)
     target_link_libraries(${target} PRIVATE ${core} ${analysis})
     set_target_properties(${target} PROPERTIES
       OUTPUT_NAME ${output}
@@ -164,6 +166,7 @@ if(SIXDOF_TESTS)
     tests/cpp/c3d_samples_test.cpp
     tests/cpp/c3d_fixtures_test.cpp
     tests/cpp/c3d_malformed_test.cpp
+    tests/cpp/analysis_emg_test.cpp
   )
   target_link_libraries(sixdof_tests PRIVATE sixdof_core sixdof_analysis GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json Eigen3::Eigen)
@@ -185,6 +188,8 @@ if(SIXDOF_TESTS)
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/events.mjs $<TARGET_FILE:sixdof>)
     add_test(NAME cli_c3d
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/c3d.mjs $<TARGET_FILE:sixdof>)
+    add_test(NAME cli_emg
+      COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/emg.mjs $<TARGET_FILE:sixdof>)
     add_test(NAME cli_cycles
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cli/cycles.mjs $<TARGET_FILE:sixdof>)
     add_test(NAME cli_contacts

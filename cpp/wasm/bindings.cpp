@@ -9,6 +9,7 @@
 
 #include "js_analysis.h"
 #include "js_c3d.h"
+#include "js_emg.h"
 #include "js_events.h"
 #include "js_plates.h"
 #include "js_segments.h"
@@ -52,6 +53,7 @@ EMSCRIPTEN_BINDINGS(sixdof) {
   emscripten::class_<JsAnalysis>("_Analysis")
       .constructor<emscripten::val, emscripten::val, emscripten::val, double, double, std::string>()
       .function("_setPlates", &JsAnalysis::set_plates)
+      .function("_setChannels", &JsAnalysis::set_channels)
       .function("_parse", &JsAnalysis::parse)
       .function("_prepare", &JsAnalysis::prepare)
       .function("_run", &JsAnalysis::run)
@@ -96,6 +98,12 @@ EMSCRIPTEN_BINDINGS(sixdof) {
       .constructor<emscripten::val, double>()
       .function("_views", &JsLowerBody::views)
       .function("_run", &JsLowerBody::run);
+  using sixdof::wasm::JsEmg;
+  emscripten::class_<JsEmg>("_Emg")
+      .constructor<double>()
+      .function("_views", &JsEmg::views)
+      .function("_onsets", &JsEmg::onsets)
+      .function("_spectrum", &JsEmg::spectrum);
   emscripten::function("_findCycles", &sixdof::wasm::find_cycles);
   emscripten::function("_eventMeaning", &sixdof::wasm::event_meaning);
   emscripten::function("_heapBytes", &heap_bytes);

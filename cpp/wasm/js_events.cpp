@@ -30,7 +30,6 @@ ForcePlate plate_of(const val& p) {
   return plate;
 }
 
-namespace {
 
 // [{ name, context, role, time, frame, source }]: the one shape every detector's events cross in.
 val events_val(const std::vector<analysis::GaitEvent>& events) {
@@ -48,8 +47,6 @@ val events_val(const std::vector<analysis::GaitEvent>& events) {
   }
   return list;
 }
-
-}  // namespace
 
 JsPlateEvents::JsPlateEvents(val plate_object, double samples, val marker_names, double frames) {
   const ForcePlate plate = plate_of(plate_object);

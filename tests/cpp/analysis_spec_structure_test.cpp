@@ -28,8 +28,9 @@ TEST(SpecStructure, TheTableNamesEveryKindOnce) {
   std::vector<std::string> names;
   for (const SpecKind& k : spec_kinds()) names.push_back(k.name);
   EXPECT_EQ(names, (std::vector<std::string>{"angles", "relative", "joint", "velocity", "speed", "acceleration", "angvel", "distance",
-                                             "angle3", "filled", "grf", "freemoment"}));
+                                             "angle3", "filled", "grf", "freemoment", "emg"}));
   EXPECT_EQ(find_kind("freemoment")->roles[0].accepts, Accepts::kPlate);
+  EXPECT_EQ(find_kind("emg")->roles[0].accepts, Accepts::kChannel);
   const SpecKind* rel = find_kind("relative");
   ASSERT_NE(rel, nullptr);
   ASSERT_EQ(rel->roles.size(), 2u);

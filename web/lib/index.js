@@ -14,6 +14,7 @@ export { CaptureError };
 export { baseName } from './measurement.js';
 export { deriveSeries, parseSpec, seriesStatistics, specGrammar } from './derive.js';
 export { detectCrossings, detectEvents, eventMeaning, findCycles, normaliseCycles } from './events.js';
+export { emgOnsets, welchSpectrum } from './emg.js';
 export { lowerBodyTemplate, segmentsFromMarkers } from './segments.js';
 export { plateContacts } from './plates.js';
 

@@ -339,6 +339,12 @@ SpecError check_sizes(const Capture& c, const SpecUses& uses, size_t frames) {
       }
     }
   }
+  for (size_t i : uses.channels) {
+    const Channel& ch = c.channels[i];
+    if (ch.values.size() != frames) {
+      return error("BAD_SIZES", "The capture's channel '" + ch.name + "' does not hold one value per sample.", {{"name", ch.name}});
+    }
+  }
   return {};
 }
 
@@ -366,6 +372,7 @@ DeriveResult derive(const Capture& capture, const ParsedSpec& p, size_t frames, 
   if (kind == "distance" || kind == "angle3") return geometry_result(run, p);
   if (kind == "filled") return filled_result(run, p);
   if (kind == "grf" || kind == "freemoment") return plate_result(run, p);
+  if (kind == "emg") return emg_result(run, p);
   return point_result(run, p);
 }
 

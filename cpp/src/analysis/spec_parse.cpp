@@ -60,6 +60,16 @@ bool parse_hz(const std::string& s, double* hz) {
   return true;
 }
 
+bool parse_range(const std::string& s, double* lo, double* hi) {
+  const size_t dash = s.find('-', 1);  // not a leading sign
+  if (dash == std::string::npos) return false;
+  double a = 0, b = 0;
+  if (!parse_hz(s.substr(0, dash), &a) || !parse_hz(s.substr(dash + 1), &b) || !(a < b)) return false;
+  *lo = a;
+  *hi = b;
+  return true;
+}
+
 SpecError error(std::string code, std::string message, std::vector<std::pair<std::string, std::string>> fields) {
   return SpecError{std::move(code), std::move(message), std::move(fields)};
 }
@@ -312,7 +322,7 @@ SpecError parse_geometry(const Names& n, const std::vector<std::string>& f, Pars
   return {};
 }
 
-const char* const kKinds = "angles, relative, velocity, speed, acceleration, angvel, distance, angle3, filled, grf, freemoment";
+const char* const kKinds = "angles, relative, velocity, speed, acceleration, angvel, distance, angle3, filled, grf, freemoment, emg";
 
 }  // namespace
 
@@ -336,6 +346,7 @@ SpecError parse_spec(const Capture& capture, std::string_view spec, ParsedSpec* 
   if (kind == "distance" || kind == "angle3") return parse_geometry(n, f, out);
   if (kind == "filled") return parse_filled(n, f, out);
   if (kind == "grf" || kind == "freemoment") return parse_plate(n, f, out);
+  if (kind == "emg") return parse_emg(n, f, out);
   return parse_point(n, f, out);
 }
 
@@ -352,6 +363,9 @@ void merge_uses(SpecUses* into, const SpecUses& more) {
   into->time = into->time || more.time;
   for (size_t i : more.plates) {
     if (std::find(into->plates.begin(), into->plates.end(), i) == into->plates.end()) into->plates.push_back(i);
+  }
+  for (size_t c : more.channels) {
+    if (std::find(into->channels.begin(), into->channels.end(), c) == into->channels.end()) into->channels.push_back(c);
   }
 }
 

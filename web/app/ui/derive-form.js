@@ -17,7 +17,11 @@ const INVALID = {
   cutoff: 'The cutoff is a number of Hz, 0 or more (0: unfiltered).',
   seconds: 'The longest gap is a number of seconds, 0 or more.',
   mass: 'The body mass is a number of kg, 0 or more (0: forces in N).',
+  number: 'The value is a number, 0 or more.',
 };
+
+// The item types a role takes, by what the table says it accepts (segments derive as bodies).
+const ACCEPTS = { body: ['body', 'segment'], point: ['body', 'segment', 'marker'], plate: ['plate'], channel: ['channel'] };
 
 // What an Add made, beside the form that stays open for the next one: its name and Show plot,
 // which brings the Plots tab forward and the card into sight (store.reveal), as the Add itself
@@ -61,16 +65,15 @@ function select(options) {
   return s;
 }
 
-// The item <select>s' options: bodies, then (unless bodiesOnly) markers, grouped, by label;
-// true when the choice made before is still there (and kept).
-// The item types a role of the table accepts.
-const ACCEPTS = { body: ['body', 'segment'], point: ['body', 'segment', 'marker'], plate: ['plate'] };
-
+// The item <select>s' options: the items of the types the role accepts (bodies, segments,
+// markers; force plates; or channels), grouped, by label; true when the choice made before is still there (and
+// kept).
 function fillItems(s, items, accepts) {
   const keep = s.value;
   s.replaceChildren();
-  for (const [type, title] of [['body', 'Rigid bodies'], ['segment', 'Skeleton segments'], ['marker', 'Markers'], ['plate', 'Force plates']]) {
-    const list = items.filter((it) => it.type === type && (ACCEPTS[accepts] ?? []).includes(type));
+  const types = ACCEPTS[accepts] ?? ACCEPTS.point;
+  for (const [type, title] of [['body', 'Rigid bodies'], ['segment', 'Skeleton segments'], ['marker', 'Markers'], ['plate', 'Force plates'], ['channel', 'Channels']]) {
+    const list = items.filter((it) => it.type === type && types.includes(type));
     if (!list.length) continue;
     const group = el('optgroup');
     group.label = title;
@@ -89,7 +92,7 @@ function fillItems(s, items, accepts) {
 // A control for an option of the table: a select of its choices (a sequence's first choice its
 // default, '' for "the kind's default"), or a number field.
 function optionControl(o) {
-  if (o.type === 'cutoff' || o.type === 'seconds' || o.type === 'mass') {
+  if (o.type === 'cutoff' || o.type === 'seconds' || o.type === 'mass' || o.type === 'number') {
     const input = el('input');
     Object.assign(input, { type: 'number', min: '0', step: 'any', placeholder: o.defaultText });
     return input;
@@ -229,7 +232,7 @@ export function createDeriveForm({ store, deriver, segments = null }) {
     if (!m) return;
     // Items named in the file only: a SPEC names its items as the file does. Of a measurement,
     // every file's (state/derived.js derives on the file holding them; items of two files refused).
-    usable = m.items.filter((it) => ['body', 'segment', 'marker', 'plate'].includes(it.type) && it.name && it.name.trim());
+    usable = m.items.filter((it) => ['body', 'segment', 'marker', 'plate', 'channel'].includes(it.type) && it.name && it.name.trim());
     root.hidden = usable.length === 0;
     if (!grammar) return;
     // A kind is offered where the files hold an item for each of its roles (segments derive as bodies).
