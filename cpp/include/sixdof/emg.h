@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "sixdof/analysis.h"
 #include "sixdof/array.h"
 #include "sixdof/events.h"
 
@@ -76,9 +77,7 @@ EmgResult emg_process(const double* x, const double* time, size_t n, double fs, 
 // The band-pass's sections: scipy's butter(2, [low, high], 'bandpass', fs=fs, output='sos') as
 // the same filter (poles and zeros; SciPy pairs them differently, which changes only rounding);
 // false where not 0 < low < high < fs / 2.
-struct Section {
-  double b0, b1, b2, a1, a2;  // a0 = 1
-};
+using Section = Biquad;  // one second-order section, as butterworth_lowpass's (analysis.h)
 bool butterworth_bandpass(double low, double high, double fs, Section out[2]);
 // sosfiltfilt(sos, x, padlen=min(pad, n - 1)) of sections in cascade over x[0..n) in place
 // (scipy's odd extension and sosfilt_zi initial state); false (x unchanged) where n <= 9.

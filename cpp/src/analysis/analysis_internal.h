@@ -2,7 +2,10 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
+
+#include "sixdof/analysis.h"
 
 namespace sixdof::analysis {
 
@@ -12,6 +15,19 @@ constexpr double kDeg = 180.0 / kPi;
 
 // Overflow (huge coordinates, tiny steps) is undefined, not infinite.
 inline double finite_or_nan(double v) { return std::isfinite(v) ? v : kNaN; }
+
+// A biquad (transposed direct form II, as scipy.signal.sosfilt) over x[0..n) in place, forward
+// or backward, carrying the state z0, z1: the low-pass of kinematics.cpp and the EMG's sections.
+inline void biquad_pass(const Biquad& f, double* x, size_t n, bool backward, double& z0, double& z1) {
+  for (size_t j = 0; j < n; ++j) {
+    double& v = x[backward ? n - 1 - j : j];
+    const double in = v;
+    const double y = f.b0 * in + z0;
+    z0 = f.b1 * in - f.a1 * y + z1;
+    z1 = f.b2 * in - f.a2 * y;
+    v = y;
+  }
+}
 
 // Unit quaternion (w, x, y, z) of a rotation (column-major).
 void quaternion_of(const double* r9, double q[4]);

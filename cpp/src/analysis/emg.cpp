@@ -26,21 +26,8 @@ std::string num(double v) {
   return buf;
 }
 
-// A biquad over x[0..n) forward or backward in place (transposed direct form II, as sosfilt),
-// carrying the state z0, z1.
-void run(const Section& f, double* x, size_t n, bool backward, double& z0, double& z1) {
-  for (size_t j = 0; j < n; ++j) {
-    double& v = x[backward ? n - 1 - j : j];
-    const double in = v;
-    const double y = f.b0 * in + z0;
-    z0 = f.b1 * in - f.a1 * y + z1;
-    z1 = f.b2 * in - f.a2 * y;
-    v = y;
-  }
-}
-
 // Two sections in cascade over x[0..n), sample by sample: the same operations on the same operands
-// as run() of one then the other (so the same numbers), but the second section's work on a
+// as biquad_pass() of one then the other (so the same numbers), but the second section's work on a
 // sample overlaps the first's on the next, where one after the other each waits on its own chain
 // of dependent operations. z: the two sections' states. Not inlined: clang 14 with wasm SIMD128
 // (-O3, its SLP vectorizer) made a wrong band-pass of it inlined into filtfilt_sections (the SIMD
@@ -193,15 +180,15 @@ bool filtfilt_sections(const Section* s, size_t count, double* x, size_t n, size
   }
   for (size_t i = 0; i < count; ++i) {
     double z0 = zi[i][0] * first, z1 = zi[i][1] * first;
-    run(s[i], left, pad, false, z0, z1);
-    run(s[i], x, n, false, z0, z1);
-    run(s[i], right, pad, false, z0, z1);
+    biquad_pass(s[i], left, pad, false, z0, z1);
+    biquad_pass(s[i], x, n, false, z0, z1);
+    biquad_pass(s[i], right, pad, false, z0, z1);
   }
   const double last = right[pad - 1];
   for (size_t i = 0; i < count; ++i) {
     double z0 = zi[i][0] * last, z1 = zi[i][1] * last;
-    run(s[i], right, pad, true, z0, z1);
-    run(s[i], x, n, true, z0, z1);
+    biquad_pass(s[i], right, pad, true, z0, z1);
+    biquad_pass(s[i], x, n, true, z0, z1);
   }
   return true;
 }

@@ -38,19 +38,6 @@ Vector3Series nan_series(size_t frames) {
   return s;
 }
 
-// A biquad (transposed direct form II, as scipy.signal.sosfilt) over x[0..n) in place, forward
-// or backward, carrying the state z0, z1.
-void run(const Biquad& f, double* x, size_t n, bool backward, double& z0, double& z1) {
-  for (size_t j = 0; j < n; ++j) {
-    double& v = x[backward ? n - 1 - j : j];
-    const double in = v;
-    const double y = f.b0 * in + z0;
-    z0 = f.b1 * in - f.a1 * y + z1;
-    z1 = f.b2 * in - f.a2 * y;
-    v = y;
-  }
-}
-
 // The median step of the time base over consecutive increasing finite times; 0 if none.
 double median_step(const double* time, size_t frames) {
   std::vector<double> dt;
@@ -182,13 +169,13 @@ bool filtfilt(const Biquad& f, double* x, size_t n, size_t padding) {
   const double zi0 = (c0 + c1) / (1 + f.a1 + f.a2);
   const double zi1 = c1 - f.a2 * zi0;
   double z0 = zi0 * left[0], z1 = zi1 * left[0];
-  run(f, left, pad, false, z0, z1);
-  run(f, x, n, false, z0, z1);
-  run(f, right, pad, false, z0, z1);
+  biquad_pass(f, left, pad, false, z0, z1);
+  biquad_pass(f, x, n, false, z0, z1);
+  biquad_pass(f, right, pad, false, z0, z1);
   z0 = zi0 * right[pad - 1];
   z1 = zi1 * right[pad - 1];
-  run(f, right, pad, true, z0, z1);
-  run(f, x, n, true, z0, z1);
+  biquad_pass(f, right, pad, true, z0, z1);
+  biquad_pass(f, x, n, true, z0, z1);
   return true;
 }
 
