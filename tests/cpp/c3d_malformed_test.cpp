@@ -42,6 +42,10 @@ TEST(C3dMalformed, IsC3dLooksAtTheContent) {
   EXPECT_TRUE(starts_like_c3d(moved.data(), moved.size()));
   EXPECT_FALSE(starts_like_c3d(tsv.data(), tsv.size()));
   EXPECT_FALSE(starts_like_c3d("AP\tB\n", 5));
+  // A PNG's second byte is 0x50 too, and it holds NUL bytes: its first byte is no parameter block
+  // a C3D header could point at (the text reader then says it is a PNG image).
+  const char png[] = "\x89PNG\r\n\x1a\n\0\0\0\rIHDR";
+  EXPECT_FALSE(starts_like_c3d(png, sizeof png - 1));
 }
 
 TEST(C3dMalformed, ShortAndForeignFilesAreErrors) {
