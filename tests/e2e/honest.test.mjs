@@ -110,7 +110,7 @@ test('a dropped PNG says it is a PNG image and what to do; the open capture stay
   assert.match((await notice(page)).text, /semicolon-separated/);
   // A binary file: the reader's sentence, then what to do.
   await openFile(page, join(ctx.root, 'tests/data/malformed/binary.bin'), 'error');
-  assert.match((await notice(page)).text, /this is a binary file, not a QTM TSV text export\. Open the TSV file that QTM exports \(File > Export > To TSV\)\./);
+  assert.match((await notice(page)).text, /this is a binary file, not a QTM TSV text export\. Open a TSV or C3D file that QTM exports \(File > Export > To TSV, or To C3D\)\./);
   assert.deepEqual(await summary(page), before);
   noProblems(page);
 });

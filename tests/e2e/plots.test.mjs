@@ -141,6 +141,9 @@ test('plots: a plot of four markers\' X built in the Channels tab: 4 series with
   await shot(ctx, page, 'builder-1280x800');
   await page.click('.plot-builder-make');
   await page.waitForFunction(() => window.viewer.state().customPlots.length === 1);
+  // The pointer off the plots: where Make was clicked, the new plot may lie under it in the Plots
+  // tab, and its legend would show the hovered time's values, not the playhead's.
+  await page.mouse.move(5, 5);
   const s = await state(page);
   const [plot] = s.customPlots;
   assert.deepEqual(plot.series.map((x) => [x.item, x.component, x.label]), MARKERS.map((m, k) => [`m${k}`, 'x', m]));

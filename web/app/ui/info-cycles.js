@@ -105,8 +105,15 @@ export function createInfoCycles(container, { store, cycles, plots }) {
       const sw = el('span', 'cycle-swatch');
       sw.style.setProperty('--c', CYCLE_COLORS[side.context]);
       label.append(sw, document.createTextNode(`${side.context} mean \u00b1 SD (n = ${side.n})`));
-      const cell = (m, [, d, summed = true]) => (!summed ? '' : m.mean == null ? '\u2014' : `${fixed(m.mean, d)} \u00b1 ${fixed(m.sd, d)}`);
-      tr.append(label, ...side.columns.map((m, j) => el('td', 'num', cell(m, first[j]))));
+      // The mean, and its SD under it (the column stays as narrow as its values).
+      const cell = (m, [, d, summed = true]) => {
+        const td = el('td', 'num');
+        if (!summed) return td;
+        if (m.mean == null) td.textContent = '\u2014';
+        else td.append(el('span', null, fixed(m.mean, d)), document.createTextNode(' '), el('span', 'cycle-sd', `\u00b1 ${fixed(m.sd, d)}`));
+        return td;
+      };
+      tr.append(label, ...side.columns.map((m, j) => cell(m, first[j])));
       foot.append(tr);
     }
     t.append(headerRow(['#', 'Side', ...headers]), body, foot);
