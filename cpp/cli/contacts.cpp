@@ -4,10 +4,10 @@
 // loading_rate_max_BW_s (BW columns empty without a body weight). Each plate's baseline, the body
 // weight, and what a plate lacks are said on stderr.
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 
+#include "args.h"
 #include "events.h"
 #include "read_file.h"
 #include "report.h"
@@ -29,16 +29,10 @@ int contacts_usage() {
   return 1;
 }
 
-bool number(const std::string& s, double* out) {
-  char* end = nullptr;
-  *out = std::strtod(s.c_str(), &end);
-  return !s.empty() && end && *end == '\0' && std::isfinite(*out) && *out >= 0;
-}
-
 // "0.5,1.5" -> from, to (from < to).
 bool range(const std::string& s, double* from, double* to) {
   const size_t comma = s.find(',');
-  return comma != std::string::npos && number(s.substr(0, comma), from) && number(s.substr(comma + 1), to) && *from < *to;
+  return comma != std::string::npos && non_negative_number(s.substr(0, comma), from) && non_negative_number(s.substr(comma + 1), to) && *from < *to;
 }
 
 // "" for NaN (a figure that is not defined), else the shortest round trip.
@@ -55,9 +49,9 @@ int cmd_contacts(const std::vector<std::string>& args) {
     const std::string& a = args[i];
     const bool value = i + 1 < args.size();
     if (a == "-o" && value) out_path = args[++i];
-    else if (a == "--force-threshold" && value && number(args[i + 1], &o.threshold)) ++i;
-    else if (a == "--min-peak" && value && number(args[i + 1], &o.min_peak)) ++i;
-    else if (a == "--mass" && value && number(args[i + 1], &mass) && mass > 0) ++i;
+    else if (a == "--force-threshold" && value && non_negative_number(args[i + 1], &o.threshold)) ++i;
+    else if (a == "--min-peak" && value && non_negative_number(args[i + 1], &o.min_peak)) ++i;
+    else if (a == "--mass" && value && non_negative_number(args[i + 1], &mass) && mass > 0) ++i;
     else if (a == "--baseline" && value && range(args[i + 1], &o.baseline_from, &o.baseline_to)) ++i;
     else if (a == "--standing" && value && range(args[i + 1], &standing_from, &standing_to)) ++i;
     else if (!a.empty() && a[0] == '-' && a != "-") return contacts_usage();

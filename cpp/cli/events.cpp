@@ -6,10 +6,10 @@
 #include "events.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 
+#include "args.h"
 #include "read_file.h"
 #include "report.h"
 #include "sixdof/emg.h"
@@ -34,12 +34,6 @@ int events_usage() {
                "  --emg SPEC (repeatable): onsets and offsets of an emg:CHANNEL envelope (or :rms), where it\n"
                "  rises above its quietest 0.5 s's mean + 3 SD for 25 ms, in the file that has the channel.\n";
   return 1;
-}
-
-bool number(const std::string& s, double* out) {
-  char* end = nullptr;
-  *out = std::strtod(s.c_str(), &end);
-  return !s.empty() && end && *end == '\0' && *out >= 0;
 }
 
 // "LHEE,RHEE,LTOE,RTOE,SACR": left heel, right heel, left toe, right toe, then pelvis markers.
@@ -156,7 +150,7 @@ bool event_option(const std::vector<std::string>& args, size_t* i, EventOptions*
     return true;
   }
   double* target = a == "--force-threshold" ? &options->contact.threshold : a == "--min-peak" ? &options->contact.min_peak : nullptr;
-  if (!value || !target || !number(args[*i + 1], target)) return false;
+  if (!value || !target || !non_negative_number(args[*i + 1], target)) return false;
   ++*i;
   return true;
 }

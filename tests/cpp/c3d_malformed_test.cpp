@@ -42,10 +42,12 @@ TEST(C3dMalformed, IsC3dLooksAtTheContent) {
   EXPECT_TRUE(starts_like_c3d(moved.data(), moved.size()));
   EXPECT_FALSE(starts_like_c3d(tsv.data(), tsv.size()));
   EXPECT_FALSE(starts_like_c3d("AP\tB\n", 5));
-  // A PNG's second byte is 0x50 too, and it holds NUL bytes: its first byte is no parameter block
-  // a C3D header could point at (the text reader then says it is a PNG image).
+  // A PNG's and a PDF's second byte is 0x50 too, and they hold NUL bytes: their signatures are
+  // not a C3D's (the text reader then names them).
   const char png[] = "\x89PNG\r\n\x1a\n\0\0\0\rIHDR";
   EXPECT_FALSE(starts_like_c3d(png, sizeof png - 1));
+  const char pdf[] = "%PDF-1.4\n%\xe2\xe3\0\n";
+  EXPECT_FALSE(starts_like_c3d(pdf, sizeof pdf - 1));
 }
 
 TEST(C3dMalformed, ShortAndForeignFilesAreErrors) {

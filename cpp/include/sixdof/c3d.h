@@ -47,9 +47,9 @@ struct C3dOptions {
 // whose fourth byte is a known processor type (84 Intel, 85 DEC, 86 MIPS).
 bool is_c3d(const char* data, size_t size);
 
-// Bytes that start like a C3D header (a parameter block number from 2 to 127 first, 0x50 second,
-// and a NUL byte in the first 512, which no text has), whether or not their parameter block is
-// sound: a caller sends these to parse_c3d,
+// Bytes that start like a C3D header (a parameter block number of 2 or more first, 0x50 second,
+// a NUL byte in the first 512, which no text has, and not a PNG's or a PDF's signature), whether
+// or not their parameter block is sound: a caller sends these to parse_c3d,
 // whose error then says what is wrong, rather than to the text reader.
 bool starts_like_c3d(const char* data, size_t size);
 

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <new>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "c3d/frames.h"
@@ -375,10 +376,11 @@ bool is_c3d(const char* data, size_t size) {
 
 bool starts_like_c3d(const char* data, size_t size) {
   if (is_c3d(data, size)) return true;
-  // Byte 1 points at the parameter block: block 2 or later (block 1 is this header), and never
-  // the 0x89 of a PNG's signature, whose second byte is 0x50 too.
-  const auto first = static_cast<uint8_t>(size ? data[0] : 0);
-  return size >= 2 && first >= 2 && first < 0x80 && static_cast<uint8_t>(data[1]) == 0x50 &&
+  // Byte 1 points at the parameter block: block 2 or later (block 1 is this header). A PNG's and
+  // a PDF's second byte is 0x50 too: their signatures are theirs (the text reader names them).
+  const std::string_view head(data, size < 8 ? size : 8);
+  if (head.substr(0, 4) == "\x89PNG" || head.substr(0, 4) == "%PDF") return false;
+  return size >= 2 && static_cast<uint8_t>(data[0]) >= 2 && static_cast<uint8_t>(data[1]) == 0x50 &&
          std::memchr(data, 0, size < 512 ? size : 512);
 }
 
