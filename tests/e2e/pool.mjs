@@ -8,7 +8,9 @@
 // What a test may change is undone before its context is reused, or the context is not reused:
 //   - the page's listeners and routes, the context's routes, permissions, offline, cookies;
 //   - the origin's localStorage, sessionStorage, IndexedDB and Cache Storage;
-//   - extra pages (closed), the viewport (set back), then the page goes to about:blank;
+//   - extra pages (closed), then the page goes to about:blank; the next test's viewport is set on
+//     its page (contexts are kept by the options a page cannot change: touch, scale, ...), and
+//     every kept context accepts downloads (a test that asks for none makes none);
 //   - init scripts, exposed functions and emulated media cannot be undone: a context that had any
 //     is closed for real.
 // Service workers would outlive a cleaning, so a context is pooled only when it blocks them: a
@@ -17,6 +19,7 @@
 import { inspect } from 'node:util';
 
 const MAX_IDLE = 4; // contexts kept while no test uses them (each holds a renderer process)
+const DEFAULT_VIEWPORT = { width: 1280, height: 720 }; // Playwright's, where a test gives none
 const RESET_MS = 15_000;
 
 function withTimeout(promise, ms) {
@@ -61,7 +64,6 @@ export function contextPool(browser) {
     await context.clearCookies();
     if (/^https?:/.test(page.url())) await page.evaluate(CLEAR_STORAGE);
     await page.goto('about:blank');
-    if (options.viewport) await page.setViewportSize(options.viewport);
     return true;
   }
 
@@ -81,7 +83,7 @@ export function contextPool(browser) {
   // page first, and what cannot be undone marks it.
   function facade(entry) {
     let handedOut = false;
-    return new Proxy(entry.context, {
+    entry.facade = new Proxy(entry.context, {
       get(target, prop) {
         if (prop === 'close') return () => (entry.released ? Promise.resolve() : ((entry.released = true), release(entry)));
         if (prop === 'newPage') {
@@ -90,7 +92,9 @@ export function contextPool(browser) {
               handedOut = true;
               return taintingPage(entry);
             }
-            return target.newPage();
+            const page = await target.newPage(); // at the context's first viewport: this test's
+            await page.setViewportSize(entry.viewport);
+            return page;
           };
         }
         if (prop === 'addInitScript' || prop === 'exposeBinding' || prop === 'exposeFunction') entry.tainted = true;
@@ -98,12 +102,16 @@ export function contextPool(browser) {
         return typeof v === 'function' ? v.bind(target) : v;
       },
     });
+    return entry.facade;
   }
 
+  // The kept page as a test sees it: page.context() is the facade (its pages get the test's
+  // viewport, its close() gives it back).
   function taintingPage(entry) {
     return new Proxy(entry.page, {
       get(target, prop) {
         if (prop === 'addInitScript' || prop === 'exposeBinding' || prop === 'exposeFunction' || prop === 'emulateMedia') entry.tainted = true;
+        if (prop === 'context') return () => entry.facade;
         const v = Reflect.get(target, prop, target);
         return typeof v === 'function' ? v.bind(target) : v;
       },
@@ -113,7 +121,10 @@ export function contextPool(browser) {
   const pooled = {
     async newContext(options = {}) {
       if (options.serviceWorkers === 'allow') return browser.newContext(options);
-      const opts = { ...options, serviceWorkers: 'block' };
+      // Contexts differ by what a page cannot change (touch, scale, downloads...); the viewport is
+      // set on the kept page as each test asks (Playwright's default 1280x720 where it does not).
+      const { viewport = DEFAULT_VIEWPORT, ...rest } = options;
+      const opts = { acceptDownloads: true, ...rest, serviceWorkers: 'block' };
       const key = inspect(opts, { sorted: true, depth: 5 });
       const i = idle.findIndex((e) => e.key === key);
       let entry;
@@ -122,7 +133,7 @@ export function contextPool(browser) {
         entry.released = false;
         reused++;
       } else {
-        const context = await browser.newContext(opts);
+        const context = await browser.newContext({ ...opts, viewport });
         const page = await context.newPage();
         entry = { key, context, page, options: opts, tainted: false, closed: false, released: false };
         context.once('close', () => {
@@ -130,6 +141,8 @@ export function contextPool(browser) {
         });
         made++;
       }
+      entry.viewport = viewport;
+      await entry.page.setViewportSize(viewport);
       return facade(entry);
     },
   };
