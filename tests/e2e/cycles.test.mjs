@@ -10,7 +10,7 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { deriveSeries, normaliseCycles, openCaptures } from '../../web/lib/index.js';
-import { afterOpen } from './open.mjs';
+import { afterOpen, frames2, until } from './open.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn, timeout: 240_000 });
@@ -18,19 +18,6 @@ const test = (name, fn) => tests.push({ name, fn, timeout: 240_000 });
 const BASE = 'qtm-running-JDX_S999_run_0021';
 const NAMES = [`${BASE}.tsv`, `${BASE}_f_1.tsv`, `${BASE}_f_2.tsv`];
 const COLORS = { Left: '#ff6b6b', Right: '#4dabf7' }; // web/app/theme.js CYCLE_COLORS
-
-// Waits until `fn` (run in the page, may be async) returns something truthy: waitForFunction
-// takes a Promise for true at once.
-async function until(page, fn, arg, what, timeout = 60_000) {
-  const end = Date.now() + timeout;
-  for (;;) {
-    if (await page.evaluate(fn, arg)) return;
-    if (Date.now() > end) throw new Error(`timed out waiting for ${what}`);
-    await new Promise((ok) => setTimeout(ok, 250));
-  }
-}
-
-const frames2 = (page) => page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
 
 async function exportFile(page, dir, what) {
   await page.click('#export-button');

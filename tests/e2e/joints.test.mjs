@@ -12,6 +12,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { deriveSeries, lowerBodyTemplate, normaliseCycles, openCaptures, parseCapture, segmentsFromMarkers } from '../../web/lib/index.js';
+import { frames2, until } from './open.mjs';
 import { usePngDecoder } from './png.mjs';
 
 export const tests = [];
@@ -24,17 +25,6 @@ const SEGMENTS = ['Pelvis', 'RThigh', 'RShank', 'RFoot', 'LThigh', 'LShank', 'LF
 const KNEE = 'joint:RThigh:RShank';
 const KNEE_LEFT = 'joint:LThigh:LShank';
 const BONE = '#dfe6ee'; // web/app/theme.js SCENE_LINES.bone, the dark theme's ink
-
-const frames2 = (page) => page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
-
-async function until(page, fn, arg, what, timeout = 60_000) {
-  const end = Date.now() + timeout;
-  for (;;) {
-    if (await page.evaluate(fn, arg)) return;
-    if (Date.now() > end) throw new Error(`timed out waiting for ${what}`);
-    await new Promise((ok) => setTimeout(ok, 250));
-  }
-}
 
 async function newPage(ctx, context, url) {
   const page = await context.newPage();

@@ -1,5 +1,5 @@
-// Waiting on an open in the e2e tests: on data-state going to 'loading' and leaving it, never on a
-// timeout.
+// Waiting in the e2e tests: on an open (data-state going to 'loading' and leaving it, never on a
+// timeout), on two frames drawn, and on a condition the page answers.
 import assert from 'node:assert/strict';
 
 const noticeText = (page) => page.evaluate(() => (document.querySelector('#notice').hidden ? '' : document.querySelector('#notice').textContent.trim()));
@@ -49,4 +49,18 @@ export async function cancelOnProgress(page) {
     });
   });
   return () => page.evaluate(() => window.__cancelled);
+}
+
+// Two animation frames: whatever a change scheduled has been drawn.
+export const frames2 = (page) => page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+
+// Waits until `fn` (run in the page, may be async) returns something truthy: waitForFunction
+// takes a Promise for true at once.
+export async function until(page, fn, arg, what, timeout = 60_000) {
+  const end = Date.now() + timeout;
+  for (;;) {
+    if (await page.evaluate(fn, arg)) return;
+    if (Date.now() > end) throw new Error(`timed out waiting for ${what}`);
+    await new Promise((ok) => setTimeout(ok, 250));
+  }
 }
