@@ -1,11 +1,12 @@
 // C3D files through the real wasm (web/lib parseCapture, openCaptures, measurementOf): found by
 // their content, read into the markers' capture with the other parts (ROTATION bodies, analog,
 // force plates) beside it, the same values from every processor type, one measurement with the
-// parts named as QTM's TSV exports, and the C3D reader's errors as CaptureErrors.
+// parts named as QTM's TSV exports, the C3D reader's errors as CaptureErrors, and a C3D opened with
+// the TSVs of the same trial: one measurement, and where the two disagree (c3dAgreement).
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { CaptureError, measurementOf, openCaptures, parseCapture } from '../../web/lib/index.js';
+import { CaptureError, c3dAgreement, measurementOf, openCaptures, parseCapture } from '../../web/lib/index.js';
 import { dataDir } from './helpers.js';
 
 const c3d = (rel) => new Uint8Array(readFileSync(join(dataDir, 'c3d', rel)));
@@ -87,5 +88,62 @@ describe('a C3D as a measurement', () => {
     const m = measurementOf('trial.c3d', capture);
     expect(m.name).toBe('trial');
     expect(m.files.map((f) => f.name)).toEqual(['trial.c3d', 'trial_6D.c3d', 'trial_a.c3d', 'trial_f_1.c3d', 'trial_f_2.c3d', 'trial_f_3.c3d']);
+  });
+});
+
+// walk_01.c3d is written from tests/data/measurement's walk_01 TSVs (make_c3d.py): the pair of a
+// trial exported both ways.
+const walk = (name) => ({ name, source: new Uint8Array(readFileSync(join(dataDir, 'measurement', name))) });
+const walkC3d = () => ({ name: 'walk_01.c3d', source: c3d('generated/walk_01.c3d') });
+const text = (s) => new TextEncoder().encode(s);
+
+describe('a C3D with the TSV exports of the same trial', () => {
+  it('opens as one measurement; they agree but for the moments\' unit and the plates\' coordinates', async () => {
+    const m = await openCaptures([walkC3d(), ...['walk_01.tsv', 'walk_01_a.tsv', 'walk_01_f_1.tsv', 'walk_01_f_2.tsv'].map(walk)]);
+    expect(m.groups).toEqual([[0, 1, 2, 3, 4, 5, 6, 7]]);
+    expect(m.notices).toEqual([]);
+    // The same trial: plate 1's vertical force at 0.4 s, the C3D's in the lab (z up), the TSV's in
+    // the plate's axes (z down).
+    const [c3dPlate, tsvPlate] = ['walk_01_f_1.c3d', 'walk_01_f_1.tsv'].map((n) => m.files.find((f) => f.name === n).capture);
+    expect(c3dPlate.channels[2].values[200]).toBeCloseTo(-tsvPlate.channels[2].values[200], 3);
+    const force = [{ what: 'Moment unit', c3d: 'Nmm (read as N·m)', tsv: 'N·m' }, { what: 'Coordinates', c3d: 'lab', tsv: 'local' }];
+    expect(c3dAgreement(m.files)).toEqual([
+      { c3d: 'walk_01.c3d', tsv: 'walk_01.tsv', kind: '3D', rows: [] },
+      { c3d: 'walk_01_a.c3d', tsv: 'walk_01_a.tsv', kind: 'analog', rows: [] },
+      { c3d: 'walk_01_f_1.c3d', tsv: 'walk_01_f_1.tsv', kind: 'force', rows: force },
+      { c3d: 'walk_01_f_2.c3d', tsv: 'walk_01_f_2.tsv', kind: 'force', rows: force },
+    ]);
+  });
+
+  it('lists where they disagree: frames, time span, event times, events of one only, rates', async () => {
+    // The TSVs of another export: the last 5 frames cut, RHS moved two frames, LTO added; plate 1
+    // said at 1000 Hz.
+    const lines = new TextDecoder().decode(walk('walk_01.tsv').source).split('\r\n');
+    const cut = lines.slice(0, -6).concat(['']).join('\r\n').replace('NO_OF_FRAMES\t50', 'NO_OF_FRAMES\t45')
+      .replace('EVENT\tRHS\t31\t0.60000', 'EVENT\tRHS\t33\t0.64000\r\nEVENT\tLTO\t20\t0.38000');
+    const plate = new TextDecoder().decode(walk('walk_01_f_1.tsv').source).replace('FREQUENCY\t500.000000', 'FREQUENCY\t1000.000000');
+    const m = await openCaptures([walkC3d(), { name: 'walk_01.tsv', source: text(cut) }, { name: 'walk_01_f_1.tsv', source: text(plate) }]);
+    const [markers, force] = c3dAgreement(m.files);
+    expect(markers.rows).toEqual([
+      { what: 'Frames', c3d: '50', tsv: '45' },
+      { what: 'Time', c3d: '0.000 – 0.980 s', tsv: '0.000 – 0.880 s' },
+      { what: 'Event', c3d: 'not in the file', tsv: 'LTO at 0.380 s' },
+      { what: 'Event time', c3d: 'Right Foot Strike at 0.600 s', tsv: 'RHS at 0.640 s' },
+    ]);
+    expect(force.rows[0]).toEqual({ what: 'Rate', c3d: '500 Hz', tsv: '1000 Hz' });
+  });
+
+  it("says a C3D's position unit, and its events the TSV does not have", async () => {
+    // A 3D TSV of gen-intel-int's 20 frames at 100 Hz with one of its three events (the C3D: cm).
+    const rows = Array.from({ length: 20 }, (_, i) => `${i + 1}\t${(i / 100).toFixed(5)}\t1.0\t2.0\t3.0`);
+    const tsv = ['NO_OF_FRAMES\t20', 'NO_OF_CAMERAS\t1', 'NO_OF_MARKERS\t1', 'FREQUENCY\t100', 'NO_OF_ANALOG\t0',
+      'ANALOG_FREQUENCY\t0', 'DESCRIPTION\t--', 'TIME_STAMP\t2026-01-01, 10:00:00.000\t1.0', 'DATA_INCLUDED\t3D',
+      'MARKER_NAMES\tLHEE', 'EVENT\tLHS\t6\t0.05000', 'Frame\tTime\tLHEE X\tLHEE Y\tLHEE Z', ...rows, ''].join('\n');
+    const m = await openCaptures([{ name: 'gen.c3d', source: c3d('generated/gen-intel-int.c3d') }, { name: 'gen.tsv', source: text(tsv) }]);
+    expect(c3dAgreement(m.files)).toEqual([{ c3d: 'gen.c3d', tsv: 'gen.tsv', kind: '3D', rows: [
+      { what: 'Event', c3d: 'Right Foot Off at 0.120 s', tsv: 'not in the file' },
+      { what: 'Event', c3d: 'Start at 0.150 s', tsv: 'not in the file' },
+      { what: 'Position unit', c3d: 'cm (read as mm)', tsv: 'mm' },
+    ] }]);
   });
 });

@@ -336,6 +336,23 @@ export function openCaptures(files: MeasurementSource[], options?: OpenCapturesO
 /** The measurement of one capture openCapture gave: a C3D's parts as its files ('trial.c3d', 'trial_f_1.c3d', ...). */
 export function measurementOf(name: string, capture: Capture): Measurement;
 
+/** One C3D part and the TSV export of the same name and kind ('trial_f_1.c3d' and 'trial_f_1.tsv'). */
+export interface C3dPair {
+  c3d: string;
+  tsv: string;
+  kind: Kind;
+  /**
+   * Where the two files differ, as text for people: what ('Frames', 'Samples', 'Rate', 'Time',
+   * 'Event time', 'Event', 'Position unit', 'Moment unit', 'Coordinates') and each file's value.
+   * Empty where they agree. Events are paired by name, else by side and meaning ('LHS' and
+   * 'Left Foot Strike'); times and spans agree within half a sample.
+   */
+  rows: { what: string; c3d: string; tsv: string }[];
+}
+
+/** Where the C3D parts and the TSV exports among a measurement's files disagree (agreement.js). */
+export function c3dAgreement(files: { name: string; capture: Capture | null }[]): C3dPair[];
+
 /** A file's base name: 'walk_01_s_Walker.tsv' with kind 'skeleton' -> 'walk_01'. Any suffix where kind is null. */
 export function baseName(name: string, kind?: Kind | null): string;
 

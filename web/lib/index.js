@@ -12,6 +12,7 @@ import { DEFAULT_MAX_BYTES, checkBlobSize, normalizeSource, openSource } from '.
 
 export { CaptureError };
 export { baseName } from './measurement.js';
+export { c3dAgreement } from './agreement.js';
 export { deriveSeries, parseSpec, seriesStatistics, specGrammar } from './derive.js';
 export { detectCrossings, detectEvents, eventMeaning, findCycles, normaliseCycles } from './events.js';
 export { emgOnsets, welchSpectrum } from './emg.js';

@@ -12,6 +12,12 @@ both storages hold the same trial with known values:
   gen-labels2.c3d   300 markers: POINT:LABELS holds 255, LABELS2 the rest.
   gen-long.c3d      70,000 frames of one analog channel: the header's last frame is 65535, the
       count is in TRIAL:ACTUAL_START_FIELD / ACTUAL_END_FIELD and POINT:FRAMES (float).
+  walk_01.c3d       the C3D of the measurement in ../measurement (walk_01.tsv, walk_01_a.tsv,
+      walk_01_f_1.tsv, walk_01_f_2.tsv), written from those TSVs as a C3D export of the same
+      trial holds it (Intel, float, mm): the 23 markers (hidden ones with residual -1), the five
+      analog channels then the two plates' twelve channels at 500 Hz, the plates as type 2 in
+      their own axes (the TSVs' local force, moments in N.mm), the events in c3d.org's form
+      (context Left, label Foot Strike). It agrees with the TSVs in frames, rates and event times.
 
 Run from this folder: python3 make_c3d.py
 """
@@ -307,6 +313,93 @@ def build_long():
     return c.header(0, 1, 1, 65535, -1.0, 3, 1, 1000.0) + c.parameters(1) + pad(data)
 
 
+# ---- The C3D of tests/data/measurement's walk_01 -----------------------------------------------
+
+MEASUREMENT = os.path.join(HERE, "..", "measurement")
+
+
+def read_tsv(name):
+    """A QTM TSV export: its key lines (name -> fields) and its data rows (floats, lead columns
+    included), the header row's fields."""
+    keys, header, rows = {}, None, []
+    with open(os.path.join(MEASUREMENT, name), encoding="utf-8") as f:
+        for line in f:
+            fields = line.rstrip("\r\n").rstrip("\t").split("\t")
+            if header is None and fields[0] in ("Frame", "SAMPLE"):
+                header = fields
+            elif header is None:
+                keys.setdefault(fields[0], []).append(fields[1:])
+            else:
+                rows.append([float(v) for v in fields])
+    return keys, header, rows
+
+
+def build_walk():
+    c = C3d("intel")
+    n = c.n
+    keys, header, frames = read_tsv("walk_01.tsv")
+    names = keys["MARKER_NAMES"][0]
+    rate = float(keys["FREQUENCY"][0][0])
+    _, analog_names, analog = read_tsv("walk_01_a.tsv")
+    analog_names = analog_names[2:]
+    plates = [read_tsv("walk_01_f_%d.tsv" % k) for k in (1, 2)]
+    samples = len(analog) // len(frames)
+    analog_rate = rate * samples
+    channels = len(analog_names) + 6 * len(plates)
+    c.ints("POINT", "USED", [len(names)])
+    c.floats("POINT", "SCALE", [-1.0])
+    c.floats("POINT", "RATE", [rate])
+    c.ints("POINT", "FRAMES", [len(frames)])
+    c.text("POINT", "UNITS", ["mm"])
+    c.text("POINT", "LABELS", names)
+    c.ints("ANALOG", "USED", [channels])
+    c.floats("ANALOG", "RATE", [analog_rate])
+    c.floats("ANALOG", "GEN_SCALE", [1.0])
+    c.floats("ANALOG", "SCALE", [1.0] * channels)
+    c.ints("ANALOG", "OFFSET", [0] * channels)
+    plate_labels = [q % k for k in (1, 2) for q in ("FX%d", "FY%d", "FZ%d", "MX%d", "MY%d", "MZ%d")]
+    c.text("ANALOG", "LABELS", analog_names + plate_labels)
+    c.text("ANALOG", "UNITS", ["V"] * len(analog_names) + (["N"] * 3 + ["Nmm"] * 3) * len(plates))
+    c.ints("FORCE_PLATFORM", "USED", [len(plates)])
+    c.ints("FORCE_PLATFORM", "TYPE", [2] * len(plates))
+    first = len(analog_names) + 1
+    c.ints("FORCE_PLATFORM", "CHANNEL", list(range(first, first + 6 * len(plates))), dims=[6, len(plates)])
+    corners = []
+    for plate_keys, _, _ in plates:
+        for corner in ("POSX_POSY", "NEGX_POSY", "NEGX_NEGY", "POSX_NEGY"):
+            corners += [float(plate_keys["FORCE_PLATE_CORNER_%s_%s" % (corner, a)][0][0]) for a in "XYZ"]
+    c.floats("FORCE_PLATFORM", "CORNERS", corners, dims=[3, 4, len(plates)])
+    c.floats("FORCE_PLATFORM", "ORIGIN", [0.0] * 3 * len(plates), dims=[3, len(plates)])
+    # Events: the TSV's names (LHS, RHS) in c3d.org's form, each at its TSV time.
+    events = keys.get("EVENT", [])
+    sides = {"L": "Left", "R": "Right"}
+    c.ints("EVENT", "USED", [len(events)])
+    c.text("EVENT", "CONTEXTS", [sides[e[0][0]] for e in events])
+    c.text("EVENT", "LABELS", ["Foot Strike" for _ in events])
+    c.floats("EVENT", "TIMES", [v for e in events for v in (0.0, float(e[2]))], dims=[2, len(events)])
+    blocks = -(-len(c.parameters(64).rstrip(b"\0")) // BLOCK) + 1
+    data_block = 2 + blocks
+    c.ints("POINT", "DATA_START", [data_block])
+
+    data = b""
+    for f, row in enumerate(frames):
+        for p in range(len(names)):
+            xyz = row[2 + 3 * p:5 + 3 * p]
+            if all(v == 0 for v in xyz):  # hidden: QTM's TSV writes 0.000 triplets
+                data += n.f32(0) * 3 + n.f32(-1)
+            else:
+                data += b"".join(n.f32(v) for v in xyz) + n.f32(0)
+        for s in range(samples):
+            i = f * samples + s
+            values = analog[i][2:]
+            for _, _, plate_rows in plates:
+                force, moment = plate_rows[i][2:5], plate_rows[i][5:8]
+                values = values + force + [m * 1000 for m in moment]  # N.m -> N.mm
+            data += b"".join(n.f32(v) for v in values)
+    head = c.header(len(names), channels * samples, 1, len(frames), -1.0, data_block, samples, rate)
+    return head + c.parameters(blocks) + pad(data)
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     expected = None
@@ -319,6 +412,8 @@ def main():
         f.write(build_labels2())
     with open(os.path.join(OUT, "gen-long.c3d"), "wb") as f:
         f.write(build_long())
+    with open(os.path.join(OUT, "walk_01.c3d"), "wb") as f:
+        f.write(build_walk())
     with open(os.path.join(OUT, "expected.json"), "w") as f:
         json.dump({"plates": expected}, f, indent=1)
         f.write("\n")

@@ -1,8 +1,10 @@
 // The Info tab's "Files" section for a measurement of several files: one row per open file (name,
 // kind, rate, frames, time span), the time base marked, then the open's notices. Placed after
-// the Capture section that ui/info.js writes (its 'capture' listener runs first).
+// the Capture section that ui/info.js writes (its 'capture' listener runs first); where a C3D and
+// its TSVs are open together, ui/info-c3d.js's section after it.
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
+import { c3dSection } from './info-c3d.js';
 
 function filesTable(model) {
   const t = el('table', 'info-table info-files');
@@ -36,5 +38,7 @@ export function createInfoFiles(container, { store }) {
     const first = container.querySelector('.info-section');
     if (first) first.after(s);
     else container.append(s);
+    const c3d = c3dSection(model);
+    if (c3d) s.after(c3d);
   });
 }
