@@ -111,6 +111,27 @@ TEST(C3dMalformed, AFileWithoutFramesIsAnError) {
   EXPECT_NE(r.error.message.find("holds no frames"), std::string::npos) << r.error.message;
 }
 
+// Found by the fuzzer (the harness wanted point frames wherever there were analog channels): a
+// header that claims 52,995 points, so no frame of them fits the file, while the ROTATION frames
+// lie within it. The rotations are read; the points and the analog channels have no frames, each
+// array as long as its capture's frames, and the cut is said.
+TEST(C3dMalformed, PointsCutToNothingWhileTheRotationsFit) {
+  std::string b = sample();
+  b[2] = static_cast<char>(52995 & 0xFF);  // the header's point count
+  b[3] = static_cast<char>(52995 >> 8);
+  const C3dResult r = parse_bytes(b);
+  ASSERT_FALSE(r.error) << r.error.message;
+  expect_sound(r, "52995 points");
+  EXPECT_EQ(r.c3d.points.frame_count(), 0u);
+  EXPECT_EQ(r.c3d.points.markers.size(), 52995u);
+  EXPECT_EQ(r.c3d.analog.frame_count(), 0u);
+  EXPECT_EQ(r.c3d.analog.channels.size(), 21u);
+  EXPECT_EQ(r.c3d.bodies.frame_count(), 20u);
+  bool cut = false;
+  for (const Warning& w : r.c3d.points.warnings) cut = cut || w.code == WarningCode::kTruncatedRow;
+  EXPECT_TRUE(cut);
+}
+
 TEST(C3dMalformed, ArraysLargerThanAllowedAreRefusedWithTheNumber) {
   C3dOptions o;
   o.max_bytes = 1000;

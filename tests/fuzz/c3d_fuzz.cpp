@@ -48,8 +48,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   for (sixdof::C3dPart& part : r.c3d.parts()) check_capture(*part.capture);
-  // The analog samples are a whole number per frame.
+  // The analog samples are a whole number per frame; none where the points' frames were cut to
+  // none (the file ends before them, while its ROTATION frames lie earlier).
   const size_t frames = r.c3d.points.frame_count();
-  check(r.c3d.analog.channels.empty() || (frames > 0 && r.c3d.analog.frame_count() % frames == 0));
+  const size_t samples = r.c3d.analog.frame_count();
+  check(r.c3d.analog.channels.empty() || (frames > 0 ? samples % frames == 0 : samples == 0));
   return 0;
 }
