@@ -123,6 +123,8 @@ fi
 echo "fuzz: no crash in $seconds s (reader $reader_seconds s, C3D $c3d_seconds s, analysis $analysis_seconds s)"
 if ((grow)); then
   if ((reader_seconds > 0)); then grow ./build/fuzz/sixdof_fuzz 65536 reader "$reader_work" "$seeds"; fi
-  if ((c3d_seconds > 0)); then grow ./build/fuzz/sixdof_c3d_fuzz 65536 c3d "$c3d_work" "$c3d_seeds"; fi
+  # The C3D corpus keeps inputs of at most 4 KiB: 309 inputs, 814 KB, reaching 2285 of the 2465
+  # edges the 4.1 MB of inputs up to 64 KiB reach (its seeds, the sample files' heads, are 64 KiB).
+  if ((c3d_seconds > 0)); then grow ./build/fuzz/sixdof_c3d_fuzz 4096 c3d "$c3d_work" "$c3d_seeds"; fi
   if ((analysis_seconds > 0)); then grow ./build/fuzz/sixdof_analysis_fuzz 4096 analysis "$analysis_work"; fi
 fi

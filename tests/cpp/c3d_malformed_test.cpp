@@ -1,9 +1,11 @@
 // Hostile and broken C3D bytes: every cut and corruption gives the captures or an Error with a
 // byte offset and a sentence, never a crash (the sanitizer build and tests/fuzz/c3d_fuzz.cpp run
-// the same inputs); sizes the file claims are checked before they are used.
+// the same inputs, and every run replays the fuzzer's kept corpus); sizes the file claims are
+// checked before they are used.
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <random>
 #include <string>
 
@@ -163,6 +165,22 @@ TEST(C3dMalformed, CorruptedBytesGiveAResultOrAnError) {
     }
     expect_sound(parse_bytes(b), "round " + std::to_string(round));
   }
+}
+
+// The fuzzer's kept corpus (tests/fuzz/corpus/c3d, merged by scripts/fuzz.sh --grow): each input
+// a result or an error with a sentence, in every test run, not only under the fuzzer.
+TEST(C3dMalformed, TheFuzzCorpusGivesAResultOrAnError) {
+  const std::filesystem::path dir = data_path("../fuzz/corpus/c3d");
+  size_t inputs = 0, read = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string b = read_file(entry.path().string());
+    const C3dResult r = parse_bytes(b);
+    expect_sound(r, entry.path().filename().string());
+    ++inputs;
+    read += r.error ? 0 : 1;
+  }
+  EXPECT_GE(inputs, 300u);
+  EXPECT_GT(read, 0u);  // some inputs read as C3D, not all refused
 }
 
 }  // namespace
