@@ -3,8 +3,9 @@
 # PapaParse and d3-dsv; derived series against plain JS (Node and Chromium); events and cycles;
 # force plates' per-contact figures beside their floor; joints against plain JS (Node); the % of
 # cycle plot of 1,000 cycles against plain polylines; playback of the viewer against a plain
-# three.js scene (bench/playback/). Prints medians and ratios measured in the same run; never
-# pass/fail.
+# three.js scene (bench/playback/); the C3D reader in wasm against the TSV reader on the same data
+# and a plain JS DataView loop, beside the floor (bench/c3d/). Prints medians and ratios measured
+# in the same run; never pass/fail.
 # SIXDOF_BASELINE=REV also measures revision REV's reader against this tree's (bench/ab.mjs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -33,6 +34,9 @@ node bench/joints/node.mjs
 node bench/joints/chromium.mjs
 printf '\n=== The %% of cycle plot: 1,000 cycles drawn, against plain polylines (bench/cycles/)\n'
 node bench/cycles/chromium.mjs
+printf '\n=== C3D: parseCapture of a float C3D against the TSV of the same data and a plain JS DataView loop, beside the floor (bench/c3d/)\n'
+node --expose-gc bench/c3d/node.mjs
+node bench/c3d/chromium.mjs
 printf '\n=== Playback: the viewer against a plain three.js scene (bench/playback/)\n'
 node bench/playback/run.mjs
 if [[ -f bench/web/run.mjs ]]; then
