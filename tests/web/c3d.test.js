@@ -147,3 +147,24 @@ describe('a C3D with the TSV exports of the same trial', () => {
     ] }]);
   });
 });
+
+// The benchmark (bench/c3d/core.js) compares readers on the same data: its C3D and its TSV must
+// hold the same numbers, and its plain DataView loop must read what the C3D reader reads.
+describe("the C3D benchmark's data", () => {
+  it('gives the same markers from its C3D, its TSV and its DataView loop', async () => {
+    const { dataViewRead, synthC3d, synthTsv } = await import('../../bench/c3d/core.js');
+    const bytes = synthC3d(300);
+    const [fromC3d, fromTsv] = await Promise.all([parseCapture(bytes), parseCapture(synthTsv(300))]);
+    const plain = dataViewRead(bytes);
+    expect(fromC3d.markers.length).toBe(100);
+    expect(fromC3d.frame.length).toBe(300);
+    expect(fromC3d.warnings).toEqual([]);
+    fromC3d.markers.forEach((m, p) => {
+      for (const k of ['x', 'y', 'z']) {
+        expect(fromTsv.markers[p][k]).toEqual(m[k]);
+        expect(plain.markers[p][k]).toEqual(m[k]);
+      }
+    });
+    expect(Array.from(plain.time)).toEqual(Array.from(fromC3d.time));
+  });
+});
