@@ -121,6 +121,13 @@ test('c3d: a C3D chosen with the TSVs of the same trial opens as one measurement
   await page.click('#theme-button');
   await section.scrollIntoViewIfNeeded();
   await page.screenshot({ path: join(ctx.artifacts, 'c3d-with-tsv-info-light-390x844.png') });
+  await page.setViewportSize({ width: 1920, height: 1080 });
+  await section.scrollIntoViewIfNeeded();
+  await page.screenshot({ path: join(ctx.artifacts, 'c3d-with-tsv-info-light-1920x1080.png') });
+  await page.click('#theme-button');
+  await page.setViewportSize({ width: 390, height: 844 });
+  await section.scrollIntoViewIfNeeded();
+  await page.screenshot({ path: join(ctx.artifacts, 'c3d-with-tsv-info-390x844.png') });
   assert.deepEqual(page.problems, []);
 });
 
