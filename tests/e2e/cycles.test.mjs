@@ -183,11 +183,22 @@ test('cycles: the running trial over % of cycle, Left and Right, its cycle table
   const [mm, ms] = meanSd(maxima);
   const valuesFoot = (await footOf('.cycle-values')).find((r) => r[0] === 'Right');
   assert.equal(valuesFoot[1 + maxCol - 1], `${mm.toFixed(2)} \u00b1 ${ms.toFixed(2)}`);
+  // The vertical force at each event of the cycle: at the foot strike and off (force samples), the file's rows.
+  const atHead = await headOf('.cycle-at-events');
+  assert.deepEqual(atHead, ['#', 'Side', 'At foot strike', 'At opposite foot off', 'At opposite foot strike', 'At foot off']);
+  const atRow = (await cellsOf('.cycle-at-events'))[c.cycles.indexOf(first)];
+  for (const [col, t] of [['At foot strike', first.start], ['At foot off', first.middle]]) {
+    const i = rowsOf.time.indexOf(t);
+    assert.ok(i >= 0, `${col}: no row of the force file at ${t}`);
+    assert.equal(atRow[atHead.indexOf(col) + 1], z[i].toFixed(2), `${col}: the table's ${atRow[atHead.indexOf(col) + 1]}, the file's ${z[i]}`);
+  }
   // Every table of the section fits the panel at 1280 px: no sideways scrolling.
   const wide = await page.evaluate(() => [...document.querySelectorAll('.cycle-table-scroll')].filter((b) => b.scrollWidth > b.clientWidth + 1).length);
   assert.equal(wide, 0, 'a cycle table is wider than the Info panel');
   await page.evaluate(() => document.querySelector('[data-testid="info-cycles"]').scrollIntoView({ block: 'start' }));
   await page.screenshot({ path: join(ctx.artifacts, 'cycles-table-1280.png') });
+  await page.evaluate(() => document.querySelector('.cycle-at-events').scrollIntoView({ block: 'end' }));
+  await page.screenshot({ path: join(ctx.artifacts, 'cycles-at-events-1280.png') });
 
   // The CSVs: the curves as sixdof cycles writes them, the table a row per cycle and series.
   const curves = (await exportFile(page, dir, 'cycle-curves-csv')).bytes.toString('utf8').trim().split('\n');
@@ -200,6 +211,7 @@ test('cycles: the running trial over % of cycle, Left and Right, its cycle table
   assert.equal(Number(meanRow.split(',')[6]), drawn.sides[0].mean[0]);
   const table = (await exportFile(page, dir, 'cycles-csv')).bytes.toString('utf8').trim().split('\n');
   assert.ok(table[0].startsWith('trial,cycle,context,start,end,duration,stance_percent'));
+  assert.ok(table[0].endsWith(',at_foot_strike,at_opposite_foot_off,at_opposite_foot_strike,at_foot_off'), table[0]);
   const perCycle = c.cycles[0].series.length;
   assert.equal(table.length - 1, c.cycles.length * perCycle);
 

@@ -82,6 +82,7 @@ describe('the cycles of the running trial', () => {
     expect(table.strides).toBe(true);
     expect(table.cycles.length).toBe(cycles.current.cycles.length);
     let checked = 0;
+    let atRows = 0;
     for (const c of table.cycles) {
       expect(c.duration).toBe(c.end - c.start);
       expect(c.cadence).toBe(120 / (c.end - c.start));
@@ -100,10 +101,18 @@ describe('the cycles of the running trial', () => {
         if (fz[i] < min) min = fz[i];
       }
       expect([z.min, z.max, z.range]).toEqual([min, max, max - min]);
+      // A contact's strike and off are the force file's samples: the value there is that row's.
+      for (const key of ['strike', 'off']) {
+        const row = rows.time.indexOf(c.times[key]);
+        if (row < 0) continue;
+        expect(z.at[key], `${key} of cycle ${c.number}`).toBe(fz[row]);
+        atRows++;
+      }
       expect(z.maxAt).toBeCloseTo(maxAt, 9);
       checked++;
     }
     expect(checked).toBeGreaterThanOrEqual(20);
+    expect(atRows).toBeGreaterThanOrEqual(checked); // a strike and an off of most cycles on this file's rows
     for (const c of table.cycles) peak = Math.max(peak, Math.abs(c.series[2].max), Math.abs(c.series[2].min));
     }
     // The loaded plate: its vertical force goes past 500 N (the other reads its neighbour's vibration).

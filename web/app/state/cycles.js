@@ -48,6 +48,37 @@ function ownSeries(model, group) {
   return out;
 }
 
+// The events of a cycle whose values the table gives: for a stride, as Visual3D's gait events,
+// its foot strike, the opposite foot's off and strike and its own foot off; for a cycle by name,
+// its first event.
+export const STRIDE_EVENTS = Object.freeze([
+  { key: 'strike', label: 'foot strike' },
+  { key: 'oppositeOff', label: 'opposite foot off' },
+  { key: 'oppositeStrike', label: 'opposite foot strike' },
+  { key: 'off', label: 'foot off' },
+]);
+const OTHER_SIDE = { Left: 'Right', Right: 'Left' };
+
+// The times of those events in cycle `c` ({ start, end, middle, context }), from `list` (the
+// events its cycles were found from, { role, context, time }): { key: time | null } (null: no
+// such event in the cycle; a General cycle has no opposite foot). The opposite foot's events are
+// the first of each inside the cycle.
+export function cycleEvents(c, list, strides) {
+  if (!strides) return { start: c.start };
+  const other = OTHER_SIDE[c.context];
+  const first = (role) => (other ? list.find((e) => e.context === other && e.role === role && e.time > c.start && e.time < c.end)?.time ?? null : null);
+  return { strike: c.start, oppositeOff: first('off'), oppositeStrike: first('contact'), off: c.middle ?? null };
+}
+
+// Each series of `values` (Float64Arrays on `time`) at each of `times` (s): [Float64Array per
+// series], by the C++'s interpolation of the curves over a cycle (analysis::normalise_cycle over
+// the instant: linear in time, a sample's own value on it, NaN where a gap lies either side).
+export async function valuesAt(values, time, times) {
+  if (!times.length) return values.map(() => new Float64Array(0));
+  const results = await normaliseCycles(values, time, times.map((t) => ({ start: t, end: t })), { points: 1 });
+  return results.map((r) => Float64Array.from(r.curves, (c) => c[0]));
+}
+
 // Timing of a cycle from the C++'s fields: duration (s), stance and swing (% of the cycle, from
 // the middle event; null without one) and the rate: cycles a minute, and for a stride the
 // cadence, steps a minute (a stride is two steps: 120 / duration).
@@ -79,6 +110,17 @@ export function sideSummary(rows, cells) {
   }).filter(Boolean);
 }
 
+// The plot group among `groups` that is `group`'s other side, or null: a series of one side (a
+// joint's "Right knee", item.context) and one of the other side of the same name but for the side
+// word ("Left knee"), quantity and unit. Their % plot can show both: Left against Right.
+export function partnerOf(group, groups) {
+  const side = group.item?.context;
+  const other = OTHER_SIDE[side];
+  if (!other) return null;
+  const bare = (g) => String(g.item?.label ?? '').replace(/\b(left|right)\b/gi, '').replace(/\s+/g, ' ').trim().toLowerCase();
+  return groups.find((g) => g !== group && g.item?.context === other && g.quantity === group.quantity && (g.unit ?? '') === (group.unit ?? '') && bare(g) === bare(group)) ?? null;
+}
+
 // createCycles({ store, events, comparison }): events is state/events.js's (its events and pending
 // contacts); comparison state/compare.js's, or null.
 export function createCycles({ store, events, comparison = null }) {
@@ -86,6 +128,7 @@ export function createCycles({ store, events, comparison = null }) {
   let model = null;
   let by = STRIDES;
   let current = { by, cycles: [], error: null, ready: false, events: 0 };
+  const foundFrom = new WeakMap(); // a `current` -> the events its cycles were found from
   let generation = 0;
   let computing = Promise.resolve(current);
   const normalised = new Map(); // group id -> { group, promise } for the current cycles
@@ -142,18 +185,19 @@ export function createCycles({ store, events, comparison = null }) {
     const g = ++generation;
     normalised.clear();
     if (!model) return computing;
-    const count = shownEvents().length;
-    computing = find().then(
+    const shown = shownEvents();
+    computing = find(shown).then(
       ({ cycles, error }) => {
         if (g === generation) {
-          current = { by, cycles: numbered(cycles), error, ready: true, events: count };
+          current = { by, cycles: numbered(cycles), error, ready: true, events: shown.length };
+          foundFrom.set(current, shown);
           hub.emit('change', current);
         }
         return current;
       },
       (err) => {
         if (g === generation) {
-          current = { by, cycles: [], error: `The cycles could not be found: ${err.message}`, ready: true, events: count };
+          current = { by, cycles: [], error: `The cycles could not be found: ${err.message}`, ready: true, events: shown.length };
           hub.emit('change', current);
         }
         return current;
@@ -258,27 +302,53 @@ export function createCycles({ store, events, comparison = null }) {
       normalised.set(group.id, { group, promise });
       return promise;
     },
+    // Resolves to `group` and `partner` (partnerOf's: the same series of the other side) on one
+    // Left-vs-Right figure: normalised(group)'s, each series' sides the Left group's over the Left
+    // cycles and the Right group's over the Right, matched by label; pair: [Left group, Right
+    // group]; no compared trial.
+    async pair(group, partner) {
+      const [a, b] = await Promise.all([this.normalised(group), this.normalised(partner)]);
+      const own = (g, s) => s?.sides.filter((x) => x.context === g.item.context) ?? [];
+      const series = a.series.map((s) => {
+        const match = b.series.find((x) => x.label === s.label);
+        const sides = [...own(group, s), ...own(partner, match)].sort((x, y) => CONTEXTS.indexOf(x.context) - CONTEXTS.indexOf(y.context));
+        return { ...s, sides };
+      });
+      const pair = group.item.context === 'Left' ? [group, partner] : [partner, group];
+      return { ...a, series, compared: null, pair };
+    },
     // Resolves to the cycle table over `groups` (the plotted groups): { by, strides, error, events,
-    // cycles: [{ number, context, start, end, middle, duration, stance, swing, perMinute,
-    // cadence, series: [{ group, label, heading, unit, min, max, range, minAt, maxAt }] }] }.
+    // at: [{ key, label }] (the events whose values it gives: STRIDE_EVENTS, or a cycle's first
+    // event), cycles: [{ number, context, start, end, middle, duration, stance, swing, perMinute,
+    // cadence, times: { key: s | null }, series: [{ group, label, heading, unit, min, max, range,
+    // minAt, maxAt, at: { key: value | null } }] }] }.
     async table(groups) {
-      const { cycles, error, by: was, events: count } = await computing;
+      const now = await computing;
+      const { cycles, error, by: was, events: count } = now;
+      const from = foundFrom.get(now) ?? [];
       const strides = was === STRIDES;
-      const rows = cycles.map((c) => ({ ...c, ...cycleTiming(c, strides), series: [] }));
+      const at = strides ? STRIDE_EVENTS : [{ key: 'start', label: was }];
+      const rows = cycles.map((c) => ({ ...c, ...cycleTiming(c, strides), times: cycleEvents(c, from, strides), series: [] }));
       for (const group of groups) {
         const r = await this.normalised(group);
         if (r.cycles !== cycles) continue; // the cycles changed meanwhile: a new table follows
         for (const s of r.series) {
           for (const side of s.sides) {
+            // The series at every event of its side's cycles, in one call.
+            const times = side.cycles.flatMap((c) => at.map((a) => rows[c.index].times[a.key]).filter((t) => t != null));
+            const [values] = await valuesAt([s.values], s.time, times);
+            let k = 0;
             side.cycles.forEach((c, i) => {
               const min = side.min[i];
               const max = side.max[i];
-              rows[c.index].series.push({ group: group.id, label: s.label, item: group.item?.label ?? '', title: group.title ?? '', unit: group.unit ?? '', min, max, range: max - min, minAt: side.minAt[i], maxAt: side.maxAt[i] });
+              const row = rows[c.index];
+              const atEvents = Object.fromEntries(at.map((a) => [a.key, row.times[a.key] == null ? null : values[k++]]));
+              row.series.push({ group: group.id, label: s.label, item: group.item?.label ?? '', title: group.title ?? '', unit: group.unit ?? '', min, max, range: max - min, minAt: side.minAt[i], maxAt: side.maxAt[i], at: atEvents });
             });
           }
         }
       }
-      return { by: was, strides, error, events: count, cycles: rows };
+      return { by: was, strides, error, events: count, at, cycles: rows };
     },
     // Whether plot group `id` shows % of cycle; setPercent switches it.
     isPercent: (id) => percent.has(id),

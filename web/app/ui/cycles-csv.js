@@ -2,7 +2,10 @@
 // for NaN), as ui/csv.js writes the frames:
 //   cycleTableCsv: the cycle table, a row per cycle and plotted series (a row per cycle when none
 //     is plotted): trial,cycle,context,start,end,duration,stance_percent,swing_percent,
-//     cycles_per_min,cadence_steps_per_min,series,unit,min,max,range,min_at_percent,max_at_percent
+//     cycles_per_min,cadence_steps_per_min,series,unit,min,max,range,min_at_percent,max_at_percent,
+//     then the series' value at each event of the cycle (state/cycles.js table's `at`): for strides
+//     at_foot_strike,at_opposite_foot_off,at_opposite_foot_strike,at_foot_off; for cycles by name
+//     at_start (empty where the cycle has no such event)
 //   cycleCurvesCsv: every plotted series over 0-100 % of each cycle, as `sixdof cycles` writes it:
 //     trial,file,context,cycle,percent,series,value, 101 points a cycle, each side's cycles 1..n
 //     then its "mean" and "sd"; a compared trial's after, as its own trial.
@@ -17,17 +20,21 @@ export function seriesName(group, label) {
 
 const TABLE_HEADER = 'trial,cycle,context,start,end,duration,stance_percent,swing_percent,cycles_per_min,cadence_steps_per_min,series,unit,min,max,range,min_at_percent,max_at_percent';
 
+// An event column's name, its label's words: 'at_opposite_foot_off'.
+const atColumn = (a) => (a.key === 'start' ? 'at_start' : `at_${a.label.replace(/ /g, '_')}`);
+
 // table: state/cycles.js table()'s; groups: the plot groups it was made over (for the names).
 export function cycleTableCsv(table, trial, groups = []) {
   const byId = new Map(groups.map((g) => [g.id, g]));
-  const out = [TABLE_HEADER];
+  const at = table.at ?? [];
+  const out = [[TABLE_HEADER, ...at.map(atColumn)].join(',')];
   const opt = (v) => (v == null ? '' : num(v));
   for (const c of table.cycles) {
     const lead = [field(trial), c.number, c.context, num(c.start), num(c.end), num(c.duration), opt(c.stance), opt(c.swing), num(c.perMinute), opt(c.cadence)].join(',');
-    if (!c.series.length) out.push(`${lead},,,,,,,`);
+    if (!c.series.length) out.push(`${lead},,,,,,,${','.repeat(at.length)}`);
     for (const s of c.series) {
       const name = seriesName(byId.get(s.group) ?? { item: { label: s.item }, title: s.title }, s.label);
-      out.push([lead, field(name), field(s.unit), num(s.min), num(s.max), num(s.range), num(s.minAt), num(s.maxAt)].join(','));
+      out.push([lead, field(name), field(s.unit), num(s.min), num(s.max), num(s.range), num(s.minAt), num(s.maxAt), ...at.map((a) => opt(s.at?.[a.key]))].join(','));
     }
   }
   return out.join('\n') + '\n';

@@ -4,7 +4,9 @@
 // swing % (from the middle event, a foot off); and below it, for one plotted series (a select), its
 // min and max in each cycle and where each lies, in % of the cycle, and its range: the C++'s
 // extremes of the series' own samples in the cycle (analysis::cycle_extremes), not of the 101
-// normalised points (a load read negative peaks at its min: both are shown). Each table ends with
+// normalised points (a load read negative peaks at its min: both are shown); then its value at
+// each event of the cycle, as Visual3D gives them (a stride's foot strike, opposite foot off and
+// strike, foot off; a cycle by name its first event). Each table ends with
 // a row per side of its mean ± SD (sample SD) of every column. With no cycles, the
 // sentence saying why; a capture with no events at all has no section.
 import { el } from '../dom.js';
@@ -161,6 +163,15 @@ export function createInfoCycles(container, { store, cycles, plots }) {
       tableOf('cycle-values', [`Min${unit}`, 'Min at %', `Max${unit}`, 'Max at %', `Range${unit}`], table.cycles, (c) => {
         const v = c.series.find((x) => x.group === chosen.group && x.label === chosen.label);
         return [[v?.min, 2], [v?.minAt, 1], [v?.max, 2], [v?.maxAt, 1], [v?.range, 2]];
+      }),
+    );
+    const at = table.at ?? [];
+    if (!at.length) return;
+    values.append(
+      el('p', 'info-note', `${chosen.name}${unit} at each event of the cycle, between its samples linearly in time as its curve over the cycle is (— where the cycle has no such event, or the series a gap there).`),
+      tableOf('cycle-at-events', at.map((a) => `At ${a.label}`), table.cycles, (c) => {
+        const v = c.series.find((x) => x.group === chosen.group && x.label === chosen.label);
+        return at.map((a) => [v?.at?.[a.key], 2]);
       }),
     );
   }
