@@ -247,6 +247,31 @@ test('joints: the running trial\'s knees over % of cycle, the right over Right s
   await page.waitForFunction((sel) => document.querySelector(`${sel} .cycle-area canvas`), leftCard, { timeout: 30_000 });
   const left = (await page.evaluate(() => window.viewer.cycles())).drawn.find((d) => d.group === `derived:${KNEE_LEFT}`);
   assert.deepEqual(left?.sides.map((x) => x.context), ['Left']);
+  // Left vs Right on the right knee's card: the left knee over the Left strides, the right over the Right.
+  await page.locator(card).scrollIntoViewIfNeeded();
+  assert.equal(await page.textContent(`${card} .cycle-pair`), 'Left vs Right');
+  assert.match(await page.getAttribute(`${card} .cycle-pair`, 'title'), /^With Left knee /);
+  await page.check(`${card} .cycle-pair input`);
+  await until(page, async (g) => (await window.viewer.cycles()).drawn.find((d) => d.group === g)?.pair, group, 'the Left-vs-Right figure');
+  const both = (await page.evaluate(() => window.viewer.cycles())).drawn.find((d) => d.group === group);
+  assert.deepEqual(both.pair, [`derived:${KNEE_LEFT}`, group]);
+  assert.deepEqual(both.sides.map((x) => x.context), ['Left', 'Right']);
+  const kneeLeft = await deriveSeries({ ...capture, bodies: [...capture.bodies, ...r.bodies], markers: [...capture.markers, ...r.points] }, KNEE_LEFT);
+  for (const [side, values] of [[both.sides[0], kneeLeft.values[0]], [both.sides[1], knee.values[0]]]) {
+    assert.deepEqual(side.cycles.map((x) => [x.start, x.end]), c.cycles.filter((x) => x.context === side.context).map((x) => [x.start, x.end]));
+    const want = await normaliseCycles(values, capture.time, side.cycles);
+    assert.deepEqual(side.mean, [...want.mean], `Left vs Right, ${side.context}: the mean`);
+    assert.deepEqual(side.sd, [...want.sd], `Left vs Right, ${side.context}: the SD`);
+  }
+  assert.deepEqual(await page.$$eval(`${card} .cycle-side`, (es) => es.map((e) => e.title.split(' ').slice(0, 2).join(' '))), ['Left knee', 'Right knee']);
+  await frames2(page);
+  await page.locator(card).screenshot({ path: join(ctx.artifacts, 'joints-knees-left-right-1280.png') });
+  await page.click('#theme-button');
+  await frames2(page);
+  await page.locator(card).screenshot({ path: join(ctx.artifacts, 'joints-knees-left-right-1280-light.png') });
+  await page.click('#theme-button');
+  await page.uncheck(`${card} .cycle-pair input`);
+  await until(page, async (g) => { const d = (await window.viewer.cycles()).drawn.find((x) => x.group === g); return d && !d.pair; }, group, 'the right knee alone again');
   await page.locator(card).scrollIntoViewIfNeeded();
   assert.ok(peak > 70 && peak < 130, `a running knee's peak flexion of ${peak}°`);
   assert.match(await page.textContent(`${card}`), /Right knee/);

@@ -8,7 +8,9 @@
 // is drawn dashed: its means and a fainter band, no thin lines.
 //
 // attachCycles(plot, ...) gives a plot card (plots/plot.js) its time / % of cycle toggle and
-// this view, switched by the cycles state (state/cycles.js setPercent), so a link keeps it.
+// this view, switched by the cycles state (state/cycles.js setPercent), so a link keeps it. A
+// series of one side (the right knee) whose other side is plotted too (the left knee: cycles.js
+// partnerOf) can be drawn Left against Right on one figure: each knee over its own side's cycles.
 import { el } from '../dom.js';
 import { round } from '../format.js';
 import { CYCLE_COLORS, ink, lightInk } from '../theme.js';
@@ -236,9 +238,10 @@ function firstSeries(group, series) {
 }
 
 // Gives `plot` (plots/plot.js) a button switching it between time and % of cycle, and the %
-// view; cycles: state/cycles.js; playhead; style(): the plot's { scale, height }. Returns
-// { exportView() }: the canvas and legend the plots picture takes, in % mode, else null.
-export function attachCycles(plot, { cycles, playhead, style }) {
+// view; cycles: state/cycles.js; playhead; style(): the plot's { scale, height }; partner(): the
+// plotted group of the other side (cycles.js partnerOf), or null. Returns { exportView(), drawn(),
+// partnerChanged() (call when plots came or went) }.
+export function attachCycles(plot, { cycles, playhead, style, partner = () => null }) {
   const { card, group } = plot;
   const id = group.id;
   const button = el('button', 'cycle-toggle', '% cycle');
@@ -256,10 +259,17 @@ export function attachCycles(plot, { cycles, playhead, style }) {
   select.title = 'The series shown over the cycle';
   select.setAttribute('aria-label', 'Series over the cycle');
   const legend = el('span', 'cycle-legend');
+  // Left vs Right: this side's series and the other side's plot's, each over its own cycles.
+  const pairBox = el('label', 'cycle-pair');
+  const pairCheck = el('input');
+  pairCheck.type = 'checkbox';
+  const pairText = el('span');
+  pairBox.append(pairCheck, pairText);
+  pairBox.hidden = true;
   const note = el('p', 'cycle-note');
   note.hidden = true;
   const area = el('div', 'cycle-area');
-  bar.append(select, legend);
+  bar.append(select, pairBox, legend);
   box.append(bar, note, area);
   card.body.append(box);
 
@@ -267,8 +277,33 @@ export function attachCycles(plot, { cycles, playhead, style }) {
   let result = null; // cycles.normalised(group)'s
   let chosen = -1; // index into result.series
   let asked = 0;
+  let paired = null; // the other side's group drawn with this one, or null
   const on = () => cycles.isPercent(id);
   const width = () => Math.max(120, card.body.clientWidth || card.el.clientWidth - 2);
+
+  // Offers Left vs Right while the other side is plotted; drops it when that plot goes.
+  function offerPair() {
+    const other = group.item?.context ? partner() : null;
+    pairBox.hidden = !other;
+    if (other) {
+      pairText.textContent = 'Left vs Right';
+      pairBox.title = `With ${other.item.label} over its own side's cycles, each side's mean ± 1 SD`;
+    }
+    if (paired && paired !== other) {
+      paired = null;
+      pairCheck.checked = false;
+      return true;
+    }
+    return false;
+  }
+  pairCheck.addEventListener('change', () => {
+    paired = pairCheck.checked ? partner() : null;
+    result = null;
+    update();
+  });
+
+  // The item a side's curves are of on a Left-vs-Right figure ("Left knee …"), or null.
+  const sideItem = (r, context) => r?.pair?.find((g) => g.item.context === context)?.item.label ?? null;
 
   function legendOf(r) {
     legend.replaceChildren();
@@ -277,6 +312,7 @@ export function attachCycles(plot, { cycles, playhead, style }) {
       const entry = el('span', 'cycle-side');
       entry.style.setProperty('--c', CYCLE_COLORS[side.context]);
       entry.style.setProperty('--c-light', lightInk(CYCLE_COLORS[side.context]));
+      if (sideItem(r, side.context)) entry.title = sideItem(r, side.context);
       entry.append(el('span', 'cycle-swatch'), el('span', 'cycle-side-name', side.context), el('span', 'cycle-count', `${side.cycles.length} cycle${side.cycles.length === 1 ? '' : 's'}`));
       legend.append(entry);
     }
@@ -344,7 +380,7 @@ export function attachCycles(plot, { cycles, playhead, style }) {
     }
     let r;
     try {
-      r = await cycles.normalised(group);
+      r = paired ? await cycles.pair(group, paired) : await cycles.normalised(group);
     } catch (err) {
       r = { error: `This plot could not be shown over the cycle: ${err?.message ?? err}`, cycles: [], series: [] };
     }
@@ -359,6 +395,7 @@ export function attachCycles(plot, { cycles, playhead, style }) {
     card.el.classList.toggle('cycle-mode', percent);
     box.hidden = !percent;
     if (plot.u) plot.u.root.style.display = percent ? 'none' : '';
+    offerPair();
     if (percent) update();
   }
 
@@ -391,27 +428,32 @@ export function attachCycles(plot, { cycles, playhead, style }) {
   apply();
 
   return {
+    // Plots came or went: Left vs Right offered while the other side is plotted.
+    partnerChanged() {
+      if (offerPair() && on()) update();
+    },
     // In % mode: { canvas, series: [{ label, color, shown }] } for the plots picture, else null.
     exportView() {
       if (!on() || !view?.canvas) return null;
       const s = result?.series[chosen];
+      const heading = result?.pair ? result.pair.map((g) => g.item.label).join(' vs ') : card.heading;
       return {
         canvas: view.canvas,
-        heading: `${card.heading}  % of cycle${s && result.series.length > 1 ? ` · ${s.label}` : ''}`,
+        heading: `${heading}  % of cycle${s && result.series.length > 1 ? ` · ${s.label}` : ''}`,
         series: [
-          ...(s?.sides ?? []).map((side) => ({ label: `${side.context} (${side.cycles.length} cycles): mean ± 1 SD`, color: ink(CYCLE_COLORS[side.context]), shown: true })),
+          ...(s?.sides ?? []).map((side) => ({ label: `${sideItem(result, side.context) ?? side.context} (${side.cycles.length} cycles): mean ± 1 SD`, color: ink(CYCLE_COLORS[side.context]), shown: true })),
           ...comparedSides(result, s).map((side) => ({ label: `${side.context} · ${result.compared.name} (${side.cycles.length} cycles), dashed`, color: ink(CYCLE_COLORS[side.context]), shown: true })),
         ],
       };
     },
     // What the % plot draws now, for tests and viewer.cycles(): { group, series (its label), file
     // (the model file it is of), sides: [{ context, cycles, mean, sd, curves }], compared: { name,
-    // error, sides } with a comparison } or null.
+    // error, sides } with a comparison, pair: [Left group id, Right group id] Left vs Right } or null.
     drawn() {
       const s = result?.series[chosen];
       if (!on() || !s) return null;
       const compared = comparedSides(result, s);
-      return { group: id, series: s.label, file: s.file, sides: s.sides, ...(result.compared ? { compared: { name: result.compared.name, error: result.compared.error, sides: compared } } : {}) };
+      return { group: id, series: s.label, file: s.file, sides: s.sides, ...(result.pair ? { pair: result.pair.map((g) => g.id) } : {}), ...(result.compared ? { compared: { name: result.compared.name, error: result.compared.error, sides: compared } } : {}) };
     },
   };
 }
