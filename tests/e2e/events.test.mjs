@@ -102,6 +102,38 @@ test('events: detected contacts accepted, one added with E, dragged, renamed, on
   assert.equal(state.time, moved.time, 'the playhead did not follow the drag');
   assert.equal(moved.frame, state.frame, "the moved event's frame is not the playhead's");
 
+  // Dragged 60 px right on a plot, by its line: the same edit (no range selected), undone by Ctrl+Z.
+  await page.click('#tab-plots');
+  const over = page.locator('.plot-card .u-over >> nth=0');
+  await over.scrollIntoViewIfNeeded();
+  const ob = await over.boundingBox();
+  const y = ob.y + ob.height * 0.6;
+  const hoverTime = async (x) => {
+    await page.mouse.move(x, y);
+    return Number((await page.textContent('.plot-card .plot-hover-time >> nth=0')).replace(' s', ''));
+  };
+  const [x1, x2] = [ob.x + 40, ob.x + ob.width - 40];
+  const [h1, h2] = [await hoverTime(x1), await hoverTime(x2)];
+  const xOf = (t) => x1 + ((t - h1) / (h2 - h1)) * (x2 - x1);
+  const px = xOf(moved.time);
+  await page.mouse.move(px, y);
+  assert.ok(await over.evaluate((o) => o.classList.contains('over-event')), "the plot's pointer does not say the line can be moved");
+  await page.mouse.down();
+  await page.mouse.move(px + 30, y, { steps: 4 });
+  assert.ok(await page.locator('.plot-card .plot-event-drag >> nth=0').isVisible(), 'no line where the event goes');
+  await page.mouse.move(px + 60, y, { steps: 4 });
+  await page.mouse.up();
+  await page.waitForFunction(([id, t]) => window.viewer.events().events.find((e) => e.id === id)?.time !== t, [added.id, moved.time]);
+  const onPlot = (await events(page)).events.find((e) => e.id === added.id);
+  const want = h1 + ((px + 60 - x1) / (x2 - x1)) * (h2 - h1);
+  const perPx = (h2 - h1) / (x2 - x1);
+  assert.ok(Math.abs(onPlot.time - want) < 2 * perPx, `dragged on the plot to ${onPlot.time} s, the pointer at ${want} s (${perPx} s a pixel)`);
+  const afterPlot = await page.evaluate(() => window.viewer.state());
+  assert.equal(afterPlot.time, onPlot.time, 'the playhead did not follow the drag on the plot');
+  assert.equal(afterPlot.range ?? null, null, 'the drag on an event selected a range');
+  await page.keyboard.press('Control+z');
+  await page.waitForFunction(([id, t]) => window.viewer.events().events.find((e) => e.id === id)?.time === t, [added.id, moved.time]);
+
   // Renamed in the bar (Enter), and its side set to Left.
   await page.fill('.event-bar .event-name', 'Hit');
   await page.press('.event-bar .event-name', 'Enter');
@@ -171,8 +203,22 @@ test('events: detected contacts accepted, one added with E, dragged, renamed, on
   await frames2(again);
   await again.screenshot({ path: join(ctx.artifacts, 'events-info-phone-390x844.png') });
 
+  // Discarded, the detected contacts stay discarded in the link's page: found again, not offered.
+  const fresh = await newPage(ctx, context, ctx.baseUrl + query);
+  await fresh.waitForFunction(() => window.viewer.events().pending.length > 0, null, { timeout: 30_000 });
+  await fresh.click('.event-bar .event-pending button:text-is("Discard")');
+  assert.equal((await events(fresh)).discarded, true);
+  await fresh.waitForFunction(() => /[#&]discarded=1/.test(location.hash), null, { timeout: 10_000 });
+  const reopened = await newPage(ctx, context, await fresh.evaluate(() => window.viewer.link()));
+  // Detection has ended once the markers' direction of progression is known.
+  await reopened.waitForFunction(() => window.viewer.events().discarded && window.viewer.state().progression, null, { timeout: 30_000 });
+  assert.equal((await events(reopened)).pending.length, 0, 'the discarded contacts are offered again');
+  assert.equal(await reopened.locator('.timeline-event.pending').count(), 0);
+  assert.equal(await reopened.locator('.event-bar .event-pending').isVisible(), false);
+
   assert.deepEqual(page.problems, []);
   assert.deepEqual(again.problems, []);
+  assert.deepEqual([...fresh.problems, ...reopened.problems], []);
 }, { timeout: 180_000 });
 
 test('events: a walk without plates gets its contacts from the heel and toe markers; Side and Front look at it walking along +Y', async (ctx) => {

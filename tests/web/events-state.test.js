@@ -9,10 +9,20 @@ import { detectEvents, openCaptures } from '../../web/lib/index.js';
 import { measurementModel } from '../../web/app/state/model.js';
 import { createStore } from '../../web/app/state/store.js';
 import { createEvents } from '../../web/app/state/events.js';
+import { currentState } from '../../web/app/state/link/current.js';
+import { formatLink, parseLink } from '../../web/app/state/link/codec.js';
 import { dataDir } from './helpers.js';
 
 const file = (dir, name) => new File([readFileSync(join(dataDir, dir, name))], name);
 const WALK = ['walk_01.tsv', 'walk_01_6D.tsv', 'walk_01_f_1.tsv', 'walk_01_f_2.tsv'];
+
+// currentState's store and playhead for a model, as the page has them (a link's other keys).
+const PLAYHEAD = { time: 0, range: null, loop: false, speed: 1 };
+function createStoreWith(model) {
+  const store = createStore();
+  store.setModel(model);
+  return store;
+}
 
 // Resolves once the store's model has been through detection (a 'change' with pending set, or
 // none to find).
@@ -103,6 +113,32 @@ describe('editing events', () => {
     expect(events.pending).toEqual([]);
     await expect(events.add({ name: ' ', time: 0.2 })).rejects.toThrow('An event needs a name.');
     await expect(events.add({ name: 'Hit', time: NaN })).rejects.toThrow('An event needs a time.');
+  });
+
+  it('keeps a discard: a detection after it offers none, the link carries it and restores it, undo brings the group back', async () => {
+    const { events, model } = await open(WALK);
+    const n = events.pending.length;
+    events.discard();
+    expect([events.discarded, events.edited]).toEqual([true, true]);
+    await events.detect(); // a detection that ends after the discard
+    expect(events.pending).toEqual([]);
+    const link = formatLink(currentState(createStoreWith(model), PLAYHEAD, { demoHref: '', events }));
+    expect(link).toMatch(/(^|&)discarded=1(&|$)/);
+    events.undo();
+    expect([events.discarded, events.pending.length]).toEqual([false, n]);
+
+    // The link's page: the files' own list kept, the group found again and not offered.
+    const again = await open(WALK);
+    const v = parseLink(`#${link}`);
+    expect(v.discarded).toBe(true);
+    await again.events.restore(v.events ?? null, { discarded: v.discarded });
+    expect([again.events.pending, again.events.discarded, again.events.canUndo]).toEqual([[], true, false]);
+    await again.events.detect();
+    expect(again.events.pending).toEqual([]);
+    expect(again.events.events.map((e) => [e.name, e.time])).toEqual(events.events.map((e) => [e.name, e.time]));
+    // A new model offers its contacts again.
+    const fresh = await open(WALK);
+    expect(fresh.events.pending.length).toBe(n);
   });
 
   it("a link's list replaces the opened one, not undoable, and the pending contacts it holds are not offered again", async () => {

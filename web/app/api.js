@@ -129,6 +129,7 @@ export function createViewerApi({ store, playhead, scene, plots, opener, compari
       pending: events.pending.map(eventOut(store.model, true)),
       warnings: [...events.warnings],
       edited: events.edited,
+      discarded: events.discarded, // the detected group was discarded (a link keeps it)
       selected: events.selected,
     }),
     // Adds an event ({ name, time (s), context? }: Left, Right, General; else what the name says);

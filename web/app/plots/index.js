@@ -15,6 +15,8 @@ import { plotsImage } from './image.js';
 import { fitHeight, usualPlotHeight } from './options.js';
 import { createPlot, fileOf } from './plot.js';
 import { attachCycles } from './cycle-plot.js';
+import { attachEventDrag } from './event-drag.js';
+import { partnerOf } from '../state/cycles.js';
 import { onReadout } from '../state/readout.js';
 import { ink } from '../theme.js';
 
@@ -80,6 +82,9 @@ export function createPlots(container, { store, playhead, events: eventState, an
       hub.emit('change');
     });
   };
+  hub.on('change', () => {
+    for (const p of plots.values()) p.cycles?.partnerChanged(); // Left vs Right needs both sides plotted
+  });
   const hover = {
     plot: null, // the plot under the pointer, or null
     // index: a sample of the hovered plot's file when hovered, else the playhead's frame; every
@@ -99,7 +104,8 @@ export function createPlots(container, { store, playhead, events: eventState, an
   // A plot with its time / % of cycle toggle (plots/cycle-plot.js), where the cycles are known.
   function make(g) {
     const plot = makePlot(g);
-    if (cycles) plot.cycles = attachCycles(plot, { cycles, playhead, style: () => styleOf(g.id) });
+    attachEventDrag(plot, { events: eventState, playhead, times: () => model.capture.time }); // an event's line dragged (plots/event-drag.js)
+    if (cycles) plot.cycles = attachCycles(plot, { cycles, playhead, style: () => styleOf(g.id), partner: () => partnerOf(g, order.map((p) => p.group)) });
     return plot;
   }
 

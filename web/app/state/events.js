@@ -8,7 +8,8 @@
 // A model opens with its files' own EVENT lines; the foot contacts its force plates give are
 // found then (detectEvents, the C++'s) and wait as a pending group, shown dashed, until the user
 // accepts or discards them. Every edit (add, move, rename, set the side, delete, accept, discard,
-// restore) can be undone, back to the list the model opened with.
+// restore) can be undone, back to the list the model opened with. A discard is kept (`discarded`:
+// the link carries it), so a detection that ends after it, or the link's page, offers none again.
 //
 // One event may be selected (the timeline's and Info's editor act on it): select(id), 'select'.
 //
@@ -68,7 +69,8 @@ export function createEvents({ store, detectOptions = {} }) {
   let pending = []; // detected, not yet accepted or discarded
   let warnings = []; // detection's sentences (a plate without a contact)
   let progression = null; // the direction of progression the markers give, or null
-  let undo = []; // [{ list, pending }] before each edit
+  let undo = []; // [{ list, pending, discarded }] before each edit
+  let discarded = false; // the detected group was discarded: detection offers none
   let nextId = 1;
   let generation = 0; // a model opened since detection began: its result is dropped
   let selected = null; // the selected event's id
@@ -87,7 +89,7 @@ export function createEvents({ store, detectOptions = {} }) {
     if (selected !== null && !find(selected)) select(null); // deleted, undone or a new model
   };
   const edit = (fn) => {
-    undo.push({ list, pending });
+    undo.push({ list, pending, discarded });
     fn();
     list = [...list].sort(byTime);
     emit();
@@ -112,7 +114,7 @@ export function createEvents({ store, detectOptions = {} }) {
     }
     if (g !== generation || m !== model) return found;
     // A contact already in the list (a link restored it, or it was accepted) is not offered again.
-    pending = found.events.filter((e) => !holds(list, e)).map((e) => stamp({ ...e, via }));
+    pending = discarded ? [] : found.events.filter((e) => !holds(list, e)).map((e) => stamp({ ...e, via }));
     warnings = found.warnings;
     progression = walk;
     hub.emit('progression', progression);
@@ -129,6 +131,7 @@ export function createEvents({ store, detectOptions = {} }) {
     pending = [];
     warnings = [];
     undo = [];
+    discarded = false;
     emit();
     // Detection runs after the model is shown; a failure is a warning, never a lost capture.
     detect().catch((err) => {
@@ -167,8 +170,14 @@ export function createEvents({ store, detectOptions = {} }) {
     get nextName() {
       return lastName || 'Event';
     },
-    // Whether the list is other than the model's files give (a link then carries it).
+    // Whether the detected group was discarded (and none is offered until a new model).
+    get discarded() {
+      return discarded;
+    },
+    // Whether the list is other than the model's files give, or the detected group was discarded
+    // (a link then carries it).
     get edited() {
+      if (discarded) return true;
       const own = fileEvents(model ?? { files: [] });
       return list.length !== own.length || list.some((e, i) => e.source !== 'file' || e.name !== own[i].name || e.time !== own[i].time || e.context !== own[i].context);
     },
@@ -236,26 +245,30 @@ export function createEvents({ store, detectOptions = {} }) {
     discard() {
       if (!pending.length) return 0;
       const n = pending.length;
-      edit(() => (pending = []));
+      edit(() => {
+        pending = [];
+        discarded = true;
+      });
       return n;
     },
     undo() {
       const last = undo.pop();
       if (!last) return false;
-      ({ list, pending } = last);
+      ({ list, pending, discarded } = last);
       emit();
       return true;
     },
     // Detection again (after a threshold change): resolves to detectEvents' { events, warnings }.
     detect,
-    // Replaces the list with `events` ([{ name, context, time, source, file? }], a link's): sides
-    // and sources not known are read from the name and taken as the user's; each frame is its
-    // file's (the time base without a file of the model's). Not an edit: no undo.
-    async restore(events) {
+    // Replaces the list with `events` ([{ name, context, time, source, file? }], a link's; null:
+    // the files' own, kept): sides and sources not known are read from the name and taken as the
+    // user's; each frame is its file's (the time base without a file of the model's). discarded:
+    // the detected group was discarded (none offered). Not an edit: no undo.
+    async restore(events, { discarded: gone = false } = {}) {
       if (!model) return;
       const m = model;
       const out = [];
-      for (const e of events) {
+      for (const e of events ?? []) {
         const meaning = await eventMeaning(e.name);
         const context = CONTEXTS.includes(e.context) ? e.context : meaning.context;
         const source = SOURCES.includes(e.source) ? e.source : 'user';
@@ -264,8 +277,9 @@ export function createEvents({ store, detectOptions = {} }) {
       }
       if (m !== model) return;
       // What the link holds is where the page starts: not an edit to undo.
-      list = out.map(stamp).sort(byTime);
-      pending = pending.filter((e) => !holds(list, e)); // a contact the link holds is not offered twice
+      if (events) list = out.map(stamp).sort(byTime);
+      discarded = !!gone;
+      pending = discarded ? [] : pending.filter((e) => !holds(list, e)); // a contact the link holds is not offered twice
       undo = [];
       emit();
     },

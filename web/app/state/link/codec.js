@@ -35,6 +35,7 @@
 //                                u the user's), time in s (exact), and the file index where not
 //                                the time base's; absent: the files' own events (the force plates'
 //                                contacts are found again and wait to be accepted)
+//   &discarded=1                 the detected contacts were discarded: none is offered again
 //
 // The state, as parseLink returns it and formatLink takes it (every key optional):
 //   { src: [url...], file: { name, size, hash, with: [name...] }, t, range: [from, to], loop,
@@ -43,7 +44,7 @@
 //     mesh: ['BODY:URL'...], ref, trail, plots: [[token...]...],
 //     cmp: [url...] | cmpFile: [name...], align: 'start' | { event[, compareEvent] } |
 //     { events: [a, b][, compareEvents][, offset] } | { offset }, pct: [group id...], cycby,
-//     events: [{ name, context, source, time[, file] }...] }
+//     events: [{ name, context, source, time[, file] }...], discarded: true }
 import { round } from '../../format.js';
 
 // The one table of quantity codes: a plot group's quantity as a letter. A show= group is the
@@ -237,6 +238,7 @@ export function formatLink(v) {
   if (v.pct?.length) p.push(`pct=${v.pct.map(encodeURIComponent).join(',')}`);
   if (v.cycby) p.push(`cycby=${encodeURIComponent(v.cycby)}`);
   if (v.events) p.push(`events=${v.events.map((e) => eventToken(e)).join(',')}`);
+  if (v.discarded) p.push('discarded=1');
   return p.join('&');
 }
 
@@ -291,6 +293,7 @@ export function parseLink(hash) {
   if (q.get('cycby')) v.cycby = q.get('cycby');
   const events = linkEvents(hash);
   if (events) v.events = events;
+  if (q.get('discarded') === '1') v.discarded = true;
   return Object.assign(v, parseCompare(hash, q));
 }
 
@@ -307,4 +310,4 @@ function decodedList(hash, key) {
 }
 
 // Whether a parsed link asks for anything of the view (beyond the capture it names).
-export const asksForView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'seg', 'derived', 'present', 'mesh', 'ref', 'trail', 'plots', 'cmp', 'cmpFile', 'pct', 'cycby', 'events'].some((k) => k in v);
+export const asksForView = (v) => ['t', 'range', 'loop', 'speed', 'cam', 'show', 'seg', 'derived', 'present', 'mesh', 'ref', 'trail', 'plots', 'cmp', 'cmpFile', 'pct', 'cycby', 'events', 'discarded'].some((k) => k in v);

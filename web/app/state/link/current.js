@@ -69,6 +69,7 @@ export function currentState(store, playhead, { demoHref, fileId = null, seg = [
     ...(cycles?.percent.length ? { pct: cycles.percent } : {}),
     ...(cycles?.by ? { cycby: cycles.by } : {}),
     ...(eventsState(events, m) ? { events: eventsState(events, m) } : {}),
+    ...(events?.discarded ? { discarded: true } : {}),
   };
 }
 

@@ -76,7 +76,7 @@ export function applyState(v, deps) {
   if (v.plots) custom?.restore(v.plots);
   if (v.present) presentShow?.(v.present); // after show=: a plot group it names is shown
   if (compare) applyCompare(v, deps);
-  if (v.events) deps.events?.restore(v.events).catch((err) => console.error('[viewer] the link\'s events could not be restored:', err));
+  if (v.events || v.discarded) deps.events?.restore(v.events ?? null, { discarded: !!v.discarded }).catch((err) => console.error('[viewer] the link\'s events could not be restored:', err));
   if (deps.cycles && ('pct' in v || 'cycby' in v)) {
     // Plot groups not made yet (a derived series still deriving) take % of cycle when they are.
     deps.cycles.setBy(v.cycby ?? '');
