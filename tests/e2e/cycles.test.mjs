@@ -293,6 +293,20 @@ test('cycles: the running trial over % of cycle, Left and Right, its cycle table
   }
   await page.evaluate((id) => window.viewer.setCyclePlot(id, false), derivedId);
 
+  // The range snapped: to the first Right cycle (its strikes' own times), then the typed ends to the nearest events.
+  await page.click('.range-btn');
+  await page.selectOption('.range-cycle', String(first.index));
+  assert.deepEqual(await page.evaluate(() => window.viewer.state().range), [first.start, first.end]);
+  assert.match(await page.textContent('.range-note'), /^\d+ frames: /);
+  await page.evaluate(() => document.querySelector('.range-cycle').blur());
+  await page.fill('.range-fields input >> nth=0', String(first.start + 0.01));
+  await page.fill('.range-fields input >> nth=1', String(first.middle - 0.01));
+  await page.click('.range-to-events');
+  assert.deepEqual(await page.evaluate(() => window.viewer.state().range), [first.start, first.middle]);
+  await page.locator('.range-form').screenshot({ path: join(ctx.artifacts, 'cycles-range-snap-1280.png') });
+  await page.click('.range-form button:text("Whole capture")');
+  assert.equal(await page.evaluate(() => window.viewer.state().range), null);
+
   // Back to time: the time plot again.
   await page.click('#tab-plots');
   await page.click(`${card} .cycle-toggle`);

@@ -37,6 +37,7 @@ import { installShare } from './ui/share.js';
 import { createTabs } from './ui/tabs.js';
 import { createToast } from './ui/toast.js';
 import { createTransport } from './ui/transport.js';
+import { createRangeSnap } from './ui/range-snap.js';
 import { createViewTools } from './ui/view-tools.js';
 import { createWarnings } from './ui/warnings.js';
 
@@ -78,6 +79,7 @@ createInfoFiles($('#panel-info'), { store });
 createInfoCompare($('#panel-info'), { store, playhead, comparison });
 createInfoCycles($('#panel-info'), { store, cycles, plots });
 createTransport($('#transport'), { store, playhead });
+createRangeSnap($('#transport .range-form'), { playhead, cycles, events }); // the Range form's Snap row: a cycle, or the nearest events
 createTimelineEvents($('#timeline-events'), { store, playhead, events });
 const eventBar = createEventBar($('#transport'), { after: $('#timeline'), store, playhead, events }); // Add event, the pending group, the selected event
 createInfoEvents($('#panel-info'), { store, playhead, events, actions: eventBar });
