@@ -8,7 +8,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { createHub } from '../../web/app/state/hub.js';
-import { createCycles, partnerOf, STRIDE_EVENTS } from '../../web/app/state/cycles.js';
+import { createCycles, grandMean, partnerOf, STRIDE_EVENTS } from '../../web/app/state/cycles.js';
 import { cycleTableCsv } from '../../web/app/ui/cycles-csv.js';
 import { dataDir } from './helpers.js';
 
@@ -105,5 +105,16 @@ describe('the Left-vs-Right figure of two knees', () => {
     // Each knee's own series: the Left curves are the left knee's, not the right's.
     const l = s.sides[0];
     expect(l.mean.some((v, i) => Math.abs(v - g.left_right.Right.mean[i]) > 1)).toBe(true);
+  });
+});
+
+describe('the grand mean across trials', () => {
+  it("is numpy's mean and sample SD of the trials' means at each point, a gap in one trial skipped", async () => {
+    const r = await grandMean(g.grand.trials.map(arr));
+    expect(r.trials).toBe(3);
+    expect([...r.count]).toEqual(g.grand.count);
+    expect([...r.mean].every((v, i) => near(v, g.grand.mean[i]))).toBe(true);
+    expect([...r.sd].every((v, i) => Math.abs(v - g.grand.sd[i]) <= 1e-10 * (1 + Math.abs(g.grand.sd[i])))).toBe(true);
+    expect([...r.mean].slice(10, 14).every((v, i) => Math.abs(v - (g.grand.trials[0][10 + i] + g.grand.trials[1][10 + i]) / 2) < 1e-12)).toBe(true);
   });
 });

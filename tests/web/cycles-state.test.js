@@ -192,8 +192,17 @@ describe('a compared trial', () => {
     const cz = r.compared.series.find((s) => s.label === 'Z');
     expect(cz.sides.map((s) => [s.context, s.cycles.map((c) => [c.start, c.end])])).toEqual(z.sides.map((s) => [s.context, s.cycles.map((c) => [c.start, c.end])]));
     expect(cz.sides.map((s) => [...s.mean])).toEqual(z.sides.map((s) => [...s.mean]));
+    // The grand mean of the two trials' means: the same trial twice, its mean, an SD of 0.
+    const gz = r.grand.find((s) => s.label === 'Z');
+    expect(gz.sides.map((s) => [s.context, s.trials])).toEqual(z.sides.map((s) => [s.context, 2]));
+    expect(gz.sides.map((s) => [...s.mean])).toEqual(z.sides.map((s) => [...s.mean]));
+    expect(gz.sides.every((s) => [...s.sd].every((v) => v === 0 || Number.isNaN(v)))).toBe(true);
     const csv = cycleCurvesCsv([r], 'run', (k) => model.files[k].name).trim().split('\n');
     expect(csv.filter((l) => l.startsWith(`${r.compared.name},`)).length).toBe(csv.filter((l) => l.startsWith('run,')).length);
+    const grandRows = csv.filter((l) => l.startsWith('grand mean,,'));
+    expect(grandRows.length).toBe(r.grand.reduce((n, s) => n + s.sides.length, 0) * 2 * 101);
+    const left = gz.sides.find((s) => s.context === 'Left');
+    expect(Number(grandRows.find((l) => l.startsWith('grand mean,,Left,mean,50,') && l.includes(' Z,')).split(',').pop())).toBe(left.mean[50]);
     comparison.close();
     await cycles.ready();
     expect((await cycles.normalised(group)).compared).toBe(null);

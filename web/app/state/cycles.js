@@ -79,6 +79,21 @@ export async function valuesAt(values, time, times) {
   return results.map((r) => Float64Array.from(r.curves, (c) => c[0]));
 }
 
+// The grand mean ± SD across trials at each point of the cycle: `means` (a Float64Array per trial,
+// its mean over its own cycles, of one length) laid end to end as one series on a time base of its
+// points, each trial one cycle of it at its own points, so the C++'s ensemble gives the mean and
+// the sample SD across the trials, NaN skipped (analysis::ensemble): { mean, sd, count, trials }.
+export async function grandMean(means) {
+  const points = means[0]?.length ?? 0;
+  if (!points) return { mean: new Float64Array(0), sd: new Float64Array(0), count: new Uint32Array(0), trials: 0 };
+  const values = new Float64Array(points * means.length);
+  means.forEach((m, k) => values.set(m, k * points));
+  const time = Float64Array.from(values, (_, i) => i);
+  const cycles = means.map((_, k) => ({ start: k * points, end: k * points + points - 1 }));
+  const r = await normaliseCycles(values, time, cycles, { points });
+  return { mean: r.mean, sd: r.sd, count: r.count, trials: means.length };
+}
+
 // Timing of a cycle from the C++'s fields: duration (s), stance and swing (% of the cycle, from
 // the middle event; null without one) and the rate: cycles a minute, and for a stride the
 // cadence, steps a minute (a stride is two steps: 120 / duration).
@@ -234,13 +249,31 @@ export function createCycles({ store, events, comparison = null }) {
   }
 
   // Resolves to { group, series: [{ k, label, file, sides: [{ context, cycles, curves, mean, sd,
-  // count, min, max, minAt, maxAt }] }], cycles, error, compared } for `group` (a plot group), on
-  // the cycles now; compared: the compared trial's { name, error, files (its files' names), series
-  // (as series, its match of each by label) } or null.
+  // count, min, max, minAt, maxAt }] }], cycles, error, compared, grand } for `group` (a plot
+  // group), on the cycles now; compared: the compared trial's { name, error, files (its files'
+  // names), series (as series, its match of each by label) } or null; grand: with a compared
+  // trial, the grand mean of both trials' means, [{ label, sides: [{ context, mean, sd, count,
+  // trials }] }] per series both have, else null.
   async function compute(group) {
     const { cycles, error } = await computing;
     const series = await normaliseAll(ownSeries(model, group).map((s) => ({ ...s, sides: [] })), sideCycles(group, cycles));
-    return { group, series, cycles, error, compared: await comparedOf(group) };
+    const compared = await comparedOf(group);
+    return { group, series, cycles, error, compared, grand: compared && (await grandOf(series, compared.series)) };
+  }
+
+  // Per series of this trial and its match in the compared one, per side both have: grandMean.
+  async function grandOf(series, other) {
+    const out = [];
+    for (const s of series) {
+      const match = other.find((x) => x.label === s.label);
+      const sides = [];
+      for (const side of s.sides) {
+        const theirs = match?.sides.find((x) => x.context === side.context);
+        if (theirs) sides.push({ context: side.context, ...(await grandMean([side.mean, theirs.mean])) });
+      }
+      if (sides.length) out.push({ label: s.label, sides });
+    }
+    return out;
   }
 
   async function comparedOf(group) {

@@ -8,7 +8,9 @@
 //     at_start (empty where the cycle has no such event)
 //   cycleCurvesCsv: every plotted series over 0-100 % of each cycle, as `sixdof cycles` writes it:
 //     trial,file,context,cycle,percent,series,value, 101 points a cycle, each side's cycles 1..n
-//     then its "mean" and "sd"; a compared trial's after, as its own trial.
+//     then its "mean" and "sd"; a compared trial's after, as its own trial, and then the grand
+//     mean across both trials' means (state/cycles.js grandMean) as the trial "grand mean", its
+//     file empty, its "mean" and "sd" rows.
 import { field, num } from './csv.js';
 
 // A series' name in the CSVs: its item, its plot's title and its own label ("Force plate 1
@@ -43,7 +45,8 @@ export function cycleTableCsv(table, trial, groups = []) {
 const SIDES = ['Left', 'Right', 'General'];
 
 // results: state/cycles.js normalised() of each plotted group; fileName(k): model file k's name.
-// A compared trial's curves (each result's `compared`) follow, under its own name and files.
+// A compared trial's curves (each result's `compared`) follow, under its own name and files, then
+// the grand mean of both (each result's `grand`).
 export function cycleCurvesCsv(results, trial, fileName) {
   const out = ['trial,file,context,cycle,percent,series,value'];
   const rows = (lead, cycle, name, values) => {
@@ -67,5 +70,17 @@ export function cycleCurvesCsv(results, trial, fileName) {
   trialRows(results, trial, fileName);
   const compared = results.filter((r) => r.compared);
   if (compared.length) trialRows(compared.map((r) => ({ group: r.group, series: r.compared.series })), compared[0].compared.name, (k) => compared[0].compared.files[k] ?? '');
+  for (const context of SIDES) {
+    for (const { group, grand } of results) {
+      for (const s of grand ?? []) {
+        const side = s.sides.find((x) => x.context === context);
+        if (!side) continue;
+        const lead = `grand mean,,${context}`;
+        const label = field(seriesName(group, s.label));
+        rows(lead, 'mean', label, side.mean);
+        rows(lead, 'sd', label, side.sd);
+      }
+    }
+  }
   return out.join('\n') + '\n';
 }
