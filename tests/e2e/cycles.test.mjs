@@ -192,6 +192,17 @@ test('cycles: the running trial over % of cycle, Left and Right, its cycle table
     assert.ok(i >= 0, `${col}: no row of the force file at ${t}`);
     assert.equal(atRow[atHead.indexOf(col) + 1], z[i].toFixed(2), `${col}: the table's ${atRow[atHead.indexOf(col) + 1]}, the file's ${z[i]}`);
   }
+  // A footer's first mean sits right-aligned under its column's values, as every other does.
+  const edges = await page.evaluate(() => {
+    const t = document.querySelector('.cycle-at-events');
+    const right = (e) => {
+      const r = document.createRange();
+      r.selectNodeContents(e);
+      return r.getBoundingClientRect().right;
+    };
+    return [right(t.querySelector('tbody tr td:nth-child(3)')), right(t.querySelector('tfoot tr td span'))];
+  });
+  assert.ok(Math.abs(edges[0] - edges[1]) < 1.5, `the footer's first mean ends at ${edges[1]} px, its column's values at ${edges[0]} px`);
   // Every table of the section fits the panel at 1280 px: no sideways scrolling.
   const wide = await page.evaluate(() => [...document.querySelectorAll('.cycle-table-scroll')].filter((b) => b.scrollWidth > b.clientWidth + 1).length);
   assert.equal(wide, 0, 'a cycle table is wider than the Info panel');
