@@ -133,6 +133,18 @@ test('events: detected contacts accepted, one added with E, dragged, renamed, on
   assert.equal(afterPlot.range ?? null, null, 'the drag on an event selected a range');
   await page.keyboard.press('Control+z');
   await page.waitForFunction(([id, t]) => window.viewer.events().events.find((e) => e.id === id)?.time === t, [added.id, moved.time]);
+  // A drag from another (not selected) event's line still selects a range: the contacts lie a few pixels apart.
+  const other = (await events(page)).events.find((e) => e.id !== added.id && Math.abs(e.time - moved.time) > 0.5);
+  const ox = xOf(other.time);
+  await page.mouse.move(ox, y);
+  await page.mouse.down();
+  await page.mouse.move(ox + 40, y, { steps: 4 });
+  await page.mouse.move(ox + 80, y, { steps: 4 });
+  await page.mouse.up();
+  await page.waitForFunction(() => window.viewer.state().range);
+  assert.equal((await events(page)).events.find((e) => e.id === other.id).time, other.time, 'a drag from an unselected event moved it');
+  await page.mouse.dblclick(ox, y); // the range reset
+  await page.waitForFunction(() => !window.viewer.state().range);
 
   // Renamed in the bar (Enter), and its side set to Left.
   await page.fill('.event-bar .event-name', 'Hit');

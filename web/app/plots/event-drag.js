@@ -1,9 +1,11 @@
 // Dragging an event on a plot (issue 27), as on the timeline (ui/timeline-events.js): a press
-// within a few pixels of an event's line takes that event instead of starting a range selection
-// or a scrub; a drag moves it, snapped to the frames of the time base, with a line in its side's
-// colour under the pointer and the playhead following so the frame there shows; on release it is
-// one edit (state/events.js update: one undo step, Ctrl+Z). A press without a drag selects the
-// event and seeks to it. Over a line the pointer shows that it can be moved.
+// within a few pixels of the selected event's line (drawn thicker; selected on the timeline, in
+// Info or by adding it) takes it instead of starting a range selection or a scrub; a drag moves
+// it, snapped to the frames of the time base, with a line in its side's colour under the pointer
+// and the playhead following so the frame there shows; on release it is one edit (state/events.js
+// update: one undo step, Ctrl+Z). Over its line the pointer shows that it can be moved. Only the
+// selected one: a running trial's contacts lie a few pixels apart on a plot, and a drag among
+// them must still select a range.
 import { nearestSample } from '../../lib/nearest.js';
 import { sideColor } from '../theme.js';
 
@@ -15,17 +17,10 @@ const DRAG_PX = 3; // a press that moves less is a click
 export function attachEventDrag(plot, { events, playhead, times }) {
   let drag = null; // { id, x0, moved, time, was, context }
 
-  // The event whose line is nearest x (px in the plot area) within reach, the selected one
-  // winning a near tie: { id, time, context } or null.
+  // The selected event when its line is within reach of x (px in the plot area), else null.
   function hit(u, x) {
-    let best = null;
-    for (const e of [...events.events, ...events.pending]) {
-      const d = Math.abs(u.valToPos(e.time, 'x') - x);
-      if (d > REACH_PX) continue;
-      const score = e.id === events.selected ? d - 2 : d;
-      if (!best || score < best.score) best = { e, score };
-    }
-    return best?.e ?? null;
+    const e = events.selected == null ? null : events.get(events.selected);
+    return e && Math.abs(u.valToPos(e.time, 'x') - x) <= REACH_PX ? e : null;
   }
 
   function attach(u) {
@@ -73,7 +68,8 @@ export function attachEventDrag(plot, { events, playhead, times }) {
         if (!drag.moved) {
           drag.moved = true;
           playhead.pause();
-          events.select(drag.id);
+          const label = over.querySelector('.plot-hover-time'); // uPlot's cursor stands still during the drag: its time label too
+          if (label) label.hidden = true;
           guide.style.setProperty('--ev', sideColor(drag.context));
           guide.hidden = false;
         }
@@ -93,11 +89,7 @@ export function attachEventDrag(plot, { events, playhead, times }) {
       drag = null;
       guide.hidden = true;
       if (cancelled) return;
-      if (!d.moved) {
-        events.select(d.id);
-        playhead.seek(d.was);
-        return;
-      }
+      if (!d.moved) return playhead.seek(d.was); // a click on its line: to the event
       if (d.time === d.was) return;
       events.update(d.id, { time: d.time }).catch((err) => console.error('[viewer] the event could not be moved:', err));
     };
