@@ -183,11 +183,33 @@ test('cycles: the running trial over % of cycle, Left and Right, its cycle table
   const [mm, ms] = meanSd(maxima);
   const valuesFoot = (await footOf('.cycle-values')).find((r) => r[0] === 'Right');
   assert.equal(valuesFoot[1 + maxCol - 1], `${mm.toFixed(2)} \u00b1 ${ms.toFixed(2)}`);
+  // The vertical force at each event of the cycle: at the foot strike and off (force samples), the file's rows.
+  const atHead = await headOf('.cycle-at-events');
+  assert.deepEqual(atHead, ['#', 'Side', 'At foot strike', 'At opposite foot off', 'At opposite foot strike', 'At foot off']);
+  const atRow = (await cellsOf('.cycle-at-events'))[c.cycles.indexOf(first)];
+  for (const [col, t] of [['At foot strike', first.start], ['At foot off', first.middle]]) {
+    const i = rowsOf.time.indexOf(t);
+    assert.ok(i >= 0, `${col}: no row of the force file at ${t}`);
+    assert.equal(atRow[atHead.indexOf(col) + 1], z[i].toFixed(2), `${col}: the table's ${atRow[atHead.indexOf(col) + 1]}, the file's ${z[i]}`);
+  }
+  // A footer's first mean sits right-aligned under its column's values, as every other does.
+  const edges = await page.evaluate(() => {
+    const t = document.querySelector('.cycle-at-events');
+    const right = (e) => {
+      const r = document.createRange();
+      r.selectNodeContents(e);
+      return r.getBoundingClientRect().right;
+    };
+    return [right(t.querySelector('tbody tr td:nth-child(3)')), right(t.querySelector('tfoot tr td span'))];
+  });
+  assert.ok(Math.abs(edges[0] - edges[1]) < 1.5, `the footer's first mean ends at ${edges[1]} px, its column's values at ${edges[0]} px`);
   // Every table of the section fits the panel at 1280 px: no sideways scrolling.
   const wide = await page.evaluate(() => [...document.querySelectorAll('.cycle-table-scroll')].filter((b) => b.scrollWidth > b.clientWidth + 1).length);
   assert.equal(wide, 0, 'a cycle table is wider than the Info panel');
   await page.evaluate(() => document.querySelector('[data-testid="info-cycles"]').scrollIntoView({ block: 'start' }));
   await page.screenshot({ path: join(ctx.artifacts, 'cycles-table-1280.png') });
+  await page.evaluate(() => document.querySelector('.cycle-at-events').scrollIntoView({ block: 'end' }));
+  await page.screenshot({ path: join(ctx.artifacts, 'cycles-at-events-1280.png') });
 
   // The CSVs: the curves as sixdof cycles writes them, the table a row per cycle and series.
   const curves = (await exportFile(page, dir, 'cycle-curves-csv')).bytes.toString('utf8').trim().split('\n');
@@ -200,6 +222,7 @@ test('cycles: the running trial over % of cycle, Left and Right, its cycle table
   assert.equal(Number(meanRow.split(',')[6]), drawn.sides[0].mean[0]);
   const table = (await exportFile(page, dir, 'cycles-csv')).bytes.toString('utf8').trim().split('\n');
   assert.ok(table[0].startsWith('trial,cycle,context,start,end,duration,stance_percent'));
+  assert.ok(table[0].endsWith(',at_foot_strike,at_opposite_foot_off,at_opposite_foot_strike,at_foot_off'), table[0]);
   const perCycle = c.cycles[0].series.length;
   assert.equal(table.length - 1, c.cycles.length * perCycle);
 
@@ -280,6 +303,20 @@ test('cycles: the running trial over % of cycle, Left and Right, its cycle table
     assert.deepEqual(s.curves, r.curves.map((x) => [...x]), `the derived series, ${s.context}: the cycles`);
   }
   await page.evaluate((id) => window.viewer.setCyclePlot(id, false), derivedId);
+
+  // The range snapped: to the first Right cycle (its strikes' own times), then the typed ends to the nearest events.
+  await page.click('.range-btn');
+  await page.selectOption('.range-cycle', String(first.index));
+  assert.deepEqual(await page.evaluate(() => window.viewer.state().range), [first.start, first.end]);
+  assert.match(await page.textContent('.range-note'), /^\d+ frames: /);
+  await page.evaluate(() => document.querySelector('.range-cycle').blur());
+  await page.fill('.range-fields input >> nth=0', String(first.start + 0.01));
+  await page.fill('.range-fields input >> nth=1', String(first.middle - 0.01));
+  await page.click('.range-to-events');
+  assert.deepEqual(await page.evaluate(() => window.viewer.state().range), [first.start, first.middle]);
+  await page.locator('.range-form').screenshot({ path: join(ctx.artifacts, 'cycles-range-snap-1280.png') });
+  await page.click('.range-form button:text("Whole capture")');
+  assert.equal(await page.evaluate(() => window.viewer.state().range), null);
 
   // Back to time: the time plot again.
   await page.click('#tab-plots');

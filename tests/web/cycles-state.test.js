@@ -82,6 +82,7 @@ describe('the cycles of the running trial', () => {
     expect(table.strides).toBe(true);
     expect(table.cycles.length).toBe(cycles.current.cycles.length);
     let checked = 0;
+    let atRows = 0;
     for (const c of table.cycles) {
       expect(c.duration).toBe(c.end - c.start);
       expect(c.cadence).toBe(120 / (c.end - c.start));
@@ -100,10 +101,18 @@ describe('the cycles of the running trial', () => {
         if (fz[i] < min) min = fz[i];
       }
       expect([z.min, z.max, z.range]).toEqual([min, max, max - min]);
+      // A contact's strike and off are the force file's samples: the value there is that row's.
+      for (const key of ['strike', 'off']) {
+        const row = rows.time.indexOf(c.times[key]);
+        if (row < 0) continue;
+        expect(z.at[key], `${key} of cycle ${c.number}`).toBe(fz[row]);
+        atRows++;
+      }
       expect(z.maxAt).toBeCloseTo(maxAt, 9);
       checked++;
     }
     expect(checked).toBeGreaterThanOrEqual(20);
+    expect(atRows).toBeGreaterThanOrEqual(checked); // a strike and an off of most cycles on this file's rows
     for (const c of table.cycles) peak = Math.max(peak, Math.abs(c.series[2].max), Math.abs(c.series[2].min));
     }
     // The loaded plate: its vertical force goes past 500 N (the other reads its neighbour's vibration).
@@ -183,8 +192,17 @@ describe('a compared trial', () => {
     const cz = r.compared.series.find((s) => s.label === 'Z');
     expect(cz.sides.map((s) => [s.context, s.cycles.map((c) => [c.start, c.end])])).toEqual(z.sides.map((s) => [s.context, s.cycles.map((c) => [c.start, c.end])]));
     expect(cz.sides.map((s) => [...s.mean])).toEqual(z.sides.map((s) => [...s.mean]));
+    // The grand mean of the two trials' means: the same trial twice, its mean, an SD of 0.
+    const gz = r.grand.find((s) => s.label === 'Z');
+    expect(gz.sides.map((s) => [s.context, s.trials])).toEqual(z.sides.map((s) => [s.context, 2]));
+    expect(gz.sides.map((s) => [...s.mean])).toEqual(z.sides.map((s) => [...s.mean]));
+    expect(gz.sides.every((s) => [...s.sd].every((v) => v === 0 || Number.isNaN(v)))).toBe(true);
     const csv = cycleCurvesCsv([r], 'run', (k) => model.files[k].name).trim().split('\n');
     expect(csv.filter((l) => l.startsWith(`${r.compared.name},`)).length).toBe(csv.filter((l) => l.startsWith('run,')).length);
+    const grandRows = csv.filter((l) => l.startsWith('grand mean,,'));
+    expect(grandRows.length).toBe(r.grand.reduce((n, s) => n + s.sides.length, 0) * 2 * 101);
+    const left = gz.sides.find((s) => s.context === 'Left');
+    expect(Number(grandRows.find((l) => l.startsWith('grand mean,,Left,mean,50,') && l.includes(' Z,')).split(',').pop())).toBe(left.mean[50]);
     comparison.close();
     await cycles.ready();
     expect((await cycles.normalised(group)).compared).toBe(null);

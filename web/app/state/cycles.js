@@ -48,6 +48,52 @@ function ownSeries(model, group) {
   return out;
 }
 
+// The events of a cycle whose values the table gives: for a stride, as Visual3D's gait events,
+// its foot strike, the opposite foot's off and strike and its own foot off; for a cycle by name,
+// its first event.
+export const STRIDE_EVENTS = Object.freeze([
+  { key: 'strike', label: 'foot strike' },
+  { key: 'oppositeOff', label: 'opposite foot off' },
+  { key: 'oppositeStrike', label: 'opposite foot strike' },
+  { key: 'off', label: 'foot off' },
+]);
+const OTHER_SIDE = { Left: 'Right', Right: 'Left' };
+
+// The times of those events in cycle `c` ({ start, end, middle, context }), from `list` (the
+// events its cycles were found from, { role, context, time }): { key: time | null } (null: no
+// such event in the cycle; a General cycle has no opposite foot). The opposite foot's events are
+// the first of each inside the cycle.
+export function cycleEvents(c, list, strides) {
+  if (!strides) return { start: c.start };
+  const other = OTHER_SIDE[c.context];
+  const first = (role) => (other ? list.find((e) => e.context === other && e.role === role && e.time > c.start && e.time < c.end)?.time ?? null : null);
+  return { strike: c.start, oppositeOff: first('off'), oppositeStrike: first('contact'), off: c.middle ?? null };
+}
+
+// Each series of `values` (Float64Arrays on `time`) at each of `times` (s): [Float64Array per
+// series], by the C++'s interpolation of the curves over a cycle (analysis::normalise_cycle over
+// the instant: linear in time, a sample's own value on it, NaN where a gap lies either side).
+export async function valuesAt(values, time, times) {
+  if (!times.length) return values.map(() => new Float64Array(0));
+  const results = await normaliseCycles(values, time, times.map((t) => ({ start: t, end: t })), { points: 1 });
+  return results.map((r) => Float64Array.from(r.curves, (c) => c[0]));
+}
+
+// The grand mean ± SD across trials at each point of the cycle: `means` (a Float64Array per trial,
+// its mean over its own cycles, of one length) laid end to end as one series on a time base of its
+// points, each trial one cycle of it at its own points, so the C++'s ensemble gives the mean and
+// the sample SD across the trials, NaN skipped (analysis::ensemble): { mean, sd, count, trials }.
+export async function grandMean(means) {
+  const points = means[0]?.length ?? 0;
+  if (!points) return { mean: new Float64Array(0), sd: new Float64Array(0), count: new Uint32Array(0), trials: 0 };
+  const values = new Float64Array(points * means.length);
+  means.forEach((m, k) => values.set(m, k * points));
+  const time = Float64Array.from(values, (_, i) => i);
+  const cycles = means.map((_, k) => ({ start: k * points, end: k * points + points - 1 }));
+  const r = await normaliseCycles(values, time, cycles, { points });
+  return { mean: r.mean, sd: r.sd, count: r.count, trials: means.length };
+}
+
 // Timing of a cycle from the C++'s fields: duration (s), stance and swing (% of the cycle, from
 // the middle event; null without one) and the rate: cycles a minute, and for a stride the
 // cadence, steps a minute (a stride is two steps: 120 / duration).
@@ -79,6 +125,17 @@ export function sideSummary(rows, cells) {
   }).filter(Boolean);
 }
 
+// The plot group among `groups` that is `group`'s other side, or null: a series of one side (a
+// joint's "Right knee", item.context) and one of the other side of the same name but for the side
+// word ("Left knee"), quantity and unit. Their % plot can show both: Left against Right.
+export function partnerOf(group, groups) {
+  const side = group.item?.context;
+  const other = OTHER_SIDE[side];
+  if (!other) return null;
+  const bare = (g) => String(g.item?.label ?? '').replace(/\b(left|right)\b/gi, '').replace(/\s+/g, ' ').trim().toLowerCase();
+  return groups.find((g) => g !== group && g.item?.context === other && g.quantity === group.quantity && (g.unit ?? '') === (group.unit ?? '') && bare(g) === bare(group)) ?? null;
+}
+
 // createCycles({ store, events, comparison }): events is state/events.js's (its events and pending
 // contacts); comparison state/compare.js's, or null.
 export function createCycles({ store, events, comparison = null }) {
@@ -86,6 +143,7 @@ export function createCycles({ store, events, comparison = null }) {
   let model = null;
   let by = STRIDES;
   let current = { by, cycles: [], error: null, ready: false, events: 0 };
+  const foundFrom = new WeakMap(); // a `current` -> the events its cycles were found from
   let generation = 0;
   let computing = Promise.resolve(current);
   const normalised = new Map(); // group id -> { group, promise } for the current cycles
@@ -142,18 +200,19 @@ export function createCycles({ store, events, comparison = null }) {
     const g = ++generation;
     normalised.clear();
     if (!model) return computing;
-    const count = shownEvents().length;
-    computing = find().then(
+    const shown = shownEvents();
+    computing = find(shown).then(
       ({ cycles, error }) => {
         if (g === generation) {
-          current = { by, cycles: numbered(cycles), error, ready: true, events: count };
+          current = { by, cycles: numbered(cycles), error, ready: true, events: shown.length };
+          foundFrom.set(current, shown);
           hub.emit('change', current);
         }
         return current;
       },
       (err) => {
         if (g === generation) {
-          current = { by, cycles: [], error: `The cycles could not be found: ${err.message}`, ready: true, events: count };
+          current = { by, cycles: [], error: `The cycles could not be found: ${err.message}`, ready: true, events: shown.length };
           hub.emit('change', current);
         }
         return current;
@@ -190,13 +249,31 @@ export function createCycles({ store, events, comparison = null }) {
   }
 
   // Resolves to { group, series: [{ k, label, file, sides: [{ context, cycles, curves, mean, sd,
-  // count, min, max, minAt, maxAt }] }], cycles, error, compared } for `group` (a plot group), on
-  // the cycles now; compared: the compared trial's { name, error, files (its files' names), series
-  // (as series, its match of each by label) } or null.
+  // count, min, max, minAt, maxAt }] }], cycles, error, compared, grand } for `group` (a plot
+  // group), on the cycles now; compared: the compared trial's { name, error, files (its files'
+  // names), series (as series, its match of each by label) } or null; grand: with a compared
+  // trial, the grand mean of both trials' means, [{ label, sides: [{ context, mean, sd, count,
+  // trials }] }] per series both have, else null.
   async function compute(group) {
     const { cycles, error } = await computing;
     const series = await normaliseAll(ownSeries(model, group).map((s) => ({ ...s, sides: [] })), sideCycles(group, cycles));
-    return { group, series, cycles, error, compared: await comparedOf(group) };
+    const compared = await comparedOf(group);
+    return { group, series, cycles, error, compared, grand: compared && (await grandOf(series, compared.series)) };
+  }
+
+  // Per series of this trial and its match in the compared one, per side both have: grandMean.
+  async function grandOf(series, other) {
+    const out = [];
+    for (const s of series) {
+      const match = other.find((x) => x.label === s.label);
+      const sides = [];
+      for (const side of s.sides) {
+        const theirs = match?.sides.find((x) => x.context === side.context);
+        if (theirs) sides.push({ context: side.context, ...(await grandMean([side.mean, theirs.mean])) });
+      }
+      if (sides.length) out.push({ label: s.label, sides });
+    }
+    return out;
   }
 
   async function comparedOf(group) {
@@ -258,27 +335,53 @@ export function createCycles({ store, events, comparison = null }) {
       normalised.set(group.id, { group, promise });
       return promise;
     },
+    // Resolves to `group` and `partner` (partnerOf's: the same series of the other side) on one
+    // Left-vs-Right figure: normalised(group)'s, each series' sides the Left group's over the Left
+    // cycles and the Right group's over the Right, matched by label; pair: [Left group, Right
+    // group]; no compared trial.
+    async pair(group, partner) {
+      const [a, b] = await Promise.all([this.normalised(group), this.normalised(partner)]);
+      const own = (g, s) => s?.sides.filter((x) => x.context === g.item.context) ?? [];
+      const series = a.series.map((s) => {
+        const match = b.series.find((x) => x.label === s.label);
+        const sides = [...own(group, s), ...own(partner, match)].sort((x, y) => CONTEXTS.indexOf(x.context) - CONTEXTS.indexOf(y.context));
+        return { ...s, sides };
+      });
+      const pair = group.item.context === 'Left' ? [group, partner] : [partner, group];
+      return { ...a, series, compared: null, pair };
+    },
     // Resolves to the cycle table over `groups` (the plotted groups): { by, strides, error, events,
-    // cycles: [{ number, context, start, end, middle, duration, stance, swing, perMinute,
-    // cadence, series: [{ group, label, heading, unit, min, max, range, minAt, maxAt }] }] }.
+    // at: [{ key, label }] (the events whose values it gives: STRIDE_EVENTS, or a cycle's first
+    // event), cycles: [{ number, context, start, end, middle, duration, stance, swing, perMinute,
+    // cadence, times: { key: s | null }, series: [{ group, label, heading, unit, min, max, range,
+    // minAt, maxAt, at: { key: value | null } }] }] }.
     async table(groups) {
-      const { cycles, error, by: was, events: count } = await computing;
+      const now = await computing;
+      const { cycles, error, by: was, events: count } = now;
+      const from = foundFrom.get(now) ?? [];
       const strides = was === STRIDES;
-      const rows = cycles.map((c) => ({ ...c, ...cycleTiming(c, strides), series: [] }));
+      const at = strides ? STRIDE_EVENTS : [{ key: 'start', label: was }];
+      const rows = cycles.map((c) => ({ ...c, ...cycleTiming(c, strides), times: cycleEvents(c, from, strides), series: [] }));
       for (const group of groups) {
         const r = await this.normalised(group);
         if (r.cycles !== cycles) continue; // the cycles changed meanwhile: a new table follows
         for (const s of r.series) {
           for (const side of s.sides) {
+            // The series at every event of its side's cycles, in one call.
+            const times = side.cycles.flatMap((c) => at.map((a) => rows[c.index].times[a.key]).filter((t) => t != null));
+            const [values] = await valuesAt([s.values], s.time, times);
+            let k = 0;
             side.cycles.forEach((c, i) => {
               const min = side.min[i];
               const max = side.max[i];
-              rows[c.index].series.push({ group: group.id, label: s.label, item: group.item?.label ?? '', title: group.title ?? '', unit: group.unit ?? '', min, max, range: max - min, minAt: side.minAt[i], maxAt: side.maxAt[i] });
+              const row = rows[c.index];
+              const atEvents = Object.fromEntries(at.map((a) => [a.key, row.times[a.key] == null ? null : values[k++]]));
+              row.series.push({ group: group.id, label: s.label, item: group.item?.label ?? '', title: group.title ?? '', unit: group.unit ?? '', min, max, range: max - min, minAt: side.minAt[i], maxAt: side.maxAt[i], at: atEvents });
             });
           }
         }
       }
-      return { by: was, strides, error, events: count, cycles: rows };
+      return { by: was, strides, error, events: count, at, cycles: rows };
     },
     // Whether plot group `id` shows % of cycle; setPercent switches it.
     isPercent: (id) => percent.has(id),
