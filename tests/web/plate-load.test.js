@@ -1,6 +1,7 @@
-// When a force plate is loaded (state/plate-load.js), and what follows from it: the 3D view's
-// arrows (scene/forceplates.js plateVectors), the bounds the view frames and sizes its floor to
-// (scene/content.js dataBounds) and the Loaded share Info shows.
+// When a force plate is loaded (state/plate-load.js: the C++'s baseline and contacts, web/lib
+// plateContacts), and what follows from it: the 3D view's arrows (scene/forceplates.js
+// plateVectors), the bounds the view frames and sizes its floor to (scene/content.js dataBounds)
+// and the Loaded share Info shows.
 // The real running trial (two plates in lab coordinates, loads negative, unzeroed) and synthetic
 // plates written here (local z down with a -56 N offset, lab with the reaction's sign, a centre of
 // pressure 12 m away at foot-on) through the real wasm.
@@ -8,15 +9,21 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
-import { parseCapture } from '../../web/lib/index.js';
+import { parseCapture, plateContacts } from '../../web/lib/index.js';
 import { dataBounds } from '../../web/app/scene/content.js';
 import { plateExtent, plateFrame, plateVectors } from '../../web/app/scene/forceplates.js';
-import { LOAD_THRESHOLD_N, MIN_LOADED_S, plateLoad } from '../../web/app/state/plate-load.js';
+import { LOAD_THRESHOLD_N, MIN_LOADED_S, plateLoad, preparePlateLoads } from '../../web/app/state/plate-load.js';
 import { dataDir } from './helpers.js';
 import { plateFile } from './synthetic-plate.js';
 
 const RUN = join(dataDir, 'samples/qtm-running-JDX_S999_run_0021');
-const parseFile = (path) => parseCapture(new Uint8Array(readFileSync(path)));
+// A capture with its plates' loads measured, as a model opens it (state/open-model.js).
+async function measured(capture) {
+  await preparePlateLoads([capture]);
+  return capture;
+}
+const parseFile = async (path) => measured(await parseCapture(new Uint8Array(readFileSync(path))));
+const parsePlate = async (options) => measured(await parseCapture(plateFile(options)));
 
 // The rows of a QTM force TSV as numbers by column name (the oracle: the file's own text).
 function columns(path) {
@@ -46,7 +53,8 @@ function arrows(c) {
 describe("a plate's load on the running trial (lab coordinates, loads negative)", () => {
   it('finds each plate\'s unloaded level and the load\'s sign, and draws an arrow, pointing up, only where Force_Z is 20 N beyond it for 10 ms', async () => {
     expect(MIN_LOADED_S).toBe(0.01);
-    for (const [suffix, rest] of [['_f_1', 5.3], ['_f_2', 14.8]]) {
+    // The levels are numpy's baselines (tests/data/golden/analysis/plates.json): 5.37 and 15.51 N.
+    for (const [suffix, rest] of [['_f_1', 5.3], ['_f_2', 15.5]]) {
       const c = await parseFile(`${RUN}${suffix}.tsv`);
       const load = plateLoad(c, c.forcePlates[0]);
       expect(c.forcePlates[0].coordinates).toBe('lab');
@@ -70,6 +78,18 @@ describe("a plate's load on the running trial (lab coordinates, loads negative)"
     }
   });
 
+  it("takes the C++'s baseline, sign and contacts (plateContacts): one rule, not a second in JS", async () => {
+    const c = await parseFile(`${RUN}_f_2.tsv`);
+    const load = plateLoad(c, c.forcePlates[0]);
+    const own = (await plateContacts(c)).plates[0];
+    // The baseline is the mean over the quietest stretch, not a JS median of the densest window.
+    expect(load.unloaded).toBe(own.baseline.force[2]);
+    expect(load.sign).toBe(own.sign);
+    // The table's contacts are the C++'s with its defaults: the 29 of the running trial.
+    expect(load.contacts).toEqual(own.contacts);
+    expect(load.contacts).toHaveLength(29);
+  });
+
   it('draws nothing in flight and no cone on the empty Left plate\'s noise (|F| of 20-70 N there in 20 % of samples)', async () => {
     const left = await parseFile(`${RUN}_f_1.tsv`);
     const right = await parseFile(`${RUN}_f_2.tsv`);
@@ -91,7 +111,7 @@ describe('synthetic plates: an unzeroed local plate, a lab plate giving the reac
   const truth = Array.from({ length: 1000 }, (_, i) => i / 1000).filter((t) => t >= 0.2 && t < 0.6 && 800 * Math.sin((Math.PI * (t - 0.2)) / 0.4) > 23).length;
 
   it("reads a -56 N offset as unloaded, not as 100 % loaded, in the Loaded share and the arrows (plate z down: up in the lab)", async () => {
-    const c = await parseCapture(plateFile({ offset: -56 }));
+    const c = await parsePlate({ offset: -56 });
     const load = plateLoad(c, c.forcePlates[0]);
     expect(load.unloaded).toBeCloseTo(-56, -1);
     expect([load.sign, load.onPlate]).toEqual([1, 1]);
@@ -105,7 +125,7 @@ describe('synthetic plates: an unzeroed local plate, a lab plate giving the reac
   });
 
   it('points the arrow up where a lab plate gives the reaction on the body (loads positive)', async () => {
-    const c = await parseCapture(plateFile({ coordinates: 'lab', offset: 30, sign: 1 }));
+    const c = await parsePlate({ coordinates: 'lab', offset: 30, sign: 1 });
     expect(c.forcePlates[0].coordinates).toBe('lab');
     const load = plateLoad(c, c.forcePlates[0]);
     expect([load.sign, load.onPlate]).toEqual([1, -1]);
@@ -115,7 +135,7 @@ describe('synthetic plates: an unzeroed local plate, a lab plate giving the reac
   });
 
   it('bounds what the plate draws robustly: a centre of pressure 12 m away at foot-on does not stretch them', async () => {
-    const c = await parseCapture(plateFile({ offset: -56 }));
+    const c = await parsePlate({ offset: -56 });
     const { corners, drawn } = plateExtent(c);
     expect(corners).toHaveLength(4);
     expect(Math.min(...drawn.x)).toBeLessThan(-11000); // the wild samples are drawn (loaded) ...

@@ -4,6 +4,7 @@
 // kept (never shown again), so that its materials keep their programs alive and the first open of
 // another kind (markers after the 6D demo) compiles none.
 import { buildModel } from '../state/model.js';
+import { givePlateLoad } from '../state/plate-load.js';
 import { SWARM_FROM } from './bodies.js';
 import { buildContent } from './content.js';
 import { createLabelLayer } from './labels.js';
@@ -53,7 +54,10 @@ export function warmCapture() {
 // the page; the caller redraws the view's own scene in the same task, so nothing of it is seen.
 // Returns the content: keep it to keep the programs.
 export function warmPrograms(view, { dotTexture }) {
-  const model = buildModel(warmCapture(), { name: 'warm-up' });
+  const capture = warmCapture();
+  // Its plate loaded at both samples (the reaction, up), as the C++ would say of a longer capture.
+  givePlateLoad(capture, capture.forcePlates[0], { baseline: { force: [0, 0, 0] }, sign: 1, contacts: [{ on: 0, off: 2 }] });
+  const model = buildModel(capture, { name: 'warm-up' });
   const offPage = document.createElement('div');
   const content = buildContent(model, { scene: view.scene, labels: createLabelLayer(offPage), dotTexture, viewWidth: view.width(), overlay: offPage });
   content.update(1, { labels: true, trailSeconds: 1, selected: '', follow: '' });

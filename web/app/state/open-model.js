@@ -2,10 +2,11 @@
 // (state/compare.js): a File, Blob or URL opens as one file (web/lib openCapture), an array (of
 // them or of { name, source }) as one measurement (openCaptures: the files that open do, the
 // model's notices name the rest); either way state/model.js builds the model and picks its time
-// base. Rejects with the reader's CaptureError (NONE_OPENED when no file of a list opened,
+// base, and the C++ measures its force plates' loads and contacts (state/plate-load.js). Rejects with the reader's CaptureError (NONE_OPENED when no file of a list opened,
 // CANCELLED when `signal` aborts).
 import { measurementOf, openCapture, openCaptures } from '../../lib/index.js';
 import { measurementModel, oneFile } from './model.js';
+import { preparePlateLoads } from './plate-load.js';
 import { absolute, sourceName } from './source.js';
 
 // The members of a list as { name, source } (source: a File, Blob or absolute URL).
@@ -19,7 +20,13 @@ function members(list) {
 }
 
 // maxBytes: web/lib's size limit (absent: its default).
-export async function openModel(source, { onProgress, signal, maxBytes } = {}) {
+export async function openModel(source, options = {}) {
+  const model = await readModel(source, options);
+  await preparePlateLoads(model.files.map((f) => f.capture));
+  return model;
+}
+
+async function readModel(source, { onProgress, signal, maxBytes } = {}) {
   const options = { onProgress, signal, ...(maxBytes ? { maxBytes } : {}) };
   if (Array.isArray(source)) {
     const list = members(source);

@@ -1,87 +1,82 @@
-// When a force plate is loaded: its vertical force (Force_Z, in the lab's or the plate's axes, as
-// the reader says) more than a threshold beyond the plate's unloaded level, in the direction a
-// load goes. Exports differ in both: an unzeroed plate rests at -56 N or +15 N, and a load is
-// negative (the force on the plate, lab Z up) or positive (plate z down, or the reaction), so
-// both are found from the samples as the C++ contact detection finds them (cpp/src/analysis/
-// events.cpp resting_level and load_sign). A spell beyond the threshold shorter than
-// MIN_LOADED_S is an empty plate's noise (the running trial's Left plate crosses 20 N for 1-7
-// samples at 2400 Hz a hundred times), not a load. The 3D view's arrows, its framing and Info's
-// Loaded share all ask this, so they agree.
+// When a force plate is loaded, and its contacts: the C++'s answer (web/lib plateContacts,
+// cpp/include/sixdof/plates.h), asked once when a model opens (preparePlateLoads), so that the 3D
+// view's arrows and COP path, its framing, Info's Loaded share and its per-contact table all read
+// one rule. The C++ finds the plate's unloaded level (its baseline: the mean Force_Z over its
+// quietest stretch) and the way a load moves Force_Z (an unzeroed plate rests at -56 N or +15 N;
+// a load is negative on the plate in lab axes, positive in the plate's z-down axes or as the
+// reaction). A plate is loaded where its load is more than the threshold beyond that level for
+// MIN_LOADED_S or longer: a shorter spell is an empty plate's noise (the running trial's Left plate
+// crosses 20 N for 1-7 samples at 2400 Hz a hundred times), not a load. Its contacts, for the
+// table, are the C++'s own, with their defaults (50 ms long, 100 N at the peak).
 
-export const LOAD_THRESHOLD_N = 20; // QTM's own COP threshold, and detectEvents' default
-export const MIN_LOADED_S = 0.01; // a load lasts at least this long
-const SAMPLES_FOR_LEVEL = 200000; // the unloaded level from about this many samples (sorted)
+import { plateContacts } from '../../lib/index.js';
 
-// The median of the samples in the densest window `width` wide of the finite samples of `v`
-// (every stride-th): where the plate rests.
-function restingLevel(v, width) {
-  const stride = Math.max(1, Math.ceil(v.length / SAMPLES_FOR_LEVEL));
-  const s = [];
-  for (let i = 0; i < v.length; i += stride) if (Number.isFinite(v[i])) s.push(v[i]);
-  if (!s.length) return NaN;
-  const sorted = Float64Array.from(s).sort();
-  let best = 0;
-  let count = 0;
-  for (let i = 0, j = 0; i < sorted.length; i++) {
-    while (j < sorted.length && sorted[j] - sorted[i] <= width) j++;
-    if (j - i > count) [best, count] = [i, j - i];
-  }
-  return sorted[best + Math.floor(count / 2)];
+export const LOAD_THRESHOLD_N = 20; // QTM's own COP threshold, and plateContacts' default
+export const MIN_LOADED_S = 0.01; // a load lasts at least this long, first loaded sample to last
+
+const loads = new WeakMap(); // plate -> its load (givePlateLoad)
+
+// Nothing is loaded: a plate without a vertical force, or one not measured.
+const unmeasured = (n) => ({ unloaded: NaN, sign: 1, onPlate: 1, threshold: LOAD_THRESHOLD_N, mask: new Uint8Array(0), loaded: () => false, share: 0, contacts: [], error: null, samples: n });
+
+// Plate `plate` of `capture` (its forcePlates entry): { unloaded (N: the C++'s baseline Force_Z;
+// NaN without one), sign (+1 or -1: the way a load moves Force_Z), onPlate (+1 where Force_Z is the
+// force on the plate, -1 where it is the reaction on the body: the sign a load has in that case,
+// lab Z up or plate z down, against the one found), threshold, loaded(i), mask (a Uint8Array: 1
+// where loaded; empty without a level), share (% of samples loaded), contacts (the C++'s figures
+// of each contact: web/lib plateContacts), error (the C++'s sentence where it found no contact) }.
+// A plate preparePlateLoads has not measured is loaded nowhere.
+export function plateLoad(capture, plate) {
+  return loads.get(plate) ?? unmeasured(capture.time?.length ?? 0);
 }
 
-// +1 where the samples beyond the threshold lie above `level` more than below it (summed
-// distance), -1 where below; `fallback` where none is beyond it.
-function loadSign(v, level, threshold, fallback) {
-  let above = 0;
-  let below = 0;
-  for (let i = 0; i < v.length; i++) {
-    const d = v[i] - level;
-    if (d > threshold) above += d;
-    else if (-d > threshold) below -= d;
+// Keeps plate `plate`'s load from the C++'s answers: `spells` the plate's plateContacts result
+// for the loaded rule (its contacts the loaded spells), `contacts` its result with the C++'s
+// defaults (the table's), of the same baseline.
+export function givePlateLoad(capture, plate, spells, contacts = spells) {
+  const n = capture.time.length;
+  const unloaded = spells.baseline ? spells.baseline.force[2] : NaN;
+  if (!Number.isFinite(unloaded)) {
+    loads.set(plate, { ...unmeasured(n), error: spells.error ?? null });
+    return;
   }
-  if (above === below) return fallback;
-  return below > above ? -1 : 1;
-}
-
-// 1 where sign * (v - level) > threshold for a spell of at least `minSeconds` on `time`, else 0.
-function loadedMask(v, time, level, sign, threshold, minSeconds) {
-  const mask = new Uint8Array(v.length);
-  for (let i = 0; i < v.length;) {
-    if (!(sign * (v[i] - level) > threshold)) {
-      i++;
-      continue;
-    }
-    let end = i + 1;
-    while (end < v.length && sign * (v[end] - level) > threshold) end++;
-    if (time[end - 1] - time[i] >= minSeconds - 1e-9) mask.fill(1, i, end);
-    i = end;
+  const mask = new Uint8Array(n);
+  let loaded = 0;
+  for (const c of spells.contacts) {
+    mask.fill(1, c.on, c.off);
+    loaded += c.off - c.on;
   }
-  return mask;
-}
-
-const cache = new WeakMap(); // plate -> Map(threshold -> load)
-
-// Plate `plate` of `capture` (its forcePlates entry): { unloaded (N, NaN without samples), sign
-// (+1 or -1: the way a load moves Force_Z), onPlate (+1 where Force_Z is the force on the plate,
-// -1 where it is the reaction on the body: the sign a load has in that case, lab Z up or plate z
-// down, against the one found), threshold, loaded(i) (beyond the threshold, for MIN_LOADED_S or
-// longer), mask (a Uint8Array: 1 where loaded; empty without a level), share (% of samples
-// loaded) }. Without a vertical force column nothing is loaded.
-// Found once per plate and threshold.
-export function plateLoad(capture, plate, threshold = LOAD_THRESHOLD_N) {
-  let byThreshold = cache.get(plate);
-  if (!byThreshold) cache.set(plate, (byThreshold = new Map()));
-  let load = byThreshold.get(threshold);
-  if (load) return load;
-  const v = plate.force?.[2] >= 0 ? capture.channels[plate.force[2]]?.values : null;
   // The force on the plate pushes down: -Z in the lab, +z in a plate's axes (z down).
   const onPlateSign = plate.coordinates === 'lab' ? -1 : 1;
-  const unloaded = v ? restingLevel(v, threshold) : NaN;
-  const sign = Number.isFinite(unloaded) ? loadSign(v, unloaded, threshold, onPlateSign) : onPlateSign;
-  const mask = Number.isFinite(unloaded) ? loadedMask(v, capture.time, unloaded, sign, threshold, MIN_LOADED_S) : new Uint8Array(0);
-  let n = 0;
-  for (let i = 0; i < mask.length; i++) n += mask[i];
-  load = { unloaded, sign, onPlate: sign === onPlateSign ? 1 : -1, threshold, mask, loaded: (i) => mask[i] === 1, share: mask.length ? (100 * n) / mask.length : 0 };
-  byThreshold.set(threshold, load);
-  return load;
+  loads.set(plate, {
+    unloaded,
+    sign: spells.sign,
+    onPlate: spells.sign === onPlateSign ? 1 : -1,
+    threshold: LOAD_THRESHOLD_N,
+    mask,
+    loaded: (i) => mask[i] === 1,
+    share: n ? (100 * loaded) / n : 0,
+    contacts: contacts.contacts,
+    error: contacts.error ?? null,
+  });
+}
+
+// The C++'s stretch runs from its first loaded sample to the first one after it: MIN_LOADED_S
+// from first loaded sample to last is one sample more. Half a sample's margin keeps the times'
+// rounding off the edge (at 2400 Hz, 25 samples are a load and 24 are not).
+function spellOptions(capture) {
+  const t = capture.time;
+  const step = t.length > 1 ? (t[t.length - 1] - t[0]) / (t.length - 1) : 0;
+  return { threshold: LOAD_THRESHOLD_N, minContact: MIN_LOADED_S + step / 2, minFlight: 0, minPeak: 0 };
+}
+
+// Resolves when every plate of `captures` has its load (plateLoad), found by the C++: its loaded
+// spells and its contacts, each capture's plates in one call each.
+export async function preparePlateLoads(captures) {
+  for (const capture of captures) {
+    if (!capture.forcePlates?.length) continue;
+    const spells = await plateContacts(capture, spellOptions(capture));
+    const contacts = await plateContacts(capture);
+    capture.forcePlates.forEach((plate, k) => givePlateLoad(capture, plate, spells.plates[k], contacts.plates[k]));
+  }
 }
