@@ -4,9 +4,12 @@
 // plate, plots the plates' force
 // beside the first markers, and Info reads each plate's unloaded level and loaded share; a force
 // file alone whose plate rests at -56 N and writes its centre of pressure 12 m away is framed on
-// the plate (Fit, F), not 12 m off, and reads as loaded only in its contact. Screenshots of both.
+// the plate (Fit, F), not 12 m off, and reads as loaded only in its contact. Info's Contacts table
+// lists the C++'s per-contact figures (its CSV is `sixdof contacts`'s) and shows a plate's name as
+// text. Screenshots of both.
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { plateFile } from '../web/synthetic-plate.js';
 
@@ -16,6 +19,7 @@ const test = (name, fn) => tests.push({ name, fn });
 const DIR = 'tests/data/samples';
 const RUN = ['qtm-running-JDX_S999_run_0021.tsv', 'qtm-running-JDX_S999_run_0021_f_1.tsv', 'qtm-running-JDX_S999_run_0021_f_2.tsv'];
 const SYNTHETIC = 'unzeroed_f_1.tsv';
+const ODD_NAME = '<img src=x onerror="window.__xss=1">Plate, "A"'; // the synthetic plate's name
 
 // A page at `query` whose /hosted/NAME answers the sample NAME, or the synthetic plate.
 async function openHosted(ctx, query, { width = 1280, height = 720 } = {}) {
@@ -27,7 +31,7 @@ async function openHosted(ctx, query, { width = 1280, height = 720 } = {}) {
   page.on('console', (m) => m.type() === 'error' && page.problems.push(`console.error: ${m.text()}`));
   await page.route('**/hosted/**', (r) => {
     const name = decodeURIComponent(new URL(r.request().url()).pathname.split('/hosted/')[1]);
-    const body = name === SYNTHETIC ? Buffer.from(plateFile({ offset: -56 })) : readFileSync(join(ctx.root, DIR, name));
+    const body = name === SYNTHETIC ? Buffer.from(plateFile({ offset: -56, name: ODD_NAME })) : readFileSync(join(ctx.root, DIR, name));
     r.fulfill({ status: 200, body, contentType: 'text/tab-separated-values' });
   });
   await page.goto(`${ctx.baseUrl}?${query.map((n) => `url=${encodeURIComponent(`./hosted/${n}`)}`).join('&')}`);
@@ -50,6 +54,18 @@ async function plateRows(page) {
   });
   await page.click('#tab-plots');
   return rows;
+}
+
+// The Info tab's Contacts section: its title, notes and rows as cell texts (the head first).
+async function contactRows(page) {
+  await page.click('#tab-info');
+  const out = await page.$eval('#panel-info [data-section="contacts"]', (s) => ({
+    title: s.querySelector('h3').textContent,
+    notes: [...s.querySelectorAll('.info-note')].map((p) => p.textContent),
+    rows: [...s.querySelectorAll('tr')].map((tr) => [...tr.children].map((td) => td.textContent)),
+  }));
+  await page.click('#tab-plots');
+  return out;
 }
 
 const camera = (page) => page.evaluate(() => window.viewer.state().camera);
@@ -95,11 +111,36 @@ test('force plates: the running trial draws no arrow or COP path in flight or on
   // The Loaded cell: the share, then the level it counts from.
   const [left, right] = rows.map((r) => /^([\d.]+)%unloaded (-?[\d.]+)\u00a0N$/.exec(r[4]));
   assert.ok(left && right, `Loaded cells ${rows.map((r) => r[4])}`);
-  assert.deepEqual([left[2], right[2]], ['5.3', '14.8']);
+  // The C++'s baselines (plateContacts), numpy's 5.37 and 15.51 N (tests/data/golden/analysis/plates.json).
+  assert.deepEqual([left[2], right[2]], ['5.4', '15.5']);
   // The Left plate: its one brush at 2.15-2.27 s (|F| >= 20 N in 20 % of its samples, noise).
   const share = (m) => Number(m[1]);
   assert.ok(share(left) > 0.5 && share(left) < 1.5, `Left loaded ${left[1]} %`);
   assert.ok(share(right) > 70 && share(right) < 76, `Right loaded ${right[1]} %`);
+
+  // The Contacts table: the Right plate's 29 (numpy's first: 0.033-0.286 s, 2002 N, 278.7 N·s),
+  // the Left plate's sentence; its CSV is sixdof contacts's.
+  const contacts = await contactRows(page);
+  assert.equal(contacts.title, 'Contacts (29)');
+  assert.match(contacts.notes.join(' '), /The plate 'Left': no load exceeds the threshold of 20 N above its baseline/);
+  assert.deepEqual(contacts.rows[0], ['Plate', '#', 'Start s', 'End s', 'Duration s', 'Peak N', 'Time to peak s', 'Impulse N·s', 'Loading rate kN/s', 'Max rate kN/s']);
+  assert.equal(contacts.rows.length, 30);
+  assert.deepEqual(contacts.rows[1], ['Right', '1', '0.033', '0.286', '0.253', '2002', '0.109', '278.7', '19.0', '93.0']);
+  await page.click('#tab-info');
+  await page.evaluate(() => document.querySelector('#panel-info [data-section="contacts"]').scrollIntoView());
+  await page.screenshot({ path: join(ctx.artifacts, 'forceplates-contacts-1280.png') });
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#panel-info [data-field="contacts-csv"]')]);
+  assert.equal(dl.suggestedFilename(), 'qtm-running-JDX_S999_run_0021_contacts.csv');
+  const saved = join(mkdtempSync(join(tmpdir(), 'sixdof-e2e-contacts-')), dl.suggestedFilename());
+  await dl.saveAs(saved);
+  const csv = readFileSync(saved, 'utf8').trim().split('\n');
+  assert.equal(csv.length, 30);
+  assert.match(csv[0], /^file,plate,contact,start_s,end_s,duration_s,peak_N,peak_BW,/);
+  assert.match(csv[1], /^qtm-running-JDX_S999_run_0021_f_2\.tsv,Right,1,0\.03292,0\.28583,/);
+  // A click on a row goes to the contact's start.
+  await page.click('#panel-info [data-section="contacts"] tbody tr:nth-child(2)');
+  assert.ok(Math.abs((await page.evaluate(() => window.viewer.state().time)) - Number(csv[2].split(',')[3])) < 0.02, 'the row did not seek');
+  await page.click('#tab-plots');
 
   // On a phone the table's last column (the Loaded share) stays on screen: the share wraps under its bar.
   await page.setViewportSize({ width: 390, height: 844 });
@@ -131,5 +172,10 @@ test('force plates: a force file alone, unzeroed at -56 N with its COP 12 m away
   const [, row] = await plateRows(page);
   // The contact is 39 % of the file; the plate rests at -56 N (noise of ±3 N).
   assert.match(row[4], /^3[89]\.\d%unloaded -5\d\.\d\u00a0N$/);
+  // The plate's name, as the file gives it, is text in the Contacts table: no element made of it.
+  const contacts = await contactRows(page);
+  assert.equal(contacts.title, 'Contacts (1)');
+  assert.equal(contacts.rows[1][0], ODD_NAME);
+  assert.equal(await page.evaluate(() => document.querySelector('#panel-info [data-section="contacts"] img') === null && !window.__xss), true);
   assert.deepEqual(page.problems, []);
 });

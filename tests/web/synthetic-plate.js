@@ -4,12 +4,12 @@
 // A one-plate force file, 1000 Hz, 1 s, plate 600 x 400 mm about (300, 0, 0): Force_Z = offset +
 // sign * 800 sin over 0.2-0.6 s (+ a small alternating noise), COP along x over the contact, and
 // `wild` mm in COP_X at the contact's first six samples (two or three of them loaded) and everywhere
-// outside it (an unzeroed plate's COP of noise).
-export function plateFile({ coordinates = 'local', offset = -56, sign = 1, wild = -12000 } = {}) {
+// outside it (an unzeroed plate's COP of noise). `name`: the plate's, as the file gives it.
+export function plateFile({ coordinates = 'local', offset = -56, sign = 1, wild = -12000, name = 'Synthetic' } = {}) {
   const head = [
     'NO_OF_SAMPLES\t1000', 'FREQUENCY\t1000', 'TIME_STAMP\t2026-03-12, 10:21:33.418\t86432.5', 'FIRST_SAMPLE\t1',
     `DESCRIPTION\tForce data in ${coordinates === 'lab' ? 'world (lab)' : 'local (force plate)'} coordinates`, 'DATA_INCLUDED\tForce',
-    'FORCE_PLATE_TYPE\tKistler', 'FORCE_PLATE_MODEL\t9281E', 'FORCE_PLATE_NAME\tSynthetic',
+    'FORCE_PLATE_TYPE\tKistler', 'FORCE_PLATE_MODEL\t9281E', `FORCE_PLATE_NAME\t${name}`,
     ...[['POSX_POSY', 600, -200], ['NEGX_POSY', 0, -200], ['NEGX_NEGY', 0, 200], ['POSX_NEGY', 600, 200]].flatMap(([n, x, y]) => [
       `FORCE_PLATE_CORNER_${n}_X\t${x}`, `FORCE_PLATE_CORNER_${n}_Y\t${y}`, `FORCE_PLATE_CORNER_${n}_Z\t0`,
     ]),

@@ -1,8 +1,10 @@
-// The Info tab: the capture's overview, tracking and residual per item, parser warnings and every
-// metadata key of the file (the events' section, before the warnings, is ui/info-events.js's).
+// The Info tab: the capture's overview, tracking and residual per item, the force plates'
+// contacts (ui/info-contacts.js), parser warnings and every metadata key of the file (the events'
+// section, before the warnings, is ui/info-events.js's).
 import { el } from '../dom.js';
 import { fixed } from '../format.js';
 import { createInfoStats } from './info-stats.js';
+import { contactsSection } from './info-contacts.js';
 import { kindSections } from './info-skel.js';
 import { gapsSection } from './info-gaps.js';
 import { modelWarnings } from './warnings.js';
@@ -97,6 +99,9 @@ export function createInfo(container, { store, playhead }) {
       );
     }
     for (const k of kindSections(m, bar)) section(k.title, table(k.headers, k.rows));
+    const base = (m.source?.name ?? 'capture').replace(/\.[^.]+$/, '');
+    const contacts = contactsSection(m, { seek: (t) => playhead?.seek(t), fileBase: base });
+    if (contacts) section(contacts.title, contacts.content, contacts.note).dataset.section = 'contacts';
     const gaps = gapsSection(m);
     if (gaps) section(gaps.title, gaps.content, gaps.note);
     const channels = m.items.filter((i) => i.type === 'channel');
