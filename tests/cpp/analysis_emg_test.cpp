@@ -8,6 +8,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sixdof/emg.h"
@@ -145,6 +146,24 @@ TEST(AnalysisEmg, OnsetsNeedTheMinimumTimeAndABaseline) {
   o.to = 6;
   EXPECT_EQ(emg_onsets(env.data(), t.data(), nullptr, env.size(), "TA", o).error,
             "The baseline holds fewer than two samples of the envelope: give a window with samples at rest.");
+}
+
+TEST(AnalysisEmg, OnsetsAreOfTheSideTheChannelNameSays) {
+  for (auto [name, side] : {std::pair{"EMG R VL", EventContext::kRight}, std::pair{"L_TA", EventContext::kLeft},
+                            std::pair{"right gastroc", EventContext::kRight}, std::pair{"EMG-LEFT-BF", EventContext::kLeft},
+                            std::pair{"Rectus", EventContext::kGeneral}, std::pair{"LAT", EventContext::kGeneral},
+                            std::pair{"L/R sync", EventContext::kGeneral}, std::pair{"TA", EventContext::kGeneral}}) {
+    EXPECT_EQ(channel_side(name), side) << name;
+  }
+  std::vector<double> env(2000, 1.0), t(2000);
+  for (size_t i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i) / 1000, env[i] += (i % 2 ? 0.01 : -0.01);
+  std::fill(env.begin() + 1200, env.begin() + 1230, 5.0);
+  OnsetOptions o;
+  o.from = 0;
+  o.to = 0.5;
+  const Onsets on = emg_onsets(env.data(), t.data(), nullptr, env.size(), "EMG R VL", o);
+  ASSERT_EQ(on.events.size(), 2u);
+  for (const GaitEvent& e : on.events) EXPECT_EQ(e.context, EventContext::kRight) << e.name;
 }
 
 TEST(AnalysisEmg, NormalisedToAPeakInPercent) {

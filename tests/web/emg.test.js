@@ -1,7 +1,7 @@
 // EMG through the real wasm: the emg SPEC of deriveSeries on the synthetic analog export
 // (tests/data/emg/emg_01_a.tsv) against SciPy's envelope and RMS (golden/analysis/emg.json,
 // scripts/make-emg-golden.py) within 1e-9 of the peak, as the C++ tests hold them; emgOnsets
-// against numpy's onsets; welchSpectrum against scipy.signal.welch; the sentences for a channel
+// against numpy's onsets, of the side the channel's name says; welchSpectrum against scipy.signal.welch; the sentences for a channel
 // that is not there and a cutoff above Nyquist.
 import { join } from 'node:path';
 import { readFileSync } from 'node:fs';
@@ -78,6 +78,7 @@ describe('emgOnsets', () => {
       expect(Math.abs(r.threshold - g.onsets.threshold)).toBeLessThan(1e-9 * g.onsets.threshold);
       expect(r.baselineFrom).toBe(g.onsets.baseline[0]);
       expect(r.events.map((e) => [e.name, e.frame, e.source])).toEqual(g.onsets.events.map(([kind, k]) => [`${name} ${kind}`, k + 1, 'detected']));
+      expect(r.events.every((e) => e.context === 'Right'), `${name}: the side its name says`).toBe(true);
     }
     await expect(emgOnsets(new Float64Array(3), new Float64Array(2))).rejects.toThrow(TypeError);
   });

@@ -6,6 +6,7 @@ import { createCustomPlots } from './plots/custom.js';
 import { createPlots } from './plots/index.js';
 import { createScene } from './scene/index.js';
 import { createDeriver } from './state/derived.js';
+import { createEmgOnsets } from './state/emg-onsets.js';
 import { createEvents } from './state/events.js';
 import { createCycles } from './state/cycles.js';
 import { createSegments } from './state/segments.js';
@@ -61,6 +62,7 @@ const scene = createScene($('#viewport'), {
 });
 const deriver = createDeriver({ store, notice });
 const events = createEvents({ store }); // the open model's events: its files', detected, the user's (state/events.js)
+createEmgOnsets({ store, events, warn: (text) => notice.show('No EMG onsets', text, 'info') }); // an envelope's onsets offered as detected events
 const cycles = createCycles({ store, events, comparison }); // cycles between those events, series over % of cycle (state/cycles.js)
 // Segments from markers as bodies of the model (state/segments.js): the view before a rebuild given
 // back after it through the share link's (made below).

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sixdof/analysis.h"
@@ -93,6 +94,11 @@ struct OnsetOptions {
   double from = std::numeric_limits<double>::quiet_NaN(), to = std::numeric_limits<double>::quiet_NaN();
   double baseline = 0.5;
 };
+// The side a channel's name says in a word of its own, "L" or "Left", "R" or "Right", any case,
+// between spaces, underscores or other signs ("EMG R VL", "L_TA", "right gastroc"): Left or
+// Right; General where it says neither or both ("LAT", "Rectus" say none).
+EventContext channel_side(std::string_view name);
+
 struct Onsets {
   std::vector<GaitEvent> events;  // "<name> onset" (the first sample above), "<name> offset" (the
                                   // first back at or below), source kDetected, in time order
@@ -101,7 +107,8 @@ struct Onsets {
   double baseline_from = 0, baseline_to = 0;  // s, as used
   std::string error;  // a sentence where there is no onset (or no baseline)
 };
-// On an envelope (emg_process's); `frame` may be null (the sample number from 1).
+// On an envelope (emg_process's); `frame` may be null (the sample number from 1). The events'
+// context is the channel's side (channel_side of `name`).
 Onsets emg_onsets(const double* envelope, const double* time, const int32_t* frame, size_t n, const std::string& name,
                   const OnsetOptions& options = {});
 

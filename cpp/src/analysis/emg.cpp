@@ -3,12 +3,14 @@
 #include "sixdof/emg.h"
 
 #include <algorithm>
+#include <cctype>
 #include <array>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <new>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -306,6 +308,23 @@ EmgResult emg_process(const double* x, const double* time, size_t n, double fs, 
   return out;
 }
 
+EventContext channel_side(std::string_view name) {
+  bool left = false, right = false;
+  for (size_t k = 0; k < name.size();) {
+    if (!std::isalnum(static_cast<unsigned char>(name[k]))) {
+      ++k;
+      continue;
+    }
+    std::string word;
+    for (; k < name.size() && std::isalnum(static_cast<unsigned char>(name[k])); ++k) {
+      word += static_cast<char>(std::tolower(static_cast<unsigned char>(name[k])));
+    }
+    left = left || word == "l" || word == "left";
+    right = right || word == "r" || word == "right";
+  }
+  return left == right ? EventContext::kGeneral : left ? EventContext::kLeft : EventContext::kRight;
+}
+
 Onsets emg_onsets(const double* env, const double* time, const int32_t* frame, size_t n, const std::string& name,
                   const OnsetOptions& o) {
   Onsets out;
@@ -348,6 +367,8 @@ Onsets emg_onsets(const double* env, const double* time, const int32_t* frame, s
   c.min_contact = o.min_time;
   c.min_flight = 0;
   out.events = crossing_events(env, time, frame, n, c, name + " onset", name + " offset", &out.error);
+  const EventContext side = channel_side(name);
+  for (GaitEvent& e : out.events) e.context = side;  // the muscle's side, not the words "onset", "offset"
   return out;
 }
 

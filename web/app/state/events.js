@@ -2,7 +2,7 @@
 // the CSV all read. Each event is { id, name, context ('Left' | 'Right' | 'General'), role
 // ('contact' | 'off' | 'other'), time (s, on the model's time line), frame (the frame or sample
 // number in its own file), source ('file' | 'detected' | 'user'), file (its file's index in the
-// model), via (a detected one's: 'plates' | 'markers') }. What a name means (its side, a strike or an off) is the C++'s answer
+// model), via (a detected one's: 'plates' | 'markers' | 'emg') }. What a name means (its side, a strike or an off) is the C++'s answer
 // (capture.events' context and role; eventMeaning for a name typed here).
 //
 // A model opens with its files' own EVENT lines; the foot contacts its force plates give are
@@ -111,8 +111,9 @@ export function createEvents({ store, detectOptions = {} }) {
       if (!hasPlates && byMarkers.events.length) (found = byMarkers), (via = 'markers');
     }
     if (g !== generation || m !== model) return found;
-    // A contact already in the list (a link restored it, or it was accepted) is not offered again.
-    pending = found.events.filter((e) => !holds(list, e)).map((e) => stamp({ ...e, via }));
+    // A contact already in the list (a link restored it, or it was accepted) is not offered again;
+    // what else was offered meanwhile (offer: EMG onsets) stays.
+    pending = [...found.events.filter((e) => !holds(list, e)).map((e) => stamp({ ...e, via })), ...pending.filter((e) => e.via === 'emg')].sort(byTime);
     warnings = found.warnings;
     progression = walk;
     hub.emit('progression', progression);
@@ -248,6 +249,14 @@ export function createEvents({ store, detectOptions = {} }) {
     },
     // Detection again (after a threshold change): resolves to detectEvents' { events, warnings }.
     detect,
+    // Detected events found elsewhere (`via` 'emg': an EMG envelope's onsets, state/emg-onsets.js)
+    // join the pending group, those the list or the group holds left out. Not an edit: no undo.
+    offer(found, via) {
+      const fresh = found.filter((e) => !holds(list, e) && !holds(pending, e));
+      if (!model || !fresh.length) return;
+      pending = [...pending, ...fresh.map((e) => stamp({ ...e, source: 'detected', via }))].sort(byTime);
+      emit();
+    },
     // Replaces the list with `events` ([{ name, context, time, source, file? }], a link's): sides
     // and sources not known are read from the name and taken as the user's; each frame is its
     // file's (the time base without a file of the model's). Not an edit: no undo.

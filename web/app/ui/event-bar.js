@@ -27,12 +27,19 @@ const button = (text, className = 'btn small') => {
 };
 
 // What the pending group is, as the bar and Info say it: "24 foot contacts found in the force
-// plates" (or "from the heel and toe markers"), a contact counted with its foot off (pending: the
-// group's events).
+// plates" (or "from the heel and toe markers"), a contact counted with its foot off, and "6 EMG
+// onsets found in the envelopes", an onset with its offset (pending: the group's events).
 export function pendingText(pending) {
-  const contacts = pending.filter((e) => e.role === 'contact').length;
-  const where = pending.some((e) => e.via === 'markers') ? 'from the heel and toe markers' : 'in the force plates';
-  return `${plural(contacts || pending.length, 'foot contact')} found ${where}`;
+  const emg = pending.filter((e) => e.via === 'emg');
+  const feet = pending.filter((e) => e.via !== 'emg');
+  const parts = [];
+  if (feet.length) {
+    const contacts = feet.filter((e) => e.role === 'contact').length;
+    const where = feet.some((e) => e.via === 'markers') ? 'from the heel and toe markers' : 'in the force plates';
+    parts.push(`${plural(contacts || feet.length, 'foot contact')} found ${where}`);
+  }
+  if (emg.length) parts.push(`${plural(emg.filter((e) => e.name.endsWith(' onset')).length || emg.length, 'EMG onset')} found in the envelopes`);
+  return parts.join(' and ');
 }
 
 // root: the transport (the bar opens above it); after: the element the Add button follows.

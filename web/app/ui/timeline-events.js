@@ -14,11 +14,12 @@ import { onThemeChange, sideColor } from '../theme.js';
 const DRAG_PX = 4; // a press that moves less is a click
 
 const SOURCE_WORDS = { file: 'from the file', detected: 'detected in the force plates', user: 'added in the viewer' };
+const DETECTED_VIA = { markers: 'detected from the heel and toe markers', emg: 'detected in the EMG envelope' };
 
 // One line saying what an event is: "Left Foot Strike · Left · 1.234 s, frame 296 · detected in
 // the force plates (not yet accepted)". The timeline's tooltips and Info's rows use it.
 export function eventTitle(e, pending = false) {
-  const words = e.source === 'detected' && e.via === 'markers' ? 'detected from the heel and toe markers' : SOURCE_WORDS[e.source] ?? e.source;
+  const words = (e.source === 'detected' && DETECTED_VIA[e.via]) || (SOURCE_WORDS[e.source] ?? e.source);
   const source = `${words}${pending ? ' (not yet accepted)' : ''}`;
   return `${e.name} · ${e.context} · ${fixed(e.time, 3)} s, frame ${e.frame} · ${source}`;
 }
