@@ -15,6 +15,7 @@ import { plotsImage } from './image.js';
 import { fitHeight, usualPlotHeight } from './options.js';
 import { createPlot, fileOf } from './plot.js';
 import { attachCycles } from './cycle-plot.js';
+import { attachSpectrum, hasSpectrum } from './spectrum-plot.js';
 import { onReadout } from '../state/readout.js';
 import { ink } from '../theme.js';
 
@@ -96,10 +97,12 @@ export function createPlots(container, { store, playhead, events: eventState, an
     if (!plot.u && list.clientWidth >= MIN_LIST_PX) plot.mount(plotWidth());
   };
 
-  // A plot with its time / % of cycle toggle (plots/cycle-plot.js), where the cycles are known.
+  // A plot with its time / % of cycle toggle (plots/cycle-plot.js), where the cycles are known, and
+  // an analog channel's with its Spectrum toggle (plots/spectrum-plot.js).
   function make(g) {
     const plot = makePlot(g);
     if (cycles) plot.cycles = attachCycles(plot, { cycles, playhead, style: () => styleOf(g.id) });
+    if (hasSpectrum(g)) plot.spectrum = attachSpectrum(plot, { model, playhead, range, style: () => styleOf(g.id) }); // an analog channel's Welch PSD
     return plot;
   }
 
