@@ -46,6 +46,7 @@ std::string spec_form(const an::SpecKind& k) {
         for (const auto& [value, text] : o.choices) what += (what.empty() ? "" : "|") + std::string(value);
     }
     if (o.type == an::OptionType::kNumber) what = "N";
+    if (o.type == an::OptionType::kText) what = "TEXT";
     if (o.type == an::OptionType::kRange) {  // the numbers LO-HI, or a word of its choices
       what = "LO-HI";
       for (const auto& [value, text] : o.choices) {

@@ -286,7 +286,7 @@ void JsAnalysis::release() {
 }
 
 val spec_kinds() {
-  static const char* const types[] = {"sequence", "cutoff", "frame", "method", "seconds", "wrap", "mass", "choice", "range", "number"};
+  static const char* const types[] = {"sequence", "cutoff", "frame", "method", "seconds", "wrap", "mass", "choice", "range", "number", "text"};
   val out = val::array();
   const auto& kinds = analysis::spec_kinds();
   for (unsigned i = 0; i < kinds.size(); ++i) {

@@ -267,8 +267,16 @@ TEST(AnalysisEmgSpec, DerivesTheChainByName) {
   const DeriveResult mvc = derive(c, "emg:EMG R BF:peak=0.5");
   ASSERT_TRUE(mvc) << mvc.error;
   EXPECT_EQ(mvc.derived.label, "EMG R BF envelope, band-pass 20\u2013450 Hz, low-pass 6 Hz, % of 0.5 (MVC)");
+  EXPECT_EQ(mvc.derived.columns[0].unit, "% MVC");
   const std::vector<double> env = golden()["channels"]["EMG R BF"]["envelope"];
   EXPECT_NEAR(mvc.derived.columns[0].values[2400], env[2400] / 0.5 * 100, 1e-9);
+  // The MVC trial's file named (mvc=), in the label only: the same numbers.
+  const DeriveResult named = derive(c, "emg:EMG R BF:peak=0.5:mvc=mvc_01_a.tsv");
+  ASSERT_TRUE(named) << named.error;
+  EXPECT_EQ(named.derived.label, "EMG R BF envelope, band-pass 20\u2013450 Hz, low-pass 6 Hz, % MVC (peak 0.5 in mvc_01_a.tsv)");
+  const auto& a = named.derived.columns[0].values;
+  const auto& b = mvc.derived.columns[0].values;
+  EXPECT_TRUE(a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin()));
 
   // The 500 Hz file: the default edge lowered, said in the label and a warning.
   const DeriveResult low = derive(recording("emg/emg_02_a.tsv"), "emg:EMG L TA:filtered");
@@ -308,6 +316,8 @@ TEST(AnalysisEmgSpec, NamesWithColonsAndBadSpecsGetASentence) {
   EXPECT_EQ(message("emg:EMG R VL:norm=peak:peak=2"),
             "BAD_FORM The SPEC 'emg:EMG R VL:norm=peak:peak=2' normalises twice: give norm= or peak=, once.");
   EXPECT_EQ(message("emg:EMG R VL:speed=2").substr(0, 9), "BAD_FORM ");
+  EXPECT_EQ(message("emg:EMG R VL:mvc=mvc_01_a.tsv"),
+            "BAD_FORM The SPEC 'emg:EMG R VL:mvc=mvc_01_a.tsv' names an MVC trial (mvc=) but not its peak: give peak= with it.");
   Capture none = test::demo_capture();
   ParsedSpec p;
   EXPECT_EQ(parse_spec(none, "emg:EMG R VL", &p).message,

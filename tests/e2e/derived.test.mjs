@@ -537,6 +537,52 @@ tests.push({ name: 'derived: the Add form offers EMG for an analog file\'s chann
       for (const spec of [envelope, rms]) assertSameAsCli(await derive(page, spec), cli);
       const card = await plotted(page, envelope);
       assert.equal(card.title, 'EMG R VL envelope, band-pass 20\u2013450 Hz, low-pass 6 Hz');
+      // Each envelope's onsets and offsets wait on the timeline as detected events, of the side the
+      // channel's name says (R: Right), accepted as the foot contacts are.
+      await page.waitForFunction(() => ['EMG R VL', 'EMG R BF'].every((n) => window.viewer.events().pending.some((e) => e.name === `${n} onset`)));
+      const { pending } = await page.evaluate(() => window.viewer.events());
+      assert.ok(pending.every((e) => /^EMG R (VL|BF) (onset|offset)$/.test(e.name) && e.context === 'Right' && e.source === 'detected'), JSON.stringify(pending[0]));
+      assert.equal(await page.locator('#timeline-events .timeline-event.pending').count(), pending.length);
+      assert.match(await page.locator('.event-bar .event-pending .event-text').textContent(), /^\d+ EMG onsets found in the envelopes/);
+      await page.click('#tab-plots');
+      await page.screenshot({ path: join(ctx.artifacts, 'derived-emg-onsets-pending.png') });
+      assert.equal(await page.evaluate(() => window.viewer.acceptEvents()), pending.length);
+      assert.equal((await page.evaluate(() => window.viewer.events())).events.filter((e) => e.source === 'detected').length, pending.length);
+      // The spectrum of the EMG R VL channel over the range (samples 1000-2999, 0.5-1.4995 s): SciPy's
+      // welch (tests/data/golden/analysis/emg.json) mean and median frequency, drawn under its series.
+      const welch = JSON.parse(readFileSync(join(ctx.root, 'tests/data/golden/analysis/emg.json'), 'utf8')).welch;
+      await page.evaluate(() => window.viewer.setRange(0.5, 1.4995));
+      const vl = '.plot-card[data-group="c0:values"]';
+      await page.click(`${vl} .spectrum-toggle`);
+      await page.waitForFunction((c) => /^Welch/.test(document.querySelector(`${c} .spectrum-line`)?.textContent ?? ''), vl);
+      assert.equal(await page.textContent(`${vl} .spectrum-line`), `Welch PSD over 0.50–1.50 s · mean ${welch.mean.toFixed(1)} Hz (dashed) · median ${welch.median.toFixed(1)} Hz`);
+      assert.equal(await page.locator(`${vl} .spectrum-area canvas`).count(), 1);
+      await page.locator(vl).scrollIntoViewIfNeeded();
+      await page.screenshot({ path: join(ctx.artifacts, 'derived-emg-spectrum.png') });
+      await page.evaluate(() => window.viewer.setRange(null));
+      // % MVC from another file (Open MVC trial… by the Peak field): a file without the channel is
+      // said under the form; the trial itself as its own MVC gives peak= its envelope's peak and
+      // mvc= its name, the series peaks at 100 % MVC, the title names the file.
+      await page.click('#tab-channels');
+      await page.selectOption('.derive-form select >> nth=0', 'emg');
+      await page.locator('.derive-field:not([hidden]) select').nth(1).selectOption({ label: 'EMG R VL' });
+      await page.locator('.derive-field:not([hidden]) select').nth(2).selectOption('envelope');
+      await page.setInputFiles('.derive-field input[type=file]', join(ctx.root, 'tests/data/emg/emg_02_a.tsv'));
+      await page.waitForFunction(() => !document.querySelector('.derive-error').hidden);
+      assert.match(await page.textContent('.derive-error'), /'EMG R VL'.*emg_02_a\.tsv|emg_02_a\.tsv.*'EMG R VL'/);
+      await page.setInputFiles('.derive-field input[type=file]', join(ctx.root, EMG));
+      await page.waitForFunction(() => /^emg:EMG R VL:peak=0\.\d+:mvc=emg_01_a\.tsv$/.test(document.querySelector('.derive-spec').textContent));
+      await page.screenshot({ path: join(ctx.artifacts, 'derived-emg-mvc-form.png') });
+      const mvcSpec = await page.textContent('.derive-spec');
+      await page.click('.derive-actions button[type=submit]');
+      await page.waitForFunction((s) => window.viewer.state().derived.includes(s), mvcSpec);
+      const mvcCard = await plotted(page, mvcSpec);
+      assert.match(mvcCard.title, /, % MVC \(peak 0\.\d+ in emg_01_a\.tsv\)$/);
+      const mvcValues = (await derive(page, mvcSpec)).values[0];
+      assert.ok(Math.abs(Math.max(...mvcValues) - 100) < 1e-9, `the MVC-normalised envelope peaks at ${Math.max(...mvcValues)} %`);
+      await page.click('#tab-plots');
+      await page.locator(`.plot-card[data-group="derived:${mvcSpec}"]`).scrollIntoViewIfNeeded();
+      await page.screenshot({ path: join(ctx.artifacts, 'derived-emg-mvc-plot.png') });
     } else {
       await derive(page, 'emg:EMG R VL');
     }

@@ -441,11 +441,12 @@ export interface SpecKind {
   /**
    * In the order a SPEC writes them; implicit: the value written as nothing ('global'; '0' for a
    * cutoff); keyed: written NAME=VALUE (emg's options) rather than by place. 'choice': one of
-   * `choices`; 'range': LO-HI (two numbers) or one of `choices`; 'number': 0 or more.
+   * `choices`; 'range': LO-HI (two numbers) or one of `choices`; 'number': 0 or more; 'text': any
+   * text without ':' (emg's mvc=, the MVC trial's file).
    */
   options: {
     name: string;
-    type: 'sequence' | 'cutoff' | 'frame' | 'method' | 'seconds' | 'wrap' | 'mass' | 'choice' | 'range' | 'number';
+    type: 'sequence' | 'cutoff' | 'frame' | 'method' | 'seconds' | 'wrap' | 'mass' | 'choice' | 'range' | 'number' | 'text';
     text: string;
     defaultText: string;
     choices: { value: string; text: string }[];

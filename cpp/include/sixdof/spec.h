@@ -71,7 +71,7 @@ struct RoleDef {
 };
 // kChoice: one of `choices`; kRange: "LO-HI" numbers or one of `choices` (words); kNumber: a
 // number, 0 or more.
-enum class OptionType : uint8_t { kSequence, kCutoff, kFrame, kMethod, kSeconds, kWrap, kMass, kChoice, kRange, kNumber };
+enum class OptionType : uint8_t { kSequence, kCutoff, kFrame, kMethod, kSeconds, kWrap, kMass, kChoice, kRange, kNumber, kText };
 struct OptionDef {
   const char* name;          // "sequence", "cutoff", "frame", "method", "max_gap", "wrap"
   OptionType type;
@@ -176,6 +176,7 @@ struct ParsedSpec {
   std::string mass_text;        // as given; "" when absent
   EmgOptions emg;               // emg's chain
   std::string emg_text;         // what emg's options say, for the label: "band-pass 20-450 Hz, low-pass 6 Hz"
+  std::string emg_mvc;          // mvc=: the file the peak= is of (an MVC trial), for the label
 };
 // Parses `spec` against the capture's names and metadata alone (no array is read). `file_name`,
 // when not empty, names the file in sentences ("which this file (walk.tsv) does not have"). A

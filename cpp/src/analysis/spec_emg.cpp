@@ -18,7 +18,7 @@ namespace {
 
 const char* const kSignals[] = {"envelope", "rms", "rectified", "filtered"};
 const EmgSignal kSignalValues[] = {EmgSignal::kEnvelope, EmgSignal::kRms, EmgSignal::kRectified, EmgSignal::kFiltered};
-const char* const kForm = "emg:CHANNEL[:envelope|rms|rectified|filtered][:band=LO-HI|none][:lowpass=HZ][:window=S][:mean=all|none|T0-T1][:norm=none|peak|T0-T1][:peak=VALUE]";
+const char* const kForm = "emg:CHANNEL[:envelope|rms|rectified|filtered][:band=LO-HI|none][:lowpass=HZ][:window=S][:mean=all|none|T0-T1][:norm=none|peak|T0-T1][:peak=VALUE][:mvc=FILE]";
 
 bool is_signal(const std::string& s) {
   for (const char* w : kSignals) {
@@ -122,6 +122,11 @@ SpecError option(const Names& n, const std::string& field, ParsedSpec* p) {
     o.norm_to = b;
     return {};
   }
+  if (key == "mvc") {
+    if (value.empty()) return bad(*p, "BAD_MVC", field, "mvc= names the file of the MVC trial the peak= is of.");
+    p->emg_mvc = value;
+    return {};
+  }
   if (key == "peak") {
     if (!parse_hz(value, &a) || !(a > 0)) return bad(*p, "BAD_PEAK", field, "the peak to normalise to is a number above 0.");
     o.norm = EmgNorm::kValue;
@@ -177,6 +182,9 @@ SpecError parse_emg(const Names& n, const std::vector<std::string>& f, ParsedSpe
     norm_given = norm_given || norm_field;
     if (SpecError e = option(n, f[i], p)) return e;
   }
+  if (!p->emg_mvc.empty() && p->emg.norm != EmgNorm::kValue) {
+    return error("BAD_FORM", "The SPEC '" + p->spec + "' names an MVC trial (mvc=) but not its peak: give peak= with it.", {{"form", kForm}});
+  }
   // What the label says of the chain.
   const EmgOptions& o = p->emg;
   std::string text = o.band ? "band-pass " + num(o.low) + "\u2013" + num(o.high) + " Hz" : "no band-pass";
@@ -202,13 +210,15 @@ DeriveResult emg_result(const Run& run, const ParsedSpec& p) {
   const EmgOptions& o = p.emg;
   const char* signal = emg_signal_name(o.signal);
   const bool normalised = o.norm != EmgNorm::kNone;
-  add1(&d, std::move(r.values), signal, "emg", normalised ? "%" : "");
+  // In % of an MVC trial's peak (peak=), the unit says so: "% MVC".
+  add1(&d, std::move(r.values), signal, "emg", o.norm == EmgNorm::kValue ? "% MVC" : normalised ? "%" : "");
   d.of = ch.name;
   for (std::string& w : r.warnings) d.warnings.push_back(ch.name + ": " + w);
   std::string text = p.emg_text;
   if (o.band && r.high != o.high) text = "band-pass " + num(o.low) + "\u2013" + num(r.high) + " Hz" + text.substr(text.find(" Hz") + 3);
   std::string units;
-  if (o.norm == EmgNorm::kValue) units = ", % of " + num(r.peak) + " (MVC)";
+  if (o.norm == EmgNorm::kValue && !p.emg_mvc.empty()) units = ", % MVC (peak " + num(r.peak) + " in " + p.emg_mvc + ")";
+  else if (o.norm == EmgNorm::kValue) units = ", % of " + num(r.peak) + " (MVC)";
   else if (normalised && std::isfinite(o.norm_from)) units = ", % of the peak in " + num(o.norm_from) + "\u2013" + num(o.norm_to) + " s";
   else if (normalised) units = ", % of its peak";
   // "EMG R VL envelope": the channel's name says what it is (an EMG channel is named so, or for

@@ -72,7 +72,8 @@ std::vector<SpecKind> make_kinds() {
         {"window", OptionType::kNumber, "RMS window (s)", "0.05", {}, "0.05", true},
         {"mean", OptionType::kRange, "Mean removed", "of every sample", {{"all", "of every sample"}, {"none", "none"}}, "all", true},
         {"norm", OptionType::kRange, "Normalised", "none", {{"none", "none"}, {"peak", "to its peak"}}, "none", true},
-        {"peak", OptionType::kNumber, "Peak (MVC)", "none", {}, nullptr, true}},
+        {"peak", OptionType::kNumber, "Peak (MVC)", "none", {}, nullptr, true},
+        {"mvc", OptionType::kText, "MVC trial", "none", {}, nullptr, true}},
        {{"emg", "", false}},
        0},
   };
@@ -100,6 +101,10 @@ SpecError check_option(const OptionDef& o, const std::string& value) {
     case OptionType::kNumber:
       if (spec_detail::parse_hz(value, &v)) return {};
       return error("BAD_OPTION", "The " + std::string(o.name) + " '" + value + "' must be a number, 0 or more.", {{"value", value}});
+    case OptionType::kText:
+      // A SPEC's fields are split at ':'.
+      if (value.find(':') == std::string::npos) return {};
+      return error("BAD_OPTION", "The " + std::string(o.name) + " '" + value + "' must not hold a ':'.", {{"value", value}});
     case OptionType::kRange: {
       double lo = 0, hi = 0;
       if (spec_detail::parse_range(value, &lo, &hi)) return {};

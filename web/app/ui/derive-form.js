@@ -8,9 +8,13 @@
 // With segments from markers built (state/segments.js), Joint angles offers the joints between
 // adjacent segments by the names the C++ gives them ("Right knee"): a choice sets Proximal and
 // Distal.
+//
+// An EMG series' MVC trial: a file chosen beside the Peak (MVC) field gives its peak of the same
+// signal (state/mvc.js) and its name, as peak= and mvc=.
 import { specGrammar } from '../../lib/index.js';
 import { el } from '../dom.js';
 import { derivedGroupId } from '../state/derived.js';
+import { mvcPeak } from '../state/mvc.js';
 
 // What the form says of an option value that is not valid, by the option's type.
 const INVALID = {
@@ -90,8 +94,13 @@ function fillItems(s, items, accepts) {
 }
 
 // A control for an option of the table: a select of its choices (a sequence's first choice its
-// default, '' for "the kind's default"), or a number field.
+// default, '' for "the kind's default"), a number field, or a text field.
 function optionControl(o) {
+  if (o.type === 'text') {
+    const input = el('input');
+    Object.assign(input, { type: 'text', maxLength: 200, spellcheck: false, autocomplete: 'off', placeholder: o.defaultText });
+    return input;
+  }
   if (o.type === 'cutoff' || o.type === 'seconds' || o.type === 'mass' || o.type === 'number') {
     const input = el('input');
     Object.assign(input, { type: 'number', min: '0', step: 'any', placeholder: o.defaultText });
@@ -141,7 +150,39 @@ export function createDeriveForm({ store, deriver, segments = null }) {
       for (const o of k.options) if (!options.has(o.name)) options.set(o.name, field(o.text, optionControl(o)));
     }
     form.append(kind.label, joint.label, ...items.map((f) => f.label), ...[...options.values()].map((f) => f.label), row, failure, added.el);
+    options.get('mvc')?.label.append(mvcButton, mvcFile);
   }
+
+  // The MVC trial: its file's peak of the signal the form makes, unnormalised, into Peak (MVC),
+  // and its name into MVC trial; the C++'s sentence where the file lacks the channel.
+  const mvcButton = el('button', 'btn small derive-mvc', 'Open MVC trial…');
+  mvcButton.type = 'button';
+  mvcButton.title = 'Take the peak from a maximal voluntary contraction trial: the same channel\'s signal in another file';
+  const mvcFile = el('input');
+  Object.assign(mvcFile, { type: 'file', hidden: true, accept: '.tsv,.txt,.c3d' });
+  mvcButton.addEventListener('click', (e) => {
+    e.preventDefault(); // inside the field's label: the button's own click, not the field's
+    mvcFile.click();
+  });
+  mvcFile.addEventListener('change', async () => {
+    const file = mvcFile.files[0];
+    mvcFile.value = '';
+    if (!file || !grammar) return;
+    const k = current();
+    const opts = Object.fromEntries(k.options.map((o) => [o.name, options.get(o.name).control.value]));
+    failure.hidden = true;
+    try {
+      const plain = grammar.format({ kind: k.name, items: chosen(), options: { ...opts, norm: '', peak: '', mvc: '' } });
+      const { peak, name } = await mvcPeak(file, plain);
+      options.get('norm').control.value = 'none';
+      options.get('peak').control.value = String(peak);
+      options.get('mvc').control.value = name;
+      changed();
+    } catch (err) {
+      failure.textContent = err?.message ?? String(err);
+      failure.hidden = false;
+    }
+  });
 
   function update() {
     if (!grammar) return;
