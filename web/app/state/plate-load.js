@@ -17,7 +17,7 @@ export const MIN_LOADED_S = 0.01; // a load lasts at least this long, first load
 const loads = new WeakMap(); // plate -> its load (givePlateLoad)
 
 // Nothing is loaded: a plate without a vertical force, or one not measured.
-const unmeasured = (n) => ({ unloaded: NaN, sign: 1, onPlate: 1, threshold: LOAD_THRESHOLD_N, mask: new Uint8Array(0), loaded: () => false, share: 0, contacts: [], error: null, samples: n });
+const unmeasured = () => ({ unloaded: NaN, sign: 1, onPlate: 1, threshold: LOAD_THRESHOLD_N, mask: new Uint8Array(0), loaded: () => false, share: 0, contacts: [], error: null });
 
 // Plate `plate` of `capture` (its forcePlates entry): { unloaded (N: the C++'s baseline Force_Z;
 // NaN without one), sign (+1 or -1: the way a load moves Force_Z), onPlate (+1 where Force_Z is the
@@ -27,7 +27,7 @@ const unmeasured = (n) => ({ unloaded: NaN, sign: 1, onPlate: 1, threshold: LOAD
 // of each contact: web/lib plateContacts), error (the C++'s sentence where it found no contact) }.
 // A plate preparePlateLoads has not measured is loaded nowhere.
 export function plateLoad(capture, plate) {
-  return loads.get(plate) ?? unmeasured(capture.time?.length ?? 0);
+  return loads.get(plate) ?? unmeasured();
 }
 
 // Keeps plate `plate`'s load from the C++'s answers: `spells` the plate's plateContacts result
@@ -37,7 +37,7 @@ export function givePlateLoad(capture, plate, spells, contacts = spells) {
   const n = capture.time.length;
   const unloaded = spells.baseline ? spells.baseline.force[2] : NaN;
   if (!Number.isFinite(unloaded)) {
-    loads.set(plate, { ...unmeasured(n), error: spells.error ?? null });
+    loads.set(plate, { ...unmeasured(), error: spells.error ?? null });
     return;
   }
   const mask = new Uint8Array(n);
