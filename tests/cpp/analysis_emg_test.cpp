@@ -8,6 +8,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sixdof/emg.h"
@@ -147,6 +148,24 @@ TEST(AnalysisEmg, OnsetsNeedTheMinimumTimeAndABaseline) {
             "The baseline holds fewer than two samples of the envelope: give a window with samples at rest.");
 }
 
+TEST(AnalysisEmg, OnsetsAreOfTheSideTheChannelNameSays) {
+  for (auto [name, side] : {std::pair{"EMG R VL", EventContext::kRight}, std::pair{"L_TA", EventContext::kLeft},
+                            std::pair{"right gastroc", EventContext::kRight}, std::pair{"EMG-LEFT-BF", EventContext::kLeft},
+                            std::pair{"Rectus", EventContext::kGeneral}, std::pair{"LAT", EventContext::kGeneral},
+                            std::pair{"L/R sync", EventContext::kGeneral}, std::pair{"TA", EventContext::kGeneral}}) {
+    EXPECT_EQ(channel_side(name), side) << name;
+  }
+  std::vector<double> env(2000, 1.0), t(2000);
+  for (size_t i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i) / 1000, env[i] += (i % 2 ? 0.01 : -0.01);
+  std::fill(env.begin() + 1200, env.begin() + 1230, 5.0);
+  OnsetOptions o;
+  o.from = 0;
+  o.to = 0.5;
+  const Onsets on = emg_onsets(env.data(), t.data(), nullptr, env.size(), "EMG R VL", o);
+  ASSERT_EQ(on.events.size(), 2u);
+  for (const GaitEvent& e : on.events) EXPECT_EQ(e.context, EventContext::kRight) << e.name;
+}
+
 TEST(AnalysisEmg, NormalisedToAPeakInPercent) {
   const Capture& c = recording();
   const Channel& ch = channel(c, "EMG R VL");
@@ -248,8 +267,16 @@ TEST(AnalysisEmgSpec, DerivesTheChainByName) {
   const DeriveResult mvc = derive(c, "emg:EMG R BF:peak=0.5");
   ASSERT_TRUE(mvc) << mvc.error;
   EXPECT_EQ(mvc.derived.label, "EMG R BF envelope, band-pass 20\u2013450 Hz, low-pass 6 Hz, % of 0.5 (MVC)");
+  EXPECT_EQ(mvc.derived.columns[0].unit, "% MVC");
   const std::vector<double> env = golden()["channels"]["EMG R BF"]["envelope"];
   EXPECT_NEAR(mvc.derived.columns[0].values[2400], env[2400] / 0.5 * 100, 1e-9);
+  // The MVC trial's file named (mvc=), in the label only: the same numbers.
+  const DeriveResult named = derive(c, "emg:EMG R BF:peak=0.5:mvc=mvc_01_a.tsv");
+  ASSERT_TRUE(named) << named.error;
+  EXPECT_EQ(named.derived.label, "EMG R BF envelope, band-pass 20\u2013450 Hz, low-pass 6 Hz, % MVC (peak 0.5 in mvc_01_a.tsv)");
+  const auto& a = named.derived.columns[0].values;
+  const auto& b = mvc.derived.columns[0].values;
+  EXPECT_TRUE(a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin()));
 
   // The 500 Hz file: the default edge lowered, said in the label and a warning.
   const DeriveResult low = derive(recording("emg/emg_02_a.tsv"), "emg:EMG L TA:filtered");
@@ -289,6 +316,8 @@ TEST(AnalysisEmgSpec, NamesWithColonsAndBadSpecsGetASentence) {
   EXPECT_EQ(message("emg:EMG R VL:norm=peak:peak=2"),
             "BAD_FORM The SPEC 'emg:EMG R VL:norm=peak:peak=2' normalises twice: give norm= or peak=, once.");
   EXPECT_EQ(message("emg:EMG R VL:speed=2").substr(0, 9), "BAD_FORM ");
+  EXPECT_EQ(message("emg:EMG R VL:mvc=mvc_01_a.tsv"),
+            "BAD_FORM The SPEC 'emg:EMG R VL:mvc=mvc_01_a.tsv' names an MVC trial (mvc=) but not its peak: give peak= with it.");
   Capture none = test::demo_capture();
   ParsedSpec p;
   EXPECT_EQ(parse_spec(none, "emg:EMG R VL", &p).message,

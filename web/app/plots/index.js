@@ -17,6 +17,7 @@ import { createPlot, fileOf } from './plot.js';
 import { attachCycles } from './cycle-plot.js';
 import { attachEventDrag } from './event-drag.js';
 import { partnerOf } from '../state/cycles.js';
+import { attachSpectrum, hasSpectrum } from './spectrum-plot.js';
 import { onReadout } from '../state/readout.js';
 import { ink } from '../theme.js';
 
@@ -101,11 +102,13 @@ export function createPlots(container, { store, playhead, events: eventState, an
     if (!plot.u && list.clientWidth >= MIN_LIST_PX) plot.mount(plotWidth());
   };
 
-  // A plot with its time / % of cycle toggle (plots/cycle-plot.js), where the cycles are known.
+  // A plot with its time / % of cycle toggle (plots/cycle-plot.js), where the cycles are known, and
+  // an analog channel's with its Spectrum toggle (plots/spectrum-plot.js).
   function make(g) {
     const plot = makePlot(g);
     attachEventDrag(plot, { events: eventState, playhead, times: () => model.capture.time }); // an event's line dragged (plots/event-drag.js)
     if (cycles) plot.cycles = attachCycles(plot, { cycles, playhead, style: () => styleOf(g.id), partner: () => partnerOf(g, order.map((p) => p.group)) });
+    if (hasSpectrum(g)) plot.spectrum = attachSpectrum(plot, { model, playhead, range, style: () => styleOf(g.id) }); // an analog channel's Welch PSD
     return plot;
   }
 
