@@ -10,10 +10,16 @@ import { deriveSeries, parseCapture } from '../../web/lib/index.js';
 import { plateFrame, plateVectors } from '../../web/app/scene/forceplates.js';
 import { skeletonParents } from '../../web/app/scene/skeleton.js';
 import { buildModel } from '../../web/app/state/model.js';
+import { preparePlateLoads } from '../../web/app/state/plate-load.js';
 import { captureCsv } from '../../web/app/ui/csv.js';
 import { dataDir } from './helpers.js';
 
-const parse = (rel) => parseCapture(new Uint8Array(readFileSync(join(dataDir, rel))));
+// As openModel does: the C++ measures each force plate's loads (state/plate-load.js).
+const parse = async (rel) => {
+  const capture = await parseCapture(new Uint8Array(readFileSync(join(dataDir, rel))));
+  await preparePlateLoads([capture]);
+  return capture;
+};
 const parentNames = (names, skeleton) => {
   const p = skeletonParents(names, skeleton);
   return Object.fromEntries(names.map((n, k) => [n, p[k] < 0 ? null : names[p[k]]]));

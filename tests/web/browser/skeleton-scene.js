@@ -12,8 +12,14 @@ window.buildScene = async (t) => {
   const { createForcePlates } = await import('/web/app/scene/forceplates.js');
   const { buildModel } = await import('/web/app/state/model.js');
   const { kindItems } = await import('/web/app/state/model-kinds.js');
+  const { preparePlateLoads } = await import('/web/app/state/plate-load.js');
   const THREE = await import('three');
-  const load = async (n) => parseCapture(new Uint8Array(await (await fetch(`/tests/data/measurement/${n}`)).arrayBuffer()));
+  // As openModel does: the C++ measures each force plate's loads before the scene is built.
+  const load = async (n) => {
+    const capture = await parseCapture(new Uint8Array(await (await fetch(`/tests/data/measurement/${n}`)).arrayBuffer()));
+    await preparePlateLoads([capture]);
+    return capture;
+  };
   const nearest = (times, s) => times.reduce((best, v, k) => (Math.abs(v - s) < Math.abs(times[best] - s) ? k : best), 0);
 
   document.body.innerHTML = '<section class="viewport" style="position:relative;width:1100px;height:760px"></section>';
