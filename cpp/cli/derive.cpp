@@ -59,7 +59,7 @@ std::string spec_form(const an::SpecKind& k) {
 }
 
 int derive_usage() {
-  std::cerr << "usage: sixdof derive FILE SPEC... [--segments lower-body] [--segment DEF]... [-o OUT.csv]\n"
+  std::cerr << "usage: sixdof derive FILE SPEC... [--segments lower-body[:bell]] [--segment DEF]... [--static FILE] [-o OUT.csv]\n"
                "       sixdof derive --bench [--frames N] [--bodies B] [--runs R]\n"
                "SPEC:";
   size_t width = 5;
@@ -74,8 +74,11 @@ int derive_usage() {
   }
   std::cerr << "\n  --segment: a body from markers, e.g. RShank=RANK+RMED;y:RANK+RMED>RKNE+RKNM;z:RMED>RANK (origin, an\n"
                "          exact axis, a second made perpendicular; points are markers or their mean, A+B); or a\n"
-               "          point fixed in a segment: RHJC=Pelvis@-31,-87,90 (mm in its frame)\n"
-               "  --segments lower-body: pelvis, hip joint centres (Harrington 2007), thighs, shanks, feet\n"
+               "          point fixed in a segment: RHJC=Pelvis@-31,-87,90 (mm in its frame); or a cluster fitted\n"
+               "          by least squares, three markers or more: RThigh=fit:RHJC,RKNE,RKNM,RTHI;RHJC;y:RKNE+RKNM>RHJC;\n"
+               "          z:RKNM>RKNE (its shape from the frames with all, or from --static FILE, a static trial)\n"
+               "  --segments lower-body: pelvis, hip joint centres (Harrington 2007; lower-body:bell, Bell 1990),\n"
+               "          thighs, shanks, feet\n"
                "          from the usual marker names (LASI, L_ASIS, LKNE, LKNM, LANK, LMED, LHEE, LTOE, ...)\n"
                "  joint: the distal body in the proximal (frames X forward, Y up, Z right): flexion, adduction,\n"
                "          internal rotation (ISB; knee flexion positive, the left side mirrored)\n"
@@ -202,19 +205,16 @@ int derive_bench(const std::vector<std::string>& args) {
 
 // Segments from markers and points on them, in order, after the skeleton's: a missing marker
 // or segment stops (2), collinear frames warn.
-int add_segments(Capture* c, const std::vector<an::SegmentDef>& defs) {
+int add_segments(Capture* c, const std::vector<an::SegmentDef>& defs, const Capture* reference) {
   for (const an::SegmentDef& def : defs) {
     std::string error;
     if (def.is_point()) {
       Marker m = an::segment_point(*c, def, &error);
       if (error.empty()) c->markers.push_back(std::move(m));
     } else {
-      an::MarkerSegment m = an::marker_segment(*c, def);
+      an::MarkerSegment m = an::marker_segment(*c, def, reference);
       error = m.error;
-      if (error.empty() && m.collinear) {
-        std::cerr << "sixdof derive: warning: the segment '" << def.name << "' has no pose on " << m.collinear
-                  << " frames, where its two axes lie along one line (within 1 degree).\n";
-      }
+      if (error.empty() && m.collinear) std::cerr << "sixdof derive: warning: " << an::collinear_sentence(def, m) << "\n";
       if (error.empty()) c->bodies.push_back(std::move(m.body));
     }
     if (!error.empty()) {
@@ -229,19 +229,25 @@ int add_segments(Capture* c, const std::vector<an::SegmentDef>& defs) {
 
 int cmd_derive(const std::vector<std::string>& args) {
   if (!args.empty() && args[0] == "--bench") return derive_bench({args.begin() + 1, args.end()});
-  std::string path, out_path;
+  std::string path, out_path, static_path;
   std::vector<std::string> specs;
   std::vector<an::SegmentDef> segments;
   bool lower_body = false;
+  an::HipCentre hip = an::HipCentre::kHarrington2007;
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "-o" && i + 1 < args.size()) {
       out_path = args[++i];
     } else if (args[i] == "--segments" && i + 1 < args.size()) {
-      if (args[++i] != "lower-body") {
-        std::cerr << "sixdof derive: --segments takes a template's name: lower-body.\n";
+      const std::string name = args[++i];
+      if (name != "lower-body" && name != "lower-body:bell" && name != "lower-body:harrington") {
+        std::cerr << "sixdof derive: --segments takes a template's name: lower-body (hip joint centres by Harrington 2007), or "
+                     "lower-body:bell (Bell 1990).\n";
         return 2;
       }
       lower_body = true;
+      if (name == "lower-body:bell") hip = an::HipCentre::kBell1990;
+    } else if (args[i] == "--static" && i + 1 < args.size()) {
+      static_path = args[++i];
     } else if (args[i] == "--segment" && i + 1 < args.size()) {
       an::SegmentDef def;
       if (const std::string e = an::parse_segment_def(args[++i], &def); !e.empty()) {
@@ -261,13 +267,17 @@ int cmd_derive(const std::vector<std::string>& args) {
   an::append_segment_bodies(&c);  // a skeleton export's segments derive as bodies
   // The template's definitions first (what it could not define said), then those given.
   if (lower_body) {
-    const an::LowerBody t = an::lower_body_template(c);
+    const an::LowerBody t = an::lower_body_template(c, hip);
     for (const std::string& m : t.missing) std::cerr << "sixdof derive: lower-body: not defined: " << m << "\n";
     std::vector<an::SegmentDef> defs(t.definitions.size());
     for (size_t i = 0; i < defs.size(); ++i) an::parse_segment_def(t.definitions[i], &defs[i]);
     segments.insert(segments.begin(), defs.begin(), defs.end());
   }
-  if (int rc = add_segments(&c, segments)) return rc;
+  Capture still;
+  if (!static_path.empty()) {
+    if (int rc = read_capture(static_path, &still)) return rc;
+  }
+  if (int rc = add_segments(&c, segments, static_path.empty() ? nullptr : &still)) return rc;
   // Each SPEC parsed once; the context told of them all before the first is derived.
   std::vector<an::ParsedSpec> parsed(specs.size());
   for (size_t i = 0; i < specs.size(); ++i) {

@@ -2,6 +2,7 @@
 #include "js_segments.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "buffers.h"
@@ -27,12 +28,14 @@ JsMarkerSegments::JsMarkerSegments(val definitions, val marker_names, double fra
   }
   // Each marker a definition names, once, in the capture's order: the capture marker_segment reads.
   std::vector<bool> used(names.size(), false);
+  const auto use = [&](const std::string& m) {
+    const auto it = std::find(names.begin(), names.end(), m);
+    if (it != names.end()) used[static_cast<size_t>(it - names.begin())] = true;
+  };
   for (const analysis::SegmentDef& d : defs_) {
+    for (const std::string& m : d.cluster) use(m);
     for (const analysis::SegmentPoint* p : {&d.origin, &d.primary.from, &d.primary.to, &d.secondary.from, &d.secondary.to}) {
-      for (const std::string& m : p->markers) {
-        const auto it = std::find(names.begin(), names.end(), m);
-        if (it != names.end()) used[static_cast<size_t>(it - names.begin())] = true;
-      }
+      for (const std::string& m : p->markers) use(m);
     }
   }
   allocate(&capture_.frame, n);
@@ -106,10 +109,7 @@ val JsMarkerSegments::run() {
       errors.push_back(m.error);
       continue;
     }
-    if (m.collinear) {
-      warnings.push_back("The segment '" + d.name + "': on " + std::to_string(m.collinear) + " frame" + (m.collinear == 1 ? "" : "s") +
-                         " its two axes lie along one line (within 1 degree), so it has no pose there.");
-    }
+    if (m.collinear) warnings.push_back(analysis::collinear_sentence(d, m));
     built_.push_back(std::move(m));
     capture_.bodies.push_back(built_.back().body);  // for the points after it
     segments.push_back(&d);
@@ -138,6 +138,19 @@ val JsMarkerSegments::run() {
     v.set("z", view(b.z));
     v.set("rotation", view(b.rotation));
     v.set("tracked", view(b.tracked));
+    if (!b.residual.empty()) v.set("residual", view(b.residual));  // a cluster's fit
+    // The bone's ends in the segment's frame (null with no axes): the viewer draws them as data.
+    const auto& f = built_[i].bone_from;
+    const auto& t = built_[i].bone_to;
+    if (std::isfinite(f[0] + f[1] + f[2] + t[0] + t[1] + t[2])) {
+      val bone = val::object(), from = val::array(), to = val::array();
+      for (unsigned k = 0; k < 3; ++k) from.set(k, f[k]), to.set(k, t[k]);
+      bone.set("from", from);
+      bone.set("to", to);
+      v.set("bone", bone);
+    } else {
+      v.set("bone", val::null());
+    }
     bodies.set(i, v);
   }
   val out = val::object();
@@ -175,8 +188,9 @@ val JsLowerBody::views() {
   return marker_views(capture_, read_, [](unsigned k) { return k; });
 }
 
-val JsLowerBody::run() {
-  const analysis::LowerBody t = analysis::lower_body_template(capture_);
+val JsLowerBody::run(std::string hip) {
+  const analysis::LowerBody t =
+      analysis::lower_body_template(capture_, hip == "bell" ? analysis::HipCentre::kBell1990 : analysis::HipCentre::kHarrington2007);
   val defs = val::array(), missing = val::array();
   for (unsigned i = 0; i < t.definitions.size(); ++i) defs.set(i, t.definitions[i]);
   for (unsigned i = 0; i < t.missing.size(); ++i) missing.set(i, t.missing[i]);
@@ -185,6 +199,7 @@ val JsLowerBody::run() {
   out.set("missing", missing);
   out.set("pelvisWidth", t.pelvis_width);
   out.set("pelvisDepth", t.pelvis_depth);
+  out.set("hipMethod", t.hip_method);
   return out;
 }
 

@@ -23,7 +23,9 @@ class JsMarkerSegments {
   // the definitions name (index: into the capture's markers), to fill before any other call.
   emscripten::val views();
 
-  // { bodies: [{ name, x, y, z, rotation (9 per frame, column-major), tracked, definition }],
+  // { bodies: [{ name, x, y, z, rotation (9 per frame, column-major), tracked, definition,
+  // residual (a cluster's RMS fit, mm; absent for the others), bone ({ from, to }: the first
+  // axis' ends, mm in the segment's frame; null with no axes) }],
   // points: [{ name, x, y, z, tracked, definition }] (NAME=SEGMENT@X,Y,Z: virtual markers),
   // errors: [sentence per definition that gave nothing], warnings: [sentence] }, each definition
   // in order. The arrays are views into this object: copy them before it is deleted.
@@ -44,8 +46,9 @@ class JsLowerBody {
   JsLowerBody(emscripten::val marker_names, double frames);
   // { markers: [{ index, x, y, z, tracked }] }: views to fill before any other call.
   emscripten::val views();
-  // { definitions: [text], missing: [sentence], pelvisWidth, pelvisDepth (mm) }.
-  emscripten::val run();
+  // { definitions: [text], missing: [sentence], pelvisWidth, pelvisDepth (mm), hipMethod (the
+  // regression named, or "the file's own") }; hip: "harrington" (2007) or "bell" (1990).
+  emscripten::val run(std::string hip);
 
  private:
   Capture capture_;

@@ -31,6 +31,16 @@ struct SegmentAxis {
 // right shank, ISB: "RShank=RANK+RMED;y:RANK+RMED>RKNE+RKNM;z:RMED>RANK" (origin between the
 // malleoli, y up to the knee's centre, z to the right through the lateral malleolus).
 //
+// Or a cluster fitted by least squares (Söderkvist & Wedin 1993; the SVD of the markers'
+// cross-covariance): NAME=fit:A,B,C[,D...][;ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO]. The cluster's
+// reference shape is its markers' mean shape over the frames where all are present (or over a
+// static trial's, marker_segment's `reference`); each frame's pose is that shape's best rigid fit
+// to the markers present there, so three of them still give a pose. The frame is the origin and
+// axes that follow, built as a segment's from the reference shape (the points' markers must be
+// the cluster's), e.g. "RThigh=fit:RHJC,RKNE,RKNM,RTHI;RHJC;y:RKNE+RKNM>RHJC;z:RKNM>RKNE"; or,
+// with none, the lab's axes at the shape's centroid in the reference (the first frame, of the
+// file or the static trial, with all markers), so the pose reads relative to that one.
+//
 // Or a point fixed in a segment built before it: NAME=SEGMENT@X,Y,Z (mm in the segment's frame),
 // a virtual marker the definitions after it may name: a hip joint centre in the pelvis's frame,
 // "RHJC=Pelvis@-30.6,-86.8,90.2" (lower_body_template writes Harrington's).
@@ -40,7 +50,10 @@ struct SegmentDef {
   SegmentAxis primary, secondary;
   std::string segment;                  // a point's segment; "" for a segment
   std::array<double, 3> local{{0, 0, 0}};  // a point's place in that segment's frame, mm
+  std::vector<std::string> cluster;        // a cluster's markers; empty for the others
   bool is_point() const { return !segment.empty(); }
+  bool is_cluster() const { return !cluster.empty(); }
+  bool has_axes() const { return !origin.markers.empty(); }  // false for a cluster in the lab's axes
 };
 
 // "" and *out filled, or a sentence saying what in `text` does not read.
@@ -49,24 +62,35 @@ std::string parse_segment_def(std::string_view text, SegmentDef* out);
 std::string format_segment_def(const SegmentDef& def);
 
 struct MarkerSegment {
-  Body body;               // name, x y z (the origin, mm), rotation (columns: the axes), tracked
+  Body body;               // name, x y z (the origin, mm), rotation (columns: the axes), tracked;
+                           // residual: a cluster's RMS fit error (mm), else empty
   std::string error;       // a marker not in the file, the two axes along one line
-  size_t undefined = 0;    // frames where a defining marker is untracked
+  size_t undefined = 0;    // frames where a defining marker is untracked (a cluster: under three)
   size_t collinear = 0;    // frames, all markers there, where the two axes are within 1 degree of one line
+                           // (a cluster: where the markers present lie along one line)
+  size_t partial = 0;      // a cluster's frames fitted with one or more of its markers missing
+  // The bone a viewer draws: the first axis' FROM and TO points in the segment's frame (mm; their
+  // mean over the tracked frames, a cluster's from its reference shape); NaN with no axes.
+  std::array<double, 3> bone_from{}, bone_to{};
 };
 // The segment over every frame of `capture` (its markers), or error (and no body) where a marker
 // is not in the file or the axes are one axis twice. Frames where a marker is untracked, or the
 // axes are (nearly) parallel, are untracked; the body's angles are NaN (no convention of its own).
-MarkerSegment marker_segment(const Capture& capture, const SegmentDef& def);
+// A cluster's reference shape comes from `reference` (a static trial holding its markers) where
+// given, else from `capture`.
+MarkerSegment marker_segment(const Capture& capture, const SegmentDef& def, const Capture* reference = nullptr);
 
 // A point definition's virtual marker over every frame (untracked where its segment has no pose),
 // or *error where the segment is not a body of `capture`.
 Marker segment_point(const Capture& capture, const SegmentDef& def, std::string* error);
 
+// The warning for a segment built with collinear frames (m.collinear), else "".
+std::string collinear_sentence(const SegmentDef& def, const MarkerSegment& m);
+
 // Each definition in order: a segment appended to `capture`'s bodies, a point to its markers
 // (so later definitions can name it); a sentence per definition that gave none (and none appended
-// for it), and one per segment with collinear frames.
-std::vector<std::string> append_marker_segments(Capture* capture, const std::vector<SegmentDef>& defs);
+// for it), and one per segment with collinear frames. `reference`: marker_segment's.
+std::vector<std::string> append_marker_segments(Capture* capture, const std::vector<SegmentDef>& defs, const Capture* reference = nullptr);
 
 // ---- A template: the lower body from the usual marker names ------------------------------------
 
@@ -74,17 +98,28 @@ std::vector<std::string> append_marker_segments(Capture* capture, const std::vec
 // right, on both sides) from the markers a lab's set has, matched by the usual spellings (LASI,
 // L_ASIS, L_asis, LeftASIS; LKNE, L_knee, L_kneejoint_LA, L_FLE; LANK, L_ankle_LA, L_LM; LHEE,
 // L_heel_B; LTOE, L_toe; medial knee and ankle markers where there are): the pelvis from both
-// ASIS and both PSIS (or the sacrum), the hip joint centres by Harrington et al. (2007) from the
-// pelvis's width and depth (their means over the tracked frames), the thigh from the hip joint
+// ASIS and both PSIS (or the sacrum), the hip joint centres by a regression (`hip`: Harrington et
+// al. 2007 from the pelvis's width and depth, or Bell et al. 1990 from its width alone; their
+// means over the tracked frames) unless the file has its own, the thigh from the hip joint
 // centre to the knee's centre (the epicondyles' midpoint, or the lateral marker alone), the
 // shank from the knee's centre to the ankle's, the foot from the heel to the toe. `missing`
 // lists, per segment left out, the markers looked for.
+enum class HipCentre : unsigned char { kHarrington2007, kBell1990 };
 struct LowerBody {
   std::vector<std::string> definitions;  // parse_segment_def's text, in the order to build
   std::vector<std::string> missing;      // "RShank: no lateral ankle marker (RANK, R_ankle, ...)"
   double pelvis_width = 0, pelvis_depth = 0;  // mm: inter-ASIS, mid-ASIS to mid-PSIS
+  // Where the hip joint centres come from: "Harrington et al. 2007", "Bell et al. 1990", "the
+  // file's own" (its HJC markers), or "" with no pelvis.
+  std::string hip_method;
 };
-LowerBody lower_body_template(const Capture& capture);
+LowerBody lower_body_template(const Capture& capture, HipCentre hip = HipCentre::kHarrington2007);
+// Harrington's or Bell's hip joint centre, mm in the pelvis's frame (origin between the ASIS; X
+// anterior, Y superior, Z right) for the right side (the left's z negated), from the pelvis's
+// width (inter-ASIS) and depth (mid-ASIS to mid-PSIS, or the sacrum; Bell does not use it).
+std::array<double, 3> hip_joint_centre(HipCentre hip, double pelvis_width, double pelvis_depth);
+// "Harrington et al. 2007", "Bell et al. 1990".
+const char* hip_centre_name(HipCentre hip);
 // The markers whose arrays lower_body_template reads (the pelvis's, for its width and depth); of
 // the others it reads only the names.
 std::vector<std::string> lower_body_reads(const Capture& capture);

@@ -9,12 +9,13 @@
 //                              without the jumps of 360 degrees (each stretch from the first
 //                              frame's angle in [-180, 180])
 //   relative:A:B[:SEQ][:unwrap] x, y, z of B in A's frame, then 3 angles (default XYZ)
-//   joint:PROXIMAL:DISTAL[:SEQ][:unwrap]
+//   joint:PROXIMAL:DISTAL[:SEQ][:unwrap][:HZ]
 //                              3 angles of DISTAL in PROXIMAL: in ZXY (the default, the ISB's joint
 //                              coordinate system for frames X anterior, Y proximal, Z right)
 //                              flexion, adduction, internal rotation with the clinical signs
 //                              (marker_segments.h: knee flexion positive, a left limb mirrored);
-//                              in another sequence, relative's angles
+//                              in another sequence, relative's angles; HZ a zero-lag low-pass of
+//                              the angles, as angvel's (filtered unwrapped, then wrapped again)
 //   velocity:ITEM[:HZ]         vx, vy, vz (mm/s); HZ the low-pass cutoff, 0 or absent = none
 //   speed:ITEM[:HZ]            1 column (mm/s)
 //   acceleration:ITEM[:HZ]     ax, ay, az (mm/s^2)

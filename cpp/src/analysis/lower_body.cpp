@@ -1,6 +1,8 @@
 // The lower-body template (marker_segments.h lower_body_template): the file's markers matched to
-// the landmarks by the usual spellings, the hip joint centres by Harrington et al. (2007), and the
+// the landmarks by the usual spellings, the hip joint centres by Harrington et al. (2007) or Bell
+// et al. (1990), and the
 // definitions of the pelvis, thighs, shanks and feet with ISB axes.
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <string>
@@ -95,6 +97,18 @@ double mean_distance(const Capture& c, const std::vector<std::string>& a, const 
 
 }  // namespace
 
+std::array<double, 3> hip_joint_centre(HipCentre hip, double pw, double pd) {
+  if (hip == HipCentre::kBell1990) {
+    // Bell, Pedersen & Brand (1990), from the inter-ASIS distance alone: 19 % of it posterior,
+    // 30 % inferior and 36 % lateral of the ASIS' midpoint.
+    return {-0.19 * pw, -0.30 * pw, 0.36 * pw};
+  }
+  // Harrington et al. (2007): x = -0.24 PD - 9.9, y = -0.30 PW - 10.9, z = 0.33 PW + 7.3.
+  return {-0.24 * pd - 9.9, -0.30 * pw - 10.9, 0.33 * pw + 7.3};
+}
+
+const char* hip_centre_name(HipCentre hip) { return hip == HipCentre::kBell1990 ? "Bell et al. 1990" : "Harrington et al. 2007"; }
+
 std::vector<std::string> lower_body_reads(const Capture& c) {
   std::vector<std::string> out;
   for (const std::string& m : {find(c, kAsis, 'l'), find(c, kAsis, 'r'), find(c, kPsis, 'l'), find(c, kPsis, 'r'), find(c, kSacrum, 0)}) {
@@ -103,7 +117,7 @@ std::vector<std::string> lower_body_reads(const Capture& c) {
   return out;
 }
 
-LowerBody lower_body_template(const Capture& c) {
+LowerBody lower_body_template(const Capture& c, HipCentre hip) {
   LowerBody out;
   const std::string lasi = find(c, kAsis, 'l'), rasi = find(c, kAsis, 'r');
   const std::string lpsi = find(c, kPsis, 'l'), rpsi = find(c, kPsis, 'r'), sacrum = find(c, kSacrum, 0);
@@ -119,12 +133,12 @@ LowerBody lower_body_template(const Capture& c) {
   out.pelvis_width = mean_distance(c, {lasi}, {rasi});
   out.pelvis_depth = sacrum.empty() || (!lpsi.empty() && !rpsi.empty()) ? mean_distance(c, {lasi, rasi}, {lpsi, rpsi})
                                                                        : mean_distance(c, {lasi, rasi}, {sacrum});
-  // Harrington et al. (2007), mm in the pelvis's frame (origin between the ASIS; X anterior, Y
-  // superior, Z right): x = -0.24 PD - 9.9, y = -0.30 PW - 10.9, z = +-(0.33 PW + 7.3).
-  const double hx = -0.24 * out.pelvis_depth - 9.9, hy = -0.30 * out.pelvis_width - 10.9, hz = 0.33 * out.pelvis_width + 7.3;
+  const std::array<double, 3> h = hip_joint_centre(hip, out.pelvis_width, out.pelvis_depth);
+  const double hx = h[0], hy = h[1], hz = h[2];
   // Hip joint centres the file has (a lab's pipeline exports them as virtual markers) are used.
   const std::string file_hjc[2] = {find(c, kHjc, 'r'), find(c, kHjc, 'l')};
   const bool own_hjc = !file_hjc[0].empty() && !file_hjc[1].empty();
+  out.hip_method = own_hjc ? "the file's own" : hip_centre_name(hip);
   for (const char side : {'r', 'l'}) {
     const std::string S(1, static_cast<char>(std::toupper(side)));
     std::string hjc = own_hjc ? file_hjc[side == 'l'] : S + "HJC";

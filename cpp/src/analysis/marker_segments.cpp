@@ -1,6 +1,7 @@
 // Segments from markers as bodies, and what a joint's segments' names say (marker_segments.h).
 #include "sixdof/marker_segments.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -143,6 +144,52 @@ std::string parse_point_def(SegmentDef d, std::string_view body, size_t at, Segm
   return {};
 }
 
+// The fields of `body` between ';'.
+std::vector<std::string_view> split_fields(std::string_view body) {
+  std::vector<std::string_view> fields;
+  for (size_t start = 0;;) {
+    const size_t semi = body.find(';', start);
+    fields.push_back(body.substr(start, semi == std::string_view::npos ? std::string_view::npos : semi - start));
+    if (semi == std::string_view::npos) return fields;
+    start = semi + 1;
+  }
+}
+
+// NAME=fit:A,B,C[,...][;ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO]: the text after "fit:" is `body`.
+std::string parse_cluster_def(SegmentDef d, const std::string& body, SegmentDef* out) {
+  const std::string where = "The cluster '" + d.name + "'";
+  const std::vector<std::string_view> fields = split_fields(body);
+  std::string_view names = fields[0];
+  for (size_t start = 0;;) {
+    const size_t comma = names.find(',', start);
+    const std::string name = trim(names.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    if (name.empty()) return where + " must name its markers, separated by ',': NAME=fit:A,B,C.";
+    if (std::find(d.cluster.begin(), d.cluster.end(), name) != d.cluster.end()) return where + " names the marker '" + name + "' twice.";
+    d.cluster.push_back(name);
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  if (d.cluster.size() < 3) return where + " must name three markers or more (NAME=fit:A,B,C): two give no rotation about the line through them.";
+  if (fields.size() == 1) {
+    *out = std::move(d);
+    return {};
+  }
+  if (fields.size() != 4) return where + " must give its markers, then an origin and two axes or nothing: NAME=fit:A,B,C;ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO.";
+  if (!parse_point(fields[1], &d.origin)) return where + ": its origin must be a marker, or markers joined by '+'.";
+  if (std::string e = parse_axis(fields[2], "first", &d.primary); !e.empty()) return where + ": " + e;
+  if (std::string e = parse_axis(fields[3], "second", &d.secondary); !e.empty()) return where + ": " + e;
+  if (d.primary.axis == d.secondary.axis) return where + " names the axis " + std::string(1, char('x' + d.primary.axis)) + " twice: the two axes must differ.";
+  for (const SegmentPoint* p : {&d.origin, &d.primary.from, &d.primary.to, &d.secondary.from, &d.secondary.to}) {
+    for (const std::string& m : p->markers) {
+      if (std::find(d.cluster.begin(), d.cluster.end(), m) == d.cluster.end()) {
+        return where + ": its axes name '" + m + "', which is not one of its markers (they are built from the cluster's shape).";
+      }
+    }
+  }
+  *out = std::move(d);
+  return {};
+}
+
 // A number as format_segment_def writes it: mm to 0.1.
 std::string mm(double v) {
   char buf[32];
@@ -162,13 +209,8 @@ std::string parse_segment_def(std::string_view text, SegmentDef* out) {
   d.name = trim(std::string_view(t).substr(0, eq));
   const std::string_view body = std::string_view(t).substr(eq + 1);
   if (const size_t at = body.find('@'); at != std::string_view::npos) return parse_point_def(std::move(d), body, at, out);
-  std::vector<std::string_view> fields;
-  for (size_t start = 0;;) {
-    const size_t semi = body.find(';', start);
-    fields.push_back(body.substr(start, semi == std::string_view::npos ? std::string_view::npos : semi - start));
-    if (semi == std::string_view::npos) break;
-    start = semi + 1;
-  }
+  if (trim(body).rfind("fit:", 0) == 0) return parse_cluster_def(std::move(d), trim(body).substr(4), out);
+  const std::vector<std::string_view> fields = split_fields(body);
   const std::string where = "The segment '" + d.name + "'";
   if (fields.size() != 3) return where + " must give an origin and two axes, separated by ';': NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO.";
   if (!parse_point(fields[0], &d.origin)) return where + ": its origin must be a marker, or markers joined by '+'.";
@@ -182,19 +224,238 @@ std::string parse_segment_def(std::string_view text, SegmentDef* out) {
 std::string format_segment_def(const SegmentDef& d) {
   if (d.is_point()) return d.name + "=" + d.segment + "@" + mm(d.local[0]) + "," + mm(d.local[1]) + "," + mm(d.local[2]);
   const auto axis = [](const SegmentAxis& a) { return std::string(1, char('x' + a.axis)) + ":" + point_text(a.from) + ">" + point_text(a.to); };
-  return d.name + "=" + point_text(d.origin) + ";" + axis(d.primary) + ";" + axis(d.secondary);
+  std::string head = d.name + "=";
+  if (d.is_cluster()) {
+    head += "fit:";
+    for (size_t k = 0; k < d.cluster.size(); ++k) head += (k ? "," : "") + d.cluster[k];
+    if (!d.has_axes()) return head;
+    head += ";";
+  }
+  return head + point_text(d.origin) + ";" + axis(d.primary) + ";" + axis(d.secondary);
 }
 
-MarkerSegment marker_segment(const Capture& c, const SegmentDef& def) {
+namespace {
+
+// The axes e[0..2] of a frame whose axis `a` runs from p0 to p1 and whose axis `s` lies in the
+// plane of that and s0 -> s1 (Gram-Schmidt), the third completing x y z; false (and *collinear)
+// where a direction is zero or not finite or the two lie within 1 degree of one line.
+bool frame_axes(const Vec& p0, const Vec& p1, const Vec& s0, const Vec& s1, int a, int s, Vec e[3], bool* collinear) {
+  *collinear = false;
+  // The third axis completes x y z: z = x × y, x = y × z, y = z × x.
+  const int third = 3 - a - s;
+  const bool cyclic = (a + 1) % 3 == s;  // (x, y), (y, z), (z, x): third = a × s; else s × a
+  const Vec u = sub(p1, p0), w = sub(s1, s0);
+  const double nu = std::sqrt(dot(u, u)), nw = std::sqrt(dot(w, w));
+  if (!(nu > 0 && nw > 0 && std::isfinite(nu) && std::isfinite(nw))) {
+    *collinear = true;
+    return false;
+  }
+  e[a] = scaled(u, 1 / nu);
+  const Vec perp = sub(w, scaled(e[a], dot(w, e[a])));
+  const double np = std::sqrt(dot(perp, perp));
+  if (!(np > kMinSine * nw && std::isfinite(np))) {
+    *collinear = true;
+    return false;
+  }
+  e[s] = scaled(perp, 1 / np);
+  e[third] = cyclic ? cross(e[a], e[s]) : cross(e[s], e[a]);
+  return true;
+}
+
+// p in the frame (origin o, axes e): its coordinates along each axis.
+Vec in_frame(const Vec& p, const Vec& o, const Vec e[3]) {
+  const Vec d = sub(p, o);
+  return {{dot(d, e[0]), dot(d, e[1]), dot(d, e[2])}};
+}
+
+void size_body(Body* b, const std::string& name, size_t n) {
+  b->name = name;
+  for (Array<double>* a : {&b->x, &b->y, &b->z}) a->resize(n);
+  for (Array<double>& a : b->angles) {  // no angles of its own: no convention
+    a.resize(n);
+    std::fill(a.data(), a.data() + n, kNaN);
+  }
+  b->rotation.resize(9 * n);
+  b->tracked.resize(n);
+}
+
+// Frame i of b: origin o and axes e (columns of the rotation), or untracked (NaN) where !ok.
+void set_pose(Body* b, size_t i, bool ok, const Vec& o, const Vec e[3]) {
+  double* r = b->rotation.data() + 9 * i;
+  b->tracked[i] = ok ? 1 : 0;
+  b->x[i] = ok ? o.v[0] : kNaN;
+  b->y[i] = ok ? o.v[1] : kNaN;
+  b->z[i] = ok ? o.v[2] : kNaN;
+  for (int col = 0; col < 3; ++col) {
+    for (int row = 0; row < 3; ++row) r[3 * col + row] = ok ? e[col].v[row] : kNaN;  // column-major: column = axis
+  }
+}
+
+// The mean of `cluster`'s points among the shape's (by name); the names are the cluster's.
+Vec shape_point(const std::vector<std::string>& cluster, const std::vector<Eigen::Vector3d>& shape, const SegmentPoint& p) {
+  Vec s{{0, 0, 0}};
+  for (const std::string& name : p.markers) {
+    const Eigen::Vector3d& q = shape[static_cast<size_t>(std::find(cluster.begin(), cluster.end(), name) - cluster.begin())];
+    s.v[0] += q.x(), s.v[1] += q.y(), s.v[2] += q.z();
+  }
+  return scaled(s, 1.0 / static_cast<double>(p.markers.size()));
+}
+
+// The rotation R and translation t that best carry the points q onto p (least squares: the SVD
+// of their cross-covariance, Söderkvist & Wedin 1993), over the `m` pairs given; false where the
+// q given lie along one line (within 1 degree: no rotation about it).
+bool fit_rigid(const Eigen::Vector3d* q, const Eigen::Vector3d* p, size_t m, Eigen::Matrix3d* r, Eigen::Vector3d* t) {
+  Eigen::Vector3d qc = Eigen::Vector3d::Zero(), pc = Eigen::Vector3d::Zero();
+  for (size_t j = 0; j < m; ++j) qc += q[j], pc += p[j];
+  qc /= static_cast<double>(m);
+  pc /= static_cast<double>(m);
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero(), spread = Eigen::Matrix3d::Zero();
+  for (size_t j = 0; j < m; ++j) {
+    h += (q[j] - qc) * (p[j] - pc).transpose();
+    spread += (q[j] - qc) * (q[j] - qc).transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(spread, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending
+  if (!(lambda[1] > kMinSine * kMinSine * lambda[2])) return false;
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Matrix3d u = svd.matrixU(), v = svd.matrixV();
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  d(2, 2) = (v * u.transpose()).determinant() < 0 ? -1 : 1;  // a rotation, not a reflection
+  *r = v * d * u.transpose();
+  *t = pc - *r * qc;
+  return r->allFinite() && t->allFinite();
+}
+
+// The markers of `names` in c (indices), or the first one missing in *missing.
+bool find_names(const Capture& c, const std::vector<std::string>& names, std::vector<size_t>* out, std::string* missing) {
+  SegmentPoint p;
+  p.markers = names;
+  return find_point(c, p, out, missing);
+}
+
+// Marker k of c at frame i; false where untracked or not finite.
+bool marker_at(const Capture& c, size_t k, size_t i, Eigen::Vector3d* out) {
+  const Marker& m = c.markers[k];
+  if ((!m.tracked.empty() && !m.tracked[i]) || !std::isfinite(m.x[i] + m.y[i] + m.z[i])) return false;
+  *out = {m.x[i], m.y[i], m.z[i]};
+  return true;
+}
+
+MarkerSegment cluster_segment(const Capture& c, const SegmentDef& def, const Capture* reference) {
+  MarkerSegment out;
+  const Capture& ref = reference ? *reference : c;
+  const std::string where = "The cluster '" + def.name + "'";
+  std::vector<size_t> idx, ridx;
+  std::string missing;
+  if (!find_names(c, def.cluster, &idx, &missing)) {
+    out.error = where + " needs the marker '" + missing + "', which the file does not have.";
+    return out;
+  }
+  if (reference && !find_names(ref, def.cluster, &ridx, &missing)) {
+    out.error = where + " needs the marker '" + missing + "', which the static trial does not have.";
+    return out;
+  }
+  if (!reference) ridx = idx;
+  const size_t k = idx.size();
+  // The reference shape: each frame with every marker, carried onto the first such frame's
+  // (centred, in the lab's axes) by its best fit, and averaged.
+  std::vector<Eigen::Vector3d> first(k), shape(k, Eigen::Vector3d::Zero()), p(k);
+  size_t complete = 0;
+  for (size_t i = 0; i < ref.frame_count(); ++i) {
+    bool all = true;
+    for (size_t j = 0; j < k && all; ++j) all = marker_at(ref, ridx[j], i, &p[j]);
+    if (!all) continue;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& v : p) centre += v;
+    centre /= static_cast<double>(k);
+    if (!complete) {
+      for (size_t j = 0; j < k; ++j) first[j] = p[j] - centre;
+    }
+    Eigen::Matrix3d r;
+    Eigen::Vector3d t;
+    if (!fit_rigid(first.data(), p.data(), k, &r, &t)) {
+      out.error = where + "'s markers lie along one line (within 1 degree) in the " + (reference ? "static trial" : "file") +
+                  ": they give no rotation about it.";
+      return out;
+    }
+    for (size_t j = 0; j < k; ++j) shape[j] += r.transpose() * (p[j] - t);
+    ++complete;
+  }
+  if (!complete) {
+    std::string list;
+    for (size_t j = 0; j < k; ++j) list += (j ? ", " : "") + def.cluster[j];
+    out.error = where + " has no frame where all its markers (" + list + ") are present" + (reference ? " in the static trial" : "") +
+                ", so it has no reference shape.";
+    return out;
+  }
+  for (Eigen::Vector3d& v : shape) v /= static_cast<double>(complete);
+  // The segment's frame in the shape's coordinates: its origin and axes built from the shape.
+  Vec lo{{0, 0, 0}}, le[3] = {{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}};
+  out.bone_from = out.bone_to = {kNaN, kNaN, kNaN};
+  if (def.has_axes()) {
+    const auto at = [&](const SegmentPoint& pt) { return shape_point(def.cluster, shape, pt); };
+    bool collinear = false;
+    if (!frame_axes(at(def.primary.from), at(def.primary.to), at(def.secondary.from), at(def.secondary.to), def.primary.axis,
+                    def.secondary.axis, le, &collinear)) {
+      out.error = where + ": its two axes lie along one line (within 1 degree) in its reference shape.";
+      return out;
+    }
+    lo = at(def.origin);
+    const Vec f = in_frame(at(def.primary.from), lo, le), to = in_frame(at(def.primary.to), lo, le);
+    out.bone_from = {f.v[0], f.v[1], f.v[2]};
+    out.bone_to = {to.v[0], to.v[1], to.v[2]};
+  }
+  Eigen::Matrix3d local;
+  for (int col = 0; col < 3; ++col) local.col(col) = Eigen::Vector3d(le[col].v[0], le[col].v[1], le[col].v[2]);
+  const Eigen::Vector3d local_origin(lo.v[0], lo.v[1], lo.v[2]);
+  const size_t n = c.frame_count();
+  Body& b = out.body;
+  size_body(&b, def.name, n);
+  b.residual.resize(n);
+  std::vector<Eigen::Vector3d> q(k);
+  for (size_t i = 0; i < n; ++i) {
+    size_t m = 0;
+    for (size_t j = 0; j < k; ++j) {
+      if (marker_at(c, idx[j], i, &p[m])) q[m++] = shape[j];
+    }
+    Eigen::Matrix3d r;
+    Eigen::Vector3d t;
+    const bool enough = m >= 3;
+    const bool ok = enough && fit_rigid(q.data(), p.data(), m, &r, &t);
+    if (!enough) ++out.undefined;
+    else if (!ok) ++out.collinear;
+    else if (m < k) ++out.partial;
+    Vec o, e[3];
+    double rms = kNaN;
+    if (ok) {
+      double sq = 0;
+      for (size_t j = 0; j < m; ++j) sq += (r * q[j] + t - p[j]).squaredNorm();
+      rms = std::sqrt(sq / static_cast<double>(m));
+      const Eigen::Matrix3d pose = r * local;
+      const Eigen::Vector3d origin = r * local_origin + t;
+      o = {{origin.x(), origin.y(), origin.z()}};
+      for (int col = 0; col < 3; ++col) e[col] = {{pose(0, col), pose(1, col), pose(2, col)}};
+    }
+    set_pose(&b, i, ok, o, e);
+    b.residual[i] = rms;
+  }
+  return out;
+}
+
+}  // namespace
+
+MarkerSegment marker_segment(const Capture& c, const SegmentDef& def, const Capture* reference) {
   MarkerSegment out;
   if (def.is_point()) {
     out.error = "'" + def.name + "' is a point (NAME=SEGMENT@X,Y,Z), not a segment.";
     return out;
   }
-  if (def.primary.axis == def.secondary.axis) {
+  if (def.has_axes() && def.primary.axis == def.secondary.axis) {
     out.error = "The segment '" + def.name + "' names one axis twice.";
     return out;
   }
+  if (def.is_cluster()) return cluster_segment(c, def, reference);
   std::vector<size_t> origin, pf, pt, sf, st;
   std::string missing;
   if (!find_point(c, def.origin, &origin, &missing) || !find_point(c, def.primary.from, &pf, &missing) ||
@@ -205,47 +466,32 @@ MarkerSegment marker_segment(const Capture& c, const SegmentDef& def) {
   }
   const size_t n = c.frame_count();
   Body& b = out.body;
-  b.name = def.name;
-  for (Array<double>* a : {&b.x, &b.y, &b.z}) a->resize(n);
-  for (Array<double>& a : b.angles) a.resize(n);  // no angles of its own: no convention
-  b.rotation.resize(9 * n);
-  b.tracked.resize(n);
-  // The third axis completes x y z: z = x × y, x = y × z, y = z × x.
-  const int a = def.primary.axis, s = def.secondary.axis, third = 3 - a - s;
-  const bool cyclic = (a + 1) % 3 == s;  // (x, y), (y, z), (z, x): third = a × s; else s × a
+  size_body(&b, def.name, n);
+  Vec bone[2] = {{{0, 0, 0}}, {{0, 0, 0}}};  // sums of the first axis' ends in the frame
+  size_t boned = 0;
   for (size_t i = 0; i < n; ++i) {
-    Vec o, p0, p1, s0, s1;
-    double* r = b.rotation.data() + 9 * i;
+    Vec o, p0, p1, s0, s1, e[3];
     bool ok = point_at(c, origin, i, &o) && point_at(c, pf, i, &p0) && point_at(c, pt, i, &p1) && point_at(c, sf, i, &s0) &&
               point_at(c, st, i, &s1);
-    if (!ok) ++out.undefined;
-    Vec e[3];
+    if (!ok) {
+      ++out.undefined;
+    } else {
+      bool collinear = false;
+      ok = frame_axes(p0, p1, s0, s1, def.primary.axis, def.secondary.axis, e, &collinear);
+      if (collinear) ++out.collinear;
+    }
+    set_pose(&b, i, ok, o, e);
     if (ok) {
-      const Vec u = sub(p1, p0), w = sub(s1, s0);
-      const double nu = std::sqrt(dot(u, u)), nw = std::sqrt(dot(w, w));
-      ok = nu > 0 && nw > 0 && std::isfinite(nu) && std::isfinite(nw);
-      if (ok) {
-        e[a] = scaled(u, 1 / nu);
-        const Vec perp = sub(w, scaled(e[a], dot(w, e[a])));
-        const double np = std::sqrt(dot(perp, perp));
-        ok = np > kMinSine * nw && std::isfinite(np);
-        if (!ok) ++out.collinear;
-        if (ok) {
-          e[s] = scaled(perp, 1 / np);
-          e[third] = cyclic ? cross(e[a], e[s]) : cross(e[s], e[a]);
-        }
-      } else {
-        ++out.collinear;
+      for (int end = 0; end < 2; ++end) {
+        const Vec l = in_frame(end ? p1 : p0, o, e);
+        for (int j = 0; j < 3; ++j) bone[end].v[j] += l.v[j];
       }
+      ++boned;
     }
-    b.tracked[i] = ok ? 1 : 0;
-    b.x[i] = ok ? o.v[0] : kNaN;
-    b.y[i] = ok ? o.v[1] : kNaN;
-    b.z[i] = ok ? o.v[2] : kNaN;
-    for (int k = 0; k < 3; ++k) b.angles[k][i] = kNaN;
-    for (int col = 0; col < 3; ++col) {
-      for (int row = 0; row < 3; ++row) r[3 * col + row] = ok ? e[col].v[row] : kNaN;  // column-major: column = axis
-    }
+  }
+  for (int j = 0; j < 3; ++j) {
+    out.bone_from[j] = boned ? bone[0].v[j] / static_cast<double>(boned) : kNaN;
+    out.bone_to[j] = boned ? bone[1].v[j] / static_cast<double>(boned) : kNaN;
   }
   return out;
 }
@@ -274,7 +520,16 @@ Marker segment_point(const Capture& c, const SegmentDef& def, std::string* error
   return m;
 }
 
-std::vector<std::string> append_marker_segments(Capture* capture, const std::vector<SegmentDef>& defs) {
+std::string collinear_sentence(const SegmentDef& d, const MarkerSegment& m) {
+  if (!m.collinear) return {};
+  const std::string frames = std::to_string(m.collinear) + " frame" + (m.collinear == 1 ? "" : "s");
+  if (d.is_cluster()) {
+    return "The cluster '" + d.name + "': on " + frames + " the markers present lie along one line (within 1 degree), so it has no pose there.";
+  }
+  return "The segment '" + d.name + "': on " + frames + " its two axes lie along one line (within 1 degree), so it has no pose there.";
+}
+
+std::vector<std::string> append_marker_segments(Capture* capture, const std::vector<SegmentDef>& defs, const Capture* reference) {
   std::vector<std::string> sentences;
   for (const SegmentDef& d : defs) {
     if (d.is_point()) {
@@ -284,15 +539,12 @@ std::vector<std::string> append_marker_segments(Capture* capture, const std::vec
       else capture->markers.push_back(std::move(m));
       continue;
     }
-    MarkerSegment m = marker_segment(*capture, d);
+    MarkerSegment m = marker_segment(*capture, d, reference);
     if (!m.error.empty()) {
       sentences.push_back(m.error);
       continue;
     }
-    if (m.collinear) {
-      sentences.push_back("The segment '" + d.name + "': on " + std::to_string(m.collinear) + " frame" + (m.collinear == 1 ? "" : "s") +
-                          " its two axes lie along one line (within 1 degree), so it has no pose there.");
-    }
+    if (m.collinear) sentences.push_back(collinear_sentence(d, m));
     capture->bodies.push_back(std::move(m.body));
   }
   return sentences;

@@ -137,8 +137,10 @@ DeriveResult relative_result(const Run& run, const ParsedSpec& p) {
   return done(std::move(d), name + ", " + d.sequence + (p.unwrap ? ", unwrapped" : ""), name, ": position mm, angles deg");
 }
 
-// joint:PROXIMAL:DISTAL[:SEQ]: the distal body's rotation in the proximal one's, as relative's
-// angles; in the ISB's ZXY (the default) for a joint the names say (joint_meaning: "Right knee")
+SpecError filter_rate(const Run& run, const ParsedSpec& p, double* fs);
+
+// joint:PROXIMAL:DISTAL[:SEQ][:unwrap][:HZ]: the distal body's rotation in the proximal one's, as
+// relative's angles, low-passed at HZ where given; in the ISB's ZXY (the default) for a joint the names say (joint_meaning: "Right knee")
 // with the clinical signs and names (flexion, adduction, rotation: internal positive); in another
 // sequence, or between segments whose names say no joint, as it comes.
 DeriveResult joint_result(const Run& run, const ParsedSpec& p) {
@@ -151,8 +153,27 @@ DeriveResult joint_result(const Run& run, const ParsedSpec& p) {
   const std::string name = joint_name(m, a.name, b.name);
   Sequence seq;
   parse_sequence(d.sequence, &seq);
+  double fs = 0;
+  if (SpecError e = filter_rate(run, p, &fs)) return failed(e);
   RelativePose rel = relative_pose(a, b);
-  add_angles(&d, rel.rotation, seq, name, p.unwrap ? "Joint angles, unwrapped" : "Joint angles", p.unwrap);
+  // A low-pass runs on the angles unwrapped (a jump of 360 degrees is no motion), wrapped after.
+  const bool filter = p.cutoff > 0;
+  add_angles(&d, rel.rotation, seq, name, p.unwrap ? "Joint angles, unwrapped" : "Joint angles", p.unwrap || filter);
+  if (filter) {
+    double* series[3];
+    for (int k = 0; k < 3; ++k) series[k] = d.columns[d.columns.size() - 3 + static_cast<size_t>(k)].values.data();
+    const StretchFilter f = lowpass_stretches(series, 3, run.frames, p.cutoff, fs);
+    if (f.short_stretches) {
+      d.warnings.push_back(name + ": " + std::to_string(f.short_stretches) + " tracked stretch" + (f.short_stretches == 1 ? " is" : "es are") +
+                           " at most " + std::to_string(kFiltfiltPad) + " frames long, too short for the filter: left unfiltered.");
+    }
+    if (!p.unwrap) {
+      for (double* v : series) {
+        for (size_t i = 0; i < run.frames; ++i) v[i] = std::isfinite(v[i]) ? std::remainder(v[i], 360.0) : v[i];
+      }
+    }
+  }
+  const std::string filt = filter ? ", low-pass " + p.cutoff_text + " Hz" : "";
   // Clinical names and signs where the segments' names say which joint it is; else the Cardan
   // angles as they come, named by their axes (a gimbal in an aircraft has no flexion).
   const bool clinical = d.sequence == "ZXY" && m.type != JointType::kOther;
@@ -171,7 +192,9 @@ DeriveResult joint_result(const Run& run, const ParsedSpec& p) {
   d.of = name;
   // The side of a joint the names place, so that it is normalised over its own side's cycles.
   if (m.type != JointType::kOther) d.context = m.side == JointSide::kLeft ? "Left" : m.side == JointSide::kRight ? "Right" : "";
-  return done(std::move(d), name + (clinical ? " flexion, adduction, rotation (ISB)" : ", " + d.sequence + (p.sequence.empty() ? " (the ISB's order)" : "")) + (p.unwrap ? ", unwrapped" : ""),
+  return done(std::move(d),
+              name + (clinical ? " flexion, adduction, rotation (ISB)" : ", " + d.sequence + (p.sequence.empty() ? " (the ISB's order)" : "")) +
+                  (p.unwrap ? ", unwrapped" : "") + filt,
               name, ", deg");
 }
 

@@ -38,7 +38,7 @@ std::vector<SpecKind> make_kinds() {
       {"joint",
        "Joint angles (distal in proximal, ISB)",
        {{"proximal", "Proximal", Accepts::kBody}, {"distal", "Distal", Accepts::kBody}},
-       {kSequenceJcs, kWrap},
+       {kSequenceJcs, kWrap, kCutoff},
        {{"angles", "deg", false}},
        1},
       {"velocity", "Velocity", {kOf}, {kCutoff}, {{"velocity", "mm/s", false}}, 0},

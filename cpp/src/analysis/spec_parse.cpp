@@ -217,6 +217,23 @@ SpecError check_cutoff(const Names& n, const ParsedSpec& p) {
                {{"value", p.cutoff_text}, {"nyquist", half}});
 }
 
+// joint:PROXIMAL:DISTAL[:SEQ][:unwrap][:HZ]: a pair, then a low-pass cutoff, optionally (names
+// that end in a number are tried whole first).
+SpecError parse_joint(const Names& n, std::vector<std::string> f, ParsedSpec* p) {
+  ParsedSpec filtered = *p;
+  SpecError whole = parse_pair(n, f, p);
+  double hz = 0;
+  if (!whole || f.size() < 4 || !parse_hz(f.back(), &hz)) return whole;
+  const std::string text = f.back();
+  f.pop_back();
+  if (SpecError e = parse_pair(n, f, &filtered)) return whole;
+  *p = std::move(filtered);
+  p->cutoff = hz;
+  p->cutoff_text = text;
+  p->uses.time = true;
+  return check_cutoff(n, *p);
+}
+
 SpecError parse_point(const Names& n, const std::vector<std::string>& f, ParsedSpec* p) {
   const std::string whole = join(f, 1, f.size());
   SpecItem item{"item", "", false, 0};
@@ -341,7 +358,8 @@ SpecError parse_spec(const Capture& capture, std::string_view spec, ParsedSpec* 
     return error("NO_ITEM", "The SPEC '" + out->spec + "' names nothing after '" + kind + ":'.", {{"kind", kind}});
   }
   if (kind == "angles") return parse_angles(n, f, out);
-  if (kind == "relative" || kind == "joint") return parse_pair(n, f, out);
+  if (kind == "relative") return parse_pair(n, f, out);
+  if (kind == "joint") return parse_joint(n, f, out);
   if (kind == "angvel") return parse_angvel(n, f, out);
   if (kind == "distance" || kind == "angle3") return parse_geometry(n, f, out);
   if (kind == "filled") return parse_filled(n, f, out);
