@@ -86,6 +86,7 @@ val JsMarkerSegments::views() {
 val JsMarkerSegments::run() {
   built_.clear();
   built_.reserve(defs_.size());
+  capture_.bodies.clear();
   // Everything is built first, then viewed: an allocation may grow the heap, which detaches every
   // view made before it.
   std::vector<std::string> errors = errors_, warnings;
@@ -110,8 +111,8 @@ val JsMarkerSegments::run() {
       continue;
     }
     if (m.collinear) warnings.push_back(analysis::collinear_sentence(d, m));
+    capture_.bodies.push_back(std::move(m.body));  // for the points after it; viewed from there
     built_.push_back(std::move(m));
-    capture_.bodies.push_back(built_.back().body);  // for the points after it
     segments.push_back(&d);
   }
   val bodies = val::array(), out_points = val::array(), out_errors = val::array(), out_warnings = val::array();
@@ -129,7 +130,7 @@ val JsMarkerSegments::run() {
     out_points.set(i, v);
   }
   for (unsigned i = 0; i < built_.size(); ++i) {
-    const Body& b = built_[i].body;
+    const Body& b = capture_.bodies[i];
     val v = val::object();
     v.set("name", b.name);
     v.set("definition", analysis::format_segment_def(*segments[i]));

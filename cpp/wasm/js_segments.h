@@ -36,7 +36,7 @@ class JsMarkerSegments {
   std::vector<std::string> errors_;  // a definition that does not read, or names no such marker
   std::vector<unsigned> indices_;    // of capture.markers_ in the capture's list
   Capture capture_;                  // the named markers only, on `frames` frames
-  std::vector<analysis::MarkerSegment> built_;
+  std::vector<analysis::MarkerSegment> built_;  // what each segment built says; its body moved to capture_.bodies
 };
 
 // analysis::lower_body_template() on the capture's marker names, with the arrays of the markers

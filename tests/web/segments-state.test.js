@@ -1,7 +1,7 @@
 // Segments from markers in the viewer's state (web/app/state/segments.js) on the real wasm and the
 // marker walker (tests/data/joints/walker.tsv, made by make_joints.py with SciPy): the template's
-// segments become bodies of a rebuilt model (the file's markers and their ids kept), each with the
-// markers of its bone; a joint SPEC on that model gives what the JS API gives on the capture with
+// segments become bodies of a rebuilt model (the file's markers and their ids kept), each with its
+// bone's ends as the C++ gives them; a cluster fit plots its residual; a joint SPEC on that model gives what the JS API gives on the capture with
 // segmentsFromMarkers' bodies, to the bit; the view is saved before and given back after; a new
 // capture clears them; a definition that does not build says why and changes nothing; the link
 // keeps the definitions (seg=).
@@ -11,7 +11,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { deriveSeries, lowerBodyTemplate, parseCapture, segmentsFromMarkers } from '../../web/lib/index.js';
 import { buildModel } from '../../web/app/state/model.js';
 import { createStore } from '../../web/app/state/store.js';
-import { adjacentPairs, boneEnds, createSegments } from '../../web/app/state/segments.js';
+import { adjacentPairs, createSegments } from '../../web/app/state/segments.js';
 import { formatLink, parseLink } from '../../web/app/state/link/codec.js';
 import { dataDir } from './helpers.js';
 
@@ -50,11 +50,11 @@ describe('segments from markers in the viewer', () => {
     expect(bodies[0].groups.map((g) => g.quantity)).toEqual(['position']);
     const markerIds = (model) => model.items.filter((it) => it.type === 'marker').map((it) => `${it.id}=${it.name}`);
     expect(markerIds(m)).toEqual(markerIds(before));
-    // The bone of the right thigh: from the knee's centre to the hip joint centre.
-    const names = m.capture.markers.map((x) => x.name);
+    // The bone of the right thigh, as data from the C++: from the knee's centre, 420 mm down the
+    // thigh's y axis, to the hip joint centre, its origin.
     const thigh = m.capture.bodies[1].bone;
-    expect(thigh.from.map((k) => names[k])).toEqual(['RKNE', 'RKNM']);
-    expect(thigh.to.map((k) => names[k])).toEqual(['RHJC']);
+    [0, -420, 0].forEach((v, k) => expect(thigh.from[k]).toBeCloseTo(v, 2));
+    [0, 0, 0].forEach((v, k) => expect(thigh.to[k]).toBeCloseTo(v, 2));
     // The view saved before the rebuild and given back after it; the time base the same.
     expect(views.saved).toBe(1);
     expect(views.restored).toEqual([{ derived: ['speed:RHEE'] }]);
@@ -112,10 +112,23 @@ describe('segments from markers in the viewer', () => {
   });
 });
 
+describe('a cluster in the viewer', () => {
+  it('plots its fit residual and draws its bone from the ends the C++ gives', async () => {
+    const { store, segments } = setUp();
+    const s = await segments.apply(['RThighFit=fit:RHJC,RKNE,RKNM,RTHI;RHJC;y:RKNE+RKNM>RHJC;z:RKNM>RKNE', 'RShank=RANK+RMED;y:RANK+RMED>RKNE+RKNM;z:RMED>RANK']);
+    expect(s.errors).toEqual([]);
+    const [fit, shank] = store.model.items.filter((it) => it.type === 'body');
+    expect(fit.groups.map((g) => g.quantity)).toEqual(['position', 'residual']);
+    expect(shank.groups.map((g) => g.quantity)).toEqual(['position']);
+    // The walker's markers are exact to 0.0005 mm: the fit's residual is that small.
+    expect(fit.residualMax).toBeLessThan(0.002);
+    const bone = store.model.capture.bodies[0].bone;
+    expect(bone.from[1]).toBeCloseTo(-420, 2);
+  });
+});
+
 describe('segments: the helpers and the link', () => {
-  it("reads a definition's bone ends, and the lower body's adjacent pairs", () => {
-    expect(boneEnds('RShank=RANK+RMED;y:RANK+RMED>RKNE+RKNM;z:RMED>RANK')).toEqual({ from: ['RANK', 'RMED'], to: ['RKNE', 'RKNM'] });
-    expect(boneEnds('RHJC=Pelvis@-59.4,-84.1,87.9')).toBeNull();
+  it("finds the lower body's adjacent pairs", () => {
     expect(adjacentPairs(['Pelvis', 'LThigh', 'LShank', 'RShank'])).toEqual([
       { proximal: 'Pelvis', distal: 'LThigh' },
       { proximal: 'LThigh', distal: 'LShank' },

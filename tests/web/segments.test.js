@@ -71,7 +71,64 @@ describe('segmentsFromMarkers', () => {
   });
 });
 
+describe('a cluster fitted by least squares', () => {
+  // scripts/make-cluster-golden.py: the walker's right thigh markers with 0.5 mm of noise and gaps,
+  // and a static trial; NumPy and SciPy's align_vectors.
+  const golden = JSON.parse(readFileSync(join(dataDir, 'joints/cluster.json'), 'utf8'));
+  it("is SciPy's fit, frame by frame, with one marker missing, its residual the fit's RMS", async () => {
+    const noisy = await parseCapture(readBytes(join(dataDir, 'joints/cluster.tsv')));
+    for (const name of ['RThighFit', 'RThighLab']) {
+      const fit = golden.fits[name];
+      const { bodies, errors } = await segmentsFromMarkers(noisy, [fit.definition]);
+      expect(errors).toEqual([]);
+      const [b] = bodies;
+      expect(b.definition).toBe(fit.definition);
+      expect(b.fitted).toBe(true);
+      let rot = 0;
+      let res = 0;
+      fit.rotation.forEach((r, i) => {
+        if (r === null) {
+          expect(b.tracked[i]).toBe(0);
+          expect(b.residual[i]).toBeNaN();
+          return;
+        }
+        expect(b.tracked[i]).toBe(1);
+        r.forEach((v, k) => (rot = Math.max(rot, Math.abs(b.rotation[9 * i + k] - v))));
+        res = Math.max(res, Math.abs(b.residual[i] - fit.residual[i]));
+      });
+      expect(rot).toBeLessThan(1e-9);
+      expect(res).toBeLessThan(1e-7);
+      // Frames 60-89 lack RKNM: still a pose there.
+      expect(b.tracked.subarray(60, 90).every((t) => t === 1)).toBe(true);
+    }
+  });
+});
+
+describe('joint angles low-passed', () => {
+  it("are SciPy's butter(2) and sosfiltfilt of the walker's angles", async () => {
+    const golden = JSON.parse(readFileSync(join(dataDir, 'joints/cluster.json'), 'utf8')).lowpass;
+    const { bodies } = await segmentsFromMarkers(capture, want.segments);
+    const withSegments = { ...capture, bodies: [...capture.bodies, ...bodies] };
+    for (const [spec, rows] of Object.entries(golden)) {
+      const r = await deriveSeries(withSegments, spec);
+      expect(r.error ?? null).toBeNull();
+      let worst = 0;
+      rows.forEach((row, i) => row.forEach((v, k) => (worst = Math.max(worst, Math.abs(r.values[k][i] - v)))));
+      expect(worst).toBeLessThan(0.01);
+    }
+  });
+});
+
 describe('lowerBodyTemplate', () => {
+  it('puts the hip joint centres where Bell (1990) does when asked, and names the regression', async () => {
+    const noHjc = { ...capture, markers: capture.markers.filter((m) => !m.name.endsWith('HJC')) };
+    const bell = await lowerBodyTemplate(noHjc, { hip: 'bell' });
+    expect(bell.hipMethod).toBe('Bell et al. 1990');
+    expect(bell.definitions[1]).toBe('RHJC=Pelvis@-45.6,-72.0,86.4');
+    expect((await lowerBodyTemplate(noHjc)).hipMethod).toBe('Harrington et al. 2007');
+    expect((await lowerBodyTemplate(capture, { hip: 'bell' })).hipMethod).toBe("the file's own");
+  });
+
   it("without the file's hip joint centres, defines them where Harrington puts them, and the walker's angles follow", async () => {
     const noHjc = { ...capture, markers: capture.markers.filter((m) => !m.name.endsWith('HJC')) };
     const t = await lowerBodyTemplate(noHjc);

@@ -150,10 +150,11 @@ export function createViewerApi({ store, playhead, scene, plots, opener, compari
     setTheme: (name) => presentation.setTheme(name),
     // Segments from markers (state/segments.js): setSegments(definitions) resolves to segments()
     // once they are bodies of the model: { definitions, bodies, points (the names built), errors,
-    // warnings }; segmentTemplate() to the lower-body template's { definitions, missing, ... }.
+    // warnings }; segmentTemplate({ hip: 'harrington' | 'bell' }) to the lower-body template's
+    // { definitions, missing, hipMethod, ... }.
     segments: () => segments?.state() ?? null,
     setSegments: (definitions) => segments.apply(definitions),
-    segmentTemplate: () => segments.template(),
+    segmentTemplate: (options) => segments.template(options),
     state() {
       const m = store.model;
       const i = playhead.index;

@@ -736,12 +736,20 @@ export function welchSpectrum(
  * completing a right-handed frame) built over the capture's frames, as bodies to append to
  * `capture.bodies` (then `joint:PROXIMAL:DISTAL` and every body SPEC take them). `errors`: a
  * sentence per definition that gave no body; `warnings`: frames whose axes lie along one line.
+ * Or a cluster fitted by least squares, `NAME=fit:A,B,C[,...][;ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO]`
+ * (three markers present give a pose; `residual` its RMS fit error, mm).
  */
 export function segmentsFromMarkers(
   capture: Capture,
   definitions: string | string[],
 ): Promise<{
-  bodies: (Body & { definition: string })[];
+  bodies: (Body & {
+    definition: string;
+    /** A cluster fit (its residual is the fit's). */
+    fitted: boolean;
+    /** The first axis' FROM and TO points, mm in the segment's frame (the bone drawn); null with no axes. */
+    bone: { from: [number, number, number]; to: [number, number, number] } | null;
+  })[];
   /** Points fixed in a segment (NAME=SEGMENT@X,Y,Z, mm in its frame): virtual markers, e.g. a hip joint centre. */
   points: (Marker & { definition: string })[];
   errors: string[];
@@ -750,10 +758,14 @@ export function segmentsFromMarkers(
 
 /**
  * The lower body's definitions from the capture's marker names (pelvis, hip joint centres by
- * Harrington et al. 2007 unless the file has its own, thighs, shanks, feet; ISB axes), for
- * segmentsFromMarkers; `missing`: per segment left out, the markers looked for.
+ * Harrington et al. 2007 or, with `hip: 'bell'`, Bell et al. 1990, unless the file has its own;
+ * thighs, shanks, feet; ISB axes), for segmentsFromMarkers; `missing`: per segment left out, the
+ * markers looked for; `hipMethod`: the regression used, or "the file's own".
  */
-export function lowerBodyTemplate(capture: Capture): Promise<{ definitions: string[]; missing: string[]; pelvisWidth: number; pelvisDepth: number }>;
+export function lowerBodyTemplate(
+  capture: Capture,
+  options?: { hip?: 'harrington' | 'bell' },
+): Promise<{ definitions: string[]; missing: string[]; pelvisWidth: number; pelvisDepth: number; hipMethod: string }>;
 
 /** What an event's name says, as the file's EVENT lines are read (CaptureEvent's context and role). */
 export function eventMeaning(name: string): Promise<{ role: 'contact' | 'off' | 'other'; context: 'Left' | 'Right' | 'General' }>;

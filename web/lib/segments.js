@@ -21,7 +21,9 @@ function fillMarkers(job, capture) {
 // Resolves to { bodies, points, errors, warnings }, each definition in order: a body per segment
 // definition that gave one ({ name, x, y, z,
 // rotation (9 per frame, column-major as a 6D file's Rot[]), tracked, angles: NaN (no convention
-// of its own), residual: NaN, definition: the text as the C++ writes it }), a marker per point
+// of its own), residual: a cluster's RMS fit (mm; NaN for the others), fitted: true for a
+// cluster (NAME=fit:A,B,C...), bone: { from, to } (the first axis' ends, mm in the segment's
+// frame, as the C++ gives them; null with no axes), definition: the text as the C++ writes it }), a marker per point
 // definition (NAME=SEGMENT@X,Y,Z: { name, x, y, z, tracked, definition }; a hip joint centre), a
 // sentence per definition that gave none (a form that does not read, a marker not in the file)
 // and per segment with frames where its axes lie along one line. The bodies are the capture's to
@@ -43,7 +45,9 @@ export async function segmentsFromMarkers(capture, definitions) {
         rotation: b.rotation.slice(),
         tracked: b.tracked.slice(),
         angles: { names: ['', '', ''], values: [nans(n), nans(n), nans(n)] },
-        residual: nans(n),
+        residual: b.residual ? b.residual.slice() : nans(n),
+        fitted: Boolean(b.residual),
+        bone: b.bone,
       }));
       const points = r.points.map((p) => ({ name: p.name, definition: p.definition, x: p.x.slice(), y: p.y.slice(), z: p.z.slice(), tracked: p.tracked.slice() }));
       return { bodies, points, errors: r.errors, warnings: r.warnings };
@@ -53,17 +57,19 @@ export async function segmentsFromMarkers(capture, definitions) {
   });
 }
 
-// Resolves to { definitions, missing, pelvisWidth, pelvisDepth }: the lower body's definitions
-// (pelvis, hip joint centres by Harrington et al. 2007 unless the file has its own, thighs,
+// Resolves to { definitions, missing, pelvisWidth, pelvisDepth, hipMethod }: the lower body's
+// definitions (pelvis, hip joint centres by a regression unless the file has its own, thighs,
 // shanks, feet; ISB axes) from the capture's marker names (LASI, L_ASIS, LKNE, LKNM, LANK, LMED,
 // LHEE, LTOE, ...), and per segment left out a sentence naming the markers looked for; the
-// C++'s lower_body_template, as `sixdof derive --segments lower-body` uses it.
-export async function lowerBodyTemplate(capture) {
+// C++'s lower_body_template, as `sixdof derive --segments lower-body` uses it. options.hip:
+// 'harrington' (Harrington et al. 2007, the default) or 'bell' (Bell et al. 1990); hipMethod
+// names the one used ("the file's own" where it has HJC markers).
+export async function lowerBodyTemplate(capture, { hip = 'harrington' } = {}) {
   return withModule((module) => {
     const job = new module._LowerBody(capture.markers.map((m) => m.name), capture.time.length);
     try {
       fillMarkers(job, capture);
-      return job._run();
+      return job._run(hip === 'bell' ? 'bell' : 'harrington');
     } finally {
       job.delete();
     }

@@ -1,8 +1,9 @@
 // Segments from markers (state/segments.js) drawn as bones: for each body that has one, a thick line
-// from its first axis' FROM point to its TO point (the midpoints of the markers it names: a thigh
-// from the knee's centre to the hip joint centre, a foot from the heel to the toe), so that a
-// walking subject reads as a stick figure; the body's own triad (scene/bodies.js, drawn as axes
-// alone) shows its frame at its origin. A bone with a marker untracked at a frame is not drawn.
+// between the two ends the C++ gives in the segment's frame (its first axis' FROM and TO: a thigh
+// from the knee's centre to the hip joint centre, a foot from the heel to the toe), carried by the
+// body's pose each frame, so that a walking subject reads as a stick figure (a cluster's bone
+// through frames where one of its markers is missing too); the body's own triad (scene/bodies.js,
+// drawn as axes alone) shows its frame at its origin. A frame without a pose draws no bone.
 import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
@@ -10,39 +11,15 @@ import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeome
 import { SCENE_LINES, inked } from '../theme.js';
 
 const BONE_WIDTH_MM = 22; // as thick as a limb drawn at a lab's scale, not a hairline
-const TRIAD_IN_BONE = 0.5; // a segment's glyph size (its triad half of it) in its bone's mean length
+const TRIAD_IN_BONE = 0.5; // a segment's glyph size (its triad half of it) in its bone's length
 
-// The mean of markers `idx` at frame i into out[at..at+2]; false where one is untracked.
-function midpoint(markers, idx, i, out, at) {
-  let x = 0;
-  let y = 0;
-  let z = 0;
-  for (const k of idx) {
-    const m = markers[k];
-    if (!m.tracked[i]) return false;
-    x += m.x[i];
-    y += m.y[i];
-    z += m.z[i];
-  }
-  out[at] = x / idx.length;
-  out[at + 1] = y / idx.length;
-  out[at + 2] = z / idx.length;
-  return Number.isFinite(out[at] + out[at + 1] + out[at + 2]);
-}
-
-// The mean length (mm) of a body's bone over its frames with both ends (sampled), or NaN.
-function meanLength(capture, bone) {
-  const n = capture.time.length;
-  const stride = Math.max(1, Math.floor(n / 500));
-  const p = new Float64Array(6);
-  let sum = 0;
-  let count = 0;
-  for (let i = 0; i < n; i += stride) {
-    if (!midpoint(capture.markers, bone.from, i, p, 0) || !midpoint(capture.markers, bone.to, i, p, 3)) continue;
-    sum += Math.hypot(p[3] - p[0], p[4] - p[1], p[5] - p[2]);
-    count++;
-  }
-  return count ? sum / count : NaN;
+// Point l (in body b's frame) at frame i into out[at..at+2]: R l + t (rotation column-major).
+function place(b, l, i, out, at) {
+  const r = b.rotation;
+  const k = 9 * i;
+  out[at] = b.x[i] + r[k] * l[0] + r[k + 3] * l[1] + r[k + 6] * l[2];
+  out[at + 1] = b.y[i] + r[k + 1] * l[0] + r[k + 4] * l[1] + r[k + 7] * l[2];
+  out[at + 2] = b.z[i] + r[k + 2] * l[0] + r[k + 5] * l[1] + r[k + 8] * l[2];
 }
 
 // The glyph size of each boned body of `model` (item id -> mm): its triad then half its bone long.
@@ -50,9 +27,8 @@ export function boneSizes(model) {
   const out = new Map();
   for (const it of model.items) {
     if (it.type !== 'body') continue;
-    const capture = model.files[it.file].capture;
-    const bone = capture.bodies[it.index].bone;
-    const length = bone ? meanLength(capture, bone) : NaN;
+    const { bone } = model.files[it.file].capture.bodies[it.index];
+    const length = bone ? Math.hypot(bone.to[0] - bone.from[0], bone.to[1] - bone.from[1], bone.to[2] - bone.from[2]) : NaN;
     if (length > 0) out.set(it.id, TRIAD_IN_BONE * length);
   }
   return out;
@@ -80,8 +56,11 @@ export function createBones({ items, capture, root, disposables }) {
     const out = buf.array;
     let n = 0;
     for (const it of boned) {
-      const { bone } = capture.bodies[it.index];
-      if (!midpoint(capture.markers, bone.from, i, ends, 0) || !midpoint(capture.markers, bone.to, i, ends, 3)) continue;
+      const b = capture.bodies[it.index];
+      if (!b.tracked[i]) continue;
+      place(b, b.bone.from, i, ends, 0);
+      place(b, b.bone.to, i, ends, 3);
+      if (!ends.every(Number.isFinite)) continue;
       out.set(ends, 6 * n++);
     }
     geom.instanceCount = n;

@@ -87,12 +87,13 @@ function bodyItem(b, i, label, frames) {
     },
   ];
   const name = b.name;
-  // A segment from markers (state/segments.js) has no angles or residual of its own: its position
-  // only (its angles are a SPEC's: angles:RThigh:ZXY, joint:RThigh:RShank).
+  // A segment from markers (state/segments.js) has no angles of its own: its position only (its
+  // angles are a SPEC's: angles:RThigh:ZXY, joint:RThigh:RShank), and a cluster's fit residual.
   const fromMarkers = b.definition !== undefined;
+  const own = fromMarkers ? groups.filter((g) => g.quantity === 'position' || (b.fitted && g.quantity === 'residual')) : groups;
   return item({
     id, type: 'body', index: i, name, label: label(name, `Body ${i + 1}`), color: paletteColor(i),
-    tracked: countTracked(b.tracked), frames, groups: fromMarkers ? groups.slice(0, 1) : groups,
+    tracked: countTracked(b.tracked), frames, groups: own,
     stats: { residualMean: res.mean, residualMax: res.max, ...(fromMarkers ? { definition: b.definition } : {}) },
   });
 }

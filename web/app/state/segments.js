@@ -4,7 +4,8 @@
 // built again from the files as opened, the time base's capture holding the segments after its
 // own bodies and the points (hip joint centres) after its own markers, so every body feature
 // (angles, relative, joint, angvel, the plots, Follow, the view from its frame) takes them, and
-// the 3D view draws each as a bone (scene/bones.js) from its first axis' FROM to its TO.
+// the 3D view draws each as a bone (scene/bones.js) between the ends the C++ gives as data (its
+// first axis' FROM and TO in the segment's frame), so nothing here reads a definition's text.
 //
 // The view before the rebuild (plots shown, derived series, time, camera, cycles: what the link
 // keeps) is given back after it through `view` ({ save() -> state, restore(state) }: the share
@@ -17,29 +18,12 @@ import { lowerBodyTemplate, segmentsFromMarkers } from '../../lib/index.js';
 import { measurementModel } from './model.js';
 import { createHub } from './hub.js';
 
-// The markers a definition's first axis runs between, for its bone: "RThigh=RHJC;y:RKNE+RKNM>RHJC;..."
-// gives { from: ['RKNE', 'RKNM'], to: ['RHJC'] }; null for a point or a text that does not read
-// (the C++ has said why: this only picks the two ends out of a definition it built).
-export function boneEnds(definition) {
-  const m = /^[^=]*=[^;]*;[xyz]:([^>;]+)>([^;]+);/.exec(String(definition));
-  return m ? { from: m[1].split('+'), to: m[2].split('+') } : null;
-}
-
 // The model of `origin`'s files with the time base's capture holding `bodies` and `points` too.
-// Each body keeps its `definition` and gets `bone`: the indices, in the new capture's markers, of
-// the markers its bone runs between (scene/bones.js).
+// Each body keeps its `definition` and its `bone` (segmentsFromMarkers: ends in its frame, or null).
 export function modelWithSegments(origin, bodies, points) {
   const base = origin.files[origin.base].capture;
   const markers = [...(base.markers ?? []), ...points];
-  const index = new Map();
-  markers.forEach((m, k) => index.has(m.name) || index.set(m.name, k));
-  const withBones = bodies.map((b) => {
-    const ends = boneEnds(b.definition);
-    const at = (names) => names.map((n) => index.get(n) ?? -1);
-    const bone = ends && { from: at(ends.from), to: at(ends.to) };
-    return { ...b, bone: bone && [...bone.from, ...bone.to].every((k) => k >= 0) ? bone : null };
-  });
-  const capture = { ...base, bodies: [...(base.bodies ?? []), ...withBones], markers };
+  const capture = { ...base, bodies: [...(base.bodies ?? []), ...bodies], markers };
   const measurement = {
     name: origin.name,
     files: origin.files.map((f) => ({ name: f.name, capture: f.index === origin.base ? capture : f.capture, error: null, source: f.source })),
@@ -126,8 +110,9 @@ export function createSegments({ store, playhead, view = null }) {
     // { definitions, bodies, points (names built), errors, warnings (the C++'s sentences) }.
     state,
     // The lower-body template for the open capture's time base (web/lib lowerBodyTemplate:
-    // { definitions, missing, pelvisWidth, pelvisDepth }), or null with nothing open.
-    template: () => (origin ? lowerBodyTemplate(origin.files[origin.base].capture) : Promise.resolve(null)),
+    // { definitions, missing, pelvisWidth, pelvisDepth, hipMethod }; options.hip 'harrington' or
+    // 'bell'), or null with nothing open.
+    template: (options) => (origin ? lowerBodyTemplate(origin.files[origin.base].capture, options) : Promise.resolve(null)),
     // The joints between adjacent segments built: [{ proximal, distal }].
     joints: () => adjacentPairs(result.bodies),
   };

@@ -1,8 +1,10 @@
 // The Channels tab's "Segments from markers": definitions typed one a line (NAME=ORIGIN;AXIS:FROM>TO;
-// AXIS:FROM>TO, or a point NAME=SEGMENT@X,Y,Z), or filled by the lower-body template matched to
-// the file's marker names (which segments it can build, and per segment left out the markers it
-// looked for), then built as bodies of the model (state/segments.js); what the C++ said of each
-// definition under the form. Names are file text: everything goes in as textContent or a value.
+// AXIS:FROM>TO, a cluster fitted by least squares NAME=fit:A,B,C[,...][;ORIGIN;AXIS...;AXIS...],
+// or a point NAME=SEGMENT@X,Y,Z), or filled by the lower-body template matched to the file's
+// marker names, its hip joint centres by the regression chosen (Harrington 2007 or Bell 1990;
+// which segments it can build, and per segment left out the markers it looked for), then built as
+// bodies of the model (state/segments.js); what the C++ said of each definition under the form.
+// Names are file text: everything goes in as textContent or a value.
 import { el } from '../dom.js';
 
 // The name a definition gives (the text before '='), for the list of what a template builds.
@@ -28,9 +30,17 @@ export function createSegmentsForm({ store, segments }) {
   root.dataset.testid = 'segments-form';
   const summary = el('summary', 'btn small segments-summary', 'Segments from markers');
   const form = el('form', 'segments-form');
-  const intro = el('p', 'segments-intro', 'A segment a line: NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO (markers joined by + are their midpoint), or a point NAME=SEGMENT@X,Y,Z in mm.');
+  const intro = el('p', 'segments-intro', 'A segment a line: NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO (markers joined by + are their midpoint); a cluster NAME=fit:A,B,C,… fitted by least squares, then its origin and axes from those markers (three present give a pose; its residual is plotted); or a point NAME=SEGMENT@X,Y,Z in mm.');
   const template = el('button', 'btn small', 'Lower-body template');
   template.type = 'button';
+  const hip = el('select', 'segments-hip');
+  hip.setAttribute('aria-label', 'Hip joint centre regression');
+  hip.title = 'Where the template puts the hip joint centres, from the pelvis markers';
+  for (const [value, text] of [['harrington', 'Hip centre: Harrington 2007'], ['bell', 'Hip centre: Bell 1990']]) {
+    const o = el('option', null, text);
+    o.value = value;
+    hip.append(o);
+  }
   const text = el('textarea', 'segments-text');
   Object.assign(text, { rows: 6, spellcheck: false, wrap: 'off' });
   text.setAttribute('aria-label', 'Segment definitions, one a line');
@@ -40,7 +50,7 @@ export function createSegmentsForm({ store, segments }) {
   const clear = el('button', 'btn small', 'Remove segments');
   clear.type = 'button';
   const actions = el('div', 'segments-actions');
-  actions.append(template, apply, clear);
+  actions.append(template, hip, apply, clear);
   const status = el('p', 'segments-status');
   status.setAttribute('role', 'status');
   const builds = list('segments-builds', 'The template builds:');
@@ -52,7 +62,7 @@ export function createSegmentsForm({ store, segments }) {
 
   const lines = () => text.value.split('\n').map((s) => s.trim()).filter(Boolean);
   const busy = (on) => {
-    for (const b of [template, apply, clear]) b.disabled = on;
+    for (const b of [template, hip, apply, clear]) b.disabled = on;
   };
 
   function show(s) {
@@ -65,11 +75,11 @@ export function createSegmentsForm({ store, segments }) {
   template.addEventListener('click', () => {
     busy(true);
     segments
-      .template()
+      .template({ hip: hip.value })
       .then((t) => {
         if (!t) return;
         text.value = t.definitions.join('\n');
-        builds.set(t.definitions.map((d) => (d.includes('@') ? `${nameOf(d)} (a point: the hip joint centre by Harrington et al. 2007)` : nameOf(d))));
+        builds.set(t.definitions.map((d) => (d.includes('@') ? `${nameOf(d)} (a point: the hip joint centre by ${t.hipMethod})` : nameOf(d))));
         missing.set(t.missing);
         status.textContent = t.definitions.length ? 'Check the definitions, edit any, then Build segments.' : 'The template found no pelvis markers in this file.';
       })
