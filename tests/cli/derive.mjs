@@ -144,6 +144,14 @@ check(run('derive', demo).status === 1, 'no SPEC is a usage error');
   check(bad.status === 2 && bad.stderr.includes("The segment 'RThigh' must give an origin and two axes"), `a bad --segment: ${bad.status} ${bad.stderr}`);
   const none = run('derive', walker, 'joint:RThigh:RShank', '--segment', 'RThigh=RHJC;y:RKNEE>RHJC;z:RKNM>RKNE');
   check(none.status === 2 && none.stderr.includes("needs the marker 'RKNEE', which the file does not have"), `a missing marker: ${none.stderr}`);
+
+  // A cluster (scripts/make-cluster-golden.py) in the lab's axes of a static trial, the walker's
+  // first frame held: its angles near 0 on that frame; no pose where two markers are left.
+  const fit = 'RThighLab=fit:RHJC,RKNE,RKNM,RTHI';
+  const c = run('derive', join(root, 'tests/data/joints/cluster.tsv'), 'angles:RThighLab:ZXY', '--static', join(root, 'tests/data/joints/static.tsv'), '--segment', fit);
+  const crow = rows(c.stdout);
+  const first = crow[1].slice(2).map(Number);
+  check(c.status === 0 && first.every((v) => Math.abs(v) < 1) && crow[151][2] === '' && crow[150][2] !== '', `a cluster on a static trial: exit ${c.status}, ${first}, ${crow[151]}: ${c.stderr}`);
 }
 
 for (const p of problems) console.log(`FAIL ${p}`);
