@@ -6,8 +6,10 @@
 // the link (seg=) restores the segments and the knee in a new page. On the running trial (its
 // force plates give the strides): the template's pelvis and hip centres, thighs, shanks and feet
 // typed beside them (it has no medial knee markers), and each knee's flexion over % of its own
-// side's strides (the right over Right, the left over Left), as normaliseCycles gives it in Node. Screenshots (tests/artifacts/joints-*.png) at
-// 1280x720 dark and light and 390x844.
+// side's strides (the right over Right, the left over Left), as normaliseCycles gives it in Node;
+// there too the template's hip centres by Bell (1990) when chosen, and a thigh cluster fitted by
+// least squares, drawn as a bone, its residual plotted. Screenshots (tests/artifacts/joints-*.png)
+// at 1280x720 dark and light and 390x844.
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -183,6 +185,8 @@ const typed = ['R', 'L'].flatMap((S) => [
   `${S}Shank=${S}_ankle_LA;y:${S}_ankle_LA>${S}_kneejoint_LA;x:${S}_shank_BP>${S}_shank_BA`,
   `${S}Foot=${S}_ankle_LA;x:${S}_heel_B>${S}_toe;y:${S}_heel_B>${S}_heel_T`,
 ]);
+// The right thigh's cluster (four markers on a plate and the lateral knee), fitted.
+const CLUSTER = 'RThighFit=fit:R_kneejoint_LA,R_thigh_TA,R_thigh_TP,R_thigh_BA,R_thigh_BP;R_kneejoint_LA;y:R_kneejoint_LA>R_thigh_TA+R_thigh_TP;x:R_thigh_BP>R_thigh_BA';
 
 test('joints: the running trial\'s knees over % of cycle, the right over Right strides and the left over Left, as normaliseCycles gives them', async (ctx) => {
   const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 }, serviceWorkers: 'block' });
@@ -200,10 +204,29 @@ test('joints: the running trial\'s knees over % of cycle, the right over Right s
   assert.deepEqual(await page.$$eval('.segments-builds li', (lis) => lis.map((li) => li.textContent.split(' ')[0])), ['Pelvis', 'RHJC', 'LHJC']);
   const missing = await page.$$eval('.segments-missing li', (lis) => lis.map((li) => li.textContent));
   assert.ok(missing.some((m) => m.startsWith('RThigh, RShank: medial knee marker')), missing.join(' | '));
-  const text = `${await page.inputValue('.segments-text')}\n${typed.join('\n')}`;
+  const harrington = await page.inputValue('.segments-text');
+  // Bell's hip joint centres when chosen, named, as the JS API gives them; then Harrington's again.
+  await page.selectOption('.segments-hip', 'bell');
+  await page.click('[data-testid="segments-form"] button:text("Lower-body template")');
+  await page.waitForFunction((h) => document.querySelector('.segments-text').value !== h, harrington);
+  const bellCapture = (await openCaptures(RUNNING.map((n) => new File([readFileSync(join(ctx.root, 'tests/data/samples', n))], n)))).files[0].capture;
+  assert.equal(await page.inputValue('.segments-text'), (await lowerBodyTemplate(bellCapture, { hip: 'bell' })).definitions.join('\n'));
+  assert.match(await page.textContent('.segments-builds li:nth-child(2)'), /^RHJC \(a point: the hip joint centre by Bell et al\. 1990\)$/);
+  await page.screenshot({ path: join(ctx.artifacts, 'joints-segments-form-bell-1280.png') });
+  await page.selectOption('.segments-hip', 'harrington');
+  await page.click('[data-testid="segments-form"] button:text("Lower-body template")');
+  await page.waitForFunction((h) => document.querySelector('.segments-text').value === h, harrington);
+  const text = `${harrington}\n${typed.join('\n')}\n${CLUSTER}`;
   await page.fill('.segments-text', text);
   await page.click('[data-testid="segments-form"] button:text("Build segments")');
-  await until(page, () => window.viewer.segments()?.bodies.length === 7, null, 'the segments built');
+  await until(page, () => window.viewer.segments()?.bodies.length === 8, null, 'the segments built');
+  // The cluster: a bone among the others, and its fit's residual a plot of its own (a few mm on skin).
+  await frames2(page);
+  assert.equal((await page.evaluate(() => window.viewer.sceneStats())).bones, 8);
+  await page.click('#tab-info');
+  const row = await page.$$eval('table tr', (rows) => rows.map((r) => [...r.cells].map((c) => c.textContent)).find((c) => c[0] === 'RThighFit'));
+  const residual = parseFloat(row?.[2]);
+  assert.ok(residual > 0.05 && residual < 10, `the cluster's mean residual: ${JSON.stringify(row)}`);
   await until(page, async () => (await window.viewer.cycles())?.cycles.length > 0, null, 'the cycles again');
 
   // The right knee's flexion over % of cycle, by its card's toggle.
