@@ -8,9 +8,9 @@ import { formatJointsResult } from './core.js';
 const arg = (name, dflt) => (process.argv.includes(name) ? Number(process.argv[process.argv.indexOf(name) + 1]) : dflt);
 const options = { runs: arg('--runs', 5), frames: arg('--frames', 1_000_000) };
 const page = `<!doctype html><meta charset="utf-8"><title>joints bench</title><script type="module">
-import { deriveSeries, segmentsFromMarkers } from '/web/lib/index.js';
+import { deriveSeries, deriveWithSegments, segmentsFromMarkers } from '/web/lib/index.js';
 import { runJointsBench } from '/bench/joints/core.js';
-window.bench = (o) => runJointsBench({ deriveSeries, segmentsFromMarkers }, o);
+window.bench = (o) => runJointsBench({ deriveSeries, deriveWithSegments, segmentsFromMarkers }, o);
 window.ready = true;
 </script>`;
 

@@ -3,7 +3,9 @@
 // over `frames` frames, by the API on the wasm (segmentsFromMarkers, then deriveSeries of the
 // joint: SPECs) against the same maths written straightforwardly in JS (Gram-Schmidt frames, the
 // relative rotation, ZXY angles), alternating, beside the floor: the output arrays (7 bodies' x, y,
-// z, rotation and tracked, 6 x 3 angle series) written once, fresh. Medians; never passes or fails.
+// z, rotation and tracked, 6 x 3 angle series) written once, fresh. And the fused job
+// (deriveWithSegments: the angles only, the bodies never copied out and back), beside its own
+// floor (the 6 x 3 angle series written once). Medians; never passes or fails.
 
 // The definitions of tests/data/joints/make_joints.py's walker (ISB axes).
 export const DEFINITIONS = [
@@ -158,21 +160,32 @@ async function apiJoints(api, capture) {
   return api.deriveSeries({ ...capture, bodies }, JOINTS);
 }
 
+async function fusedJoints(api, capture) {
+  return (await api.deriveWithSegments(capture, DEFINITIONS, JOINTS)).results;
+}
+
 const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
 
 export async function runJointsBench(api, { frames = 1_000_000, runs = 5, now = () => performance.now() } = {}) {
   const capture = synthCapture(frames);
   // The two agree (to rounding) before they are timed.
-  const [mine, theirs] = [jsJoints(capture), await apiJoints(api, capture)];
+  const [mine, theirs, fused] = [jsJoints(capture), await apiJoints(api, capture), await fusedJoints(api, capture)];
   let worst = 0;
-  for (let j = 0; j < JOINTS.length; j++) for (let c = 0; c < 3; c++) for (let k = 0; k < frames; k += 997) worst = Math.max(worst, Math.abs(mine[j][c][k] - theirs[j].values[c][k]));
-  const t = { api: [], js: [], floor: [] };
+  for (let j = 0; j < JOINTS.length; j++) {
+    for (let c = 0; c < 3; c++) {
+      for (let k = 0; k < frames; k += 997) worst = Math.max(worst, Math.abs(mine[j][c][k] - theirs[j].values[c][k]), Math.abs(mine[j][c][k] - fused[j].values[c][k]));
+    }
+  }
+  const t = { api: [], fused: [], js: [], floor: [], angles: [] };
   for (let r = 0; r < runs; r++) {
-    for (const side of r % 2 ? ['js', 'api', 'floor'] : ['api', 'js', 'floor']) {
+    for (const side of r % 2 ? ['js', 'fused', 'api', 'floor', 'angles'] : ['api', 'fused', 'js', 'floor', 'angles']) {
       const t0 = now();
       if (side === 'api') await apiJoints(api, capture);
+      else if (side === 'fused') await fusedJoints(api, capture);
       else if (side === 'js') jsJoints(capture);
-      else {
+      else if (side === 'angles') {
+        for (let i = 0; i < 3 * JOINTS.length; i++) new Float64Array(frames).fill(1);
+      } else {
         // What either writes once: 7 bodies (x, y, z, 9 rotation, tracked) and 6 x 3 angle series.
         for (let b = 0; b < DEFINITIONS.length; b++) {
           for (let i = 0; i < 3; i++) new Float64Array(frames).fill(1);
@@ -184,8 +197,11 @@ export async function runJointsBench(api, { frames = 1_000_000, runs = 5, now = 
       t[side].push(now() - t0);
     }
   }
-  const above = (side) => median(t[side].map((w, i) => w - t.floor[i]));
-  return { frames, worst, api: median(t.api), js: median(t.js), floor: median(t.floor), apiAbove: above('api'), jsAbove: above('js') };
+  const above = (side, floor = t.floor) => median(t[side].map((w, i) => w - floor[i]));
+  return {
+    frames, worst, api: median(t.api), fused: median(t.fused), js: median(t.js), floor: median(t.floor), anglesFloor: median(t.angles),
+    apiAbove: above('api'), jsAbove: above('js'), fusedAbove: above('fused', t.angles),
+  };
 }
 
 export function formatJointsResult(where, r) {
@@ -194,5 +210,6 @@ export function formatJointsResult(where, r) {
     `${where}: 7 segments from 20 markers and 6 joints' angles over ${r.frames} frames, medians (API and JS agree to ${r.worst.toExponential(1)} deg)`,
     `  API (C++ in wasm) ${ms(r.api)} ms, plain JS ${ms(r.js)} ms, floor (the outputs written once) ${ms(r.floor)} ms`,
     `  above the floor: API ${ms(r.apiAbove)} ms, plain JS ${ms(r.jsAbove)} ms, ratio API/JS ${(r.apiAbove / r.jsAbove).toFixed(2)}`,
+    `  fused (deriveWithSegments, the angles only) ${ms(r.fused)} ms, its floor (the angles written once) ${ms(r.anglesFloor)} ms, above it ${ms(r.fusedAbove)} ms`,
   ].join('\n');
 }

@@ -92,7 +92,8 @@ EMSCRIPTEN_BINDINGS(sixdof) {
   emscripten::class_<JsMarkerSegments>("_MarkerSegments")
       .constructor<emscripten::val, emscripten::val, double>()
       .function("_views", &JsMarkerSegments::views)
-      .function("_run", &JsMarkerSegments::run);
+      .function("_run", &JsMarkerSegments::run)
+      .function("_derive", &JsMarkerSegments::derive);
   using sixdof::wasm::JsLowerBody;
   emscripten::class_<JsLowerBody>("_LowerBody")
       .constructor<emscripten::val, double>()

@@ -162,6 +162,47 @@ val JsMarkerSegments::run() {
   return out;
 }
 
+val JsMarkerSegments::derive(std::string spec, double frequency) {
+  const size_t n = capture_.frame_count();
+  capture_.metadata.frequency = frequency;
+  if (capture_.time.size() != n) {  // a low-pass's rate, where the SPEC reads the time
+    allocate(&capture_.time, n);
+    for (size_t i = 0; i < n; ++i) capture_.time[i] = frequency > 0 ? static_cast<double>(i) / frequency : static_cast<double>(i);
+  }
+  derived_ = analysis::derive(capture_, spec);
+  val out = val::object();
+  out.set("spec", spec);
+  if (!derived_) {
+    val e = val::object();
+    e.set("code", derived_.code);
+    e.set("message", derived_.error);
+    out.set("error", e);
+    return out;
+  }
+  const analysis::Derived& d = derived_.derived;
+  out.set("error", val::null());
+  out.set("name", d.name);
+  out.set("heading", d.heading);
+  out.set("context", d.context);
+  val warnings = val::array(), columns = val::array(), info = val::array(), values = val::array();
+  for (unsigned i = 0; i < d.warnings.size(); ++i) warnings.set(i, d.warnings[i]);
+  for (unsigned i = 0; i < d.columns.size(); ++i) {
+    const analysis::Column& c = d.columns[i];
+    columns.set(i, c.name);
+    val o = val::object();
+    o.set("component", c.component);
+    o.set("part", c.part);
+    o.set("unit", c.unit);
+    info.set(i, o);
+  }
+  for (unsigned i = 0; i < d.columns.size(); ++i) values.set(i, view(d.columns[i].values));  // views last
+  out.set("warnings", warnings);
+  out.set("columns", columns);
+  out.set("columnInfo", info);
+  out.set("values", values);
+  return out;
+}
+
 JsLowerBody::JsLowerBody(val marker_names, double frames) {
   const size_t n = count_of(frames, std::numeric_limits<size_t>::max() / sizeof(double));
   const unsigned count = marker_names.isArray() ? marker_names["length"].as<unsigned>() : 0;

@@ -10,6 +10,7 @@
 
 #include "sixdof/capture.h"
 #include "sixdof/marker_segments.h"
+#include "sixdof/spec.h"
 
 namespace sixdof::wasm {
 
@@ -31,12 +32,20 @@ class JsMarkerSegments {
   // in order. The arrays are views into this object: copy them before it is deleted.
   emscripten::val run();
 
+  // After run(): the SPEC on the segments built and the markers (analysis::derive), without
+  // copying the bodies out to JS and back (the fused job: segmentsFromMarkers' `derive`), on a
+  // time base of `frequency` Hz. { spec, error (null or { code, message }), name, heading,
+  // context, warnings, columns, columnInfo: [{ component, part, unit }], values: views }; it
+  // allocates: the views run() gave, and the last derive()'s, are invalid after it.
+  emscripten::val derive(std::string spec, double frequency);
+
  private:
   std::vector<analysis::SegmentDef> defs_;
   std::vector<std::string> errors_;  // a definition that does not read, or names no such marker
   std::vector<unsigned> indices_;    // of capture.markers_ in the capture's list
   Capture capture_;                  // the named markers only, on `frames` frames
   std::vector<analysis::MarkerSegment> built_;  // what each segment built says; its body moved to capture_.bodies
+  analysis::DeriveResult derived_;              // the last derive()'s, which its views show
 };
 
 // analysis::lower_body_template() on the capture's marker names, with the arrays of the markers

@@ -5,7 +5,7 @@ import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { deriveSeries, lowerBodyTemplate, parseCapture, segmentsFromMarkers } from '../../web/lib/index.js';
+import { deriveSeries, deriveWithSegments, lowerBodyTemplate, parseCapture, segmentsFromMarkers } from '../../web/lib/index.js';
 import { cliPath, dataDir, readBytes } from './helpers.js';
 
 const walkerPath = join(dataDir, 'joints/walker.tsv');
@@ -101,6 +101,24 @@ describe('a cluster fitted by least squares', () => {
       // Frames 60-89 lack RKNM: still a pose there.
       expect(b.tracked.subarray(60, 90).every((t) => t === 1)).toBe(true);
     }
+  });
+});
+
+describe('deriveWithSegments', () => {
+  it('gives what segmentsFromMarkers then deriveSeries give, to the bit, in one job', async () => {
+    const specs = [...Object.keys(want.joints), 'joint:RThigh:RShank:6'];
+    const { results, errors, warnings } = await deriveWithSegments(capture, want.segments, specs);
+    expect(errors).toEqual([]);
+    expect(warnings).toEqual([]);
+    const { bodies } = await segmentsFromMarkers(capture, want.segments);
+    const apart = await deriveSeries({ ...capture, bodies: [...capture.bodies, ...bodies] }, specs);
+    results.forEach((r, j) => {
+      expect(r.spec).toBe(specs[j]);
+      expect([r.name, r.heading, r.context, r.columns]).toEqual([apart[j].name, apart[j].heading, apart[j].context, apart[j].columns]);
+      expect(r.columnInfo).toEqual(apart[j].columnInfo);
+      expect(r.values).toEqual(apart[j].values);
+    });
+    await expect(deriveWithSegments(capture, want.segments, ['joint:RThigh:NOPE'])).rejects.toMatchObject({ code: 'BAD_SPEC' });
   });
 });
 

@@ -757,6 +757,23 @@ export function segmentsFromMarkers(
 }>;
 
 /**
+ * SPECs (`joint:RThigh:RShank`, ...) on the capture with the segments of `definitions`, built and
+ * derived in one wasm job: the bodies are never copied out and back in, as segmentsFromMarkers
+ * then deriveSeries copies them. Each result as deriveSeries' (its spec, names, columns and
+ * values); `errors`/`warnings` as segmentsFromMarkers'. Throws a CaptureError 'BAD_SPEC' for a
+ * SPEC that does not derive.
+ */
+export function deriveWithSegments(
+  capture: Capture,
+  definitions: string | string[],
+  specs: string | string[],
+): Promise<{
+  results: { spec: string; name: string; heading: string; context: string; warnings: string[]; columns: string[]; columnInfo: { component: string; part: string; unit: string }[]; values: Float64Array[] }[];
+  errors: string[];
+  warnings: string[];
+}>;
+
+/**
  * The lower body's definitions from the capture's marker names (pelvis, hip joint centres by
  * Harrington et al. 2007 or, with `hip: 'bell'`, Bell et al. 1990, unless the file has its own;
  * thighs, shanks, feet; ISB axes), for segmentsFromMarkers; `missing`: per segment left out, the

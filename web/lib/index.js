@@ -15,7 +15,7 @@ export { baseName } from './measurement.js';
 export { deriveSeries, parseSpec, seriesStatistics, specGrammar } from './derive.js';
 export { detectCrossings, detectEvents, eventMeaning, findCycles, normaliseCycles } from './events.js';
 export { emgOnsets, welchSpectrum } from './emg.js';
-export { lowerBodyTemplate, segmentsFromMarkers } from './segments.js';
+export { deriveWithSegments, lowerBodyTemplate, segmentsFromMarkers } from './segments.js';
 export { plateContacts } from './plates.js';
 
 // Opens the files of a QTM measurement (name.tsv, name_6D.tsv, ...) with openCapture, one after

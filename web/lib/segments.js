@@ -2,7 +2,7 @@
 // definition (NAME=ORIGIN;AXIS:FROM>TO;AXIS:FROM>TO) built by the C++ over the markers it names,
 // copied into this thread's wasm module, as a body a capture can hold: every SPEC that takes a
 // body (angles, relative, joint, angvel, velocity) then takes it.
-import { withModule } from './derive.js';
+import { specError, withModule } from './derive.js';
 
 const nans = (n) => new Float64Array(n).fill(NaN);
 
@@ -51,6 +51,35 @@ export async function segmentsFromMarkers(capture, definitions) {
       }));
       const points = r.points.map((p) => ({ name: p.name, definition: p.definition, x: p.x.slice(), y: p.y.slice(), z: p.z.slice(), tracked: p.tracked.slice() }));
       return { bodies, points, errors: r.errors, warnings: r.warnings };
+    } finally {
+      job.delete();
+    }
+  });
+}
+
+// Resolves to { results, errors, warnings }: the SPECs `specs` (joint:RThigh:RShank, ...) on the
+// capture with the segments of `definitions` (and its points), built and derived in one wasm job,
+// so the bodies are never copied out to JS and back in (segmentsFromMarkers then deriveSeries
+// copies each body twice): what a caller that wants the angles and not the segments runs. Each
+// result is { spec, name, heading, context, warnings, columns, columnInfo, values }, as
+// deriveSeries' of the same SPEC; errors and warnings are segmentsFromMarkers'. A SPEC that does
+// not derive throws a CaptureError 'BAD_SPEC', as deriveSeries does.
+export async function deriveWithSegments(capture, definitions, specs) {
+  const list = (Array.isArray(definitions) ? definitions : [definitions]).map(String);
+  const n = capture.time.length;
+  const frequency = Number(capture.metadata?.frequency) > 0 ? Number(capture.metadata.frequency) : NaN;
+  return withModule((module) => {
+    const job = new module._MarkerSegments(list, capture.markers.map((m) => m.name), n);
+    try {
+      fillMarkers(job, capture);
+      const built = job._run();
+      const results = [].concat(specs).map((spec) => {
+        const r = job._derive(String(spec), frequency);
+        if (r.error) throw specError(r.error, String(spec));
+        const { values, ...rest } = r;
+        return { ...rest, values: values.map((v) => v.slice()) }; // copied before the next call
+      });
+      return { results, errors: built.errors, warnings: built.warnings };
     } finally {
       job.delete();
     }
