@@ -172,6 +172,11 @@ if(SIXDOF_TESTS)
     nlohmann_json::nlohmann_json Eigen3::Eigen)
   target_include_directories(sixdof_tests PRIVATE cpp/cli cpp/src tests/cpp)
   target_sources(sixdof_tests PRIVATE cpp/cli/report.cpp cpp/cli/synth.cpp)
+  # The tests' own code is the harness, not what is checked or measured: at -O1 a test file
+  # compiles in about 70 % of -O3's time, and the libraries keep the build type's flags.
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    target_compile_options(sixdof_tests PRIVATE -O1)
+  endif()
   target_compile_definitions(sixdof_tests PRIVATE
     SIXDOF_SAMPLES_DIR="${CMAKE_SOURCE_DIR}/tests/data/samples"
     SIXDOF_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
