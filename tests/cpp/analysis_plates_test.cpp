@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sixdof/events.h"
 #include "sixdof/plates.h"
 #include "sixdof/spec.h"
 #include "test_util.h"
@@ -130,6 +131,18 @@ TEST(AnalysisPlates, RunningTrialIsNumpys) {
   EXPECT_EQ(c.analyses[1].contacts.size(), 29u);
   EXPECT_TRUE(c.analyses[1].error.empty()) << c.analyses[1].error;
   expect_golden(c, g);
+}
+
+// Events and Info say one unloaded level: the contacts the events come from count from the
+// plate analysis's baseline (the same numpy 5.37 and 15.51 N of the running trial's plates).
+TEST(AnalysisPlates, EventContactsCountFromTheBaseline) {
+  const nlohmann::json& g = golden()["running"];
+  const Case c = analysed(g, "samples/");
+  for (size_t i = 0; i < c.plates.size(); ++i) {
+    const PlateColumns& p = c.plates[i];
+    const Contacts contacts = detect_contacts(p.force[2], p.time, p.samples);
+    EXPECT_DOUBLE_EQ(contacts.unloaded, c.analyses[i].baseline.force[2]) << p.name;
+  }
 }
 
 // A plate in its own axes (z down, y along the lab's -y): the load reads positive, and the free

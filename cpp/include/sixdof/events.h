@@ -70,8 +70,9 @@ struct Contacts {
   int sign = 1;         // +1 where a load reads above that level, -1 where below
   std::string error;    // a sentence where nothing could be found (the threshold above every load)
 };
-// The unloaded level is where the force sits still most: the median of the samples in the
-// densest window `threshold` wide (a plate at rest stays within a few N; a foot's load sweeps
+// The unloaded level is where the force sits still most, the plate analysis's baseline
+// (plates.h): the mean over the longest quiet run about the median of the densest window
+// min(threshold, 20 N) wide (a plate at rest stays within a few N; a foot's load sweeps
 // hundreds), so an offset (-55 N in one export) or a load read negative are found, not assumed.
 // NaN samples are neither loaded nor unloaded: they end a contact.
 Contacts detect_contacts(const double* vertical, const double* time, size_t n, const ContactOptions& options = {});

@@ -120,6 +120,48 @@ double resting_level(const double* v, size_t n, double width) {
   return s[best + best_count / 2];
 }
 
+// From at most 65,536 samples evenly strided through the file: an hour at 2 kHz is not sorted for it.
+double unloaded_level(const double* v, size_t n, double width) {
+  constexpr size_t kMost = 65536;
+  const size_t stride = (n + kMost - 1) / kMost;
+  if (stride <= 1) return resting_level(v, n, width);
+  std::vector<double> s;
+  s.reserve(n / stride + 1);
+  for (size_t k = 0; k < n; k += stride) s.push_back(v[k]);
+  return resting_level(s.data(), s.size(), width);
+}
+
+bool quiet_window(const double* fz, size_t n, double level, double band, size_t* first, size_t* last) {
+  size_t best = 0, best_len = 0;
+  for (size_t k = 0; k < n;) {
+    if (!(std::fabs(fz[k] - level) <= band)) {
+      ++k;
+      continue;
+    }
+    size_t e = k + 1;
+    while (e < n && std::fabs(fz[e] - level) <= band) ++e;
+    if (e - k > best_len) best = k, best_len = e - k;
+    k = e;
+  }
+  if (!best_len) return false;
+  const size_t trim = best_len / 10;
+  *first = best + trim;
+  *last = best + best_len - trim;
+  return true;
+}
+
+double baseline_level(const double* v, size_t n, double band) {
+  const double rest = unloaded_level(v, n, band);
+  size_t first = 0, last = 0;
+  if (!std::isfinite(rest) || !quiet_window(v, n, rest, band, &first, &last)) return rest;
+  double sum = 0;
+  size_t count = 0;
+  for (size_t k = first; k < last; ++k) {
+    if (std::isfinite(v[k])) sum += v[k], ++count;
+  }
+  return count ? sum / static_cast<double>(count) : rest;
+}
+
 // +1 where the samples beyond the threshold lie above `level` more than below it (summed
 // distance), else -1.
 int load_sign(const double* v, size_t n, double level, double threshold) {
@@ -162,7 +204,8 @@ std::vector<Stretch> stretches(const std::vector<SampleState>& state, const doub
 
 Contacts detect_contacts(const double* vertical, const double* time, size_t n, const ContactOptions& options) {
   Contacts out;
-  out.unloaded = resting_level(vertical, n, options.threshold);
+  // The level the plate analysis takes its baseline at (plates.cpp), so Events and Info say one level.
+  out.unloaded = baseline_level(vertical, n, std::min(options.threshold, 20.0));
   if (!std::isfinite(out.unloaded)) {
     out.error = "The plate has no force samples.";
     return out;

@@ -54,5 +54,13 @@ std::vector<Stretch> stretches(const std::vector<SampleState>& state, const doub
 // than below (summed distance), else -1 (detect_contacts, plates.cpp).
 double resting_level(const double* v, size_t n, double width);
 int load_sign(const double* v, size_t n, double level, double threshold);
+// resting_level of at most 65,536 samples evenly strided through v.
+double unloaded_level(const double* v, size_t n, double width);
+// The quiet window [first, last): the longest run of samples within `band` of `level`, less a
+// tenth at each end (where a load begins or ends); false where there is none.
+bool quiet_window(const double* v, size_t n, double level, double band, size_t* first, size_t* last);
+// The level a plate rests at, as its baseline is taken (plates.h): the mean of v's finite samples
+// over the quiet window about unloaded_level(v, n, band); that level where there is no window.
+double baseline_level(const double* v, size_t n, double band);
 
 }  // namespace sixdof::analysis

@@ -35,39 +35,6 @@ double mean(const double* c, size_t first, size_t last) {
   return count ? sum / static_cast<double>(count) : kNaN;
 }
 
-// The level the plate sits at most (events.h's unloaded level), from at most 65,536 samples
-// evenly strided through the file: an hour at 2 kHz is not sorted for it.
-double unloaded_level(const double* v, size_t n, double width) {
-  constexpr size_t kMost = 65536;
-  const size_t stride = (n + kMost - 1) / kMost;
-  if (stride <= 1) return resting_level(v, n, width);
-  std::vector<double> s;
-  s.reserve(n / stride + 1);
-  for (size_t k = 0; k < n; k += stride) s.push_back(v[k]);
-  return resting_level(s.data(), s.size(), width);
-}
-
-// The quiet window: the longest run of samples within `band` of the unloaded level, less a tenth
-// at each end (where a load begins or ends); false where there is none.
-bool quiet_window(const double* fz, size_t n, double level, double band, size_t* first, size_t* last) {
-  size_t best = 0, best_len = 0;
-  for (size_t k = 0; k < n;) {
-    if (!(std::fabs(fz[k] - level) <= band)) {
-      ++k;
-      continue;
-    }
-    size_t e = k + 1;
-    while (e < n && std::fabs(fz[e] - level) <= band) ++e;
-    if (e - k > best_len) best = k, best_len = e - k;
-    k = e;
-  }
-  if (!best_len) return false;
-  const size_t trim = best_len / 10;
-  *first = best + trim;
-  *last = best + best_len - trim;
-  return true;
-}
-
 // A plate's vertical load at a sample, sign * (Force_Z - its baseline), read off the column (an
 // hour of samples is not copied for it).
 struct Load {
