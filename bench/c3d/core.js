@@ -4,7 +4,9 @@
 //   tsv    parseCapture on the TSV's bytes (the TSV reader, the same arrays),
 //   js     a plain JS DataView loop over the C3D's frames, the layout taken from its header,
 //          into the same arrays (each marker's x, y, z as Float64Array, tracked as Uint8Array),
-//   open   (the page only) openCapture on the C3D as a Blob: the Worker, the transfer back,
+//   open   (the page only) openCapture on the C3D as a Blob (made once, outside the times, as a
+//          dropped File is): the Worker, the transfer back, with its stages (ParseStats),
+//   base   (with --baseline REV) the same through REV's web/lib, alternating with open,
 //   floor  the same arrays allocated fresh and written once (fill), with no reading at all,
 // alternating their order run by run. Medians; the ratios are of medians. Never passes or fails.
 
@@ -146,14 +148,20 @@ function floor(frames) {
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
 
-// api: { parseCapture[, openCapture] } of web/lib. gc: a full collection between runs, where the
+// The stages of an open (ParseStats, from the Worker and the page), ms.
+const STAGES = ['startMs', 'loadMs', 'readMs', 'feedMs', 'buildMs', 'receiptMs'];
+
+// api: { parseCapture[, openCapture[, openBaseline]] } of web/lib (openBaseline: another
+// revision's openCapture). gc: a full collection between runs, where the
 // host has one, so that one side's garbage is not collected in another's time.
 export async function runC3dBench(api, { mb = 100, runs = 5, now = () => performance.now(), gc = globalThis.gc } = {}) {
   const frames = framesFor(mb);
   const c3d = synthC3d(frames);
   const tsv = synthTsv(frames);
-  const sides = ['c3d', 'tsv', 'js', ...(api.openCapture ? ['open'] : []), 'floor'];
+  const sides = ['c3d', 'tsv', 'js', ...(api.openCapture ? ['open'] : []), ...(api.openBaseline ? ['base'] : []), 'floor'];
   const t = Object.fromEntries(sides.map((s) => [s, []]));
+  const stages = { open: [], base: [] };
+  const blob = api.openCapture ? new Blob([c3d]) : null;
   let check = null;
   for (let r = 0; r < runs; r++) {
     for (const side of r % 2 ? [...sides].reverse() : sides) {
@@ -162,7 +170,10 @@ export async function runC3dBench(api, { mb = 100, runs = 5, now = () => perform
       let out;
       if (side === 'c3d') out = await api.parseCapture(c3d);
       else if (side === 'tsv') out = await api.parseCapture(tsv);
-      else if (side === 'open') out = await api.openCapture(new Blob([c3d]));
+      else if (side === 'open' || side === 'base') {
+        const open = side === 'open' ? api.openCapture : api.openBaseline;
+        out = await open(blob, { onStats: (s) => stages[side].push(s) });
+      }
       else if (side === 'js') out = dataViewRead(c3d);
       else out = floor(frames);
       t[side].push(now() - t0);
@@ -176,7 +187,9 @@ export async function runC3dBench(api, { mb = 100, runs = 5, now = () => perform
     }
   }
   const m = Object.fromEntries(sides.map((s) => [s, median(t[s])]));
-  return { frames, markers: MARKERS, c3dBytes: c3d.length, tsvBytes: tsv.length, runs, ms: m };
+  const stageMedians = (list) => Object.fromEntries(STAGES.filter((k) => list.length && list[0][k] !== undefined).map((k) => [k, median(list.map((s) => s[k]))]));
+  return { frames, markers: MARKERS, c3dBytes: c3d.length, tsvBytes: tsv.length, runs, ms: m,
+    stages: { open: stageMedians(stages.open), base: stageMedians(stages.base) } };
 }
 
 export function formatC3dResult(where, r) {
@@ -190,7 +203,15 @@ export function formatC3dResult(where, r) {
     `  TSV parseCapture, same data   ${ms(m.tsv)}  ${mbs(r.tsvBytes, m.tsv)} of TSV, ${x(m.tsv, m.c3d)} the C3D's time`,
     `  plain JS DataView loop        ${ms(m.js)}  ${x(m.js, m.c3d)} the C3D's time, ${x(m.js, m.floor)} the floor`,
   ];
-  if (m.open !== undefined) lines.push(`  C3D openCapture (Worker, Blob) ${ms(m.open)}  ${x(m.open, m.floor)} the floor`);
+  const stages = (st) => Object.entries(st).map(([k, v]) => `${k.replace('Ms', '')} ${v.toFixed(0)}`).join(', ');
+  if (m.open !== undefined) {
+    lines.push(`  C3D openCapture (Worker, Blob) ${ms(m.open)}  ${x(m.open, m.floor)} the floor, ${x(m.open, m.c3d)} parseCapture`);
+    lines.push(`    stages (medians, ms): ${stages(r.stages.open)}`);
+  }
+  if (m.base !== undefined) {
+    lines.push(`  the same, baseline ${r.baseline}  ${ms(m.base)}  ${x(m.base, m.floor)} the floor; this tree ${x(m.open, m.base)} the baseline`);
+    lines.push(`    stages (medians, ms): ${stages(r.stages.base)}`);
+  }
   lines.push(`  floor (the arrays written once) ${ms(m.floor)}`);
   return lines.join('\n');
 }

@@ -147,13 +147,32 @@ describe('in Chromium', () => {
       const text = await (await fetch('/tests/data/samples/synthetic-6d-two-bodies.tsv')).text();
       const big = text.replace('DESCRIPTION\t--', `DESCRIPTION\t${'x'.repeat(16.7e6)}`);
       const c = await openCapture(new File([big], 'long-line.tsv'));
-      const worker = window.workers.at(-1);
+      const worker = window.workers.findLast((w) => w.opens > 0); // the one that parsed it
       const afterBig = worker.terminated;
       await openCapture(new File([text], 'small.tsv'));
       return { description: c.metadata.description.length, afterBig, afterSmall: window.workers.at(-1).terminated,
         fresh: window.workers.at(-1) !== worker };
     });
     expect(r).toEqual({ description: 16.7e6, afterBig: true, afterSmall: false, fresh: true });
+  });
+
+  it('starts a warm Worker in place of one it terminates, so the next open starts none', async () => {
+    const r = await page.evaluate(async () => {
+      const { openCapture } = window.sixdof;
+      const text = await (await fetch('/tests/data/samples/synthetic-6d-two-bodies.tsv')).text();
+      const big = text.replace('DESCRIPTION\t--', `DESCRIPTION\t${'x'.repeat(16.7e6)}`);
+      await openCapture(new File([big], 'long-line.tsv'));
+      const spare = window.workers.at(-1);
+      const spareAlive = !spare.terminated && window.workers.at(-2).terminated;
+      const before = window.workers.length;
+      let stats = null;
+      const c = await openCapture(new File([text], 'small.tsv'), { onStats: (s) => (stats = s) });
+      const stages = ['startMs', 'loadMs', 'readMs', 'feedMs', 'buildMs', 'receiptMs'];
+      return { spareAlive, started: window.workers.length - before, same: window.workers.at(-1) === spare,
+        frames: c.frame.length, stages: stages.filter((k) => Number.isFinite(stats[k]) && stats[k] >= 0) };
+    });
+    expect(r).toEqual({ spareAlive: true, started: 0, same: true, frames: 3000,
+      stages: ['startMs', 'loadMs', 'readMs', 'feedMs', 'buildMs', 'receiptMs'] });
   });
 
   it('reuses the idle Worker for the next file', async () => {

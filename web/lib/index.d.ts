@@ -194,6 +194,14 @@ export interface ParseStats {
   copyMs: number;
   /** How many blocks of rows left the wasm heap. */
   blocks: number;
+  /** The capture built after the last chunk (a C3D's whole parse with its copies out). */
+  buildMs: number;
+  /** openCapture in a Worker: from posting the open to the Worker taking it (a fresh Worker's start). */
+  startMs?: number;
+  /** openCapture in a Worker: instantiating the wasm module there (about 0 in a warm Worker). */
+  loadMs?: number;
+  /** openCapture in a Worker: from the Worker posting the capture to the page receiving it. */
+  receiptMs?: number;
 }
 
 export interface OpenOptions extends ParseOptions {

@@ -80,11 +80,16 @@ export async function openCapture(source, options = {}) {
 // One idle Worker is kept for the next openCapture (its wasm instance and JS warm: a fresh Worker
 // adds 100-250 ms to a 10 MB open), but only while its wasm memory is at most KEEP_HEAP_BYTES
 // (wasm memory never shrinks; rows leave the heap block by block, so it is about 17 MB for any
-// file with lines of usual length: after a larger heap the Worker is terminated to give the memory
-// back) and for IDLE_MS at most (people look at a capture for minutes before opening the next).
+// file with lines of usual length, but a C3D is read whole in the heap: after a larger heap the
+// Worker is terminated to give the memory back, and a fresh one started and warmed in its place)
+// and for IDLE_MS at most (people look at a capture for minutes before opening the next).
 const KEEP_HEAP_BYTES = 64 * 1024 * 1024;
 const IDLE_MS = 5 * 60_000;
 let idle = null; // { worker, timer }
+
+function newWorker() {
+  return new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+}
 
 function takeWorker() {
   if (idle) {
@@ -93,22 +98,47 @@ function takeWorker() {
     idle = null;
     return worker;
   }
-  return new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  return newWorker();
 }
 
-function releaseWorker(worker, heapBytes) {
-  worker.onmessage = null;
-  worker.onerror = null;
-  worker.onmessageerror = null;
-  if (idle || !(heapBytes <= KEEP_HEAP_BYTES)) {
-    worker.terminate();
-    return;
-  }
+function keepIdle(worker) {
   const timer = setTimeout(() => {
     if (idle && idle.worker === worker) idle = null;
     worker.terminate();
   }, IDLE_MS);
   idle = { worker, timer };
+}
+
+// wasmModule: the compiled module, for a spare Worker to instantiate while the page shows the
+// capture (the next open then starts at once).
+function releaseWorker(worker, heapBytes, wasmModule) {
+  worker.onmessage = null;
+  worker.onerror = null;
+  worker.onmessageerror = null;
+  if (!idle && heapBytes <= KEEP_HEAP_BYTES) {
+    keepIdle(worker);
+    return;
+  }
+  worker.terminate();
+  if (idle) return;
+  let spare;
+  try {
+    spare = newWorker();
+  } catch {
+    return; // the next open starts its own, and says why it could not
+  }
+  spare.postMessage({ type: 'warm', wasmModule, wasmSimd: isSimdModule(wasmModule) });
+  keepIdle(spare);
+}
+
+// Times both threads read alike (ms since the epoch): see worker.js.
+const clock = () => performance.timeOrigin + performance.now();
+
+// The Worker's stats with the stages between the threads: startMs from posting 'open' to the
+// Worker taking it (a fresh Worker's start), receiptMs from its posting the capture to here.
+function pageStages(stats, sentAt) {
+  const { startedAt, postedAt, ...rest } = stats;
+  return { ...rest, startMs: startedAt - sentAt, receiptMs: clock() - postedAt };
 }
 
 async function openInWorker(input, { onProgress, signal, maxBytes, onStats }) {
@@ -139,7 +169,7 @@ async function openInWorker(input, { onProgress, signal, maxBytes, onStats }) {
       settled = true;
       if (signal) signal.removeEventListener('abort', onAbort);
       if (keepHeap === undefined) worker.terminate();
-      else releaseWorker(worker, keepHeap);
+      else releaseWorker(worker, keepHeap, wasmModule);
       fn(value);
     }
     if (signal) signal.addEventListener('abort', onAbort, { once: true });
@@ -153,7 +183,7 @@ async function openInWorker(input, { onProgress, signal, maxBytes, onStats }) {
           settle(reject, e);
         }
       } else if (data.type === 'done') {
-        if (onStats && data.stats) onStats(data.stats);
+        if (onStats && data.stats) onStats(pageStages(data.stats, sentAt));
         settle(resolve, data.capture, data.heapBytes);
       } else if (data.type === 'error') {
         settle(reject, CaptureError.fromJSON(data.error));
@@ -167,6 +197,7 @@ async function openInWorker(input, { onProgress, signal, maxBytes, onStats }) {
     worker.onmessageerror = () => {
       settle(reject, new CaptureError('WORKER', 'A message from the parsing Worker could not be read.'));
     };
+    const sentAt = clock();
     worker.postMessage({ type: 'open', source: input, maxBytes, wasmModule, wasmSimd: isSimdModule(wasmModule) });
   });
 }

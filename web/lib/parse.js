@@ -42,7 +42,8 @@ export class Feeder {
     this.undrained = 0; // bytes fed since the rows last left the heap
     // Where the time went (ms), for the benchmark: reading the input, the reader's feeds (with
     // the copies out), the copies out alone (the first write to fresh memory is most of it).
-    this.stats = { readMs: 0, feedMs: 0, copyMs: 0, blocks: 0 };
+    // buildMs: the capture built after the last chunk (a C3D's whole parse and its copies out).
+    this.stats = { readMs: 0, feedMs: 0, copyMs: 0, blocks: 0, buildMs: 0 };
     this.drainBytes = drainBytes;
   }
 
@@ -233,12 +234,14 @@ export async function parseChunks(module, chunks, options = {}) {
     }
     if (signal && signal.aborted) throw cancelledError(signal);
     let capture;
+    const built = performance.now();
     if (c3d) {
       capture = c3d.read();
     } else {
       feeder.finish();
       capture = feeder.take();
     }
+    stats.buildMs = performance.now() - built;
     report(bytesDone, true);
     if (onStats) onStats(stats);
     return capture;
