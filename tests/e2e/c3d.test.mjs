@@ -9,6 +9,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { fields } from './csv.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -130,25 +131,6 @@ test('c3d: a C3D chosen with the TSVs of the same trial opens as one measurement
   await page.screenshot({ path: join(ctx.artifacts, 'c3d-with-tsv-info-390x844.png') });
   assert.deepEqual(page.problems, []);
 });
-
-// Splits one CSV line (fields may be quoted).
-function fields(line) {
-  const out = [];
-  let cur = '';
-  let q = false;
-  for (let i = 0; i < line.length; i++) {
-    const ch = line[i];
-    if (q) {
-      if (ch === '"' && line[i + 1] === '"') (cur += '"'), i++;
-      else if (ch === '"') q = false;
-      else cur += ch;
-    } else if (ch === '"') q = true;
-    else if (ch === ',') out.push(cur), (cur = '');
-    else cur += ch;
-  }
-  out.push(cur);
-  return out;
-}
 
 // The CSVs an Export menu entry downloads (one per file of a measurement): { name: text }.
 async function exportCsvs(page, dir, what, count) {

@@ -10,6 +10,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { ALL_FORMATS, BufferSource, EncodedPacketSink, Input } from 'mediabunny';
 import { usePngDecoder } from './png.mjs';
+import { fields } from './csv.mjs';
 
 export const tests = [];
 // timeout: ms, for a test that needs more than the runner's default (software video encoding).
@@ -42,25 +43,6 @@ async function exportFile(page, dir, what, timeout = 30_000) {
   const path = join(dir, dl.suggestedFilename());
   await dl.saveAs(path);
   return { path, name: dl.suggestedFilename(), bytes: readFileSync(path) };
-}
-
-// Splits one CSV line (fields may be quoted).
-function fields(line) {
-  const out = [];
-  let cur = '';
-  let q = false;
-  for (let i = 0; i < line.length; i++) {
-    const ch = line[i];
-    if (q) {
-      if (ch === '"' && line[i + 1] === '"') (cur += '"'), i++;
-      else if (ch === '"') q = false;
-      else cur += ch;
-    } else if (ch === '"') q = true;
-    else if (ch === ',') out.push(cur), (cur = '');
-    else cur += ch;
-  }
-  out.push(cur);
-  return out;
 }
 
 function pngSize(bytes) {
