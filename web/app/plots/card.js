@@ -83,6 +83,16 @@ export function createCard(group, onToggle, onRemove = null, { className = '', t
     title: titleText,
     // The heading as one line of text (for the plots picture).
     heading: cardHeading(group, titleText, '  '),
+    // A toggle button in the heading, before the remove button (a view of the card: % cycle,
+    // Spectrum), not pressed; `className` its own class beside card-toggle.
+    addToggle(className, text, title) {
+      const button = el('button', `card-toggle ${className}`, text);
+      button.type = 'button';
+      button.title = title;
+      button.setAttribute('aria-pressed', 'false');
+      head.insertBefore(button, head.querySelector('.plot-remove'));
+      return button;
+    },
     // Shows series k's value at its sample indexOf(k) (series of several files have their own
     // samples); `hover`: the values under the pointer.
     showEach(indexOf, hover) {

@@ -16,6 +16,7 @@ import { round } from '../format.js';
 import { CYCLE_COLORS, ink, lightInk } from '../theme.js';
 import { createUPlot } from './uplot.js';
 import { axisLabel, plotOptions, restyle, usualPlotHeight } from './options.js';
+import { runAfter } from './plot.js';
 
 const MEAN_WIDTH = 2.4; // px at the usual type size
 const BAND_ALPHA = 0.2;
@@ -244,13 +245,8 @@ function firstSeries(group, series) {
 export function attachCycles(plot, { cycles, playhead, style, partner = () => null }) {
   const { card, group } = plot;
   const id = group.id;
-  const button = el('button', 'cycle-toggle', '% cycle');
-  button.type = 'button';
-  button.title = 'Show this plot over 0–100 % of each cycle (Left and Right), or over time';
-  button.setAttribute('aria-pressed', 'false');
+  const button = card.addToggle('cycle-toggle', '% cycle', 'Show this plot over 0–100 % of each cycle (Left and Right), or over time');
   button.addEventListener('click', () => cycles.setPercent(id, !cycles.isPercent(id)));
-  const remove = card.head.querySelector('.plot-remove');
-  card.head.insertBefore(button, remove);
 
   const box = el('div', 'cycle-view');
   box.hidden = true;
@@ -407,20 +403,12 @@ export function attachCycles(plot, { cycles, playhead, style, partner = () => nu
   });
 
   // The plot's own methods, each followed by the view's.
-  const wrap = (name, after) => {
-    const own = plot[name];
-    plot[name] = (...args) => {
-      const r = own.apply(plot, args);
-      after(...args);
-      return r;
-    };
-  };
-  wrap('mount', () => apply());
-  wrap('resize', (w) => view?.resize(w));
-  wrap('restyle', () => view?.restyle());
-  wrap('redraw', () => view?.redraw());
-  wrap('placePlayhead', () => on() && view?.place(playhead.time));
-  wrap('destroy', () => {
+  runAfter(plot, 'mount', () => apply());
+  runAfter(plot, 'resize', (w) => view?.resize(w));
+  runAfter(plot, 'restyle', () => view?.restyle());
+  runAfter(plot, 'redraw', () => view?.redraw());
+  runAfter(plot, 'placePlayhead', () => on() && view?.place(playhead.time));
+  runAfter(plot, 'destroy', () => {
     offMode();
     offChange();
     view?.destroy();

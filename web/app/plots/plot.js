@@ -12,6 +12,17 @@ import { eventsPlugin, hoverPlugin, playheadPlugin, rangeSelectPlugin } from './
 import { attachPointer } from './pointer.js';
 import { attachWheel } from './wheel.js';
 
+// A view attached to a plot (plots/cycle-plot.js, plots/spectrum-plot.js) follows its plot:
+// plot[name] calls `after` with the same arguments once the plot's own method has run.
+export function runAfter(plot, name, after) {
+  const own = plot[name];
+  plot[name] = (...args) => {
+    const r = own.apply(plot, args);
+    after(...args);
+    return r;
+  };
+}
+
 const NULL_EXPAND = 2; // uPlot.join: a gap stays a gap between another file's samples
 
 // Consecutive equal times (a decimation bucket of one sample) as one, keeping a number over a gap:

@@ -9,6 +9,7 @@ import { fixed, round } from '../format.js';
 import { ink } from '../theme.js';
 import { createUPlot } from './uplot.js';
 import { plotOptions, restyle } from './options.js';
+import { runAfter } from './plot.js';
 
 // Which plot groups have a spectrum: an analog channel's values.
 export const hasSpectrum = (group) => group.quantity === 'values' && !group.spec && !group.custom;
@@ -51,12 +52,8 @@ export function attachSpectrum(plot, { model, playhead, range, style }) {
   const { card, group } = plot;
   const series = group.series[0];
   const file = model.files[plot.file];
-  const button = el('button', 'spectrum-toggle', 'Spectrum');
-  button.type = 'button';
-  button.title = 'Show the power spectrum (Welch) of this channel over the range, with its mean and median frequency';
-  button.setAttribute('aria-pressed', 'false');
-  const remove = card.head.querySelector('.plot-remove');
-  card.head.insertBefore(button, remove);
+  const button = card.addToggle('spectrum-toggle', 'Spectrum',
+    'Show the power spectrum (Welch) of this channel over the range, with its mean and median frequency');
 
   const box = el('div', 'spectrum-view');
   box.hidden = true;
@@ -133,19 +130,11 @@ export function attachSpectrum(plot, { model, playhead, range, style }) {
   const offState = playhead.on('state', () => on && String(range()) !== String(result?.asked) && update());
 
   // The plot's own methods, each followed by the spectrum's.
-  const wrap = (name, after) => {
-    const own = plot[name];
-    plot[name] = (...args) => {
-      const r = own.apply(plot, args);
-      after(...args);
-      return r;
-    };
-  };
-  wrap('mount', () => card.body.append(box)); // under the time series, which mounts into the body
-  wrap('resize', () => u && Math.abs(u.width - width()) >= 2 && u.setSize({ width: width(), height: u.height }));
-  wrap('restyle', () => u && (restyle(u, style()), u.redraw(false, false)));
-  wrap('redraw', () => u?.redraw(false, false));
-  wrap('destroy', () => {
+  runAfter(plot, 'mount', () => card.body.append(box)); // under the time series, which mounts into the body
+  runAfter(plot, 'resize', () => u && Math.abs(u.width - width()) >= 2 && u.setSize({ width: width(), height: u.height }));
+  runAfter(plot, 'restyle', () => u && (restyle(u, style()), u.redraw(false, false)));
+  runAfter(plot, 'redraw', () => u?.redraw(false, false));
+  runAfter(plot, 'destroy', () => {
     offState();
     u?.destroy();
   });
