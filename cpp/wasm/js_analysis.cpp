@@ -63,6 +63,8 @@ std::string uses_key(const analysis::SpecUses& u) {
   return key;
 }
 
+}  // namespace
+
 val error_of(const std::string& code, const std::string& message, const std::vector<std::pair<std::string, std::string>>& fields) {
   val e = val::object();
   e.set("code", code);
@@ -73,7 +75,24 @@ val error_of(const std::string& code, const std::string& message, const std::vec
   return e;
 }
 
-}  // namespace
+void set_columns(val& out, const analysis::Derived& d) {
+  val warnings = val::array(), columns = val::array(), info = val::array(), values = val::array();
+  for (unsigned i = 0; i < d.warnings.size(); ++i) warnings.set(i, d.warnings[i]);
+  for (unsigned i = 0; i < d.columns.size(); ++i) {
+    const analysis::Column& c = d.columns[i];
+    columns.set(i, c.name);
+    val o = val::object();
+    o.set("component", c.component);
+    o.set("part", c.part);
+    o.set("unit", c.unit);
+    info.set(i, o);
+  }
+  for (unsigned i = 0; i < d.columns.size(); ++i) values.set(i, view(d.columns[i].values));  // views last
+  out.set("warnings", warnings);
+  out.set("columns", columns);
+  out.set("columnInfo", info);
+  out.set("values", values);
+}
 
 val JsAnalysis::items(const std::vector<analysis::SpecItem>& list) const {
   val out = val::array();
@@ -219,7 +238,7 @@ val JsAnalysis::run(double index) {
   out.set("sequenceSource", d.sequence_source);
   out.set("context", d.context);
   out.set("items", items(d.items));
-  val parts = val::array(), warnings = val::array(), columns = val::array(), info = val::array(), values = val::array();
+  val parts = val::array();
   for (unsigned i = 0; i < d.parts.size(); ++i) {
     const analysis::DerivedPart& part = d.parts[i];
     val o = val::object();
@@ -230,22 +249,8 @@ val JsAnalysis::run(double index) {
     o.set("count", static_cast<double>(part.count));
     parts.set(i, o);
   }
-  for (unsigned i = 0; i < d.warnings.size(); ++i) warnings.set(i, d.warnings[i]);
-  for (unsigned i = 0; i < d.columns.size(); ++i) {
-    const analysis::Column& c = d.columns[i];
-    columns.set(i, c.name);
-    val o = val::object();
-    o.set("component", c.component);
-    o.set("part", c.part);
-    o.set("unit", c.unit);
-    info.set(i, o);
-    values.set(i, view(c.values));
-  }
   out.set("parts", parts);
-  out.set("warnings", warnings);
-  out.set("columns", columns);
-  out.set("columnInfo", info);
-  out.set("values", values);
+  set_columns(out, d);
   return out;
 }
 

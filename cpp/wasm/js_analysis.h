@@ -7,6 +7,7 @@
 #include <emscripten/val.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sixdof/analysis.h"
@@ -14,6 +15,14 @@
 #include "sixdof/capture.h"
 
 namespace sixdof::wasm {
+
+// A SPEC's error as JS reads it: { code, message, fields }.
+emscripten::val error_of(const std::string& code, const std::string& message,
+                         const std::vector<std::pair<std::string, std::string>>& fields);
+// A derive's columns on `out` as JS reads them: warnings, columns (names), columnInfo ({ component,
+// part, unit } each) and values (views of d's columns, made last: nothing is allocated in the
+// wasm heap after them).
+void set_columns(emscripten::val& out, const analysis::Derived& d);
 
 class JsAnalysis {
  public:

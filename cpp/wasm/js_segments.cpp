@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "buffers.h"
+#include "js_analysis.h"
 
 namespace sixdof::wasm {
 
@@ -173,10 +174,7 @@ val JsMarkerSegments::derive(std::string spec, double frequency) {
   val out = val::object();
   out.set("spec", spec);
   if (!derived_) {
-    val e = val::object();
-    e.set("code", derived_.code);
-    e.set("message", derived_.error);
-    out.set("error", e);
+    out.set("error", error_of(derived_.code, derived_.error, derived_.fields));
     return out;
   }
   const analysis::Derived& d = derived_.derived;
@@ -184,22 +182,7 @@ val JsMarkerSegments::derive(std::string spec, double frequency) {
   out.set("name", d.name);
   out.set("heading", d.heading);
   out.set("context", d.context);
-  val warnings = val::array(), columns = val::array(), info = val::array(), values = val::array();
-  for (unsigned i = 0; i < d.warnings.size(); ++i) warnings.set(i, d.warnings[i]);
-  for (unsigned i = 0; i < d.columns.size(); ++i) {
-    const analysis::Column& c = d.columns[i];
-    columns.set(i, c.name);
-    val o = val::object();
-    o.set("component", c.component);
-    o.set("part", c.part);
-    o.set("unit", c.unit);
-    info.set(i, o);
-  }
-  for (unsigned i = 0; i < d.columns.size(); ++i) values.set(i, view(d.columns[i].values));  // views last
-  out.set("warnings", warnings);
-  out.set("columns", columns);
-  out.set("columnInfo", info);
-  out.set("values", values);
+  set_columns(out, d);
   return out;
 }
 
