@@ -326,7 +326,7 @@ function recordEventDraws(names) {
   window.__eventDraws = [];
   P.fillText = function (text, x, y, ...rest) {
     if (names.includes(text)) {
-      window.__eventDraws.push({ kind: 'name', canvas: canvasId(this.canvas), group: this.canvas.closest('.plot-card')?.dataset.group ?? null, text, x, align: this.textAlign, font: this.font, width: this.measureText(text).width });
+      window.__eventDraws.push({ kind: 'name', canvas: canvasId(this.canvas), group: this.canvas.closest('.plot-card')?.dataset.group ?? null, text, x, y, align: this.textAlign, font: this.font, width: this.measureText(text).width });
     }
     return fillText.call(this, text, x, y, ...rest);
   };
@@ -381,6 +381,59 @@ test('plots: event names sit beside their dashed lines, not through them ("LH$")
   assert.deepEqual(namesCrossed(on), [], 'a name drawn through by a dashed line in presentation');
   assert.ok(namePx(on) >= namePx(off) * 1.3, `event names ${namePx(off)} px -> ${namePx(on)} px in presentation`);
   await shot(ctx, page, 'event-names-present-1920x1080');
+  assert.deepEqual(page.problems, []);
+});
+
+// Each plot's data area (uPlot's over layer) in its canvas' device px, by group: { top, height }.
+const dataAreas = (page) =>
+  page.evaluate(() =>
+    Object.fromEntries(
+      [...document.querySelectorAll('.plot-card[data-group]')].filter((c) => c.querySelector('.u-over')).map((c) => {
+        const over = c.querySelector('.u-over').getBoundingClientRect();
+        const canvas = c.querySelector('.uplot canvas').getBoundingClientRect();
+        return [c.dataset.group, { top: (over.top - canvas.top) * devicePixelRatio, height: over.height * devicePixelRatio }];
+      }),
+    ),
+  );
+
+test('plots: event names above the data, not over a force peak; "no unit in file" only where it fits the plot, else in the header (TYPE-4 C3D)', async (ctx) => {
+  const context = await ctx.browser.newContext({ viewport: { width: 1920, height: 1080 }, serviceWorkers: 'block' });
+  ctx.cleanup = () => context.close();
+  await context.addInitScript(recordEventDraws, ['Foot Strike', 'Foot Off', 'no unit in file']);
+  const page = await newPage(context, ctx.baseUrl);
+  await choose(page, [join(ctx.root, 'tests/data/c3d/sample_10/TYPE-4.C3D')]);
+  await frames2(page);
+  // Both layouts a teacher meets: the page, and presenting the 3D view with the plots (short plots).
+  for (const presenting of [false, true]) {
+    if (presenting) {
+      await page.evaluate(() => window.viewer.setPresentation(true));
+      await page.selectOption('#present-focus', 'both');
+      await frames2(page);
+      await frames2(page);
+    }
+    const where = presenting ? 'presenting' : 'on the page';
+    const draws = await eventDraws(page);
+    const areas = await dataAreas(page);
+    const names = draws.filter((d) => d.text === 'Foot Strike' && areas[d.group]);
+    assert.ok(names.length >= 3, `"Foot Strike" drawn on the force and analog plots ${where}: ${JSON.stringify(draws)}`);
+    const px = (d) => parseFloat(/([0-9.]+)px/.exec(d.font)[1]);
+    const over = names.filter((d) => d.y + px(d) > areas[d.group].top + 0.5).map((d) => `${d.group}: ${d.y}+${px(d)} > ${areas[d.group].top}`);
+    assert.deepEqual(over, [], `an event name reaching into the data ${where}`);
+    const labels = draws.filter((d) => d.text === 'no unit in file' && areas[d.group]);
+    const cut = labels.filter((d) => d.width > areas[d.group].height + 0.5).map((d) => `${d.group}: ${d.width} along ${areas[d.group].height}`);
+    assert.deepEqual(cut, [], `an axis label longer than its plot ${where}`);
+    const heads = await page.evaluate(() =>
+      Object.fromEntries([...document.querySelectorAll('.plot-card[data-group*=":values"]')].map((c) => [c.dataset.group, c.querySelector('.plot-axis-note:not([hidden])')?.textContent ?? ''])),
+    );
+    const channels = Object.keys(heads);
+    assert.ok(channels.length >= 3, `analog channels plotted: ${channels}`);
+    for (const g of channels.filter((g) => areas[g])) {
+      const onAxis = labels.some((d) => d.group === g);
+      assert.equal(heads[g], onAxis ? '' : 'no unit in file', `${g} ${where}: "no unit in file" on its axis or in its header, once`);
+    }
+    if (presenting) assert.ok(channels.some((g) => heads[g]), 'presenting, a short analog plot says "no unit in file" in its header');
+    await shot(ctx, page, `c3d-type4-events-${presenting ? 'present-' : ''}1920x1080`);
+  }
   assert.deepEqual(page.problems, []);
 });
 

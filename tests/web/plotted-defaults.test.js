@@ -81,9 +81,11 @@ describe('what a set opens with plotted', () => {
     const channel = store.model.groups.find((g) => g.item.type === 'channel');
     expect(channel.unit).toBe('');
     const axis = (group) => plotOptions({ group, width: 400, range: () => [0, 1], plugins: [] }).axes[1];
-    expect(axis(channel).label).toBe('no unit in file');
+    // The label as a plot of 150 px draws it (plot-axis-label.test.js: only where it fits).
+    const drawn = (a) => a.label({ axes: [null, a], ctx: { measureText: (t) => ({ width: t.length * 7 }) }, bbox: { height: 150 }, root: {} }, 1);
+    expect(drawn(axis(channel))).toBe('no unit in file');
     expect(axis(channel).labelSize).toBeGreaterThan(0);
     const marker = (await opened('samples', ['qtm-3d-2014-two-markers.tsv'])).model.groups[0];
-    expect(axis(marker).label).toBe('mm');
+    expect(drawn(axis(marker))).toBe('mm');
   });
 });

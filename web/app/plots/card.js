@@ -1,6 +1,7 @@
 // A plot's card: a header with the item's swatch and name, the group's title and unit, and a
 // legend button per series (click: hide or show it) that shows the series' value at the playhead,
-// and a remove button where the plot can be removed (derived series). A compared trial's series
+// the y axis' label where the plot is too short to draw it ("no unit in file"), and a remove
+// button where the plot can be removed (derived series). A compared trial's series
 // (state/compare.js) follow a dashed tag with that trial's name, each button under its own
 // series' short label.
 import { el } from '../dom.js';
@@ -37,6 +38,8 @@ export function createCard(group, onToggle, onRemove = null, { className = '', t
   name.title = group.item.label;
   const title = el('span', 'plot-title', titleText);
   title.hidden = !title.textContent;
+  const axisNote = el('span', 'plot-title plot-axis-note'); // the y axis' label where the plot is too short for it
+  axisNote.hidden = true;
   const legend = el('span', 'plot-legend');
   let trial = null; // the compared trial whose series go into `box`, after its tag
   let box = legend;
@@ -61,7 +64,7 @@ export function createCard(group, onToggle, onRemove = null, { className = '', t
     box.appendChild(b);
     return v;
   });
-  head.append(swatch, name, title, legend);
+  head.append(swatch, name, title, axisNote, legend);
   if (group.item.never) head.insertBefore(el('span', 'plot-note', 'never tracked'), legend);
   if (onRemove) {
     card.classList.add('removable');
@@ -83,6 +86,12 @@ export function createCard(group, onToggle, onRemove = null, { className = '', t
     title: titleText,
     // The heading as one line of text (for the plots picture).
     heading: cardHeading(group, titleText, '  '),
+    // Says `text` in the header (the axis label the plot has no room for), '' for nothing.
+    axisNote(text) {
+      if (axisNote.textContent === text) return;
+      axisNote.textContent = text;
+      axisNote.hidden = !text;
+    },
     // Shows series k's value at its sample indexOf(k) (series of several files have their own
     // samples); `hover`: the values under the pointer.
     showEach(indexOf, hover) {

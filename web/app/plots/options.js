@@ -43,6 +43,30 @@ export function fitHeight(room, chrome, usual, least) {
 export const axisLabel = (group) => group.unit || group.unitNote || '';
 const labelSize = (group, scale) => (axisLabel(group) ? Math.round(18 * scale) : 0);
 
+// The axis label `text` where it fits along the plotting area's height (`room`, in the units of
+// width(text)), else '': a label longer than a short plot runs past both its ends ("o unit in f").
+export const fittedLabel = (text, width, room) => (text && width(text) <= room ? text : '');
+
+// The y axis' label as uPlot calls it on each draw, its font set on the context: `text` where it
+// fits the plot's height, else none and no room kept for it (taken back once it fits again: the
+// height does not depend on it, so one more layout settles it); onLabel(shown) is told what was
+// drawn ('' for none: the card says it in its header).
+function yLabel(text, onLabel) {
+  let size = 0; // the label's room (px) while it is drawn, as restyle sets it
+  return (u, i) => {
+    const axis = u.axes[i];
+    const shown = fittedLabel(text, (t) => u.ctx.measureText(t).width, u.bbox.height);
+    if (axis.labelSize) size = axis.labelSize;
+    const room = shown ? size : 0;
+    if (axis.labelSize !== room) {
+      axis.labelSize = room;
+      queueMicrotask(() => u.root.isConnected && u.redraw(false, true));
+    }
+    onLabel?.(shown);
+    return shown;
+  };
+}
+
 // Sets an axis font ([font, device px, css px] once uPlot has it) to `css` pixels.
 function resizeFont(f, css) {
   const ratio = f[1] / f[2];
@@ -64,8 +88,9 @@ export function restyle(u, { scale, height }) {
 }
 
 // range(): the shown time range [t0, t1] in s; textScale(): the type's size against the page's
-// usual (1) now (the axes' sizes follow it; restyle sets their fonts); height: the plot's in px.
-export function plotOptions({ group, width, range, plugins, textScale = () => 1, height = usualPlotHeight(textScale()) }) {
+// usual (1) now (the axes' sizes follow it; restyle sets their fonts); height: the plot's in px;
+// onAxisLabel(shown): the y axis label drawn ('' where it did not fit), after each draw.
+export function plotOptions({ group, width, range, plugins, textScale = () => 1, height = usualPlotHeight(textScale()), onAxisLabel = null }) {
   const scale = textScale();
   return {
     width,
@@ -104,7 +129,7 @@ export function plotOptions({ group, width, range, plugins, textScale = () => 1,
         stroke: () => PLOT.axis,
         font: plotFont(TICK_PX * scale),
         labelFont: plotFont(TICK_PX * scale, 600),
-        label: axisLabel(group) || undefined,
+        label: axisLabel(group) ? yLabel(axisLabel(group), onAxisLabel) : undefined,
         labelSize: labelSize(group, scale),
         labelGap: 0,
         size: () => Math.round(Y_AXIS_PX * Math.max(1, textScale() * 0.9)),

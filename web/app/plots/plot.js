@@ -7,7 +7,7 @@ import { createUPlot } from './uplot.js';
 import { indexAtTime } from '../state/playhead.js';
 import { createCard } from './card.js';
 import { buildPlotData } from './decimate.js';
-import { PLOT_AREA_INSET_PX, plotOptions, restyle } from './options.js';
+import { PLOT_AREA_INSET_PX, axisLabel, plotOptions, restyle } from './options.js';
 import { eventsPlugin, hoverPlugin, playheadPlugin, rangeSelectPlugin } from './plugins.js';
 import { attachPointer } from './pointer.js';
 import { attachWheel } from './wheel.js';
@@ -103,7 +103,8 @@ export function createPlot(group, { model, playhead, range, hover, events, style
         rangeSelectPlugin((r) => playhead.setRange(r), () => gesture.scrubbing),
         hoverPlugin((t) => hover.show(indexAtTime(ownTime, t), true), () => hover.plot === plot),
       ];
-      u = createUPlot(plotOptions({ group, width, range, plugins, textScale: () => style().scale, height: style().height }), data(width), card.body);
+      const onAxisLabel = (shown) => card.axisNote(shown ? '' : axisLabel(group));
+      u = createUPlot(plotOptions({ group, width, range, plugins, textScale: () => style().scale, height: style().height, onAxisLabel }), data(width), card.body);
       attachPointer(u, gesture, {
         playhead: Object.create(playhead, { times: { value: ownTime } }), // the hovered time: of the samples read
         onEnter: () => (hover.plot = plot),
@@ -129,8 +130,9 @@ export function createPlot(group, { model, playhead, range, hover, events, style
     restyle() {
       if (u) restyle(u, style());
     },
+    // Draws it again, laid out again (the events' band above the data: plots/plugins.js).
     redraw() {
-      u?.redraw(false, false);
+      u?.redraw(false, true);
     },
     placePlayhead() {
       if (u) line.place(u);
