@@ -428,6 +428,38 @@ test('compare: the compared trial\'s body is drawn lighter than the open trial\'
   assert.deepEqual(page.problems, []);
 });
 
+test('compare: with Names on, the compared trial\'s bodies are named in the view ("Wand · reach_02", dashed), as text; Names off hides them', async (ctx) => {
+  const { page } = await openPair(ctx);
+  await page.evaluate(() => window.viewer.setCompareOffset(0)); // the ghost Wand apart from the open one
+  await seekTo(page, 0.6);
+  await page.setChecked('#labels', true);
+  await drawn(page);
+  const names = () =>
+    page.evaluate(() =>
+      [...document.querySelectorAll('.scene-label.body')].filter((l) => getComputedStyle(l).display !== 'none').map((l) => {
+        const r = l.getBoundingClientRect();
+        return { text: l.textContent, ghost: l.classList.contains('ghost'), children: l.children.length, border: getComputedStyle(l).borderTopStyle, x: r.left + r.width / 2, bottom: r.bottom };
+      }),
+    );
+  const on = await names();
+  const ghost = on.filter((n) => n.ghost);
+  const sorted = (list) => list.map((n) => [n.text, n.children, n.border]).sort();
+  assert.deepEqual(sorted(ghost), [['Base · reach_02', 0, 'dashed'], ['Wand · reach_02', 0, 'dashed']], `the ghosts' names: ${JSON.stringify(on)}`);
+  assert.deepEqual(sorted(on.filter((n) => !n.ghost)), [['Base', 0, 'solid'], ['Wand', 0, 'solid']], "the open trial's names");
+  // Over its own body: the name's foot above the ghost Wand's screen point, centred on it.
+  const at = await page.evaluate(() => window.viewer.screenPoint('cmp:f1.b0'));
+  const wand = ghost.find((n) => n.text.startsWith('Wand'));
+  assert.ok(Math.abs(wand.x - at.x) < 4 && wand.bottom <= at.y, `the ghost Wand's name at ${wand.x},${wand.bottom}, its body at ${at.x},${at.y}`);
+  await page.screenshot({ path: join(ctx.artifacts, 'compare-ghost-names-1280x720.png') });
+  await page.evaluate(() => window.viewer.setTheme('light'));
+  await drawn(page);
+  await page.screenshot({ path: join(ctx.artifacts, 'compare-ghost-names-light-1280x720.png') });
+  await page.setChecked('#labels', false);
+  await drawn(page);
+  assert.deepEqual(await names(), [], 'Names off: no body named');
+  assert.deepEqual(page.problems, []);
+});
+
 // --- what a set opens with plotted, and the plots' headers --------------------------------------
 
 const DRONE = ['drone_01.tsv', 'drone_01_6D.tsv'];

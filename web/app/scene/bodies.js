@@ -52,10 +52,11 @@ function setStale(body, stale) {
   body.label.el.classList.toggle('stale', stale);
 }
 
-// items: the model's body items; size: a glyph's size in mm; sizes: item id -> that body's own
-// glyph size (mm), for those that have one; trailCapacity: segments per body. One closure: the
+// items: the model's body items (named in the view by viewLabel, else label); size: a glyph's
+// size in mm; sizes: item id -> that body's own glyph size (mm), for those that have one;
+// trailCapacity: segments per body; labelClass: the names' classes. One closure: the
 // bodies, their shared glyph geometries (drawn scaled per body) and trails are used by every method.
-export function createBodies({ items, capture, root, labels, disposables, size, sizes = new Map(), trailCapacity }) {
+export function createBodies({ items, capture, root, labels, disposables, size, sizes = new Map(), trailCapacity, labelClass = 'body' }) {
   const triadLength = size * 0.5;
   const triadGeom = triadGeometry(triadLength, size * 0.01);
   const shapes = new Map(); // glyph kind -> geometry, shared by the bodies
@@ -92,7 +93,7 @@ export function createBodies({ items, capture, root, labels, disposables, size, 
     group.visible = false;
     root.add(group);
 
-    const label = labels.add(item.label, 'body', { declutter: swarm, stack: !swarm }); // two bodies side by side: both named
+    const label = labels.add(item.viewLabel ?? item.label, labelClass, { declutter: swarm, stack: !swarm }); // two bodies side by side: both named
     const obstacle = labels.addObstacle(); // no grid tick over the glyph
     label.el.style.setProperty('--c', item.color);
     label.dy = -28;

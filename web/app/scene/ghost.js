@@ -1,11 +1,12 @@
 // The compared capture's ghosts in the 3D view: its bodies, markers, skeleton segments and force
 // plates drawn by the same parts as the open capture's (bodies.js, markers.js, skeleton.js,
-// forceplates.js: the arrows at the open capture's scale), semi-transparent, with no names or
-// trails, at the compared time (main time - offset, state/compare.js). A body's glyph is a faint
-// fill inside a dashed outline, as the compared series are dashed in the plots, so it is told
-// from the open trial's solid one in either theme. Every compared item is drawn, matched or not;
-// a matched one takes its match's colour, and its label (the pointer's tip) names the compared
-// trial. Ids are 'cmp:<id>'.
+// forceplates.js: the arrows at the open capture's scale), semi-transparent, without trails, at
+// the compared time (main time - offset, state/compare.js). A body's glyph is a faint fill inside
+// a dashed outline, as the compared series are dashed in the plots, so it is told from the open
+// trial's solid one in either theme. Every compared item is drawn, matched or not; a matched one
+// takes its match's colour, and its label (the pointer's tip) names the compared trial. With
+// Names on, a body is named in the view as "Wand · reach_02" in a dashed outline (the open
+// trial's names are solid); markers, segments and plates are not named. Ids are 'cmp:<id>'.
 import * as THREE from 'three';
 import { createBodies } from './bodies.js';
 import { createMarkers } from './markers.js';
@@ -29,7 +30,7 @@ function ghostItems(cmp, file) {
     .filter((it) => it.file === file && ['body', 'marker', 'segment', 'plate'].includes(it.type))
     .map((it) => {
       const main = matchOf.get(it);
-      return { ...it, id: `cmp:${it.id}`, label: `${it.label} · ${cmp.name} (compared)`, color: main?.color ?? it.color, pickGroup: main ? pickGroup(main) : null };
+      return { ...it, id: `cmp:${it.id}`, label: `${it.label} · ${cmp.name} (compared)`, viewLabel: `${it.label} · ${cmp.name}`, color: main?.color ?? it.color, pickGroup: main ? pickGroup(main) : null };
     });
 }
 
@@ -85,8 +86,10 @@ function fileGhost(cmp, file, ctx) {
   const of = (type) => items.filter((it) => it.type === type);
   const parts = [];
   let fills = new Set();
+  let bodies = null; // named when Names is on
   if (of('body').length) {
-    parts.push(createBodies({ ...common, items: of('body'), size: ctx.bodySize }));
+    bodies = createBodies({ ...common, items: of('body'), size: ctx.bodySize, labelClass: 'body ghost' });
+    parts.push(bodies);
     fills = outlineGlyphs(group, ctx.bodySize, ctx.disposables);
   }
   if (of('marker').length) parts.push(createMarkers({ ...common, items: of('marker'), pointSize: ctx.pointSize, dotTexture: ctx.dotTexture }));
@@ -95,12 +98,16 @@ function fileGhost(cmp, file, ctx) {
   const hold = ghostMaterials(group, (m) => (fills.has(m) ? GHOST_FILL_OPACITY : m.isLineDashedMaterial ? 1 : GHOST_OPACITY));
   let k = -1;
   return {
-    // Poses at compared time t (s).
-    update(t) {
+    // Poses at compared time t (s); the bodies named where `names` (the Names setting).
+    update(t, names) {
       k = sampleWithin(capture.time, t);
       group.visible = k >= 0;
-      if (k < 0) return;
-      for (const p of parts) p.update(k, GHOST_SETTINGS, capture.time);
+      if (k < 0) {
+        bodies?.update(-1, GHOST_SETTINGS, capture.time); // no names left behind
+        return;
+      }
+      const named = names ? { ...GHOST_SETTINGS, labels: true } : GHOST_SETTINGS;
+      for (const p of parts) p.update(k, p === bodies ? named : GHOST_SETTINGS, capture.time);
       hold();
     },
     pickables(out) {
@@ -148,7 +155,7 @@ export function createGhost({ scene, labels, dotTexture, comparison, store, boun
   function update(i) {
     if (!built || !store.model) return;
     const t = comparison.timeAt(i);
-    for (const f of built.files) f.update(t);
+    for (const f of built.files) f.update(t, !!store.settings.labels);
   }
 
   comparison.on('change', (cmp) => {
