@@ -177,7 +177,9 @@ async function viewer(browser, base, file, trail, { viewport = VIEWPORT, present
 }
 
 async function main() {
-  const caps = await benchCaptures(root, { cli: process.env.SIXDOF_CLI || join(root, 'build/native/sixdof'), bigMb: Number(opt('--mb', 200)) });
+  // The synthetic captures only for the cases that open them (they need the native CLI).
+  const synthetic = ['big', 'many', 'markers'].some((n) => only.includes(n));
+  const caps = synthetic ? await benchCaptures(root, { cli: process.env.SIXDOF_CLI || join(root, 'build/native/sixdof'), bigMb: Number(opt('--mb', 200)) }) : {};
   const server = await startViewer(resolve(opt('--tree', root)), { dev: args.includes('--dev') });
   const browser = await launchChromium({ args: [...SOFTWARE_WEBGL_ARGS, MARK] });
   const f2 = (v) => (v == null ? '-' : v.toFixed(2));

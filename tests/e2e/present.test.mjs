@@ -58,6 +58,28 @@ const sceneCorner = (page) =>
 
 const shot = (ctx, page, name) => page.screenshot({ path: join(ctx.artifacts, `present-${name}.png`) });
 
+// The composited layers that draw, from the DevTools protocol's layer tree: [{ width, height,
+// node }] (node: the element's class), and their area over the page's. A software compositor
+// blends every one of them whole each frame the 3D view changes.
+async function drawingLayers(page) {
+  const cdp = await page.context().newCDPSession(page);
+  const tree = new Promise((ok) => cdp.on('LayerTree.layerTreeDidChange', (e) => e.layers && ok(e.layers)));
+  await cdp.send('DOM.enable');
+  await cdp.send('LayerTree.enable');
+  await page.evaluate(() => window.viewer.seek(0.5)); // a frame drawn: the tree is sent
+  const layers = (await tree).filter((l) => l.drawsContent && !l.invisible && l.width * l.height > 0);
+  const out = [];
+  for (const l of layers) {
+    const node = l.backendNodeId ? (await cdp.send('DOM.describeNode', { backendNodeId: l.backendNodeId }).catch(() => null))?.node : null;
+    const at = node?.attributes?.indexOf('class') ?? -1;
+    const cls = at >= 0 ? node.attributes[at + 1] : '';
+    out.push({ width: l.width, height: l.height, node: node ? `${node.localName}.${cls}` : '' });
+  }
+  await cdp.detach();
+  const { w, h } = await page.evaluate(() => ({ w: innerWidth, h: innerHeight }));
+  return { layers: out, area: out.reduce((s, l) => s + l.width * l.height, 0) / (w * h) };
+}
+
 test('present: larger type at 1920x1080 than off, restored by setPresentation(false); the link keeps it', async (ctx) => {
   const page = await open(ctx, { width: 1920, height: 1080 });
   const off = { ...(await fontSizes(page)), tick: await plotTickFont(page) };
@@ -80,6 +102,11 @@ test('present: larger type at 1920x1080 than off, restored by setPresentation(fa
   assert.equal(await page.locator('.view-tools [data-view="top"]').isVisible(), true);
   await page.waitForFunction(() => location.hash.includes('present=1'));
   assert.match(await page.evaluate(() => window.viewer.link()), /present=1/);
+  // The transport in a layer of its own: squashed with the names' layer over the view, it made one
+  // layer from the view's top to the screen's foot (1920x990), 2.91 times the page drawn a frame.
+  const drawnLayers = await drawingLayers(page);
+  const big = drawnLayers.layers.filter((l) => l.width * l.height > 0.3 * 1920 * 1080);
+  assert.ok(drawnLayers.area < 2.4, `the layers drawn presenting: ${drawnLayers.area.toFixed(2)} times the page: ${JSON.stringify(big)}`);
   await shot(ctx, page, '1920-dark-on');
   await page.evaluate(() => window.viewer.setPresentation(false));
   await frames2(page);
