@@ -315,6 +315,10 @@ test('present: a phone upright (390x844, touch) enters presentation with Present
   await (await tappable(page, 'Present')).tap();
   await frames2(page);
   assert.equal((await state(page)).presentation, true, 'Present turns it on');
+  // Range, the timeline and Add event in one row, as off presentation: the larger type's buttons
+  // and gaps put Add event on a row of its own, 62 px of the view's height.
+  const rows = await page.evaluate(() => ['.range-btn', '.timeline', '.event-add-btn'].map((sel) => Math.round(document.querySelector(`.transport > ${sel}`).getBoundingClientRect().top)));
+  assert.ok(Math.max(...rows) - Math.min(...rows) <= 8, `the timeline's row presenting on a phone: tops ${rows}`);
   await shot(ctx, page, 'phone-390x844-on');
   await (await tappable(page, 'Exit presentation')).tap();
   await frames2(page);
