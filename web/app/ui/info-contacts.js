@@ -66,12 +66,16 @@ export function contactsSection(model, { seek, fileBase }) {
   thead.append(head);
   const body = el('tbody');
   let rows = 0;
+  // A plate by its own name where no other has it (the item's label, a measurement's file name
+  // and all, would widen the table past the panel); the row's title gives the whole label.
+  const names = list.map((p) => p.name);
   for (const p of list) {
+    const shown = names.indexOf(p.name) === names.lastIndexOf(p.name) ? p.name : p.item.label;
     p.load.contacts.forEach((c, k) => {
       if (rows++ >= MAX_ROWS) return;
       const tr = el('tr');
-      tr.title = 'Go to its start';
-      const cells = [p.item.label, String(k + 1), fixed(c.start, 3), fixed(c.end, 3), fixed(c.duration, 3), fixed(c.peak, 0),
+      tr.title = `${p.item.label}: go to its start`;
+      const cells = [shown, String(k + 1), fixed(c.start, 3), fixed(c.end, 3), fixed(c.duration, 3), fixed(c.peak, 0),
         ...(bw ? [fixed(c.peakBW, 2)] : []), fixed(c.timeToPeak, 3), fixed(c.impulse, 1), fixed(c.loadingRate / 1000, 1), fixed(c.loadingRateMax / 1000, 1)];
       for (const cell of cells) tr.append(el('td', null, cell));
       tr.addEventListener('click', () => seek(c.start));
