@@ -38,7 +38,7 @@ export function createCard(group, onToggle, onRemove = null, { className = '', t
   name.title = group.item.label;
   const title = el('span', 'plot-title', titleText);
   title.hidden = !title.textContent;
-  const axisNote = el('span', 'plot-title plot-axis-note'); // the y axis' label where the plot is too short for it
+  const axisNote = el('span', 'plot-axis-note'); // the y axis' label where the plot is too short for it
   axisNote.hidden = true;
   const legend = el('span', 'plot-legend');
   let trial = null; // the compared trial whose series go into `box`, after its tag
