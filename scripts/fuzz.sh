@@ -35,8 +35,10 @@ case $only in
   c3d) analysis_seconds=0 reader_seconds=0 c3d_seconds=$seconds ;;
   analysis) reader_seconds=0 c3d_seconds=0 analysis_seconds=$seconds ;;
 esac
+# -O1 -g1, as the ASan tests' build (scripts/test.sh): file:line stacks in a crash's report, and
+# the build (which runs beside the ASan tests in npm test) in less CPU than -O2 -g.
 if [[ ! -f build/fuzz/CMakeCache.txt ]]; then
-  CC=clang CXX=clang++ cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  CC=clang CXX=clang++ cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DSIXDOF_FUZZ=ON -DSIXDOF_TESTS=OFF >/dev/null
 fi
 targets=()
