@@ -52,24 +52,17 @@ if [[ ! -f $stamp || package.json -nt $stamp || package-lock.json -nt $stamp ]];
   npm install --no-audit --no-fund --loglevel=error
 fi
 
-# The native reader, CLI and tests (make does the staleness check), beside the WebAssembly reader
-# (rebuilt when older than its sources): each build's links and wasm-opt runs are serial, and the
-# other's compilers fill the core they leave idle.
-native_pid=
+# The native reader, CLI and tests (make does the staleness check).
 if [[ $mode == all ]]; then
   if [[ ! -f build/native/CMakeCache.txt ]]; then
     cmake -S . -B build/native -DCMAKE_BUILD_TYPE=Release >/dev/null
   fi
-  quiet_build build/native --parallel 2 &
-  native_pid=$!
-  trap 'kill "$native_pid" 2>/dev/null || true' EXIT  # a failed wasm build stops it too
-fi
-bash scripts/build-wasm.sh
-if [[ -n $native_pid ]]; then
-  wait "$native_pid"
-  trap - EXIT
+  quiet_build build/native --parallel 2
   test -x build/native/sixdof
 fi
+
+# The WebAssembly reader, when older than its sources.
+bash scripts/build-wasm.sh
 
 # The demo capture the viewer opens on first visit (kept in git; remade if missing).
 if [[ ! -f public/demo/gimbal-aircraft_6D.tsv ]]; then
