@@ -38,7 +38,6 @@ export function contactsCsv(model) {
   return out.join('\n') + '\n';
 }
 
-
 // { title, note, content } for info.js to add, or null without a force plate. seek(t): the
 // playhead's; fileBase: what the CSV's name starts with.
 export function contactsSection(model, { seek, fileBase }) {
